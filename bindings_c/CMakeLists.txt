@@ -1,0 +1,1 @@
+# isoquad.h: the public C API (no sources yet)

@@ -1,0 +1,1 @@
+# isoquad_runtime: dependency-free evaluator (no sources yet)

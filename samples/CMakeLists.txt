@@ -1,0 +1,1 @@
+# sample families and the C host program (nothing to build yet)

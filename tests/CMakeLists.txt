@@ -1,0 +1,13 @@
+# GoogleTest + CTest. One folder per builder/runtime area, each with its own CMakeLists.txt.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where tests write generated fixtures and outputs.
+set(ISOQUAD_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
+file(MAKE_DIRECTORY ${ISOQUAD_TEST_OUT})
+
+foreach(area cli mesh design samples surface quads rom family runtime)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
