@@ -1,1 +1,24 @@
-# isoquad_runtime: dependency-free evaluator (no sources yet)
+# isoquad_runtime: the dependency-free evaluator behind bindings_c/isoquad.h.
+# C++ without exceptions, RTTI, thread-safe statics or the C++ library, linked as C: the
+# shared library needs only libc and libm (tests/runtime checks `ldd`).
+set(ISOQUAD_RUNTIME_SOURCES
+  allocator.cpp error.cpp open.cpp check_model.cpp interpolate.cpp geometry.cpp api.cpp
+  text.cpp coefficient_range.cpp glb_export.cpp obj_export.cpp file_export.cpp)
+
+add_library(isoquad_runtime_objects OBJECT ${ISOQUAD_RUNTIME_SOURCES})
+target_link_libraries(isoquad_runtime_objects PUBLIC isoquad_c_api isoquad_format)
+target_compile_options(isoquad_runtime_objects PRIVATE
+  -fno-exceptions -fno-rtti -fno-threadsafe-statics -fvisibility=hidden
+  -fvisibility-inlines-hidden)
+
+add_library(isoquad_runtime SHARED $<TARGET_OBJECTS:isoquad_runtime_objects>)
+add_library(isoquad_runtime_static STATIC $<TARGET_OBJECTS:isoquad_runtime_objects>)
+foreach(t isoquad_runtime isoquad_runtime_static)
+  target_link_libraries(${t} PUBLIC isoquad_c_api m)
+  set_target_properties(${t} PROPERTIES LINKER_LANGUAGE C OUTPUT_NAME ${t})
+endforeach()
+set_target_properties(isoquad_runtime PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+if(NOT ISOQUAD_SANITIZE)
+  # Any stray libstdc++ dependency becomes a link error instead of a surprise in `ldd`.
+  target_link_options(isoquad_runtime PRIVATE -Wl,--no-undefined)
+endif()

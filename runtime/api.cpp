@@ -1,0 +1,165 @@
+// The C API's accessors and evaluation entry points: argument checks, then the loops in
+// interpolate.cpp / geometry.cpp. Nothing here allocates except iq_eval_uncertainty for n > 512.
+#include <math.h>
+#include <string.h>
+
+#include "geometry.h"
+#include "interpolate.h"
+#include "model.h"
+
+namespace {
+enum { kMaxModesOnStack = IQ_MAX_MODES };
+}
+
+extern "C" {
+
+IQ_API const char* iq_status_message(iq_status status) {
+  switch (status) {
+    case IQ_OK: return "ok";
+    case IQ_ERR_NULL: return "a required pointer argument is NULL";
+    case IQ_ERR_SIZE: return "a buffer or count argument has the wrong size";
+    case IQ_ERR_ARGUMENT: return "invalid argument";
+    case IQ_ERR_PARAM_NAN: return "a parameter value is NaN or infinite";
+    case IQ_ERR_OUT_OF_RANGE: return "a parameter value is outside its range";
+    case IQ_ERR_IO: return "file cannot be opened, read or written";
+    case IQ_ERR_FORMAT: return "not a valid isoquad ROM (identifier or FlatBuffers verification)";
+    case IQ_ERR_VERSION: return "unsupported ROM format version";
+    case IQ_ERR_INVALID: return "the ROM breaks an invariant of the format";
+    case IQ_ERR_NO_MEMORY: return "out of memory";
+    case IQ_ERR_NO_VARIANCE: return "the model has no kriging variance data";
+  }
+  return "unknown status";
+}
+
+IQ_API unsigned iq_version(void) { return IQ_VERSION; }
+
+IQ_API size_t iq_parameter_count(const iq_model* m) { return m ? m->D : 0; }
+IQ_API size_t iq_vertex_count(const iq_model* m) { return m ? m->N : 0; }
+IQ_API size_t iq_quad_count(const iq_model* m) { return m ? m->quad_count : 0; }
+IQ_API size_t iq_triangle_count(const iq_model* m) { return m ? m->triangle_count : 0; }
+IQ_API size_t iq_mode_count(const iq_model* m) { return m ? m->K : 0; }
+IQ_API size_t iq_snapshot_count(const iq_model* m) { return m ? m->n : 0; }
+IQ_API int iq_has_variance(const iq_model* m) { return m ? m->has_variance : 0; }
+IQ_API int iq_is_quantized(const iq_model* m) { return m && m->qvalues ? 1 : 0; }
+IQ_API const char* iq_length_unit(const iq_model* m) { return m ? m->length_unit : ""; }
+
+IQ_API const void* iq_model_bytes(const iq_model* m, size_t* size) {
+  if (size) *size = m ? m->size : 0;
+  return m ? m->bytes : nullptr;
+}
+
+IQ_API iq_status iq_get_parameter(const iq_model* m, size_t index, iq_parameter_info* info) {
+  if (!m || !info) return IQ_ERR_NULL;
+  if (index >= m->D) return IQ_ERR_ARGUMENT;
+  info->name = m->names[index];
+  info->unit = m->units[index];
+  info->min = m->pmin[index];
+  info->max = m->pmax[index];
+  info->default_value = m->pdefault[index];
+  info->period = m->period[index];
+  return IQ_OK;
+}
+
+IQ_API long iq_find_parameter(const iq_model* m, const char* name) {
+  if (!m || !name) return -1;
+  for (size_t d = 0; d < m->D; ++d)
+    if (!strcmp(m->names[d], name)) return (long)d;
+  return -1;
+}
+
+IQ_API iq_status iq_default_parameters(const iq_model* m, double* params, size_t count) {
+  if (!m || !params) return IQ_ERR_NULL;
+  if (count < m->D) return IQ_ERR_SIZE;
+  memcpy(params, m->pdefault, m->D * sizeof(double));
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_get_quads(const iq_model* m, uint32_t* indices, size_t count) {
+  if (!m || !indices) return IQ_ERR_NULL;
+  if (count < 4 * m->quad_count) return IQ_ERR_SIZE;
+  if (m->quad_count) memcpy(indices, m->quads, 4 * m->quad_count * sizeof(uint32_t));
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_get_triangles(const iq_model* m, uint32_t* indices, size_t count) {
+  if (!m || !indices) return IQ_ERR_NULL;
+  if (count < 3 * m->triangle_count) return IQ_ERR_SIZE;
+  if (m->triangle_count) memcpy(indices, m->triangles, 3 * m->triangle_count * sizeof(uint32_t));
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_eval_coefficients(const iq_model* m, const double* params, size_t param_count,
+                                      const iq_eval_options* options, double* coefficients,
+                                      size_t coefficient_count, unsigned* flags) {
+  if (flags) *flags = 0;
+  if (!m || !params || !coefficients) return IQ_ERR_NULL;
+  if (coefficient_count < m->K) return IQ_ERR_SIZE;
+  double x[IQ_MAX_PARAMETERS];
+  iq_status s = iq_normalise(m, params, param_count, options, x, flags);
+  if (s != IQ_OK) return s;
+  iq_predict(m, x, coefficients);
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_eval_from_coefficients(const iq_model* m, const double* coefficients,
+                                           size_t coefficient_count, float* positions,
+                                           size_t position_count, float* normals,
+                                           size_t normal_count) {
+  if (!m || !coefficients || !positions) return IQ_ERR_NULL;
+  if (coefficient_count != m->K || position_count < 3 * m->N) return IQ_ERR_SIZE;
+  if (normals && normal_count < 3 * m->N) return IQ_ERR_SIZE;
+  for (size_t k = 0; k < m->K; ++k)
+    if (!isfinite(coefficients[k])) return IQ_ERR_PARAM_NAN;
+  iq_accumulate(m, coefficients, positions);
+  if (normals) iq_normals(m, positions, normals);
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_eval(const iq_model* m, const double* params, size_t param_count,
+                         const iq_eval_options* options, float* positions, size_t position_count,
+                         float* normals, size_t normal_count, unsigned* flags) {
+  if (flags) *flags = 0;
+  if (!m || !params || !positions) return IQ_ERR_NULL;
+  if (position_count < 3 * m->N || (normals && normal_count < 3 * m->N)) return IQ_ERR_SIZE;
+  double c[kMaxModesOnStack];
+  double x[IQ_MAX_PARAMETERS];
+  iq_status s = iq_normalise(m, params, param_count, options, x, flags);
+  if (s != IQ_OK) return s;
+  iq_predict(m, x, c);
+  iq_accumulate(m, c, positions);
+  if (normals) iq_normals(m, positions, normals);
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_compute_normals(const iq_model* m, const float* positions,
+                                    size_t position_count, float* normals, size_t normal_count) {
+  if (!m || !positions || !normals) return IQ_ERR_NULL;
+  if (position_count < 3 * m->N || normal_count < 3 * m->N) return IQ_ERR_SIZE;
+  iq_normals(m, positions, normals);
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_eval_uncertainty(const iq_model* m, const double* params, size_t param_count,
+                                     const iq_eval_options* options, iq_uncertainty* out,
+                                     unsigned* flags) {
+  if (flags) *flags = 0;
+  if (!m || !params || !out) return IQ_ERR_NULL;
+  double x[IQ_MAX_PARAMETERS];
+  iq_status s = iq_normalise(m, params, param_count, options, x, flags);
+  if (s != IQ_OK) return s;
+  if (!m->has_variance) return IQ_ERR_NO_VARIANCE;
+  double stack[512];
+  double* r = stack;
+  if (m->n > 512) {
+    r = (double*)iq_alloc(&m->allocator, m->n * sizeof(double));
+    if (!r) return IQ_ERR_NO_MEMORY;
+  }
+  double sum = iq_variance_sum(m, x, r);
+  if (r != stack) iq_free(&m->allocator, r);
+  out->kriging_rms = sqrt(sum / (double)m->N);
+  out->truncation_rms = m->truncation_rms;
+  out->total_rms = sqrt(out->kriging_rms * out->kriging_rms + m->truncation_rms * m->truncation_rms);
+  return IQ_OK;
+}
+
+}  // extern "C"

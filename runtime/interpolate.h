@@ -1,0 +1,15 @@
+// The per-mode interpolation models (kriging / RBF) of formats/README.md.
+#pragma once
+#include "model.h"
+
+// Returns IQ_OK after mapping user parameter values to normalised x (D values) under the
+// range policy; sets IQ_EVAL_* bits in *flags.
+iq_status iq_normalise(const iq_model* m, const double* params, size_t count,
+                       const iq_eval_options* options, double* x, unsigned* flags);
+
+// Returns the K coefficients c_k(x) into c (stack-sized work only).
+void iq_predict(const iq_model* m, const double* x, double* c);
+
+// Returns sum_k s2_k(x) (kriging variance summed over modes); needs m->has_variance.
+// `r` is scratch of n doubles.
+double iq_variance_sum(const iq_model* m, const double* x, double* r);
