@@ -1,0 +1,162 @@
+#include "rom/rom_build.h"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace isoquad::rom {
+namespace {
+
+std::vector<ParameterSpec> parameterSpecs(const std::vector<std::string>& names, const Eigen::MatrixXd& params,
+                                          const RomOptions& o) {
+  if (Eigen::Index(names.size()) != params.cols())
+    throw std::invalid_argument("buildRom: " + std::to_string(names.size()) + " names for " +
+                                std::to_string(params.cols()) + " parameter columns");
+  std::vector<ParameterSpec> specs;
+  for (Eigen::Index d = 0; d < params.cols(); ++d) {
+    ParameterSpec p;
+    p.name = names[size_t(d)];
+    p.min = params.col(d).minCoeff();
+    p.max = params.col(d).maxCoeff();
+    if (!(p.max > p.min))
+      throw std::runtime_error("parameter '" + p.name + "' has the same value in every instance (" +
+                               std::to_string(p.min) + "): nothing to interpolate, drop the column");
+    p.default_value = 0.5 * (p.min + p.max);
+    if (auto it = o.periods.find(p.name); it != o.periods.end()) {
+      if (!(it->second > 0)) throw std::runtime_error("period of '" + p.name + "' must be > 0");
+      p.period = it->second;
+    }
+    specs.push_back(p);
+  }
+  for (const auto& [name, period] : o.periods) {
+    bool known = false;
+    for (const auto& n : names) known |= n == name;
+    if (!known) throw std::runtime_error("periodic parameter '" + name + "' is not a column of the table");
+  }
+  return specs;
+}
+
+// Fits the K interpolants, modes in parallel (each fit is independent and deterministic).
+std::vector<Interpolant> fitModes(const TrainingSet& t, const Eigen::MatrixXd& C, const RomOptions& o,
+                                  Progress& progress) {
+  const int K = int(C.cols());
+  std::vector<Interpolant> out(static_cast<size_t>(K));
+  std::atomic<int> next{0}, finished{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (int k; (k = next++) < K;) {
+      try {
+        const Eigen::VectorXd y = C.col(k);
+        if (o.interpolation == InterpolationKind::Kriging) {
+          KrigingOptions ko = o.kriging;
+          ko.seed = o.kriging.seed + unsigned(k);
+          out[size_t(k)] = fitKriging(t, y, ko);
+        } else {
+          out[size_t(k)] = fitRbf(t, y, o.rbf);
+        }
+        progress.report("interpolation", size_t(++finished), size_t(K), "mode fits");
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, K);
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+}  // namespace
+
+Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const Eigen::MatrixXd& params,
+             const RomOptions& o, Progress& progress) {
+  Eigen::MatrixXd& X = snapshots.matrix;
+  const Eigen::Index n = X.cols(), N = X.rows() / 3;
+  if (params.rows() != n)
+    throw std::invalid_argument("buildRom: " + std::to_string(params.rows()) + " parameter rows for " +
+                                std::to_string(n) + " snapshots");
+  Rom rom;
+  rom.parameters = parameterSpecs(names, params, o);
+  rom.length_unit = o.length_unit;
+  rom.kind = o.interpolation;
+  const Eigen::Index D = params.cols();
+  rom.training.points.resize(n, D);
+  rom.training.periods = Eigen::VectorXd::Zero(D);
+  for (Eigen::Index d = 0; d < D; ++d) {
+    const ParameterSpec& p = rom.parameters[size_t(d)];
+    rom.training.points.col(d) = (params.col(d).array() - p.min) / (p.max - p.min);
+    rom.training.periods(d) = p.period / (p.max - p.min);
+  }
+  if (rom.training.periods.maxCoeff() > 0 && o.interpolation == InterpolationKind::Kriging &&
+      o.kriging.trend == Trend::Linear)
+    throw std::runtime_error("a linear trend is not periodic: use --trend constant with periodic parameters");
+  if (rom.training.periods.maxCoeff() > 0 && o.interpolation == InterpolationKind::Rbf &&
+      o.rbf.trend == Trend::Linear)
+    throw std::runtime_error("a linear tail is not periodic: use --interp rbf --kernel mq --trend constant");
+
+  progress.report("pod", 0, 0, std::to_string(X.rows()) + " x " + std::to_string(n));
+  Pod pod = computePod(X, o.pod, o.truncation);
+  const int K = int(pod.modes.cols());
+  progress.done("pod", std::to_string(K) + " modes" + (pod.capped ? " (capped at the numerical rank)" : ""));
+
+  rom.interpolants = fitModes(rom.training, pod.coefficients, o, progress);
+  progress.done("interpolation", std::to_string(K) + " modes");
+
+  // Leave-one-out in length units. Per snapshot, the error of predicting it from the others
+  // is (x_i - mean) - modes (c_i - e_i), e_i its closed-form LOO coefficient residuals.
+  // Approximation, said here and in the report: mean and modes still include snapshot i.
+  Eigen::MatrixXd E(n, K);
+  for (int k = 0; k < K; ++k) {
+    const Eigen::VectorXd y = pod.coefficients.col(k);
+    E.col(k) = o.interpolation == InterpolationKind::Kriging ? krigingLooResiduals(rom.interpolants[size_t(k)], y)
+                                                             : rbfLooResiduals(rom.interpolants[size_t(k)], rom.training, y);
+  }
+  RomErrors& err = rom.errors;
+  err.loo_rms_per_instance.resize(n);
+  err.loo_max_per_instance.resize(n);
+  double sum2 = 0;
+  Eigen::VectorXd r(X.rows());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    r = X.col(i) - pod.modes * (pod.coefficients.row(i) - E.row(i)).transpose();
+    double s = 0, mx = 0;
+    for (Eigen::Index v = 0; v < N; ++v) {
+      const double d2 = r.segment<3>(3 * v).squaredNorm();
+      s += d2;
+      mx = std::max(mx, d2);
+    }
+    sum2 += s;
+    err.loo_rms_per_instance(i) = std::sqrt(s / double(N));
+    err.loo_max_per_instance(i) = std::sqrt(mx);
+  }
+  err.loo_rms_length = std::sqrt(sum2 / double(N * n));
+  err.loo_max_length = err.loo_max_per_instance.maxCoeff();
+  err.projection_rms = projectionRms(pod.singular_values, K, N);
+  err.truncation_rms = err.projection_rms(K);
+  const double total = pod.singular_values.squaredNorm();
+  err.captured_energy = total > 0 ? pod.singular_values.head(K).squaredNorm() / total : 1.0;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (Eigen::Index v = 0; v < N; ++v) {
+    lo = lo.cwiseMin(pod.mean.segment<3>(3 * v));
+    hi = hi.cwiseMax(pod.mean.segment<3>(3 * v));
+  }
+  err.bbox_diagonal = (hi - lo).norm();
+
+  rom.topology = std::move(snapshots.topology);
+  X.resize(0, 0);  // the snapshots are consumed
+  rom.mean = std::move(pod.mean);
+  rom.modes = std::move(pod.modes);
+  rom.singular_values = std::move(pod.singular_values);
+  rom.coefficients = std::move(pod.coefficients);
+  return rom;
+}
+
+}  // namespace isoquad::rom

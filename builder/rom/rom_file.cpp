@@ -1,0 +1,217 @@
+#include "rom/rom_file.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "isoquad_rom_generated.h"
+
+namespace isoquad::rom {
+namespace fbs = isoquad::fb;
+namespace {
+
+std::vector<double> flatRowMajor(const Eigen::MatrixXd& m) {
+  std::vector<double> v(size_t(m.size()));
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v.data(), m.rows(), m.cols()) = m;
+  return v;
+}
+
+std::vector<double> toStd(const Eigen::VectorXd& x) { return std::vector<double>(x.data(), x.data() + x.size()); }
+
+fbs::KernelKind kernelKind(Kernel k) {
+  switch (k) {
+    case Kernel::SquaredExponential: return fbs::KernelKind::SquaredExponential;
+    case Kernel::Matern52: return fbs::KernelKind::Matern52;
+    case Kernel::ThinPlateSpline: return fbs::KernelKind::ThinPlateSpline;
+    case Kernel::Multiquadric: return fbs::KernelKind::Multiquadric;
+  }
+  return fbs::KernelKind::SquaredExponential;
+}
+
+fbs::TrendKind trendKind(Trend t) {
+  return t == Trend::None ? fbs::TrendKind::None : t == Trend::Constant ? fbs::TrendKind::Constant : fbs::TrendKind::Linear;
+}
+
+// Boundary edges (used by one face) and the per-vertex boundary flag.
+void boundary(const QuadMesh& m, std::vector<uint8_t>& flags, std::vector<uint32_t>& edges) {
+  std::unordered_map<uint64_t, int> count;
+  auto add = [&](uint32_t a, uint32_t b) {
+    count[a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a)]++;
+  };
+  for (const auto& q : m.quads)
+    for (int i = 0; i < 4; ++i) add(q[size_t(i)], q[size_t((i + 1) % 4)]);
+  for (const auto& t : m.triangles)
+    for (int i = 0; i < 3; ++i) add(t[size_t(i)], t[size_t((i + 1) % 3)]);
+  flags.assign(m.positions.size(), 0);
+  std::vector<uint64_t> keys;
+  for (const auto& [key, c] : count)
+    if (c == 1) keys.push_back(key);
+  std::sort(keys.begin(), keys.end());  // deterministic file contents
+  for (uint64_t key : keys) {
+    const uint32_t a = uint32_t(key >> 32), b = uint32_t(key & 0xffffffffu);
+    edges.push_back(a), edges.push_back(b);
+    if (a < flags.size()) flags[a] |= 1;
+    if (b < flags.size()) flags[b] |= 1;
+  }
+}
+
+template <typename T>
+Eigen::VectorXd vec(const flatbuffers::Vector<T>* v) {
+  Eigen::VectorXd x(v ? Eigen::Index(v->size()) : 0);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = double(v->Get(flatbuffers::uoffset_t(i)));
+  return x;
+}
+
+Eigen::MatrixXd mat(const flatbuffers::Vector<double>* v, Eigen::Index rows, Eigen::Index cols, const std::string& what,
+                    const std::string& path) {
+  if (!v || rows * cols == 0) return Eigen::MatrixXd(rows, v ? cols : 0);
+  if (Eigen::Index(v->size()) != rows * cols)
+    throw std::runtime_error(path + ": " + what + " has " + std::to_string(v->size()) + " values, expected " +
+                             std::to_string(rows * cols));
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v->data(), rows, cols);
+}
+
+}  // namespace
+
+void writeRomFile(const Rom& rom, const std::string& path) {
+  flatbuffers::FlatBufferBuilder b(1 << 20);
+  std::vector<flatbuffers::Offset<fbs::Parameter>> params;
+  for (const ParameterSpec& p : rom.parameters)
+    params.push_back(fbs::CreateParameterDirect(b, p.name.c_str(), p.unit.c_str(), p.min, p.max, p.default_value, p.period));
+
+  std::vector<uint32_t> quads, triangles, sharp;
+  for (const auto& q : rom.topology.quads) quads.insert(quads.end(), q.begin(), q.end());
+  for (const auto& t : rom.topology.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
+  std::vector<uint8_t> flags;
+  QuadMesh sized = rom.topology;
+  sized.positions.resize(rom.vertexCount());
+  boundary(sized, flags, sharp);
+  auto connectivity = fbs::CreateConnectivityDirect(b, &quads, &triangles, &rom.topology.quad_patch, &flags, &sharp);
+
+  const Eigen::Index n = rom.training.points.rows();
+  std::vector<flatbuffers::Offset<fbs::Interpolant>> modes;
+  for (const Interpolant& m : rom.interpolants) {
+    auto ls = toStd(m.length_scales), beta = toStd(m.beta), alpha = toStd(m.alpha);
+    auto rinv = flatRowMajor(m.r_inverse), rinvh = flatRowMajor(m.r_inverse_h), g = flatRowMajor(m.g);
+    const bool kriging = m.kind == InterpolationKind::Kriging;
+    modes.push_back(fbs::CreateInterpolantDirect(b, kernelKind(m.kernel), trendKind(m.trend), &ls, &beta, &alpha,
+                                                 kriging ? m.sigma2 : 0, kriging ? m.nugget : 0, &rinv, &rinvh, &g,
+                                                 m.loo_rms));
+  }
+  auto points = flatRowMajor(rom.training.points), coeffs = flatRowMajor(rom.coefficients);
+  auto interpolation = fbs::CreateInterpolationDirect(
+      b, rom.kind == InterpolationKind::Kriging ? fbs::InterpolationKind::Kriging : fbs::InterpolationKind::Rbf,
+      &points, &coeffs, &modes);
+
+  auto proj = toStd(rom.errors.projection_rms);
+  auto errors = fbs::CreateErrorEstimatesDirect(b, rom.errors.loo_rms_length, rom.errors.loo_max_length,
+                                                rom.errors.bbox_diagonal, &proj, rom.errors.truncation_rms,
+                                                rom.errors.captured_energy);
+  std::vector<flatbuffers::Offset<fbs::InputHash>> inputs;
+  for (const auto& [p, h] : rom.provenance.inputs) inputs.push_back(fbs::CreateInputHashDirect(b, p.c_str(), h.c_str()));
+  const Provenance& pv = rom.provenance;
+  auto provenance = fbs::CreateProvenanceDirect(b, pv.builder_version.c_str(), pv.created_utc.c_str(),
+                                                pv.command_line.c_str(), pv.family.c_str(), &inputs);
+
+  std::vector<float> mean(rom.mean.data(), rom.mean.data() + rom.mean.size());
+  std::vector<float> mode_values(size_t(rom.modes.size()));  // column-major 3N x K = mode-major
+  for (Eigen::Index i = 0; i < rom.modes.size(); ++i) mode_values[size_t(i)] = float(rom.modes.data()[i]);
+  auto sv = toStd(rom.singular_values);
+  auto model = fbs::CreateModelDirect(b, 1, 0, &params, uint32_t(rom.vertexCount()), connectivity, &mean,
+                                      uint32_t(rom.modeCount()), &mode_values, 0, &sv, uint32_t(n), interpolation,
+                                      errors, provenance, rom.length_unit.c_str());
+  fbs::FinishModelBuffer(b, model);
+
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  const bool ok = std::fwrite(b.GetBufferPointer(), 1, b.GetSize(), f) == b.GetSize();
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) throw std::runtime_error(path + ": write failed");
+}
+
+Rom readRomFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string buf = ss.str();
+  flatbuffers::Verifier verifier(reinterpret_cast<const uint8_t*>(buf.data()), buf.size());
+  if (!fbs::ModelBufferHasIdentifier(buf.data()) || !fbs::VerifyModelBuffer(verifier))
+    throw std::runtime_error(path + ": not a valid isoquad ROM file");
+  const fbs::Model* m = fbs::GetModel(buf.data());
+  Rom rom;
+  for (const auto* p : *m->parameters()) {
+    ParameterSpec s;
+    s.name = p->name()->str();
+    s.unit = p->unit() ? p->unit()->str() : "";
+    s.min = p->min(), s.max = p->max(), s.default_value = p->default_value(), s.period = p->period();
+    rom.parameters.push_back(s);
+  }
+  const Eigen::Index N = m->vertex_count(), K = m->mode_count(), D = Eigen::Index(rom.parameters.size());
+  if (!m->mean() || Eigen::Index(m->mean()->size()) != 3 * N || !m->modes() ||
+      Eigen::Index(m->modes()->size()) != 3 * N * K)
+    throw std::runtime_error(path + ": mean or modes missing or of the wrong size (quantized modes are not read here)");
+  rom.mean = vec(m->mean());
+  rom.modes = Eigen::Map<const Eigen::MatrixXf>(m->modes()->data(), 3 * N, K).cast<double>();
+  rom.singular_values = vec(m->singular_values());
+  const auto* c = m->connectivity();
+  if (c->quads())
+    for (flatbuffers::uoffset_t i = 0; i + 3 < c->quads()->size(); i += 4)
+      rom.topology.quads.push_back({c->quads()->Get(i), c->quads()->Get(i + 1), c->quads()->Get(i + 2), c->quads()->Get(i + 3)});
+  if (c->triangles())
+    for (flatbuffers::uoffset_t i = 0; i + 2 < c->triangles()->size(); i += 3)
+      rom.topology.triangles.push_back({c->triangles()->Get(i), c->triangles()->Get(i + 1), c->triangles()->Get(i + 2)});
+  if (c->quad_patch()) rom.topology.quad_patch.assign(c->quad_patch()->begin(), c->quad_patch()->end());
+  rom.topology.positions.resize(size_t(N));
+  const auto* ip = m->interpolation();
+  rom.kind = ip->kind() == fbs::InterpolationKind::Kriging ? InterpolationKind::Kriging : InterpolationKind::Rbf;
+  const Eigen::Index n = m->snapshot_count();
+  rom.training.points = mat(ip->training_points(), n, D, "training_points", path);
+  rom.coefficients = mat(ip->training_coefficients(), n, K, "training_coefficients", path);
+  rom.training.periods.resize(D);
+  for (Eigen::Index d = 0; d < D; ++d) {
+    const auto& p = rom.parameters[size_t(d)];
+    rom.training.periods(d) = p.period / (p.max - p.min);
+  }
+  if (!ip->modes() || Eigen::Index(ip->modes()->size()) != K)
+    throw std::runtime_error(path + ": interpolation has not one model per mode");
+  for (const auto* f : *ip->modes()) {
+    Interpolant t;
+    t.kind = rom.kind;
+    t.kernel = Kernel(int(f->kernel()));
+    t.trend = Trend(int(f->trend()));
+    t.length_scales = vec(f->length_scales());
+    t.beta = vec(f->beta());
+    t.alpha = vec(f->alpha());
+    t.sigma2 = f->sigma2(), t.nugget = f->nugget(), t.loo_rms = f->loo_rms();
+    const Eigen::Index p = t.beta.size();
+    if (t.length_scales.size() != D || t.alpha.size() != n || p != trendSize(t.trend, int(D)))
+      throw std::runtime_error(path + ": an interpolant has inconsistent sizes");
+    if (rom.kind == InterpolationKind::Kriging) {
+      t.r_inverse = mat(f->r_inverse(), n, n, "r_inverse", path);
+      t.r_inverse_h = mat(f->r_inverse_h(), n, p, "r_inverse_h", path);
+      t.g = mat(f->g(), p, p, "g", path);
+    }
+    rom.interpolants.push_back(std::move(t));
+  }
+  if (const auto* e = m->errors()) {
+    rom.errors.loo_rms_length = e->loo_rms_length(), rom.errors.loo_max_length = e->loo_max_length();
+    rom.errors.bbox_diagonal = e->bbox_diagonal(), rom.errors.truncation_rms = e->truncation_rms();
+    rom.errors.captured_energy = e->captured_energy();
+    rom.errors.projection_rms = vec(e->projection_rms());
+  }
+  if (const auto* pv = m->provenance()) {
+    auto str = [](const flatbuffers::String* s) { return s ? s->str() : std::string(); };
+    rom.provenance = {str(pv->builder_version()), str(pv->created_utc()), str(pv->command_line()), str(pv->family()), {}};
+    if (pv->inputs())
+      for (const auto* h : *pv->inputs()) rom.provenance.inputs.push_back({str(h->path()), str(h->sha256())});
+  }
+  rom.length_unit = m->length_unit() ? m->length_unit()->str() : "";
+  return rom;
+}
+
+}  // namespace isoquad::rom

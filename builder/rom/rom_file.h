@@ -1,0 +1,18 @@
+#pragma once
+// The ROM file (FlatBuffers, formats/isoquad_rom.fbs): writing what the builder computed, and
+// reading it back (for checks and validation against the in-memory model).
+#include <string>
+
+#include "rom/rom.h"
+
+namespace isoquad::rom {
+
+// Writes `rom` to `path` (mean and modes as float, everything else as stored in memory);
+// throws std::runtime_error when the file cannot be written.
+void writeRomFile(const Rom& rom, const std::string& path);
+
+// Returns the ROM stored in `path`; throws std::runtime_error naming the file when it is
+// missing, fails the FlatBuffers verifier, or is not an isoquad ROM.
+Rom readRomFile(const std::string& path);
+
+}  // namespace isoquad::rom
