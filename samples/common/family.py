@@ -1,0 +1,123 @@
+"""Runs a sample family script: reads the committed design tables, builds and meshes every
+instance with gmsh/OpenCASCADE (in parallel), writes binary STL, params.csv (header
+`mesh,<params>`), landmarks.json, and the same under validation/ for the validation points.
+
+A family module gives:
+  NAME            file prefix of its meshes
+  build(gmsh, p, coarse) -> (landmarks, closed)
+                  builds the B-Rep of parameters `p` (dict name -> float) in a fresh model,
+                  sets the mesh sizes, and returns its named landmark points and whether the
+                  surface is closed
+  deform(points, p) -> points   optional: a smooth map applied to the mesh and landmarks
+"""
+import argparse
+import csv
+import json
+import multiprocessing
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mesh_io  # noqa: E402
+
+
+def read_design(path):
+    """Returns (names, rows) of a design CSV written by `isoquad design` (rows keep the text)."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        raise SystemExit("%s: empty design table" % path)
+    names, body = rows[0], [r for r in rows[1:] if r]
+    for i, r in enumerate(body, start=2):
+        if len(r) != len(names):
+            raise SystemExit("%s:%d: %d values for %d parameters" % (path, i, len(r), len(names)))
+        for v in r:
+            try:
+                float(v)
+            except ValueError:
+                raise SystemExit("%s:%d: '%s' is not a number" % (path, i, v))
+    return names, body
+
+
+def _mesh_instance(job):
+    module_path, out_dir, mesh_name, names, values, coarse = job
+    import gmsh  # each worker process owns its gmsh session
+    family = _load(module_path)
+    p = {n: float(v) for n, v in zip(names, values)}
+    t0 = time.time()
+    gmsh.initialize(readConfigFiles=False)
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.option.setNumber("General.NumThreads", 1)
+        gmsh.model.add(mesh_name)
+        landmarks, closed = family.build(gmsh, p, coarse)
+        gmsh.model.occ.synchronize()
+        gmsh.model.mesh.generate(2)
+        points, tris = mesh_io.gmsh_triangles(gmsh)
+    finally:
+        gmsh.finalize()
+    if hasattr(family, "deform"):
+        points = family.deform(points, p)
+        landmarks = {k: family.deform(np.array([v], dtype=float), p)[0].tolist() for k, v in landmarks.items()}
+    tris = mesh_io.orient_consistently(tris, points if closed else None)
+    mesh_io.write_binary_stl(os.path.join(out_dir, mesh_name), points, tris)
+    return mesh_name, len(tris), time.time() - t0, {k: [round(float(c), 6) for c in v] for k, v in landmarks.items()}
+
+
+def _load(module_path):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("isoquad_family", module_path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse):
+    os.makedirs(out_dir, exist_ok=True)
+    jobs = [(module_path, out_dir, "%s_%03d.stl" % (prefix, i), names, r, coarse) for i, r in enumerate(rows)]
+    results = pool.map(_mesh_instance, jobs, chunksize=1) if pool else list(map(_mesh_instance, jobs))
+    with open(os.path.join(out_dir, "params.csv"), "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["mesh"] + names)
+        for (mesh_name, *_), r in zip(results, rows):
+            w.writerow([mesh_name] + list(r))
+    with open(os.path.join(out_dir, "landmarks.json"), "w") as f:
+        json.dump({"units": "mm",
+                   "note": "named points computed from each instance's parameters; same name = analogous point",
+                   "instances": [{"mesh": m, "points": lm} for m, _, _, lm in results]}, f, indent=1)
+    return results
+
+
+def main(module_file, description):
+    """Command line of a family script: --out DIR, --coarse, --jobs N, --only K."""
+    here = os.path.dirname(os.path.abspath(module_file))
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("--out", required=True, help="directory the family is written to")
+    ap.add_argument("--coarse", action="store_true", help="tiny meshes for tests")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel gmsh processes")
+    ap.add_argument("--only", type=int, default=0, help="first K design points only (0: all)")
+    args = ap.parse_args()
+    names, rows = read_design(os.path.join(here, "design.csv"))
+    vnames, vrows = read_design(os.path.join(here, "validation_design.csv"))
+    if vnames != names:
+        raise SystemExit("validation_design.csv and design.csv name different parameters")
+    if args.only > 0:
+        rows, vrows = rows[:args.only], vrows[:1]
+    module = _load(os.path.abspath(module_file))
+    t0 = time.time()
+    pool = multiprocessing.Pool(args.jobs) if args.jobs > 1 else None
+    try:
+        res = _write_set(pool, os.path.abspath(module_file), args.out, module.NAME, names, rows, args.coarse)
+        vres = _write_set(pool, os.path.abspath(module_file), os.path.join(args.out, "validation"),
+                          module.NAME + "_val", names, vrows, args.coarse)
+    finally:
+        if pool:
+            pool.close()
+            pool.join()
+    tri = [n for _, n, _, _ in res + vres]
+    print("%s: %d instances + %d validation, triangles min %d mean %d max %d, %.1f s wall (%d jobs)"
+          % (module.NAME, len(res), len(vres), min(tri), int(np.mean(tri)), max(tri),
+             time.time() - t0, args.jobs))

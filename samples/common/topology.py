@@ -1,0 +1,61 @@
+"""Topology of a triangle mesh: V, E, F, components, boundary loops, genus.
+
+An independent check of the sample families (the C++ `isoquad inspect` is the main one).
+"""
+import numpy as np
+
+
+def topology(tris):
+    """Returns a dict: vertices, edges, faces, components, boundary_loops, euler, genus,
+    non_manifold_edges, orientation_conflicts (edges used twice in the same direction)."""
+    tris = np.asarray(tris)
+    used = np.unique(tris)
+    directed = {}
+    for a, b, c in tris:
+        for u, v in ((a, b), (b, c), (c, a)):
+            directed[(u, v)] = directed.get((u, v), 0) + 1
+    undirected = {}
+    for (u, v), k in directed.items():
+        key = (min(u, v), max(u, v))
+        undirected[key] = undirected.get(key, 0) + k
+    non_manifold = sum(1 for k in undirected.values() if k > 2)
+    conflicts = sum(1 for k in directed.values() if k > 1)
+    # Components by union-find over the vertices of each triangle.
+    parent = {int(v): int(v) for v in used}
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for a, b, c in tris:
+        for u, v in ((a, b), (a, c)):
+            ru, rv = find(int(u)), find(int(v))
+            if ru != rv:
+                parent[ru] = rv
+    components = len({find(int(v)) for v in used})
+    # Boundary loops: boundary edges chained by their vertices.
+    boundary = [e for e, k in undirected.items() if k == 1]
+    adj = {}
+    for u, v in boundary:
+        adj.setdefault(u, []).append(v)
+        adj.setdefault(v, []).append(u)
+    seen, loops = set(), 0
+    for start in adj:
+        if start in seen:
+            continue
+        loops += 1
+        stack = [start]
+        while stack:
+            x = stack.pop()
+            if x in seen:
+                continue
+            seen.add(x)
+            stack.extend(adj[x])
+    V, E, F = len(used), len(undirected), len(tris)
+    chi = V - E + F
+    genus = (2 * components - chi - loops) // 2 if components else 0
+    return {"vertices": V, "edges": E, "faces": F, "components": components,
+            "boundary_loops": loops, "euler": chi, "genus": genus,
+            "non_manifold_edges": non_manifold, "orientation_conflicts": conflicts}
