@@ -1,0 +1,11 @@
+// isoquad info: placeholder until its issue lands. Says so and fails; never pretends.
+#include <cstdio>
+
+#include "cli/commands.h"
+
+namespace isoquad::cli {
+int runInfo(int, char**) {
+  std::fprintf(stderr, "isoquad info: not implemented yet in this build\n");
+  return 2;
+}
+}  // namespace isoquad::cli

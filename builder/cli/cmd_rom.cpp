@@ -1,0 +1,11 @@
+// isoquad rom: placeholder until its issue lands. Says so and fails; never pretends.
+#include <cstdio>
+
+#include "cli/commands.h"
+
+namespace isoquad::cli {
+int runRom(int, char**) {
+  std::fprintf(stderr, "isoquad rom: not implemented yet in this build\n");
+  return 2;
+}
+}  // namespace isoquad::cli

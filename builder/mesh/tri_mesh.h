@@ -1,0 +1,24 @@
+#pragma once
+// The builder's triangle mesh: OpenMesh half-edge connectivity with double-precision points.
+// Positions live in the mesh; every other per-element quantity is a named, typed OpenMesh
+// property created by the stage that computes it (see geometry-central's VertexData<T>).
+#include <OpenMesh/Core/IO/MeshIO.hh>  // must precede the kernel header
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+
+namespace isoquad {
+
+struct MeshTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Status);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+  HalfedgeAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::PrevHalfedge);
+  FaceAttributes(OpenMesh::Attributes::Status);
+};
+
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
+using Vec3 = OpenMesh::Vec3d;
+
+}  // namespace isoquad
