@@ -1,0 +1,85 @@
+# Runtime tests: ROMs are built in test code from analytic quad families (support/), with the
+# generated FlatBuffers builder; the real ROM builder is builder/rom.
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(TinyGLTF CONFIG REQUIRED)
+
+add_library(isoquad_runtime_test_support STATIC
+  support/rom_parts.cpp support/rom_fit.cpp support/families.cpp)
+target_include_directories(isoquad_runtime_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isoquad_runtime_test_support PUBLIC isoquad_format isoquad_c_api Eigen3::Eigen)
+
+set(RT_OUT ${ISOQUAD_TEST_OUT}/runtime)
+file(MAKE_DIRECTORY ${RT_OUT})
+
+add_executable(runtime_tests test_eval.cpp test_uncertainty.cpp test_hostile.cpp test_export.cpp)
+target_link_libraries(runtime_tests PRIVATE isoquad_runtime_test_support isoquad_runtime_static
+  TinyGLTF::TinyGLTF GTest::gtest_main Threads::Threads)
+target_compile_definitions(runtime_tests PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
+gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 30 PROPERTIES FIXTURES_SETUP runtime_api_glbs)
+
+add_test(NAME runtime.shared_library_needs_only_libc
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_ldd.sh $<TARGET_FILE:isoquad_runtime>)
+if(ISOQUAD_SANITIZE)
+  set_tests_properties(runtime.shared_library_needs_only_libc PROPERTIES DISABLED TRUE)
+endif()
+
+# Fixture ROM files for the CLI, host example and validator tests.
+add_executable(make_test_roms make_test_roms.cpp)
+target_link_libraries(make_test_roms PRIVATE isoquad_runtime_test_support)
+add_test(NAME runtime.make_test_roms COMMAND make_test_roms ${RT_OUT})
+set_tests_properties(runtime.make_test_roms PROPERTIES FIXTURES_SETUP runtime_roms)
+
+set(RT_GLBS)
+macro(runtime_cli_test name)
+  add_test(NAME runtime.cli.${name} COMMAND $<TARGET_FILE:isoquad> ${ARGN})
+  set_tests_properties(runtime.cli.${name} PROPERTIES FIXTURES_REQUIRED runtime_roms)
+endmacro()
+
+if(TARGET isoquad)
+  runtime_cli_test(info twist.iqrom)
+  set_tests_properties(runtime.cli.info PROPERTIES WORKING_DIRECTORY ${RT_OUT}
+    PASS_REGULAR_EXPRESSION "parameters: 2.*radius.*twist.*modes: [0-9]+.*kriging")
+  runtime_cli_test(info_json ${RT_OUT}/twist_q16.iqrom --json)
+  set_tests_properties(runtime.cli.info_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"quantized\": true.*\"parameters\": \\[")
+  runtime_cli_test(info_bad_file ${RT_OUT}/missing.iqrom)
+  set_tests_properties(runtime.cli.info_bad_file PROPERTIES WILL_FAIL TRUE)
+  runtime_cli_test(eval_glb ${RT_OUT}/twist.iqrom --set radius=1.2 --set twist=1.0 -o ${RT_OUT}/cli_single.glb)
+  runtime_cli_test(eval_obj ${RT_OUT}/cylinder.iqrom --set height=2.5 -o ${RT_OUT}/cli_cylinder.obj)
+  runtime_cli_test(eval_morph ${RT_OUT}/twist.iqrom --morph-targets --animate twist -o ${RT_OUT}/cli_morph.glb)
+  runtime_cli_test(eval_morph_q16 ${RT_OUT}/twist_q16.iqrom --morph-targets -o ${RT_OUT}/cli_morph_q16.glb)
+  runtime_cli_test(eval_unknown_param ${RT_OUT}/twist.iqrom --set nope=1 -o ${RT_OUT}/x.glb)
+  set_tests_properties(runtime.cli.eval_unknown_param PROPERTIES PASS_REGULAR_EXPRESSION "no parameter 'nope'")
+  runtime_cli_test(eval_bad_value ${RT_OUT}/twist.iqrom --set radius=abc -o ${RT_OUT}/x.glb)
+  set_tests_properties(runtime.cli.eval_bad_value PROPERTIES WILL_FAIL TRUE)
+  runtime_cli_test(eval_no_output ${RT_OUT}/twist.iqrom)
+  set_tests_properties(runtime.cli.eval_no_output PROPERTIES WILL_FAIL TRUE)
+  # The OBJ is checked line by line: vertex order and quads as in the ROM.
+  add_test(NAME runtime.cli.eval_obj_content COMMAND sh -c
+    "grep -c '^v ' ${RT_OUT}/cli_cylinder.obj | grep -qx 80 && grep -c '^f [0-9]* [0-9]* [0-9]* [0-9]*$' ${RT_OUT}/cli_cylinder.obj | grep -qx 64 && head -4 ${RT_OUT}/cli_cylinder.obj | grep -q '^v 1.5 0 0$'")
+  set_tests_properties(runtime.cli.eval_obj_content PROPERTIES DEPENDS runtime.cli.eval_obj
+    FIXTURES_REQUIRED runtime_roms)
+  foreach(t eval_glb eval_morph eval_morph_q16)
+    set_tests_properties(runtime.cli.${t} PROPERTIES FIXTURES_SETUP runtime_cli_glbs)
+  endforeach()
+  list(APPEND RT_GLBS ${RT_OUT}/cli_single.glb ${RT_OUT}/cli_morph.glb ${RT_OUT}/cli_morph_q16.glb)
+endif()
+
+if(TARGET iq_host_c)
+  add_test(NAME runtime.host_c COMMAND iq_host_c ${RT_OUT}/twist.iqrom twist ${RT_OUT}/host)
+  set_tests_properties(runtime.host_c PROPERTIES FIXTURES_REQUIRED runtime_roms
+    FIXTURES_SETUP runtime_host_glbs PASS_REGULAR_EXPRESSION "parameter 0: radius.*wrote .*host_morph.glb")
+  add_test(NAME runtime.host_c_bad_file COMMAND iq_host_c ${RT_OUT}/missing.iqrom twist ${RT_OUT}/host)
+  set_tests_properties(runtime.host_c_bad_file PROPERTIES WILL_FAIL TRUE)
+  list(APPEND RT_GLBS ${RT_OUT}/host_sweep_0.glb ${RT_OUT}/host_sweep_4.glb ${RT_OUT}/host_morph.glb)
+endif()
+
+# Khronos glTF-Validator: 0 errors on every GLB kind the runtime writes.
+find_program(NODE node)
+if(NODE AND EXISTS ${CMAKE_SOURCE_DIR}/tools/node_modules/gltf-validator)
+  add_test(NAME runtime.gltf_validator
+    COMMAND ${NODE} ${CMAKE_SOURCE_DIR}/tools/validate_gltf.js
+            ${RT_OUT}/api_single.glb ${RT_OUT}/api_morph.glb ${RT_GLBS})
+  set_tests_properties(runtime.gltf_validator PROPERTIES
+    FIXTURES_REQUIRED "runtime_api_glbs;runtime_cli_glbs;runtime_host_glbs")
+endif()
