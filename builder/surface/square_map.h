@@ -1,0 +1,51 @@
+#pragma once
+// Bijective maps of patches onto convex domains (design decision 2): mean value coordinate
+// harmonic maps (Floater) with the boundary fixed by arc length on the unit square or unit
+// circle. Tutte/Floater: positive weights + convex boundary => injective, so every flipped
+// triangle found by the check signals bad input (or numerical trouble) and is reported.
+//
+// Own MVC solve rather than CGAL's Mean_value_coordinates_parameterizer_3: it reuses
+// harmonic.h (same weights, a direct SparseLU instead of CGAL's default iterative solver)
+// and needs no CGAL graph-traits adaptor over our OpenMesh traits (one less CGAL TU).
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mesh/tri_mesh.h"
+#include "surface/cut.h"
+#include "surface/result.h"
+
+namespace isoquad {
+
+struct PlanarMap {
+  std::vector<Eigen::Vector2d> uv;  // per vertex
+  std::vector<int> flipped;         // faces whose image has the wrong orientation or zero area
+  bool reversed = false;            // the corners run clockwise w.r.t. the faces: the map mirrors
+};
+
+// Returns an error unless the mesh is one connected disk (chi = 1, one boundary loop).
+Result<bool> check_disk(const TriMesh& mesh);
+// Returns +1 if the four boundary vertices run counter-clockwise (with the faces), -1 clockwise, 0 if they are not in boundary order.
+int corner_order(const TriMesh& disk, const std::array<int, 4>& corners);
+// Returns the MVC map of the disk onto [0,1]^2 with corners[k] at (0,0), (1,0), (1,1), (0,1), sides by arc length.
+Result<PlanarMap> map_to_square(const TriMesh& disk, const std::array<int, 4>& corners);
+// Returns the MVC map of the disk onto the unit circle, `start` at (1,0), boundary by arc length, counter-clockwise.
+Result<PlanarMap> map_to_circle(const TriMesh& disk, int start);
+// Returns the faces whose uv image is not positively oriented (negatively if `reversed`).
+std::vector<int> flipped_faces(const TriMesh& mesh, const std::vector<Eigen::Vector2d>& uv, bool reversed);
+
+// A cylinder opened into a square: u is harmonic (0 on the seed's rim, 1 on the other), the
+// seam is the steepest-ascent curve of u from the seed, and the cut disk is mapped onto the
+// unit square with the seam's two copies as the sides v = 0 and v = 1.
+struct AnnulusMap {
+  std::vector<double> u;  // harmonic u on the input's vertices
+  SurfaceCurve seam;      // on the input mesh, from the seed (rim u=0) to rim u=1
+  CutMesh cut;            // one patch: the opened disk
+  PlanarMap map;          // on cut.patches[0]; map.uv[i].x() runs rim to rim, .y() around
+};
+
+// Returns the annulus map of a topological cylinder; `seed` is a vertex on the rim that gets u = 0.
+Result<AnnulusMap> map_annulus(const TriMesh& cylinder, int seed);
+
+}  // namespace isoquad

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support/shapes.h"
+#include "surface/harmonic.h"
+#include "surface/point_location.h"
+#include "surface/square_map.h"
+
+using namespace isoquad;
+
+namespace {
+struct SquareFixture {
+  TriMesh mesh = test::makeDisk(32, 8);
+  std::vector<Eigen::Vector2d> uv;
+  SquareFixture() {
+    auto loop = boundary_loops(mesh).at(0);
+    std::reverse(loop.begin(), loop.end());
+    size_t n = loop.size();
+    uv = map_to_square(mesh, {loop[0], loop[n / 4], loop[n / 2], loop[3 * n / 4]}).value.uv;
+  }
+};
+}  // namespace
+
+TEST(PointLocation, LocatedPointsMapBackToTheQuery) {
+  SquareFixture s;
+  UvLocator loc(s.mesh, s.uv);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    Eigen::Vector2d q(U(rng), U(rng));
+    auto p = loc.locate(q);
+    ASSERT_TRUE(p) << p.error;
+    EXPECT_LT((loc.image(p.value) - q).norm(), 1e-12);
+  }
+  // Corners and vertices come back as vertices.
+  auto corner = loc.locate(Eigen::Vector2d(1, 1));
+  ASSERT_TRUE(corner);
+  EXPECT_TRUE(corner.value.is_vertex());
+}
+
+TEST(PointLocation, OutsideTheDomainIsAnError) {
+  SquareFixture s;
+  UvLocator loc(s.mesh, s.uv);
+  EXPECT_FALSE(loc.locate(Eigen::Vector2d(1.5, 0.5)));
+  EXPECT_FALSE(loc.locate(Eigen::Vector2d(NAN, 0.5)));
+  EXPECT_FALSE(loc.inverse_segment(Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.5, 1.2)));
+}
+
+TEST(PointLocation, PartialLineInverseMappingCrossesEveryUvEdgeOnTheSegment) {
+  SquareFixture s;
+  UvLocator loc(s.mesh, s.uv);
+  Eigen::Vector2d a(0.1, 0.2), b(0.9, 0.7);
+  auto c = loc.inverse_segment(a, b);
+  ASSERT_TRUE(c) << c.error;
+  const auto& pts = c.value.points;
+  ASSERT_GT(pts.size(), 10u);
+  EXPECT_EQ(first_broken_segment(s.mesh, c.value), -1);
+  EXPECT_LT((loc.image(pts.front()) - a).norm(), 1e-12);
+  EXPECT_LT((loc.image(pts.back()) - b).norm(), 1e-12);
+  Eigen::Vector2d d = (b - a).normalized();
+  double prev = -1;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    Eigen::Vector2d q = loc.image(pts[i]) - a;
+    EXPECT_LT(std::abs(q.x() * d.y() - q.y() * d.x()), 1e-12);  // on the segment's line
+    double s_along = q.dot(d);
+    EXPECT_GT(s_along, prev);                                    // in order
+    prev = s_along;
+    if (i > 0 && i + 1 < pts.size()) EXPECT_FALSE(pts[i].is_face());  // interior points are crossings
+  }
+  // A segment along the square's border follows the boundary.
+  auto border = loc.inverse_segment(Eigen::Vector2d(0.2, 0.0), Eigen::Vector2d(0.8, 0.0));
+  ASSERT_TRUE(border) << border.error;
+  for (const SurfacePoint& p : border.value.points) {
+    if (p.is_vertex()) {
+      EXPECT_TRUE(s.mesh.is_boundary(OpenMesh::VertexHandle(p.index)));
+    } else {
+      EXPECT_TRUE(p.is_edge() && s.mesh.is_boundary(OpenMesh::EdgeHandle(p.index)));
+    }
+  }
+}
