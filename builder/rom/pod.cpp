@@ -63,10 +63,12 @@ Pod computePod(Eigen::MatrixXd& X, PodMethod method, const Truncation& t) {
   return p;
 }
 
-Eigen::VectorXd projectionRms(const Eigen::VectorXd& sv, int K, Eigen::Index vertex_count) {
+Eigen::VectorXd projectionRms(const Eigen::VectorXd& sv, int K, Eigen::Index vertex_count,
+                              double residual_squared) {
   Eigen::VectorXd r(K + 1);
   const double denom = double(sv.size()) * double(vertex_count);
-  for (int k = 0; k <= K; ++k) r(k) = std::sqrt(sv.tail(sv.size() - k).squaredNorm() / denom);
+  const double tail = residual_squared >= 0 ? residual_squared : sv.tail(sv.size() - K).squaredNorm();
+  for (int k = 0; k <= K; ++k) r(k) = std::sqrt((tail + sv.segment(k, K - k).squaredNorm()) / denom);
   return r;
 }
 

@@ -27,8 +27,11 @@ Pod computePod(Eigen::MatrixXd& snapshots, PodMethod method, const Truncation& t
 // Returns the number of modes the truncation keeps for these singular values.
 int chooseModeCount(const Eigen::VectorXd& singular_values, const Truncation& truncation, bool* capped = nullptr);
 
-// Returns the RMS vertex error of the snapshots projected on the first k modes, k = 0..K
-// (closed form from the discarded singular values).
-Eigen::VectorXd projectionRms(const Eigen::VectorXd& singular_values, int K, Eigen::Index vertex_count);
+// Returns the RMS vertex error of the snapshots projected on the first k modes, k = 0..K,
+// from the discarded singular values; `residual_squared` >= 0 replaces the tail beyond K by
+// the measured ||X - modes modes^T X||^2 (the Gram method's trailing singular values are
+// round-off of size 1e-8 sigma_1, far above the true residual of an exact family).
+Eigen::VectorXd projectionRms(const Eigen::VectorXd& singular_values, int K, Eigen::Index vertex_count,
+                              double residual_squared = -1);
 
 }  // namespace isoquad::rom

@@ -123,10 +123,12 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
   RomErrors& err = rom.errors;
   err.loo_rms_per_instance.resize(n);
   err.loo_max_per_instance.resize(n);
-  double sum2 = 0;
+  double sum2 = 0, truncation2 = 0;
   Eigen::VectorXd r(X.rows());
   for (Eigen::Index i = 0; i < n; ++i) {
-    r = X.col(i) - pod.modes * (pod.coefficients.row(i) - E.row(i)).transpose();
+    r = X.col(i) - pod.modes * pod.coefficients.row(i).transpose();
+    truncation2 += r.squaredNorm();
+    r += pod.modes * E.row(i).transpose();
     double s = 0, mx = 0;
     for (Eigen::Index v = 0; v < N; ++v) {
       const double d2 = r.segment<3>(3 * v).squaredNorm();
@@ -139,10 +141,10 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
   }
   err.loo_rms_length = std::sqrt(sum2 / double(N * n));
   err.loo_max_length = err.loo_max_per_instance.maxCoeff();
-  err.projection_rms = projectionRms(pod.singular_values, K, N);
+  err.projection_rms = projectionRms(pod.singular_values, K, N, truncation2);
   err.truncation_rms = err.projection_rms(K);
-  const double total = pod.singular_values.squaredNorm();
-  err.captured_energy = total > 0 ? pod.singular_values.head(K).squaredNorm() / total : 1.0;
+  const double kept = pod.singular_values.head(K).squaredNorm(), total = kept + truncation2;
+  err.captured_energy = total > 0 ? kept / total : 1.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (Eigen::Index v = 0; v < N; ++v) {
     lo = lo.cwiseMin(pod.mean.segment<3>(3 * v));

@@ -1,0 +1,107 @@
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "rom/rom_build.h"
+#include "rom/rom_file.h"
+#include "rom_test_families.h"
+
+using namespace isoquad;
+using namespace isoquad::rom;
+
+namespace {
+
+const std::vector<std::string> kCylNames = {"radius", "height"};
+
+QuadMesh cylinderAt(const Eigen::VectorXd& p) { return fam::cylinder(p(0), p(1)); }
+
+Rom cylinderRom(const RomOptions& o, int n = 9) {
+  Eigen::MatrixXd P = fam::randomPoints(n, Eigen::Vector2d(1, 2), Eigen::Vector2d(3, 5), 17);
+  Progress quiet;
+  return buildRom(fam::snapshotsOf(P, cylinderAt), kCylNames, P, o, quiet);
+}
+
+double maxError(const Rom& rom, const Eigen::VectorXd& p) {
+  return (predictPositions(rom, p) - fam::flatPositions(cylinderAt(p))).cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+TEST(Rom, ExactFamilyIsReproducedToRoundOffByKrigingAndRbf) {
+  // Positions linear in (radius, height): 2 modes whose coefficients the linear trend / tail
+  // represents exactly, so held-out instances come out to round-off.
+  RomOptions kr;
+  kr.truncation.modes = 4;  // more than the rank: capped at 2
+  RomOptions rbf = kr;
+  rbf.interpolation = InterpolationKind::Rbf;
+  for (const RomOptions& o : {kr, rbf}) {
+    Rom rom = cylinderRom(o);
+    EXPECT_EQ(rom.modeCount(), 2);
+    for (const Eigen::Vector2d p : {Eigen::Vector2d(1.5, 2.5), Eigen::Vector2d(2.9, 4.1), Eigen::Vector2d(2, 3)})
+      EXPECT_LT(maxError(rom, p), 1e-10) << p.transpose();
+    EXPECT_LT(rom.errors.loo_rms_length, 1e-10);
+    EXPECT_LT(rom.errors.truncation_rms, 1e-10);
+    EXPECT_NEAR(rom.errors.captured_energy, 1.0, 1e-12);
+  }
+}
+
+TEST(Rom, ConstantTrendIsNotExactButItsLeaveOneOutSaysSo) {
+  RomOptions o;
+  o.kriging.trend = Trend::Constant;
+  Rom rom = cylinderRom(o);
+  // Not representable exactly: the LOO estimate must see an error, and the held-out error
+  // has the same order of magnitude.
+  EXPECT_GT(rom.errors.loo_rms_length, 1e-8);
+  const double held_out = maxError(rom, Eigen::Vector2d(1.7, 4.4));
+  EXPECT_LT(held_out, 100 * rom.errors.loo_max_length + 1e-9);
+}
+
+TEST(Rom, LeaveOneOutVertexErrorsMatchTheModeResiduals) {
+  Eigen::MatrixXd P = fam::randomPoints(16, Eigen::Vector3d(0.2, 0.3, 0), Eigen::Vector3d(1, 0.7, 1), 3);
+  Progress quiet;
+  RomOptions o;
+  o.truncation.modes = 5;
+  Rom rom = buildRom(fam::snapshotsOf(P, [](const Eigen::VectorXd& p) { return fam::bumpSheet(p); }),
+                     {"a", "b", "c"}, P, o, quiet);
+  ASSERT_EQ(rom.modeCount(), 5);
+  // Per instance, squared LOO vertex RMS = truncation part + sum_k e_ik^2 / N (orthogonal parts).
+  const double N = double(rom.vertexCount());
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    double modal = 0;
+    for (int k = 0; k < 5; ++k) {
+      const Eigen::VectorXd e = krigingLooResiduals(rom.interpolants[size_t(k)], rom.coefficients.col(k));
+      modal += e(i) * e(i);
+    }
+    EXPECT_GE(rom.errors.loo_rms_per_instance(i) * rom.errors.loo_rms_per_instance(i) + 1e-15, modal / N);
+  }
+  double s = 0;
+  for (int k = 0; k < 5; ++k) s += rom.interpolants[size_t(k)].loo_rms * rom.interpolants[size_t(k)].loo_rms;
+  EXPECT_NEAR(rom.errors.loo_rms_length * rom.errors.loo_rms_length,
+              s / N + rom.errors.truncation_rms * rom.errors.truncation_rms, 1e-9 * s / N);
+}
+
+TEST(RomFile, WrittenFilePredictsLikeTheModelInMemory) {
+  RomOptions o;
+  o.truncation.modes = 5;
+  o.length_unit = "mm";
+  Eigen::MatrixXd P = fam::randomPoints(16, Eigen::Vector3d(0.2, 0.3, 0), Eigen::Vector3d(1, 0.7, 1), 3);
+  Progress quiet;
+  Rom rom = buildRom(fam::snapshotsOf(P, [](const Eigen::VectorXd& p) { return fam::bumpSheet(p); }),
+                     {"a", "b", "c"}, P, o, quiet);
+  rom.provenance = {"isoquad test", "2026-01-01T00:00:00Z", "isoquad rom x", "bump", {{"x.csv", "00"}}};
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/rom_bump.iqrom";
+  writeRomFile(rom, path);
+  Rom back = readRomFile(path);
+  EXPECT_EQ(back.parameters.size(), 3u);
+  EXPECT_EQ(back.parameters[1].name, "b");
+  EXPECT_EQ(back.topology.quads, rom.topology.quads);
+  EXPECT_EQ(back.length_unit, "mm");
+  EXPECT_EQ(back.provenance.inputs.at(0).first, "x.csv");
+  EXPECT_DOUBLE_EQ(back.errors.loo_rms_length, rom.errors.loo_rms_length);
+  const Eigen::VectorXd p = Eigen::Vector3d(0.5, 0.45, 0.6);
+  const Eigen::VectorXd a = predictPositions(rom, p), b = predictPositions(back, p);
+  // mean and modes are stored as float: 1e-6 of the shape's size
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-6 * rom.errors.bbox_diagonal);
+  EXPECT_LT((predictCoefficients(rom, p) - predictCoefficients(back, p)).norm(), 1e-12);
+}

@@ -1,0 +1,76 @@
+// The runtime (bindings_c/isoquad.h) evaluating a file the builder wrote must agree with the
+// builder's own predictor: the two sides of the formats/isoquad_rom.fbs contract.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "isoquad.h"
+#include "rom/rom_build.h"
+#include "rom/rom_file.h"
+#include "rom_test_families.h"
+
+using namespace isoquad;
+using namespace isoquad::rom;
+
+namespace {
+
+void checkAgainstRuntime(const Rom& rom, const std::string& name) {
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/rom_runtime_" + name + ".iqrom";
+  writeRomFile(rom, path);
+  iq_model* model = nullptr;
+  iq_error err{};
+  ASSERT_EQ(iq_open_file(path.c_str(), nullptr, &model, &err), IQ_OK) << err.message;
+  ASSERT_EQ(iq_mode_count(model), size_t(rom.modeCount()));
+  ASSERT_EQ(iq_vertex_count(model), rom.vertexCount());
+  Eigen::MatrixXd P = fam::randomPoints(5, Eigen::Vector3d(0.25, 0.35, 0.1), Eigen::Vector3d(0.95, 0.65, 0.9), 99);
+  const double scale = rom.coefficients.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const Eigen::VectorXd p = P.row(i).transpose();
+    const Eigen::VectorXd c = predictCoefficients(rom, p), x = predictPositions(rom, p);
+    std::vector<double> rc(size_t(rom.modeCount()));
+    ASSERT_EQ(iq_eval_coefficients(model, p.data(), size_t(p.size()), nullptr, rc.data(), rc.size(), nullptr), IQ_OK);
+    for (int k = 0; k < rom.modeCount(); ++k) EXPECT_NEAR(rc[size_t(k)], c(k), 1e-5 * scale) << name << " mode " << k;
+    std::vector<float> pos(size_t(x.size()));
+    ASSERT_EQ(iq_eval(model, p.data(), size_t(p.size()), nullptr, pos.data(), pos.size(), nullptr, 0, nullptr), IQ_OK);
+    double worst = 0;
+    for (Eigen::Index j = 0; j < x.size(); ++j) worst = std::max(worst, std::abs(double(pos[size_t(j)]) - x(j)));
+    EXPECT_LT(worst, 1e-5 * rom.errors.bbox_diagonal) << name;
+    if (rom.kind == InterpolationKind::Kriging) {
+      iq_uncertainty u{};
+      ASSERT_EQ(iq_eval_uncertainty(model, p.data(), size_t(p.size()), nullptr, &u, nullptr), IQ_OK);
+      double s2 = 0;
+      for (int k = 0; k < rom.modeCount(); ++k) s2 += predictVariance(rom.interpolants[size_t(k)], rom.training, normalisedPoint(rom, p));
+      const double expected = std::sqrt(s2 / double(rom.vertexCount()));
+      EXPECT_NEAR(u.kriging_rms, expected, 1e-5 * expected + 1e-12) << name;
+    }
+  }
+  iq_close(model);
+}
+
+Rom bumpRom(const RomOptions& o, unsigned seed) {
+  Eigen::MatrixXd P = fam::randomPoints(18, Eigen::Vector3d(0.2, 0.3, 0), Eigen::Vector3d(1, 0.7, 1), seed);
+  Progress quiet;
+  return buildRom(fam::snapshotsOf(P, [](const Eigen::VectorXd& p) { return fam::bumpSheet(p); }),
+                  {"a", "b", "c"}, P, o, quiet);
+}
+
+}  // namespace
+
+TEST(RuntimeMatch, KrigingSeMaternAndRbfFilesEvaluateLikeThePredictor) {
+  RomOptions se;
+  se.truncation.modes = 6;
+  RomOptions matern = se;
+  matern.kriging.kernel = Kernel::Matern52;
+  matern.kriging.trend = Trend::Constant;
+  matern.periods["b"] = 1.0;  // a cyclic parameter, period in parameter units
+  RomOptions tps = se;
+  tps.interpolation = InterpolationKind::Rbf;
+  RomOptions mq = se;
+  mq.interpolation = InterpolationKind::Rbf;
+  mq.rbf.kernel = Kernel::Multiquadric;
+  mq.rbf.trend = Trend::Constant;
+  checkAgainstRuntime(bumpRom(se, 3), "se");
+  checkAgainstRuntime(bumpRom(matern, 4), "matern_periodic");
+  checkAgainstRuntime(bumpRom(tps, 5), "tps");
+  checkAgainstRuntime(bumpRom(mq, 6), "mq");
+}
