@@ -66,7 +66,9 @@ TEST(PointLocation, PartialLineInverseMappingCrossesEveryUvEdgeOnTheSegment) {
     double s_along = q.dot(d);
     EXPECT_GT(s_along, prev);                                    // in order
     prev = s_along;
-    if (i > 0 && i + 1 < pts.size()) EXPECT_FALSE(pts[i].is_face());  // interior points are crossings
+    if (i > 0 && i + 1 < pts.size()) {
+      EXPECT_FALSE(pts[i].is_face());  // interior points are crossings
+    }
   }
   // A segment along the square's border follows the boundary.
   auto border = loc.inverse_segment(Eigen::Vector2d(0.2, 0.0), Eigen::Vector2d(0.8, 0.0));
