@@ -102,4 +102,30 @@ std::vector<CurveCrossing> intersect_curves(const TriMesh& mesh, const SurfaceCu
   return out;
 }
 
+SurfaceCurve insert_points(const TriMesh& mesh, const SurfaceCurve& c, std::vector<std::pair<double, SurfacePoint>> at) {
+  std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  SurfaceCurve out;
+  out.closed = c.closed;
+  auto push = [&](const SurfacePoint& p) {
+    if (out.points.empty() || !same_point(mesh, out.points.back(), p)) out.points.push_back(p);
+  };
+  size_t k = 0;
+  for (size_t i = 0; i < c.points.size(); ++i) {
+    push(c.points[i]);
+    while (k < at.size() && at[k].first < double(i + 1)) push(at[k++].second);
+  }
+  while (k < at.size()) push(at[k++].second);
+  if (out.closed && out.points.size() > 1 && same_point(mesh, out.points.front(), out.points.back())) out.points.pop_back();
+  return out;
+}
+
+std::pair<SurfaceCurve, SurfaceCurve> with_crossings(const TriMesh& mesh, const SurfaceCurve& a, const SurfaceCurve& b) {
+  std::vector<std::pair<double, SurfacePoint>> in_a, in_b;
+  for (const CurveCrossing& x : intersect_curves(mesh, a, b)) {
+    in_a.emplace_back(x.param_a, x.point);
+    in_b.emplace_back(x.param_b, x.point);
+  }
+  return {insert_points(mesh, a, std::move(in_a)), insert_points(mesh, b, std::move(in_b))};
+}
+
 }  // namespace isoquad

@@ -16,5 +16,9 @@ struct CurveCrossing {
 // Returns the points where curves a and b cross or touch, sorted along a; collinear overlaps
 // are reported by their two end points. Segments that share no face are skipped.
 std::vector<CurveCrossing> intersect_curves(const TriMesh& mesh, const SurfaceCurve& a, const SurfaceCurve& b);
+// Returns a copy of c with the points at the given parameters (segment index + fraction) inserted in order.
+SurfaceCurve insert_points(const TriMesh& mesh, const SurfaceCurve& c, std::vector<std::pair<double, SurfacePoint>> at);
+// Returns a and b with their crossings inserted into both, so that cut_along accepts them together.
+std::pair<SurfaceCurve, SurfaceCurve> with_crossings(const TriMesh& mesh, const SurfaceCurve& a, const SurfaceCurve& b);
 
 }  // namespace isoquad

@@ -3,6 +3,7 @@
 #include "rims.h"
 #include "support/shapes.h"
 #include "surface/curve_intersection.h"
+#include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
 #include "surface/trace.h"
@@ -50,4 +51,20 @@ TEST(CurveIntersection, OverlappingCurvesReportTheOverlapEnds) {
   part.points.assign(seam.points.begin() + 2, seam.points.begin() + 5);
   auto hits = intersect_curves(m, seam, part);
   EXPECT_EQ(hits.size(), 3u);  // the three shared vertices
+}
+
+TEST(CurveIntersection, CrossingCurvesCutTogetherOnceTheirCrossingsAreInserted) {
+  TriMesh m = test::makeDisk(32, 8);
+  std::vector<double> x, y;
+  for (auto v : m.vertices()) x.push_back(m.point(v)[0]), y.push_back(m.point(v)[1]);
+  SurfaceCurve cx = iso_curves(m, x, 0.11).value.at(0), cy = iso_curves(m, y, 0.23).value.at(0);
+  EXPECT_FALSE(cut_along(m, {cx, cy}));  // they cross inside a face
+  auto [a, b] = with_crossings(m, cx, cy);
+  EXPECT_EQ(a.points.size(), cx.points.size() + 1);
+  EXPECT_EQ(b.points.size(), cy.points.size() + 1);
+  EXPECT_EQ(first_broken_segment(m, a), -1);
+  EXPECT_EQ(first_broken_segment(m, b), -1);
+  auto cut = cut_along(m, {a, b});
+  ASSERT_TRUE(cut) << cut.error;
+  EXPECT_EQ(cut.value.patches.size(), 4u);
 }
