@@ -12,3 +12,35 @@ if(TARGET isoquad_runtime_static)
   target_compile_definitions(rom_runtime_tests PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
   gtest_discover_tests(rom_runtime_tests DISCOVERY_TIMEOUT 30)
 endif()
+
+# CLI: fixtures written by rom_make_family, then `isoquad rom` on them.
+add_executable(rom_make_family make_family.cpp)
+target_link_libraries(rom_make_family PRIVATE isoquad_rom)
+set(ROM_FIX ${ISOQUAD_TEST_OUT}/rom_cli)
+file(MAKE_DIRECTORY ${ROM_FIX})
+add_test(NAME rom_cli_fixtures COMMAND rom_make_family ${ROM_FIX})
+set_tests_properties(rom_cli_fixtures PROPERTIES FIXTURES_SETUP rom_cli)
+set(EXPECT sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
+set(ISOQUAD $<TARGET_FILE:isoquad>)
+function(rom_cli_test name code regex)
+  add_test(NAME rom_cli_${name} COMMAND ${EXPECT} ${code} ${regex} ${ISOQUAD} rom ${ARGN})
+  set_tests_properties(rom_cli_${name} PROPERTIES FIXTURES_REQUIRED rom_cli)
+endfunction()
+rom_cli_test(build_validate 0 "validation on 10 held-out instances: RMS"
+  ${ROM_FIX}/train.csv -o ${ROM_FIX}/train.iqrom --validate ${ROM_FIX}/test.csv --modes 8 --quiet --unit mm)
+rom_cli_test(json 0 "\"loo_rms_length\":[0-9.e-]+.*\"validation\":[{]\"count\":10"
+  ${ROM_FIX}/train.csv -o ${ROM_FIX}/train_json.iqrom --validate ${ROM_FIX}/test.csv --json --kernel matern52 --nugget auto)
+rom_cli_test(rbf_periodic 0 "interpolation: rbf, kernel mq"
+  ${ROM_FIX}/train.csv -o ${ROM_FIX}/rbf.iqrom --interp rbf --kernel mq --periodic position=1 --energy 0.999 --quiet)
+rom_cli_test(exact_cylinder 0 "leave-one-out vertex error: RMS [0-9.]+e-1[0-9]"
+  ${ROM_FIX}/cyl.csv -o ${ROM_FIX}/cyl.iqrom --quiet --pod svd)
+rom_cli_test(bad_connectivity 1 "instance 3 .*bad_3.ply.* quad 3 is"
+  ${ROM_FIX}/bad.csv -o ${ROM_FIX}/bad.iqrom --quiet)
+rom_cli_test(missing_csv 1 "nope.csv: cannot open" ${ROM_FIX}/nope.csv -o ${ROM_FIX}/x.iqrom)
+rom_cli_test(unknown_option 2 "unknown option --frobnicate" ${ROM_FIX}/train.csv -o x.iqrom --frobnicate)
+rom_cli_test(modes_and_energy 2 "--modes or --energy, not both" ${ROM_FIX}/train.csv -o x.iqrom --modes 3 --energy 0.9)
+rom_cli_test(linear_periodic 2 "linear is not periodic"
+  ${ROM_FIX}/train.csv -o x.iqrom --periodic position=1 --trend linear)
+rom_cli_test(unknown_periodic 1 "periodic parameter 'phase' is not a column"
+  ${ROM_FIX}/train.csv -o ${ROM_FIX}/x.iqrom --periodic phase=100 --quiet)
+rom_cli_test(help 0 "--validate CSV" --help)

@@ -24,24 +24,32 @@ void checkAgainstRuntime(const Rom& rom, const std::string& name) {
   ASSERT_EQ(iq_vertex_count(model), rom.vertexCount());
   Eigen::MatrixXd P = fam::randomPoints(5, Eigen::Vector3d(0.25, 0.35, 0.1), Eigen::Vector3d(0.95, 0.65, 0.9), 99);
   const double scale = rom.coefficients.cwiseAbs().maxCoeff();
+  iq_eval_options extrapolate{};
+  extrapolate.range_policy = IQ_RANGE_EXTRAPOLATE;  // the points may leave the sampled box a little
   for (Eigen::Index i = 0; i < P.rows(); ++i) {
     const Eigen::VectorXd p = P.row(i).transpose();
     const Eigen::VectorXd c = predictCoefficients(rom, p), x = predictPositions(rom, p);
     std::vector<double> rc(size_t(rom.modeCount()));
-    ASSERT_EQ(iq_eval_coefficients(model, p.data(), size_t(p.size()), nullptr, rc.data(), rc.size(), nullptr), IQ_OK);
+    ASSERT_EQ(iq_eval_coefficients(model, p.data(), size_t(p.size()), &extrapolate, rc.data(), rc.size(), nullptr), IQ_OK);
     for (int k = 0; k < rom.modeCount(); ++k) EXPECT_NEAR(rc[size_t(k)], c(k), 1e-5 * scale) << name << " mode " << k;
     std::vector<float> pos(size_t(x.size()));
-    ASSERT_EQ(iq_eval(model, p.data(), size_t(p.size()), nullptr, pos.data(), pos.size(), nullptr, 0, nullptr), IQ_OK);
+    ASSERT_EQ(iq_eval(model, p.data(), size_t(p.size()), &extrapolate, pos.data(), pos.size(), nullptr, 0, nullptr), IQ_OK);
     double worst = 0;
     for (Eigen::Index j = 0; j < x.size(); ++j) worst = std::max(worst, std::abs(double(pos[size_t(j)]) - x(j)));
     EXPECT_LT(worst, 1e-5 * rom.errors.bbox_diagonal) << name;
     if (rom.kind == InterpolationKind::Kriging) {
       iq_uncertainty u{};
-      ASSERT_EQ(iq_eval_uncertainty(model, p.data(), size_t(p.size()), nullptr, &u, nullptr), IQ_OK);
-      double s2 = 0;
-      for (int k = 0; k < rom.modeCount(); ++k) s2 += predictVariance(rom.interpolants[size_t(k)], rom.training, normalisedPoint(rom, p));
-      const double expected = std::sqrt(s2 / double(rom.vertexCount()));
-      EXPECT_NEAR(u.kriging_rms, expected, 1e-5 * expected + 1e-12) << name;
+      ASSERT_EQ(iq_eval_uncertainty(model, p.data(), size_t(p.size()), &extrapolate, &u, nullptr), IQ_OK);
+      double s2 = 0, prior = 0;
+      for (int k = 0; k < rom.modeCount(); ++k) {
+        s2 += predictVariance(rom.interpolants[size_t(k)], rom.training, normalisedPoint(rom, p));
+        prior += rom.interpolants[size_t(k)].sigma2;
+      }
+      // 1 + nugget - r^T Rinv r + u^T G u cancels to a small number when R is ill-conditioned
+      // (long length scales): both sides lose the same digits, so compare against the prior
+      // variance scale, not the (tiny) result.
+      const double runtime_s2 = u.kriging_rms * u.kriging_rms * double(rom.vertexCount());
+      EXPECT_NEAR(runtime_s2, s2, 1e-6 * prior) << name << " prior " << prior;
     }
   }
   iq_close(model);
