@@ -172,9 +172,10 @@ Result<RefinedMesh> insert_curves(const TriMesh& mesh, const std::vector<Surface
     Vec3 n = e1.cross(e2);
     if (!(l1 > 0.0) || !(n.norm() > 0.0)) return R::failure("face " + std::to_string(f.idx()) + " is degenerate");
     K::Point_2 P[3] = {K::Point_2(0, 0), K::Point_2(l1, 0), K::Point_2(e2.dot(e1) / l1, n.norm() / l1)};
+    bool lost = false;
     auto to2d = [&](int id) {
-      std::array<double, 3> b;
-      if (!barycentric_in_face(mesh, out.vertex_origin[id], f, b)) b = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+      std::array<double, 3> b{1.0 / 3, 1.0 / 3, 1.0 / 3};
+      lost |= !barycentric_in_face(mesh, out.vertex_origin[id], f, b);
       return K::Point_2(b[0] * P[0].x() + b[1] * P[1].x() + b[2] * P[2].x(),
                         b[0] * P[0].y() + b[1] * P[1].y() + b[2] * P[2].y());
     };
@@ -190,6 +191,7 @@ Result<RefinedMesh> insert_curves(const TriMesh& mesh, const std::vector<Surface
       v->info() = id;
       vh[id] = v;
     }
+    if (lost) return R::failure("internal: a point inserted in face " + std::to_string(f.idx()) + " does not lie on it");
     std::set<std::pair<int, int>> ring_edges;
     try {
       for (size_t k = 0; k < ring.size(); ++k) {

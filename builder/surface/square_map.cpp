@@ -189,10 +189,29 @@ Result<AnnulusMap> map_annulus(const TriMesh& cylinder, int seed) {
   }
   if (sl < 0 || sr < 0 || el < 0 || er < 0) return R::failure("the opened cylinder lacks the seam's corner copies");
   std::array<int, 4> corners{sl, el, er, sr};
-  if (corner_order(P.mesh, corners) < 0) corners = {sr, er, el, sl};
+  bool left_first = corner_order(P.mesh, corners) > 0;
+  if (!left_first) corners = {sr, er, el, sl};
   auto map = map_to_square(P.mesh, corners);
   if (!map) return R::failure(map.error);
   out.map = std::move(map.value);
+
+  // The paper's variant: the seam copy that the square map puts at y = 0 gets v = 0.
+  DirichletValues d;
+  for (size_t v = 0; v < P.vertex_refined.size(); ++v) {
+    int side = P.cut_side[v];
+    if (side != 1 && side != -1) continue;
+    d.vertices.push_back(int(v));
+  }
+  d.values.resize(Eigen::Index(d.vertices.size()), 1);
+  for (size_t i = 0; i < d.vertices.size(); ++i)
+    d.values(Eigen::Index(i), 0) = (P.cut_side[d.vertices[i]] == 1) == left_first ? 0.0 : 1.0;
+  auto v = solve_harmonic(P.mesh, d);
+  if (!v) return R::failure("harmonic v on the opened cylinder: " + v.error);
+  out.harmonic_map.uv.resize(P.mesh.n_vertices());
+  for (size_t i = 0; i < P.mesh.n_vertices(); ++i)
+    out.harmonic_map.uv[i] = Eigen::Vector2d(
+        interpolate(cylinder, out.u, out.cut.refined.vertex_origin[P.vertex_refined[i]]), v.value(Eigen::Index(i), 0));
+  out.harmonic_map.flipped = flipped_faces(P.mesh, out.harmonic_map.uv, false);
   return R::success(std::move(out));
 }
 

@@ -43,6 +43,10 @@ struct AnnulusMap {
   SurfaceCurve seam;      // on the input mesh, from the seed (rim u=0) to rim u=1
   CutMesh cut;            // one patch: the opened disk
   PlanarMap map;          // on cut.patches[0]; map.uv[i].x() runs rim to rim, .y() around
+  // The paper's U_Tk (close to Zeng et al.): x = u, y harmonic with 0 / 1 on the seam's two
+  // copies and free (natural boundary) on the rims. No convex-boundary guarantee, so it may
+  // fold on strongly curved patches: its flipped faces are reported like the square map's.
+  PlanarMap harmonic_map;
 };
 
 // Returns the annulus map of a topological cylinder; `seed` is a vertex on the rim that gets u = 0.

@@ -62,6 +62,7 @@ TEST(PantPipeline, HarmonicIsoCurvesCutFillAndAnnulusMapOnAPant) {
   auto annulus = map_annulus(cylinder, rims[0][0]);
   ASSERT_TRUE(annulus) << annulus.error;
   EXPECT_TRUE(annulus.value.map.flipped.empty()) << annulus.value.map.flipped.size() << " flipped triangles";
+  EXPECT_TRUE(annulus.value.harmonic_map.flipped.empty()) << annulus.value.harmonic_map.flipped.size() << " flipped";
   // The seam's ends are the temporary seed points s_T on B2 and B3.
   const SurfacePoint& end = annulus.value.seam.points.back();
   EXPECT_TRUE(end.is_vertex() ? cylinder.is_boundary(OpenMesh::VertexHandle(end.index))

@@ -4,6 +4,7 @@
 
 #include "support/shapes.h"
 #include "surface/harmonic.h"
+#include "surface/cut.h"
 #include "surface/point_location.h"
 #include "surface/square_map.h"
 
@@ -80,4 +81,23 @@ TEST(PointLocation, PartialLineInverseMappingCrossesEveryUvEdgeOnTheSegment) {
       EXPECT_TRUE(p.is_edge() && s.mesh.is_boundary(OpenMesh::EdgeHandle(p.index)));
     }
   }
+}
+
+TEST(PointLocation, ALineAcrossAnOpenedCylinderMapsBackToARimToRimCurveOnTheInput) {
+  TriMesh m = test::makeCylinder(24, 8);
+  int seed = -1;
+  for (auto v : m.vertices())
+    if (std::abs(m.point(v)[2]) < 1e-9) seed = v.idx();
+  auto am = map_annulus(m, seed);
+  ASSERT_TRUE(am) << am.error;
+  const Patch& P = am.value.cut.patches[0];
+  UvLocator loc(P.mesh, am.value.map.uv);
+  auto line = loc.inverse_segment(Eigen::Vector2d(0.0, 0.37), Eigen::Vector2d(1.0, 0.37));
+  ASSERT_TRUE(line) << line.error;
+  SurfaceCurve on_input = to_original(m, am.value.cut, 0, line.value);
+  EXPECT_EQ(first_broken_segment(m, on_input), -1);
+  EXPECT_NEAR(position(m, on_input.points.front())[2], 0.0, 1e-9);
+  EXPECT_NEAR(position(m, on_input.points.back())[2], 2.0, 1e-9);
+  for (size_t i = 0; i < on_input.points.size(); ++i)
+    EXPECT_LT((position(m, on_input.points[i]) - position(P.mesh, line.value.points[i])).norm(), 1e-12);
 }

@@ -114,6 +114,13 @@ TEST(SquareMap, ACylinderOpensAlongAGradientSeamIntoABijectiveSquareMap) {
   const Patch& p = a.cut.patches.at(0);
   // x runs rim to rim: 0 on the seed's rim, 1 on the other (this cylinder is symmetric, so x = z / 2).
   for (auto v : p.mesh.vertices()) EXPECT_NEAR(a.map.uv[v.idx()].x(), p.mesh.point(v)[2] / 2, 1e-9);
+  // The paper's variant agrees in x (u is exactly z / 2 here), and its y also sweeps [0, 1] once.
+  EXPECT_TRUE(a.harmonic_map.flipped.empty()) << a.harmonic_map.flipped.size();
+  for (auto v : p.mesh.vertices()) {
+    EXPECT_NEAR(a.harmonic_map.uv[v.idx()].x(), p.mesh.point(v)[2] / 2, 1e-9);
+    EXPECT_GE(a.harmonic_map.uv[v.idx()].y(), -1e-12);
+    EXPECT_LE(a.harmonic_map.uv[v.idx()].y(), 1 + 1e-12);
+  }
   EXPECT_FALSE(map_annulus(test::makeDisk(8, 2), 0));
   int interior = -1;
   for (auto v : m.vertices())
