@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Ventricle-like cycle: a SYNTHETIC stand-in for the paper's scanned heart ventricle (no
 medical data is used or available). A smooth cup with disk topology, open at the valve plane:
-a B-Rep truncated ellipsoid with an elliptic cross-section whose size follows a cardiac-like
-volume curve over `phase` (percent of the cycle, 0 = end-diastole), meshed by gmsh, then
-twisted about its long axis (apex against base) by a cardiac-like twist curve and roughened
-by a small seeded smooth noise field so it looks like a segmented scan. No sharp features.
+a B-Rep truncated ellipsoid of revolution (an elliptic arc revolved by OpenCASCADE) whose
+size follows a cardiac-like volume curve over `phase` (percent of the cycle, 0 =
+end-diastole), meshed by gmsh, then squeezed to an elliptic cross-section, twisted about its
+long axis (apex against base) by a cardiac-like twist curve and roughened by a small seeded
+smooth noise field so it looks like a segmented scan. No sharp features.
 """
 import math
 import os
@@ -42,25 +43,27 @@ def shape(p):
 
 
 def landmarks(p):
-    a, b, c, _ = shape(p)
+    a, _, c, _ = shape(p)
     lm = {"apex": [0.0, 0.0, -c]}
     ring = math.sqrt(1 - Z_VALVE ** 2)
     for ang in (0, 90, 180, 270):
         co, si = math.cos(math.radians(ang)), math.sin(math.radians(ang))
-        lm["valve_%03d" % ang] = [a * ring * co, b * ring * si, Z_VALVE * c]
-        lm["equator_%03d" % ang] = [a * co, b * si, 0.0]
+        # On the circular cup; deform() squeezes y like the mesh.
+        lm["valve_%03d" % ang] = [a * ring * co, a * ring * si, Z_VALVE * c]
+        lm["equator_%03d" % ang] = [a * co, a * si, 0.0]
     return lm
 
 
 def deform(points, p):
-    """Seeded smooth noise along the ellipsoid normal, then the twist (base fixed)."""
+    """The y squeeze to the elliptic section, seeded smooth noise along the ellipsoid
+    normal, then the twist (base fixed)."""
     a, b, c, twist = shape(p)
     rng = np.random.default_rng(int(round(p["phase"] * 1000)) + 1)
     k = rng.normal(size=(NOISE_WAVES, 3))
     k *= (2 * math.pi / rng.uniform(8, 30, size=NOISE_WAVES) / np.linalg.norm(k, axis=1))[:, None]
     phi = rng.uniform(0, 2 * math.pi, NOISE_WAVES)
     amp = NOISE_MM / math.sqrt(NOISE_WAVES / 2)
-    x = np.asarray(points, float)
+    x = np.asarray(points, float) * np.array([1.0, b / a, 1.0])
     n = x / np.array([a * a, b * b, c * c])
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
     x = x + (amp * np.sin(x @ k.T + phi).sum(axis=1))[:, None] * n
@@ -76,24 +79,21 @@ def build(gmsh, p, coarse):
     if not 0 <= p["phase"] <= 100:
         raise ValueError("ventricle: phase %g outside [0, 100]" % p["phase"])
     a, b, c, _ = shape(p)
-    # Unit sphere cut at the valve height, stretched into the ellipsoid cup.
-    ball = occ.addSphere(0, 0, 0, 1, -1, -math.pi / 2, math.asin(Z_VALVE))
-    occ.dilate([(3, ball)], 0, 0, 0, a, b, c)
+    # The cup is a surface of revolution of an elliptic arc (axial half-axis c, radius a)
+    # from the valve plane to the apex; the elliptic cross-section (b = FLAT * a) comes from
+    # deform(), an affine squeeze of y: OCC keeps the revolved surface analytic, which gmsh
+    # meshes much faster than the B-spline a dilated sphere turns into.
+    arc = occ.addEllipse(0, 0, 0, c, a, -1, math.acos(Z_VALVE), math.pi)
+    occ.rotate([(1, arc)], 0, 0, 0, 0, 1, 0, -math.pi / 2)
+    occ.revolve([(1, arc)], 0, 0, 0, 0, 0, 1, 2 * math.pi)
     occ.synchronize()
-    faces = gmsh.model.getBoundary([(3, ball)], oriented=False)
-    # The lid is the face whose centre of mass lies in the valve plane (after the dilation
-    # OCC holds it as a B-spline, so its type cannot be used).
-    lid = [f for f in faces if abs(occ.getCenterOfMass(*f)[2] - Z_VALVE * c) < 1e-3 * c]
-    if len(lid) != 1:
-        raise RuntimeError("ventricle: expected one valve-plane face, found %d" % len(lid))
-    occ.remove([(3, ball)])
-    occ.remove(lid)
-    occ.synchronize()
+    if len(gmsh.model.getEntities(2)) != 1:
+        raise RuntimeError("ventricle: revolving the profile gave %d faces" % len(gmsh.model.getEntities(2)))
     gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 0)
     # A size that follows the cup's extent keeps the triangle count near-constant over the
     # cycle (like a scan resampled to a fixed vertex budget).
     scale = math.sqrt(a * c / (A0 * C0))
-    gmsh.option.setNumber("Mesh.MeshSizeMax", (8.0 if coarse else 1.8) * scale)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", (4.5 if coarse else 1.88) * scale)
     gmsh.option.setNumber("Mesh.MeshSizeMin", 0.3)
     gmsh.option.setNumber("Mesh.Algorithm", 6)
     return landmarks(p), False

@@ -1,0 +1,44 @@
+# Sample families: each coarse family is generated with gmsh/OpenCASCADE into the test
+# scratch dir, then checked twice: by an independent python topology/feature check of the
+# STL files, and by `isoquad inspect --family ... --json` (skipped while it is a placeholder).
+# All labelled nosan: python and gmsh gain nothing from a sanitizer build, and inspecting
+# ~40-70 meshes in a Debug+ASan build takes minutes.
+find_program(ISOQUAD_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # Debian's gmsh module
+if(NOT ISOQUAD_DEBIAN_PYTHON)
+  message(STATUS "tests/samples: /usr/bin/python3 not found, sample family tests disabled")
+  return()
+endif()
+
+set(samples ${CMAKE_SOURCE_DIR}/samples)
+# family script genus boundaries sharp-curves corners
+set(families
+  "t_shape:t_shape:0:3:1:0"
+  "casting:casting:5:0:14:0"
+  "plate:plate:2:0:16:8"
+  "ventricle:ventricle:0:1:0:0")
+foreach(row IN LISTS families)
+  string(REPLACE ":" ";" entry "${row}")
+  list(GET entry 0 fam)
+  list(GET entry 1 script)
+  list(GET entry 2 genus)
+  list(GET entry 3 bounds)
+  list(GET entry 4 curves)
+  list(GET entry 5 corners)
+  set(out ${ISOQUAD_TEST_OUT}/samples/${fam})
+  add_test(NAME samples.${fam}.generate_coarse
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/${fam}/${script}.py --coarse --out ${out})
+  set_tests_properties(samples.${fam}.generate_coarse PROPERTIES
+    FIXTURES_SETUP sample_${fam} LABELS nosan TIMEOUT 300)
+  add_test(NAME samples.${fam}.python_topology
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
+            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners})
+  set_tests_properties(samples.${fam}.python_topology PROPERTIES
+    FIXTURES_REQUIRED sample_${fam} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
+    FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME samples.${fam}.inspect_family
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
+            $<TARGET_FILE:isoquad> ${out}/params.csv
+            --genus ${genus} --boundaries ${bounds} --curves ${curves} --corners ${corners})
+  set_tests_properties(samples.${fam}.inspect_family PROPERTIES
+    FIXTURES_REQUIRED sample_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
