@@ -15,20 +15,6 @@ std::string patchName(const QuadLayout& l, size_t p) {
 
 const char* kSideName[4] = {"bottom", "right", "top", "left"};
 
-// Bounding-box diagonal of every point the layout holds (1 when empty or degenerate).
-double layoutDiagonal(const QuadLayout& l) {
-  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  auto add = [&](const Vec3& p) {
-    lo.minimize(p);
-    hi.maximize(p);
-  };
-  for (const LayoutNode& n : l.nodes) add(n.position);
-  for (const LayoutArc& a : l.arcs)
-    for (const Vec3& p : a.polyline) add(p);
-  double d = (hi - lo).norm();
-  return (std::isfinite(d) && d > 0) ? d : 1.0;
-}
-
 bool badIndices(const QuadLayout& l, std::vector<std::string>& out) {
   const int V = static_cast<int>(l.nodes.size()), E = static_cast<int>(l.arcs.size());
   size_t before = out.size();

@@ -75,6 +75,10 @@ inline int sideEnd(const QuadLayout& l, const PatchSide& s) {
 // The patch's four corner nodes, corner k = start of side k (indices must be valid).
 std::array<int, 4> patchCorners(const QuadLayout& layout, const LayoutPatch& patch);
 
+// Bounding-box diagonal of the layout's nodes and arc polylines (1 when empty or degenerate),
+// the length unit of its tolerances.
+double layoutDiagonal(const QuadLayout& layout);
+
 // Recomputes the derived fields: node valence, on_boundary, irregular and arc boundary flags
 // (an arc used by exactly one patch side is a boundary arc). Indices must be in range.
 void annotateLayout(QuadLayout& layout);

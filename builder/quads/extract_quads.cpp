@@ -59,16 +59,6 @@ std::vector<uint32_t> gridVertices(const QuadLayout& l, const Offsets& o, int p)
   return g;
 }
 
-double diagonal(const QuadLayout& l) {
-  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const LayoutNode& n : l.nodes) {
-    lo.minimize(n.position);
-    hi.maximize(n.position);
-  }
-  double d = (hi - lo).norm();
-  return d > 0 ? d : 1.0;
-}
-
 std::array<double, 3> toArray(const Vec3& p) { return {p[0], p[1], p[2]}; }
 
 }  // namespace
@@ -96,7 +86,7 @@ QuadMesh extractQuads(const QuadLayout& layout, const std::vector<PatchMap>& map
     std::vector<Vec3> pts = sampleByArcLength(arc.polyline, arc.count);
     for (int k = 1; k < arc.count; ++k) mesh.positions[o.arc[a] + k - 1] = toArray(pts[k]);
   }
-  const double tol = options.corner_tolerance * diagonal(layout);
+  const double tol = options.corner_tolerance * layoutDiagonal(layout);
   const double corner_uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for (size_t p = 0; p < layout.patches.size(); ++p) {
     const LayoutPatch& patch = layout.patches[p];
