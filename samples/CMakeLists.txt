@@ -1,1 +1,2 @@
-# sample families and the C host program (nothing to build yet)
+# Sample families (python/gmsh scripts, run by the family tests) and the C host program.
+add_subdirectory(host_c)

@@ -1,11 +1,142 @@
-// isoquad eval: placeholder until its issue lands. Says so and fails; never pretends.
+// isoquad eval: evaluate a ROM at parameter values into a GLB or OBJ, or write the whole ROM
+// as a morph-target GLB. All the work is the runtime's (isoquad.h); this parses and reports.
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "isoquad.h"
 
 namespace isoquad::cli {
-int runEval(int, char**) {
-  std::fprintf(stderr, "isoquad eval: not implemented yet in this build\n");
-  return 2;
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
+
+// Applies NAME=VALUE settings onto the defaults; returns false with a message on a bad one.
+bool applySettings(const iq_model* m, const std::vector<std::string>& settings, std::vector<double>& params,
+                   std::string& error) {
+  for (const std::string& s : settings) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      error = "--set '" + s + "': expected NAME=VALUE";
+      return false;
+    }
+    const std::string name = s.substr(0, eq), value = s.substr(eq + 1);
+    const long d = iq_find_parameter(m, name.c_str());
+    if (d < 0) {
+      error = "--set: the model has no parameter '" + name + "' (see 'isoquad info')";
+      return false;
+    }
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end || errno == ERANGE || !std::isfinite(v)) {
+      error = "--set " + name + ": '" + value + "' is not a finite number";
+      return false;
+    }
+    params[size_t(d)] = v;
+  }
+  return true;
+}
+
+}  // namespace
+
+int runEval(int argc, char** argv) {
+  Args args("eval", "MODEL.iqrom [--set NAME=VALUE ...] -o OUT.glb|OUT.obj\n"
+                    "       isoquad eval MODEL.iqrom --morph-targets [--animate NAME] -o FAMILY.glb",
+            "Evaluate a ROM at parameter values (unset parameters take their defaults) and write the\n"
+            "geometry as GLB (triangulated, with normals) or OBJ (quads and vertex order kept). With\n"
+            "--morph-targets, write the whole ROM as one GLB whose morph targets are the modes, with\n"
+            "weights in [0,1] over the parameter box, set for the given point.");
+  args.positional("MODEL.iqrom", "the ROM file");
+  args.option("set", "NAME=VALUE", "a parameter value in the parameter's unit", std::nullopt, true);
+  args.option("o", "FILE", "output file: .glb or .obj (.glb only with --morph-targets)");
+  args.option("range", "POLICY", "parameters outside their range: clamp, extrapolate or error", "clamp");
+  args.flag("morph-targets", "write the whole ROM as morph targets (GLB)");
+  args.option("animate", "NAME", "with --morph-targets: add an animation sweeping this parameter");
+  args.option("keyframes", "N", "animation keyframes", "33");
+  std::string error;
+  if (!args.parse(argc, argv, error)) {
+    std::fprintf(stderr, "isoquad eval: %s\n", error.c_str());
+    return 2;
+  }
+  if (args.helpRequested()) {
+    std::printf("%s", args.help().c_str());
+    return 0;
+  }
+  const std::string out = args.get("o"), policy = args.get("range");
+  const bool morph = args.has("morph-targets");
+  auto usage = [](const std::string& msg) {
+    std::fprintf(stderr, "isoquad eval: %s (see 'isoquad eval --help')\n", msg.c_str());
+    return 2;
+  };
+  if (out.empty()) return usage("missing -o OUT.glb|OUT.obj");
+  const bool obj = endsWith(out, ".obj");
+  if (!obj && !endsWith(out, ".glb")) return usage("-o " + out + ": the output must end in .glb or .obj");
+  if (morph && obj) return usage("--morph-targets writes a GLB, not " + out);
+  if (args.has("animate") && !morph) return usage("--animate needs --morph-targets");
+  iq_export_options options = {};
+  if (policy == "clamp") options.range_policy = IQ_RANGE_CLAMP;
+  else if (policy == "extrapolate") options.range_policy = IQ_RANGE_EXTRAPOLATE;
+  else if (policy == "error") options.range_policy = IQ_RANGE_ERROR;
+  else return usage("--range " + policy + ": expected clamp, extrapolate or error");
+  long keyframes = 0;
+  if (!args.getInt("keyframes", keyframes, error)) return usage(error);
+  if (keyframes < 2 || keyframes > 100000) return usage("--keyframes must be in [2, 100000]");
+  options.keyframes = unsigned(keyframes);
+
+  const std::string path = args.positionals()[0];
+  iq_model* raw = nullptr;
+  iq_error err;
+  if (iq_open_file(path.c_str(), nullptr, &raw, &err) != IQ_OK) {
+    std::fprintf(stderr, "isoquad eval: error: %s\n", err.message);
+    return 1;
+  }
+  struct Closer {
+    iq_model* m;
+    ~Closer() { iq_close(m); }
+  } model{raw};
+  std::vector<double> params(iq_parameter_count(raw));
+  iq_default_parameters(raw, params.data(), params.size());
+  if (!applySettings(raw, args.getAll("set"), params, error)) return usage(error);
+  if (args.has("animate")) {
+    const long d = iq_find_parameter(raw, args.get("animate").c_str());
+    if (d < 0) return usage("--animate: the model has no parameter '" + args.get("animate") + "'");
+    options.animate = 1;
+    options.animate_parameter = size_t(d);
+  }
+  // Report what the range policy did, and the predicted uncertainty at the point.
+  iq_eval_options eo = {options.range_policy};
+  unsigned flags = 0;
+  std::vector<double> c(iq_mode_count(raw));
+  iq_status s = iq_eval_coefficients(raw, params.data(), params.size(), &eo, c.data(), c.size(), &flags);
+  if (s == IQ_ERR_OUT_OF_RANGE) {
+    std::fprintf(stderr, "isoquad eval: error: a parameter is outside its range (--range error)\n");
+    return 1;
+  }
+  if (flags & IQ_EVAL_CLAMPED) std::fprintf(stderr, "isoquad eval: warning: parameters clamped into their range\n");
+  if (flags & IQ_EVAL_EXTRAPOLATED) std::fprintf(stderr, "isoquad eval: warning: extrapolating outside the box\n");
+  iq_uncertainty u;
+  if (iq_eval_uncertainty(raw, params.data(), params.size(), &eo, &u, nullptr) == IQ_OK)
+    std::printf("predicted uncertainty: %g %s RMS (kriging %g, truncation %g)\n", u.total_rms,
+                iq_length_unit(raw), u.kriging_rms, u.truncation_rms);
+
+  s = morph ? iq_write_morph_glb_file(raw, params.data(), params.size(), &options, out.c_str())
+      : obj ? iq_write_obj_file(raw, params.data(), params.size(), &options, out.c_str())
+            : iq_write_glb_file(raw, params.data(), params.size(), &options, out.c_str());
+  if (s != IQ_OK) {
+    std::fprintf(stderr, "isoquad eval: error: %s: %s\n", out.c_str(), iq_status_message(s));
+    return 1;
+  }
+  std::printf("wrote %s (%zu vertices, %zu quads%s)\n", out.c_str(), iq_vertex_count(raw), iq_quad_count(raw),
+              morph ? ", morph targets" : "");
+  return 0;
+}
+
 }  // namespace isoquad::cli

@@ -10,7 +10,7 @@ if [ -n "$extra" ]; then
   echo "$extra" >&2
   exit 1
 fi
-if nm -D --undefined-only "$1" | grep -E '_Z|__cxa|__gxx' ; then
+if nm -D --undefined-only "$1" | grep -v __cxa_finalize | grep -E '_Z|__cxa|__gxx|GLIBCXX' ; then
   echo "C++ runtime symbols referenced" >&2
   exit 1
 fi

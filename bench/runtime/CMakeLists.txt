@@ -1,0 +1,6 @@
+# Runtime benchmark: eval of a 30,000-vertex, 15-mode, 65-point, 6-parameter model against
+# the time to stream the same bytes (the memory-bandwidth floor). Results: docs/runtime-benchmark.md.
+add_executable(bench_runtime bench_eval.cpp synthetic_rom.cpp
+  ${CMAKE_SOURCE_DIR}/tests/runtime/support/rom_parts.cpp)
+target_include_directories(bench_runtime PRIVATE ${CMAKE_SOURCE_DIR}/tests/runtime)
+target_link_libraries(bench_runtime PRIVATE isoquad_runtime_static isoquad_format benchmark::benchmark Threads::Threads)

@@ -1,0 +1,47 @@
+// libFuzzer target over the ROM loader: any byte string must open cleanly or fail with an
+// error; an opened model is exercised through every read path (eval, normals, uncertainty,
+// exports) so a check the loader forgot shows up as an ASan/UBSan report.
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "isoquad.h"
+
+namespace {
+int null_sink(void*, const void*, size_t) { return 1; }
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  iq_model* m = nullptr;
+  iq_error err;
+  if (iq_open_memory(data, size, nullptr, &m, &err) != IQ_OK) return 0;
+  const size_t D = iq_parameter_count(m), N = iq_vertex_count(m);
+  double params[IQ_MAX_PARAMETERS];
+  iq_default_parameters(m, params, D);
+  float* pos = (float*)malloc(3 * N * sizeof(float));
+  float* nrm = (float*)malloc(3 * N * sizeof(float));
+  if (pos && nrm) {
+    iq_eval(m, params, D, nullptr, pos, 3 * N, nrm, 3 * N, nullptr);
+    params[0] += 1e3;  // outside the box: extrapolation path
+    iq_eval_options ex = {IQ_RANGE_EXTRAPOLATE};
+    iq_eval(m, params, D, &ex, pos, 3 * N, nullptr, 0, nullptr);
+    iq_default_parameters(m, params, D);
+  }
+  iq_uncertainty u;
+  iq_eval_uncertainty(m, params, D, nullptr, &u, nullptr);
+  // Exports are costly on big inputs; fuzzed files are small, keep them bounded anyway.
+  if (N <= 4096 && iq_mode_count(m) <= 16) {
+    iq_export_options o;
+    memset(&o, 0, sizeof o);
+    o.animate = 1;
+    o.keyframes = 3;
+    iq_write_glb(m, params, D, &o, null_sink, nullptr);
+    iq_write_morph_glb(m, params, D, &o, null_sink, nullptr);
+    iq_write_obj(m, params, D, &o, null_sink, nullptr);
+  }
+  free(pos);
+  free(nrm);
+  iq_close(m);
+  return 0;
+}
