@@ -1,6 +1,3 @@
-// Fields. node: "p" [x,y,z], "valence", "sharp", "boundary", "irregular", optional "face" +
-// "bary" [3]. arc: "from", "to", "count", "sharp", "boundary", "polyline" [[x,y,z], ...].
-// patch: "id", "sides" [{"arc", "forward"} x 4] (bottom, right, top, left), optional "faces".
 #include "layout/layout_json.h"
 
 #include <fstream>

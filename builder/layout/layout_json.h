@@ -1,7 +1,10 @@
 #pragma once
 // The quad layout as JSON: {"format": "isoquad-layout", "version": 1, "nodes": [...],
 // "arcs": [...], "patches": [...]}. Doubles are written with round-trip precision, so a layout
-// read back is identical. See docs in layout_json.cpp for the fields.
+// read back is identical. Fields -- node: "p" [x,y,z], "valence", "sharp", "boundary",
+// "irregular", optional "face" + "bary" [3]; arc: "from", "to", "count", "sharp", "boundary",
+// "polyline" [[x,y,z], ...]; patch: "id", "sides" [{"arc", "forward"} x 4] (bottom, right,
+// top, left), optional "faces".
 #include "layout/quad_layout.h"
 
 #include <nlohmann/json_fwd.hpp>
