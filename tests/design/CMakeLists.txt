@@ -25,3 +25,27 @@ add_test(NAME cli.design.missing_spec_names_file
   COMMAND $<TARGET_FILE:isoquad> design ${ISOQUAD_TEST_OUT}/no_such_spec.csv --method star)
 set_tests_properties(cli.design.missing_spec_names_file PROPERTIES
   PASS_REGULAR_EXPRESSION "no_such_spec.csv: cannot open")
+
+# The committed design tables of the sample families are exactly what `isoquad design`
+# writes today (so they are reproducible, and a change of algorithm shows up here).
+set(regen ${CMAKE_CURRENT_SOURCE_DIR}/regenerates_committed.cmake)
+foreach(row
+    "t_shape:design:--method star"
+    "t_shape:validation_design:--method lhs --points 4 --seed 101"
+    "casting:design:--method lhs --points 65 --seed 1"
+    "casting:validation_design:--method lhs --points 4 --seed 101"
+    "plate:design:--method smolyak --level 2"
+    "plate:validation_design:--method lhs --points 4 --seed 101")
+  string(REPLACE ":" ";" entry "${row}")
+  list(GET entry 0 fam)
+  list(GET entry 1 table)
+  list(GET entry 2 opts)
+  set(spec ${CMAKE_SOURCE_DIR}/samples/${fam}/spec.csv)
+  if(table STREQUAL "validation_design")
+    set(spec ${CMAKE_SOURCE_DIR}/samples/${fam}/validation_spec.csv)
+  endif()
+  add_test(NAME cli.design.regenerates_${fam}_${table}
+    COMMAND ${CMAKE_COMMAND} -DISOQUAD=$<TARGET_FILE:isoquad> -DSPEC=${spec} "-DOPTS=${opts}"
+            -DCOMMITTED=${CMAKE_SOURCE_DIR}/samples/${fam}/${table}.csv
+            -DOUT=${ISOQUAD_TEST_OUT}/regen_${fam}_${table}.csv -P ${regen})
+endforeach()
