@@ -216,6 +216,13 @@ double length(const TriMesh& mesh, const SurfaceCurve& c) {
   return len;
 }
 
+SurfaceCurve curve_from_vertices(const std::vector<int>& vertices, bool closed) {
+  SurfaceCurve c;
+  c.closed = closed;
+  for (int v : vertices) c.points.push_back(SurfacePoint::at_vertex(VertexHandle(v)));
+  return c;
+}
+
 int first_broken_segment(const TriMesh& mesh, const SurfaceCurve& c) {
   size_t n = c.points.size();
   size_t segs = c.closed ? n : (n == 0 ? 0 : n - 1);

@@ -40,9 +40,9 @@ struct SurfaceCurve {
 std::array<OpenMesh::VertexHandle, 3> face_corners(const TriMesh& mesh, OpenMesh::FaceHandle f);
 // Returns true if p names an existing, non-deleted element and its parameters are finite.
 bool is_valid(const TriMesh& mesh, const SurfacePoint& p);
-// Returns the 3D position of p.
+// Returns the 3D position of p (p must be is_valid on this mesh).
 Vec3 position(const TriMesh& mesh, const SurfacePoint& p);
-// Returns the value at p of the piecewise-linear function with vertex values `f`.
+// Returns the value at p of the piecewise-linear function with vertex values `f` (one per vertex).
 double interpolate(const TriMesh& mesh, const std::vector<double>& f, const SurfacePoint& p);
 // Returns p moved to the lowest-dimensional element it lies on within eps (in t/barycentric units).
 SurfacePoint canonical(const TriMesh& mesh, const SurfacePoint& p, double eps = 1e-9);
@@ -62,6 +62,8 @@ bool same_point(const TriMesh& mesh, const SurfacePoint& a, const SurfacePoint& 
 std::vector<Vec3> positions(const TriMesh& mesh, const SurfaceCurve& c);
 // Returns the 3D length of the curve.
 double length(const TriMesh& mesh, const SurfaceCurve& c);
+// Returns the curve through the given vertices (an edge path, or any vertices that pairwise share a face).
+SurfaceCurve curve_from_vertices(const std::vector<int>& vertices, bool closed);
 // Returns the index of the first pair of consecutive points with no common face, or -1 if every segment lies in a face.
 int first_broken_segment(const TriMesh& mesh, const SurfaceCurve& c);
 

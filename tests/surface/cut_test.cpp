@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "rims.h"
 #include "support/shapes.h"
 #include "surface/cut.h"
@@ -142,4 +145,28 @@ TEST(Cut, BrokenOrCrossingCurvesAreErrors) {
   SurfaceCurve invalid;
   invalid.points = {SurfacePoint::on_edge(OpenMesh::EdgeHandle(0), 2.0)};
   EXPECT_FALSE(cut_along(m, {invalid}));
+}
+
+TEST(Cut, ALoopOfMeshEdgesCutsWithoutNewVertices) {
+  TriMesh m = test::makeCylinder(24, 8);
+  auto row = test::vertices_at_height(m, 1.0);
+  // Order the row around the axis so that consecutive vertices share an edge.
+  std::sort(row.begin(), row.end(), [&](int a, int b) {
+    Vec3 pa = m.point(OpenMesh::VertexHandle(a)), pb = m.point(OpenMesh::VertexHandle(b));
+    return std::atan2(pa[1], pa[0]) < std::atan2(pb[1], pb[0]);
+  });
+  auto cut = cut_along(m, {curve_from_vertices(row, true)});
+  ASSERT_TRUE(cut) << cut.error;
+  EXPECT_EQ(cut.value.refined.mesh.n_vertices(), m.n_vertices());
+  EXPECT_EQ(cut.value.refined.mesh.n_faces(), m.n_faces());
+  ASSERT_EQ(cut.value.patches.size(), 2u);
+  EXPECT_EQ(cut.value.patches[0].mesh.n_vertices() + cut.value.patches[1].mesh.n_vertices(), m.n_vertices() + 24);
+}
+
+TEST(Cut, AMeshWithDeletedElementsIsRejected) {
+  TriMesh m = test::makeCylinder(12, 4);
+  m.delete_face(OpenMesh::FaceHandle(3), true);
+  auto r = cut_along(m, {curve_from_vertices({0, 1}, false)});
+  EXPECT_FALSE(r);
+  EXPECT_NE(r.error.find("garbage_collection"), std::string::npos) << r.error;
 }
