@@ -108,6 +108,10 @@ bool romOptions(const Args& a, RomOptions& o, std::string& error) {
     if (!a.getDouble("nugget", o.kriging.nugget, error)) return false;
     if (!(o.kriging.nugget >= 0)) return error = "--nugget must be >= 0 or auto", false;
   }
+  const std::string likelihood = a.get("likelihood");
+  if (likelihood != "reml" && likelihood != "ml")
+    return error = "--likelihood must be reml or ml (got '" + likelihood + "')", false;
+  o.kriging.reml = likelihood == "reml";
   long starts = 0, threads = 0;
   if (!a.getInt("starts", starts, error) || !a.getInt("threads", threads, error)) return false;
   if (starts < 1) return error = "--starts must be >= 1", false;
@@ -216,9 +220,11 @@ int runRom(int argc, char** argv) {
   a.option("kernel", "NAME", "kriging: se | matern52 (default se); rbf: tps | mq (default tps)");
   a.option("trend", "KIND", "none | constant | linear (default linear; constant with --periodic)");
   a.option("nugget", "V", "kriging nugget relative to the process variance, or 'auto' to estimate it",
-           std::string("1e-8"));
+           std::string("1e-10"));
   a.option("periodic", "NAME=PERIOD", "parameter NAME is cyclic with PERIOD (parameter units); repeatable",
            std::nullopt, true);
+  a.option("likelihood", "KIND", "kriging hyperparameters by reml (restricted) or ml (plain) likelihood",
+           std::string("reml"));
   a.option("starts", "N", "multi-start L-BFGS runs per mode", std::string("6"));
   a.option("pod", "METHOD", "gram (method of snapshots) | svd (BDCSVD)", std::string("gram"));
   a.option("threads", "N", "mode fits in parallel (0: all cores)", std::string("0"));

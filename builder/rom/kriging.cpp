@@ -41,6 +41,7 @@ struct Likelihood {
   std::vector<Eigen::MatrixXd> B;
   bool with_nugget;
   double fixed_nugget;
+  bool reml = false;
 
   // Everything a fit needs at one hyperparameter point; ok = false if R is not SPD.
   struct State {
@@ -68,10 +69,12 @@ struct Likelihood {
     s.Rinv = llt.solve(Eigen::MatrixXd::Identity(n, n));
     s.RinvH = s.Rinv * H;
     Eigen::VectorXd res = y;
+    double logdet_m = 0;
     if (H.cols() > 0) {
       Eigen::MatrixXd M = H.transpose() * s.RinvH;
       Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
       if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0).all()) return s;
+      logdet_m = ldlt.vectorD().array().log().sum();
       s.G = ldlt.solve(Eigen::MatrixXd::Identity(M.rows(), M.cols()));
       s.beta = s.G * (s.RinvH.transpose() * y);
       res -= H * s.beta;
@@ -80,10 +83,12 @@ struct Likelihood {
     // An exactly representable coefficient (residual 0 after the trend) would give log(0):
     // the floor keeps the likelihood finite without changing any prediction.
     const double floor = 1e-30 * (y.squaredNorm() / double(n)) + 1e-300;
-    s.sigma2 = std::max(res.dot(s.a) / double(n), floor);
+    // ML divides by n; REML by n - p and adds log|H^T Rinv H| (it integrates beta out).
+    const double dof = reml ? double(n - H.cols()) : double(n);
+    s.sigma2 = std::max(res.dot(s.a) / dof, floor);
     double logdet = 0;
     for (Eigen::Index i = 0; i < n; ++i) logdet += 2 * std::log(L(i, i));
-    s.nll = 0.5 * double(n) * std::log(s.sigma2) + 0.5 * logdet;
+    s.nll = 0.5 * dof * std::log(s.sigma2) + 0.5 * logdet + (reml ? 0.5 * logdet_m : 0.0);
     s.ok = std::isfinite(s.nll);
     return s;
   }
@@ -94,8 +99,11 @@ struct Likelihood {
     if (grad) grad->setZero(theta.size());
     if (!s.ok) return 1e100;  // not SPD: the line search backs off
     if (grad) {
-      // dNLL = 1/2 tr((Rinv - a a^T / sigma2) dR)
+      // ML: dNLL = 1/2 tr((Rinv - a a^T / sigma2) dR); REML replaces Rinv by
+      // Q = Rinv - RinvH G RinvH^T.
       Eigen::MatrixXd W = s.Rinv - s.a * s.a.transpose() / s.sigma2;
+      if (reml && s.G.size()) W -= s.RinvH * s.G * s.RinvH.transpose();
+      const double trace_w = W.trace();
       Eigen::MatrixXd S2 = Eigen::MatrixXd::Zero(n, n);
       for (Eigen::Index d = 0; d < D; ++d) S2 += B[size_t(d)] / (s.lengths(d) * s.lengths(d));
       Eigen::MatrixXd slope = S2.unaryExpr([this](double v) { return kernelSlope(kernel, std::sqrt(v)); });
@@ -103,7 +111,7 @@ struct Likelihood {
       for (Eigen::Index d = 0; d < D; ++d)
         (*grad)(d) = 0.5 * W.cwiseProduct(B[size_t(d)]).sum() / (s.lengths(d) * s.lengths(d));
       if (with_nugget)
-        (*grad)(D) = 0.5 * s.nugget * (s.Rinv.trace() - s.a.squaredNorm() / s.sigma2);
+        (*grad)(D) = 0.5 * s.nugget * trace_w;
     }
     return s.nll;
   }
@@ -161,16 +169,17 @@ double nloptObjective(const std::vector<double>& x, std::vector<double>& grad, v
 
 double krigingNegLogLikelihood(const TrainingSet& t, const Eigen::VectorXd& y, Kernel kernel,
                                Trend trend, const Eigen::VectorXd& log_params, bool with_nugget,
-                               double fixed_nugget, Eigen::VectorXd* grad) {
+                               double fixed_nugget, Eigen::VectorXd* grad, bool reml) {
   checkInputs(t, y, kernel, trend);
-  Likelihood lik{y, kernel, trendMatrix(trend, t.points), squaredDifferences(t), with_nugget, fixed_nugget};
+  Likelihood lik{y, kernel, trendMatrix(trend, t.points), squaredDifferences(t), with_nugget, fixed_nugget, reml};
   return lik.value(log_params, grad);
 }
 
 Interpolant fitKrigingFixed(const TrainingSet& t, const Eigen::VectorXd& y, Kernel kernel,
-                            Trend trend, const Eigen::VectorXd& length_scales, double nugget) {
+                            Trend trend, const Eigen::VectorXd& length_scales, double nugget,
+                            bool reml) {
   checkInputs(t, y, kernel, trend);
-  Likelihood lik{y, kernel, trendMatrix(trend, t.points), squaredDifferences(t), false, nugget};
+  Likelihood lik{y, kernel, trendMatrix(trend, t.points), squaredDifferences(t), false, nugget, reml};
   Likelihood::State s = lik.evaluate(length_scales.array().log().matrix());
   if (!s.ok) throw std::runtime_error("kriging: correlation matrix not positive definite (raise the nugget)");
   return fromState(s, kernel, trend, y);
@@ -180,7 +189,8 @@ Interpolant fitKriging(const TrainingSet& t, const Eigen::VectorXd& y, const Kri
   checkInputs(t, y, o.kernel, o.trend);
   const int D = int(t.points.cols());
   const int dim = D + (o.estimate_nugget ? 1 : 0);
-  Likelihood lik{y, o.kernel, trendMatrix(o.trend, t.points), squaredDifferences(t), o.estimate_nugget, o.nugget};
+  Likelihood lik{y, o.kernel, trendMatrix(o.trend, t.points), squaredDifferences(t), o.estimate_nugget, o.nugget,
+                 o.reml};
   std::vector<double> lower(size_t(dim), std::log(o.min_length)), upper(size_t(dim), std::log(o.max_length));
   if (o.estimate_nugget) {
     lower.back() = std::log(1e-10);

@@ -11,27 +11,30 @@ namespace isoquad::rom {
 struct KrigingOptions {
   Kernel kernel = Kernel::SquaredExponential;
   Trend trend = Trend::Linear;
-  double nugget = 1e-8;          // relative to the process variance; fixed unless estimated
+  double nugget = 1e-10;         // relative to the process variance; fixed unless estimated
   bool estimate_nugget = false;  // also optimise the nugget (in [1e-10, 1e-1])
   int starts = 6;                // multi-start L-BFGS runs (the first from l = 0.5)
-  double min_length = 0.01, max_length = 50;  // bounds of the length scales (normalised units)
+  bool reml = true;              // restricted likelihood (beta integrated out); false: plain ML
+  double min_length = 0.01, max_length = 100;  // bounds of the length scales (normalised units)
   unsigned seed = 1;             // of the deterministic random start points
 };
 
 // Returns the kriging model with the given hyperparameters (GLS beta, sigma2, Rinv, ...,
 // loo_rms and log_likelihood filled); throws std::runtime_error if R is not positive definite.
 Interpolant fitKrigingFixed(const TrainingSet& t, const Eigen::VectorXd& y, Kernel kernel,
-                            Trend trend, const Eigen::VectorXd& length_scales, double nugget);
+                            Trend trend, const Eigen::VectorXd& length_scales, double nugget,
+                            bool reml = false);
 
 // Returns the kriging model whose length scales (and nugget if asked) maximise the
 // concentrated log marginal likelihood, by multi-start L-BFGS (NLopt) with analytic gradients.
 Interpolant fitKriging(const TrainingSet& t, const Eigen::VectorXd& y, const KrigingOptions& o);
 
-// Returns the concentrated negative log likelihood at log length scales (and log nugget as
-// the last entry when `with_nugget`), and its gradient in `grad` when non-null.
+// Returns the concentrated negative log likelihood (sigma2 and GLS beta profiled out; REML
+// when `reml`) at log length scales (and log nugget as the last entry when `with_nugget`),
+// and its gradient in `grad` when non-null.
 double krigingNegLogLikelihood(const TrainingSet& t, const Eigen::VectorXd& y, Kernel kernel,
                                Trend trend, const Eigen::VectorXd& log_params, bool with_nugget,
-                               double fixed_nugget, Eigen::VectorXd* grad);
+                               double fixed_nugget, Eigen::VectorXd* grad, bool reml = false);
 
 // Returns the leave-one-out residuals y_i - yhat_{-i} in closed form (Dubrule's formula with
 // the trend re-estimated: e = Q y / diag(Q), Q = Rinv - RinvH G RinvH^T).

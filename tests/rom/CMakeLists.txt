@@ -44,3 +44,10 @@ rom_cli_test(linear_periodic 2 "linear is not periodic"
 rom_cli_test(unknown_periodic 1 "periodic parameter 'phase' is not a column"
   ${ROM_FIX}/train.csv -o ${ROM_FIX}/x.iqrom --periodic phase=100 --quiet)
 rom_cli_test(help 0 "--validate CSV" --help)
+
+# Held-out error of our kriging vs POD + scikit-learn GaussianProcessRegressor (anisotropic
+# RBF) on the same snapshots and modes (Debian's sklearn needs /usr/bin/python3).
+add_test(NAME rom_kriging_vs_sklearn
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_sklearn.py ${ISOQUAD}
+          ${CMAKE_SOURCE_DIR}/scripts/sklearn_baseline.py ${ROM_FIX})
+set_tests_properties(rom_kriging_vs_sklearn PROPERTIES FIXTURES_REQUIRED rom_cli LABELS nosan)

@@ -74,20 +74,21 @@ TEST(Kriging, ClosedFormLeaveOneOutEqualsBruteForceRefit) {
 }
 
 TEST(Kriging, LikelihoodGradientMatchesFiniteDifferences) {
+  for (bool reml : {false, true})
   for (Kernel k : {Kernel::SquaredExponential, Kernel::Matern52}) {
     TrainingSet t = trainingSet(12, 2, 5, 0.9);
     const Eigen::VectorXd y = smooth(t);
     Eigen::VectorXd theta(3);
     theta << std::log(0.3), std::log(0.8), std::log(1e-4);
     Eigen::VectorXd g;
-    krigingNegLogLikelihood(t, y, k, Trend::Constant, theta, true, 0, &g);
+    krigingNegLogLikelihood(t, y, k, Trend::Linear, theta, true, 0, &g, reml);
     for (int d = 0; d < 3; ++d) {
       const double h = 1e-6;
       Eigen::VectorXd a = theta, b = theta;
       a(d) += h, b(d) -= h;
-      const double fd = (krigingNegLogLikelihood(t, y, k, Trend::Constant, a, true, 0, nullptr) -
-                         krigingNegLogLikelihood(t, y, k, Trend::Constant, b, true, 0, nullptr)) / (2 * h);
-      EXPECT_NEAR(g(d), fd, 1e-5 * (1 + std::abs(fd))) << "kernel " << int(k) << " dim " << d;
+      const double fd = (krigingNegLogLikelihood(t, y, k, Trend::Linear, a, true, 0, nullptr, reml) -
+                         krigingNegLogLikelihood(t, y, k, Trend::Linear, b, true, 0, nullptr, reml)) / (2 * h);
+      EXPECT_NEAR(g(d), fd, 1e-5 * (1 + std::abs(fd))) << "kernel " << int(k) << " dim " << d << " reml " << reml;
     }
   }
 }
@@ -100,7 +101,7 @@ TEST(Kriging, OptimiserBeatsEveryPointOfAGrid) {
   Interpolant best = fitKriging(t, y, o);
   for (double l0 : {0.05, 0.2, 0.5, 1.0, 3.0})
     for (double l1 : {0.05, 0.2, 0.5, 1.0, 3.0}) {
-      Interpolant m = fitKrigingFixed(t, y, o.kernel, o.trend, Eigen::Vector2d(l0, l1), o.nugget);
+      Interpolant m = fitKrigingFixed(t, y, o.kernel, o.trend, Eigen::Vector2d(l0, l1), o.nugget, o.reml);
       EXPECT_GE(best.log_likelihood, m.log_likelihood - 1e-6) << l0 << " " << l1;
     }
   // Nearly interpolates its training data (the nugget smooths a little when the length
