@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/curve_intersection.h"
 #include "surface/cut.h"
@@ -12,8 +12,7 @@ using namespace isoquad;
 
 TEST(CurveIntersection, IsoLinesOfXAndYCrossOnce) {
   TriMesh m = test::makeDisk(32, 8);
-  std::vector<double> x, y;
-  for (auto v : m.vertices()) x.push_back(m.point(v)[0]), y.push_back(m.point(v)[1]);
+  std::vector<double> x = test::coordinate(m, 0), y = test::coordinate(m, 1);
   auto cx = iso_curves(m, x, 0.11).value;
   auto cy = iso_curves(m, y, 0.23).value;
   ASSERT_EQ(cx.size(), 1u);
@@ -31,7 +30,7 @@ TEST(CurveIntersection, IsoLinesOfXAndYCrossOnce) {
 
 TEST(CurveIntersection, ASeamMeetsAnIsoLoopOnceAndParallelLoopsNever) {
   TriMesh m = test::makeCylinder(24, 8);
-  auto u = harmonic_function(m, test::vertices_at_height(m, 0.0), test::vertices_at_height(m, 2.0)).value;
+  auto u = test::cylinder_height_function(m);
   auto loop = iso_curves(m, u, 0.41).value.at(0);
   auto other = iso_curves(m, u, 0.66).value.at(0);
   int seed = test::vertices_at_height(m, 0.0).front();
@@ -44,7 +43,7 @@ TEST(CurveIntersection, ASeamMeetsAnIsoLoopOnceAndParallelLoopsNever) {
 
 TEST(CurveIntersection, OverlappingCurvesReportTheOverlapEnds) {
   TriMesh m = test::makeCylinder(24, 8);
-  auto u = harmonic_function(m, test::vertices_at_height(m, 0.0), test::vertices_at_height(m, 2.0)).value;
+  auto u = test::cylinder_height_function(m);
   int seed = test::vertices_at_height(m, 0.0).front();
   auto seam = trace_gradient(m, u, SurfacePoint::at_vertex(OpenMesh::VertexHandle(seed))).value.curve;
   SurfaceCurve part;
@@ -55,8 +54,7 @@ TEST(CurveIntersection, OverlappingCurvesReportTheOverlapEnds) {
 
 TEST(CurveIntersection, CrossingCurvesCutTogetherOnceTheirCrossingsAreInserted) {
   TriMesh m = test::makeDisk(32, 8);
-  std::vector<double> x, y;
-  for (auto v : m.vertices()) x.push_back(m.point(v)[0]), y.push_back(m.point(v)[1]);
+  std::vector<double> x = test::coordinate(m, 0), y = test::coordinate(m, 1);
   SurfaceCurve cx = iso_curves(m, x, 0.11).value.at(0), cy = iso_curves(m, y, 0.23).value.at(0);
   EXPECT_FALSE(cut_along(m, {cx, cy}));  // they cross inside a face
   auto [a, b] = with_crossings(m, cx, cy);

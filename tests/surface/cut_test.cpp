@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
@@ -12,15 +12,9 @@
 
 using namespace isoquad;
 
-namespace {
-std::vector<double> height_function(const TriMesh& m) {
-  return harmonic_function(m, test::vertices_at_height(m, 0.0), test::vertices_at_height(m, 2.0)).value;
-}
-}  // namespace
-
 TEST(Cut, AnIsoLoopSplitsACylinderIntoTwoCylindersWithTheSameArea) {
   TriMesh m = test::makeCylinder(24, 8);
-  auto f = height_function(m);
+  auto f = test::cylinder_height_function(m);
   auto loop = iso_curves(m, f, 0.37).value;
   ASSERT_EQ(loop.size(), 1u);
   auto cut = cut_along(m, loop);
@@ -47,7 +41,7 @@ TEST(Cut, AnIsoLoopSplitsACylinderIntoTwoCylindersWithTheSameArea) {
 
 TEST(Cut, ASeamFromRimToRimOpensTheCylinderIntoADiskWithTwoCopiesOfTheSeam) {
   TriMesh m = test::makeCylinder(24, 8);
-  auto f = height_function(m);
+  auto f = test::cylinder_height_function(m);
   int seed = test::vertices_at_height(m, 0.0).front();
   auto seam = trace_gradient(m, f, SurfacePoint::at_vertex(OpenMesh::VertexHandle(seed))).value.curve;
   auto cut = cut_along(m, {seam});
@@ -65,8 +59,7 @@ TEST(Cut, ASeamFromRimToRimOpensTheCylinderIntoADiskWithTwoCopiesOfTheSeam) {
 TEST(Cut, CurvesThroughFaceInteriorsAreInsertedByFaceAndEdgeSplits) {
   TriMesh m = test::makeDisk(16, 4);
   // A chord through face interiors: x = 0.05 is not on any vertex.
-  std::vector<double> x;
-  for (auto v : m.vertices()) x.push_back(m.point(v)[0]);
+  std::vector<double> x = test::coordinate(m, 0);
   auto chord = iso_curves(m, x, 0.05).value;
   ASSERT_EQ(chord.size(), 1u);
   // Replace every other edge point by a face point between its neighbours, to exercise face splits.
@@ -109,8 +102,7 @@ TEST(Cut, CurvesThroughFaceInteriorsAreInsertedByFaceAndEdgeSplits) {
 
 TEST(Cut, TwoCurvesMeetingAtACommonPointCutADiskIntoFour) {
   TriMesh m = test::makeDisk(16, 4);
-  std::vector<double> x, y;
-  for (auto v : m.vertices()) x.push_back(m.point(v)[0]), y.push_back(m.point(v)[1]);
+  std::vector<double> x = test::coordinate(m, 0), y = test::coordinate(m, 1);
   auto cx = iso_curves(m, x, 0.0).value;  // through the centre vertex
   auto cy = iso_curves(m, y, 0.0).value;
   ASSERT_GE(cx.size(), 1u);

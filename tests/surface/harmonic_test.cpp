@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/harmonic.h"
 
@@ -30,15 +30,7 @@ TEST(Harmonic, CylinderRimsZeroOneGiveAFunctionMonotoneInHeightWithNoInteriorExt
     prev = mm.second;
   }
   // Discrete maximum principle: every interior vertex has a lower and a higher neighbour.
-  for (auto v : m.vertices()) {
-    if (m.is_boundary(v)) continue;
-    bool lower = false, higher = false;
-    for (auto w : m.vv_range(v)) {
-      lower |= f.value[w.idx()] < f.value[v.idx()];
-      higher |= f.value[w.idx()] > f.value[v.idx()];
-    }
-    EXPECT_TRUE(lower && higher) << "interior extremum at vertex " << v.idx();
-  }
+  EXPECT_EQ(test::interior_extremum(m, f.value), -1);
 }
 
 TEST(Harmonic, MeanValueWeightsReproduceLinearFunctionsOnAPlanarMesh) {

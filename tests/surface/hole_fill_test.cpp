@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/harmonic.h"
 #include "surface/hole_fill.h"

@@ -1,23 +1,15 @@
 #include <gtest/gtest.h>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
 
 using namespace isoquad;
 
-namespace {
-std::vector<double> height_function(const TriMesh& m) {
-  auto f = harmonic_function(m, test::vertices_at_height(m, 0.0), test::vertices_at_height(m, 2.0));
-  EXPECT_TRUE(f) << f.error;
-  return f.value;
-}
-}  // namespace
-
 TEST(IsoCurves, HarmonicFunctionOnACylinderHasOneClosedLoopPerLevel) {
   TriMesh m = test::makeCylinder(24, 8);
-  auto f = height_function(m);
+  auto f = test::cylinder_height_function(m);
   auto curves = iso_curves(m, f, 0.37);
   ASSERT_TRUE(curves) << curves.error;
   ASSERT_EQ(curves.value.size(), 1u);
@@ -34,7 +26,7 @@ TEST(IsoCurves, HarmonicFunctionOnACylinderHasOneClosedLoopPerLevel) {
 
 TEST(IsoCurves, ValuesNearTheLevelAreSnappedToVertices) {
   TriMesh m = test::makeCylinder(24, 8);
-  auto f = height_function(m);
+  auto f = test::cylinder_height_function(m);
   double row = f[test::vertices_at_height(m, 0.5).front()];
   auto curves = iso_curves(m, f, row + 1e-9);
   ASSERT_TRUE(curves) << curves.error;
@@ -46,8 +38,7 @@ TEST(IsoCurves, ValuesNearTheLevelAreSnappedToVertices) {
 
 TEST(IsoCurves, OpenCurvesEndOnTheBoundary) {
   TriMesh m = test::makeDisk(16, 5);
-  std::vector<double> x;
-  for (auto v : m.vertices()) x.push_back(m.point(v)[0]);
+  std::vector<double> x = test::coordinate(m, 0);
   auto curves = iso_curves(m, x, 0.13);
   ASSERT_TRUE(curves) << curves.error;
   ASSERT_EQ(curves.value.size(), 1u);
@@ -66,7 +57,7 @@ TEST(IsoCurves, OpenCurvesEndOnTheBoundary) {
 
 TEST(IsoCurves, ALevelOutsideTheRangeHasNoCurveAndBadInputIsAnError) {
   TriMesh m = test::makeCylinder(12, 4);
-  auto f = height_function(m);
+  auto f = test::cylinder_height_function(m);
   auto none = iso_curves(m, f, 3.0);
   ASSERT_TRUE(none);
   EXPECT_TRUE(none.value.empty());

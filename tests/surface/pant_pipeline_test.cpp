@@ -3,7 +3,7 @@
 // hole, and opening the resulting temporary cylinder P_Tk into a unit square.
 #include <gtest/gtest.h>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
@@ -21,15 +21,7 @@ TEST(PantPipeline, HarmonicIsoCurvesCutFillAndAnnulusMapOnAPant) {
   others.insert(others.end(), loops[2].begin(), loops[2].end());
   auto f = harmonic_function(pant, loops[0], others);
   ASSERT_TRUE(f) << f.error;
-  for (auto v : pant.vertices()) {
-    if (pant.is_boundary(v)) continue;
-    bool lower = false, higher = false;
-    for (auto w : pant.vv_range(v)) {
-      lower |= f.value[w.idx()] < f.value[v.idx()];
-      higher |= f.value[w.idx()] > f.value[v.idx()];
-    }
-    ASSERT_TRUE(lower && higher) << "interior extremum at vertex " << v.idx();
-  }
+  EXPECT_EQ(test::interior_extremum(pant, f.value), -1);
   // One minimum component (B1) and two maximum components: one loop near 0, two near 1.
   auto low = iso_curves(pant, f.value, 0.1);
   auto high = iso_curves(pant, f.value, 0.99);  // B2 and B3 are close: the saddle is near 1

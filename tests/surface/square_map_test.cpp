@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/harmonic.h"
 #include "surface/square_map.h"

@@ -1,7 +1,7 @@
 // Timings of the surface machinery on ~5k-triangle meshes: run `bench_surface` by hand.
 #include <benchmark/benchmark.h>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
@@ -18,9 +18,6 @@ const TriMesh& cylinder() {
   static TriMesh m = test::makeCylinder(64, 40);
   return m;
 }
-std::vector<double> height(const TriMesh& m) {
-  return harmonic_function(m, test::vertices_at_height(m, 0.0), test::vertices_at_height(m, 2.0)).value;
-}
 }  // namespace
 
 static void BM_HarmonicFunction(benchmark::State& st) {
@@ -33,14 +30,14 @@ BENCHMARK(BM_HarmonicFunction)->Unit(benchmark::kMillisecond);
 
 static void BM_IsoCurve(benchmark::State& st) {
   const TriMesh& m = cylinder();
-  auto f = height(m);
+  auto f = test::cylinder_height_function(m);
   for (auto _ : st) benchmark::DoNotOptimize(iso_curves(m, f, 0.37));
 }
 BENCHMARK(BM_IsoCurve)->Unit(benchmark::kMillisecond);
 
 static void BM_TraceGradient(benchmark::State& st) {
   const TriMesh& m = cylinder();
-  auto f = height(m);
+  auto f = test::cylinder_height_function(m);
   int seed = test::vertices_at_height(m, 0.0).front();
   for (auto _ : st) benchmark::DoNotOptimize(trace_gradient(m, f, SurfacePoint::at_vertex(OpenMesh::VertexHandle(seed))));
 }
@@ -48,7 +45,7 @@ BENCHMARK(BM_TraceGradient)->Unit(benchmark::kMillisecond);
 
 static void BM_CutAlongIsoLoop(benchmark::State& st) {
   const TriMesh& m = cylinder();
-  auto loop = iso_curves(m, height(m), 0.37).value;
+  auto loop = iso_curves(m, test::cylinder_height_function(m), 0.37).value;
   for (auto _ : st) benchmark::DoNotOptimize(cut_along(m, loop));
 }
 BENCHMARK(BM_CutAlongIsoLoop)->Unit(benchmark::kMillisecond);

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "rims.h"
+#include "fixtures.h"
 #include "support/shapes.h"
 #include "surface/harmonic.h"
 #include "surface/trace.h"
@@ -9,8 +9,7 @@ using namespace isoquad;
 
 TEST(Trace, GradientOfALinearFunctionIsAStraightLineToTheBoundary) {
   TriMesh m = test::makeDisk(32, 8);
-  std::vector<double> x;
-  for (auto v : m.vertices()) x.push_back(m.point(v)[0]);
+  std::vector<double> x = test::coordinate(m, 0);
   // Start inside a face near (-0.5, 0.1).
   OpenMesh::FaceHandle start_face;
   std::array<double, 3> b{};
