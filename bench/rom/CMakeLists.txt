@@ -1,0 +1,3 @@
+# ROM build time at the paper's sizes (docs/rom-benchmark.md records the numbers).
+add_executable(bench_rom rom_bench.cpp)
+target_link_libraries(bench_rom PRIVATE isoquad_rom benchmark::benchmark)
