@@ -43,7 +43,7 @@ struct CutMesh {
 Result<RefinedMesh> insert_curves(const TriMesh& mesh, const std::vector<SurfaceCurve>& curves);
 // Returns the mesh cut along the curves and split into connected patches (vertices duplicated along cuts).
 Result<CutMesh> cut_along(const TriMesh& mesh, const std::vector<SurfaceCurve>& curves);
-// Returns the point of the original mesh that the point p of patch `patch` maps to.
+// Returns the point of the original mesh that the point p of patch `patch` maps to (index -1 if p or patch is invalid).
 SurfacePoint to_original(const TriMesh& original, const CutMesh& cut, int patch, const SurfacePoint& p);
 // Returns the curve c (on patch `patch`) as a curve on the original mesh.
 SurfaceCurve to_original(const TriMesh& original, const CutMesh& cut, int patch, const SurfaceCurve& c);

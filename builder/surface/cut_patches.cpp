@@ -118,6 +118,7 @@ Result<CutMesh> cut_along(const TriMesh& mesh, const std::vector<SurfaceCurve>& 
 }
 
 SurfacePoint to_original(const TriMesh& original, const CutMesh& cut, int patch, const SurfacePoint& p) {
+  if (patch < 0 || patch >= int(cut.patches.size()) || !is_valid(cut.patches[patch].mesh, p)) return SurfacePoint{};
   const Patch& P = cut.patches[patch];
   auto faces = incident_faces(P.mesh, p);
   if (faces.empty()) return SurfacePoint{};

@@ -51,6 +51,7 @@ std::vector<int> UvLocator::candidates(const Eigen::Vector2d& lo, const Eigen::V
 }
 
 Eigen::Vector2d UvLocator::image(const SurfacePoint& p) const {
+  if (uv_.empty() || !is_valid(*mesh_, p)) return Eigen::Vector2d(NAN, NAN);
   switch (p.kind) {
     case SurfacePoint::Kind::Vertex:
       return uv_[p.index];

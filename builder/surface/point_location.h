@@ -21,7 +21,7 @@ class UvLocator {
   Result<SurfacePoint> locate(const Eigen::Vector2d& q, double tol = 1e-9) const;
   // Returns the surface curve whose image is the segment a-b (ends and every edge crossing); error if it leaves the domain.
   Result<SurfaceCurve> inverse_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
-  // Returns the uv image of a surface point of the mesh.
+  // Returns the uv image of a surface point of the mesh (NaN for an invalid point or map).
   Eigen::Vector2d image(const SurfacePoint& p) const;
 
  private:

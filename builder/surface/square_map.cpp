@@ -154,7 +154,20 @@ Result<PlanarMap> map_to_circle(const TriMesh& disk, int start) {
 }
 
 Result<AnnulusMap> map_annulus(const TriMesh& cylinder, int seed) {
+  if (seed < 0 || seed >= int(cylinder.n_vertices()))
+    return Result<AnnulusMap>::failure("seed vertex " + std::to_string(seed) + " does not exist");
+  return map_annulus(cylinder, SurfacePoint::at_vertex(VertexHandle(seed)));
+}
+
+Result<AnnulusMap> map_annulus(const TriMesh& cylinder, const SurfacePoint& seed_point) {
   using R = Result<AnnulusMap>;
+  if (!is_valid(cylinder, seed_point)) return R::failure("seed is not a valid surface point");
+  SurfacePoint start = canonical(cylinder, seed_point);
+  if (start.is_face() || (start.is_edge() && !cylinder.is_boundary(OpenMesh::EdgeHandle(start.index))))
+    return R::failure("seed does not lie on the boundary");
+  // A vertex of the seed's rim: the seed itself, or an end of its boundary edge.
+  int seed = start.is_vertex() ? start.index
+                               : cylinder.from_vertex_handle(cylinder.halfedge_handle(OpenMesh::EdgeHandle(start.index), 0)).idx();
   if (cylinder.n_faces() == 0 || count_components(cylinder) != 1) return R::failure("mesh is not connected");
   auto loops = boundary_loops(cylinder);
   long chi = euler(cylinder);
@@ -170,7 +183,7 @@ Result<AnnulusMap> map_annulus(const TriMesh& cylinder, int seed) {
   if (!u) return R::failure(u.error);
   out.u = std::move(u.value);
   TraceOptions topt;
-  auto tr = trace_gradient(cylinder, out.u, SurfacePoint::at_vertex(VertexHandle(seed)), topt);
+  auto tr = trace_gradient(cylinder, out.u, start, topt);
   if (!tr) return R::failure(tr.error);
   if (tr.value.stop != TraceStop::Boundary || interpolate(cylinder, out.u, tr.value.curve.points.back()) < 0.5)
     return R::failure("the gradient curve from the seed did not reach the other rim");

@@ -49,7 +49,9 @@ struct AnnulusMap {
   PlanarMap harmonic_map;
 };
 
-// Returns the annulus map of a topological cylinder; `seed` is a vertex on the rim that gets u = 0.
+// Returns the annulus map of a topological cylinder; `seed` is a boundary point (vertex or edge point) on the rim that gets u = 0.
+Result<AnnulusMap> map_annulus(const TriMesh& cylinder, const SurfacePoint& seed);
+// Returns map_annulus with the seed at vertex `seed`.
 Result<AnnulusMap> map_annulus(const TriMesh& cylinder, int seed);
 
 }  // namespace isoquad

@@ -122,8 +122,28 @@ TEST(SquareMap, ACylinderOpensAlongAGradientSeamIntoABijectiveSquareMap) {
     EXPECT_LE(a.harmonic_map.uv[v.idx()].y(), 1 + 1e-12);
   }
   EXPECT_FALSE(map_annulus(test::makeDisk(8, 2), 0));
+  EXPECT_FALSE(map_annulus(m, -1));
   int interior = -1;
   for (auto v : m.vertices())
     if (!m.is_boundary(v)) interior = v.idx();
   EXPECT_FALSE(map_annulus(m, interior));
+}
+
+TEST(SquareMap, AnAnnulusSeedMayBeAPointOnARimEdge) {
+  TriMesh m = test::makeCylinder(24, 8);
+  OpenMesh::EdgeHandle rim_edge;
+  for (auto e : m.edges())
+    if (m.is_boundary(e) && std::abs(m.point(m.from_vertex_handle(m.halfedge_handle(e, 0)))[2]) < 1e-9) rim_edge = e;
+  ASSERT_TRUE(rim_edge.is_valid());
+  auto am = map_annulus(m, SurfacePoint::on_edge(rim_edge, 0.4));
+  ASSERT_TRUE(am) << am.error;
+  EXPECT_TRUE(am.value.map.flipped.empty());
+  EXPECT_TRUE(am.value.harmonic_map.flipped.empty());
+  EXPECT_TRUE(am.value.seam.points.front().is_edge());
+  // The seam runs straight up from the seed point.
+  Vec3 s = position(m, am.value.seam.points.front()), e = position(m, am.value.seam.points.back());
+  EXPECT_NEAR(e[2] - s[2], 2.0, 1e-9);
+  EXPECT_NEAR(length(m, am.value.seam), 2.0, 1e-9);
+  OpenMesh::FaceHandle f(0);
+  EXPECT_FALSE(map_annulus(m, SurfacePoint::in_face(f, {0.3, 0.3, 0.4})));
 }
