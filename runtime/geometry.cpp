@@ -9,7 +9,15 @@ namespace {
 // four modes are folded per pass so the block is loaded/stored K/4 times, not K times.
 const size_t kBlock = 2048;
 
-void accumulate_float(const float* __restrict modes, size_t n3, size_t K, const double* c,
+// The two hot loops get an AVX2+FMA clone picked at load time by the dynamic loader (ifunc);
+// other x86-64 CPUs run the SSE2 baseline. Results differ only by FMA rounding.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define IQ_CLONES __attribute__((target_clones("avx2,fma", "default")))
+#else
+#define IQ_CLONES
+#endif
+
+IQ_CLONES void accumulate_float(const float* __restrict modes, size_t n3, size_t K, const double* c,
                       float* __restrict out, size_t b, size_t e) {
   const size_t len = e - b;
   size_t k = 0;
@@ -28,7 +36,7 @@ void accumulate_float(const float* __restrict modes, size_t n3, size_t K, const 
   }
 }
 
-void accumulate_quantized(const int16_t* __restrict q, const float* scale, size_t n3, size_t K,
+IQ_CLONES void accumulate_quantized(const int16_t* __restrict q, const float* scale, size_t n3, size_t K,
                           const double* c, float* __restrict out, size_t b, size_t e) {
   const size_t len = e - b;
   size_t k = 0;

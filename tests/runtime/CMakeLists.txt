@@ -83,3 +83,11 @@ if(NODE AND EXISTS ${CMAKE_SOURCE_DIR}/tools/node_modules/gltf-validator)
   set_tests_properties(runtime.gltf_validator PROPERTIES
     FIXTURES_REQUIRED "runtime_api_glbs;runtime_cli_glbs;runtime_host_glbs")
 endif()
+
+# The libFuzzer target's body, replayed without libFuzzer over the fixture ROMs and 800
+# deterministic mutations each, so the regular (ASan/UBSan) suite runs it too.
+add_executable(fuzz_replay ${CMAKE_SOURCE_DIR}/fuzz/fuzz_load.cpp ${CMAKE_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_link_libraries(fuzz_replay PRIVATE isoquad_runtime_static)
+add_test(NAME runtime.fuzz_replay COMMAND fuzz_replay 800 ${RT_OUT}/cylinder.iqrom ${RT_OUT}/twist.iqrom
+         ${RT_OUT}/twist_q16.iqrom ${RT_OUT}/twist_rbf.iqrom)
+set_tests_properties(runtime.fuzz_replay PROPERTIES FIXTURES_REQUIRED runtime_roms)
