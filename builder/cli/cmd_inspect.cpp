@@ -1,11 +1,209 @@
-// isoquad inspect: placeholder until its issue lands. Says so and fails; never pretends.
+// isoquad inspect: checks, topology, sharp features and curvature of meshes or of a family.
 #include <cstdio>
+#include <iostream>
+#include <sstream>
 
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "family/family_check.h"
+#include "mesh/inspect_mesh.h"
+#include "mesh/mesh_error.h"
+#include "util/progress.h"
 
 namespace isoquad::cli {
-int runInspect(int, char**) {
-  std::fprintf(stderr, "isoquad inspect: not implemented yet in this build\n");
-  return 2;
+namespace {
+
+void printChecks(const MeshSummary& s, FILE* out) {
+  bool any = false;
+  for (const auto& i : s.checks.issues) {
+    std::fprintf(out, "  %-9s %s: %s%s%s\n", any ? "" : "checks", i.error ? "error" : "warning", i.what.c_str(),
+                 i.example.empty() ? "" : ", e.g. ", i.example.c_str());
+    any = true;
+  }
+  if (!any) std::fprintf(out, "  checks    ok\n");
+  for (const auto& line : s.repairs.lines()) std::fprintf(out, "  repaired  %s\n", line.c_str());
 }
+
+void printSummary(const MeshSummary& s, FILE* out) {
+  std::fprintf(out, "%s  (%s, %.3f s)\n", s.path.c_str(), s.read.format.c_str(), s.seconds);
+  std::fprintf(out, "  read      %zu vertices in file, %zu merged, %zu unreferenced dropped\n",
+               s.read.file_vertices, s.read.merged_vertices, s.read.unreferenced_vertices);
+  printChecks(s, out);
+  if (!s.analysed) {
+    std::fprintf(out, "  (no topology: the defects above leave no valid mesh)\n");
+    return;
+  }
+  const Topology& t = s.topology;
+  std::fprintf(out, "  topology  V=%zu E=%zu F=%zu components=%d chi=%ld genus=%ld boundaries=%zu orientable=%s\n",
+               t.vertices, t.edges, t.faces, t.components, t.euler, t.genus, t.boundaries.size(),
+               t.orientable ? "yes" : "no");
+  if (!t.boundaries.empty()) {
+    std::fprintf(out, "  loops    ");
+    for (const auto& b : t.boundaries) std::fprintf(out, " %zu edges/%.4g long", b.edges, b.length);
+    std::fprintf(out, "\n");
+  }
+  const FeatureGraph& g = s.features;
+  size_t closed = 0;
+  for (const auto& c : g.curves) closed += c.closed;
+  std::fprintf(out, "  features  %zu sharp edges, %zu boundary edges, %zu curves (%zu closed), %zu corners (%zu sharp turns)",
+               g.sharp_edges, g.boundary_edges, g.curves.size(), closed, g.corners.size(), g.turn_corners);
+  for (const auto& [d, n] : g.corner_degrees) std::fprintf(out, " %zux deg %d", n, d);
+  std::fprintf(out, "\n");
+  if (s.curvature.fitted + s.curvature.failed)
+    std::fprintf(out, "  curvature k1 in [%.4g, %.4g], k2 in [%.4g, %.4g], %zu vertices fitted, %zu failed\n",
+                 s.curvature.k1_min, s.curvature.k1_max, s.curvature.k2_min, s.curvature.k2_max,
+                 s.curvature.fitted, s.curvature.failed);
+}
+
+// Errors go to stderr whatever the output mode, each naming the file.
+void printErrors(const MeshSummary& s, const std::string& prefix) {
+  for (const auto& i : s.checks.issues)
+    if (i.error)
+      std::fprintf(stderr, "isoquad inspect: error: %s%s: %s%s%s\n", prefix.c_str(), s.path.c_str(), i.what.c_str(),
+                   i.example.empty() ? "" : ", e.g. ", i.example.c_str());
+}
+
+int runFamily(const Args& args, const InspectOptions& options, bool json, bool quiet) {
+  Progress progress = Progress::fromFlags(quiet, json);
+  FamilyReport r = checkFamily(args.get("family"), options, progress);
+  int bad = 0;
+  for (size_t k = 0; k < r.instances.size(); ++k) {
+    const auto& i = r.instances[k];
+    std::string who = "instance " + std::to_string(k + 1) + " (row " + std::to_string(i.instance.row) + ", " + i.instance.mesh_cell + "): ";
+    if (!i.ok()) ++bad;
+    if (!i.error.empty()) {
+      std::fprintf(stderr, "isoquad inspect: error: %s%s\n", who.c_str(), i.error.c_str());
+      continue;
+    }
+    printErrors(i.summary, who);
+    for (const auto& d : i.differences)
+      std::fprintf(stderr, "isoquad inspect: error: %s%s differs from the reference: %s\n", who.c_str(),
+                   i.summary.path.c_str(), d.c_str());
+  }
+  if (json) {
+    std::cout << toJson(r).dump(2) << "\n";
+  } else if (!quiet) {
+    std::printf("family %s: %zu instances, parameters:", r.table.csv_path.c_str(), r.instances.size());
+    for (const auto& p : r.table.parameter_names) std::printf(" %s", p.c_str());
+    std::printf("\n%4s  %-28s %7s %7s %4s %3s %3s %7s %6s  %s\n", "row", "mesh", "V", "F", "chi", "g", "b", "corners",
+                "curves", "status");
+    for (const auto& i : r.instances) {
+      const auto& s = i.summary;
+      std::string status = !i.error.empty() ? "unreadable"
+                           : !s.analysed    ? "invalid mesh"
+                           : !s.ok()        ? "check errors"
+                           : !i.differences.empty() ? "differs: " + i.differences.front()
+                                                    : "ok";
+      if (s.analysed)
+        std::printf("%4zu  %-28s %7zu %7zu %4ld %3ld %3zu %7zu %6zu  %s\n", i.instance.row, i.instance.mesh_cell.c_str(),
+                    s.topology.vertices, s.topology.faces, s.topology.euler, s.topology.genus,
+                    s.topology.boundaries.size(), s.features.corners.size(), s.features.curves.size(), status.c_str());
+      else
+        std::printf("%4zu  %-28s %7s %7s %4s %3s %3s %7s %6s  %s\n", i.instance.row, i.instance.mesh_cell.c_str(), "-",
+                    "-", "-", "-", "-", "-", "-", status.c_str());
+    }
+    if (bad == 0)
+      std::printf("consistent: every instance matches the reference %s\n",
+                  r.table.instances[r.reference].mesh_cell.c_str());
+    else
+      std::printf("NOT consistent: %d of %zu instances fail or differ from the reference\n", bad, r.instances.size());
+  }
+  return bad ? 1 : 0;
+}
+
+}  // namespace
+
+int runInspect(int argc, char** argv) {
+  Args args("inspect", "[options] FILE... | --family params.csv",
+            "Read meshes (STL, OBJ, PLY, OFF, glTF/GLB), check them (truncation, NaN/Inf, zero-area and\n"
+            "duplicate faces, duplicate vertices, non-manifold edges and vertices, orientation,\n"
+            "components, self-intersections) and report topology (V, E, F, components, boundary loops,\n"
+            "chi, genus, orientability), the sharp-feature graph and principal curvatures.\n"
+            "With --family, check that every instance of params.csv has the reference's topology and\n"
+            "feature-graph structure. Exit 0 if all is well, 1 on bad input data, 2 on a bad command line.\n"
+            "Polygons with more than 3 corners are triangulated (fan) and reported, or refused with --strict.");
+  args.positional("FILE...", "meshes to inspect", 0, -1);
+  args.option("family", "CSV", "inspect a family: params.csv with header mesh,<p1>,... (paths relative to it)");
+  args.flag("json", "print JSON (schema in docs/inspect.md) instead of the table; progress as JSON lines on stderr");
+  args.flag("quiet", "no table and no progress; errors still go to stderr");
+  args.option("angle", "DEG", "dihedral angle above which an edge is sharp", "35");
+  args.option("corner-angle", "DEG", "turn angle along a feature curve above which a vertex is a corner", "45");
+  args.option("merge-tolerance", "DIST", "also merge vertices closer than DIST (any format); reports how many");
+  args.flag("repair", "merge duplicate vertices, drop duplicate/degenerate faces, fix orientation; says what changed");
+  args.option("output", "OUT", "with --repair and one FILE: write the repaired mesh to OUT (format by extension)");
+  args.flag("strict", "refuse non-triangle faces instead of triangulating them");
+  args.flag("no-self-intersections", "skip the self-intersection check (the slowest check)");
+  args.flag("no-curvature", "skip the principal curvature fit");
+  std::string error;
+  if (!args.parse(argc, argv, error)) {
+    std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
+    return 2;
+  }
+  if (args.helpRequested()) {
+    std::printf("%s", args.help().c_str());
+    return 0;
+  }
+  InspectOptions options;
+  double angle = 0, corner = 0, tol = 0;
+  if (!args.getDouble("angle", angle, error) || !args.getDouble("corner-angle", corner, error) ||
+      (args.has("merge-tolerance") && !args.getDouble("merge-tolerance", tol, error))) {
+    std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
+    return 2;
+  }
+  if (angle <= 0 || angle >= 180 || corner <= 0 || corner >= 180 || tol < 0) {
+    std::fprintf(stderr, "isoquad inspect: --angle and --corner-angle must be in (0, 180), --merge-tolerance >= 0\n");
+    return 2;
+  }
+  const auto& files = args.positionals();
+  const bool family = args.has("family");
+  if (family == !files.empty()) {
+    std::fprintf(stderr, "isoquad inspect: give either FILE... or --family params.csv (see 'isoquad inspect --help')\n");
+    return 2;
+  }
+  if (args.has("output") && (!args.has("repair") || files.size() != 1)) {
+    std::fprintf(stderr, "isoquad inspect: --output needs --repair and exactly one FILE\n");
+    return 2;
+  }
+  options.features.sharp_angle_deg = angle;
+  options.features.corner_turn_deg = corner;
+  options.load.read.merge_tolerance = tol;
+  options.load.repair = args.has("repair");
+  options.load.strict = args.has("strict");
+  options.load.self_intersections = !args.has("no-self-intersections");
+  options.curvature = !args.has("no-curvature");
+  options.repaired_out = args.get("output");
+  const bool json = args.has("json"), quiet = args.has("quiet");
+
+  if (family) {
+    try {
+      return runFamily(args, options, json, quiet);
+    } catch (const MeshError& e) {
+      std::fprintf(stderr, "isoquad inspect: error: %s\n", e.what());
+      return 1;
+    }
+  }
+  Progress progress = Progress::fromFlags(quiet, json);
+  int status = 0;
+  nlohmann::json all = nlohmann::json::array();
+  for (size_t k = 0; k < files.size(); ++k) {
+    progress.report("inspect", k + 1, files.size(), files[k]);
+    try {
+      MeshSummary s = inspectMesh(files[k], options);
+      if (!s.ok()) status = 1;
+      printErrors(s, "");
+      if (json) all.push_back(toJson(s));
+      else if (!quiet) printSummary(s, stdout);
+      if (!options.repaired_out.empty() && !quiet)
+        std::fprintf(stderr, "isoquad inspect: wrote the repaired mesh to %s\n", options.repaired_out.c_str());
+    } catch (const MeshError& e) {
+      status = 1;
+      std::fprintf(stderr, "isoquad inspect: error: %s\n", e.what());
+      if (json) all.push_back({{"file", files[k]}, {"ok", false}, {"error", e.what()}});
+    }
+  }
+  if (files.size() > 1) progress.done("inspect", std::to_string(files.size()) + " files");
+  if (json) std::cout << nlohmann::json{{"meshes", all}}.dump(2) << "\n";
+  return status;
+}
+
 }  // namespace isoquad::cli

@@ -1,0 +1,65 @@
+// Parsing family.json.
+#include "family/build_config.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace isoquad {
+
+namespace {
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw LayoutError(path + ": cannot open");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw LayoutError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace
+
+LayoutRequest readBuildConfig(const std::string& path) {
+  nlohmann::json j = readJson(path);
+  LayoutRequest r;
+  if (!j.is_object()) throw LayoutError(path + ": the config must be a JSON object");
+  static const char* known[] = {"sharp_angle_deg", "corner_turn_deg", "edge_length", "faces", "hub_near", "templates", "note"};
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return it.key() == k; }) == std::end(known))
+      throw LayoutError(path + ": unknown field \"" + it.key() + "\"");
+  auto number = [&](const char* key, double lo) {
+    const auto& v = j[key];
+    if (!v.is_number() || !(v.get<double>() > lo)) throw LayoutError(path + ": \"" + key + "\" must be a number > " + std::to_string(lo));
+    return v.get<double>();
+  };
+  if (j.contains("sharp_angle_deg")) r.options.features.sharp_angle_deg = number("sharp_angle_deg", 0);
+  if (j.contains("corner_turn_deg")) r.options.features.corner_turn_deg = number("corner_turn_deg", 0);
+  if (j.contains("edge_length")) r.edge_length = number("edge_length", 0);
+  if (j.contains("faces")) r.faces = size_t(number("faces", 0));
+  if (j.contains("hub_near")) {
+    const auto& h = j["hub_near"];
+    if (!h.is_array() || h.size() != 3 || !h[0].is_number() || !h[1].is_number() || !h[2].is_number())
+      throw LayoutError(path + ": \"hub_near\" must be [x, y, z]");
+    r.options.hub_near = Vec3(h[0].get<double>(), h[1].get<double>(), h[2].get<double>());
+  }
+  if (j.contains("templates")) {
+    nlohmann::json doc = j["templates"];
+    std::string source = path + ": templates";
+    if (doc.is_string()) {
+      std::filesystem::path p = doc.get<std::string>();
+      if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+      source = p.string();
+      doc = readJson(source);
+    }
+    auto t = parseTemplates(doc, source);
+    if (!t) throw LayoutError(t.error);
+    r.options.templates = t.value;
+  }
+  return r;
+}
+
+}  // namespace isoquad

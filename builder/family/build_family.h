@@ -1,0 +1,48 @@
+#pragma once
+// A whole family to quads: the layout chosen once on the design centre (the params.csv row
+// nearest the centre of the parameter box), then every instance meshed in parallel threads
+// replaying it, each written as <mesh stem>.obj next to the family's layout.json.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "family/build_instance.h"
+#include "family/params_csv.h"
+#include "util/progress.h"
+
+namespace isoquad {
+
+struct BuildOptions {
+  LayoutRequest layout;
+  int threads = 0;         // 0: hardware threads
+  std::string quads_out;   // folder for the OBJs and layout.json (created)
+  bool distance = true;    // two-sided distance per instance
+};
+
+struct InstanceOutcome {
+  std::string mesh;        // as written in params.csv
+  std::string obj;         // written quad mesh ("" on failure)
+  std::string error;       // why this instance failed ("" if it did not)
+  InstanceQuads quads;     // valid when error is empty
+};
+
+struct FamilyBuild {
+  FamilyTable table;
+  size_t reference = 0;               // row index of the design centre
+  FamilyLayout layout;
+  std::vector<std::string> regions;   // the reference's feature regions
+  std::vector<InstanceOutcome> instances;
+  std::optional<std::string> connectivity;  // first connectivity difference, if any
+  // Returns true when every instance was meshed and the connectivity is identical.
+  bool ok() const;
+};
+
+// Returns the index of the row nearest the centre of the parameter box (ranges normalised).
+size_t designCentre(const FamilyTable& table);
+// Returns the family meshed; throws MeshError / LayoutError when the reference itself fails
+// (per-instance failures are recorded in the outcome and named).
+FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress);
+// Returns the file stem of a path ("a/b/tshape_003.stl" -> "tshape_003").
+std::string meshStem(const std::string& path);
+
+}  // namespace isoquad

@@ -1,0 +1,94 @@
+// Reference layout and per-instance replay: decompose -> embed -> counts -> maps -> quads.
+#include "family/build_instance.h"
+
+#include <chrono>
+
+#include "layout/arc_counts.h"
+#include "layout/layout_checks.h"
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_error.h"
+#include "mesh/topology.h"
+#include "param/layout_embedding.h"
+#include "quads/extract_quads.h"
+
+namespace isoquad {
+
+namespace {
+
+double bboxDiagonal(const TriMesh& m) {
+  Vec3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
+  return m.n_vertices() ? (hi - lo).norm() : 0;
+}
+
+std::shared_ptr<EmbeddedLayout> embed(TriMesh& mesh, const LayoutCurves& curves, const std::string& name) {
+  auto e = embedLayout(mesh, curves);
+  if (!e) throw LayoutError(name + ": " + e.error);
+  return e.value;
+}
+
+LayoutCheckOptions checks(const TriMesh& mesh) {
+  LayoutCheckOptions o;
+  o.expected_euler = int(computeTopology(mesh).euler);
+  return o;
+}
+
+}  // namespace
+
+TriMesh readInstanceMesh(const std::string& path) {
+  LoadOptions o;
+  o.self_intersections = false;  // `isoquad inspect` runs it; it would dominate meshing time
+  LoadedMesh m = loadMesh(path, o);
+  if (!m.mesh) throw MeshError(path, "no valid triangle mesh could be built (run 'isoquad inspect " + path + "')");
+  for (const CheckIssue& i : m.checks.issues)
+    if (i.error) throw MeshError(path, i.what + (i.example.empty() ? "" : ", e.g. " + i.example));
+  return std::move(*m.mesh);
+}
+
+FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
+                             std::vector<std::string>* regions) {
+  auto curves = decomposeReference(mesh, request.options);
+  if (!curves) throw LayoutError(name + ": " + curves.error);
+  if (regions) *regions = curves.value.regions;
+  auto e = embed(mesh, curves.value, name);
+  FamilyLayout f;
+  f.layout = e->layout;
+  f.record = curves.value.record;
+  f.options = request.options;
+  f.reference = name;
+  if (request.faces) {
+    setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
+    f.edge_length = 0;
+  } else {
+    f.edge_length = request.edge_length ? *request.edge_length : 0.01 * bboxDiagonal(mesh);
+    setCounts(f.layout, countsForEdgeLength(f.layout, f.edge_length));
+  }
+  requireValidLayout(f.layout, name, checks(mesh));
+  if (e->flipped) throw LayoutError(name + ": " + std::to_string(e->flipped) + " triangles flip in the patch maps");
+  return f;
+}
+
+InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance) {
+  auto t0 = std::chrono::steady_clock::now();
+  InstanceQuads out;
+  out.name = name;
+  out.input_triangles = mesh.n_faces();
+  auto curves = decomposeReplay(mesh, family.options, family.record);
+  if (!curves) throw LayoutError(name + ": layout replay failed: " + curves.error);
+  auto e = embed(mesh, curves.value, name);
+  applyReferenceCounts(family.layout, e->layout, name);
+  requireValidLayout(e->layout, name, checks(mesh));
+  out.flipped = e->flipped;
+  std::vector<PatchMap> maps;
+  for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(e->patchMap(int(p)));
+  out.quads = extractQuads(e->layout, maps);
+  out.layout = e->layout;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.quality = elementQuality(out.quads);
+  out.irregular = irregularVertices(out.quads, layoutBoundaryCorners(out.layout));
+  for (const LayoutNode& n : out.layout.nodes) out.irregular_nodes += n.irregular;
+  if (distance) out.distance = twoSidedDistance(out.quads, mesh);
+  return out;
+}
+
+}  // namespace isoquad

@@ -1,0 +1,45 @@
+#pragma once
+// One instance from surface to quads: the reference's layout chosen (layoutReference) or
+// replayed (meshInstance), embedded, checked, given the family's counts, mapped patch by
+// patch and extracted; with the quality report the design brief lists.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "family/replay_layout.h"
+#include "mesh/tri_mesh.h"
+#include "quads/quad_mesh.h"
+#include "quads/quality.h"
+#include "quads/surface_distance.h"
+
+namespace isoquad {
+
+struct LayoutRequest {
+  DecomposeOptions options;
+  std::optional<double> edge_length;  // absolute; default: 1% of the bounding-box diagonal
+  std::optional<size_t> faces;        // target quad count instead of an edge length
+};
+
+struct InstanceQuads {
+  std::string name;
+  QuadMesh quads;
+  QuadLayout layout;                  // this instance's layout (counts from the reference)
+  ElementQuality quality;
+  IrregularVertices irregular;
+  SurfaceDistance distance;
+  size_t input_triangles = 0, flipped = 0, irregular_nodes = 0;
+  double seconds = 0;                 // decomposition to quads, without reading the file
+};
+
+// Returns `path` read and checked as a triangle mesh (self-intersections not checked); throws
+// MeshError naming the file when it cannot be read or is not a valid manifold mesh.
+TriMesh readInstanceMesh(const std::string& path);
+// Returns the family layout chosen on the reference mesh; throws LayoutError prefixed by `name`.
+FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
+                             std::vector<std::string>* regions = nullptr);
+// Returns the quads of one instance replaying `family`; throws LayoutError naming `name` when
+// its layout graph differs from the reference's or any step fails. `distance` off skips the
+// (costly) two-sided distance.
+InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance = true);
+
+}  // namespace isoquad

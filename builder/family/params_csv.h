@@ -1,0 +1,27 @@
+#pragma once
+// A family file: `params.csv` with header `mesh,<p1>,<p2>,...` and one row per instance.
+// Mesh paths are relative to the CSV's folder; parameters must be finite numbers.
+#include <string>
+#include <vector>
+
+namespace isoquad {
+
+struct FamilyInstance {
+  std::string mesh;              // path as resolved (CSV folder + cell), for opening
+  std::string mesh_cell;         // as written in the CSV
+  std::vector<double> params;    // one per parameter name
+  size_t row = 0;                // 1-based line number in the CSV
+};
+
+struct FamilyTable {
+  std::string csv_path;
+  std::vector<std::string> parameter_names;
+  std::vector<FamilyInstance> instances;
+};
+
+// Returns the parsed table; throws MeshError naming the CSV, the line and the column for a bad
+// header, a wrong cell count, a non-numeric or non-finite value, or an empty family.
+// Plain CSV: no quoting (a '"' is refused), '#' lines and blank lines are skipped.
+FamilyTable readParamsCsv(const std::string& csv_path);
+
+}  // namespace isoquad

@@ -1,0 +1,75 @@
+// layout.json with the replay record.
+#include "family/replay_layout.h"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "layout/layout_json.h"
+
+namespace isoquad {
+
+namespace {
+
+// The template options as the template file format (so layout.json can be read back by parseTemplates).
+nlohmann::json templatesJson(const Templates& t) {
+  return {{"format", "isoquad-templates"},
+          {"version", 1},
+          {"templates",
+           {{{"region", "pant"}, {"scheme", "hub-ring"}, {"hub", t.pant.hub_rule}, {"ring_level", t.pant.ring_level}},
+            {{"region", "annulus"}, {"scheme", "gradient-arcs"}, {"corners_from", t.annulus.corners_from}}}}};
+}
+
+}  // namespace
+
+void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
+  nlohmann::json doc = layoutToJson(f.layout);
+  nlohmann::json fam = {{"reference", f.reference},
+                        {"edge_length", f.edge_length},
+                        {"sharp_angle_deg", f.options.features.sharp_angle_deg},
+                        {"corner_turn_deg", f.options.features.corner_turn_deg},
+                        {"templates", templatesJson(f.options.templates)},
+                        {"decomposition", recordToJson(f.record)}};
+  if (f.options.hub_near) fam["hub_near"] = {(*f.options.hub_near)[0], (*f.options.hub_near)[1], (*f.options.hub_near)[2]};
+  doc["family"] = fam;
+  std::ofstream out(path);
+  out << doc.dump(1) << "\n";
+  if (!out) throw LayoutError(path + ": cannot write the layout file");
+}
+
+FamilyLayout loadFamilyLayout(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw LayoutError(path + ": cannot open the layout file");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw LayoutError(path + ": not valid JSON: " + e.what());
+  }
+  FamilyLayout f;
+  f.layout = layoutFromJson(doc, path);
+  if (!doc.contains("family") || !doc["family"].is_object())
+    throw LayoutError(path + ": no \"family\" object: this layout was not made by 'isoquad layout' and cannot be replayed");
+  const auto& fam = doc["family"];
+  try {
+    f.reference = fam.at("reference").get<std::string>();
+    f.edge_length = fam.at("edge_length").get<double>();
+    f.options.features.sharp_angle_deg = fam.at("sharp_angle_deg").get<double>();
+    f.options.features.corner_turn_deg = fam.at("corner_turn_deg").get<double>();
+    if (fam.contains("hub_near")) {
+      auto h = fam["hub_near"];
+      f.options.hub_near = Vec3(h.at(0).get<double>(), h.at(1).get<double>(), h.at(2).get<double>());
+    }
+  } catch (const std::exception& e) {
+    throw LayoutError(path + ": family: " + e.what());
+  }
+  auto t = parseTemplates(fam.value("templates", nlohmann::json()), path + ": family.templates");
+  if (!t) throw LayoutError(t.error);
+  f.options.templates = t.value;
+  auto r = recordFromJson(fam.value("decomposition", nlohmann::json()), path);
+  if (!r) throw LayoutError(r.error);
+  f.record = std::move(r.value);
+  return f;
+}
+
+}  // namespace isoquad

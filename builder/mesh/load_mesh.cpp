@@ -1,0 +1,75 @@
+#include "mesh/load_mesh.h"
+
+#include "mesh/mesh_error.h"
+#include "mesh/soup_repair.h"
+
+namespace isoquad {
+namespace {
+
+TriMesh buildTriMesh(const std::string& path, const PolygonSoup& soup) {
+  TriMesh mesh;
+  mesh.reserve(soup.points.size(), soup.points.size() + soup.faces.size(), soup.faces.size());
+  for (const auto& p : soup.points) mesh.add_vertex(p);
+  std::vector<TriMesh::VertexHandle> vs;
+  omerr().disable();  // OpenMesh prints its own complaint; ours below names the face
+  for (size_t f = 0; f < soup.faces.size(); ++f) {
+    vs.clear();
+    for (int v : soup.faces[f]) vs.push_back(TriMesh::VertexHandle(v));
+    if (!mesh.add_face(vs).is_valid()) {
+      omerr().enable();
+      throw MeshError(path, "face " + std::to_string(f) +
+                                " cannot join the half-edge mesh (non-manifold configuration)");
+    }
+  }
+  omerr().enable();
+  return mesh;
+}
+
+}  // namespace
+
+std::vector<std::string> RepairLog::lines() const {
+  std::vector<std::string> out;
+  auto add = [&](size_t n, const char* what) {
+    if (n) out.push_back(std::string(what) + " " + std::to_string(n));
+  };
+  add(merged_vertices, "merged duplicate vertices:");
+  add(degenerate_faces, "removed faces repeating a vertex:");
+  add(duplicate_faces, "removed duplicate faces:");
+  add(flipped_faces, "flipped faces to a consistent orientation:");
+  return out;
+}
+
+LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
+  LoadedMesh out;
+  out.path = path;
+  PolygonSoup soup = readMesh(path, options.read, out.read);
+  size_t polygons = 0;
+  for (const auto& f : soup.faces) polygons += f.size() != 3;
+  if (polygons && options.strict) {
+    out.checks.issues.push_back({"non_triangle", true, polygons, "", std::to_string(polygons) +
+                                 " non-triangle faces (refused: --strict)"});
+    return out;
+  }
+  out.triangulated_polygons = triangulatePolygons(soup);
+  if (options.repair) {
+    out.repairs.merged_vertices = mergeVertices(soup, 0.0);
+    out.repairs.degenerate_faces = removeIndexDegenerateFaces(soup);
+    out.repairs.duplicate_faces = removeDuplicateFaces(soup);
+    bool orientable = true;
+    out.repairs.flipped_faces = orientConsistently(soup, orientable);
+    removeUnreferencedVertices(soup);
+  }
+  const bool merged_by_reader = out.read.format.rfind("stl", 0) == 0 || out.read.format == "gltf" ||
+                                out.read.format == "glb";
+  out.checks = checkSoup(soup, !merged_by_reader);
+  if (out.triangulated_polygons)
+    out.checks.issues.push_back({"non_triangle", false, out.triangulated_polygons, "",
+                                 std::to_string(out.triangulated_polygons) +
+                                     " non-triangle faces triangulated (fan; use --strict to refuse)"});
+  if (!out.checks.buildable()) return out;
+  out.mesh = buildTriMesh(path, soup);
+  checkMesh(*out.mesh, out.checks, options.self_intersections);
+  return out;
+}
+
+}  // namespace isoquad

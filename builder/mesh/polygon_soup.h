@@ -1,0 +1,16 @@
+#pragma once
+// What the readers produce before any connectivity is built: points and polygons as index
+// lists, exactly as in the file. Checks run on this form because a half-edge mesh cannot even
+// hold the defects (non-manifold edges, flipped faces) they must report.
+#include <vector>
+
+#include "mesh/tri_mesh.h"
+
+namespace isoquad {
+
+struct PolygonSoup {
+  std::vector<Vec3> points;
+  std::vector<std::vector<int>> faces;  // indices into points, as read (any polygon size)
+};
+
+}  // namespace isoquad
