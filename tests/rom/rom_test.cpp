@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "rom/rom_build.h"
+#include "quads/quad_mesh_io.h"
 #include "rom/rom_file.h"
+#include "rom/validation.h"
 #include "rom_test_families.h"
 
 using namespace isoquad;
@@ -104,4 +106,48 @@ TEST(RomFile, WrittenFilePredictsLikeTheModelInMemory) {
   // mean and modes are stored as float: 1e-6 of the shape's size
   EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-6 * rom.errors.bbox_diagonal);
   EXPECT_LT((predictCoefficients(rom, p) - predictCoefficients(back, p)).norm(), 1e-12);
+}
+
+TEST(Validation, HeldOutErrorsEqualTheDirectComputationAndBadTablesAreNamed) {
+  Eigen::MatrixXd P = fam::randomPoints(16, Eigen::Vector3d(0.2, 0.3, 0), Eigen::Vector3d(1, 0.7, 1), 3);
+  Progress quiet;
+  RomOptions o;
+  o.truncation.modes = 5;
+  Rom rom = buildRom(fam::snapshotsOf(P, [](const Eigen::VectorXd& p) { return fam::bumpSheet(p); }),
+                     {"a", "b", "c"}, P, o, quiet);
+  const std::string dir = std::string(ISOQUAD_TEST_OUT);
+  Eigen::MatrixXd Q = fam::randomPoints(3, Eigen::Vector3d(0.3, 0.35, 0.1), Eigen::Vector3d(0.9, 0.65, 0.9), 8);
+  ParamTable t;
+  t.csv_path = dir + "/rom_val.csv";
+  t.names = {"c", "a", "b"};  // columns matched by name, not position
+  t.values.resize(3, 3);
+  double sum2 = 0, worst = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::VectorXd p = Q.row(i).transpose();
+    const QuadMesh truth = fam::bumpSheet(p);
+    t.meshes.push_back(dir + "/rom_val_" + std::to_string(i) + ".obj");
+    writeQuadMesh(t.meshes.back(), truth);
+    t.values.row(i) << p(2), p(0), p(1);
+    const Eigen::VectorXd d = predictPositions(rom, p) - fam::flatPositions(truth);
+    for (Eigen::Index v = 0; v < d.size() / 3; ++v) {
+      sum2 += d.segment<3>(3 * v).squaredNorm();
+      worst = std::max(worst, d.segment<3>(3 * v).norm());
+    }
+  }
+  ValidationResult r = validateRom(rom, t, quiet);
+  EXPECT_NEAR(r.rms_all, std::sqrt(sum2 / double(3 * rom.vertexCount())), 1e-12);
+  EXPECT_NEAR(r.max_all, worst, 1e-12);
+  EXPECT_GT(r.rms_all, 0);
+  EXPECT_EQ(r.extrapolated, 0u);
+
+  t.names = {"c", "a", "x"};
+  try {
+    validateRom(rom, t, quiet);
+    FAIL() << "no error for a missing parameter";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("rom_val.csv: no column for the ROM's parameter 'b'"), std::string::npos);
+  }
+  t.names = {"c", "a", "b"};
+  writeQuadMesh(t.meshes[1], fam::bumpSheet(Eigen::Vector3d(0.5, 0.5, 0.5), 9));
+  EXPECT_THROW(validateRom(rom, t, quiet), std::runtime_error);
 }
