@@ -42,3 +42,17 @@ foreach(row IN LISTS families)
   set_tests_properties(samples.${fam}.inspect_family PROPERTIES
     FIXTURES_REQUIRED sample_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
+
+# Both checks must be able to fail: the plate checked against a wrong genus.
+set(plate_out ${ISOQUAD_TEST_OUT}/samples/plate)
+add_test(NAME samples.plate.python_topology_rejects_wrong_genus
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${plate_out}
+          --genus 1 --boundaries 0 --feature-curves 16 --feature-corners 8)
+set_tests_properties(samples.plate.python_topology_rejects_wrong_genus PROPERTIES
+  FIXTURES_REQUIRED sample_plate LABELS nosan PASS_REGULAR_EXPRESSION "genus 2 boundaries 0, expected genus 1")
+add_test(NAME samples.plate.inspect_rejects_wrong_genus
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
+          $<TARGET_FILE:isoquad> ${plate_out}/params.csv --genus 1 --boundaries 0 --curves 16 --corners 8)
+set_tests_properties(samples.plate.inspect_rejects_wrong_genus PROPERTIES
+  FIXTURES_REQUIRED sample_plate LABELS nosan SKIP_RETURN_CODE 77
+  PASS_REGULAR_EXPRESSION "components/genus/boundaries \\(1, 2, 0\\), expected \\(1, 1, 0\\)")
