@@ -1,5 +1,4 @@
 # Surface machinery on small meshes generated in code (tests/support shapes).
-find_package(benchmark REQUIRED)
 add_executable(test_surface
   surface_point_test.cpp harmonic_test.cpp iso_curves_test.cpp trace_test.cpp cut_test.cpp
   hole_fill_test.cpp square_map_test.cpp point_location_test.cpp curve_intersection_test.cpp
@@ -8,5 +7,8 @@ target_link_libraries(test_surface PRIVATE isoquad_surface isoquad_test_shapes G
 gtest_discover_tests(test_surface DISCOVERY_TIMEOUT 30)
 
 # Timings on ~5k-triangle meshes (not a test: run it by hand, numbers go in the report).
-add_executable(bench_surface surface_bench.cpp)
-target_link_libraries(bench_surface PRIVATE isoquad_surface isoquad_test_shapes benchmark::benchmark)
+if(ISOQUAD_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_surface surface_bench.cpp)
+  target_link_libraries(bench_surface PRIVATE isoquad_surface isoquad_test_shapes benchmark::benchmark)
+endif()

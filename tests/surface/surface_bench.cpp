@@ -13,20 +13,20 @@
 using namespace isoquad;
 
 namespace {
-// 64 x 40 quads split in two: 5120 triangles.
-const TriMesh& cylinder() {
-  static TriMesh m = test::makeCylinder(64, 40);
-  return m;
+// 64k x 40k quads split in two: 5120 k^2 triangles (k = 1: ~5k, k = 2: ~20k).
+const TriMesh& cylinder(int k = 1) {
+  static TriMesh m1 = test::makeCylinder(64, 40), m2 = test::makeCylinder(128, 80);
+  return k == 1 ? m1 : m2;
 }
 }  // namespace
 
 static void BM_HarmonicFunction(benchmark::State& st) {
-  const TriMesh& m = cylinder();
+  const TriMesh& m = cylinder(int(st.range(0)));
   auto z0 = test::vertices_at_height(m, 0.0), z1 = test::vertices_at_height(m, 2.0);
   for (auto _ : st) benchmark::DoNotOptimize(harmonic_function(m, z0, z1));
   st.counters["faces"] = double(m.n_faces());
 }
-BENCHMARK(BM_HarmonicFunction)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HarmonicFunction)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 static void BM_IsoCurve(benchmark::State& st) {
   const TriMesh& m = cylinder();
@@ -44,18 +44,18 @@ static void BM_TraceGradient(benchmark::State& st) {
 BENCHMARK(BM_TraceGradient)->Unit(benchmark::kMillisecond);
 
 static void BM_CutAlongIsoLoop(benchmark::State& st) {
-  const TriMesh& m = cylinder();
+  const TriMesh& m = cylinder(int(st.range(0)));
   auto loop = iso_curves(m, test::cylinder_height_function(m), 0.37).value;
   for (auto _ : st) benchmark::DoNotOptimize(cut_along(m, loop));
 }
-BENCHMARK(BM_CutAlongIsoLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CutAlongIsoLoop)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 static void BM_AnnulusMap(benchmark::State& st) {
-  const TriMesh& m = cylinder();
+  const TriMesh& m = cylinder(int(st.range(0)));
   int seed = test::vertices_at_height(m, 0.0).front();
   for (auto _ : st) benchmark::DoNotOptimize(map_annulus(m, seed));
 }
-BENCHMARK(BM_AnnulusMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnnulusMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 static void BM_SquareMapAndInverseSegment(benchmark::State& st) {
   TriMesh disk = test::makeDisk(64, 40);  // 64 * (2 * 39 + 1) = 5056 triangles
