@@ -21,6 +21,8 @@ std::vector<double> chordLengths(const QuadLayout& layout, const Chords& chords,
   for (size_t c = 0; c < chords.arcs.size(); ++c) {
     for (int a : chords.arcs[c]) {
       double len = polylineLength(layout.arcs[a].polyline);
+      if (!std::isfinite(len))
+        throw LayoutError("arc " + std::to_string(a) + ": polyline length is not finite");
       out[c] = rule == ChordLength::Max ? std::max(out[c], len) : out[c] + len;
     }
     if (rule == ChordLength::Mean) out[c] /= static_cast<double>(chords.arcs[c].size());

@@ -11,6 +11,8 @@ double polylineLength(const std::vector<Vec3>& polyline) {
 }
 
 std::vector<Vec3> sampleByArcLength(const std::vector<Vec3>& polyline, int n) {
+  if (polyline.size() < 2 || n < 1)
+    throw LayoutError("sampleByArcLength: needs >= 2 points and n >= 1");
   std::vector<double> cum(polyline.size(), 0.0);
   for (size_t i = 1; i < polyline.size(); ++i)
     cum[i] = cum[i - 1] + (polyline[i] - polyline[i - 1]).norm();

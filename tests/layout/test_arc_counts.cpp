@@ -22,6 +22,7 @@ TEST(ArcGeometry, SamplesByArcLength) {
   EXPECT_NEAR((s[1] - Vec3(1, 0, 0)).norm(), 0, 1e-12);
   EXPECT_NEAR((s[2] - Vec3(1, 1, 0)).norm(), 0, 1e-12);
   EXPECT_NEAR((s[4] - Vec3(1, 3, 0)).norm(), 0, 1e-12);
+  EXPECT_THROW(sampleByArcLength({Vec3(0, 0, 0)}, 3), LayoutError);
 }
 
 TEST(ArcCounts, CubeHasThreeChordsOfFourArcs) {
@@ -91,6 +92,8 @@ TEST(ArcCounts, FaceCountTargetIsMetClosely) {
   }
   EXPECT_EQ(quadCount(l, countsForFaceCount(l, 1)), 6u);  // never below one quad per patch
   EXPECT_THROW(countsForEdgeLength(l, 0.0), LayoutError);
+  l.arcs[3].polyline[1][0] = NAN;
+  EXPECT_THROW(countsForEdgeLength(l, 0.1), LayoutError);
 }
 
 TEST(ArcCounts, ReferenceCountsReplayOnAnInstance) {
