@@ -9,6 +9,7 @@
 #include "surface/harmonic.h"
 #include "surface/hole_fill.h"
 #include "surface/iso_curves.h"
+#include "surface/point_location.h"
 #include "surface/square_map.h"
 
 using namespace isoquad;
@@ -60,3 +61,39 @@ TEST(PantPipeline, HarmonicIsoCurvesCutFillAndAnnulusMapOnAPant) {
   EXPECT_TRUE(end.is_vertex() ? cylinder.is_boundary(OpenMesh::VertexHandle(end.index))
                               : cylinder.is_boundary(OpenMesh::EdgeHandle(end.index)));
 }
+
+TEST(PantPipeline, LinesInTheTemporarySquareMapBackAndCutThePatchIntoDisks) {
+  TriMesh pant = test::makePants(8);
+  auto loops = boundary_loops(pant);
+  std::vector<int> others = loops[1];
+  others.insert(others.end(), loops[2].begin(), loops[2].end());
+  auto f = harmonic_function(pant, loops[0], others).value;
+  auto cut = cut_along(pant, iso_curves(pant, f, 0.1).value).value;
+  int rest = boundary_loops(cut.patches[0].mesh).size() == 3 ? 0 : 1;
+  const Patch& P = cut.patches[rest];
+  OpenMesh::HalfedgeHandle on_cut;
+  for (auto h : P.mesh.halfedges())
+    if (P.mesh.is_boundary(h) && P.cut_side[P.mesh.from_vertex_handle(h).idx()] != 0) on_cut = h;
+  TriMesh cylinder = P.mesh;
+  ASSERT_TRUE(fill_hole(cylinder, on_cut));
+  auto am = map_annulus(cylinder, boundary_loops(cylinder)[0][0]);
+  ASSERT_TRUE(am) << am.error;
+  // Partial line inverse mapping of three rim-to-rim lines of U_T, back onto the cylinder.
+  UvLocator loc(am.value.cut.patches[0].mesh, am.value.map.uv);
+  std::vector<SurfaceCurve> lines;
+  for (double y : {0.2, 0.5, 0.8}) {
+    auto line = loc.inverse_segment(Eigen::Vector2d(0.0, y), Eigen::Vector2d(1.0, y));
+    ASSERT_TRUE(line) << line.error;
+    lines.push_back(to_original(cylinder, am.value.cut, 0, line.value));
+    EXPECT_EQ(first_broken_segment(cylinder, lines.back()), -1);
+  }
+  auto pieces = cut_along(cylinder, lines);
+  ASSERT_TRUE(pieces) << pieces.error;
+  ASSERT_EQ(pieces.value.patches.size(), 3u);
+  for (const Patch& q : pieces.value.patches) {
+    EXPECT_EQ(test::euler_characteristic(q.mesh), 1);
+    EXPECT_EQ(boundary_loops(q.mesh).size(), 1u);
+  }
+  EXPECT_NEAR(test::total_area(pieces.value.refined.mesh), test::total_area(cylinder), 1e-9);
+}
+
