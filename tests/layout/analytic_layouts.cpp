@@ -77,6 +77,20 @@ AnalyticLayout cubeLayout() {
   return layoutFromMaps(std::move(maps));
 }
 
+AnalyticLayout sphereLayout() {
+  AnalyticLayout cube = cubeLayout();
+  std::vector<AnalyticMap> maps;
+  for (const AnalyticMap& f : cube.maps)
+    maps.push_back([f](double u, double v) {
+      // Equiangular: uniform in angle along the cube's edges, so the sides come out
+      // parameterized by arc length as extractQuads expects.
+      auto s = [](double t) { return 0.5 + 0.5 * std::tan((t - 0.5) * kPi / 2); };
+      Vec3 p = f(s(u), s(v)) - Vec3(0.5, 0.5, 0.5);
+      return p / p.norm();
+    });
+  return layoutFromMaps(std::move(maps));
+}
+
 AnalyticLayout cylinderLayout() {
   std::vector<AnalyticMap> maps;
   for (int k = 0; k < 4; ++k)

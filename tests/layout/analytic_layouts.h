@@ -22,6 +22,9 @@ AnalyticLayout layoutFromMaps(std::vector<AnalyticMap> maps, int samples = 33);
 
 // Unit cube [0,1]^3, one patch per face, outward: 8 valence-3 nodes, 12 arcs, chi = 2.
 AnalyticLayout cubeLayout();
+// Unit sphere as the cube's 6 faces projected from its centre, equiangular (curved maps,
+// sides by arc length, corners of 120 degrees at the 8 nodes): chi = 2.
+AnalyticLayout sphereLayout();
 // Open cylinder radius 1, z in [0, 2] (like makeCylinder), 4 patches around: chi = 0.
 AnalyticLayout cylinderLayout();
 // Torus R = 1, r = 0.35 (like makeTorus), 2 x 2 patches: 4 regular nodes, 8 arcs, chi = 0.

@@ -52,6 +52,23 @@ TEST(ExtractQuads, CubeIsClosedConformingAndOutward) {
   EXPECT_TRUE(irr.boundary.empty());
 }
 
+TEST(ExtractQuads, SphereFromCurvedMapsIsClosedWithSkewAtTheEightNodes) {
+  AnalyticLayout a = test::sphereLayout();
+  QuadMesh m = extract(a, 0.1);
+  QuadTopology t = analyzeQuadTopology(m);
+  EXPECT_TRUE(t.conforming());
+  EXPECT_EQ(t.euler(), 2);
+  EXPECT_EQ(irregularVertices(m).interior.size(), 8u);
+  expectOutward(m, [](const Vec3& c) { return c; });
+  // The worst quads sit at the 8 cube corners, where three 120-degree angles meet:
+  // scaled Jacobian tends to sin(120 deg) = 0.866 as the grid refines.
+  ElementQuality q = elementQuality(m);
+  EXPECT_GT(q.sj_min, 0.8);
+  EXPECT_LT(q.sj_min, 0.9);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_GT(q.angle_dev_max, 20.0);
+}
+
 TEST(ExtractQuads, CylinderIsOpenOnlyAtItsTwoRims) {
   AnalyticLayout a = test::cylinderLayout();
   QuadMesh m = extract(a, 0.2);
