@@ -1,11 +1,138 @@
-// isoquad build: placeholder until its issue lands. Says so and fails; never pretends.
+// isoquad build: the whole family: layout on the design centre, every instance meshed in
+// parallel threads, quality table, then the ROM (builder/rom) from the in-memory quads.
 #include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "family/build_config.h"
+#include "family/build_family.h"
+#include "family/build_report.h"
+#include "rom/param_table.h"
+#include "rom/provenance.h"
+#include "rom/rom_build.h"
+#include "rom/rom_file.h"
+#include "rom/snapshots.h"
 
 namespace isoquad::cli {
-int runBuild(int, char**) {
-  std::fprintf(stderr, "isoquad build: not implemented yet in this build\n");
-  return 2;
+
+int runBuild(int argc, char** argv) {
+  Args a("build", "isoquad build params.csv -o model.iqrom --quads-out DIR [--threads T]",
+         "Builds a family end to end: the quad layout on the design centre (the row nearest the\n"
+         "centre of the parameter box), isotopological quads for every instance (parallel threads;\n"
+         "DIR gets <mesh stem>.obj per instance and the family's layout.json), a quality table,\n"
+         "then the ROM (POD + kriging, default options of 'isoquad rom').");
+  a.positional("params.csv", "the family table (header mesh,<p1>,...; paths relative to the CSV)");
+  a.option("o", "FILE", "output ROM file (.iqrom)");
+  a.option("quads-out", "DIR", "folder for the quad meshes and layout.json");
+  a.option("threads", "T", "instances meshed in parallel (0: all cores)", std::string("0"));
+  a.option("config", "FILE", "family config JSON (docs/layout.md)");
+  a.option("edge-length", "H", "target quad edge length (default: 1% of the reference's bounding-box diagonal)");
+  a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
+  a.flag("no-distance", "skip the two-sided distance in the quality table");
+  a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
+  a.flag("quiet", "no progress output");
+  std::string error;
+  if (!a.parse(argc, argv, error)) {
+    std::fprintf(stderr, "isoquad build: %s\n", error.c_str());
+    return 2;
+  }
+  if (a.helpRequested()) {
+    std::printf("%s", a.help().c_str());
+    return 0;
+  }
+  long threads = 0;
+  double h = 0;
+  if (a.get("o").empty()) error = "missing -o model.iqrom";
+  else if (a.get("quads-out").empty()) error = "missing --quads-out DIR";
+  else if (!a.getInt("threads", threads, error) || threads < 0) error = error.empty() ? "--threads must be >= 0" : error;
+  else if (a.has("edge-length") && (!a.getDouble("edge-length", h, error) || !(h > 0)))
+    error = error.empty() ? "--edge-length must be > 0" : error;
+  if (!error.empty()) {
+    std::fprintf(stderr, "isoquad build: %s (see 'isoquad build --help')\n", error.c_str());
+    return 2;
+  }
+  const std::string csv = a.positionals().at(0), out = a.get("o");
+  Progress progress = Progress::fromFlags(a.has("quiet"), a.has("json"));
+  try {
+    BuildOptions o;
+    if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
+    if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
+    o.threads = int(threads);
+    o.quads_out = a.get("quads-out");
+    o.distance = !a.has("no-distance");
+    FamilyBuild b = buildFamilyQuads(csv, o, progress);
+    const bool json = a.has("json");
+    nlohmann::json report = nlohmann::json::array();
+    if (!json) {
+      std::printf("isoquad build: %s, reference %s (design centre)\n", csv.c_str(),
+                  b.table.instances[b.reference].mesh_cell.c_str());
+      for (auto& r : b.regions) std::printf("  %s\n", r.c_str());
+      std::printf("layout: %zu nodes, %zu arcs, %zu patches, edge length %.6g\n\n%s\n", b.layout.layout.nodes.size(),
+                  b.layout.layout.arcs.size(), b.layout.layout.patches.size(), b.layout.edge_length,
+                  qualityTableHeader().c_str());
+    }
+    size_t failed = 0;
+    for (auto& in : b.instances) {
+      if (!in.error.empty()) {
+        ++failed;
+        std::fprintf(stderr, "isoquad build: error: %s\n", in.error.c_str());
+        report.push_back({{"mesh", in.mesh}, {"error", in.error}});
+        continue;
+      }
+      if (json) report.push_back(qualityJson(in.quads));
+      else std::printf("%s\n", qualityTableRow(in.quads).c_str());
+    }
+    if (b.connectivity) {
+      std::fprintf(stderr, "isoquad build: error: connectivity differs across the family: %s\n", b.connectivity->c_str());
+      return 1;
+    }
+    if (failed) {
+      std::fprintf(stderr, "isoquad build: %zu of %zu instances failed; no ROM written\n", failed, b.instances.size());
+      return 1;
+    }
+    // The ROM from the quads in memory, with params.csv's parameter values.
+    rom::ParamTable table = rom::readParamTable(csv);
+    rom::Snapshots snaps = rom::collectSnapshots(
+        b.instances.size(), [&](size_t i) { return b.instances[i].quads.quads; },
+        [&](size_t i) { return b.instances[i].mesh; }, progress);
+    for (auto& in : b.instances) in.quads.quads = QuadMesh{};  // the snapshot matrix holds the coordinates now
+    std::string command = "isoquad build";
+    for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
+    std::vector<std::string> inputs{csv};
+    inputs.insert(inputs.end(), table.meshes.begin(), table.meshes.end());
+    rom::Provenance provenance = rom::makeProvenance(command, meshStem(csv), inputs);
+    rom::RomOptions ro;
+    ro.length_unit = a.get("unit");
+    rom::Rom model = rom::buildRom(std::move(snaps), table.names, table.values, ro, progress);
+    model.provenance = std::move(provenance);
+    rom::writeRomFile(model, out);
+    progress.done("build", out);
+    const double diag = model.errors.bbox_diagonal > 0 ? model.errors.bbox_diagonal : 1;
+    if (json) {
+      nlohmann::json j = {{"output", out},
+                          {"quads_out", o.quads_out},
+                          {"reference", b.table.instances[b.reference].mesh_cell},
+                          {"regions", b.regions},
+                          {"instances", report},
+                          {"modes", model.modeCount()},
+                          {"loo_rms_rel", model.errors.loo_rms_length / diag},
+                          {"seconds", progress.elapsedSeconds()}};
+      std::printf("%s\n", j.dump().c_str());
+    } else {
+      std::printf("\nidentical connectivity across %zu instances; ROM: %d modes, leave-one-out RMS %.3g%% of diag -> %s (%.1f s)\n",
+                  b.instances.size(), model.modeCount(), 100 * model.errors.loo_rms_length / diag, out.c_str(),
+                  progress.elapsedSeconds());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "isoquad build: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
 }
+
 }  // namespace isoquad::cli

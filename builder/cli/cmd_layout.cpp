@@ -1,11 +1,102 @@
-// isoquad layout: placeholder until its issue lands. Says so and fails; never pretends.
+// isoquad layout: the family's quad layout chosen on the reference mesh, written as layout.json.
 #include <cstdio>
+#include <exception>
+#include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "family/build_config.h"
+#include "family/build_instance.h"
+#include "layout/arc_counts.h"
+#include "layout/layout_export.h"
+#include "mesh/mesh_error.h"
+#include "util/progress.h"
 
 namespace isoquad::cli {
-int runLayout(int, char**) {
-  std::fprintf(stderr, "isoquad layout: not implemented yet in this build\n");
-  return 2;
+
+int runLayout(int argc, char** argv) {
+  Args a("layout", "isoquad layout REF_MESH -o layout.json [--config family.json] [--edge-length H | --faces N]",
+         "Chooses the quad layout of a family on its reference mesh: feature regions from the sharp\n"
+         "curves, a template per region class, feature points, arcs on the surface, patches, and the\n"
+         "per-arc subdivision counts for a target edge length. 'isoquad mesh --layout' replays it.");
+  a.positional("REF_MESH", "the reference instance (STL, OBJ, PLY, OFF, glTF)");
+  a.option("o", "FILE", "output layout JSON");
+  a.option("config", "FILE", "family config JSON (docs/layout.md): overrides of the automatic choices");
+  a.option("edge-length", "H", "target quad edge length (default: 1% of the bounding-box diagonal)");
+  a.option("faces", "N", "target quad count instead of an edge length");
+  a.option("lines-out", "FILE", "also write the layout as lines: .obj, .gltf or .glb");
+  a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
+  a.flag("quiet", "no progress output");
+  std::string error;
+  if (!a.parse(argc, argv, error)) {
+    std::fprintf(stderr, "isoquad layout: %s\n", error.c_str());
+    return 2;
+  }
+  if (a.helpRequested()) {
+    std::printf("%s", a.help().c_str());
+    return 0;
+  }
+  if (a.get("o").empty()) error = "missing -o layout.json";
+  double h = 0;
+  long faces = 0;
+  if (error.empty() && a.has("edge-length") && a.has("faces")) error = "give --edge-length or --faces, not both";
+  if (error.empty() && a.has("edge-length") && (!a.getDouble("edge-length", h, error) || !(h > 0)))
+    error = error.empty() ? "--edge-length must be > 0" : error;
+  if (error.empty() && a.has("faces") && (!a.getInt("faces", faces, error) || faces < 1))
+    error = error.empty() ? "--faces must be >= 1" : error;
+  if (!error.empty()) {
+    std::fprintf(stderr, "isoquad layout: %s (see 'isoquad layout --help')\n", error.c_str());
+    return 2;
+  }
+  const std::string ref = a.positionals().at(0), out = a.get("o");
+  Progress progress = Progress::fromFlags(a.has("quiet"), a.has("json"));
+  try {
+    LayoutRequest request = a.has("config") ? readBuildConfig(a.get("config")) : LayoutRequest{};
+    if (a.has("edge-length")) request.edge_length = h, request.faces.reset();
+    if (a.has("faces")) request.faces = size_t(faces), request.edge_length.reset();
+    progress.report("read", 0, 0, ref);
+    TriMesh mesh = readInstanceMesh(ref);
+    progress.report("layout", 0, 0, ref);
+    std::vector<std::string> regions;
+    FamilyLayout f = layoutReference(mesh, request, ref, &regions);
+    saveFamilyLayout(f, out);
+    if (a.has("lines-out")) {
+      const std::string lines = a.get("lines-out");
+      if (lines.size() > 4 && lines.substr(lines.size() - 4) == ".obj") writeLayoutObj(f.layout, lines);
+      else writeLayoutGltf(f.layout, lines);
+    }
+    progress.done("layout", out);
+    std::vector<int> counts;
+    for (auto& arc : f.layout.arcs) counts.push_back(arc.count);
+    size_t irregular = 0;
+    for (auto& n : f.layout.nodes) irregular += n.irregular;
+    const size_t quads = quadCount(f.layout, counts);
+    const size_t chords = computeChords(f.layout).arcs.size();
+    if (a.has("json")) {
+      nlohmann::json j = {{"output", out},          {"reference", ref},
+                          {"regions", regions},      {"nodes", f.layout.nodes.size()},
+                          {"irregular_nodes", irregular}, {"arcs", f.layout.arcs.size()},
+                          {"patches", f.layout.patches.size()}, {"chords", chords},
+                          {"edge_length", f.edge_length}, {"quads", quads},
+                          {"seconds", progress.elapsedSeconds()}};
+      std::printf("%s\n", j.dump().c_str());
+    } else {
+      std::printf("isoquad layout: %s -> %s (%.2f s)\n", ref.c_str(), out.c_str(), progress.elapsedSeconds());
+      for (auto& r : regions) std::printf("  %s\n", r.c_str());
+      std::printf("layout: %zu nodes (%zu irregular), %zu arcs, %zu patches, %zu chords\n", f.layout.nodes.size(),
+                  irregular, f.layout.arcs.size(), f.layout.patches.size(), chords);
+      std::printf("counts for edge length %.6g: %zu quads\n", f.edge_length, quads);
+    }
+  } catch (const MeshError& e) {
+    std::fprintf(stderr, "isoquad layout: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "isoquad layout: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
 }
+
 }  // namespace isoquad::cli

@@ -1,11 +1,68 @@
-// isoquad mesh: placeholder until its issue lands. Says so and fails; never pretends.
+// isoquad mesh: one instance meshed with a family's layout (independent of the others, so a
+// cluster job array can mesh a family).
 #include <cstdio>
+#include <exception>
+#include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "family/build_instance.h"
+#include "family/build_report.h"
+#include "quads/quad_mesh_io.h"
+#include "util/progress.h"
 
 namespace isoquad::cli {
-int runMesh(int, char**) {
-  std::fprintf(stderr, "isoquad mesh: not implemented yet in this build\n");
-  return 2;
+
+int runMesh(int argc, char** argv) {
+  Args a("mesh", "isoquad mesh MESH --layout layout.json -o quads.obj [--report-json]",
+         "Meshes one instance of a family with the family's layout: the reference's layout is\n"
+         "replayed on this mesh (same feature points, same arcs, same counts), so the quad mesh has\n"
+         "the family's connectivity. Fails, naming the mesh, when its layout graph differs.");
+  a.positional("MESH", "the instance (STL, OBJ, PLY, OFF, glTF)");
+  a.option("layout", "FILE", "the family's layout.json (from 'isoquad layout' or 'isoquad build')");
+  a.option("o", "FILE", "output quad mesh (.obj or .ply)");
+  a.flag("report-json", "print the quality report as JSON on stdout");
+  a.flag("no-distance", "skip the two-sided distance to the input");
+  a.flag("json", "progress as JSON lines on stderr");
+  a.flag("quiet", "no progress output");
+  std::string error;
+  if (!a.parse(argc, argv, error)) {
+    std::fprintf(stderr, "isoquad mesh: %s\n", error.c_str());
+    return 2;
+  }
+  if (a.helpRequested()) {
+    std::printf("%s", a.help().c_str());
+    return 0;
+  }
+  if (a.get("layout").empty()) error = "missing --layout layout.json";
+  else if (a.get("o").empty()) error = "missing -o quads.obj";
+  if (!error.empty()) {
+    std::fprintf(stderr, "isoquad mesh: %s (see 'isoquad mesh --help')\n", error.c_str());
+    return 2;
+  }
+  const std::string path = a.positionals().at(0), out = a.get("o");
+  Progress progress = Progress::fromFlags(a.has("quiet"), a.has("json"));
+  try {
+    FamilyLayout family = loadFamilyLayout(a.get("layout"));
+    progress.report("read", 0, 0, path);
+    TriMesh mesh = readInstanceMesh(path);
+    progress.report("mesh", 0, 0, path);
+    InstanceQuads q = meshInstance(mesh, family, path, !a.has("no-distance"));
+    writeQuadMesh(out, q.quads);
+    progress.done("mesh", out);
+    if (a.has("report-json")) {
+      std::printf("%s\n", qualityJson(q).dump().c_str());
+    } else {
+      std::printf("isoquad mesh: %s -> %s\n%s\n%s\n", path.c_str(), out.c_str(), qualityTableHeader().c_str(),
+                  qualityTableRow(q).c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "isoquad mesh: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
 }
+
 }  // namespace isoquad::cli

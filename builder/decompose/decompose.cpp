@@ -1,0 +1,333 @@
+// Regions -> templates -> nodes and arcs, on the reference (choosing) or an instance (replaying).
+#include "decompose/decompose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "decompose/feature_regions.h"
+#include "decompose/pant_ring.h"
+#include "surface/harmonic.h"
+#include "surface/trace.h"
+
+namespace isoquad {
+
+namespace {
+
+using OpenMesh::VertexHandle;
+
+double bboxDiagonal(const TriMesh& m) {
+  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
+  return m.n_vertices() ? (hi - lo).norm() : 0;
+}
+
+// Steepest descent of h from boundary vertex v. At a corner of the loop (where a ring meets the
+// hub) the triangles next to v may have all their corners on the loop (h = 1 everywhere on
+// them: no gradient). Then the arc first runs straight along the bisector of the boundary
+// wedge (prev, v, next) across that plateau, and descends from the first point that touches
+// a triangle with a corner below 1. The straight part spans the few triangles of the plateau.
+Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, int v, int prev, int next) {
+  TraceOptions to;
+  to.descend = true;
+  to.stop_at_boundary = false;  // near a corner the descent may graze the start loop: go on to h = 0
+  to.target = 0.0;
+  auto tr = trace_gradient(m, h, SurfacePoint::at_vertex(VertexHandle(v)), to);
+  if (!tr || tr.value.curve.points.size() > 1) return tr;
+  const Vec3 p = m.point(VertexHandle(v));
+  const Vec3 d = (m.point(VertexHandle(prev)) - p).normalized() + (m.point(VertexHandle(next)) - p).normalized();
+  TraceOptions straight;
+  straight.max_steps = 64;
+  auto ray = trace_field(m, std::vector<Vec3>(m.n_faces(), d), SurfacePoint::at_vertex(VertexHandle(v)), straight);
+  if (!ray) return ray;
+  const auto& pts = ray.value.curve.points;
+  for (size_t k = 1; k < pts.size(); ++k) {
+    bool below = false;
+    for (auto f : incident_faces(m, pts[k]))
+      for (auto c : m.fv_range(f)) below = below || h[c.idx()] < 1 - 1e-9;
+    if (!below) continue;
+    auto rest = trace_gradient(m, h, pts[k], to);
+    if (!rest) return rest;
+    rest.value.curve.points.insert(rest.value.curve.points.begin(), pts.begin(), pts.begin() + long(k));
+    return rest;
+  }
+  return tr;
+}
+
+class Builder {
+ public:
+  Builder(TriMesh& mesh, const DecomposeOptions& o, const DecompositionRecord* rec)
+      : mesh_(mesh), opt_(o), rec_(rec), tol_(1e-7 * bboxDiagonal(mesh)) {}
+
+  Result<LayoutCurves> run() {
+    using R = Result<LayoutCurves>;
+    FeatureGraph fg = detectSharpFeatures(mesh_, opt_.features);
+    auto loops = meshLoops(mesh_, fg);
+    if (!loops) return R::failure(loops.error);
+    loops_ = std::move(loops.value);
+    if (rec_) {
+      auto m = matchLoops(std::move(loops_), rec_->loops);
+      if (!m) return R::failure(m.error);
+      loops_ = std::move(m.value);
+    }
+    for (auto& l : loops_) {
+      MeshLoop r = l;
+      r.vertices.clear();
+      out_.record.loops.push_back(std::move(r));
+    }
+    std::vector<SurfaceCurve> sharp;
+    for (auto& l : loops_)
+      if (l.sharp) sharp.push_back(loopCurve(l));
+    auto regions = featureRegions(mesh_, loops_, sharp);
+    if (!regions) return R::failure(regions.error);
+    out_.regions = describeRegions(regions.value, loops_);
+    for (auto& g : regions.value.regions) out_.record.region_kinds.push_back(g.kind);
+    std::sort(out_.record.region_kinds.begin(), out_.record.region_kinds.end());
+    if (rec_ && out_.record.region_kinds != rec_->region_kinds)
+      return R::failure("feature regions differ from the reference's (" + join(out_.record.region_kinds) +
+                        " vs " + join(rec_->region_kinds) + ")");
+    for (size_t i = 0; i < regions.value.regions.size(); ++i) {
+      const std::string& k = regions.value.regions[i].kind;
+      if (k != "pant" && k != "annulus")
+        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus)");
+    }
+    std::vector<char> hub_used(loops_.size(), 0);
+    if (auto e = pants(regions.value, hub_used); !e.empty()) return R::failure(e);
+    for (size_t k = 0; k < loops_.size(); ++k)
+      if (loops_[k].sharp && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
+    if (auto e = annuli(); !e.empty()) return R::failure(e);
+    return R::success(std::move(out_));
+  }
+
+ private:
+  static std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  }
+
+  int addNode(const SurfacePoint& p, bool sharp) {
+    out_.nodes.push_back(canonical(mesh_, p));
+    out_.node_sharp.push_back(sharp);
+    return int(out_.nodes.size()) - 1;
+  }
+
+  void addArc(SurfaceCurve c, int from, int to, bool sharp) {
+    c.points.front() = out_.nodes[from];
+    c.points.back() = out_.nodes[to];
+    out_.arcs.push_back({std::move(c), from, to, sharp});
+  }
+
+  int chooseHub(const Region& g, size_t pant_index, std::string& error) const {
+    std::vector<int> ids;
+    for (auto& l : g.loops) ids.push_back(l.mesh_loop);
+    if (rec_) {
+      if (pant_index >= rec_->pant_hubs.size()) return error = "more pant regions than the reference has", -1;
+      int h = rec_->pant_hubs[pant_index];
+      if (std::find(ids.begin(), ids.end(), h) == ids.end())
+        return error = "pant " + std::to_string(pant_index) + " is not bounded by the reference's hub loop " + std::to_string(h), -1;
+      return h;
+    }
+    for (const std::string& rule : opt_.templates.pant.hub_rule) {
+      if (rule == "config" && opt_.hub_near) {
+        return *std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
+          return (loops_[a].centroid - *opt_.hub_near).norm() < (loops_[b].centroid - *opt_.hub_near).norm();
+        });
+      }
+      if (rule == "sharp") {
+        int n = 0, s = -1;
+        for (int i : ids) if (loops_[i].sharp) ++n, s = i;
+        if (n == 1) return s;
+      }
+      if (rule == "shortest" || rule == "longest") {
+        const bool shortest = rule == "shortest";
+        return *std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
+          return shortest ? loops_[a].length < loops_[b].length : loops_[a].length > loops_[b].length;
+        });
+      }
+    }
+    return error = "no hub rule of the pant template chose a hub loop", -1;
+  }
+
+  // The sharp hub loop split at the hub nodes into sharp arcs.
+  void hubPieces(const MeshLoop& loop, const std::array<int, 4>& nodes) {
+    const size_t n = loop.vertices.size();
+    std::map<int, int> at;
+    for (size_t i = 0; i < n; ++i) at[loop.vertices[i]] = int(i);
+    std::vector<std::pair<double, int>> param;  // position along the loop, node
+    for (int id : nodes) {
+      const SurfacePoint& p = out_.nodes[id];
+      double t = -1;
+      if (p.is_vertex()) {
+        t = at.count(p.index) ? at[p.index] : -1;
+      } else if (p.is_edge()) {
+        auto h = mesh_.halfedge_handle(OpenMesh::EdgeHandle(p.index), 0);
+        int a = mesh_.from_vertex_handle(h).idx(), b = mesh_.to_vertex_handle(h).idx();
+        if (at.count(a) && at.count(b)) {
+          if (size_t(at[b]) == (at[a] + 1) % n) t = at[a] + p.t;
+          else if (size_t(at[a]) == (at[b] + 1) % n) t = at[b] + 1 - p.t;
+        }
+      }
+      param.emplace_back(t, id);
+    }
+    std::sort(param.begin(), param.end());
+    for (size_t k = 0; k < param.size(); ++k) {
+      auto [ta, a] = param[k];
+      auto [tb, b] = param[(k + 1) % param.size()];
+      if (tb <= ta) tb += double(n);
+      SurfaceCurve c;
+      c.points.push_back(out_.nodes[a]);
+      for (long i = long(std::floor(ta)) + 1; double(i) < tb; ++i)
+        c.points.push_back(SurfacePoint::at_vertex(VertexHandle(loop.vertices[size_t(i) % n])));
+      c.points.push_back(out_.nodes[b]);
+      addArc(std::move(c), a, b, true);
+    }
+  }
+
+  std::string pants(const FeatureRegions& regions, std::vector<char>& hub_used) {
+    std::vector<std::pair<std::vector<int>, int>> order;
+    for (size_t i = 0; i < regions.regions.size(); ++i) {
+      if (regions.regions[i].kind != "pant") continue;
+      std::vector<int> ids;
+      for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
+      std::sort(ids.begin(), ids.end());
+      if (ids.front() < 0) return out_.regions[i] + ": a pant loop does not follow one boundary or sharp curve";
+      order.emplace_back(ids, int(i));
+    }
+    std::sort(order.begin(), order.end());
+    for (size_t k = 0; k < order.size(); ++k) {
+      const Region& g = regions.regions[order[k].second];
+      const Patch& P = regions.cut.patches[g.patch];
+      std::string error;
+      const int hub = chooseHub(g, k, error);
+      if (hub < 0) return out_.regions[order[k].second] + ": " + error;
+      if (hub_used[hub]) return "loop " + std::to_string(hub) + " is the hub of two pants (no template for that)";
+      hub_used[hub] = 1;
+      out_.record.pant_hubs.push_back(hub);
+      std::vector<const RegionLoop*> others;
+      const RegionLoop* hl = nullptr;
+      for (auto& l : g.loops) {
+        if (l.mesh_loop == hub) hl = &l;
+        else others.push_back(&l);
+      }
+      std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
+      auto ring = hubRing(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, opt_.templates.pant.ring_level);
+      if (!ring) return out_.regions[order[k].second] + ": " + ring.error;
+      std::array<int, 4> ids;
+      for (int i = 0; i < 4; ++i)
+        ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, ring.value.nodes[i]), loops_[hub].sharp);
+      addArc(to_original(mesh_, regions.cut, g.patch, ring.value.ring), ids[1], ids[3], false);
+      if (loops_[hub].sharp) hubPieces(loops_[hub], ids);
+    }
+    return "";
+  }
+
+  std::string annuli() {
+    std::vector<SurfaceCurve> curves = out_.closed_sharp;
+    for (auto& a : out_.arcs) curves.push_back(a.curve);
+    auto regions = featureRegions(mesh_, loops_, curves);
+    if (!regions) return regions.error;
+    struct Job { std::vector<int> key; int region, start_loop; std::vector<std::pair<int, int>> starts; };
+    std::vector<Job> jobs;
+    for (size_t i = 0; i < regions.value.regions.size(); ++i) {
+      const Region& g = regions.value.regions[i];
+      const Patch& P = regions.value.cut.patches[g.patch];
+      if (g.kind != "annulus")
+        return "after the pant rings, region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
+               " faces) is a " + g.kind + ", expected an annulus";
+      Job job{{}, int(i), -1, {}};
+      for (size_t l = 0; l < g.loops.size(); ++l) {
+        std::vector<std::pair<int, int>> found;  // node, patch vertex
+        for (int v : g.loops[l].vertices)
+          for (size_t n = 0; n < out_.nodes.size(); ++n)
+            if ((P.mesh.point(VertexHandle(v)) - position(mesh_, out_.nodes[n])).norm() <= tol_) found.emplace_back(int(n), v);
+        if (found.empty()) continue;
+        if (job.start_loop >= 0)
+          return "annulus region " + std::to_string(i) + " has nodes on both loops: the gradient-arcs template needs them on one";
+        job.start_loop = int(l);
+        job.starts = found;
+      }
+      if (job.start_loop < 0)
+        return "annulus region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
+               " faces) has no node on either loop: no feature point to start its arcs from";
+      std::sort(job.starts.begin(), job.starts.end());
+      for (auto& s : job.starts) job.key.push_back(s.first);
+      jobs.push_back(std::move(job));
+    }
+    std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.key < b.key; });
+    for (const Job& job : jobs) {
+      const Region& g = regions.value.regions[job.region];
+      const Patch& P = regions.value.cut.patches[g.patch];
+      const RegionLoop& start = g.loops[job.start_loop];
+      const RegionLoop& other = g.loops[1 - job.start_loop];
+      auto h = harmonic_function(P.mesh, other.vertices, start.vertices);
+      if (!h) return "annulus harmonic function: " + h.error;
+      const bool end_sharp = other.mesh_loop >= 0 && loops_[other.mesh_loop].sharp;
+      const auto& lv = start.vertices;
+      for (auto [node, v] : job.starts) {
+        const size_t i = size_t(std::find(lv.begin(), lv.end(), v) - lv.begin());
+        auto tr = descendFrom(P.mesh, h.value, v, lv[(i + lv.size() - 1) % lv.size()], lv[(i + 1) % lv.size()]);
+        if (!tr) return "gradient arc from node " + std::to_string(node) + ": " + tr.error;
+        const auto& pts = tr.value.curve.points;
+        if (pts.size() < 2 || interpolate(P.mesh, h.value, pts.back()) > 1e-6)
+          return "the gradient arc from node " + std::to_string(node) + " stopped before the annulus' other loop (" +
+                 std::to_string(pts.size()) + " points, stop " + std::to_string(int(tr.value.stop)) + ", h = " +
+                 std::to_string(pts.empty() ? 1.0 : interpolate(P.mesh, h.value, pts.back())) + ")";
+        const int end = addNode(to_original(mesh_, regions.value.cut, g.patch, pts.back()), end_sharp);
+        addArc(to_original(mesh_, regions.value.cut, g.patch, tr.value.curve), node, end, false);
+      }
+    }
+    return "";
+  }
+
+  TriMesh& mesh_;
+  const DecomposeOptions& opt_;
+  const DecompositionRecord* rec_;
+  double tol_;
+  std::vector<MeshLoop> loops_;
+  LayoutCurves out_;
+};
+
+}  // namespace
+
+Result<LayoutCurves> decomposeReference(TriMesh& mesh, const DecomposeOptions& options) {
+  return Builder(mesh, options, nullptr).run();
+}
+
+Result<LayoutCurves> decomposeReplay(TriMesh& mesh, const DecomposeOptions& options, const DecompositionRecord& record) {
+  return Builder(mesh, options, &record).run();
+}
+
+nlohmann::json recordToJson(const DecompositionRecord& r) {
+  nlohmann::json loops = nlohmann::json::array();
+  for (auto& l : r.loops)
+    loops.push_back({{"sharp", l.sharp}, {"centroid", {l.centroid[0], l.centroid[1], l.centroid[2]}}, {"length", l.length}});
+  return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds}};
+}
+
+Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::string& source) {
+  using R = Result<DecompositionRecord>;
+  DecompositionRecord r;
+  try {
+    for (auto& l : j.at("loops")) {
+      MeshLoop m;
+      m.sharp = l.at("sharp").get<bool>();
+      auto c = l.at("centroid");
+      m.centroid = Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>());
+      m.length = l.at("length").get<double>();
+      r.loops.push_back(m);
+    }
+    r.pant_hubs = j.at("pant_hubs").get<std::vector<int>>();
+    r.region_kinds = j.at("region_kinds").get<std::vector<std::string>>();
+  } catch (const std::exception& e) {
+    return R::failure(source + ": bad \"decomposition\" record: " + e.what());
+  }
+  for (int h : r.pant_hubs)
+    if (h < 0 || size_t(h) >= r.loops.size()) return R::failure(source + ": pant hub " + std::to_string(h) + " names no loop");
+  return R::success(std::move(r));
+}
+
+}  // namespace isoquad

@@ -1,0 +1,64 @@
+#pragma once
+// The layout curves of a whole mesh (design brief, decision 7): feature regions from the
+// closed sharp curves, a template per region class (templates.h), feature points (nodes) and
+// arcs on the surface. The combinatorial choices are made once on the reference and kept in a
+// DecompositionRecord; replaying it on an instance matches the instance's loops to the
+// reference's and makes the same choices, so the layout graphs agree (checked downstream).
+//
+// Scope: surfaces whose feature regions are pants and annuli bounded by boundary loops and
+// closed sharp curves (the T-shape family, smooth pants). Sharp graphs with corners and other
+// region classes stop with an error saying so.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "decompose/loops.h"
+#include "decompose/templates.h"
+#include "mesh/sharp_features.h"
+#include "surface/result.h"
+#include "surface/surface_point.h"
+
+namespace isoquad {
+
+struct DecomposeOptions {
+  FeatureOptions features;
+  Templates templates = builtinTemplates();
+  std::optional<Vec3> hub_near;  // config: the pant hub is the loop whose centroid is nearest
+};
+
+// What the reference decided: its loops (kind, centroid, length; no vertices) and, per pant
+// region in order, the id of its hub loop; plus the region kinds, to compare instances.
+struct DecompositionRecord {
+  std::vector<MeshLoop> loops;
+  std::vector<int> pant_hubs;
+  std::vector<std::string> region_kinds;
+};
+
+struct CurveArc {
+  SurfaceCurve curve;  // on the input mesh, from node `from` to node `to`
+  int from = -1, to = -1;
+  bool sharp = false;
+};
+
+struct LayoutCurves {
+  std::vector<SurfacePoint> nodes;  // on the input mesh
+  std::vector<char> node_sharp;
+  std::vector<CurveArc> arcs;                // interior arcs (the cut curves); boundary arcs follow from the cut
+  std::vector<SurfaceCurve> closed_sharp;    // sharp loops cut whole (no hub pieces)
+  std::vector<std::string> regions;          // describeRegions of the feature regions
+  DecompositionRecord record;
+};
+
+// Returns the layout curves of the reference mesh, choosing every combinatorial option.
+Result<LayoutCurves> decomposeReference(TriMesh& mesh, const DecomposeOptions& options);
+// Returns the layout curves of an instance, replaying `record`; error when its feature graph
+// or regions differ from the reference's.
+Result<LayoutCurves> decomposeReplay(TriMesh& mesh, const DecomposeOptions& options, const DecompositionRecord& record);
+
+// Returns the record as JSON / read from JSON (error naming `source` and the field).
+nlohmann::json recordToJson(const DecompositionRecord& r);
+Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::string& source);
+
+}  // namespace isoquad

@@ -1,0 +1,32 @@
+#pragma once
+// Loops of a mesh that the layout must contain: the input's boundary loops and its closed
+// sharp curves. Each gets an id; on another instance of the family the loops are matched to
+// the reference's ids by nearest centroid (the loops of a CAD family move, never swap).
+#include <string>
+#include <vector>
+
+#include "mesh/sharp_features.h"
+#include "mesh/tri_mesh.h"
+#include "surface/result.h"
+#include "surface/surface_point.h"
+
+namespace isoquad {
+
+struct MeshLoop {
+  bool sharp = false;         // a closed sharp curve (else a boundary loop of the input)
+  std::vector<int> vertices;  // in order; a boundary loop runs along its boundary halfedges
+  Vec3 centroid{0, 0, 0};     // length-weighted
+  double length = 0;
+};
+
+// Returns the boundary loops and closed sharp curves of `mesh`, in a fixed order (boundaries
+// as boundary_loops() finds them, then sharp curves); error on an open sharp curve or a corner
+// (feature graphs with corners have no template yet).
+Result<std::vector<MeshLoop>> meshLoops(const TriMesh& mesh, const FeatureGraph& features);
+// Returns the loops reordered so that loop i is the one nearest reference centroid i (same
+// kind); error naming what differs when counts, kinds or the nearest-centroid matching disagree.
+Result<std::vector<MeshLoop>> matchLoops(std::vector<MeshLoop> loops, const std::vector<MeshLoop>& reference);
+// Returns the loop as a closed surface curve through its vertices.
+SurfaceCurve loopCurve(const MeshLoop& loop);
+
+}  // namespace isoquad

@@ -1,0 +1,64 @@
+// Parsing the template JSON; the built-in set is templates/default.json, embedded at build
+// time (CMake configure_file) so the file and the binary cannot drift apart.
+#include "decompose/templates.h"
+#include "decompose_default_templates.h"
+
+#include <nlohmann/json.hpp>
+
+namespace isoquad {
+
+namespace {
+const char* kDefault = generated::kDefaultTemplates;
+}  // namespace
+
+const char* builtinTemplatesJson() { return kDefault; }
+
+Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& source) {
+  using R = Result<Templates>;
+  Templates t;
+  t.source = source;
+  auto fail = [&](const std::string& what) { return R::failure(source + ": " + what); };
+  if (!doc.is_object() || doc.value("format", "") != "isoquad-templates")
+    return fail("not an isoquad template file (\"format\": \"isoquad-templates\" missing)");
+  if (doc.value("version", 0) != 1) return fail("unsupported version (this build reads version 1)");
+  if (!doc.contains("templates") || !doc["templates"].is_array()) return fail("\"templates\" must be an array");
+  bool pant = false, annulus = false;
+  for (size_t i = 0; i < doc["templates"].size(); ++i) {
+    const auto& e = doc["templates"][i];
+    const std::string where = "templates[" + std::to_string(i) + "]";
+    if (!e.is_object() || !e.contains("region") || !e.contains("scheme")) return fail(where + " needs \"region\" and \"scheme\"");
+    const std::string region = e["region"].get<std::string>(), scheme = e["scheme"].get<std::string>();
+    if (region == "pant") {
+      if (scheme != "hub-ring") return fail(where + ": pant scheme '" + scheme + "' is unknown (known: hub-ring)");
+      if (e.contains("hub")) {
+        t.pant.hub_rule.clear();
+        for (const auto& h : e["hub"]) {
+          std::string s = h.get<std::string>();
+          if (s != "config" && s != "sharp" && s != "shortest" && s != "longest")
+            return fail(where + ".hub: '" + s + "' is not config, sharp, shortest or longest");
+          t.pant.hub_rule.push_back(s);
+        }
+        if (t.pant.hub_rule.empty()) return fail(where + ".hub is empty");
+      }
+      t.pant.ring_level = e.value("ring_level", 0.5);
+      if (!(t.pant.ring_level > 0.05 && t.pant.ring_level < 0.95)) return fail(where + ".ring_level must lie in (0.05, 0.95)");
+      pant = true;
+    } else if (region == "annulus") {
+      if (scheme != "gradient-arcs") return fail(where + ": annulus scheme '" + scheme + "' is unknown (known: gradient-arcs)");
+      t.annulus.corners_from = e.value("corners_from", "loop-with-nodes");
+      if (t.annulus.corners_from != "loop-with-nodes") return fail(where + ".corners_from must be loop-with-nodes");
+      annulus = true;
+    } else {
+      return fail(where + ": region class '" + region + "' has no scheme in this build (known: pant, annulus)");
+    }
+  }
+  if (!pant || !annulus) return fail("needs one template for \"pant\" and one for \"annulus\"");
+  return R::success(std::move(t));
+}
+
+Templates builtinTemplates() {
+  auto t = parseTemplates(nlohmann::json::parse(kDefault), "built-in templates");
+  return t.value;  // tests/decompose parses the built-in file and fails on any error
+}
+
+}  // namespace isoquad

@@ -1,0 +1,41 @@
+#pragma once
+// Cuboid templates as data (docs/layout.md): for each feature-region class, which scheme
+// makes its arcs and with which parameters. The built-in set is templates/default.json,
+// compiled in; a family config may give its own file.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "surface/result.h"
+
+namespace isoquad {
+
+// Pant ("hub-ring"): one loop is the hub; g is harmonic, 0 and 1 on the other two loops; the
+// iso-curve g = min + ring_level (max - min) of g over the hub (the ring) joins two hub points
+// and splits the pant into two annuli; the hub gets four nodes: g's max, the ring's ends, g's min.
+struct PantTemplate {
+  std::vector<std::string> hub_rule{"config", "sharp", "shortest"};  // tried in order
+  double ring_level = 0.5;
+};
+
+// Annulus ("gradient-arcs"): from each node on the loop that has nodes, the steepest descent
+// of the harmonic function (1 on that loop, 0 on the other) down to the other loop.
+struct AnnulusTemplate {
+  std::string corners_from = "loop-with-nodes";
+};
+
+struct Templates {
+  PantTemplate pant;
+  AnnulusTemplate annulus;
+  std::string source = "built-in";
+};
+
+// Returns the templates a JSON document describes; error naming `source` and the field.
+Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& source);
+// Returns the built-in templates (templates/default.json).
+Templates builtinTemplates();
+// Returns the text of templates/default.json.
+const char* builtinTemplatesJson();
+
+}  // namespace isoquad

@@ -1,0 +1,172 @@
+// Reading the quad layout off the mesh cut along its curves, and the patch maps.
+#include "param/layout_embedding.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+#include "surface/harmonic.h"
+
+namespace isoquad {
+
+namespace {
+
+using OpenMesh::VertexHandle;
+
+struct Side {
+  std::vector<int> refined;  // refined vertices from corner k to corner k+1
+};
+
+struct RawPatch {
+  int cut_patch = -1;
+  std::array<int, 4> corner_nodes;     // counter-clockwise, smallest node first
+  std::array<int, 4> corner_vertices;  // patch vertices, same order
+  std::array<std::vector<int>, 4> sides;
+};
+
+std::string patchName(const CutMesh& cut, int p) {
+  return "layout patch (cut piece " + std::to_string(p) + ", " + std::to_string(cut.patches[p].mesh.n_faces()) + " faces)";
+}
+
+}  // namespace
+
+std::function<Vec3(double, double)> EmbeddedLayout::patchMap(int p) const {
+  const UvLocator* loc = locators[p].get();
+  const TriMesh* mesh = &cut.patches[cut_patch[p]].mesh;
+  return [loc, mesh, p](double u, double v) {
+    auto s = loc->locate(Eigen::Vector2d(u, v), 1e-7);
+    if (!s) throw LayoutError("patch " + std::to_string(p) + " map: (" + std::to_string(u) + ", " + std::to_string(v) + "): " + s.error);
+    return position(*mesh, s.value);
+  };
+}
+
+Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const LayoutCurves& curves) {
+  using R = Result<std::shared_ptr<EmbeddedLayout>>;
+  auto out = std::make_shared<EmbeddedLayout>();
+  std::vector<SurfaceCurve> all = curves.closed_sharp;
+  for (const CurveArc& a : curves.arcs) all.push_back(a.curve);
+  auto cut = cut_along(mesh, all);
+  if (!cut) return R::failure("cutting along the layout arcs failed: " + cut.error);
+  out->cut = std::move(cut.value);
+  const CutMesh& C = out->cut;
+  const size_t nclosed = curves.closed_sharp.size();
+
+  std::map<int, int> node_of_refined;
+  for (size_t a = 0; a < curves.arcs.size(); ++a) {
+    const auto& ids = C.refined.curve_vertices[nclosed + a];
+    for (auto [r, n] : {std::pair{ids.front(), curves.arcs[a].from}, std::pair{ids.back(), curves.arcs[a].to}}) {
+      auto [it, fresh] = node_of_refined.emplace(r, n);
+      if (!fresh && it->second != n)
+        return R::failure("nodes " + std::to_string(it->second) + " and " + std::to_string(n) + " fall on the same point");
+    }
+  }
+  std::set<int> sharp_refined;  // refined vertices on closed sharp curves
+  for (size_t c = 0; c < nclosed; ++c) sharp_refined.insert(C.refined.curve_vertices[c].begin(), C.refined.curve_vertices[c].end());
+  std::set<std::pair<int, int>> sharp_pairs;
+  for (const CurveArc& a : curves.arcs)
+    if (a.sharp) sharp_pairs.insert({std::min(a.from, a.to), std::max(a.from, a.to)});
+
+  // Patches: one boundary loop, four corners, counter-clockwise sides.
+  std::vector<RawPatch> raw;
+  for (size_t p = 0; p < C.patches.size(); ++p) {
+    const Patch& P = C.patches[p];
+    if (auto d = check_disk(P.mesh); !d) return R::failure(patchName(C, int(p)) + ": " + d.error);
+    std::vector<int> loop = boundary_loops(P.mesh).front();
+    std::reverse(loop.begin(), loop.end());  // boundary halfedges run clockwise; faces counter-clockwise
+    std::vector<size_t> at;
+    for (size_t i = 0; i < loop.size(); ++i)
+      if (node_of_refined.count(P.vertex_refined[loop[i]])) at.push_back(i);
+    if (at.size() != 4)
+      return R::failure(patchName(C, int(p)) + " has " + std::to_string(at.size()) + " corner nodes, a quad layout patch needs 4");
+    size_t first = 0;
+    for (size_t k = 1; k < 4; ++k)
+      if (node_of_refined[P.vertex_refined[loop[at[k]]]] < node_of_refined[P.vertex_refined[loop[at[first]]]]) first = k;
+    RawPatch rp;
+    rp.cut_patch = int(p);
+    for (size_t k = 0; k < 4; ++k) {
+      size_t i0 = at[(first + k) % 4], i1 = at[(first + k + 1) % 4];
+      rp.corner_vertices[k] = loop[i0];
+      rp.corner_nodes[k] = node_of_refined[P.vertex_refined[loop[i0]]];
+      for (size_t i = i0;; i = (i + 1) % loop.size()) {
+        rp.sides[k].push_back(P.vertex_refined[loop[i]]);
+        if (i == i1) break;
+      }
+    }
+    raw.push_back(std::move(rp));
+  }
+  std::sort(raw.begin(), raw.end(), [](const RawPatch& a, const RawPatch& b) { return a.corner_nodes < b.corner_nodes; });
+  for (size_t i = 1; i < raw.size(); ++i)
+    if (raw[i].corner_nodes == raw[i - 1].corner_nodes)
+      return R::failure("two patches have the same corner nodes: their order would not be the same on every instance");
+
+  // Arcs: one per distinct side, keyed by its refined vertices, ordered by their end nodes.
+  std::map<std::vector<int>, std::pair<int, int>> sides;  // canonical vertices -> (from, to)
+  for (const RawPatch& rp : raw)
+    for (int k = 0; k < 4; ++k) {
+      std::vector<int> s = rp.sides[k];
+      int a = rp.corner_nodes[k], b = rp.corner_nodes[(k + 1) % 4];
+      if (a > b) std::reverse(s.begin(), s.end()), std::swap(a, b);
+      if (a == b) return R::failure("a patch side starts and ends at node " + std::to_string(a));
+      sides.emplace(std::move(s), std::pair{a, b});
+    }
+  std::map<std::pair<int, int>, const std::vector<int>*> by_nodes;
+  for (auto& [verts, ends] : sides)
+    if (!by_nodes.emplace(ends, &verts).second)
+      return R::failure("two arcs join nodes " + std::to_string(ends.first) + " and " + std::to_string(ends.second) +
+                        ": their order would not be the same on every instance");
+  QuadLayout& L = out->layout;
+  L.nodes.resize(curves.nodes.size());
+  for (auto [r, n] : node_of_refined) {
+    L.nodes[n].position = C.refined.mesh.point(VertexHandle(r));
+    L.nodes[n].on_sharp = curves.node_sharp[n];
+    const SurfacePoint& sp = curves.nodes[n];
+    auto faces = incident_faces(mesh, sp);
+    if (!faces.empty()) {
+      FaceLocation fl;
+      fl.face = faces.front().idx();
+      barycentric_in_face(mesh, sp, faces.front(), fl.bary);
+      L.nodes[n].location = fl;
+    }
+  }
+  std::map<const std::vector<int>*, int> arc_of;
+  for (auto& [ends, verts] : by_nodes) {
+    LayoutArc arc;
+    arc.from = ends.first, arc.to = ends.second;
+    bool on_closed = true;
+    for (int r : *verts) {
+      arc.polyline.push_back(C.refined.mesh.point(VertexHandle(r)));
+      on_closed = on_closed && sharp_refined.count(r);
+    }
+    arc.sharp = sharp_pairs.count(ends) || (nclosed && on_closed);
+    arc_of[verts] = int(L.arcs.size());
+    L.arcs.push_back(std::move(arc));
+  }
+  for (size_t p = 0; p < raw.size(); ++p) {
+    LayoutPatch lp;
+    lp.id = int(p);
+    for (int k = 0; k < 4; ++k) {
+      std::vector<int> s = raw[p].sides[k];
+      bool forward = raw[p].corner_nodes[k] < raw[p].corner_nodes[(k + 1) % 4];
+      if (!forward) std::reverse(s.begin(), s.end());
+      lp.sides[k] = {arc_of[&sides.find(s)->first], forward};
+    }
+    for (int f : C.patches[raw[p].cut_patch].face_refined) lp.faces.push_back(C.refined.face_origin[f]);
+    L.patches.push_back(std::move(lp));
+    out->cut_patch.push_back(raw[p].cut_patch);
+  }
+  annotateLayout(L);
+
+  // Patch maps onto the unit square and their inverses.
+  for (size_t p = 0; p < raw.size(); ++p) {
+    const Patch& P = C.patches[raw[p].cut_patch];
+    auto m = map_to_square(P.mesh, raw[p].corner_vertices);
+    if (!m) return R::failure("patch " + std::to_string(p) + " square map: " + m.error);
+    out->flipped += m.value.flipped.size();
+    out->locators.push_back(std::make_unique<UvLocator>(P.mesh, m.value.uv));
+    out->maps.push_back(std::move(m.value));
+  }
+  return R::success(std::move(out));
+}
+
+}  // namespace isoquad
