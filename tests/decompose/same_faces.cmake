@@ -1,0 +1,11 @@
+# Fails unless the OBJ files A and B have identical face lines (same connectivity, same order).
+file(STRINGS ${A} fa REGEX "^f ")
+file(STRINGS ${B} fb REGEX "^f ")
+list(LENGTH fa na)
+if(na EQUAL 0)
+  message(FATAL_ERROR "${A} has no faces")
+endif()
+if(NOT fa STREQUAL fb)
+  message(FATAL_ERROR "${A} and ${B} differ in their faces")
+endif()
+message(STATUS "${na} identical faces")

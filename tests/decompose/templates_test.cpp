@@ -1,0 +1,50 @@
+// Templates are data: the shipped file parses, bad files are refused with the field named.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "decompose/templates.h"
+
+namespace isoquad {
+namespace {
+
+TEST(Templates, ShippedFileParsesAndIsTheBuiltIn) {
+  std::ifstream in(ISOQUAD_TEMPLATES_FILE);
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  EXPECT_EQ(text.str(), builtinTemplatesJson());
+  auto t = parseTemplates(nlohmann::json::parse(text.str()), "default.json");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.value.pant.hub_rule, (std::vector<std::string>{"config", "sharp", "shortest"}));
+  EXPECT_DOUBLE_EQ(t.value.pant.ring_level, 0.5);
+}
+
+TEST(Templates, RefusesUnknownSchemeAndRegion) {
+  auto doc = nlohmann::json::parse(builtinTemplatesJson());
+  doc["templates"][0]["scheme"] = "four-cuboids";
+  auto t = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("mine.json: templates[0]: pant scheme 'four-cuboids' is unknown"), std::string::npos) << t.error;
+  doc = nlohmann::json::parse(builtinTemplatesJson());
+  doc["templates"].push_back({{"region", "disk"}, {"scheme", "one-patch"}});
+  t = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("region class 'disk' has no scheme"), std::string::npos) << t.error;
+}
+
+TEST(Templates, RefusesRingLevelOutOfRangeAndMissingClass) {
+  auto doc = nlohmann::json::parse(builtinTemplatesJson());
+  doc["templates"][0]["ring_level"] = 0.99;
+  EXPECT_FALSE(parseTemplates(doc, "x").ok());
+  doc = nlohmann::json::parse(builtinTemplatesJson());
+  doc["templates"].erase(1);
+  auto t = parseTemplates(doc, "x");
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("annulus"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace isoquad
