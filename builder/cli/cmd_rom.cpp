@@ -261,6 +261,9 @@ int runRom(int argc, char** argv) {
     Provenance provenance = makeProvenance(command, baseName(csv), inputs);
     Rom rom = buildRom(std::move(snapshots), table.names, table.values, options, progress);
     rom.provenance = std::move(provenance);
+    if (options.truncation.modes > rom.modeCount())
+      std::fprintf(stderr, "isoquad rom: warning: %d modes asked, the snapshots have %d numerically non-zero ones\n",
+                   options.truncation.modes, rom.modeCount());
     ValidationResult validation;
     const bool validate = a.has("validate");
     if (validate) validation = validateRom(rom, readParamTable(a.get("validate")), progress);

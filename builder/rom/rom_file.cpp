@@ -182,6 +182,8 @@ Rom readRomFile(const std::string& path) {
   for (const auto* f : *ip->modes()) {
     Interpolant t;
     t.kind = rom.kind;
+    if (int(f->kernel()) > int(fbs::KernelKind::Multiquadric))
+      throw std::runtime_error(path + ": kernel " + std::to_string(int(f->kernel())) + " is not one the builder makes");
     t.kernel = Kernel(int(f->kernel()));
     t.trend = Trend(int(f->trend()));
     t.length_scales = vec(f->length_scales());
