@@ -1,6 +1,6 @@
 // OBJ and binary PLY through OpenMesh's parsers (ASCII PLY: own body reader below).
-// OpenMesh's importer would build connectivity and quietly duplicate vertices of faces it cannot add (non-manifold, flipped); this importer
-// records the faces exactly as the file lists them so the checks can report those defects.
+// OpenMesh's importer would build connectivity and quietly duplicate vertices of faces it
+// cannot add (non-manifold, flipped); this importer records the faces exactly as the file lists them so the checks can report those defects.
 #include <fstream>
 #include <sstream>
 

@@ -43,14 +43,21 @@ PolygonSoup readBinary(const std::string& path, size_t size) {
   return soup;
 }
 
-PolygonSoup readAscii(const std::string& path) {
-  std::ifstream in(path);
+PolygonSoup readAscii(const std::string& path, size_t size) {
+  std::ifstream in(path, std::ios::binary);
+  // A file cut mid-line is truncated, whatever the broken last keyword looks like.
+  char last = '\n';
+  in.seekg(std::streamoff(size) - 1);
+  in.get(last);
+  in.seekg(0);
   PolygonSoup soup;
   std::string line, word;
   size_t line_no = 0, facets = 0;
   bool in_loop = false, ended = false;
   std::vector<int> face;
   auto fail = [&](const std::string& what) {
+    if (last != '\n' && in.peek() == EOF)
+      throw MeshError(path, "truncated ASCII STL: the file ends mid-line (line " + std::to_string(line_no) + ")");
     throw MeshError(path, "ASCII STL line " + std::to_string(line_no) + ": " + what);
   };
   while (std::getline(in, line)) {
@@ -117,7 +124,7 @@ PolygonSoup readStl(const std::string& path, std::string& format) {
   }
   if (got >= 5 && std::strncmp(head, "solid", 5) == 0) {
     format = "stl-ascii";
-    return readAscii(path);
+    return readAscii(path, size);
   }
   format = "stl-binary";
   if (got < 84)

@@ -2,6 +2,7 @@
 // one file per defect, and small families (good and bad params.csv).
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "support/shapes.h"
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   write(test::makeCube(4), "cube_ascii.stl", false);
   write(test::makeTorus(24, 12), "torus.obj");
   write(test::makePants(8), "pants.ply");
-  write(test::makeGenus2Plate(2), "plate.off");
+  write(test::makeGenus2Plate(2), "plate.off", false);
   write(test::makeCube(3), "cube.glb");
   write(test::makeCube(3), "cube.gltf");
   bytes("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
@@ -56,12 +57,17 @@ int main(int argc, char** argv) {
   std::string glb = slurp("cube.glb");
   bytes("truncated.glb", glb.substr(0, glb.size() - 40));
   bytes("empty.obj", "");
-  bytes("garbage.ply", "ply\nformat ascii 1.0\nelement vertex 99999999\nend_header\n1 2 3\n");
+  bytes("garbage.ply", "ply\nformat ascii 1.0\nelement vertex 99999999\nproperty float x\nproperty float y\n"
+                       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n");
   bytes("bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
   bytes("mesh.xyz", "0 0 0\n");
   // One defect each.
-  bytes("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
-  bytes("inf.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 inf\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  bytes("nan.off", "OFF\n4 4 0\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  {
+    TriMesh m = test::makeCube(1);
+    m.point(TriMesh::VertexHandle(3))[2] = std::numeric_limits<double>::infinity();
+    write(m, "inf.stl");  // binary STL stores the float infinity as is
+  }
   bytes("zero_area.obj", std::string(kTetra) + "v 2 0 0\nf 1 2 5\n");
   bytes("duplicate_faces.obj", std::string(kTetra) + "f 2 3 4\n");
   bytes("duplicate_vertices.obj",
