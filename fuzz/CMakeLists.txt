@@ -9,7 +9,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 
-file(GLOB FUZZ_RUNTIME_SOURCES ${CMAKE_SOURCE_DIR}/runtime/*.cpp)
+file(GLOB FUZZ_RUNTIME_SOURCES ${CMAKE_SOURCE_DIR}/runtime/*.cpp ${CMAKE_SOURCE_DIR}/runtime/*.c)
 add_executable(iq_fuzz_load fuzz_load.cpp ${FUZZ_RUNTIME_SOURCES})
 target_link_libraries(iq_fuzz_load PRIVATE isoquad_c_api isoquad_format m)
 target_compile_options(iq_fuzz_load PRIVATE -g -O1 -fno-exceptions -fno-rtti

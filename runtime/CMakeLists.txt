@@ -3,13 +3,12 @@
 # shared library needs only libc and libm (tests/runtime checks `ldd`).
 set(ISOQUAD_RUNTIME_SOURCES
   allocator.cpp error.cpp open.cpp check_model.cpp interpolate.cpp geometry.cpp api.cpp
-  text.cpp coefficient_range.cpp glb_export.cpp obj_export.cpp file_export.cpp)
+  text.cpp coefficient_range.cpp glb_export.cpp obj_export.cpp file_export.cpp status.c)
 
 add_library(isoquad_runtime_objects OBJECT ${ISOQUAD_RUNTIME_SOURCES})
 target_link_libraries(isoquad_runtime_objects PUBLIC isoquad_c_api isoquad_format)
-target_compile_options(isoquad_runtime_objects PRIVATE
-  -fno-exceptions -fno-rtti -fno-threadsafe-statics -fvisibility=hidden
-  -fvisibility-inlines-hidden)
+target_compile_options(isoquad_runtime_objects PRIVATE -fvisibility=hidden
+  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics -fvisibility-inlines-hidden>)
 
 add_library(isoquad_runtime SHARED $<TARGET_OBJECTS:isoquad_runtime_objects>)
 add_library(isoquad_runtime_static STATIC $<TARGET_OBJECTS:isoquad_runtime_objects>)

@@ -13,26 +13,6 @@ enum { kMaxModesOnStack = IQ_MAX_MODES };
 
 extern "C" {
 
-IQ_API const char* iq_status_message(iq_status status) {
-  switch (status) {
-    case IQ_OK: return "ok";
-    case IQ_ERR_NULL: return "a required pointer argument is NULL";
-    case IQ_ERR_SIZE: return "a buffer or count argument has the wrong size";
-    case IQ_ERR_ARGUMENT: return "invalid argument";
-    case IQ_ERR_PARAM_NAN: return "a parameter value is NaN or infinite";
-    case IQ_ERR_OUT_OF_RANGE: return "a parameter value is outside its range";
-    case IQ_ERR_IO: return "file cannot be opened, read or written";
-    case IQ_ERR_FORMAT: return "not a valid isoquad ROM (identifier or FlatBuffers verification)";
-    case IQ_ERR_VERSION: return "unsupported ROM format version";
-    case IQ_ERR_INVALID: return "the ROM breaks an invariant of the format";
-    case IQ_ERR_NO_MEMORY: return "out of memory";
-    case IQ_ERR_NO_VARIANCE: return "the model has no kriging variance data";
-  }
-  return "unknown status";
-}
-
-IQ_API unsigned iq_version(void) { return IQ_VERSION; }
-
 IQ_API size_t iq_parameter_count(const iq_model* m) { return m ? m->D : 0; }
 IQ_API size_t iq_vertex_count(const iq_model* m) { return m ? m->N : 0; }
 IQ_API size_t iq_quad_count(const iq_model* m) { return m ? m->quad_count : 0; }
@@ -95,7 +75,7 @@ IQ_API iq_status iq_eval_coefficients(const iq_model* m, const double* params, s
   if (!m || !params || !coefficients) return IQ_ERR_NULL;
   if (coefficient_count < m->K) return IQ_ERR_SIZE;
   double x[IQ_MAX_PARAMETERS];
-  iq_status s = iq_normalise(m, params, param_count, options, x, flags);
+  iq_status s = iq_normalise(m, params, param_count, iq_policy(options ? &options->range_policy : nullptr), x, flags);
   if (s != IQ_OK) return s;
   iq_predict(m, x, coefficients);
   return IQ_OK;
@@ -123,7 +103,7 @@ IQ_API iq_status iq_eval(const iq_model* m, const double* params, size_t param_c
   if (position_count < 3 * m->N || (normals && normal_count < 3 * m->N)) return IQ_ERR_SIZE;
   double c[kMaxModesOnStack];
   double x[IQ_MAX_PARAMETERS];
-  iq_status s = iq_normalise(m, params, param_count, options, x, flags);
+  iq_status s = iq_normalise(m, params, param_count, iq_policy(options ? &options->range_policy : nullptr), x, flags);
   if (s != IQ_OK) return s;
   iq_predict(m, x, c);
   iq_accumulate(m, c, positions);
@@ -145,7 +125,7 @@ IQ_API iq_status iq_eval_uncertainty(const iq_model* m, const double* params, si
   if (flags) *flags = 0;
   if (!m || !params || !out) return IQ_ERR_NULL;
   double x[IQ_MAX_PARAMETERS];
-  iq_status s = iq_normalise(m, params, param_count, options, x, flags);
+  iq_status s = iq_normalise(m, params, param_count, iq_policy(options ? &options->range_policy : nullptr), x, flags);
   if (s != IQ_OK) return s;
   if (!m->has_variance) return IQ_ERR_NO_VARIANCE;
   double stack[512];

@@ -234,7 +234,8 @@ void triangulate(const iq_model* m, uint32_t* out) {
     t[0] = q[0]; t[1] = q[1]; t[2] = q[2];
     t[3] = q[0]; t[4] = q[2]; t[5] = q[3];
   }
-  memcpy(out + 6 * m->quad_count, m->triangles, 3 * m->triangle_count * sizeof(uint32_t));
+  if (m->triangle_count)
+    memcpy(out + 6 * m->quad_count, m->triangles, 3 * m->triangle_count * sizeof(uint32_t));
 }
 
 float clamp01(double w) { return (float)(w < 0 ? 0 : w > 1 ? 1 : w); }
@@ -242,10 +243,9 @@ float clamp01(double w) { return (float)(w < 0 ? 0 : w > 1 ? 1 : w); }
 iq_status export_glb(const iq_model* m, const double* params, size_t param_count,
                      const iq_export_options* o, iq_write_fn write, void* user, bool morph) {
   if (!m || !params || !write) return IQ_ERR_NULL;
-  iq_eval_options eo = {o ? o->range_policy : IQ_RANGE_CLAMP};
   double x[IQ_MAX_PARAMETERS];
   unsigned flags = 0;
-  iq_status s = iq_normalise(m, params, param_count, &eo, x, &flags);
+  iq_status s = iq_normalise(m, params, param_count, iq_policy(o ? &o->range_policy : nullptr), x, &flags);
   if (s != IQ_OK) return s;
   long animate = -1;
   if (morph && o && o->animate) {

@@ -1,6 +1,7 @@
 #include "interpolate.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "isoquad_rom_generated.h"
 
@@ -64,11 +65,19 @@ bool same_kernel(const iq_model* m, const iq_interpolant& a, const iq_interpolan
 
 }  // namespace
 
-iq_status iq_normalise(const iq_model* m, const double* params, size_t count,
-                       const iq_eval_options* options, double* x, unsigned* flags) {
+static_assert(sizeof(iq_range_policy) == sizeof(int), "enum stored as int");
+
+int iq_policy(const iq_range_policy* field) {
+  if (!field) return IQ_RANGE_CLAMP;
+  int v;
+  memcpy(&v, field, sizeof v);
+  return v;
+}
+
+iq_status iq_normalise(const iq_model* m, const double* params, size_t count, int policy,
+                       double* x, unsigned* flags) {
   if (!params) return IQ_ERR_NULL;
   if (count != m->D) return IQ_ERR_SIZE;
-  iq_range_policy policy = options ? options->range_policy : IQ_RANGE_CLAMP;
   if (policy != IQ_RANGE_CLAMP && policy != IQ_RANGE_EXTRAPOLATE && policy != IQ_RANGE_ERROR)
     return IQ_ERR_ARGUMENT;
   unsigned f = 0;

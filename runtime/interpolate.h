@@ -2,10 +2,14 @@
 #pragma once
 #include "model.h"
 
+// Returns the range policy stored at `field` (IQ_RANGE_CLAMP for NULL) as a plain int: a C
+// caller may store any int in the enum, which C++ must not load as the enum type.
+int iq_policy(const iq_range_policy* field);
+
 // Returns IQ_OK after mapping user parameter values to normalised x (D values) under the
 // range policy; sets IQ_EVAL_* bits in *flags.
 iq_status iq_normalise(const iq_model* m, const double* params, size_t count,
-                       const iq_eval_options* options, double* x, unsigned* flags);
+                       int policy, double* x, unsigned* flags);
 
 // Returns the K coefficients c_k(x) into c (stack-sized work only).
 void iq_predict(const iq_model* m, const double* x, double* c);

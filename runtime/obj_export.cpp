@@ -24,10 +24,9 @@ extern "C" IQ_API iq_status iq_write_obj(const iq_model* m, const double* params
                                          size_t param_count, const iq_export_options* o,
                                          iq_write_fn write, void* user) {
   if (!m || !params || !write) return IQ_ERR_NULL;
-  iq_eval_options eo = {o ? o->range_policy : IQ_RANGE_CLAMP};
   double x[IQ_MAX_PARAMETERS];
   double c[IQ_MAX_MODES];
-  iq_status s = iq_normalise(m, params, param_count, &eo, x, nullptr);
+  iq_status s = iq_normalise(m, params, param_count, iq_policy(o ? &o->range_policy : nullptr), x, nullptr);
   if (s != IQ_OK) return s;
   float* pos = (float*)iq_alloc(&m->allocator, 3 * m->N * sizeof(float));
   if (!pos) return IQ_ERR_NO_MEMORY;

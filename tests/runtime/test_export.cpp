@@ -171,3 +171,50 @@ TEST(RuntimeExport, ObjKeepsQuadsAndVertexOrder) {
   for (size_t i = 0; i < v.size(); ++i) EXPECT_NEAR(v[i], exact[i], 2e-5);
   EXPECT_EQ(f, t.quads());
 }
+
+TEST(RuntimeExport, LeftoverTrianglesAreExportedToo) {
+  Tube t;
+  RomParts parts = cylinderRom();
+  // Split the last quad into two triangles.
+  std::vector<uint32_t> q(parts.quads.end() - 4, parts.quads.end());
+  parts.quads.resize(parts.quads.size() - 4);
+  parts.triangles = {q[0], q[1], q[2], q[0], q[2], q[3]};
+  auto model = openParts(parts);
+  ASSERT_TRUE(model);
+  EXPECT_EQ(iq_triangle_count(model.get()), 2u);
+  std::vector<uint32_t> tri(6);
+  ASSERT_EQ(iq_get_triangles(model.get(), tri.data(), tri.size()), IQ_OK);
+  EXPECT_EQ(tri, parts.triangles);
+  const double p[2] = {1.5, 2};
+  std::vector<uint8_t> glb, obj;
+  ASSERT_EQ(iq_write_glb(model.get(), p, 2, nullptr, appendSink, &glb), IQ_OK);
+  auto g = loadGlb(glb);
+  EXPECT_EQ(g.accessors[(size_t)g.meshes[0].primitives[0].indices].count, 6 * iq_quad_count(model.get()) + 6);
+  ASSERT_EQ(iq_write_obj(model.get(), p, 2, nullptr, appendSink, &obj), IQ_OK);
+  std::string text(obj.begin(), obj.end());
+  EXPECT_NE(text.find("\nf " + std::to_string(q[0] + 1) + " " + std::to_string(q[1] + 1) + " " +
+                      std::to_string(q[2] + 1) + "\n"), std::string::npos);
+  // Normals are still radial: the two triangles cover the same area as the quad.
+  std::vector<float> pos(3 * t.vertexCount()), nrm(pos.size());
+  ASSERT_EQ(iq_eval(model.get(), p, 2, nullptr, pos.data(), pos.size(), nrm.data(), nrm.size(), nullptr), IQ_OK);
+  const uint32_t v = q[0];
+  const double a = 2 * M_PI * (double)(v % t.around) / (double)t.around;
+  EXPECT_NEAR(nrm[3 * v], std::cos(a), 1e-3);
+}
+
+TEST(RuntimeExport, ModelWithoutModesIsTheMeanShape) {
+  RomParts parts = cylinderRom();
+  parts.mode_count = 0;
+  parts.modes.clear();
+  parts.interp.clear();
+  parts.training_coefficients.clear();
+  parts.projection_rms.resize(1);
+  auto model = openParts(parts);
+  ASSERT_TRUE(model);
+  auto pos = evalAt(model.get(), {1.2, 1.7});
+  EXPECT_EQ(pos, parts.mean);
+  std::vector<uint8_t> glb;
+  ASSERT_EQ(iq_write_morph_glb(model.get(), std::vector<double>{1.2, 1.7}.data(), 2, nullptr, appendSink, &glb), IQ_OK);
+  auto g = loadGlb(glb);
+  EXPECT_TRUE(g.meshes[0].primitives[0].targets.empty());
+}
