@@ -1,0 +1,10 @@
+# Family meshing: time per instance (Google Benchmark) and landmark drift over a meshed family.
+add_executable(bench_mesh_instance bench_mesh_instance.cpp)
+target_link_libraries(bench_mesh_instance PRIVATE isoquad_family benchmark::benchmark)
+target_include_directories(bench_mesh_instance PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+if(TARGET isoquad_test_shapes)
+  target_link_libraries(bench_mesh_instance PRIVATE isoquad_test_shapes)
+  target_compile_definitions(bench_mesh_instance PRIVATE ISOQUAD_HAVE_TEST_SHAPES=1)
+endif()
+add_executable(family_drift family_drift.cpp)
+target_link_libraries(family_drift PRIVATE isoquad_family)
