@@ -123,9 +123,10 @@ int runEval(int argc, char** argv) {
   if (flags & IQ_EVAL_CLAMPED) std::fprintf(stderr, "isoquad eval: warning: parameters clamped into their range\n");
   if (flags & IQ_EVAL_EXTRAPOLATED) std::fprintf(stderr, "isoquad eval: warning: extrapolating outside the box\n");
   iq_uncertainty u;
+  const std::string unit = *iq_length_unit(raw) ? iq_length_unit(raw) : "length units";
   if (iq_eval_uncertainty(raw, params.data(), params.size(), &eo, &u, nullptr) == IQ_OK)
     std::printf("predicted uncertainty: %g %s RMS (kriging %g, truncation %g)\n", u.total_rms,
-                iq_length_unit(raw), u.kriging_rms, u.truncation_rms);
+                unit.c_str(), u.kriging_rms, u.truncation_rms);
 
   s = morph ? iq_write_morph_glb_file(raw, params.data(), params.size(), &options, out.c_str())
       : obj ? iq_write_obj_file(raw, params.data(), params.size(), &options, out.c_str())

@@ -2,6 +2,7 @@
 # generated FlatBuffers builder; the real ROM builder is builder/rom.
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(TinyGLTF CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(isoquad_runtime_test_support STATIC
   support/rom_parts.cpp support/rom_fit.cpp support/families.cpp)
