@@ -68,7 +68,13 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
                                      " non-triangle faces triangulated (fan; use --strict to refuse)"});
   if (!out.checks.buildable()) return out;
   out.mesh = buildTriMesh(path, soup);
-  checkMesh(*out.mesh, out.checks, options.self_intersections);
+  // CGAL's intersection tests assume non-degenerate triangles: with zero-area faces present
+  // (already an error) the check is skipped rather than run on its precondition's wrong side.
+  const bool degenerate = out.checks.find("zero_area") != nullptr;
+  if (degenerate && options.self_intersections)
+    out.checks.issues.push_back({"self_intersections_skipped", false, 1, "",
+                                 "self-intersection check skipped (zero-area faces present)"});
+  checkMesh(*out.mesh, out.checks, options.self_intersections && !degenerate);
   return out;
 }
 
