@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "rom/loo_rebuild.h"
+
 namespace isoquad::rom {
 namespace {
 
@@ -111,15 +113,14 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
   rom.interpolants = fitModes(rom.training, pod.coefficients, o, progress);
   progress.done("interpolation", std::to_string(K) + " modes");
 
-  // Leave-one-out in length units. Per snapshot, the error of predicting it from the others
-  // is (x_i - mean) - modes (c_i - e_i), e_i its closed-form LOO coefficient residuals.
-  // Approximation, said here and in the report: mean and modes still include snapshot i.
-  Eigen::MatrixXd E(n, K);
-  for (int k = 0; k < K; ++k) {
-    const Eigen::VectorXd y = pod.coefficients.col(k);
-    E.col(k) = o.interpolation == InterpolationKind::Kriging ? krigingLooResiduals(rom.interpolants[size_t(k)], y)
-                                                             : rbfLooResiduals(rom.interpolants[size_t(k)], rom.training, y);
-  }
+  // Leave-one-out in length units: every snapshot predicted by the ROM rebuilt without it
+  // (POD redone from the Gram matrix, interpolants refitted; loo_rebuild.h).
+  progress.report("leave-one-out", 0, 0, std::to_string(n) + " rebuilds");
+  Eigen::MatrixXd gram(n, n);
+  gram.setZero();
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
+  gram = gram.selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd U = leaveOneOutWeights(gram, rom.training, rom.interpolants);
   RomErrors& err = rom.errors;
   err.loo_rms_per_instance.resize(n);
   err.loo_max_per_instance.resize(n);
@@ -128,7 +129,7 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
   for (Eigen::Index i = 0; i < n; ++i) {
     r = X.col(i) - pod.modes * pod.coefficients.row(i).transpose();
     truncation2 += r.squaredNorm();
-    r += pod.modes * E.row(i).transpose();
+    r.noalias() = X.col(i) - X * U.col(i);
     double s = 0, mx = 0;
     for (Eigen::Index v = 0; v < N; ++v) {
       const double d2 = r.segment<3>(3 * v).squaredNorm();
@@ -139,6 +140,7 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
     err.loo_rms_per_instance(i) = std::sqrt(s / double(N));
     err.loo_max_per_instance(i) = std::sqrt(mx);
   }
+  progress.done("leave-one-out");
   err.loo_rms_length = std::sqrt(sum2 / double(N * n));
   err.loo_max_length = err.loo_max_per_instance.maxCoeff();
   err.projection_rms = projectionRms(pod.singular_values, K, N, truncation2);

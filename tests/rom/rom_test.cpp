@@ -59,28 +59,46 @@ TEST(Rom, ConstantTrendIsNotExactButItsLeaveOneOutSaysSo) {
   EXPECT_LT(held_out, 100 * rom.errors.loo_max_length + 1e-9);
 }
 
-TEST(Rom, LeaveOneOutVertexErrorsMatchTheModeResiduals) {
-  Eigen::MatrixXd P = fam::randomPoints(16, Eigen::Vector3d(0.2, 0.3, 0), Eigen::Vector3d(1, 0.7, 1), 3);
+TEST(Rom, LeaveOneOutEqualsRebuildingPodAndInterpolantsWithoutEachInstance) {
+  // Brute force with the same (fixed) hyperparameters: BDCSVD of the other snapshots, each
+  // mode refitted, prediction at the left-out point. Must equal the Gram-space closed form.
+  Eigen::MatrixXd P = fam::randomPoints(14, Eigen::Vector3d(0.2, 0.3, 0), Eigen::Vector3d(1, 0.7, 1), 3);
+  auto make = [](const Eigen::VectorXd& p) { return fam::bumpSheet(p); };
   Progress quiet;
-  RomOptions o;
-  o.truncation.modes = 5;
-  Rom rom = buildRom(fam::snapshotsOf(P, [](const Eigen::VectorXd& p) { return fam::bumpSheet(p); }),
-                     {"a", "b", "c"}, P, o, quiet);
-  ASSERT_EQ(rom.modeCount(), 5);
-  // Per instance, squared LOO vertex RMS = truncation part + sum_k e_ik^2 / N (orthogonal parts).
-  const double N = double(rom.vertexCount());
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    double modal = 0;
-    for (int k = 0; k < 5; ++k) {
-      const Eigen::VectorXd e = krigingLooResiduals(rom.interpolants[size_t(k)], rom.coefficients.col(k));
-      modal += e(i) * e(i);
+  for (InterpolationKind kind : {InterpolationKind::Kriging, InterpolationKind::Rbf}) {
+    RomOptions o;
+    o.truncation.modes = 5;
+    o.interpolation = kind;
+    Rom rom = buildRom(fam::snapshotsOf(P, make), {"a", "b", "c"}, P, o, quiet);
+    ASSERT_EQ(rom.modeCount(), 5);
+    const double N = double(rom.vertexCount());
+    double sum2 = 0;
+    for (Eigen::Index i = 0; i < P.rows(); ++i) {
+      Eigen::MatrixXd Pi(P.rows() - 1, 3);
+      TrainingSet ti{Eigen::MatrixXd(P.rows() - 1, 3), rom.training.periods};
+      for (Eigen::Index r = 0, k = 0; r < P.rows(); ++r)
+        if (r != i) Pi.row(k) = P.row(r), ti.points.row(k++) = rom.training.points.row(r);
+      Eigen::MatrixXd X = fam::snapshotsOf(Pi, make).matrix;
+      Truncation t;
+      t.modes = 5;
+      Pod pod = computePod(X, PodMethod::Svd, t);
+      Eigen::VectorXd pred = pod.mean;
+      for (int k = 0; k < 5; ++k) {
+        const Interpolant& f = rom.interpolants[size_t(k)];
+        const Eigen::VectorXd y = pod.coefficients.col(k);
+        Interpolant m = kind == InterpolationKind::Kriging
+                            ? fitKrigingFixed(ti, y, f.kernel, f.trend, f.length_scales, f.nugget)
+                            : fitRbfFixed(ti, y, f.kernel, f.trend, f.length_scales);
+        pred += pod.modes.col(k) * predict(m, ti, rom.training.points.row(i).transpose());
+      }
+      const Eigen::VectorXd d = pred - fam::flatPositions(make(P.row(i).transpose()));
+      double s = 0;
+      for (Eigen::Index v = 0; v < d.size() / 3; ++v) s += d.segment<3>(3 * v).squaredNorm();
+      EXPECT_NEAR(rom.errors.loo_rms_per_instance(i), std::sqrt(s / N), 1e-7 * rom.errors.bbox_diagonal) << i;
+      sum2 += s;
     }
-    EXPECT_GE(rom.errors.loo_rms_per_instance(i) * rom.errors.loo_rms_per_instance(i) + 1e-15, modal / N);
+    EXPECT_NEAR(rom.errors.loo_rms_length, std::sqrt(sum2 / (N * double(P.rows()))), 1e-7 * rom.errors.bbox_diagonal);
   }
-  double s = 0;
-  for (int k = 0; k < 5; ++k) s += rom.interpolants[size_t(k)].loo_rms * rom.interpolants[size_t(k)].loo_rms;
-  EXPECT_NEAR(rom.errors.loo_rms_length * rom.errors.loo_rms_length,
-              s / N + rom.errors.truncation_rms * rom.errors.truncation_rms, 1e-9 * s / N);
 }
 
 TEST(RomFile, WrittenFilePredictsLikeTheModelInMemory) {
@@ -150,4 +168,29 @@ TEST(Validation, HeldOutErrorsEqualTheDirectComputationAndBadTablesAreNamed) {
   t.names = {"c", "a", "b"};
   writeQuadMesh(t.meshes[1], fam::bumpSheet(Eigen::Vector3d(0.5, 0.5, 0.5), 9));
   EXPECT_THROW(validateRom(rom, t, quiet), std::runtime_error);
+}
+
+TEST(Rom, LeaveOneOutTracksAFullRebuildWithReoptimisedHyperparameters) {
+  // The stored LOO reuses the full model's hyperparameters; a fully independent LOO also
+  // re-optimises them. The two must stay close (measured: within 3 %).
+  Eigen::MatrixXd P = fam::randomPoints(20, Eigen::Vector3d(0.2, 0.3, 0), Eigen::Vector3d(1, 0.7, 1), 12);
+  auto make = [](const Eigen::VectorXd& p) { return fam::bumpSheet(p); };
+  Progress quiet;
+  RomOptions o;
+  o.truncation.modes = 6;
+  o.threads = 1;
+  Rom rom = buildRom(fam::snapshotsOf(P, make), {"a", "b", "c"}, P, o, quiet);
+  double sum2 = 0;
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    Eigen::MatrixXd Pi(P.rows() - 1, P.cols());
+    for (Eigen::Index r = 0, k = 0; r < P.rows(); ++r)
+      if (r != i) Pi.row(k++) = P.row(r);
+    Rom ri = buildRom(fam::snapshotsOf(Pi, make), {"a", "b", "c"}, Pi, o, quiet);
+    const Eigen::VectorXd p = P.row(i).transpose();
+    sum2 += (predictPositions(ri, p) - fam::flatPositions(make(p))).squaredNorm();
+  }
+  const double brute = std::sqrt(sum2 / double(P.rows() * rom.vertexCount()));
+  std::printf("LOO vertex RMS: stored %.6g, full rebuild %.6g\n", rom.errors.loo_rms_length, brute);
+  EXPECT_GT(rom.errors.loo_rms_length, 0.8 * brute);
+  EXPECT_LT(rom.errors.loo_rms_length, 1.25 * brute);
 }
