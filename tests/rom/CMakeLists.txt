@@ -5,6 +5,10 @@ target_link_libraries(rom_tests PRIVATE isoquad_rom GTest::gtest_main)
 target_compile_definitions(rom_tests PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
 gtest_discover_tests(rom_tests DISCOVERY_TIMEOUT 30)
 
+add_executable(rom_slow_tests loo_rebuild_test.cpp)
+target_link_libraries(rom_slow_tests PRIVATE isoquad_rom GTest::gtest_main)
+gtest_discover_tests(rom_slow_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS nosan)
+
 # The runtime evaluating the builder's files (the two sides of the schema).
 if(TARGET isoquad_runtime_static)
   add_executable(rom_runtime_tests runtime_match_test.cpp)
