@@ -1,6 +1,10 @@
 #include "rom/loo_rebuild.h"
 
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <stdexcept>
 
 #include "rom/kriging.h"
@@ -8,13 +12,15 @@
 
 namespace isoquad::rom {
 
-Eigen::MatrixXd leaveOneOutWeights(const Eigen::MatrixXd& gram, const TrainingSet& training,
-                                   const std::vector<Interpolant>& models) {
+namespace {
+
+// Fills column i of U: the weights of the ROM rebuilt without snapshot i.
+void leaveOut(Eigen::Index i, const Eigen::MatrixXd& gram, const TrainingSet& training,
+              const std::vector<Interpolant>& models, Eigen::MatrixXd& U) {
   const Eigen::Index n = gram.rows(), m = n - 1, D = training.points.cols();
   const int K = int(models.size());
-  Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, n);
   std::vector<Eigen::Index> keep(static_cast<size_t>(m));
-  for (Eigen::Index i = 0; i < n; ++i) {
+  {
     for (Eigen::Index r = 0, k = 0; r < n; ++r)
       if (r != i) keep[size_t(k++)] = r;
     Eigen::MatrixXd GS(m, m), XS(m, D);
@@ -54,6 +60,32 @@ Eigen::MatrixXd leaveOneOutWeights(const Eigen::MatrixXd& gram, const TrainingSe
     // prediction = mean_S + Y_S w: weights 1/m + w_a on the other snapshots.
     for (Eigen::Index a = 0; a < m; ++a) U(keep[size_t(a)], i) = 1.0 / double(m) + w(a);
   }
+}
+
+}  // namespace
+
+Eigen::MatrixXd leaveOneOutWeights(const Eigen::MatrixXd& gram, const TrainingSet& training,
+                                   const std::vector<Interpolant>& models, int threads) {
+  const Eigen::Index n = gram.rows();
+  Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, n);
+  std::atomic<Eigen::Index> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (Eigen::Index i; (i = next++) < n;) {
+      try {
+        leaveOut(i, gram, training, models, U);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<Eigen::Index>(threads, n); ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
   return U;
 }
 

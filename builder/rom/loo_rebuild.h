@@ -14,7 +14,8 @@ namespace isoquad::rom {
 // Y U.col(i), Y the snapshots centred by the full mean (U(i, i) = 0); `gram` = Y^T Y.
 // Simplification (said here and in the report): the length scales, nugget and RBF scale of
 // the full model's mode k are reused for the rebuilt mode k, not re-optimised.
+// Snapshots are processed by `threads` threads (each column of U is independent).
 Eigen::MatrixXd leaveOneOutWeights(const Eigen::MatrixXd& gram, const TrainingSet& training,
-                                   const std::vector<Interpolant>& models);
+                                   const std::vector<Interpolant>& models, int threads = 1);
 
 }  // namespace isoquad::rom

@@ -120,7 +120,8 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
   gram.setZero();
   gram.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
   gram = gram.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd U = leaveOneOutWeights(gram, rom.training, rom.interpolants);
+  const int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const Eigen::MatrixXd U = leaveOneOutWeights(gram, rom.training, rom.interpolants, threads);
   RomErrors& err = rom.errors;
   err.loo_rms_per_instance.resize(n);
   err.loo_max_per_instance.resize(n);
