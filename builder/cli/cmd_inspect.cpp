@@ -130,7 +130,7 @@ int runInspect(int argc, char** argv) {
   args.option("corner-angle", "DEG", "turn angle along a feature curve above which a vertex is a corner", "45");
   args.option("merge-tolerance", "DIST", "also merge vertices closer than DIST (any format); reports how many");
   args.flag("repair", "merge duplicate vertices, drop duplicate/degenerate faces, fix orientation; says what changed");
-  args.option("output", "OUT", "with --repair and one FILE: write the repaired mesh to OUT (format by extension)");
+  args.option("output", "OUT", "with --repair and one FILE: write the repaired mesh to OUT (.stl .obj .off .ply)");
   args.flag("strict", "refuse non-triangle faces instead of triangulating them");
   args.flag("no-self-intersections", "skip the self-intersection check (the slowest check)");
   args.flag("no-curvature", "skip the principal curvature fit");

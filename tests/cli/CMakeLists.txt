@@ -49,7 +49,7 @@ cli_expect(unknown_format 1 "mesh.xyz: unknown mesh format" inspect ${F}/mesh.xy
 # One defect each: exit 1, the file, the count and an example location.
 cli_expect(nan 1 "nan.off: 1 vertices with NaN or infinite coordinates, e.g. vertex 1 at \\(nan" inspect ${F}/nan.off)
 cli_expect(inf 1 "inf.stl: [0-9]+ vertices with NaN or infinite coordinates, e.g. vertex [0-9]+ at \\(.*inf" inspect ${F}/inf.stl)
-cli_expect(zero_area 1 "zero_area.obj: 1 zero-area faces, e.g. face 4" inspect ${F}/zero_area.obj)
+cli_expect(zero_area 1 "zero_area.obj: 1 zero-area faces, e.g. face 3" inspect ${F}/zero_area.obj)
 cli_expect(duplicate_faces 1 "duplicate_faces.obj: 1 duplicate faces, e.g. face 4 .* repeats face 2" inspect ${F}/duplicate_faces.obj)
 cli_expect(duplicate_vertices 1 "duplicate_vertices.obj: 1 duplicate vertices.*e.g. v0 and v4" inspect ${F}/duplicate_vertices.obj)
 cli_expect(non_manifold_edge 1 "non_manifold_edge.obj: 1 non-manifold edges .*edge \\(v0, v1\\) shared by 3 faces" inspect ${F}/non_manifold_edge.obj)

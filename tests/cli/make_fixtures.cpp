@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
     m.point(TriMesh::VertexHandle(3))[2] = std::numeric_limits<double>::infinity();
     write(m, "inf.stl");  // binary STL stores the float infinity as is
   }
-  bytes("zero_area.obj", std::string(kTetra) + "v 2 0 0\nf 1 2 5\n");
+  // A square fanned from a point on its bottom edge, plus the flat sliver (face 3) along it.
+  bytes("zero_area.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0 0\nf 1 5 4\nf 5 2 3\nf 5 3 4\nf 5 1 2\n");
   bytes("duplicate_faces.obj", std::string(kTetra) + "f 2 3 4\n");
   bytes("duplicate_vertices.obj",
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 0 0\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 5 4 3\n");

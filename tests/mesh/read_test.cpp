@@ -123,3 +123,18 @@ TEST(ReadMesh, BinaryOffIsRefusedClearly) {
   }
   std::remove(path.c_str());
 }
+
+TEST(ReadMesh, ZeroAreaFacesSkipTheSelfIntersectionCheck) {
+  std::string path = tmp("zero.obj");
+  // A unit square fanned from a point on its bottom edge, plus the flat sliver along that edge.
+  ASSERT_TRUE(test::writeBytes(path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0 0\n"
+                                     "f 1 5 4\nf 5 2 3\nf 5 3 4\nf 5 1 2\n"));
+  LoadedMesh m = loadMesh(path, {});
+  ASSERT_TRUE(m.mesh.has_value());
+  ASSERT_NE(m.checks.find("zero_area"), nullptr);
+  EXPECT_TRUE(m.checks.find("zero_area")->error);
+  ASSERT_NE(m.checks.find("self_intersections_skipped"), nullptr);
+  EXPECT_FALSE(m.checks.find("self_intersections_skipped")->error);
+  EXPECT_EQ(m.checks.find("self_intersections"), nullptr);
+  std::remove(path.c_str());
+}
