@@ -25,34 +25,67 @@ double bboxDiagonal(const TriMesh& m) {
   return m.n_vertices() ? (hi - lo).norm() : 0;
 }
 
-// Steepest descent of h from boundary vertex v. At a corner of the loop (where a ring meets the
-// hub) the triangles next to v may have all their corners on the loop (h = 1 everywhere on
-// them: no gradient). Then the arc first runs straight along the bisector of the boundary
-// wedge (prev, v, next) across that plateau, and descends from the first point that touches
-// a triangle with a corner below 1. The straight part spans the few triangles of the plateau.
-Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, int v, int prev, int next) {
+// Steepest descent of h from boundary vertex v. At a corner of the start loop (a ring end,
+// where the region's angle at v is well below 180 degrees) the continuous descent leaves
+// along the wedge's bisector, but the discrete gradient of the first triangles there is
+// dominated by the triangulation (some are flat: all corners on the loop). So from a corner
+// the arc first runs straight along the bisector of (prev, v, next) for about two edge
+// lengths, then descends. Elsewhere it descends from v directly.
+Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const std::vector<int>& loop, size_t at) {
+  const int v = loop[at];
   TraceOptions to;
   to.descend = true;
   to.stop_at_boundary = false;  // near a corner the descent may graze the start loop: go on to h = 0
   to.target = 0.0;
-  auto tr = trace_gradient(m, h, SurfacePoint::at_vertex(VertexHandle(v)), to);
-  if (!tr || tr.value.curve.points.size() > 1) return tr;
-  const Vec3 p = m.point(VertexHandle(v));
-  const Vec3 d = (m.point(VertexHandle(prev)) - p).normalized() + (m.point(VertexHandle(next)) - p).normalized();
-  TraceOptions straight;
-  straight.max_steps = 64;
-  auto ray = trace_field(m, std::vector<Vec3>(m.n_faces(), d), SurfacePoint::at_vertex(VertexHandle(v)), straight);
-  if (!ray) return ray;
-  const auto& pts = ray.value.curve.points;
-  for (size_t k = 1; k < pts.size(); ++k) {
-    bool below = false;
-    for (auto f : incident_faces(m, pts[k]))
-      for (auto c : m.fv_range(f)) below = below || h[c.idx()] < 1 - 1e-9;
-    if (!below) continue;
-    auto rest = trace_gradient(m, h, pts[k], to);
-    if (!rest) return rest;
-    rest.value.curve.points.insert(rest.value.curve.points.begin(), pts.begin(), pts.begin() + long(k));
-    return rest;
+  const VertexHandle vh(v);
+  const Vec3 p = m.point(vh);
+  double wedge = 0, edge = 0;
+  int edges = 0;
+  for (auto hh : m.voh_range(vh)) {
+    edge += m.calc_edge_length(hh), ++edges;
+    if (m.face_handle(hh).is_valid()) {
+      Vec3 a = m.point(m.to_vertex_handle(hh)) - p, b = m.point(m.to_vertex_handle(m.next_halfedge_handle(hh))) - p;
+      wedge += std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
+    }
+  }
+  const bool corner = wedge < 150.0 * M_PI / 180.0;
+  auto tr = trace_gradient(m, h, SurfacePoint::at_vertex(vh), to);
+  if (!corner && (!tr || tr.value.curve.points.size() > 1)) return tr;
+  const double run = corner ? 2.0 * edge / std::max(edges, 1) : 0.0;
+  // The loop's directions at v, each towards the first loop vertex at least `run` away (the
+  // immediate neighbours can be a sliver's width away where a curve was inserted).
+  auto away = [&](int step) {
+    const size_t n = loop.size();
+    for (size_t k = 1; k < n; ++k) {
+      Vec3 q = m.point(VertexHandle(loop[step > 0 ? (at + k) % n : (at + n - k) % n]));
+      if ((q - p).norm() >= run || k + 1 == n) return Vec3((q - p).normalized());
+    }
+    return Vec3(0, 0, 0);
+  };
+  const size_t n = loop.size();
+  const Vec3 near = (m.point(VertexHandle(loop[(at + n - 1) % n])) - p).normalized() +
+                    (m.point(VertexHandle(loop[(at + 1) % n])) - p).normalized();
+  // Bisector of the loop's directions a run away (full run, then just off the flat triangles),
+  // else of the immediate neighbours (off the flat triangles only).
+  for (auto [d, need] : {std::pair{away(-1) + away(1), run}, std::pair{away(-1) + away(1), 0.0}, std::pair{near, 0.0}}) {
+    TraceOptions straight;
+    straight.max_steps = 256;
+    auto ray = trace_field(m, std::vector<Vec3>(m.n_faces(), d), SurfacePoint::at_vertex(vh), straight);
+    if (!ray) continue;
+    const auto& pts = ray.value.curve.points;
+    for (size_t k = 1; k < pts.size(); ++k) {
+      const SurfacePoint& q = pts[k];
+      if ((q.is_vertex() && m.is_boundary(VertexHandle(q.index))) || (q.is_edge() && m.is_boundary(OpenMesh::EdgeHandle(q.index))))
+        break;  // the ray left the wedge: never let an arc touch the loop again
+      bool below = false;
+      for (auto f : incident_faces(m, q))
+        for (auto c : m.fv_range(f)) below = below || h[c.idx()] < 1 - 1e-9;
+      if (!below || (position(m, q) - p).norm() < need) continue;
+      auto rest = trace_gradient(m, h, q, to);
+      if (!rest || interpolate(m, h, rest.value.curve.points.back()) > 1e-6) break;
+      rest.value.curve.points.insert(rest.value.curve.points.begin(), pts.begin(), pts.begin() + long(k));
+      return rest;
+    }
   }
   return tr;
 }
@@ -269,7 +302,7 @@ class Builder {
       const auto& lv = start.vertices;
       for (auto [node, v] : job.starts) {
         const size_t i = size_t(std::find(lv.begin(), lv.end(), v) - lv.begin());
-        auto tr = descendFrom(P.mesh, h.value, v, lv[(i + lv.size() - 1) % lv.size()], lv[(i + 1) % lv.size()]);
+        auto tr = descendFrom(P.mesh, h.value, lv, i);
         if (!tr) return "gradient arc from node " + std::to_string(node) + ": " + tr.error;
         const auto& pts = tr.value.curve.points;
         if (pts.size() < 2 || interpolate(P.mesh, h.value, pts.back()) > 1e-6)

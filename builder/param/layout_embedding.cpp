@@ -2,6 +2,7 @@
 #include "param/layout_embedding.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -162,7 +163,16 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
     const Patch& P = C.patches[raw[p].cut_patch];
     auto m = map_to_square(P.mesh, raw[p].corner_vertices);
     if (!m) return R::failure("patch " + std::to_string(p) + " square map: " + m.error);
-    out->flipped += m.value.flipped.size();
+    // A triangle with its three corners on one side of the patch (an ear the cut left) has
+    // zero uv area by construction: harmless, it covers no part of the square. Every other
+    // flipped or collapsed triangle counts.
+    for (int f : m.value.flipped) {
+      auto c = face_corners(P.mesh, OpenMesh::FaceHandle(f));
+      const auto &a = m.value.uv[c[0].idx()], &b = m.value.uv[c[1].idx()], &d = m.value.uv[c[2].idx()];
+      const double area = (b - a).x() * (d - a).y() - (b - a).y() * (d - a).x();
+      const bool ear = std::abs(area) < 1e-14 && P.mesh.is_boundary(c[0]) && P.mesh.is_boundary(c[1]) && P.mesh.is_boundary(c[2]);
+      out->flipped += !ear;
+    }
     out->locators.push_back(std::make_unique<UvLocator>(P.mesh, m.value.uv));
     out->maps.push_back(std::move(m.value));
   }
