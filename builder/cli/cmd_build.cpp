@@ -21,7 +21,7 @@
 namespace isoquad::cli {
 
 int runBuild(int argc, char** argv) {
-  Args a("build", "isoquad build params.csv -o model.iqrom --quads-out DIR [--threads T]",
+  Args a("build", "params.csv -o model.iqrom --quads-out DIR [--threads T]",
          "Builds a family end to end: the quad layout on the design centre (the row nearest the\n"
          "centre of the parameter box), isotopological quads for every instance (parallel threads;\n"
          "DIR gets <mesh stem>.obj per instance and the family's layout.json), a quality table,\n"

@@ -17,7 +17,7 @@
 namespace isoquad::cli {
 
 int runLayout(int argc, char** argv) {
-  Args a("layout", "isoquad layout REF_MESH -o layout.json [--config family.json] [--edge-length H | --faces N]",
+  Args a("layout", "REF_MESH -o layout.json [--config family.json] [--edge-length H | --faces N]",
          "Chooses the quad layout of a family on its reference mesh: feature regions from the sharp\n"
          "curves, a template per region class, feature points, arcs on the surface, patches, and the\n"
          "per-arc subdivision counts for a target edge length. 'isoquad mesh --layout' replays it.");

@@ -16,7 +16,7 @@
 namespace isoquad::cli {
 
 int runMesh(int argc, char** argv) {
-  Args a("mesh", "isoquad mesh MESH --layout layout.json -o quads.obj [--report-json]",
+  Args a("mesh", "MESH --layout layout.json -o quads.obj [--report-json]",
          "Meshes one instance of a family with the family's layout: the reference's layout is\n"
          "replayed on this mesh (same feature points, same arcs, same counts), so the quad mesh has\n"
          "the family's connectivity. Fails, naming the mesh, when its layout graph differs.");
