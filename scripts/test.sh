@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds Release, runs every test; then a
-# Debug + AddressSanitizer/UBSan build runs every test not labelled "nosan" (too slow there).
+# Debug + AddressSanitizer/UBSan build runs every test not labelled "nosan" (too slow there),
+# and a 60 s libFuzzer run checks the ROM loader.
 # Usage: scripts/test.sh [--no-sanitize]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,9 @@ bash scripts/setup-debian.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
+
+# A short libFuzzer run over the ROM loader (clang, runtime only; fuzz/run.sh 3600 for longer).
+bash fuzz/run.sh 60
 
 if [ "${1:-}" != "--no-sanitize" ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DISOQUAD_SANITIZE=ON -DISOQUAD_BUILD_BENCH=OFF

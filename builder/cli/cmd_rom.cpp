@@ -208,7 +208,7 @@ void printJson(const Rom& rom, const std::string& out, double seconds, const Val
 }  // namespace
 
 int runRom(int argc, char** argv) {
-  Args a("rom", "isoquad rom params.csv -o model.iqrom [options]",
+  Args a("rom", "params.csv -o model.iqrom [options]",
          "Builds a reduced order model (POD + kriging or RBF per mode) from isotopological quad meshes\n"
          "(OBJ/PLY, identical connectivity) listed in params.csv (header mesh,<p1>,...; paths relative\n"
          "to the CSV). Reports singular values, leave-one-out and projection errors.");
