@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -104,6 +105,19 @@ bool Args::parse(int argc, char** argv, std::string& error) {
     return false;
   }
   return true;
+}
+
+int Args::parseOrExit(int argc, char** argv) {
+  std::string error;
+  if (!parse(argc, argv, error)) {
+    std::fprintf(stderr, "isoquad %s: %s\n", command_.c_str(), error.c_str());
+    return 2;
+  }
+  if (help_requested_) {
+    std::fputs(help().c_str(), stdout);
+    return 0;
+  }
+  return -1;
 }
 
 std::string Args::help() const {

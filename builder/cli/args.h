@@ -23,6 +23,9 @@ class Args {
   // Parses argv (after the subcommand name). Returns false and fills `error` on a bad
   // command line; sets helpRequested() on --help/-h.
   bool parse(int argc, char** argv, std::string& error);
+  // parse() plus the common reactions: prints the help (returns 0) or "isoquad <command>:
+  // <error>" on stderr (returns 2); returns -1 when the command should go on.
+  int parseOrExit(int argc, char** argv);
   bool helpRequested() const { return help_requested_; }
   std::string help() const;
 

@@ -37,14 +37,7 @@ int runBuild(int argc, char** argv) {
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
-  if (!a.parse(argc, argv, error)) {
-    std::fprintf(stderr, "isoquad build: %s\n", error.c_str());
-    return 2;
-  }
-  if (a.helpRequested()) {
-    std::printf("%s", a.help().c_str());
-    return 0;
-  }
+  if (int code = a.parseOrExit(argc, argv); code >= 0) return code;
   long threads = 0;
   double h = 0;
   if (a.get("o").empty()) error = "missing -o model.iqrom";

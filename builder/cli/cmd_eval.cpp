@@ -62,14 +62,7 @@ int runEval(int argc, char** argv) {
   args.option("animate", "NAME", "with --morph-targets: add an animation sweeping this parameter");
   args.option("keyframes", "N", "animation keyframes", "33");
   std::string error;
-  if (!args.parse(argc, argv, error)) {
-    std::fprintf(stderr, "isoquad eval: %s\n", error.c_str());
-    return 2;
-  }
-  if (args.helpRequested()) {
-    std::printf("%s", args.help().c_str());
-    return 0;
-  }
+  if (int code = args.parseOrExit(argc, argv); code >= 0) return code;
   const std::string out = args.get("o"), policy = args.get("range");
   const bool morph = args.has("morph-targets");
   auto usage = [](const std::string& msg) {

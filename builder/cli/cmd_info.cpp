@@ -116,15 +116,7 @@ int runInfo(int argc, char** argv) {
             "fully verified first (the same checks as the runtime's iq_open_file).");
   args.positional("MODEL.iqrom", "the ROM file");
   args.flag("json", "print JSON instead of a table");
-  std::string error;
-  if (!args.parse(argc, argv, error)) {
-    std::fprintf(stderr, "isoquad info: %s\n", error.c_str());
-    return 2;
-  }
-  if (args.helpRequested()) {
-    std::printf("%s", args.help().c_str());
-    return 0;
-  }
+  if (int code = args.parseOrExit(argc, argv); code >= 0) return code;
   const std::string path = args.positionals()[0];
   iq_model* m = nullptr;
   iq_error err;

@@ -135,14 +135,7 @@ int runInspect(int argc, char** argv) {
   args.flag("no-self-intersections", "skip the self-intersection check (the slowest check)");
   args.flag("no-curvature", "skip the principal curvature fit");
   std::string error;
-  if (!args.parse(argc, argv, error)) {
-    std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
-    return 2;
-  }
-  if (args.helpRequested()) {
-    std::printf("%s", args.help().c_str());
-    return 0;
-  }
+  if (int code = args.parseOrExit(argc, argv); code >= 0) return code;
   InspectOptions options;
   double angle = 0, corner = 0, tol = 0;
   if (!args.getDouble("angle", angle, error) || !args.getDouble("corner-angle", corner, error) ||

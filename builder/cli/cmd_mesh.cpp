@@ -28,14 +28,7 @@ int runMesh(int argc, char** argv) {
   a.flag("json", "progress as JSON lines on stderr");
   a.flag("quiet", "no progress output");
   std::string error;
-  if (!a.parse(argc, argv, error)) {
-    std::fprintf(stderr, "isoquad mesh: %s\n", error.c_str());
-    return 2;
-  }
-  if (a.helpRequested()) {
-    std::printf("%s", a.help().c_str());
-    return 0;
-  }
+  if (int code = a.parseOrExit(argc, argv); code >= 0) return code;
   if (a.get("layout").empty()) error = "missing --layout layout.json";
   else if (a.get("o").empty()) error = "missing -o quads.obj";
   if (!error.empty()) {
