@@ -60,6 +60,13 @@ def _junction_points(gmsh, curves):
         lo, hi = gmsh.model.getParametrizationBounds(1, c)
         t = np.linspace(lo[0], hi[0], 2001)
         samples.append(np.asarray(gmsh.model.getValue(1, c, t)).reshape(-1, 3))
+    # Only the branch/main intersection, which lies on the main tube's upper half (z > 0 where
+    # the branch leaves along +z). This drops the main pipe's own x = 0 seam (its two Bezier
+    # pieces meet there; it reaches down to z = -R_MAIN), which also lies near the junction and
+    # would otherwise win the 90/270 degree landmarks on some instances.
+    samples = [s for s in samples if s[:, 2].min() > 0.0]
+    if not samples:
+        raise RuntimeError("T-shape: no branch junction curve found")
     pts = np.vstack(samples)
     ang = np.degrees(np.arctan2(pts[:, 1], pts[:, 0])) % 360
     out = {}
