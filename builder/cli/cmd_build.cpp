@@ -24,7 +24,8 @@ int runBuild(int argc, char** argv) {
   Args a("build", "params.csv -o model.iqrom --quads-out DIR [--threads T]",
          "Builds a family end to end: the quad layout on the design centre (the row nearest the\n"
          "centre of the parameter box), isotopological quads for every instance (parallel threads;\n"
-         "DIR gets <mesh stem>.obj per instance and the family's layout.json), a quality table,\n"
+         "DIR gets <mesh stem>.obj per instance, the family's layout.json and a params.csv of the\n"
+         "quad files for 'isoquad rom'), a quality table,\n"
          "then the ROM (POD + kriging, default options of 'isoquad rom').");
   a.positional("params.csv", "the family table (header mesh,<p1>,...; paths relative to the CSV)");
   a.option("o", "FILE", "output ROM file (.iqrom)");

@@ -230,6 +230,7 @@ int runRom(int argc, char** argv) {
   a.option("threads", "N", "mode fits in parallel (0: all cores)", std::string("0"));
   a.option("unit", "NAME", "length unit stored in the file, e.g. mm", std::string(""));
   a.option("validate", "CSV", "evaluate at the held-out instances of this table and report vertex errors");
+  a.flag("quantize16", "store the modes as 16-bit integers with a scale per mode (half the mode bytes; see formats/README.md)");
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
@@ -260,7 +261,9 @@ int runRom(int argc, char** argv) {
     ValidationResult validation;
     const bool validate = a.has("validate");
     if (validate) validation = validateRom(rom, readParamTable(a.get("validate")), progress);
-    writeRomFile(rom, out);
+    RomFileOptions file_options;
+    file_options.quantize_modes = a.has("quantize16");
+    writeRomFile(rom, out, file_options);
     progress.done("rom", out);
     if (a.has("json")) printJson(rom, out, progress.elapsedSeconds(), validate ? &validation : nullptr);
     else printSummary(rom, out, progress.elapsedSeconds(), validate ? &validation : nullptr);

@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "quads/family_checks.h"
@@ -37,6 +40,27 @@ size_t designCentre(const FamilyTable& t) {
     if (s < best_d - 1e-12) best_d = s, best = i;  // first row wins ties
   }
   return best;
+}
+
+// DIR/params.csv: the meshed instances' quad files with their parameters, so that
+// `isoquad rom DIR/params.csv` can refit the ROM with other options without remeshing.
+static void writeQuadsTable(const FamilyBuild& b, const std::string& dir) {
+  const std::string path = (std::filesystem::path(dir) / "params.csv").string();
+  std::ofstream out(path);
+  out << "mesh";
+  for (const auto& name : b.table.parameter_names) out << ',' << name;
+  out << '\n';
+  char number[32];
+  for (size_t i = 0; i < b.instances.size(); ++i) {
+    if (!b.instances[i].error.empty()) continue;
+    out << std::filesystem::path(b.instances[i].obj).filename().string();
+    for (double v : b.table.instances[i].params) {
+      std::snprintf(number, sizeof number, "%.17g", v);
+      out << ',' << number;
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
 FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress) {
@@ -80,6 +104,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   work();
   for (auto& t : pool) t.join();
   progress.done("mesh", std::to_string(n) + " instances");
+  writeQuadsTable(b, options.quads_out);
 
   std::vector<const QuadMesh*> meshes;
   std::vector<std::string> names;

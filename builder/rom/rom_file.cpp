@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -77,7 +78,7 @@ Eigen::MatrixXd mat(const flatbuffers::Vector<double>* v, Eigen::Index rows, Eig
 
 }  // namespace
 
-void writeRomFile(const Rom& rom, const std::string& path) {
+void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions& options) {
   flatbuffers::FlatBufferBuilder b(1 << 20);
   std::vector<flatbuffers::Offset<fbs::Parameter>> params;
   for (const ParameterSpec& p : rom.parameters)
@@ -118,12 +119,27 @@ void writeRomFile(const Rom& rom, const std::string& path) {
                                                 pv.command_line.c_str(), pv.family.c_str(), &inputs);
 
   std::vector<float> mean(rom.mean.data(), rom.mean.data() + rom.mean.size());
-  std::vector<float> mode_values(size_t(rom.modes.size()));  // column-major 3N x K = mode-major
-  for (Eigen::Index i = 0; i < rom.modes.size(); ++i) mode_values[size_t(i)] = float(rom.modes.data()[i]);
+  // Column-major 3N x K is mode-major, the file's order.
+  std::vector<float> mode_values;
+  flatbuffers::Offset<fbs::QuantizedModes> quantized = 0;
+  if (options.quantize_modes) {
+    std::vector<float> scale(size_t(rom.modeCount()));
+    std::vector<int16_t> q(size_t(rom.modes.size()));
+    for (Eigen::Index k = 0; k < rom.modes.cols(); ++k) {
+      const double peak = rom.modes.col(k).cwiseAbs().maxCoeff();
+      scale[size_t(k)] = peak > 0 ? float(peak / 32767.0) : 1.0f;
+      for (Eigen::Index i = 0; i < rom.modes.rows(); ++i)
+        q[size_t(k * rom.modes.rows() + i)] = int16_t(std::lround(rom.modes(i, k) / double(scale[size_t(k)])));
+    }
+    quantized = fbs::CreateQuantizedModesDirect(b, &scale, &q);
+  } else {
+    mode_values.assign(rom.modes.data(), rom.modes.data() + rom.modes.size());
+  }
   auto sv = toStd(rom.singular_values);
   auto model = fbs::CreateModelDirect(b, 1, 0, &params, uint32_t(rom.vertexCount()), connectivity, &mean,
-                                      uint32_t(rom.modeCount()), &mode_values, 0, &sv, uint32_t(n), interpolation,
-                                      errors, provenance, rom.length_unit.c_str());
+                                      uint32_t(rom.modeCount()), options.quantize_modes ? nullptr : &mode_values,
+                                      quantized, &sv, uint32_t(n), interpolation, errors, provenance,
+                                      rom.length_unit.c_str());
   fbs::FinishModelBuffer(b, model);
 
   FILE* f = std::fopen(path.c_str(), "wb");
@@ -152,11 +168,20 @@ Rom readRomFile(const std::string& path) {
     rom.parameters.push_back(s);
   }
   const Eigen::Index N = m->vertex_count(), K = m->mode_count(), D = Eigen::Index(rom.parameters.size());
-  if (!m->mean() || Eigen::Index(m->mean()->size()) != 3 * N || !m->modes() ||
-      Eigen::Index(m->modes()->size()) != 3 * N * K)
-    throw std::runtime_error(path + ": mean or modes missing or of the wrong size (quantized modes are not read here)");
+  const auto* qm = m->quantized_modes();
+  const bool quantized = !m->modes() && qm && qm->scale() && qm->values() &&
+                         Eigen::Index(qm->scale()->size()) == K && Eigen::Index(qm->values()->size()) == 3 * N * K;
+  if (!m->mean() || Eigen::Index(m->mean()->size()) != 3 * N ||
+      (!quantized && (!m->modes() || Eigen::Index(m->modes()->size()) != 3 * N * K)))
+    throw std::runtime_error(path + ": mean or modes missing or of the wrong size");
   rom.mean = vec(m->mean());
-  rom.modes = Eigen::Map<const Eigen::MatrixXf>(m->modes()->data(), 3 * N, K).cast<double>();
+  if (quantized) {
+    rom.modes = Eigen::Map<const Eigen::Matrix<int16_t, Eigen::Dynamic, Eigen::Dynamic>>(qm->values()->data(), 3 * N, K)
+                    .cast<double>();
+    for (Eigen::Index k = 0; k < K; ++k) rom.modes.col(k) *= double(qm->scale()->Get(flatbuffers::uoffset_t(k)));
+  } else {
+    rom.modes = Eigen::Map<const Eigen::MatrixXf>(m->modes()->data(), 3 * N, K).cast<double>();
+  }
   rom.singular_values = vec(m->singular_values());
   const auto* c = m->connectivity();
   if (c->quads())

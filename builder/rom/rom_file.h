@@ -7,9 +7,15 @@
 
 namespace isoquad::rom {
 
-// Writes `rom` to `path` (mean and modes as float, everything else as stored in memory);
-// throws std::runtime_error when the file cannot be written.
-void writeRomFile(const Rom& rom, const std::string& path);
+struct RomFileOptions {
+  // Store the modes as int16 with one scale per mode (QuantizedModes) instead of float:
+  // half the mode bytes; per-coordinate error <= sum_k |c_k| * max|mode_k| / 65534.
+  bool quantize_modes = false;
+};
+
+// Writes `rom` to `path` (mean and modes as float, or modes quantized; everything else as
+// stored in memory); throws std::runtime_error when the file cannot be written.
+void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions& options = {});
 
 // Returns the ROM stored in `path`; throws std::runtime_error naming the file when it is
 // missing, fails the FlatBuffers verifier, or is not an isoquad ROM.

@@ -30,3 +30,8 @@ add_test(NAME family.build.tshape_replay_refuses_pants
 set_tests_properties(family.build.tshape_replay_refuses_pants PROPERTIES
   FIXTURES_REQUIRED "family_tshape_built;decompose_shapes" LABELS nosan
   PASS_REGULAR_EXPRESSION "pants.stl: layout replay failed: feature graph differs from the reference: 0 closed sharp curves, reference has 1")
+# The quads folder's params.csv refits the ROM without remeshing, here with 16-bit modes.
+add_test(NAME family.build.tshape_rom_from_quads_dir
+  COMMAND $<TARGET_FILE:isoquad> rom ${built}/params.csv -o ${built}/tshape_q16.iqrom --quantize16 --modes 8 --quiet)
+set_tests_properties(family.build.tshape_rom_from_quads_dir PROPERTIES
+  FIXTURES_REQUIRED family_tshape_built LABELS nosan PASS_REGULAR_EXPRESSION "37 snapshots")

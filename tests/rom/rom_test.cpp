@@ -40,7 +40,7 @@ TEST(Rom, ExactFamilyIsReproducedToRoundOffByKrigingAndRbf) {
   for (const RomOptions& o : {kr, rbf}) {
     Rom rom = cylinderRom(o);
     EXPECT_EQ(rom.modeCount(), 2);
-    for (const Eigen::Vector2d p : {Eigen::Vector2d(1.5, 2.5), Eigen::Vector2d(2.9, 4.1), Eigen::Vector2d(2, 3)})
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.5, 2.5), Eigen::Vector2d(2.9, 4.1), Eigen::Vector2d(2, 3)})
       EXPECT_LT(maxError(rom, p), 1e-10) << p.transpose();
     EXPECT_LT(rom.errors.loo_rms_length, 1e-10);
     EXPECT_LT(rom.errors.truncation_rms, 1e-10);

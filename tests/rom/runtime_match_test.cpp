@@ -1,5 +1,7 @@
 // The runtime (bindings_c/isoquad.h) evaluating a file the builder wrote must agree with the
 // builder's own predictor: the two sides of the formats/isoquad_rom.fbs contract.
+#include <cmath>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -81,4 +83,41 @@ TEST(RuntimeMatch, KrigingSeMaternAndRbfFilesEvaluateLikeThePredictor) {
   checkAgainstRuntime(bumpRom(matern, 4), "matern_periodic");
   checkAgainstRuntime(bumpRom(tps, 5), "tps");
   checkAgainstRuntime(bumpRom(mq, 6), "mq");
+}
+
+// 16-bit modes: the runtime evaluates the quantized file within the documented bound of the
+// float predictor, the file is smaller, and the builder reads the same modes back.
+TEST(RuntimeMatch, QuantizedModesStayWithinTheirRoundingBound) {
+  RomOptions o;
+  o.truncation.modes = 6;
+  const Rom rom = bumpRom(o, 5);
+  const std::string dir = std::string(ISOQUAD_TEST_OUT) + "/rom_runtime_q16";
+  const std::string f32 = dir + "_f32.iqrom", q16 = dir + "_q16.iqrom";
+  writeRomFile(rom, f32);
+  RomFileOptions quantize;
+  quantize.quantize_modes = true;
+  writeRomFile(rom, q16, quantize);
+  iq_model* model = nullptr;
+  iq_error err{};
+  ASSERT_EQ(iq_open_file(q16.c_str(), nullptr, &model, &err), IQ_OK) << err.message;
+  EXPECT_TRUE(iq_is_quantized(model));
+  const Rom back = readRomFile(q16);
+  EXPECT_LE((back.modes - rom.modes).cwiseAbs().maxCoeff(), rom.modes.cwiseAbs().maxCoeff() / 32767.0);
+  iq_eval_options extrapolate{};
+  extrapolate.range_policy = IQ_RANGE_EXTRAPOLATE;
+  Eigen::MatrixXd P = fam::randomPoints(4, Eigen::Vector3d(0.25, 0.35, 0.1), Eigen::Vector3d(0.95, 0.65, 0.9), 7);
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const Eigen::VectorXd p = P.row(i).transpose();
+    const Eigen::VectorXd c = predictCoefficients(rom, p), x = predictPositions(rom, p);
+    double bound = 1e-5 * rom.errors.bbox_diagonal;
+    for (int k = 0; k < rom.modeCount(); ++k) bound += std::abs(c(k)) * rom.modes.col(k).cwiseAbs().maxCoeff() / 65534.0;
+    std::vector<float> pos(size_t(x.size()));
+    ASSERT_EQ(iq_eval(model, p.data(), size_t(p.size()), &extrapolate, pos.data(), pos.size(), nullptr, 0, nullptr), IQ_OK);
+    double worst = 0;
+    for (Eigen::Index j = 0; j < x.size(); ++j) worst = std::max(worst, std::abs(double(pos[size_t(j)]) - x(j)));
+    EXPECT_LE(worst, bound);
+  }
+  iq_close(model);
+  std::ifstream a(f32, std::ios::binary | std::ios::ate), b(q16, std::ios::binary | std::ios::ate);
+  EXPECT_LT(double(b.tellg()), 0.9 * double(a.tellg()));
 }
