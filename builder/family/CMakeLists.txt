@@ -1,5 +1,5 @@
-# isoquad_family: params.csv parsing and family consistency (topology + feature graph).
-add_library(isoquad_family STATIC params_csv.cpp family_check.cpp
+# isoquad_family: family consistency (topology + feature graph).
+add_library(isoquad_family STATIC family_check.cpp
   replay_layout.cpp build_instance.cpp build_family.cpp build_config.cpp build_report.cpp)
 target_include_directories(isoquad_family PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_family PUBLIC isoquad_mesh isoquad_util)

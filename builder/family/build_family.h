@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "family/build_instance.h"
-#include "family/params_csv.h"
+#include "util/params_csv.h"
 #include "util/progress.h"
 
 namespace isoquad {

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "family/params_csv.h"
+#include "util/params_csv.h"
 #include "mesh/inspect_mesh.h"
 #include "util/progress.h"
 

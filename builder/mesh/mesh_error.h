@@ -1,20 +1,13 @@
 #pragma once
-// The error builder/mesh throws for input it cannot use: the message names the file and says
-// what is wrong (and where), so the CLI can print it as is and exit 1.
-#include <stdexcept>
-#include <string>
+// The error builder/mesh throws for a mesh file it cannot use (an InputError: the message
+// names the file and says what is wrong, so the CLI can print it as is and exit 1).
+#include "util/input_error.h"
 
 namespace isoquad {
 
-class MeshError : public std::runtime_error {
+class MeshError : public InputError {
  public:
-  MeshError(const std::string& file, const std::string& what)
-      : std::runtime_error(file + ": " + what), file_(file) {}
-  // The file the error is about.
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
+  using InputError::InputError;
 };
 
 }  // namespace isoquad

@@ -1,7 +1,6 @@
 #pragma once
-// params.csv of a family as the ROM reads it: header `mesh,<p1>,...,<pD>`, one instance a
-// row, mesh paths relative to the CSV. (The family module has its own reader downstream of
-// rom; this small one exists so rom does not link family. They may be merged later.)
+// params.csv of a family as the ROM needs it: the parameter values as one n x D matrix next
+// to the mesh paths. Read by the one params.csv reader (util/params_csv.h).
 #include <string>
 #include <vector>
 
@@ -16,8 +15,9 @@ struct ParamTable {
   Eigen::MatrixXd values;           // n x D
 };
 
-// Returns the table in `csv_path`; throws std::runtime_error naming the file, line and column
-// of the first problem (missing file, bad header, wrong field count, non-numeric value).
+// Returns the table in `csv_path`; throws InputError (util/input_error.h) naming the file,
+// line and column of the first problem (missing file, bad header, wrong field count,
+// non-numeric value, no parameter column).
 ParamTable readParamTable(const std::string& csv_path);
 
 }  // namespace isoquad::rom

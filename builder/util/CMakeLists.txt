@@ -1,3 +1,3 @@
-# Bottom of the builder: small services every stage may use (progress reporting).
-add_library(isoquad_util STATIC progress.cpp)
+# Bottom of the builder: small services every stage may use (progress reporting, params.csv, input errors).
+add_library(isoquad_util STATIC progress.cpp params_csv.cpp)
 target_include_directories(isoquad_util PUBLIC ${CMAKE_SOURCE_DIR}/builder)

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "family/params_csv.h"
-#include "mesh/mesh_error.h"
+#include "util/params_csv.h"
+#include "util/input_error.h"
 #include "support/shapes.h"
 
 using namespace isoquad;
@@ -17,7 +17,7 @@ std::string csv(const std::string& name, const std::string& text) {
 std::string errorOf(const std::string& path) {
   try {
     readParamsCsv(path);
-  } catch (const MeshError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "";
@@ -50,7 +50,8 @@ TEST(ParamsCsv, ErrorsNameFileLineAndColumn) {
   EXPECT_NE(errorOf(p).find("parameter 'a' repeated"), std::string::npos);
   p = csv("p_empty.csv", "mesh,a\n");
   EXPECT_NE(errorOf(p).find("no instances"), std::string::npos);
-  p = csv("p_quote.csv", "mesh,a\n\"x.stl\",1\n");
-  EXPECT_NE(errorOf(p).find("quoted CSV fields are not supported"), std::string::npos);
+  p = csv("p_quote.csv", "mesh,a\n\"x,y.stl\",1\n");
+  EXPECT_NE(errorOf(p).find("line 2: column 1: quotes inside a cell (or commas inside quotes) are not supported"),
+            std::string::npos);
   EXPECT_NE(errorOf(testing::TempDir() + "nope.csv").find("cannot open the family file"), std::string::npos);
 }

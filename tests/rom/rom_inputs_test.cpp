@@ -50,12 +50,14 @@ TEST(ParamTable, ReadsHeaderRowsAndResolvesPathsAgainstTheCsv) {
 }
 
 TEST(ParamTable, ErrorsNameLineAndColumn) {
-  EXPECT_NE(tableError("file,a\nx.obj,1\n").find("bad.csv:1: header must start with 'mesh'"), std::string::npos);
-  EXPECT_NE(tableError("mesh,a,b\nx.obj,1\n").find("bad.csv:2: 2 fields, the header has 3"), std::string::npos);
-  EXPECT_NE(tableError("mesh,a,b\nx.obj,1,zz\n").find("bad.csv:2: parameter 'b' is not a number ('zz')"),
+  // The messages are those of the one params.csv reader (util/params_csv.h).
+  EXPECT_NE(tableError("file,a\nx.obj,1\n").find("bad.csv: line 1: header must start with 'mesh'"), std::string::npos);
+  EXPECT_NE(tableError("mesh,a,b\nx.obj,1\n").find("bad.csv: line 2: 2 cells, the header has 3"), std::string::npos);
+  EXPECT_NE(tableError("mesh,a,b\nx.obj,1,zz\n").find("bad.csv: line 2: column 3 (b): 'zz' is not a finite number"),
             std::string::npos);
-  EXPECT_NE(tableError("mesh,a,a\n").find("appears twice"), std::string::npos);
+  EXPECT_NE(tableError("mesh,a,a\n").find("repeated"), std::string::npos);
   EXPECT_NE(tableError("mesh,a\n").find("no instances"), std::string::npos);
+  EXPECT_NE(tableError("mesh\nx.obj\n").find("bad.csv: line 1: no parameter columns"), std::string::npos);
 }
 
 TEST(Snapshots, ColumnsKeepVertexOrderAndConnectivityIsChecked) {

@@ -1,4 +1,4 @@
-#include "family/params_csv.h"
+#include "util/params_csv.h"
 
 #include <cerrno>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "mesh/mesh_error.h"
+#include "util/input_error.h"
 
 namespace isoquad {
 namespace {
@@ -36,7 +36,7 @@ std::string folderOf(const std::string& path) {
 
 FamilyTable readParamsCsv(const std::string& csv_path) {
   std::ifstream in(csv_path);
-  if (!in) throw MeshError(csv_path, "cannot open the family file");
+  if (!in) throw InputError(csv_path, "cannot open the family file");
   FamilyTable t;
   t.csv_path = csv_path;
   std::string line;
@@ -44,14 +44,19 @@ FamilyTable readParamsCsv(const std::string& csv_path) {
   bool have_header = false;
   const std::string folder = folderOf(csv_path);
   auto fail = [&](const std::string& what) {
-    throw MeshError(csv_path, "line " + std::to_string(line_no) + ": " + what);
+    throw InputError(csv_path, "line " + std::to_string(line_no) + ": " + what);
   };
   while (std::getline(in, line)) {
     ++line_no;
     std::string body = trim(line);
     if (body.empty() || body[0] == '#') continue;
-    if (body.find('"') != std::string::npos) fail("quoted CSV fields are not supported");
     auto cells = splitCells(body);
+    for (size_t c = 0; c < cells.size(); ++c) {
+      std::string& cell = cells[c];
+      if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') cell = trim(cell.substr(1, cell.size() - 2));
+      if (cell.find('"') != std::string::npos)
+        fail("column " + std::to_string(c + 1) + ": quotes inside a cell (or commas inside quotes) are not supported");
+    }
     if (!have_header) {
       if (cells[0] != "mesh") fail("header must start with 'mesh', found '" + cells[0] + "'");
       std::set<std::string> names;
@@ -82,8 +87,8 @@ FamilyTable readParamsCsv(const std::string& csv_path) {
     }
     t.instances.push_back(std::move(inst));
   }
-  if (!have_header) throw MeshError(csv_path, "empty family file: no 'mesh,...' header");
-  if (t.instances.empty()) throw MeshError(csv_path, "no instances (only a header)");
+  if (!have_header) throw InputError(csv_path, "empty family file: no 'mesh,...' header");
+  if (t.instances.empty()) throw InputError(csv_path, "no instances (only a header)");
   return t;
 }
 

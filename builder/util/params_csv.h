@@ -1,6 +1,7 @@
 #pragma once
 // A family file: `params.csv` with header `mesh,<p1>,<p2>,...` and one row per instance.
-// Mesh paths are relative to the CSV's folder; parameters must be finite numbers.
+// Mesh paths are relative to the CSV's folder; parameters must be finite numbers. The one
+// reader of the format: the family stages and the ROM (rom/param_table.h) both use it.
 #include <string>
 #include <vector>
 
@@ -19,9 +20,11 @@ struct FamilyTable {
   std::vector<FamilyInstance> instances;
 };
 
-// Returns the parsed table; throws MeshError naming the CSV, the line and the column for a bad
+// Returns the parsed table; throws InputError naming the CSV, the line and the column for a bad
 // header, a wrong cell count, a non-numeric or non-finite value, or an empty family.
-// Plain CSV: no quoting (a '"' is refused), '#' lines and blank lines are skipped.
+// Plain CSV: a cell may be wrapped in double quotes as a whole (spreadsheets write them);
+// quotes inside a cell, and so commas inside quotes, are refused. '#' lines and blank lines
+// are skipped.
 FamilyTable readParamsCsv(const std::string& csv_path);
 
 }  // namespace isoquad
