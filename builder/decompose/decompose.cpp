@@ -2,13 +2,17 @@
 #include "decompose/decompose.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
+#include "decompose/loop_nodes.h"
 #include "decompose/pant_ring.h"
 #include "surface/harmonic.h"
 #include "surface/trace.h"
@@ -258,12 +262,75 @@ class Builder {
     return "";
   }
 
+  std::string loopName(int id) const {
+    return "loop " + std::to_string(id) + (loops_[size_t(id)].sharp ? " (sharp curve)" : " (boundary)");
+  }
+
+  static bool isBoundaryLoop(const RegionLoop& l, const std::vector<MeshLoop>& loops) {
+    return l.mesh_loop >= 0 && !loops[size_t(l.mesh_loop)].sharp;
+  }
+
+  // The reference's node directions of loop `id` (replay only); error if the record lacks them.
+  Result<std::vector<Vec3>> recordedDirections(int id, size_t count) const {
+    using R = Result<std::vector<Vec3>>;
+    if (size_t(id) >= rec_->loop_directions.size() || rec_->loop_directions[size_t(id)].size() != count)
+      return R::failure(loopName(id) + ": the layout records " +
+                        std::to_string(size_t(id) < rec_->loop_directions.size() ? rec_->loop_directions[size_t(id)].size() : 0) +
+                        " node directions for it, this annulus needs " + std::to_string(count) +
+                        (rec_->loop_directions.empty() ? " (layout written before loop-node directions: rerun 'isoquad layout')" : ""));
+    return R::success(rec_->loop_directions[size_t(id)]);
+  }
+
+  // Arcs (annulus_arcs.h) between near nodes `near_ids` and far points `far` of patch P; the far
+  // points become new nodes unless `far_ids` names them. On the reference the far points (and
+  // `far_dirs`) are reordered so that far i pairs with near i; an instance must pair the same way.
+  std::string arcsAcross(const CutMesh& cut, int patch, const std::vector<SurfacePoint>& near, const std::vector<int>& near_ids,
+                         std::vector<SurfacePoint> far, std::vector<int> far_ids, std::vector<Vec3>* far_dirs,
+                         const std::string& where) {
+    const TriMesh& pm = cut.patches[size_t(patch)].mesh;
+    AnnulusArcsOptions ao;
+    for (int id : near_ids) ao.near_names.push_back("node " + std::to_string(id));
+    for (size_t k = 0; k < far.size(); ++k)
+      ao.far_names.push_back(far_ids.empty() ? "far node " + std::to_string(k) : "node " + std::to_string(far_ids[k]));
+    auto arcs = annulusArcs(pm, near, far, ao);
+    if (!arcs) return where + ": " + arcs.error;
+    const auto& partner = arcs.value.partner;
+    if (far_ids.empty()) {
+      for (size_t i = 0; i < partner.size(); ++i)
+        if (rec_ && partner[i] != int(i))
+          return where + ": the least-twist pairing of the loops' nodes differs from the reference's (node " +
+                 std::to_string(near_ids[i]) + " pairs with far node " + std::to_string(partner[i]) + ", not " + std::to_string(i) + ")";
+      std::vector<SurfacePoint> sorted;
+      std::vector<Vec3> dirs;
+      for (size_t i = 0; i < partner.size(); ++i) {
+        sorted.push_back(far[size_t(partner[i])]);
+        if (far_dirs) dirs.push_back((*far_dirs)[size_t(partner[i])]);
+      }
+      far = std::move(sorted);
+      if (far_dirs) *far_dirs = std::move(dirs);
+      for (auto& p : far) far_ids.push_back(addNode(to_original(mesh_, cut, patch, p), false));
+      for (size_t i = 0; i < partner.size(); ++i)
+        addArc(to_original(mesh_, cut, patch, arcs.value.arcs[i]), near_ids[i], far_ids[i], false);
+      return "";
+    }
+    for (size_t i = 0; i < partner.size(); ++i)
+      addArc(to_original(mesh_, cut, patch, arcs.value.arcs[i]), near_ids[i], far_ids[size_t(partner[i])], false);
+    return "";
+  }
+
+  // Annuli after the pants (templates.h "gradient-arcs", extended): nodes on one loop and a
+  // boundary loop opposite: far nodes by the loop-node rule (loop_nodes.h; on the reference at
+  // the directions where the gradient arcs land), arcs by annulus_arcs.h. Nodes on neither
+  // loop (an open cylinder): four nodes per loop by the rule, at the world axes projected into
+  // the lower-id loop's plane. Nodes on both loops: arcs between them. A sharp far loop
+  // without nodes keeps the gradient arcs, landing where they land.
   std::string annuli() {
     std::vector<SurfaceCurve> curves = out_.closed_sharp;
     for (auto& a : out_.arcs) curves.push_back(a.curve);
     auto regions = featureRegions(mesh_, loops_, curves);
     if (!regions) return regions.error;
-    struct Job { std::vector<int> key; int region, start_loop; std::vector<std::pair<int, int>> starts; };
+    out_.record.loop_directions.assign(loops_.size(), {});
+    struct Job { std::vector<int> key; int region; std::array<std::vector<std::pair<int, int>>, 2> found; };
     std::vector<Job> jobs;
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const Region& g = regions.value.regions[i];
@@ -271,47 +338,111 @@ class Builder {
       if (g.kind != "annulus")
         return "after the pant rings, region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
                " faces) is a " + g.kind + ", expected an annulus";
-      Job job{{}, int(i), -1, {}};
-      for (size_t l = 0; l < g.loops.size(); ++l) {
-        std::vector<std::pair<int, int>> found;  // node, patch vertex
+      Job job{{}, int(i), {}};
+      for (size_t l = 0; l < 2; ++l) {
         for (int v : g.loops[l].vertices)
           for (size_t n = 0; n < out_.nodes.size(); ++n)
-            if ((P.mesh.point(VertexHandle(v)) - position(mesh_, out_.nodes[n])).norm() <= tol_) found.emplace_back(int(n), v);
-        if (found.empty()) continue;
-        if (job.start_loop >= 0)
-          return "annulus region " + std::to_string(i) + " has nodes on both loops: the gradient-arcs template needs them on one";
-        job.start_loop = int(l);
-        job.starts = found;
+            if ((P.mesh.point(VertexHandle(v)) - position(mesh_, out_.nodes[n])).norm() <= tol_) job.found[l].emplace_back(int(n), v);
+        std::sort(job.found[l].begin(), job.found[l].end());
+        for (auto& s : job.found[l]) job.key.push_back(s.first);
       }
-      if (job.start_loop < 0)
-        return "annulus region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
-               " faces) has no node on either loop: no feature point to start its arcs from";
-      std::sort(job.starts.begin(), job.starts.end());
-      for (auto& s : job.starts) job.key.push_back(s.first);
+      if (job.key.empty()) {
+        if (!isBoundaryLoop(g.loops[0], loops_) || !isBoundaryLoop(g.loops[1], loops_))
+          return "annulus region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
+                 " faces) has no node on either loop and is not bounded by two boundary loops: no rule places its nodes";
+        job.key = {std::numeric_limits<int>::max(), std::min(g.loops[0].mesh_loop, g.loops[1].mesh_loop)};  // after the others
+      } else {
+        std::sort(job.key.begin(), job.key.end());
+      }
       jobs.push_back(std::move(job));
     }
     std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.key < b.key; });
     for (const Job& job : jobs) {
       const Region& g = regions.value.regions[job.region];
       const Patch& P = regions.value.cut.patches[g.patch];
-      const RegionLoop& start = g.loops[job.start_loop];
-      const RegionLoop& other = g.loops[1 - job.start_loop];
-      auto h = harmonic_function(P.mesh, other.vertices, start.vertices);
-      if (!h) return "annulus harmonic function: " + h.error;
-      const bool end_sharp = other.mesh_loop >= 0 && loops_[other.mesh_loop].sharp;
-      const auto& lv = start.vertices;
-      for (auto [node, v] : job.starts) {
-        const size_t i = size_t(std::find(lv.begin(), lv.end(), v) - lv.begin());
-        auto tr = descendFrom(P.mesh, h.value, lv, i);
-        if (!tr) return "gradient arc from node " + std::to_string(node) + ": " + tr.error;
-        const auto& pts = tr.value.curve.points;
-        if (pts.size() < 2 || interpolate(P.mesh, h.value, pts.back()) > 1e-6)
-          return "the gradient arc from node " + std::to_string(node) + " stopped before the annulus' other loop (" +
-                 std::to_string(pts.size()) + " points, stop " + std::to_string(int(tr.value.stop)) + ", h = " +
-                 std::to_string(pts.empty() ? 1.0 : interpolate(P.mesh, h.value, pts.back())) + ")";
-        const int end = addNode(to_original(mesh_, regions.value.cut, g.patch, pts.back()), end_sharp);
-        addArc(to_original(mesh_, regions.value.cut, g.patch, tr.value.curve), node, end, false);
+      const std::string where = "annulus region " + std::to_string(job.region);
+      if (!job.found[0].empty() && !job.found[1].empty()) {
+        if (job.found[0].size() != job.found[1].size())
+          return where + " has " + std::to_string(job.found[0].size()) + " nodes on one loop and " +
+                 std::to_string(job.found[1].size()) + " on the other: arcs between them need equal counts";
+        std::vector<SurfacePoint> pts[2];
+        std::vector<int> ids[2];
+        for (int l = 0; l < 2; ++l)
+          for (auto [node, v] : job.found[l]) ids[l].push_back(node), pts[l].push_back(SurfacePoint::at_vertex(VertexHandle(v)));
+        if (auto e = arcsAcross(regions.value.cut, g.patch, pts[0], ids[0], pts[1], ids[1], nullptr, where); !e.empty()) return e;
+        continue;
       }
+      std::vector<SurfacePoint> near;
+      std::vector<int> near_ids;
+      std::vector<Vec3> far_dirs;  // reference: initial directions of the far nodes
+      int s = job.found[0].empty() ? 1 : 0;  // the loop with nodes
+      if (job.found[0].empty() && job.found[1].empty()) {  // open cylinder: nodes by the rule on the lower-id loop
+        s = g.loops[0].mesh_loop < g.loops[1].mesh_loop ? 0 : 1;
+        const RegionLoop& rl = g.loops[size_t(s)];
+        std::vector<Vec3> dirs;
+        if (rec_) {
+          auto d = recordedDirections(rl.mesh_loop, 4);
+          if (!d) return where + ": " + d.error;
+          dirs = d.value;
+        } else {
+          auto f = loopFrame(P.mesh, rl.vertices, loopName(rl.mesh_loop));
+          if (!f) return where + ": " + f.error;
+          dirs = loopAxisDirections(f.value);
+        }
+        auto pts = loopNodesFromDirections(P.mesh, rl.vertices, dirs, loopName(rl.mesh_loop));
+        if (!pts) return where + ": " + pts.error;
+        out_.record.loop_directions[size_t(rl.mesh_loop)] = dirs;
+        near = pts.value;
+        for (auto& p : near) near_ids.push_back(addNode(to_original(mesh_, regions.value.cut, g.patch, p), false));
+        far_dirs = dirs;  // the other rim starts at the same world directions
+      } else {
+        for (auto [node, v] : job.found[size_t(s)]) near_ids.push_back(node), near.push_back(SurfacePoint::at_vertex(VertexHandle(v)));
+      }
+      const RegionLoop& start = g.loops[size_t(s)];
+      const RegionLoop& other = g.loops[size_t(1 - s)];
+      const bool far_rule = isBoundaryLoop(other, loops_);
+      std::vector<SurfacePoint> landing;
+      if (!far_rule || (!rec_ && far_dirs.empty())) {  // gradient arcs: the arcs themselves, or (reference) where they land
+        auto h = harmonic_function(P.mesh, other.vertices, start.vertices);
+        if (!h) return "annulus harmonic function: " + h.error;
+        const bool end_sharp = other.mesh_loop >= 0 && loops_[size_t(other.mesh_loop)].sharp;
+        const auto& lv = start.vertices;
+        for (auto [node, v] : job.found[size_t(s)]) {
+          const size_t i = size_t(std::find(lv.begin(), lv.end(), v) - lv.begin());
+          auto tr = descendFrom(P.mesh, h.value, lv, i);
+          if (!tr) return "gradient arc from node " + std::to_string(node) + ": " + tr.error;
+          const auto& pts = tr.value.curve.points;
+          if (pts.size() < 2 || interpolate(P.mesh, h.value, pts.back()) > 1e-6)
+            return "the gradient arc from node " + std::to_string(node) + " stopped before the annulus' other loop (" +
+                   std::to_string(pts.size()) + " points, stop " + std::to_string(int(tr.value.stop)) + ", h = " +
+                   std::to_string(pts.empty() ? 1.0 : interpolate(P.mesh, h.value, pts.back())) + ")";
+          if (far_rule) {
+            landing.push_back(pts.back());
+            continue;
+          }
+          const int end = addNode(to_original(mesh_, regions.value.cut, g.patch, pts.back()), end_sharp);
+          addArc(to_original(mesh_, regions.value.cut, g.patch, tr.value.curve), node, end, false);
+        }
+        if (!far_rule) continue;
+      }
+      const std::string far_name = loopName(other.mesh_loop);
+      if (rec_) {
+        auto d = recordedDirections(other.mesh_loop, near.size());
+        if (!d) return where + ": " + d.error;
+        far_dirs = d.value;
+      } else if (far_dirs.empty()) {
+        auto f = loopFrame(P.mesh, other.vertices, far_name);
+        if (!f) return where + ": " + f.error;
+        for (auto& p : landing) {
+          auto d = loopDirection(f.value, position(P.mesh, p), far_name);
+          if (!d) return where + ": " + d.error;
+          far_dirs.push_back(d.value);
+        }
+      }
+      auto far = loopNodesFromDirections(P.mesh, other.vertices, far_dirs, far_name);
+      if (!far) return where + ": " + far.error;
+      if (auto e = arcsAcross(regions.value.cut, g.patch, near, near_ids, far.value, {}, &far_dirs, where); !e.empty()) return e;
+      out_.record.loop_directions[size_t(other.mesh_loop)] = far_dirs;
     }
     return "";
   }
@@ -338,7 +469,14 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   nlohmann::json loops = nlohmann::json::array();
   for (auto& l : r.loops)
     loops.push_back({{"sharp", l.sharp}, {"centroid", {l.centroid[0], l.centroid[1], l.centroid[2]}}, {"length", l.length}});
-  return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds}};
+  nlohmann::json dirs = nlohmann::json::array();
+  for (auto& per_loop : r.loop_directions) {
+    nlohmann::json d = nlohmann::json::array();
+    for (auto& v : per_loop) d.push_back({v[0], v[1], v[2]});
+    dirs.push_back(d);
+  }
+  return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds},
+          {"loop_node_directions", dirs}};
 }
 
 Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::string& source) {
@@ -355,6 +493,20 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
     }
     r.pant_hubs = j.at("pant_hubs").get<std::vector<int>>();
     r.region_kinds = j.at("region_kinds").get<std::vector<std::string>>();
+    // Missing in layouts written before the loop-node rule: accepted, and a replay that needs
+    // the directions stops naming the loop (rerun 'isoquad layout').
+    if (j.contains("loop_node_directions")) {
+      for (auto& per_loop : j.at("loop_node_directions")) {
+        std::vector<Vec3> d;
+        for (auto& v : per_loop) {
+          Vec3 x(v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>());
+          if (!(std::abs(x.norm() - 1.0) < 1e-6)) throw std::runtime_error("loop_node_directions: not a unit vector");
+          d.push_back(x);
+        }
+        r.loop_directions.push_back(std::move(d));
+      }
+      if (r.loop_directions.size() != r.loops.size()) throw std::runtime_error("loop_node_directions: not one list per loop");
+    }
   } catch (const std::exception& e) {
     return R::failure(source + ": bad \"decomposition\" record: " + e.what());
   }

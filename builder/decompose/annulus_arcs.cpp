@@ -1,0 +1,268 @@
+// Arcs across an annulus between given nodes: open it into the unit square, pair the nodes,
+// pull the straight segments back (partial line inverse mapping).
+#include "decompose/annulus_arcs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "surface/harmonic.h"
+#include "surface/point_location.h"
+#include "surface/square_map.h"
+#include "surface/trace.h"
+
+namespace isoquad {
+
+namespace {
+
+double bboxDiagonal(const TriMesh& m) {
+  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
+  return m.n_vertices() ? (hi - lo).norm() : 0;
+}
+
+// The y coordinates (around the annulus) of the images of a rim point: one, or two for a
+// point at the seam (y = 0 and y = 1). Found geometrically on the opened disk's rim edges
+// x = rim, so a node given on the cylinder needs no map through the cut's refinement.
+std::vector<double> rimImages(const TriMesh& disk, const std::vector<Eigen::Vector2d>& uv, const Vec3& p, double rim,
+                              double tol) {
+  std::vector<double> ys;
+  for (auto h : disk.halfedges()) {
+    if (!disk.is_boundary(h)) continue;
+    const int a = disk.from_vertex_handle(h).idx(), b = disk.to_vertex_handle(h).idx();
+    if (std::abs(uv[a].x() - rim) > 1e-9 || std::abs(uv[b].x() - rim) > 1e-9) continue;
+    const Vec3 pa = disk.point(OpenMesh::VertexHandle(a)), pb = disk.point(OpenMesh::VertexHandle(b));
+    const double l2 = (pb - pa).sqrnorm();
+    const double t = l2 > 0 ? std::clamp((p - pa).dot(pb - pa) / l2, 0.0, 1.0) : 0.0;
+    if ((pa + (pb - pa) * t - p).norm() > tol) continue;
+    const double y = uv[a].y() + t * (uv[b].y() - uv[a].y());
+    if (std::none_of(ys.begin(), ys.end(), [&](double o) { return std::abs(o - y) < 1e-9; })) ys.push_back(y);
+  }
+  std::sort(ys.begin(), ys.end());
+  return ys;
+}
+
+// Points of the near rim halfway (by arc length) between consecutive near nodes: seeds away
+// from the nodes, where the seam's gradient curve can start even if every node is a corner.
+std::vector<SurfacePoint> rimMidpoints(const TriMesh& cyl, const std::vector<SurfacePoint>& near, double tol) {
+  for (const auto& loop : boundary_loops(cyl)) {
+    const size_t m = loop.size();
+    auto at = [&](size_t i) { return cyl.point(OpenMesh::VertexHandle(loop[i % m])); };
+    std::vector<double> cum(m + 1, 0.0);
+    for (size_t i = 0; i < m; ++i) cum[i + 1] = cum[i] + (at(i + 1) - at(i)).norm();
+    std::vector<double> s;
+    for (const SurfacePoint& p : near) {
+      const Vec3 x = position(cyl, p);
+      double best = std::numeric_limits<double>::infinity(), where = 0;
+      for (size_t i = 0; i < m; ++i) {
+        const Vec3 a = at(i), d = at(i + 1) - a;
+        const double t = d.sqrnorm() > 0 ? std::clamp((x - a).dot(d) / d.sqrnorm(), 0.0, 1.0) : 0.0;
+        const double dist = (a + d * t - x).norm();
+        if (dist < best) best = dist, where = cum[i] + t * (cum[i + 1] - cum[i]);
+      }
+      if (best > tol) break;
+      s.push_back(where);
+    }
+    if (s.size() != near.size()) continue;
+    std::sort(s.begin(), s.end());
+    std::vector<SurfacePoint> out;
+    for (size_t k = 0; k < s.size(); ++k) {
+      const double b = k + 1 < s.size() ? s[k + 1] : s[0] + cum[m];
+      const double mid = std::fmod(0.5 * (s[k] + b), cum[m]);
+      size_t i = size_t(std::upper_bound(cum.begin(), cum.end(), mid) - cum.begin());
+      i = std::min(std::max<size_t>(i, 1), m) - 1;
+      const double len = cum[i + 1] - cum[i];
+      const double t = len > 0 ? (mid - cum[i]) / len : 0.0;
+      auto h = cyl.find_halfedge(OpenMesh::VertexHandle(loop[i]), OpenMesh::VertexHandle(loop[(i + 1) % m]));
+      if (!h.is_valid()) continue;
+      const auto e = cyl.edge_handle(h);
+      out.push_back(canonical(cyl, SurfacePoint::on_edge(e, cyl.halfedge_handle(e, 0) == h ? t : 1 - t)));
+    }
+    return out;
+  }
+  return {};
+}
+
+struct Attempt {
+  AnnulusArcs arcs;
+  std::string error;  // empty: success
+  bool seed_dependent = false;  // another seam may do (trace failed, map folded, seam or arcs crossed)
+};
+
+// The map collapses a fan of "ears" (triangles with all three corners on the boundary, as in
+// the wedge at a ring end) onto the rim, so the straight segment from a node at the fan's tip
+// pulls back to a point `end` across the fan. Returns the lead-in from the node to `end`: the
+// straight 3D ray from the node towards `end` across the fan, up to the first point sharing a
+// face with `end` (the old gradient arcs crossed such corners the same way); empty if none.
+std::vector<SurfacePoint> leadIn(const TriMesh& cyl, const SurfacePoint& node, const SurfacePoint& end) {
+  TraceOptions straight;
+  straight.max_steps = 256;
+  straight.stop_at_boundary = false;
+  const Vec3 d = position(cyl, end) - position(cyl, node);
+  auto ray = trace_field(cyl, std::vector<Vec3>(cyl.n_faces(), d), node, straight);
+  if (!ray) return {};
+  const auto& pts = ray.value.curve.points;
+  for (size_t k = 1; k < pts.size(); ++k)
+    if (common_face(cyl, pts[k], end).is_valid()) return std::vector<SurfacePoint>(pts.begin(), pts.begin() + long(k) + 1);
+  return {};
+}
+
+// One try with the seam from `seed`.
+Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const std::vector<SurfacePoint>& far,
+                const SurfacePoint& seed, const std::string& seed_name, const std::vector<std::string>& nn,
+                const std::vector<std::string>& fn, double tol) {
+  Attempt out;
+  auto am = map_annulus(cyl, seed);
+  out.seed_dependent = true;  // the seam (a gradient curve from the seed) may fail from a corner: try another seed
+  if (!am) return out.error = "opening the annulus at " + seed_name + ": " + am.error, out;
+  out.seed_dependent = false;
+  const TriMesh& disk = am.value.cut.patches[0].mesh;
+  const auto& uv = am.value.map.uv;
+  // A triangle with all three corners on the boundary (an ear, e.g. at a ring end's corner)
+  // has zero uv area by construction and covers nothing; any other flip is a failed map (as
+  // in param/layout_embedding.cpp).
+  size_t flips = 0;
+  for (int f : am.value.map.flipped) {
+    auto c = face_corners(disk, OpenMesh::FaceHandle(f));
+    const Eigen::Vector2d e1 = uv[c[1].idx()] - uv[c[0].idx()], e2 = uv[c[2].idx()] - uv[c[0].idx()];
+    const bool ear = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) < 1e-14 && disk.is_boundary(c[0]) && disk.is_boundary(c[1]) &&
+                     disk.is_boundary(c[2]);
+    flips += !ear;
+  }
+  if (flips > 0) {
+    out.seed_dependent = true;
+    return out.error = "the annulus' square map (opened at " + seed_name + ") has " + std::to_string(flips) + " flipped triangles", out;
+  }
+  const size_t n = near.size();
+  std::vector<std::vector<double>> yn(n), yf(n);
+  for (size_t i = 0; i < n; ++i) {
+    yn[i] = rimImages(disk, uv, position(cyl, near[i]), 0.0, tol);
+    yf[i] = rimImages(disk, uv, position(cyl, far[i]), 1.0, tol);
+    if (yn[i].empty()) return out.error = nn[i] + " is not on the rim of " + seed_name, out;
+    if (yf[i].empty()) return out.error = fn[i] + " is not on the rim opposite " + seed_name, out;
+  }
+  // Loop order = order of y; the pairing is the cyclic shift of least total twist.
+  std::vector<int> on(n), of(n);
+  std::iota(on.begin(), on.end(), 0);
+  std::iota(of.begin(), of.end(), 0);
+  std::sort(on.begin(), on.end(), [&](int a, int b) { return yn[a][0] < yn[b][0]; });
+  std::sort(of.begin(), of.end(), [&](int a, int b) { return yf[a][0] < yf[b][0]; });
+  auto twist = [&](int i, int j) { return std::remainder(yf[j][0] - yn[i][0], 1.0); };
+  size_t best = 0;
+  double best_total = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < n; ++k) {
+    double total = 0;
+    for (size_t i = 0; i < n; ++i) total += std::abs(twist(on[i], of[(i + k) % n]));
+    if (total < best_total - 1e-12) best_total = total, best = k;
+  }
+  out.arcs.partner.assign(n, -1);
+  std::vector<Eigen::Vector2d> a(n), b(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int p = on[i], q = of[(i + best) % n];
+    out.arcs.partner[p] = q;
+    // A seam node has two images: take the pair whose segment realises the least twist.
+    const double w = twist(p, q);
+    double miss = std::numeric_limits<double>::infinity();
+    for (double ya : yn[p])
+      for (double yb : yf[q])
+        if (std::abs(yb - ya - w) < miss) miss = std::abs(yb - ya - w), a[p] = {0.0, ya}, b[p] = {1.0, yb};
+    if (miss > 1e-6) {
+      out.seed_dependent = true;
+      return out.error = "the arc from " + nn[p] + " to " + fn[q] + " would have to cross the annulus' seam (opened at " +
+                         seed_name + ")", out;
+    }
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if ((a[i].y() - a[j].y()) * (b[i].y() - b[j].y()) <= 0) {
+        out.seed_dependent = true;
+        return out.error = "the arcs from " + nn[i] + " and " + nn[j] + " would cross (to " + fn[out.arcs.partner[i]] +
+                           " and " + fn[out.arcs.partner[j]] + ")", out;
+      }
+  UvLocator loc(disk, uv);
+  for (size_t i = 0; i < n; ++i) {
+    auto c = loc.inverse_segment(a[i], b[i]);
+    // A segment through a uv vertex within round-off can lose a crossing; the same segment
+    // moved along the rims by a hair misses the vertex (its ends are re-attached below).
+    for (double hair : {1e-6, -1e-6, 1e-5, -1e-5}) {
+      if (c) break;
+      const Eigen::Vector2d da(0.0, a[i].y() + hair < 0 || a[i].y() + hair > 1 ? -hair : hair);
+      const Eigen::Vector2d db(0.0, b[i].y() + hair < 0 || b[i].y() + hair > 1 ? -hair : hair);
+      if (auto retry = loc.inverse_segment(a[i] + da, b[i] + db)) c = retry;
+    }
+    if (!c) return out.error = "arc from " + nn[i] + ": " + c.error, out;
+    SurfaceCurve arc = to_original(cyl, am.value.cut, 0, c.value);
+    const SurfacePoint& to = far[out.arcs.partner[i]];
+    // Usually the pulled-back end is the node up to round-off; next to collapsed ears the arc
+    // runs from the node across them first (leadIn).
+    auto attach = [&](SurfacePoint& end, const SurfacePoint& node, bool front) {
+      if ((position(cyl, end) - position(cyl, node)).norm() <= tol) return end = canonical(cyl, node), true;
+      // A hair off the node (a retried segment): the node replaces the end if it shares a face
+      // with the next point; a lead-in along the rim would cut off a sliver patch.
+      const SurfacePoint& next = arc.points.size() > 2 ? (front ? arc.points[1] : arc.points[arc.points.size() - 2]) : node;
+      if (common_face(cyl, next, node).is_valid()) return end = canonical(cyl, node), true;
+      const bool on_rim = end.is_vertex() ? cyl.is_boundary(OpenMesh::VertexHandle(end.index))
+                                          : end.is_edge() && cyl.is_boundary(OpenMesh::EdgeHandle(end.index));
+      std::vector<SurfacePoint> lead;
+      if (!on_rim && common_face(cyl, end, node).is_valid()) lead = {node};
+      else if (!on_rim) lead = leadIn(cyl, node, end);
+      if (lead.empty()) return false;
+      lead.front() = canonical(cyl, node);
+      if (front) {
+        arc.points.insert(arc.points.begin(), lead.begin(), lead.end());
+      } else {
+        arc.points.insert(arc.points.end(), lead.rbegin(), lead.rend());
+      }
+      return true;
+    };
+    if (!attach(arc.points.front(), near[i], true))
+      return out.error = "the arc from " + nn[i] + " does not start at it (the map's image of it lies elsewhere)", out;
+    if (!attach(arc.points.back(), to, false))
+      return out.error = "the arc from " + nn[i] + " does not end at " + fn[out.arcs.partner[i]], out;
+    out.arcs.arcs.push_back(std::move(arc));
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<SurfacePoint>& near,
+                                const std::vector<SurfacePoint>& far, const AnnulusArcsOptions& options) {
+  using R = Result<AnnulusArcs>;
+  if (near.empty() || near.size() != far.size())
+    return R::failure("annulus arcs need equal, non-zero node counts on both loops (" + std::to_string(near.size()) + " and " +
+                      std::to_string(far.size()) + ")");
+  const size_t n = near.size();
+  auto names = [](const std::vector<std::string>& given, size_t count, const char* what) {
+    if (given.size() == count) return given;
+    std::vector<std::string> out;
+    for (size_t i = 0; i < count; ++i) out.push_back(std::string(what) + " " + std::to_string(i));
+    return out;
+  };
+  const auto nn = names(options.near_names, n, "near node"), fn = names(options.far_names, n, "far node");
+  for (size_t i = 0; i < n; ++i) {
+    if (!is_valid(cylinder, near[i])) return R::failure(nn[i] + " is not a point of the annulus mesh");
+    if (!is_valid(cylinder, far[i])) return R::failure(fn[i] + " is not a point of the annulus mesh");
+  }
+  if (options.seed >= int(n)) return R::failure("seed " + std::to_string(options.seed) + " names no near node");
+  const double tol = 1e-7 * bboxDiagonal(cylinder);
+  std::vector<std::pair<SurfacePoint, std::string>> seeds;
+  if (options.seed >= 0) {
+    seeds.emplace_back(near[size_t(options.seed)], nn[size_t(options.seed)]);
+  } else {
+    for (size_t i = 0; i < n; ++i) seeds.emplace_back(near[i], nn[i]);
+    auto mids = rimMidpoints(cylinder, near, tol);
+    for (size_t k = 0; k < mids.size(); ++k) seeds.emplace_back(mids[k], "rim point " + std::to_string(k) + " between near nodes");
+  }
+  std::string first;
+  for (auto& [seed, name] : seeds) {
+    Attempt a = attempt(cylinder, near, far, seed, name, nn, fn, tol);
+    if (a.error.empty()) return R::success(std::move(a.arcs));
+    if (first.empty()) first = a.error;
+    if (!a.seed_dependent) break;
+  }
+  return R::failure(seeds.size() > 1 ? first + " (and from every other seed tried)" : first);
+}
+
+}  // namespace isoquad

@@ -1,0 +1,38 @@
+#pragma once
+// Arcs across an annulus between GIVEN nodes on its two loops (the paper's partial line
+// inverse mapping): the annulus is opened along a seam into the unit square (`map_annulus`,
+// MVC with a convex boundary, hence bijective), each near node is paired with a far node and
+// the straight segment between their images is pulled back onto the surface. Straight
+// segments between the rims x = 0 and x = 1 of a bijective map cross each other iff their
+// end orders differ, which is checked, so the arcs are disjoint on the surface too.
+#include <string>
+#include <vector>
+
+#include "mesh/tri_mesh.h"
+#include "surface/result.h"
+#include "surface/surface_point.h"
+
+namespace isoquad {
+
+struct AnnulusArcsOptions {
+  // The near node the seam starts from; -1: near node 0, then the next ones, then the rim
+  // points halfway between them, while the seam cannot be traced, the map folds, a segment
+  // would have to cross the seam, or two arcs would cross.
+  int seed = -1;
+  // Node names for error messages (default: "near node i" / "far node j").
+  std::vector<std::string> near_names, far_names;
+};
+
+struct AnnulusArcs {
+  std::vector<SurfaceCurve> arcs;  // arcs[i] runs from near[i] to far[partner[i]], on the cylinder
+  std::vector<int> partner;        // near node -> far node
+};
+
+// Returns the arcs between the near nodes (boundary points on one rim of `cylinder`) and as
+// many far nodes (on the other rim), paired in loop order with the cyclic shift of least total
+// twist; error naming the nodes when a node is off its rim, the counts differ, a segment
+// would have to cross the seam, or two arcs would cross.
+Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<SurfacePoint>& near,
+                                const std::vector<SurfacePoint>& far, const AnnulusArcsOptions& options = {});
+
+}  // namespace isoquad
