@@ -29,7 +29,10 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
     if (!e.is_object() || !e.contains("region") || !e.contains("scheme")) return fail(where + " needs \"region\" and \"scheme\"");
     const std::string region = e["region"].get<std::string>(), scheme = e["scheme"].get<std::string>();
     if (region == "pant") {
-      if (scheme != "hub-ring") return fail(where + ": pant scheme '" + scheme + "' is unknown (known: hub-ring)");
+      if (scheme != "hub-ring" && scheme != "four-cuboid")
+        return fail(where + ": pant scheme '" + scheme + "' is unknown (known: hub-ring, four-cuboid)");
+      if (pant) return fail(where + ": a second template for \"pant\"");
+      t.pant.scheme = scheme;
       if (e.contains("hub")) {
         t.pant.hub_rule.clear();
         for (const auto& h : e["hub"]) {
@@ -42,6 +45,9 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
       }
       t.pant.ring_level = e.value("ring_level", 0.5);
       if (!(t.pant.ring_level > 0.05 && t.pant.ring_level < 0.95)) return fail(where + ".ring_level must lie in (0.05, 0.95)");
+      t.pant.hub_square_level = e.value("hub_square_level", 0.25);
+      if (!(t.pant.hub_square_level > 0.02 && t.pant.hub_square_level < 0.6))
+        return fail(where + ".hub_square_level must lie in (0.02, 0.6)");
       pant = true;
     } else if (region == "annulus") {
       if (scheme != "gradient-arcs") return fail(where + ": annulus scheme '" + scheme + "' is unknown (known: gradient-arcs)");

@@ -11,12 +11,17 @@
 
 namespace isoquad {
 
-// Pant ("hub-ring"): one loop is the hub; g is harmonic, 0 and 1 on the other two loops; the
-// iso-curve g = min + ring_level (max - min) of g over the hub (the ring) joins two hub points
-// and splits the pant into two annuli; the hub gets four nodes: g's max, the ring's ends, g's min.
+// Pant: one loop is the hub (chosen by hub_rule), then one of two schemes.
+// "hub-ring": g is harmonic, 0 and 1 on the other two loops; the iso-curve
+// g = min + ring_level (max - min) of g over the hub (the ring) joins two hub points and splits
+// the pant into two annuli; the hub gets four nodes: g's max, the ring's ends, g's min.
+// "four-cuboid" (pant_four_cuboid.h): the paper's 4 cuboids per pant; a smooth hub's junction
+// square is the iso-curve f3 = hub_square_level (f3: 0 on the hub, 1 on the other loops).
 struct PantTemplate {
+  std::string scheme = "hub-ring";
   std::vector<std::string> hub_rule{"config", "sharp", "shortest"};  // tried in order
   double ring_level = 0.5;
+  double hub_square_level = 0.25;
 };
 
 // Annulus ("gradient-arcs"): from each node on the loop that has nodes, the steepest descent

@@ -16,7 +16,8 @@ nlohmann::json templatesJson(const Templates& t) {
   return {{"format", "isoquad-templates"},
           {"version", 1},
           {"templates",
-           {{{"region", "pant"}, {"scheme", "hub-ring"}, {"hub", t.pant.hub_rule}, {"ring_level", t.pant.ring_level}},
+           {{{"region", "pant"}, {"scheme", t.pant.scheme}, {"hub", t.pant.hub_rule}, {"ring_level", t.pant.ring_level},
+             {"hub_square_level", t.pant.hub_square_level}},
             {{"region", "annulus"}, {"scheme", "gradient-arcs"}, {"corners_from", t.annulus.corners_from}}}}};
 }
 

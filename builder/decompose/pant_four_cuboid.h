@@ -1,0 +1,44 @@
+#pragma once
+// The pant's "four-cuboid" scheme (templates.h, docs/layout.md): a central cuboid glued to
+// three branch cuboids at its faces X-, X+ (branches of the two non-hub loops B1, B2) and
+// Z+ (branch of the hub). Computed on the pant region's own mesh, this returns the central
+// cuboid's 8 corners and 12 edges; the branch cuboids' side arcs (junction square -> boundary
+// loop) are the annulus template's gradient arcs, made afterwards by decompose.cpp.
+#include <array>
+#include <vector>
+
+#include "mesh/tri_mesh.h"
+#include "surface/result.h"
+#include "surface/surface_point.h"
+
+namespace isoquad {
+
+struct FourCuboidOptions {
+  // Smooth hub only: the hub's junction square is the iso-curve f3 = hub_square_level of the
+  // harmonic f3 (0 on the hub, 1 on the other two loops). A sharp hub is the square itself.
+  double hub_square_level = 0.25;
+  // Where the two edges under the central cuboid (Y+/Z- and Y-/Z-) leave the X- square's
+  // free side, as fractions of that side's arc length.
+  std::array<double, 2> strip_split{1.0 / 3.0, 2.0 / 3.0};
+};
+
+struct FourCuboidArc {
+  SurfaceCurve curve;  // from nodes[from] to nodes[to]
+  int from = -1, to = -1;
+  bool on_hub = false;  // a piece of the hub's junction square (the hub loop itself when sharp)
+};
+
+struct FourCuboid {
+  // 0-3: the hub square's corners in hub-loop order (X-/Y+, X+/Y+, X+/Y-, X-/Y-, all at Z+);
+  // 4-5: the X- square's corners under the cuboid (Y+, Y-); 6-7: the X+ square's ones.
+  std::array<SurfacePoint, 8> nodes;
+  std::vector<FourCuboidArc> arcs;  // 4 hub-square pieces, 3 + 3 X-/X+ square sides, 2 bottom edges
+};
+
+// Returns the central cuboid's corners and edges on `pant`, whose loops are `hub`, `b1`, `b2`
+// (vertex lists in boundary order; b1 becomes X-); `hub_sharp`: the hub is the junction square
+// itself. Error when g (0 on b1, 1 on b2) is not unimodal on the hub square or an edge cannot be traced.
+Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
+                              const std::vector<int>& b2, bool hub_sharp, const FourCuboidOptions& options = {});
+
+}  // namespace isoquad
