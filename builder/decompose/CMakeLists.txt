@@ -6,6 +6,7 @@ add_library(isoquad_decompose STATIC
   feature_regions.cpp
   templates.cpp
   pant_ring.cpp
+  pant_four_cuboid.cpp
   loop_nodes.cpp
   annulus_arcs.cpp
   decompose.cpp)

@@ -13,6 +13,7 @@
 #include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
 #include "decompose/loop_nodes.h"
+#include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_ring.h"
 #include "surface/harmonic.h"
 #include "surface/trace.h"
@@ -251,6 +252,20 @@ class Builder {
         else others.push_back(&l);
       }
       std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
+      const std::string scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k] : opt_.templates.pant.scheme;
+      out_.record.pant_schemes.push_back(scheme);
+      if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
+        FourCuboidOptions fo;
+        fo.hub_square_level = opt_.templates.pant.hub_square_level;
+        const bool sh = loops_[hub].sharp;
+        auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
+        if (!fc) return out_.regions[order[k].second] + ": " + fc.error;
+        std::array<int, 8> ids;
+        for (int i = 0; i < 8; ++i) ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[i]), sh && i < 4);
+        for (auto& a : fc.value.arcs)
+          addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[a.from], ids[a.to], sh && a.on_hub);
+        continue;
+      }
       auto ring = hubRing(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, opt_.templates.pant.ring_level);
       if (!ring) return out_.regions[order[k].second] + ": " + ring.error;
       std::array<int, 4> ids;
@@ -335,6 +350,7 @@ class Builder {
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const Region& g = regions.value.regions[i];
       const Patch& P = regions.value.cut.patches[g.patch];
+      if (g.kind == "disk") continue;  // a finished patch (four-cuboid pant); the embedding checks its corners
       if (g.kind != "annulus")
         return "after the pant rings, region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
                " faces) is a " + g.kind + ", expected an annulus";
@@ -475,7 +491,7 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
     for (auto& v : per_loop) d.push_back({v[0], v[1], v[2]});
     dirs.push_back(d);
   }
-  return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds},
+  return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds}, {"pant_schemes", r.pant_schemes},
           {"loop_node_directions", dirs}};
 }
 
@@ -493,6 +509,8 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
     }
     r.pant_hubs = j.at("pant_hubs").get<std::vector<int>>();
     r.region_kinds = j.at("region_kinds").get<std::vector<std::string>>();
+    // Layout files from before the four-cuboid scheme used hub-ring on every pant.
+    r.pant_schemes = j.value("pant_schemes", std::vector<std::string>(r.pant_hubs.size(), "hub-ring"));
     // Missing in layouts written before the loop-node rule: accepted, and a replay that needs
     // the directions stops naming the loop (rerun 'isoquad layout').
     if (j.contains("loop_node_directions")) {
@@ -510,6 +528,9 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
   } catch (const std::exception& e) {
     return R::failure(source + ": bad \"decomposition\" record: " + e.what());
   }
+  for (auto& s : r.pant_schemes)
+    if (s != "hub-ring" && s != "four-cuboid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
+  if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
   for (int h : r.pant_hubs)
     if (h < 0 || size_t(h) >= r.loops.size()) return R::failure(source + ": pant hub " + std::to_string(h) + " names no loop");
   return R::success(std::move(r));

@@ -34,6 +34,7 @@ struct DecompositionRecord {
   std::vector<MeshLoop> loops;
   std::vector<int> pant_hubs;
   std::vector<std::string> region_kinds;
+  std::vector<std::string> pant_schemes;  // per pant region, the template scheme used (replayed as is)
   // Per loop id, the world directions (loop_nodes.h) of the nodes the loop-node rule placed on
   // it, in node order; empty for loops whose nodes come from elsewhere.
   std::vector<std::vector<Vec3>> loop_directions;

@@ -36,3 +36,28 @@ set_tests_properties(decompose.cli.replay_refuses_cylinder PROPERTIES
   PASS_REGULAR_EXPRESSION "cylinder.stl: layout replay failed: feature graph differs from the reference: 2 boundary loops, reference has 3")
 add_test(NAME decompose.cli.mesh_needs_layout COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl -o x.obj)
 set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXPRESSION "missing --layout")
+
+target_sources(test_decompose PRIVATE four_cuboid_test.cpp)
+# The four-cuboid pant scheme: unit tests on smooth pants; CLI on coarse T-shape instances (fixture sample_t_shape from
+# tests/samples): 15 patches (3 under the central cuboid, 4 per branch), the 4 junction-curve
+# corners irregular; replayed on another instance: pure quads, same faces.
+set(tshape ${ISOQUAD_TEST_OUT}/samples/t_shape)
+add_test(NAME decompose.cli.four_cuboid_tshape_layout
+  COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/four_cuboid_config.json
+          -o ${out}/tshape_four_cuboid.json)
+set_tests_properties(decompose.cli.four_cuboid_tshape_layout PROPERTIES FIXTURES_REQUIRED sample_t_shape
+  FIXTURES_SETUP decompose_four_cuboid_tshape LABELS nosan
+  PASS_REGULAR_EXPRESSION "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
+foreach(i 000 017)
+  add_test(NAME decompose.cli.four_cuboid_tshape_mesh_${i}
+    COMMAND $<TARGET_FILE:isoquad> mesh ${tshape}/tshape_${i}.stl --layout ${out}/tshape_four_cuboid.json
+            -o ${out}/tshape_four_cuboid_${i}.obj --quiet)
+  set_tests_properties(decompose.cli.four_cuboid_tshape_mesh_${i} PROPERTIES
+    FIXTURES_REQUIRED "sample_t_shape;decompose_four_cuboid_tshape" FIXTURES_SETUP decompose_four_cuboid_tshape_${i}
+    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.four_cuboid_tshape_same_faces
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/tshape_four_cuboid_000.obj -DB=${out}/tshape_four_cuboid_017.obj
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.four_cuboid_tshape_same_faces PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "decompose_four_cuboid_tshape_000;decompose_four_cuboid_tshape_017")
