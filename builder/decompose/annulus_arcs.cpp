@@ -108,6 +108,92 @@ std::vector<SurfacePoint> leadIn(const TriMesh& cyl, const SurfacePoint& node, c
   return {};
 }
 
+// Returns the straight run from a corner node (a rim vertex whose interior angle is below
+// 150°, as at a ring end) along the bisector of the rim's directions, about two edge lengths
+// long and never touching the rim again, starting with the node; empty for other nodes.
+// There the straight segment of the square map would leave the corner at whatever angle the
+// map squeezes the wedge to (poor quads); the gradient arcs started the same way (decompose.cpp).
+std::vector<SurfacePoint> cornerRun(const TriMesh& cyl, const SurfacePoint& node) {
+  if (!node.is_vertex()) return {};
+  const OpenMesh::VertexHandle vh(node.index);
+  if (!cyl.is_boundary(vh)) return {};
+  const Vec3 p = cyl.point(vh);
+  double wedge = 0, edge = 0;
+  int edges = 0;
+  OpenMesh::HalfedgeHandle out_b;
+  for (auto hh : cyl.voh_range(vh)) {
+    edge += cyl.calc_edge_length(hh), ++edges;
+    if (cyl.is_boundary(hh)) out_b = hh;
+    if (cyl.face_handle(hh).is_valid()) {
+      const Vec3 a = cyl.point(cyl.to_vertex_handle(hh)) - p, b = cyl.point(cyl.to_vertex_handle(cyl.next_halfedge_handle(hh))) - p;
+      wedge += std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
+    }
+  }
+  if (!out_b.is_valid() || !(wedge < 150.0 * M_PI / 180.0)) return {};
+  const double run = 2.0 * edge / std::max(edges, 1);
+  // Each rim direction towards the first rim vertex at least `run` away (the immediate
+  // neighbours can be a sliver's width away where a curve was inserted).
+  auto away = [&](bool forward) {
+    OpenMesh::HalfedgeHandle h = forward ? out_b : cyl.prev_halfedge_handle(out_b);
+    for (int k = 0; k < 64; ++k) {
+      const Vec3 q = cyl.point(forward ? cyl.to_vertex_handle(h) : cyl.from_vertex_handle(h));
+      if ((q - p).norm() >= run) return Vec3((q - p).normalized());
+      h = forward ? cyl.next_halfedge_handle(h) : cyl.prev_halfedge_handle(h);
+    }
+    return Vec3(0, 0, 0);
+  };
+  const Vec3 d = away(true) + away(false);
+  if (!(d.norm() > 1e-9)) return {};
+  TraceOptions straight;
+  straight.max_steps = 256;
+  straight.stop_at_boundary = false;
+  auto ray = trace_field(cyl, std::vector<Vec3>(cyl.n_faces(), d), node, straight);
+  if (!ray) return {};
+  const auto& pts = ray.value.curve.points;
+  std::vector<SurfacePoint> out{node};
+  for (size_t k = 1; k < pts.size(); ++k) {
+    const SurfacePoint& q = pts[k];
+    if ((q.is_vertex() && cyl.is_boundary(OpenMesh::VertexHandle(q.index))) ||
+        (q.is_edge() && cyl.is_boundary(OpenMesh::EdgeHandle(q.index))))
+      break;
+    out.push_back(q);
+    if ((position(cyl, q) - p).norm() >= run) break;
+  }
+  return out.size() > 1 ? out : std::vector<SurfacePoint>{};
+}
+
+// Returns the uv image of a cylinder point `q` off the seam under the opened annulus map; false if not found.
+bool imageOf(const TriMesh& cyl, const AnnulusMap& am, const SurfacePoint& q, Eigen::Vector2d& uv) {
+  const Patch& P = am.cut.patches[0];
+  const Vec3 x = position(cyl, q);
+  std::vector<int> origin;
+  for (auto f : incident_faces(cyl, q)) origin.push_back(f.idx());
+  for (auto f : P.mesh.faces()) {
+    const int of = am.cut.refined.face_origin[size_t(P.face_refined[size_t(f.idx())])];
+    if (std::find(origin.begin(), origin.end(), of) == origin.end()) continue;
+    auto c = face_corners(P.mesh, f);
+    const Vec3 a = P.mesh.point(c[0]), e1 = P.mesh.point(c[1]) - a, e2 = P.mesh.point(c[2]) - a, r = x - a;
+    // Barycentrics of x in the triangle's plane (least squares).
+    const double d11 = e1.dot(e1), d12 = e1.dot(e2), d22 = e2.dot(e2), r1 = r.dot(e1), r2 = r.dot(e2);
+    const double den = d11 * d22 - d12 * d12;
+    if (!(den > 0)) continue;
+    const double u = (d22 * r1 - d12 * r2) / den, v = (d11 * r2 - d12 * r1) / den;
+    if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
+    if ((a + e1 * u + e2 * v - x).norm() > 1e-6 * std::sqrt(d11 + d22)) continue;
+    uv = (1 - u - v) * am.map.uv[size_t(c[0].idx())] + u * am.map.uv[size_t(c[1].idx())] + v * am.map.uv[size_t(c[2].idx())];
+    return true;
+  }
+  return false;
+}
+
+// Returns true if the open segments p0-p1 and q0-q1 cross.
+bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0, const Eigen::Vector2d& q1) {
+  auto side = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
+  return side(p0, p1, q0) * side(p0, p1, q1) < 0 && side(q0, q1, p0) * side(q0, q1, p1) < 0;
+}
+
 // One try with the seam from `seed`.
 Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const std::vector<SurfacePoint>& far,
                 const SurfacePoint& seed, const std::string& seed_name, const std::vector<std::string>& nn,
@@ -180,19 +266,48 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
         return out.error = "the arcs from " + nn[i] + " and " + nn[j] + " would cross (to " + fn[out.arcs.partner[i]] +
                            " and " + fn[out.arcs.partner[j]] + ")", out;
       }
-  UvLocator loc(disk, uv);
+  // Corner nodes start with their bisector run; the segment then starts at the run's end.
+  std::vector<std::vector<SurfacePoint>> runs(n);
+  std::vector<Eigen::Vector2d> start = a;
   for (size_t i = 0; i < n; ++i) {
-    auto c = loc.inverse_segment(a[i], b[i]);
+    runs[i] = cornerRun(cyl, near[i]);
+    if (!runs[i].empty() && !imageOf(cyl, am.value, runs[i].back(), start[i])) runs[i].clear();
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      if (i != j && !runs[i].empty() && segmentsCross(start[i], b[i], start[j], b[j])) {
+        out.seed_dependent = true;
+        return out.error = "the arc from " + nn[i] + " (after its corner run) would cross the arc from " + nn[j], out;
+      }
+  UvLocator loc(disk, uv);
+  // The pull-back of the segment from uv point a_i to b[i], as a curve on the cylinder.
+  auto pull = [&](const Eigen::Vector2d& a_i, size_t i) {
+    auto c = loc.inverse_segment(a_i, b[i]);
     // A segment through a uv vertex within round-off can lose a crossing; the same segment
     // moved along the rims by a hair misses the vertex (its ends are re-attached below).
     for (double hair : {1e-6, -1e-6, 1e-5, -1e-5}) {
       if (c) break;
-      const Eigen::Vector2d da(0.0, a[i].y() + hair < 0 || a[i].y() + hair > 1 ? -hair : hair);
+      const Eigen::Vector2d da(0.0, a_i.y() + hair < 0 || a_i.y() + hair > 1 ? -hair : hair);
       const Eigen::Vector2d db(0.0, b[i].y() + hair < 0 || b[i].y() + hair > 1 ? -hair : hair);
-      if (auto retry = loc.inverse_segment(a[i] + da, b[i] + db)) c = retry;
+      if (auto retry = loc.inverse_segment(a_i + da, b[i] + db)) c = retry;
     }
+    if (c) c.value = to_original(cyl, am.value.cut, 0, c.value);
+    return c;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    auto c = Result<SurfaceCurve>::failure("no run");
+    if (!runs[i].empty()) {  // the run, then the segment from the run's end
+      c = pull(start[i], i);
+      if (c && common_face(cyl, c.value.points.size() > 1 ? c.value.points[1] : c.value.points[0], runs[i].back()).is_valid()) {
+        c.value.points.front() = runs[i].back();
+        c.value.points.insert(c.value.points.begin(), runs[i].begin(), runs[i].end() - 1);
+      } else {
+        c.error = "no run";  // the run's end and the segment do not join: the plain segment
+      }
+    }
+    if (!c) c = pull(a[i], i);
     if (!c) return out.error = "arc from " + nn[i] + ": " + c.error, out;
-    SurfaceCurve arc = to_original(cyl, am.value.cut, 0, c.value);
+    SurfaceCurve arc = std::move(c.value);
     const SurfacePoint& to = far[out.arcs.partner[i]];
     // Usually the pulled-back end is the node up to round-off; next to collapsed ears the arc
     // runs from the node across them first (leadIn).

@@ -5,6 +5,10 @@
 // the straight segment between their images is pulled back onto the surface. Straight
 // segments between the rims x = 0 and x = 1 of a bijective map cross each other iff their
 // end orders differ, which is checked, so the arcs are disjoint on the surface too.
+// Not purely straight in uv at a corner node (a ring end, interior angle < 150°): the arc first
+// runs ~2 edge lengths along the wedge's bisector on the surface and the segment starts there
+// (checked against the other segments), since the map squeezes the wedge and a segment from
+// its tip leaves at a poor angle.
 #include <string>
 #include <vector>
 
