@@ -46,6 +46,15 @@ double gap(const TriMesh& m, const AnnulusArcs& a) {
   return best;
 }
 
+// Arc i, on a cylinder of height 2, turns linearly from start + 90 i degrees by `turn` degrees (within tol).
+void expectHelices(const TriMesh& m, const AnnulusArcs& a, double start, double turn, double tol) {
+  for (size_t i = 0; i < a.arcs.size(); ++i)
+    for (const Vec3& p : positions(m, a.arcs[i])) {
+      const double want = start + 90.0 * double(i) + turn * p[2] / 2.0;
+      EXPECT_NEAR(std::remainder(angleDeg(p) - want, 360.0), 0.0, tol) << "arc " << i << " at z " << p[2];
+    }
+}
+
 void expectEndsAt(const TriMesh& m, const AnnulusArcs& a, const std::vector<SurfacePoint>& near,
                   const std::vector<SurfacePoint>& far) {
   ASSERT_EQ(a.arcs.size(), near.size());
@@ -67,11 +76,7 @@ TEST(AnnulusArcs, StraightCylinderArcsRunLinearlyInAngle) {
   expectEndsAt(m, a.value, near, far);
   EXPECT_GT(gap(m, a.value), 0.5);
   // On a uniform cylinder the square map is close to (height, angle): the arcs are helices.
-  for (size_t i = 0; i < 4; ++i)
-    for (const Vec3& p : positions(m, a.value.arcs[i])) {
-      double want = 90.0 * double(i) + 20.0 * p[2] / 2.0;
-      EXPECT_NEAR(std::remainder(angleDeg(p) - want, 360.0), 0.0, 2.0) << "arc " << i << " at z " << p[2];
-    }
+  expectHelices(m, a.value, 0.0, 20.0, 2.0);
 }
 
 TEST(AnnulusArcs, SeamNodeTakesTheCopyOfLeastTwist) {
@@ -111,11 +116,7 @@ TEST(AnnulusArcs, TwistedCylinderPairsWithLeastTwistAndFollowsTheGeometry) {
   EXPECT_EQ(a.value.partner, (std::vector<int>{2, 3, 0, 1}));
   expectEndsAt(m, a.value, near, far);
   EXPECT_GT(gap(m, a.value), 0.5);
-  for (size_t i = 0; i < 4; ++i)
-    for (const Vec3& p : positions(m, a.value.arcs[i])) {
-      double want = 10.0 + 90.0 * double(i) + 35.0 * p[2] / 2.0;
-      EXPECT_NEAR(std::remainder(angleDeg(p) - want, 360.0), 0.0, 3.0) << "arc " << i << " at z " << p[2];
-    }
+  expectHelices(m, a.value, 10.0, 35.0, 3.0);
 }
 
 TEST(AnnulusArcs, RefusesASegmentAcrossTheSeamAndFindsAnotherSeam) {

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "decompose/decompose.h"
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
@@ -94,6 +96,24 @@ TEST(CylinderLayout, DirectionsRoundTripAndOldLayoutsAreRefused) {
     EXPECT_NE(what.find("loop 0 (boundary)"), std::string::npos) << what;
     EXPECT_NE(what.find("rerun 'isoquad layout'"), std::string::npos) << what;
   }
+}
+
+TEST(CylinderLayout, RecordRefusesBadDirections) {
+  TriMesh ref = test::makeCylinder(24, 8);
+  FamilyLayout f = layoutReference(ref, coarse(), "cylinder.stl");
+  nlohmann::json j = recordToJson(f.record);
+  auto ok = recordFromJson(j, "layout.json");
+  ASSERT_TRUE(ok) << ok.error;
+  EXPECT_EQ(ok.value.loop_directions.size(), 2u);
+  j["loop_node_directions"][0][0] = {2.0, 0.0, 0.0};
+  auto bad = recordFromJson(j, "layout.json");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error.find("layout.json: bad \"decomposition\" record: loop_node_directions: not a unit vector"), std::string::npos)
+      << bad.error;
+  j["loop_node_directions"] = nlohmann::json::array();
+  auto short_list = recordFromJson(j, "layout.json");
+  ASSERT_FALSE(short_list);
+  EXPECT_NE(short_list.error.find("not one list per loop"), std::string::npos) << short_list.error;
 }
 
 }  // namespace
