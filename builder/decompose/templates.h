@@ -18,7 +18,7 @@ namespace isoquad {
 // "four-cuboid" (pant_four_cuboid.h): the paper's 4 cuboids per pant; a smooth hub's junction
 // square is the iso-curve f3 = hub_square_level (f3: 0 on the hub, 1 on the other loops).
 struct PantTemplate {
-  std::string scheme = "hub-ring";
+  std::string scheme = "four-cuboid";  // templates/default.json decides; kept equal
   std::vector<std::string> hub_rule{"config", "sharp", "shortest"};  // tried in order
   double ring_level = 0.5;
   double hub_square_level = 0.25;

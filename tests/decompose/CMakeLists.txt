@@ -17,7 +17,7 @@ set_tests_properties(decompose.cli.write_shapes PROPERTIES FIXTURES_SETUP decomp
 add_test(NAME decompose.cli.layout_pants
   COMMAND $<TARGET_FILE:isoquad> layout ${out}/pants.stl -o ${out}/pants_layout.json --edge-length 0.05 --lines-out ${out}/pants_layout.obj --quiet)
 set_tests_properties(decompose.cli.layout_pants PROPERTIES FIXTURES_REQUIRED decompose_shapes
-  FIXTURES_SETUP decompose_pants_layout PASS_REGULAR_EXPRESSION "region 0: pant .*6 patches")
+  FIXTURES_SETUP decompose_pants_layout PASS_REGULAR_EXPRESSION "region 0: pant .* 15 patches")  # the default template: four-cuboid
 foreach(m pants pants_stretched)
   add_test(NAME decompose.cli.mesh_${m}
     COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/pants_layout.json -o ${out}/${m}_quads.obj --quiet)

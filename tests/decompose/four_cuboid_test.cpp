@@ -77,7 +77,8 @@ TEST(FourCuboid, TheRecordReplaysTheSchemeWhateverTheTemplatesSay) {
   TriMesh ref = test::makePants(8);
   FamilyLayout f = layoutReference(ref, fourCuboidRequest(), "pants");
   TriMesh other = stretched(test::makePants(8));
-  DecomposeOptions hubRing;  // built-in templates: hub-ring
+  DecomposeOptions hubRing;
+  hubRing.templates.pant.scheme = "hub-ring";
   auto replay = decomposeReplay(other, hubRing, f.record);
   ASSERT_TRUE(replay.ok()) << replay.error;
   EXPECT_EQ(replay.value.nodes.size(), 20u);  // 8 cuboid corners + 12 rim nodes (hub-ring would give 10)

@@ -24,6 +24,7 @@ TriMesh stretched(TriMesh m) {
 LayoutRequest coarse() {
   LayoutRequest r;
   r.edge_length = 0.1;
+  r.options.templates.pant.scheme = "hub-ring";  // these tests are about hub-ring (the default is four-cuboid)
   return r;
 }
 
