@@ -5,10 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
+#include "decompose/pant_four_cuboid.h"
 #include "family/build_instance.h"
 #include "layout/layout_checks.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
+#include "surface/harmonic.h"
 
 namespace isoquad {
 namespace {
@@ -102,6 +104,48 @@ TEST(FourCuboid, RecordJsonCarriesTheSchemeAndOldFilesMeanHubRing) {
   back = recordFromJson(j, "bad.json");
   ASSERT_FALSE(back.ok());
   EXPECT_NE(back.error.find("bad.json: pant scheme 'five-cuboid' is unknown"), std::string::npos) << back.error;
+}
+
+// The central cuboid alone: 8 corners, 12 edges, each corner on 3 of them (a cube's graph).
+void expectCubeGraph(const FourCuboid& c) {
+  ASSERT_EQ(c.arcs.size(), 12u);
+  std::vector<int> degree(8, 0);
+  size_t hub = 0;
+  for (auto& a : c.arcs) {
+    ASSERT_NE(a.from, a.to);
+    ++degree[size_t(a.from)], ++degree[size_t(a.to)];
+    hub += a.on_hub;
+    EXPECT_GE(a.curve.points.size(), 2u);
+  }
+  EXPECT_EQ(hub, 4u);
+  for (int d : degree) EXPECT_EQ(d, 3);
+}
+
+TEST(FourCuboid, CentralCuboidIsACubeGraphWithASmoothOrABoundaryHub) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  ASSERT_EQ(loops.size(), 3u);
+  auto smooth = fourCuboid(m, loops[0], loops[1], loops[2], false);
+  ASSERT_TRUE(smooth.ok()) << smooth.error;
+  expectCubeGraph(smooth.value);
+  // the hub loop taken as the junction square itself (as for a sharp junction curve)
+  auto onLoop = fourCuboid(m, loops[0], loops[1], loops[2], true);
+  ASSERT_TRUE(onLoop.ok()) << onLoop.error;
+  expectCubeGraph(onLoop.value);
+  for (int i = 0; i < 4; ++i) {
+    const auto& p = onLoop.value.nodes[size_t(i)];
+    EXPECT_TRUE(p.is_vertex() || (p.is_edge() && m.is_boundary(OpenMesh::EdgeHandle(p.index)))) << "corner " << i;
+  }
+}
+
+TEST(FourCuboid, AHubSquareLevelNearTheOtherLoopsIsRefusedWithTheReason) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboidOptions o;
+  o.hub_square_level = 0.999;  // the iso-curve of f3 splits into one loop around each other leg
+  auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("closed pieces, expected 1"), std::string::npos) << r.error;
 }
 
 TEST(FourCuboid, TemplatesSelectTheSchemeAndCheckItsLevel) {
