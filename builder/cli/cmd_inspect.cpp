@@ -1,13 +1,21 @@
 // isoquad inspect: checks, topology, sharp features and curvature of meshes or of a family.
+#include <array>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "decompose/feature_regions.h"
+#include "decompose/loops.h"
+#include "decompose/pants_decomposition.h"
 #include "family/family_check.h"
 #include "mesh/inspect_mesh.h"
 #include "mesh/mesh_error.h"
+#include "mesh/topology.h"
 #include "util/progress.h"
 
 namespace isoquad::cli {
@@ -111,6 +119,112 @@ int runFamily(const Args& args, const InspectOptions& options, bool json, bool q
   return bad ? 1 : 0;
 }
 
+
+// --pants-out: a distinct colour per pant (golden-angle hues), grey outside every pant.
+std::array<int, 3> pantColour(int k) {
+  double h = std::fmod(k * 0.618033988749895, 1.0) * 6.0, x = 1.0 - std::abs(std::fmod(h, 2.0) - 1.0);
+  double rgb[6][3] = {{1, x, 0}, {x, 1, 0}, {0, 1, x}, {0, x, 1}, {x, 0, 1}, {1, 0, x}};
+  const double* c = rgb[int(h) % 6];
+  return {int(40 + 200 * c[0]), int(40 + 200 * c[1]), int(40 + 200 * c[2])};
+}
+
+// ASCII PLY with per-face colours (no existing writer colours faces); pant[f] < 0: grey.
+bool writePantsPly(const TriMesh& mesh, const std::vector<int>& pant, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) return false;
+  out << "ply\nformat ascii 1.0\nelement vertex " << mesh.n_vertices()
+      << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << mesh.n_faces()
+      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+         "end_header\n";
+  out.precision(17);
+  for (auto v : mesh.vertices()) {
+    const Vec3& p = mesh.point(v);
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  for (auto f : mesh.faces()) {
+    out << 3;
+    for (auto v : mesh.fv_range(f)) out << " " << v.idx();
+    std::array<int, 3> c = pant[f.idx()] < 0 ? std::array<int, 3>{160, 160, 160} : pantColour(pant[f.idx()]);
+    out << " " << c[0] << " " << c[1] << " " << c[2] << "\n";
+  }
+  return bool(out);
+}
+
+// Pants of `surface` (a genus-0 piece with >= 3 boundaries) written into `pant` through
+// `to_input` (surface face -> input face); returns an error text or "".
+std::string addPants(const TriMesh& surface, const std::vector<int>& to_input, PantsCriterion criterion,
+                     const std::string& what, std::vector<int>& pant, int& next, bool quiet) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto d = decomposePants(surface, criterion);
+  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!d) return what + ": " + d.error;
+  const PantsDecomposition& r = d.value;
+  for (const Patch& P : r.cut.patches) {
+    for (int f : P.face_refined) pant[to_input[r.cut.refined.face_origin[f]]] = next;
+    ++next;
+  }
+  if (!quiet) {
+    std::printf("  pants     %s: %zu pants (each genus 0, 3 boundaries) in %.2f s; steps:", what.c_str(),
+                r.cut.patches.size(), s);
+    for (size_t k = 0; k < r.record.steps.size(); ++k)
+      std::printf(" {%d,%d}->%d (%.4g long)", r.record.steps[k].a, r.record.steps[k].b, r.record.steps[k].cycle,
+                  r.cycle_lengths[k]);
+    std::printf("\n");
+  }
+  return "";
+}
+
+// Pants of the whole mesh (genus 0, >= 3 boundaries) or of each region of >= 3 loops between
+// its closed sharp curves; writes `out`. Returns 0, or 1 after printing the error.
+int inspectPants(const std::string& file, const InspectOptions& options, const std::string& criterion_name,
+                 const std::string& out, bool quiet) {
+  auto fail = [&](const std::string& why) {
+    std::fprintf(stderr, "isoquad inspect: error: %s: --pants-out: %s\n", file.c_str(), why.c_str());
+    return 1;
+  };
+  PantsCriterion criterion;
+  if (!parseCriterion(criterion_name, criterion)) return fail("unknown --pants-criterion '" + criterion_name + "'");
+  LoadOptions lo = options.load;
+  lo.self_intersections = false;
+  LoadedMesh m = loadMesh(file, lo);
+  if (!m.mesh) return fail("no valid triangle mesh");
+  TriMesh& mesh = *m.mesh;
+  std::vector<int> pant(mesh.n_faces(), -1);
+  int next = 0;
+  Topology t = computeTopology(mesh);
+  if (t.genus == 0 && t.components == 1 && t.boundaries.size() >= 3) {
+    std::vector<int> id(mesh.n_faces());
+    for (size_t f = 0; f < id.size(); ++f) id[f] = int(f);
+    std::string e = addPants(mesh, id, criterion, "whole surface", pant, next, quiet);
+    if (!e.empty()) return fail(e);
+  } else {
+    FeatureGraph fg = detectSharpFeatures(mesh, options.features);
+    auto loops = meshLoops(mesh, fg);
+    if (!loops) return fail(loops.error);
+    std::vector<SurfaceCurve> sharp;
+    for (const auto& l : loops.value)
+      if (l.sharp) sharp.push_back(loopCurve(l));
+    auto regions = featureRegions(mesh, loops.value, sharp);
+    if (!regions) return fail(regions.error);
+    auto names = describeRegions(regions.value, loops.value);
+    for (size_t k = 0; k < regions.value.regions.size(); ++k) {
+      const Region& g = regions.value.regions[k];
+      if (g.kind != "pant" && g.kind.rfind("loops-", 0) != 0) continue;
+      const Patch& P = regions.value.cut.patches[g.patch];
+      std::vector<int> id(P.mesh.n_faces());
+      for (size_t f = 0; f < id.size(); ++f) id[f] = regions.value.cut.refined.face_origin[P.face_refined[f]];
+      std::string e = addPants(P.mesh, id, criterion, names[k], pant, next, quiet);
+      if (!e.empty()) return fail(e);
+    }
+    if (next == 0)
+      return fail("neither a genus-0 surface with >= 3 boundaries nor any feature region with >= 3 loops (" +
+                  std::to_string(t.boundaries.size()) + " boundaries, genus " + std::to_string(t.genus) + ")");
+  }
+  if (!writePantsPly(mesh, pant, out)) return fail("cannot write " + out);
+  if (!quiet) std::printf("  pants     %d pants written to %s\n", next, out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int runInspect(int argc, char** argv) {
@@ -134,6 +248,9 @@ int runInspect(int argc, char** argv) {
   args.flag("strict", "refuse non-triangle faces instead of triangulating them");
   args.flag("no-self-intersections", "skip the self-intersection check (the slowest check)");
   args.flag("no-curvature", "skip the principal curvature fit");
+  args.option("pants-out", "PLY", "with one FILE: pants decomposition (whole genus-0 surface with >= 3 boundaries, or\n"
+              "each feature region with >= 3 loops) as a PLY with one face colour per pant");
+  args.option("pants-criterion", "NAME", "how cycles are chosen: length (shortest) or balance (even pant areas)", "length");
   std::string error;
   if (int code = args.parseOrExit(argc, argv); code >= 0) return code;
   InspectOptions options;
@@ -155,6 +272,10 @@ int runInspect(int argc, char** argv) {
   }
   if (args.has("output") && (!args.has("repair") || files.size() != 1)) {
     std::fprintf(stderr, "isoquad inspect: --output needs --repair and exactly one FILE\n");
+    return 2;
+  }
+  if (args.has("pants-out") && files.size() != 1) {
+    std::fprintf(stderr, "isoquad inspect: --pants-out needs exactly one FILE\n");
     return 2;
   }
   options.features.sharp_angle_deg = angle;
@@ -195,6 +316,14 @@ int runInspect(int argc, char** argv) {
     }
   }
   if (files.size() > 1) progress.done("inspect", std::to_string(files.size()) + " files");
+  if (args.has("pants-out") && status == 0) {
+    try {
+      status = inspectPants(files[0], options, args.get("pants-criterion"), args.get("pants-out"), quiet || json);
+    } catch (const MeshError& e) {
+      std::fprintf(stderr, "isoquad inspect: error: %s\n", e.what());
+      status = 1;
+    }
+  }
   if (json) std::cout << nlohmann::json{{"meshes", all}}.dump(2) << "\n";
   return status;
 }

@@ -6,6 +6,7 @@ add_library(isoquad_decompose STATIC
   feature_regions.cpp
   templates.cpp
   pant_ring.cpp
+  pants_decomposition.cpp
   decompose.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)

@@ -1,0 +1,520 @@
+// Pants decomposition (paper Algorithms 1-3) on edge paths of the input mesh.
+#include "decompose/pants_decomposition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <set>
+
+#include "decompose/loops.h"
+#include "mesh/topology.h"
+#include "surface/harmonic.h"
+#include "surface/point_location.h"
+#include "surface/square_map.h"
+
+namespace isoquad {
+
+using OpenMesh::FaceHandle;
+using OpenMesh::VertexHandle;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double edgeLength(const TriMesh& m, int a, int b) {
+  return (m.point(VertexHandle(a)) - m.point(VertexHandle(b))).norm();
+}
+
+double vertexPathLength(const TriMesh& m, const std::vector<int>& p, bool closed) {
+  double s = 0;
+  for (size_t k = 0; k + 1 < p.size(); ++k) s += edgeLength(m, p[k], p[k + 1]);
+  if (closed && p.size() > 1) s += edgeLength(m, p.back(), p.front());
+  return s;
+}
+
+double meshArea(const TriMesh& m) {
+  double a = 0;
+  for (FaceHandle f : m.faces()) a += m.calc_face_area(f);
+  return a;
+}
+
+// Shortest edge path from any `source` vertex to the nearest `target` vertex, never entering a
+// `blocked` vertex (sources and targets are never blocked); empty if there is none.
+std::vector<int> shortestPath(const TriMesh& m, const std::vector<int>& sources, const std::vector<char>& is_target,
+                              const std::vector<char>& blocked) {
+  const size_t n = m.n_vertices();
+  std::vector<double> dist(n, kInf);
+  std::vector<int> prev(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int s : sources) {
+    dist[s] = 0;
+    queue.push({0.0, s});
+  }
+  while (!queue.empty()) {
+    auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v]) continue;
+    if (is_target[v]) {
+      std::vector<int> path;
+      for (int x = v; x >= 0; x = prev[x]) path.push_back(x);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    for (VertexHandle w : m.vv_range(VertexHandle(v))) {
+      int wi = w.idx();
+      if (blocked[wi] && !is_target[wi]) continue;
+      double nd = d + edgeLength(m, v, wi);
+      if (nd < dist[wi]) {
+        dist[wi] = nd;
+        prev[wi] = v;
+        queue.push({nd, wi});
+      }
+    }
+  }
+  return {};
+}
+
+std::vector<char> mask(size_t n, const std::vector<int>& vertices) {
+  std::vector<char> out(n, 0);
+  for (int v : vertices) out[v] = 1;
+  return out;
+}
+
+// The mesh sliced into a disk (Algorithm 2, steps 1-8): path_a joins w_i and w_j, paths_b join
+// the other boundaries into one tree, gamma joins the two trees; the disk's boundary holds
+// gamma twice, as run1 (p_0 .. p_n) and run2 (p̄_0 .. p̄_n).
+struct SlicedDisk {
+  CutMesh cut;
+  std::vector<int> to_mesh;    // disk vertex -> mesh vertex
+  std::vector<int> gamma;      // mesh vertices p_0 (on the w_i-w_j tree) .. p_n (on the other tree)
+  std::vector<int> run1, run2; // disk vertices: copies of gamma[k] on either side
+  std::vector<char> a_side;    // disk vertex -> 1 if its mesh vertex is on w_i or w_j
+  const TriMesh& disk() const { return cut.patches[0].mesh; }
+};
+
+Result<SlicedDisk> sliceToDisk(const TriMesh& m, const std::vector<std::vector<int>>& loops, int i, int j) {
+  using R = Result<SlicedDisk>;
+  const size_t n = m.n_vertices();
+  const int nl = int(loops.size());
+  if (i < 0 || j < 0 || i >= nl || j >= nl || i == j)
+    return R::failure("boundary pair (" + std::to_string(i) + ", " + std::to_string(j) + ") is not two of the " +
+                      std::to_string(nl) + " boundaries");
+  std::vector<char> blocked(n, 0);
+  for (const auto& l : loops)
+    for (int v : l) blocked[v] = 1;
+  std::vector<SurfaceCurve> slices;
+  // Step 1: w_i to w_j.
+  auto path_a = shortestPath(m, loops[i], mask(n, loops[j]), blocked);
+  if (path_a.empty()) return R::failure("no edge path joins boundaries " + std::to_string(i) + " and " + std::to_string(j));
+  std::vector<char> tree_a = mask(n, loops[i]);
+  for (int v : loops[j]) tree_a[v] = 1;
+  for (int v : path_a) tree_a[v] = blocked[v] = 1;
+  slices.push_back(curve_from_vertices(path_a, false));
+  // Step 3: the other boundaries into one tree, nearest first (Prim).
+  std::vector<int> rest;
+  for (int k = 0; k < nl; ++k)
+    if (k != i && k != j) rest.push_back(k);
+  std::vector<char> tree_b = mask(n, loops[rest[0]]);
+  std::vector<int> tree_b_loops = loops[rest[0]];
+  std::vector<int> pending(rest.begin() + 1, rest.end());
+  while (!pending.empty()) {
+    std::vector<char> target(n, 0);
+    for (int k : pending)
+      for (int v : loops[k]) target[v] = 1;
+    auto p = shortestPath(m, tree_b_loops, target, blocked);
+    if (p.empty()) return R::failure("the boundaries other than " + std::to_string(i) + " and " + std::to_string(j) +
+                                     " cannot be joined by edge paths avoiding the others (mesh too coarse?)");
+    int reached = -1;
+    for (int k : pending)
+      if (std::find(loops[k].begin(), loops[k].end(), p.back()) != loops[k].end()) reached = k;
+    pending.erase(std::find(pending.begin(), pending.end(), reached));
+    for (int v : loops[reached]) tree_b[v] = 1, tree_b_loops.push_back(v);
+    for (int v : p) tree_b[v] = blocked[v] = 1;
+    slices.push_back(curve_from_vertices(p, false));
+  }
+  // Step 6: gamma from tree A to tree B.
+  std::vector<int> sources;
+  for (size_t v = 0; v < n; ++v)
+    if (tree_a[v]) sources.push_back(int(v));
+  std::vector<char> no_block(n, 0);
+  for (size_t v = 0; v < n; ++v) no_block[v] = tree_a[v] && !tree_b[v];
+  auto gamma = shortestPath(m, sources, tree_b, no_block);
+  if (gamma.size() < 2) return R::failure("no edge path joins the two boundary trees");
+  slices.push_back(curve_from_vertices(gamma, false));
+  auto cut = cut_along(m, slices);
+  if (!cut) return R::failure("slicing to a disk: " + cut.error);
+  if (cut.value.patches.size() != 1) return R::failure("slicing along the paths gave " +
+                                                       std::to_string(cut.value.patches.size()) + " pieces, not one disk");
+  SlicedDisk out;
+  out.cut = std::move(cut.value);
+  out.gamma = gamma;
+  const Patch& P = out.cut.patches[0];
+  auto disk_ok = check_disk(P.mesh);
+  if (!disk_ok) return R::failure("the sliced surface is not a disk: " + disk_ok.error);
+  out.to_mesh.resize(P.mesh.n_vertices());
+  out.a_side.assign(P.mesh.n_vertices(), 0);
+  std::vector<char> on_ij = mask(n, loops[i]);
+  for (int v : loops[j]) on_ij[v] = 1;
+  for (size_t v = 0; v < out.to_mesh.size(); ++v) {
+    const SurfacePoint& o = out.cut.refined.vertex_origin[P.vertex_refined[v]];
+    if (!o.is_vertex()) return R::failure("slicing inserted a vertex inside an edge or face");
+    out.to_mesh[v] = o.index;
+    out.a_side[v] = on_ij[o.index];
+  }
+  // The two copies of gamma: the boundary runs matching gamma forwards from a copy of p_0.
+  auto loop = boundary_loops(P.mesh)[0];
+  const int L = int(loop.size()), G = int(gamma.size());
+  std::vector<std::vector<int>> runs;
+  for (int q = 0; q < L; ++q) {
+    auto at = [&](int k) { return out.to_mesh[loop[((q + k) % L + L) % L]]; };
+    for (int dir : {1, -1}) {
+      bool match = true;
+      for (int k = 0; k < G && match; ++k) match = at(dir * k) == gamma[k];
+      if (!match) continue;
+      std::vector<int> run;
+      for (int k = 0; k < G; ++k) run.push_back(loop[((q + dir * k) % L + L) % L]);
+      runs.push_back(run);
+    }
+  }
+  if (runs.size() != 2) return R::failure("the disk's boundary holds gamma " + std::to_string(runs.size()) + " times, not twice");
+  // run1 is the copy the boundary walks from p_0 to p_n.
+  auto pos = [&](int v) { return int(std::find(loop.begin(), loop.end(), v) - loop.begin()); };
+  bool first_forward = (pos(runs[0][1]) - pos(runs[0][0]) + L) % L == 1;
+  out.run1 = first_forward ? runs[0] : runs[1];
+  out.run2 = first_forward ? runs[1] : runs[0];
+  return R::success(std::move(out));
+}
+
+struct Candidate {
+  std::vector<int> cycle;  // mesh vertices, closed
+  double length = kInf;
+  double area_a = 0;       // area of the side holding w_i and w_j
+  double score = kInf;
+};
+
+// Area of the disk's faces reachable from w_i / w_j without crossing the disk path.
+double sideArea(const TriMesh& d, const std::vector<char>& a_side, const std::vector<int>& path) {
+  std::set<std::pair<int, int>> wall;
+  for (size_t k = 0; k + 1 < path.size(); ++k) wall.insert(std::minmax(path[k], path[k + 1]));
+  std::vector<char> seen(d.n_faces(), 0);
+  std::vector<int> stack;
+  for (FaceHandle f : d.faces())
+    for (VertexHandle v : d.fv_range(f))
+      if (a_side[v.idx()] && !seen[f.idx()]) seen[f.idx()] = 1, stack.push_back(f.idx());
+  double area = 0;
+  while (!stack.empty()) {
+    FaceHandle f(stack.back());
+    stack.pop_back();
+    area += d.calc_face_area(f);
+    for (auto h : d.fh_range(f)) {
+      FaceHandle g = d.opposite_face_handle(h);
+      if (!g.is_valid() || seen[g.idx()]) continue;
+      if (wall.count(std::minmax(d.from_vertex_handle(h).idx(), d.to_vertex_handle(h).idx()))) continue;
+      seen[g.idx()] = 1;
+      stack.push_back(g.idx());
+    }
+  }
+  return area;
+}
+
+// Steps 9-10 of Algorithm 2: for each interior point p_k of gamma, the shortest interior path
+// from p_k to p̄_k in the disk; the best by the criterion (target_area: for Balance).
+Result<Candidate> bestCycle(const TriMesh& m, const std::vector<std::vector<int>>& loops, int i, int j,
+                            PantsCriterion criterion, double target_area) {
+  using R = Result<Candidate>;
+  auto sliced = sliceToDisk(m, loops, i, j);
+  if (!sliced) return R::failure(sliced.error);
+  const SlicedDisk& s = sliced.value;
+  const TriMesh& d = s.disk();
+  std::vector<char> blocked(d.n_vertices(), 0);
+  for (VertexHandle v : d.vertices()) blocked[v.idx()] = d.is_boundary(v);
+  Candidate best;
+  for (size_t k = 1; k + 1 < s.gamma.size(); ++k) {
+    std::vector<char> target(d.n_vertices(), 0);
+    target[s.run2[k]] = 1;
+    auto p = shortestPath(d, {s.run1[k]}, target, blocked);
+    if (p.size() < 3) continue;  // p_k and p̄_k adjacent: no interior path
+    Candidate c;
+    for (size_t q = 0; q + 1 < p.size(); ++q) c.cycle.push_back(s.to_mesh[p[q]]);
+    c.length = vertexPathLength(m, c.cycle, true);
+    c.area_a = sideArea(d, s.a_side, p);
+    c.score = criterion == PantsCriterion::Length ? c.length : std::abs(c.area_a - target_area) + 1e-9 * c.length;
+    if (c.score < best.score) best = std::move(c);
+  }
+  if (best.cycle.empty())
+    return R::failure("no cycle around boundaries " + std::to_string(i) + " and " + std::to_string(j) +
+                      ": gamma has no interior vertex with an interior path around (mesh too coarse?)");
+  return R::success(std::move(best));
+}
+
+Vec3 loopCentroid(const TriMesh& m, const std::vector<int>& loop) {
+  Vec3 c(0, 0, 0);
+  double total = 0;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    Vec3 a = m.point(VertexHandle(loop[k])), b = m.point(VertexHandle(loop[(k + 1) % loop.size()]));
+    double l = (b - a).norm();
+    c += 0.5 * l * (a + b);
+    total += l;
+  }
+  return total > 0 ? Vec3(c / total) : c;
+}
+
+Result<bool> checkPant(const TriMesh& pant, const std::string& what) {
+  Topology t = computeTopology(pant);
+  if (t.components != 1 || t.genus != 0 || t.boundaries.size() != 3)
+    return Result<bool>::failure(what + " is not a pant: " + std::to_string(t.components) + " components, genus " +
+                                 std::to_string(t.genus) + ", " + std::to_string(t.boundaries.size()) + " boundaries");
+  return Result<bool>::success(true);
+}
+
+// Algorithm 1 on the input, choosing pairs (record == nullptr) or replaying a record's pairs.
+class PantsRun {
+ public:
+  PantsRun(const TriMesh& input, PantsCriterion c, const PantsRecord* replay, std::string who)
+      : input_(input), criterion_(c), replay_(replay), who_(std::move(who)) {}
+
+  Result<PantsDecomposition> run() {
+    using R = Result<PantsDecomposition>;
+    Topology t = computeTopology(input_);
+    if (t.components != 1 || t.genus != 0 || t.boundaries.size() < 3)
+      return R::failure(who_ + "pants decomposition needs one connected genus-0 surface with >= 3 boundaries, got " +
+                        std::to_string(t.components) + " components, genus " + std::to_string(t.genus) + ", " +
+                        std::to_string(t.boundaries.size()) + " boundaries");
+    auto ok = assignInputIds();
+    if (!ok) return R::failure(who_ + ok.error);
+    out_.record.criterion = criterion_;
+    TriMesh current = input_;
+    std::vector<int> to_input(input_.n_vertices());
+    for (size_t v = 0; v < to_input.size(); ++v) to_input[v] = int(v);
+    const int n = int(out_.boundaries.size());
+    for (int step = 0; step + 3 < n; ++step) {
+      auto r = cutOnePant(current, to_input, step);
+      if (!r) return R::failure(who_ + "step " + std::to_string(step + 1) + ": " + r.error);
+    }
+    std::vector<SurfaceCurve> curves;
+    for (const auto& c : out_.cycles) curves.push_back(c);
+    auto cut = cut_along(input_, curves);
+    if (!cut) return R::failure(who_ + "cutting along the cycles: " + cut.error);
+    out_.cut = std::move(cut.value);
+    if (out_.cut.patches.size() != size_t(n - 2))
+      return R::failure(who_ + "cutting along the " + std::to_string(curves.size()) + " cycles gave " +
+                        std::to_string(out_.cut.patches.size()) + " pieces, expected " + std::to_string(n - 2));
+    for (size_t p = 0; p < out_.cut.patches.size(); ++p) {
+      const Patch& P = out_.cut.patches[p];
+      auto pant = checkPant(P.mesh, "piece " + std::to_string(p));
+      if (!pant) return R::failure(who_ + pant.error);
+      std::vector<int> ids;
+      for (const auto& l : boundary_loops(P.mesh)) ids.push_back(id_[originVertex(out_.cut, P, l[0])]);
+      std::sort(ids.begin(), ids.end());
+      out_.pant_loops.push_back(ids);
+    }
+    return R::success(std::move(out_));
+  }
+
+ private:
+  static int originVertex(const CutMesh& cut, const Patch& P, int v) {
+    return cut.refined.vertex_origin[P.vertex_refined[v]].index;
+  }
+
+  // Input boundary loops get ids 0..n-1: their own order, or the record's by nearest centroid.
+  Result<bool> assignInputIds() {
+    auto loops = boundary_loops(input_);
+    id_.assign(input_.n_vertices(), -1);
+    if (replay_) {
+      std::vector<MeshLoop> mine, ref;
+      for (const auto& l : loops) {
+        MeshLoop ml;
+        ml.vertices = l;
+        ml.centroid = loopCentroid(input_, l);
+        mine.push_back(ml);
+      }
+      for (const Vec3& c : replay_->centroids) {
+        MeshLoop ml;
+        ml.centroid = c;
+        ref.push_back(ml);
+      }
+      auto matched = matchLoops(mine, ref);
+      if (!matched) return Result<bool>::failure("pants replay: " + matched.error);
+      loops.clear();
+      for (auto& ml : matched.value) loops.push_back(ml.vertices);
+    }
+    for (size_t k = 0; k < loops.size(); ++k) {
+      for (int v : loops[k]) id_[v] = int(k);
+      out_.record.centroids.push_back(loopCentroid(input_, loops[k]));
+    }
+    out_.boundaries = loops;
+    return Result<bool>::success(true);
+  }
+
+  Result<bool> cutOnePant(TriMesh& current, std::vector<int>& to_input, int step) {
+    using R = Result<bool>;
+    auto loops = boundary_loops(current);
+    std::vector<int> ids;
+    for (const auto& l : loops) ids.push_back(id_[to_input[l[0]]]);
+    const double target = meshArea(current) / double(loops.size() - 2);
+    int bi = -1, bj = -1;
+    Candidate best;
+    std::string errors;
+    auto consider = [&](int a, int b) {
+      auto c = bestCycle(current, loops, a, b, criterion_, target);
+      if (!c) {
+        errors += (errors.empty() ? "" : "; ") + c.error;
+        return;
+      }
+      if (c.value.score < best.score) best = std::move(c.value), bi = a, bj = b;
+    };
+    const int new_id = int(out_.boundaries.size()) + step;
+    if (replay_) {
+      const PantsStep& s = replay_->steps.at(size_t(step));
+      int a = int(std::find(ids.begin(), ids.end(), s.a) - ids.begin());
+      int b = int(std::find(ids.begin(), ids.end(), s.b) - ids.begin());
+      if (a == int(ids.size()) || b == int(ids.size()))
+        return R::failure("the record pairs boundaries " + std::to_string(s.a) + " and " + std::to_string(s.b) +
+                          ", which are not both left");
+      consider(a, b);
+    } else {
+      for (int a = 0; a < int(loops.size()); ++a)
+        for (int b = a + 1; b < int(loops.size()); ++b) consider(a, b);
+    }
+    if (bi < 0) return R::failure(errors);
+    PantsStep s{std::min(ids[bi], ids[bj]), std::max(ids[bi], ids[bj]), new_id};
+    out_.record.steps.push_back(s);
+    // Cut the pant off; the other piece is the next step's surface.
+    auto cut = cut_along(current, {curve_from_vertices(best.cycle, true)});
+    if (!cut) return R::failure("cutting along the cycle: " + cut.error);
+    if (cut.value.patches.size() != 2)
+      return R::failure("the cycle around boundaries " + std::to_string(s.a) + " and " + std::to_string(s.b) +
+                        " does not separate the surface (" + std::to_string(cut.value.patches.size()) + " pieces)");
+    std::vector<int> cycle_input;
+    for (int v : best.cycle) cycle_input.push_back(to_input[v]);
+    for (int v : cycle_input) id_[v] = new_id;
+    int rest = -1;
+    for (int p = 0; p < 2; ++p) {
+      const Patch& P = cut.value.patches[p];
+      bool holds_pair = false;
+      for (const auto& l : boundary_loops(P.mesh)) {
+        int id = id_[to_input[originVertex(cut.value, P, l[0])]];
+        holds_pair |= id == s.a || id == s.b;
+      }
+      if (!holds_pair) rest = p;
+      else {
+        auto pant = checkPant(P.mesh, "the piece cut off around boundaries " + std::to_string(s.a) + " and " +
+                                          std::to_string(s.b));
+        if (!pant) return R::failure(pant.error);
+      }
+    }
+    if (rest < 0) return R::failure("both pieces hold boundary " + std::to_string(s.a) + " or " + std::to_string(s.b));
+    const Patch& R2 = cut.value.patches[rest];
+    std::vector<int> next(R2.mesh.n_vertices());
+    for (size_t v = 0; v < next.size(); ++v) next[v] = to_input[originVertex(cut.value, R2, int(v))];
+    current = R2.mesh;
+    to_input = std::move(next);
+    out_.cycles.push_back(curve_from_vertices(cycle_input, true));
+    out_.cycle_lengths.push_back(best.length);
+    return R::success(true);
+  }
+
+  const TriMesh& input_;
+  PantsCriterion criterion_;
+  const PantsRecord* replay_;
+  std::string who_;
+  std::vector<int> id_;  // input vertex -> id of the boundary or cycle through it, or -1
+  PantsDecomposition out_;
+};
+
+}  // namespace
+
+Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion criterion) {
+  return PantsRun(mesh, criterion, nullptr, "").run();
+}
+
+Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance) {
+  const std::string who = instance + ": ";
+  if (record.centroids.size() != record.steps.size() + 3)
+    return Result<PantsDecomposition>::failure(who + "pants record is inconsistent: " + std::to_string(record.steps.size()) +
+                                               " steps for " + std::to_string(record.centroids.size()) + " boundaries");
+  return PantsRun(mesh, record.criterion, &record, who).run();
+}
+
+Result<SurfaceCurve> homotopicCycle(const TriMesh& mesh, int i, int j, PantsCriterion criterion) {
+  auto loops = boundary_loops(mesh);
+  if (loops.size() < 3) return Result<SurfaceCurve>::failure("a cycle around two boundaries needs >= 3 boundaries");
+  auto c = bestCycle(mesh, loops, i, j, criterion, meshArea(mesh) / double(loops.size() - 2));
+  if (!c) return Result<SurfaceCurve>::failure(c.error);
+  return Result<SurfaceCurve>::success(curve_from_vertices(c.value.cycle, true));
+}
+
+Result<SurfaceCurve> featureCycle(const TriMesh& mesh, int i, int j, const std::vector<int>& feature_vertices) {
+  using R = Result<SurfaceCurve>;
+  auto loops = boundary_loops(mesh);
+  if (loops.size() < 3) return R::failure("a cycle around two boundaries needs >= 3 boundaries");
+  if (feature_vertices.empty()) return R::failure("no feature points given");
+  auto sliced = sliceToDisk(mesh, loops, i, j);
+  if (!sliced) return R::failure(sliced.error);
+  const SlicedDisk& s = sliced.value;
+  const TriMesh& d = s.disk();
+  const int G = int(s.gamma.size());
+  // Steps 9-10: the square map with corners p_0, p_n, p̄_n, p̄_0: gamma's copies become the sides
+  // y = 0 and y = 1 with the same arc-length x, so (x, 0) and (x, 1) are one point of the mesh.
+  auto map = map_to_square(d, {s.run1[0], s.run1[G - 1], s.run2[G - 1], s.run2[0]});
+  if (!map) return R::failure("square map of the sliced cylinder: " + map.error);
+  // Faces with all three corners on the disk's boundary (where a slicing path leaves a
+  // boundary) can be flat on one side of the square; only faces with an interior corner count.
+  size_t folded = 0;
+  for (int f : map.value.flipped) {
+    bool interior = false;
+    for (VertexHandle v : d.fv_range(FaceHandle(f))) interior |= !d.is_boundary(v);
+    folded += interior;
+  }
+  if (folded) return R::failure("square map of the sliced cylinder has " + std::to_string(folded) + " flipped faces");
+  std::vector<Eigen::Vector2d> images;
+  for (int f : feature_vertices) {
+    if (f < 0 || f >= int(mesh.n_vertices())) return R::failure("feature point " + std::to_string(f) + " is not a vertex");
+    int copy = -1, copies = 0;
+    for (size_t v = 0; v < s.to_mesh.size(); ++v)
+      if (s.to_mesh[v] == f) copy = int(v), ++copies;
+    if (copies != 1 || d.is_boundary(VertexHandle(copy)))
+      return R::failure("feature point " + std::to_string(f) + " lies on a boundary or on the slicing paths");
+    images.push_back(map.value.uv[copy]);
+  }
+  std::sort(images.begin(), images.end(), [](auto& a, auto& b) { return a.y() < b.y(); });
+  double x = 0;
+  for (auto& p : images) x += p.x();
+  x /= double(images.size());
+  std::vector<Eigen::Vector2d> poly{Eigen::Vector2d(x, 0.0)};
+  poly.insert(poly.end(), images.begin(), images.end());
+  poly.push_back(Eigen::Vector2d(x, 1.0));
+  UvLocator locator(d, map.value.uv);
+  SurfaceCurve on_disk;
+  for (size_t k = 0; k + 1 < poly.size(); ++k) {
+    auto seg = locator.inverse_segment(poly[k], poly[k + 1]);
+    if (!seg) return R::failure("partial line inverse mapping: " + seg.error);
+    auto& pts = seg.value.points;
+    on_disk.points.insert(on_disk.points.end(), pts.begin() + (k ? 1 : 0), pts.end());
+  }
+  SurfaceCurve c = to_original(mesh, s.cut, 0, on_disk);
+  for (const auto& p : c.points)
+    if (p.index < 0) return R::failure("the cycle could not be mapped back onto the mesh");
+  Vec3 a = position(mesh, c.points.front()), b = position(mesh, c.points.back());
+  Vec3 lo = mesh.point(VertexHandle(0)), hi = lo;
+  for (VertexHandle v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+  if ((a - b).norm() > 1e-7 * (hi - lo).norm())
+    return R::failure("the cycle's two ends on gamma do not meet (" + std::to_string((a - b).norm()) + " apart)");
+  c.points.pop_back();
+  c.closed = true;
+  return R::success(std::move(c));
+}
+
+std::string criterionName(PantsCriterion c) { return c == PantsCriterion::Length ? "length" : "balance"; }
+
+bool parseCriterion(const std::string& name, PantsCriterion& out) {
+  if (name == "length") out = PantsCriterion::Length;
+  else if (name == "balance") out = PantsCriterion::Balance;
+  else return false;
+  return true;
+}
+
+}  // namespace isoquad

@@ -1,0 +1,207 @@
+// Pants decomposition (Algorithms 1-3) on generated genus-0 surfaces with 4-6 holes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "decompose/pants_decomposition.h"
+#include "mesh/topology.h"
+#include "support/shapes.h"
+#include "support/shapes_holes.h"
+#include "surface/cut.h"
+#include "surface/harmonic.h"
+
+namespace isoquad {
+namespace {
+
+using test::centredHoles;
+using test::makeSphereWithHoles;
+
+// Re-checks every piece independently of the library's own check.
+void expectPants(const PantsDecomposition& d, size_t pants) {
+  ASSERT_EQ(d.cut.patches.size(), pants);
+  EXPECT_EQ(d.cycles.size(), pants - 1);
+  EXPECT_EQ(d.record.steps.size(), pants - 1);
+  for (const Patch& p : d.cut.patches) {
+    Topology t = computeTopology(p.mesh);
+    EXPECT_EQ(t.components, 1);
+    EXPECT_EQ(t.genus, 0);
+    EXPECT_EQ(t.boundaries.size(), 3u);
+  }
+  // Every input face lands in exactly one pant.
+  std::vector<int> count(d.cut.refined.face_origin.size(), 0);
+  for (const Patch& p : d.cut.patches)
+    for (int f : p.face_refined) ++count[f];
+  for (int c : count) EXPECT_EQ(c, 1);
+}
+
+// Which input boundary loops (by index in `loops`) each piece of cutting `mesh` along `cycle` holds.
+std::vector<std::set<int>> loopsPerPiece(const TriMesh& mesh, const SurfaceCurve& cycle, CutMesh& cut) {
+  auto loops = boundary_loops(mesh);
+  auto c = cut_along(mesh, {cycle});
+  EXPECT_TRUE(c.ok()) << c.error;
+  cut = c.value;
+  std::vector<std::set<int>> out;
+  for (const Patch& p : cut.patches) {
+    std::set<int> held;
+    for (size_t v = 0; v < p.vertex_refined.size(); ++v) {
+      const SurfacePoint& o = cut.refined.vertex_origin[p.vertex_refined[v]];
+      if (!o.is_vertex()) continue;
+      for (size_t k = 0; k < loops.size(); ++k)
+        if (std::find(loops[k].begin(), loops[k].end(), o.index) != loops[k].end()) held.insert(int(k));
+    }
+    out.push_back(held);
+  }
+  return out;
+}
+
+void expectSeparates(const TriMesh& mesh, const SurfaceCurve& cycle, int i, int j) {
+  CutMesh cut;
+  auto pieces = loopsPerPiece(mesh, cycle, cut);
+  ASSERT_EQ(pieces.size(), 2u);
+  const int n = int(boundary_loops(mesh).size());
+  int pair_piece = pieces[0].count(i) ? 0 : 1;
+  EXPECT_EQ(pieces[pair_piece], (std::set<int>{i, j}));
+  EXPECT_EQ(pieces[1 - pair_piece].size(), size_t(n - 2));
+  EXPECT_FALSE(pieces[1 - pair_piece].count(i) || pieces[1 - pair_piece].count(j));
+  Topology t = computeTopology(cut.patches[pair_piece].mesh);
+  EXPECT_EQ(t.genus, 0);
+  EXPECT_EQ(t.boundaries.size(), 3u);
+}
+
+TEST(PantsDecomposition, SphereWithFourHolesGivesTwoPants) {
+  TriMesh m = makeSphereWithHoles(8, centredHoles(8, 4));
+  ASSERT_EQ(boundary_loops(m).size(), 4u);
+  auto d = decomposePants(m);
+  ASSERT_TRUE(d.ok()) << d.error;
+  expectPants(d.value, 2);
+  EXPECT_GT(d.value.cycle_lengths[0], 0.0);
+}
+
+TEST(PantsDecomposition, SphereWithFiveHolesGivesThreePantsForBothCriteria) {
+  TriMesh m = makeSphereWithHoles(8, centredHoles(8, 5));
+  for (PantsCriterion c : {PantsCriterion::Length, PantsCriterion::Balance}) {
+    auto d = decomposePants(m, c);
+    ASSERT_TRUE(d.ok()) << criterionName(c) << ": " << d.error;
+    expectPants(d.value, 3);
+    // Each pant's three boundaries: the first pant holds two input loops, the last the final cycle.
+    std::set<int> all;
+    for (const auto& ids : d.value.pant_loops) all.insert(ids.begin(), ids.end());
+    EXPECT_EQ(all, (std::set<int>{0, 1, 2, 3, 4, 5, 6}));
+  }
+}
+
+double patchArea(const TriMesh& m) {
+  double a = 0;
+  for (auto f : m.faces()) a += m.calc_face_area(f);
+  return a;
+}
+
+TEST(PantsDecomposition, CriteriaRankDifferently) {
+  // Two small holes (+x, +y) and two large ones (-x, -y): the shortest cycle separates the
+  // small pair from the large pair close to the small holes; the balanced one splits the area
+  // more evenly (possibly in another class of cycles).
+  std::vector<test::SphereHole> holes{{0, 5, 5, 2}, {1, 5, 5, 2}, {3, 2, 2, 8}, {4, 2, 2, 8}};
+  TriMesh m = makeSphereWithHoles(12, holes);
+  auto len = decomposePants(m, PantsCriterion::Length);
+  auto bal = decomposePants(m, PantsCriterion::Balance);
+  ASSERT_TRUE(len.ok()) << len.error;
+  ASSERT_TRUE(bal.ok()) << bal.error;
+  const auto& s = len.value.record.steps[0];
+  EXPECT_TRUE((s.a == 0 && s.b == 1) || (s.a == 2 && s.b == 3)) << s.a << " " << s.b;
+  auto imbalance = [](const PantsDecomposition& d) {
+    return std::abs(patchArea(d.cut.patches[0].mesh) - patchArea(d.cut.patches[1].mesh));
+  };
+  EXPECT_LT(imbalance(bal.value), imbalance(len.value));
+  EXPECT_GT(bal.value.cycle_lengths[0], len.value.cycle_lengths[0]);
+}
+
+TEST(PantsDecomposition, HomotopicCycleSeparatesThePair) {
+  TriMesh m = makeSphereWithHoles(8, centredHoles(8, 5));
+  for (auto [i, j] : {std::pair{0, 1}, std::pair{0, 3}, std::pair{2, 4}}) {
+    auto c = homotopicCycle(m, i, j);
+    ASSERT_TRUE(c.ok()) << c.error;
+    EXPECT_TRUE(c.value.closed);
+    expectSeparates(m, c.value, i, j);
+  }
+}
+
+TEST(PantsDecomposition, FeatureCyclePassesThroughItsPoints) {
+  TriMesh m = makeSphereWithHoles(8, centredHoles(8, 4));  // holes +x, +y, +z, -x
+  auto nearest = [&](Vec3 dir) {
+    dir.normalize();
+    int best = -1;
+    double bd = 1e9;
+    for (auto v : m.vertices()) {
+      double d = (m.point(v) - dir).norm();
+      if (d < bd) bd = d, best = v.idx();
+    }
+    return best;
+  };
+  // Around +x and +y: points below each of the two holes, away from the slicing paths.
+  std::vector<int> pts{nearest(Vec3(1, -0.2, -0.9)), nearest(Vec3(-0.2, 1, -0.9))};
+  auto c = featureCycle(m, 0, 1, pts);
+  ASSERT_TRUE(c.ok()) << c.error;
+  const double tol = 1e-9;
+  for (int p : pts) {
+    double best = 1e9;
+    for (const auto& q : c.value.points) best = std::min(best, (position(m, q) - m.point(OpenMesh::VertexHandle(p))).norm());
+    EXPECT_LT(best, tol) << "feature vertex " << p;
+  }
+  expectSeparates(m, c.value, 0, 1);
+}
+
+TEST(PantsDecomposition, FeatureCycleRefusesAPointOnABoundary) {
+  TriMesh m = makeSphereWithHoles(8, centredHoles(8, 4));
+  auto loops = boundary_loops(m);
+  auto c = featureCycle(m, 0, 1, {loops[2][0]});
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.error.find("lies on a boundary or on the slicing paths"), std::string::npos) << c.error;
+}
+
+TEST(PantsDecomposition, ReplayOnPerturbedInstanceMakesTheSameChoices) {
+  TriMesh ref = makeSphereWithHoles(10, centredHoles(10, 5));
+  auto d = decomposePants(ref);
+  ASSERT_TRUE(d.ok()) << d.error;
+  // Scaled per axis and every hole moved by one cell: the boundaries come out of boundary_loops
+  // in a different mesh, matched back by centroid.
+  TriMesh inst = makeSphereWithHoles(10, centredHoles(10, 5, 1), Vec3(1.2, 0.9, 1.1));
+  auto r = replayPants(inst, d.value.record, "instance 7");
+  ASSERT_TRUE(r.ok()) << r.error;
+  expectPants(r.value, 3);
+  ASSERT_EQ(r.value.record.steps.size(), d.value.record.steps.size());
+  for (size_t k = 0; k < r.value.record.steps.size(); ++k) {
+    EXPECT_EQ(r.value.record.steps[k].a, d.value.record.steps[k].a);
+    EXPECT_EQ(r.value.record.steps[k].b, d.value.record.steps[k].b);
+  }
+  EXPECT_EQ(r.value.pant_loops, d.value.pant_loops);
+}
+
+TEST(PantsDecomposition, ReplayRefusesADifferentBoundaryCount) {
+  auto d = decomposePants(makeSphereWithHoles(8, centredHoles(8, 5)));
+  ASSERT_TRUE(d.ok()) << d.error;
+  auto r = replayPants(makeSphereWithHoles(8, centredHoles(8, 4)), d.value.record, "instance 3 (row 4, b.stl)");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("instance 3 (row 4, b.stl)"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("4 boundary loops, reference has 5"), std::string::npos) << r.error;
+}
+
+TEST(PantsDecomposition, FlatPlateWithSixLoopsGivesFourPants) {
+  TriMesh m = test::makeFlatPlateSixLoops(32);
+  ASSERT_EQ(boundary_loops(m).size(), 6u);
+  auto d = decomposePants(m);
+  ASSERT_TRUE(d.ok()) << d.error;
+  expectPants(d.value, 4);
+}
+
+TEST(PantsDecomposition, RefusesSurfacesWithoutPants) {
+  auto d = decomposePants(test::makeCylinder(16, 4));
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error.find(">= 3 boundaries, got 1 components, genus 0, 2 boundaries"), std::string::npos) << d.error;
+  auto t = decomposePants(test::makeTorus(16, 8));
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("genus 1"), std::string::npos) << t.error;
+}
+
+}  // namespace
+}  // namespace isoquad
