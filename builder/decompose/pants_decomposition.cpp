@@ -2,6 +2,7 @@
 #include "decompose/pants_decomposition.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -283,52 +284,120 @@ class PantsRun {
       return R::failure(who_ + "pants decomposition needs one connected genus-0 surface with >= 3 boundaries, got " +
                         std::to_string(t.components) + " components, genus " + std::to_string(t.genus) + ", " +
                         std::to_string(t.boundaries.size()) + " boundaries");
+    // Edge paths need room: on a coarse CAD mesh (one triangle between two holes) a cycle may
+    // find no interior vertex. Midpoint subdivision keeps the surface exactly and adds room.
+    work_ = input_;
+    origin_.clear();
+    for (VertexHandle v : input_.vertices()) origin_.push_back(SurfacePoint::at_vertex(v));
+    std::string errors;
+    for (int level = 0; level <= kMaxSubdivisions; ++level) {
+      if (level > 0) subdivide();
+      out_ = PantsDecomposition();
+      auto r = runOn();
+      if (r) {
+        r.value.subdivisions = level;
+        return r;
+      }
+      errors += (errors.empty() ? "" : "; after subdividing " + std::to_string(level) + "x: ") + r.error;
+    }
+    return R::failure(who_ + errors);
+  }
+
+ private:
+  static constexpr int kMaxSubdivisions = 2;
+
+  // Algorithm 1 on work_, then the cycles mapped onto the input and the input cut along them.
+  Result<PantsDecomposition> runOn() {
+    using R = Result<PantsDecomposition>;
     auto ok = assignInputIds();
-    if (!ok) return R::failure(who_ + ok.error);
+    if (!ok) return R::failure(ok.error);
     out_.record.criterion = criterion_;
-    TriMesh current = input_;
-    std::vector<int> to_input(input_.n_vertices());
-    for (size_t v = 0; v < to_input.size(); ++v) to_input[v] = int(v);
+    TriMesh current = work_;
+    std::vector<int> to_work(work_.n_vertices());
+    for (size_t v = 0; v < to_work.size(); ++v) to_work[v] = int(v);
     const int n = int(out_.boundaries.size());
     for (int step = 0; step + 3 < n; ++step) {
-      auto r = cutOnePant(current, to_input, step);
-      if (!r) return R::failure(who_ + "step " + std::to_string(step + 1) + ": " + r.error);
+      auto r = cutOnePant(current, to_work, step);
+      if (!r) return R::failure("step " + std::to_string(step + 1) + ": " + r.error);
     }
-    std::vector<SurfaceCurve> curves;
-    for (const auto& c : out_.cycles) curves.push_back(c);
-    auto cut = cut_along(input_, curves);
-    if (!cut) return R::failure(who_ + "cutting along the cycles: " + cut.error);
+    auto cut = cut_along(input_, out_.cycles);
+    if (!cut) return R::failure("cutting along the cycles: " + cut.error);
     out_.cut = std::move(cut.value);
     if (out_.cut.patches.size() != size_t(n - 2))
-      return R::failure(who_ + "cutting along the " + std::to_string(curves.size()) + " cycles gave " +
+      return R::failure("cutting along the " + std::to_string(out_.cycles.size()) + " cycles gave " +
                         std::to_string(out_.cut.patches.size()) + " pieces, expected " + std::to_string(n - 2));
+    // Refined vertex -> boundary id: input boundary vertices, then the inserted cycles.
+    std::vector<int> refined_id(out_.cut.refined.mesh.n_vertices(), -1);
+    for (size_t v = 0; v < refined_id.size(); ++v) {
+      const SurfacePoint& o = out_.cut.refined.vertex_origin[v];
+      if (o.is_vertex()) refined_id[v] = id_[o.index];
+    }
+    for (size_t c = 0; c < out_.cut.refined.curve_vertices.size(); ++c)
+      for (int v : out_.cut.refined.curve_vertices[c]) refined_id[v] = n + int(c);
     for (size_t p = 0; p < out_.cut.patches.size(); ++p) {
       const Patch& P = out_.cut.patches[p];
       auto pant = checkPant(P.mesh, "piece " + std::to_string(p));
-      if (!pant) return R::failure(who_ + pant.error);
+      if (!pant) return R::failure(pant.error);
       std::vector<int> ids;
-      for (const auto& l : boundary_loops(P.mesh)) ids.push_back(id_[originVertex(out_.cut, P, l[0])]);
+      for (const auto& l : boundary_loops(P.mesh)) ids.push_back(refined_id[P.vertex_refined[l[0]]]);
       std::sort(ids.begin(), ids.end());
       out_.pant_loops.push_back(ids);
     }
     return R::success(std::move(out_));
   }
 
- private:
+  // One 1-to-4 midpoint subdivision of work_; origin_ follows (midpoints of input points).
+  void subdivide() {
+    TriMesh s;
+    std::vector<SurfacePoint> origin = origin_;
+    for (VertexHandle v : work_.vertices()) s.add_vertex(work_.point(v));
+    std::vector<VertexHandle> mid(work_.n_edges());
+    for (auto e : work_.edges()) {
+      auto h = work_.halfedge_handle(e, 0);
+      if (work_.is_boundary(h)) h = work_.opposite_halfedge_handle(h);
+      int a = work_.from_vertex_handle(h).idx(), b = work_.to_vertex_handle(h).idx();
+      mid[e.idx()] = s.add_vertex(0.5 * (work_.point(VertexHandle(a)) + work_.point(VertexHandle(b))));
+      // Both ends lie on the closure of the input face under work_'s face of h.
+      FaceHandle f(work_face_origin_.empty() ? work_.face_handle(h).idx() : work_face_origin_[work_.face_handle(h).idx()]);
+      std::array<double, 3> ba{}, bb{};
+      barycentric_in_face(input_, origin_[a], f, ba);
+      barycentric_in_face(input_, origin_[b], f, bb);
+      origin.push_back(from_barycentric(input_, f, {0.5 * (ba[0] + bb[0]), 0.5 * (ba[1] + bb[1]), 0.5 * (ba[2] + bb[2])}));
+    }
+    std::vector<int> face_origin;
+    for (FaceHandle f : work_.faces()) {
+      std::array<VertexHandle, 3> c, m;
+      int k = 0;
+      for (auto h : work_.fh_range(f)) {
+        c[k] = work_.from_vertex_handle(h);
+        m[k++] = mid[work_.edge_handle(h).idx()];
+      }
+      int fo = work_face_origin_.empty() ? f.idx() : work_face_origin_[f.idx()];
+      s.add_face(c[0], m[0], m[2]);
+      s.add_face(c[1], m[1], m[0]);
+      s.add_face(c[2], m[2], m[1]);
+      s.add_face(m[0], m[1], m[2]);
+      for (int q = 0; q < 4; ++q) face_origin.push_back(fo);
+    }
+    work_ = std::move(s);
+    origin_ = std::move(origin);
+    work_face_origin_ = std::move(face_origin);
+  }
+
   static int originVertex(const CutMesh& cut, const Patch& P, int v) {
     return cut.refined.vertex_origin[P.vertex_refined[v]].index;
   }
 
   // Input boundary loops get ids 0..n-1: their own order, or the record's by nearest centroid.
   Result<bool> assignInputIds() {
-    auto loops = boundary_loops(input_);
-    id_.assign(input_.n_vertices(), -1);
+    auto loops = boundary_loops(work_);
+    id_.assign(work_.n_vertices(), -1);
     if (replay_) {
       std::vector<MeshLoop> mine, ref;
       for (const auto& l : loops) {
         MeshLoop ml;
         ml.vertices = l;
-        ml.centroid = loopCentroid(input_, l);
+        ml.centroid = loopCentroid(work_, l);
         mine.push_back(ml);
       }
       for (const Vec3& c : replay_->centroids) {
@@ -343,17 +412,21 @@ class PantsRun {
     }
     for (size_t k = 0; k < loops.size(); ++k) {
       for (int v : loops[k]) id_[v] = int(k);
-      out_.record.centroids.push_back(loopCentroid(input_, loops[k]));
+      out_.record.centroids.push_back(loopCentroid(work_, loops[k]));
+      // The input's own vertices keep their indices through subdivision.
+      std::vector<int> own;
+      for (int v : loops[k])
+        if (v < int(input_.n_vertices())) own.push_back(v);
+      out_.boundaries.push_back(own);
     }
-    out_.boundaries = loops;
     return Result<bool>::success(true);
   }
 
-  Result<bool> cutOnePant(TriMesh& current, std::vector<int>& to_input, int step) {
+  Result<bool> cutOnePant(TriMesh& current, std::vector<int>& to_work, int step) {
     using R = Result<bool>;
     auto loops = boundary_loops(current);
     std::vector<int> ids;
-    for (const auto& l : loops) ids.push_back(id_[to_input[l[0]]]);
+    for (const auto& l : loops) ids.push_back(id_[to_work[l[0]]]);
     const double target = meshArea(current) / double(loops.size() - 2);
     int bi = -1, bj = -1;
     Candidate best;
@@ -388,15 +461,15 @@ class PantsRun {
     if (cut.value.patches.size() != 2)
       return R::failure("the cycle around boundaries " + std::to_string(s.a) + " and " + std::to_string(s.b) +
                         " does not separate the surface (" + std::to_string(cut.value.patches.size()) + " pieces)");
-    std::vector<int> cycle_input;
-    for (int v : best.cycle) cycle_input.push_back(to_input[v]);
-    for (int v : cycle_input) id_[v] = new_id;
+    std::vector<int> cycle_work;
+    for (int v : best.cycle) cycle_work.push_back(to_work[v]);
+    for (int v : cycle_work) id_[v] = new_id;
     int rest = -1;
     for (int p = 0; p < 2; ++p) {
       const Patch& P = cut.value.patches[p];
       bool holds_pair = false;
       for (const auto& l : boundary_loops(P.mesh)) {
-        int id = id_[to_input[originVertex(cut.value, P, l[0])]];
+        int id = id_[to_work[originVertex(cut.value, P, l[0])]];
         holds_pair |= id == s.a || id == s.b;
       }
       if (!holds_pair) rest = p;
@@ -409,10 +482,13 @@ class PantsRun {
     if (rest < 0) return R::failure("both pieces hold boundary " + std::to_string(s.a) + " or " + std::to_string(s.b));
     const Patch& R2 = cut.value.patches[rest];
     std::vector<int> next(R2.mesh.n_vertices());
-    for (size_t v = 0; v < next.size(); ++v) next[v] = to_input[originVertex(cut.value, R2, int(v))];
+    for (size_t v = 0; v < next.size(); ++v) next[v] = to_work[originVertex(cut.value, R2, int(v))];
     current = R2.mesh;
-    to_input = std::move(next);
-    out_.cycles.push_back(curve_from_vertices(cycle_input, true));
+    to_work = std::move(next);
+    SurfaceCurve on_input;
+    on_input.closed = true;
+    for (int v : cycle_work) on_input.points.push_back(origin_[v]);
+    out_.cycles.push_back(std::move(on_input));
     out_.cycle_lengths.push_back(best.length);
     return R::success(true);
   }
@@ -421,7 +497,10 @@ class PantsRun {
   PantsCriterion criterion_;
   const PantsRecord* replay_;
   std::string who_;
-  std::vector<int> id_;  // input vertex -> id of the boundary or cycle through it, or -1
+  TriMesh work_;                         // the input, subdivided when it is too coarse
+  std::vector<SurfacePoint> origin_;     // work_ vertex -> point on the input
+  std::vector<int> work_face_origin_;    // work_ face -> input face (empty: work_ is the input)
+  std::vector<int> id_;  // work_ vertex -> id of the boundary or cycle through it, or -1
   PantsDecomposition out_;
 };
 

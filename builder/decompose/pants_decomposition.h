@@ -4,10 +4,11 @@
 // w_ij homotopic to w_i o w_j, chosen over all pairs by a global criterion, until three
 // boundaries remain. Result: n - 2 pants, each checked to be genus 0 with 3 boundaries.
 //
-// Curves are edge paths of the input mesh (Dijkstra on edges, a first version of the paper's
-// exact shortest paths): every cycle of Algorithm 2 runs through input vertices, so the cycles
-// stay pairwise disjoint and the final cut needs no new vertices. Algorithm 3's cycles cross
-// faces (partial line inverse mapping) and are returned as general surface curves.
+// Curves are edge paths (Dijkstra on edges, a first version of the paper's exact shortest
+// paths), on the input or, when it is too coarse for a cycle to pass between two boundaries,
+// on its midpoint subdivision (up to twice; the surface is unchanged, so the cycles map back
+// onto the input as points on its edges and faces). Algorithm 3's cycles cross faces (partial
+// line inverse mapping) and are returned as general surface curves.
 #include <string>
 #include <vector>
 
@@ -43,6 +44,7 @@ struct PantsDecomposition {
   CutMesh cut;                               // the input cut along all cycles: one patch per pant
   std::vector<std::vector<int>> pant_loops;  // per patch: the 3 boundary ids around it
   PantsRecord record;
+  int subdivisions = 0;                      // midpoint subdivisions the input needed (coarse meshes)
 };
 
 // Returns the decomposition of a connected genus-0 mesh with >= 3 boundary loops, each step's
