@@ -9,7 +9,6 @@
 #include <queue>
 #include <set>
 
-#include "decompose/loops.h"
 #include "mesh/topology.h"
 #include "surface/harmonic.h"
 #include "surface/point_location.h"
@@ -294,6 +293,7 @@ class PantsRun {
       if (level > 0) subdivide();
       out_ = PantsDecomposition();
       auto r = runOn();
+      if (!r && r.error.rfind("pants replay:", 0) == 0) return R::failure(who_ + r.error);  // subdividing cannot help
       if (r) {
         r.value.subdivisions = level;
         return r;
@@ -388,31 +388,39 @@ class PantsRun {
     return cut.refined.vertex_origin[P.vertex_refined[v]].index;
   }
 
-  // Input boundary loops get ids 0..n-1: their own order, or the record's by nearest centroid.
+  // Input boundary loops get ids 0..n-1: their own order, or the record's by nearest
+  // (centroid, length / 2 pi): concentric loops (a rim around a bore) share a centroid and are
+  // told apart by their size.
   Result<bool> assignInputIds() {
     auto loops = boundary_loops(work_);
     id_.assign(work_.n_vertices(), -1);
     if (replay_) {
-      std::vector<MeshLoop> mine, ref;
-      for (const auto& l : loops) {
-        MeshLoop ml;
-        ml.vertices = l;
-        ml.centroid = loopCentroid(work_, l);
-        mine.push_back(ml);
+      if (loops.size() != replay_->centroids.size())
+        return Result<bool>::failure("pants replay: " + std::to_string(loops.size()) + " boundary loops, reference has " +
+                                     std::to_string(replay_->centroids.size()));
+      std::vector<std::vector<int>> ordered(loops.size());
+      std::vector<int> taken(loops.size(), -1);
+      for (size_t r = 0; r < loops.size(); ++r) {
+        double best = kInf;
+        int bi = -1;
+        for (size_t i = 0; i < loops.size(); ++i) {
+          double d = (loopCentroid(work_, loops[i]) - replay_->centroids[r]).norm() +
+                     std::abs(vertexPathLength(work_, loops[i], true) - replay_->lengths[r]) / (2 * M_PI);
+          if (d < best) best = d, bi = int(i);
+        }
+        if (taken[bi] >= 0)
+          return Result<bool>::failure("pants replay: boundary loop " + std::to_string(bi) +
+                                       " is the nearest to both reference loops " + std::to_string(taken[bi]) + " and " +
+                                       std::to_string(r));
+        taken[bi] = int(r);
+        ordered[r] = loops[bi];
       }
-      for (const Vec3& c : replay_->centroids) {
-        MeshLoop ml;
-        ml.centroid = c;
-        ref.push_back(ml);
-      }
-      auto matched = matchLoops(mine, ref);
-      if (!matched) return Result<bool>::failure("pants replay: " + matched.error);
-      loops.clear();
-      for (auto& ml : matched.value) loops.push_back(ml.vertices);
+      loops = std::move(ordered);
     }
     for (size_t k = 0; k < loops.size(); ++k) {
       for (int v : loops[k]) id_[v] = int(k);
       out_.record.centroids.push_back(loopCentroid(work_, loops[k]));
+      out_.record.lengths.push_back(vertexPathLength(work_, loops[k], true));
       // The input's own vertices keep their indices through subdivision.
       std::vector<int> own;
       for (int v : loops[k])
@@ -512,7 +520,7 @@ Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion cr
 
 Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance) {
   const std::string who = instance + ": ";
-  if (record.centroids.size() != record.steps.size() + 3)
+  if (record.centroids.size() != record.steps.size() + 3 || record.lengths.size() != record.centroids.size())
     return Result<PantsDecomposition>::failure(who + "pants record is inconsistent: " + std::to_string(record.steps.size()) +
                                                " steps for " + std::to_string(record.centroids.size()) + " boundaries");
   return PantsRun(mesh, record.criterion, &record, who).run();

@@ -34,6 +34,7 @@ struct PantsStep {
 struct PantsRecord {
   PantsCriterion criterion = PantsCriterion::Length;
   std::vector<Vec3> centroids;  // reference boundary loop i's centroid (length-weighted)
+  std::vector<double> lengths;  // and its length
   std::vector<PantsStep> steps;
 };
 
@@ -51,7 +52,7 @@ struct PantsDecomposition {
 // pair chosen by `criterion`; error if the mesh has the wrong topology or a cycle cannot be traced.
 Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion criterion = PantsCriterion::Length);
 // Returns the decomposition of an instance making the record's choices (boundaries matched by
-// nearest centroid); error naming `instance` when it cannot follow the record.
+// nearest centroid and length); error naming `instance` when it cannot follow the record.
 Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance);
 
 // Algorithm 2: returns a simple cycle homotopic to w_i o w_j (i, j index boundary_loops(mesh))

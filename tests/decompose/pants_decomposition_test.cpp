@@ -183,7 +183,7 @@ TEST(PantsDecomposition, ReplayRefusesADifferentBoundaryCount) {
   auto r = replayPants(makeSphereWithHoles(8, centredHoles(8, 4)), d.value.record, "instance 3 (row 4, b.stl)");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("instance 3 (row 4, b.stl)"), std::string::npos) << r.error;
-  EXPECT_NE(r.error.find("4 boundary loops, reference has 5"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("pants replay: 4 boundary loops, reference has 5"), std::string::npos) << r.error;
 }
 
 TEST(PantsDecomposition, FlatPlateWithSixLoopsGivesFourPants) {
@@ -192,6 +192,34 @@ TEST(PantsDecomposition, FlatPlateWithSixLoopsGivesFourPants) {
   auto d = decomposePants(m);
   ASSERT_TRUE(d.ok()) << d.error;
   expectPants(d.value, 4);
+}
+
+TEST(PantsDecomposition, CoarsePlateIsDecomposedOnItsSubdivision) {
+  // At 20 cells the last cycles find no interior vertex between the holes: the run retries on
+  // the midpoint subdivision and cuts the input itself along the mapped-back cycles.
+  TriMesh m = test::makeFlatPlateSixLoops(20);
+  auto d = decomposePants(m);
+  ASSERT_TRUE(d.ok()) << d.error;
+  EXPECT_GE(d.value.subdivisions, 1);
+  expectPants(d.value, 4);
+  for (const auto& c : d.value.cycles) EXPECT_EQ(first_broken_segment(m, c), -1);
+}
+
+TEST(PantsDecomposition, ReplayTellsConcentricLoopsApartBySize) {
+  // The plate's outer rim and central bore share a centroid (as a casting's rim and bore do).
+  TriMesh ref = test::makeFlatPlateSixLoops(32);
+  auto d = decomposePants(ref);
+  ASSERT_TRUE(d.ok()) << d.error;
+  TriMesh inst = ref;
+  for (auto v : inst.vertices()) inst.set_point(v, Vec3(1.1 * inst.point(v)[0], 0.95 * inst.point(v)[1], 0.0));
+  auto r = replayPants(inst, d.value.record, "plate 2");
+  ASSERT_TRUE(r.ok()) << r.error;
+  expectPants(r.value, 4);
+  EXPECT_EQ(r.value.pant_loops, d.value.pant_loops);
+  for (size_t k = 0; k < d.value.record.steps.size(); ++k) {
+    EXPECT_EQ(r.value.record.steps[k].a, d.value.record.steps[k].a);
+    EXPECT_EQ(r.value.record.steps[k].b, d.value.record.steps[k].b);
+  }
 }
 
 TEST(PantsDecomposition, RefusesSurfacesWithoutPants) {
