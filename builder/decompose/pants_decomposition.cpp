@@ -41,9 +41,11 @@ double meshArea(const TriMesh& m) {
 }
 
 // Shortest edge path from any `source` vertex to the nearest `target` vertex, never entering a
-// `blocked` vertex (sources and targets are never blocked); empty if there is none.
+// `blocked` vertex (sources and targets are never blocked); with `interior`, never a single
+// edge from a source to a target. Empty if there is none.
 std::vector<int> shortestPath(const TriMesh& m, const std::vector<int>& sources, const std::vector<char>& is_target,
-                              const std::vector<char>& blocked) {
+                              const std::vector<char>& blocked, bool interior = false,
+                              const std::vector<double>* penalty = nullptr) {
   const size_t n = m.n_vertices();
   std::vector<double> dist(n, kInf);
   std::vector<int> prev(n, -1);
@@ -66,7 +68,8 @@ std::vector<int> shortestPath(const TriMesh& m, const std::vector<int>& sources,
     for (VertexHandle w : m.vv_range(VertexHandle(v))) {
       int wi = w.idx();
       if (blocked[wi] && !is_target[wi]) continue;
-      double nd = d + edgeLength(m, v, wi);
+      if (interior && is_target[wi] && prev[v] < 0) continue;
+      double nd = d + edgeLength(m, v, wi) * (penalty ? (*penalty)[wi] : 1.0);
       if (nd < dist[wi]) {
         dist[wi] = nd;
         prev[wi] = v;
@@ -141,8 +144,9 @@ Result<SlicedDisk> sliceToDisk(const TriMesh& m, const std::vector<std::vector<i
     if (tree_a[v]) sources.push_back(int(v));
   std::vector<char> no_block(n, 0);
   for (size_t v = 0; v < n; ++v) no_block[v] = tree_a[v] && !tree_b[v];
-  auto gamma = shortestPath(m, sources, tree_b, no_block);
-  if (gamma.size() < 2) return R::failure("no edge path joins the two boundary trees");
+  // Gamma needs an interior vertex for the cycle to cross it (the trees may be one edge apart).
+  auto gamma = shortestPath(m, sources, tree_b, no_block, true);
+  if (gamma.size() < 3) return R::failure("no edge path with an interior vertex joins the two boundary trees");
   slices.push_back(curve_from_vertices(gamma, false));
   auto cut = cut_along(m, slices);
   if (!cut) return R::failure("slicing to a disk: " + cut.error);
@@ -221,9 +225,11 @@ double sideArea(const TriMesh& d, const std::vector<char>& a_side, const std::ve
 }
 
 // Steps 9-10 of Algorithm 2: for each interior point p_k of gamma, the shortest interior path
-// from p_k to p̄_k in the disk; the best by the criterion (target_area: for Balance).
+// from p_k to p̄_k in the disk; the best by the criterion (target_area: for Balance). With
+// `keep_away` the paths avoid vertices next to the disk's boundary (edges into them cost 4x), so
+// the cycle does not hug the boundaries and leaves room for the next steps' paths.
 Result<Candidate> bestCycle(const TriMesh& m, const std::vector<std::vector<int>>& loops, int i, int j,
-                            PantsCriterion criterion, double target_area) {
+                            PantsCriterion criterion, double target_area, bool keep_away = false) {
   using R = Result<Candidate>;
   auto sliced = sliceToDisk(m, loops, i, j);
   if (!sliced) return R::failure(sliced.error);
@@ -231,11 +237,17 @@ Result<Candidate> bestCycle(const TriMesh& m, const std::vector<std::vector<int>
   const TriMesh& d = s.disk();
   std::vector<char> blocked(d.n_vertices(), 0);
   for (VertexHandle v : d.vertices()) blocked[v.idx()] = d.is_boundary(v);
+  std::vector<double> penalty(d.n_vertices(), 1.0);
+  if (keep_away)
+    for (VertexHandle v : d.vertices())
+      if (!d.is_boundary(v))
+        for (VertexHandle w : d.vv_range(v))
+          if (d.is_boundary(w)) penalty[v.idx()] = 4.0;
   Candidate best;
   for (size_t k = 1; k + 1 < s.gamma.size(); ++k) {
     std::vector<char> target(d.n_vertices(), 0);
     target[s.run2[k]] = 1;
-    auto p = shortestPath(d, {s.run1[k]}, target, blocked);
+    auto p = shortestPath(d, {s.run1[k]}, target, blocked, false, keep_away ? &penalty : nullptr);
     if (p.size() < 3) continue;  // p_k and p̄_k adjacent: no interior path
     Candidate c;
     for (size_t q = 0; q + 1 < p.size(); ++q) c.cycle.push_back(s.to_mesh[p[q]]);
@@ -245,8 +257,8 @@ Result<Candidate> bestCycle(const TriMesh& m, const std::vector<std::vector<int>
     if (c.score < best.score) best = std::move(c);
   }
   if (best.cycle.empty())
-    return R::failure("no cycle around boundaries " + std::to_string(i) + " and " + std::to_string(j) +
-                      ": gamma has no interior vertex with an interior path around (mesh too coarse?)");
+    return R::failure("no cycle: from no interior vertex of gamma (" + std::to_string(s.gamma.size()) +
+                      " vertices) does an interior path close around (mesh too coarse?)");
   return R::success(std::move(best));
 }
 
@@ -288,17 +300,22 @@ class PantsRun {
     work_ = input_;
     origin_.clear();
     for (VertexHandle v : input_.vertices()) origin_.push_back(SurfacePoint::at_vertex(v));
+    // Attempts: shortest cycles, then cycles kept off the boundaries, on each subdivision level.
     std::string errors;
-    for (int level = 0; level <= kMaxSubdivisions; ++level) {
-      if (level > 0) subdivide();
+    for (int attempt = 0; attempt < 2 * (kMaxSubdivisions + 1); ++attempt) {
+      const int level = attempt / 2;
+      keep_away_ = attempt % 2 == 1;
+      if (attempt > 0 && !keep_away_) subdivide();
       out_ = PantsDecomposition();
       auto r = runOn();
-      if (!r && r.error.rfind("pants replay:", 0) == 0) return R::failure(who_ + r.error);  // subdividing cannot help
+      if (!r && r.error.rfind("pants replay:", 0) == 0) return R::failure(who_ + r.error);  // retrying cannot help
       if (r) {
         r.value.subdivisions = level;
+        r.value.kept_off_boundaries = keep_away_;
         return r;
       }
-      errors += (errors.empty() ? "" : "; after subdividing " + std::to_string(level) + "x: ") + r.error;
+      errors += (errors.empty() ? "" : "; ") + std::string(keep_away_ ? "kept off the boundaries" : "shortest") +
+                (level ? ", subdivided " + std::to_string(level) + "x: " : ": ") + r.error;
     }
     return R::failure(who_ + errors);
   }
@@ -440,9 +457,10 @@ class PantsRun {
     Candidate best;
     std::string errors;
     auto consider = [&](int a, int b) {
-      auto c = bestCycle(current, loops, a, b, criterion_, target);
+      auto c = bestCycle(current, loops, a, b, criterion_, target, keep_away_);
       if (!c) {
-        errors += (errors.empty() ? "" : "; ") + c.error;
+        errors += (errors.empty() ? "" : "; ") + std::string("pair {") + std::to_string(ids[a]) + "," +
+                  std::to_string(ids[b]) + "}: " + c.error;
         return;
       }
       if (c.value.score < best.score) best = std::move(c.value), bi = a, bj = b;
@@ -505,6 +523,7 @@ class PantsRun {
   PantsCriterion criterion_;
   const PantsRecord* replay_;
   std::string who_;
+  bool keep_away_ = false;
   TriMesh work_;                         // the input, subdivided when it is too coarse
   std::vector<SurfacePoint> origin_;     // work_ vertex -> point on the input
   std::vector<int> work_face_origin_;    // work_ face -> input face (empty: work_ is the input)

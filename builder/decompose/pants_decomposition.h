@@ -7,7 +7,9 @@
 // Curves are edge paths (Dijkstra on edges, a first version of the paper's exact shortest
 // paths), on the input or, when it is too coarse for a cycle to pass between two boundaries,
 // on its midpoint subdivision (up to twice; the surface is unchanged, so the cycles map back
-// onto the input as points on its edges and faces). Algorithm 3's cycles cross faces (partial
+// onto the input as points on its edges and faces). Shortest edge cycles hug the boundaries at
+// one edge and may leave a later step no room: each level is retried with cycles kept off
+// boundary-adjacent vertices (a deviation from "shortest", reported). Algorithm 3's cycles cross faces (partial
 // line inverse mapping) and are returned as general surface curves.
 #include <string>
 #include <vector>
@@ -46,6 +48,7 @@ struct PantsDecomposition {
   std::vector<std::vector<int>> pant_loops;  // per patch: the 3 boundary ids around it
   PantsRecord record;
   int subdivisions = 0;                      // midpoint subdivisions the input needed (coarse meshes)
+  bool kept_off_boundaries = false;          // shortest cycles left no room: cycles avoid boundary-adjacent vertices
 };
 
 // Returns the decomposition of a connected genus-0 mesh with >= 3 boundary loops, each step's
