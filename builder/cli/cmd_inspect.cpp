@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "cli/args.h"
@@ -150,81 +151,145 @@ bool writePantsPly(const TriMesh& mesh, const std::vector<int>& pant, const std:
   return bool(out);
 }
 
-// Pants of `surface` (a genus-0 piece with >= 3 boundaries) written into `pant` through
-// `to_input` (surface face -> input face); returns an error text or "".
-std::string addPants(const TriMesh& surface, const std::vector<int>& to_input, PantsCriterion criterion,
-                     const std::string& what, std::vector<int>& pant, int& next, bool quiet) {
-  auto t0 = std::chrono::steady_clock::now();
-  auto d = decomposePants(surface, criterion);
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!d) return what + ": " + d.error;
-  const PantsDecomposition& r = d.value;
-  for (const Patch& P : r.cut.patches) {
-    for (int f : P.face_refined) pant[to_input[r.cut.refined.face_origin[f]]] = next;
-    ++next;
+// One surface to decompose: the whole mesh or a feature region, keyed across instances by the
+// reference ids of the loops around it ("whole" for the whole mesh).
+struct PantsPiece {
+  std::string key, what;
+  const TriMesh* surface = nullptr;
+  std::vector<int> to_input;  // surface face -> input face
+};
+
+struct PantsInput {
+  LoadedMesh loaded;
+  std::vector<MeshLoop> loops;  // matched to the reference's order when there is one
+  FeatureRegions regions;
+  std::vector<PantsPiece> pieces;
+};
+
+// Reads `file` and lists its pieces with >= 3 loops; loops are matched to `ref` when given.
+std::string pantsPieces(const std::string& file, const InspectOptions& options, const std::vector<MeshLoop>* ref,
+                        PantsInput& in) {
+  LoadOptions lo = options.load;
+  lo.self_intersections = false;
+  in.loaded = loadMesh(file, lo);
+  if (!in.loaded.mesh) return "no valid triangle mesh";
+  TriMesh& mesh = *in.loaded.mesh;
+  Topology t = computeTopology(mesh);
+  if (t.genus == 0 && t.components == 1 && t.boundaries.size() >= 3) {
+    PantsPiece p{"whole", "whole surface", &mesh, std::vector<int>(mesh.n_faces())};
+    for (size_t f = 0; f < p.to_input.size(); ++f) p.to_input[f] = int(f);
+    in.pieces.push_back(std::move(p));
+    return "";
   }
-  if (!quiet) {
-    std::printf("  pants     %s: %zu pants (each genus 0, 3 boundaries) in %.2f s; steps:", what.c_str(),
-                r.cut.patches.size(), s);
+  FeatureGraph fg = detectSharpFeatures(mesh, options.features);
+  auto loops = meshLoops(mesh, fg);
+  if (!loops) return loops.error;
+  in.loops = std::move(loops.value);
+  if (ref) {
+    // Not matchLoops (nearest centroid only): a casting's rim and bore circles share their
+    // centroid, so the size (length / 2 pi) is part of the distance, as in replayPants.
+    if (in.loops.size() != ref->size())
+      return std::to_string(in.loops.size()) + " loops, the reference has " + std::to_string(ref->size());
+    std::vector<MeshLoop> ordered(ref->size());
+    std::vector<int> taken(in.loops.size(), -1);
+    for (size_t r = 0; r < ref->size(); ++r) {
+      double best = 1e300;
+      int bi = -1;
+      for (size_t i = 0; i < in.loops.size(); ++i) {
+        if (in.loops[i].sharp != (*ref)[r].sharp) continue;
+        double d = (in.loops[i].centroid - (*ref)[r].centroid).norm() +
+                   std::abs(in.loops[i].length - (*ref)[r].length) / (2 * M_PI);
+        if (d < best) best = d, bi = int(i);
+      }
+      if (bi < 0 || taken[bi] >= 0)
+        return "cannot match loop " + std::to_string(r) + " of the reference to one of this mesh's loops";
+      taken[bi] = int(r);
+      ordered[r] = in.loops[bi];
+    }
+    in.loops = std::move(ordered);
+  }
+  std::vector<SurfaceCurve> sharp;
+  for (const auto& l : in.loops)
+    if (l.sharp) sharp.push_back(loopCurve(l));
+  auto regions = featureRegions(mesh, in.loops, sharp);
+  if (!regions) return regions.error;
+  in.regions = std::move(regions.value);
+  auto names = describeRegions(in.regions, in.loops);
+  for (size_t k = 0; k < in.regions.regions.size(); ++k) {
+    const Region& g = in.regions.regions[k];
+    if (g.kind != "pant" && g.kind.rfind("loops-", 0) != 0) continue;
+    const Patch& P = in.regions.cut.patches[g.patch];
+    PantsPiece p{"", names[k], &P.mesh, std::vector<int>(P.mesh.n_faces())};
+    std::vector<int> ids;
+    for (const RegionLoop& l : g.loops) ids.push_back(l.mesh_loop);
+    std::sort(ids.begin(), ids.end());
+    for (int i : ids) p.key += std::to_string(i) + ",";
+    for (size_t f = 0; f < p.to_input.size(); ++f) p.to_input[f] = in.regions.cut.refined.face_origin[P.face_refined[f]];
+    in.pieces.push_back(std::move(p));
+  }
+  if (in.pieces.empty())
+    return "neither a genus-0 surface with >= 3 boundaries nor any feature region with >= 3 loops (" +
+           std::to_string(t.boundaries.size()) + " boundaries, genus " + std::to_string(t.genus) + ")";
+  return "";
+}
+
+// Pants of the whole mesh (genus 0, >= 3 boundaries) or of each region of >= 3 loops between
+// its closed sharp curves, chosen on `file`, or on `reference` and replayed on `file`; writes
+// `out`. Returns 0, or 1 after printing the error.
+int inspectPants(const std::string& file, const InspectOptions& options, const std::string& criterion_name,
+                 const std::string& reference, const std::string& out, bool quiet) {
+  auto fail = [&](const std::string& where, const std::string& why) {
+    std::fprintf(stderr, "isoquad inspect: error: %s: --pants-out: %s\n", where.c_str(), why.c_str());
+    return 1;
+  };
+  PantsCriterion criterion;
+  if (!parseCriterion(criterion_name, criterion)) return fail(file, "unknown --pants-criterion '" + criterion_name + "'");
+  std::map<std::string, PantsRecord> records;
+  PantsInput ref;
+  if (!reference.empty()) {
+    if (auto e = pantsPieces(reference, options, nullptr, ref); !e.empty()) return fail(reference, e);
+    for (const PantsPiece& p : ref.pieces) {
+      auto d = decomposePants(*p.surface, criterion);
+      if (!d) return fail(reference, p.what + ": " + d.error);
+      records[p.key] = d.value.record;
+    }
+  }
+  PantsInput in;
+  if (auto e = pantsPieces(file, options, reference.empty() ? nullptr : &ref.loops, in); !e.empty())
+    return fail(file, e);
+  std::vector<int> pant(in.loaded.mesh->n_faces(), -1);
+  int next = 0;
+  for (const PantsPiece& p : in.pieces) {
+    auto t0 = std::chrono::steady_clock::now();
+    Result<PantsDecomposition> d;
+    if (reference.empty()) {
+      d = decomposePants(*p.surface, criterion);
+    } else {
+      auto r = records.find(p.key);
+      if (r == records.end()) return fail(file, p.what + ": the reference has no such region");
+      d = replayPants(*p.surface, r->second, p.what);
+    }
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!d) return fail(file, d.error);
+    const PantsDecomposition& r = d.value;
+    for (const Patch& P : r.cut.patches) {
+      for (int f : P.face_refined) pant[p.to_input[r.cut.refined.face_origin[f]]] = next;
+      ++next;
+    }
+    if (quiet) continue;
+    std::printf("  pants     %s: %zu pants (each genus 0, 3 boundaries), %s in %.2f s%s%s; steps:", p.what.c_str(),
+                r.cut.patches.size(), reference.empty() ? "chosen" : "replayed", s,
+                r.subdivisions ? (", on the " + std::to_string(r.subdivisions) + "x subdivision").c_str() : "",
+                r.kept_off_boundaries ? ", cycles kept off the boundaries" : "");
     for (size_t k = 0; k < r.record.steps.size(); ++k)
       std::printf(" {%d,%d}->%d (%.4g long)", r.record.steps[k].a, r.record.steps[k].b, r.record.steps[k].cycle,
                   r.cycle_lengths[k]);
     std::printf("\n");
   }
-  return "";
-}
-
-// Pants of the whole mesh (genus 0, >= 3 boundaries) or of each region of >= 3 loops between
-// its closed sharp curves; writes `out`. Returns 0, or 1 after printing the error.
-int inspectPants(const std::string& file, const InspectOptions& options, const std::string& criterion_name,
-                 const std::string& out, bool quiet) {
-  auto fail = [&](const std::string& why) {
-    std::fprintf(stderr, "isoquad inspect: error: %s: --pants-out: %s\n", file.c_str(), why.c_str());
-    return 1;
-  };
-  PantsCriterion criterion;
-  if (!parseCriterion(criterion_name, criterion)) return fail("unknown --pants-criterion '" + criterion_name + "'");
-  LoadOptions lo = options.load;
-  lo.self_intersections = false;
-  LoadedMesh m = loadMesh(file, lo);
-  if (!m.mesh) return fail("no valid triangle mesh");
-  TriMesh& mesh = *m.mesh;
-  std::vector<int> pant(mesh.n_faces(), -1);
-  int next = 0;
-  Topology t = computeTopology(mesh);
-  if (t.genus == 0 && t.components == 1 && t.boundaries.size() >= 3) {
-    std::vector<int> id(mesh.n_faces());
-    for (size_t f = 0; f < id.size(); ++f) id[f] = int(f);
-    std::string e = addPants(mesh, id, criterion, "whole surface", pant, next, quiet);
-    if (!e.empty()) return fail(e);
-  } else {
-    FeatureGraph fg = detectSharpFeatures(mesh, options.features);
-    auto loops = meshLoops(mesh, fg);
-    if (!loops) return fail(loops.error);
-    std::vector<SurfaceCurve> sharp;
-    for (const auto& l : loops.value)
-      if (l.sharp) sharp.push_back(loopCurve(l));
-    auto regions = featureRegions(mesh, loops.value, sharp);
-    if (!regions) return fail(regions.error);
-    auto names = describeRegions(regions.value, loops.value);
-    for (size_t k = 0; k < regions.value.regions.size(); ++k) {
-      const Region& g = regions.value.regions[k];
-      if (g.kind != "pant" && g.kind.rfind("loops-", 0) != 0) continue;
-      const Patch& P = regions.value.cut.patches[g.patch];
-      std::vector<int> id(P.mesh.n_faces());
-      for (size_t f = 0; f < id.size(); ++f) id[f] = regions.value.cut.refined.face_origin[P.face_refined[f]];
-      std::string e = addPants(P.mesh, id, criterion, names[k], pant, next, quiet);
-      if (!e.empty()) return fail(e);
-    }
-    if (next == 0)
-      return fail("neither a genus-0 surface with >= 3 boundaries nor any feature region with >= 3 loops (" +
-                  std::to_string(t.boundaries.size()) + " boundaries, genus " + std::to_string(t.genus) + ")");
-  }
-  if (!writePantsPly(mesh, pant, out)) return fail("cannot write " + out);
+  if (!writePantsPly(*in.loaded.mesh, pant, out)) return fail(file, "cannot write " + out);
   if (!quiet) std::printf("  pants     %d pants written to %s\n", next, out.c_str());
   return 0;
 }
-
 }  // namespace
 
 int runInspect(int argc, char** argv) {
@@ -251,6 +316,7 @@ int runInspect(int argc, char** argv) {
   args.option("pants-out", "PLY", "with one FILE: pants decomposition (whole genus-0 surface with >= 3 boundaries, or\n"
               "each feature region with >= 3 loops) as a PLY with one face colour per pant");
   args.option("pants-criterion", "NAME", "how cycles are chosen: length (shortest) or balance (even pant areas)", "length");
+  args.option("pants-reference", "MESH", "with --pants-out: make the choices on MESH and replay them on FILE");
   std::string error;
   if (int code = args.parseOrExit(argc, argv); code >= 0) return code;
   InspectOptions options;
@@ -318,7 +384,8 @@ int runInspect(int argc, char** argv) {
   if (files.size() > 1) progress.done("inspect", std::to_string(files.size()) + " files");
   if (args.has("pants-out") && status == 0) {
     try {
-      status = inspectPants(files[0], options, args.get("pants-criterion"), args.get("pants-out"), quiet || json);
+      status = inspectPants(files[0], options, args.get("pants-criterion"), args.get("pants-reference"),
+                            args.get("pants-out"), quiet || json);
     } catch (const MeshError& e) {
       std::fprintf(stderr, "isoquad inspect: error: %s\n", e.what());
       status = 1;

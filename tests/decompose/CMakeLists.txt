@@ -36,3 +36,13 @@ set_tests_properties(decompose.cli.replay_refuses_cylinder PROPERTIES
   PASS_REGULAR_EXPRESSION "cylinder.stl: layout replay failed: feature graph differs from the reference: 2 boundary loops, reference has 3")
 add_test(NAME decompose.cli.mesh_needs_layout COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl -o x.obj)
 set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXPRESSION "missing --layout")
+
+# inspect --pants-out: the smooth pant is one pant; a cylinder has no pants (named error).
+add_test(NAME decompose.cli.inspect_pants_out
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/pants.stl --no-curvature --pants-out ${out}/pants_pants.ply)
+set_tests_properties(decompose.cli.inspect_pants_out PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "whole surface: 1 pants .* 1 pants written to")
+add_test(NAME decompose.cli.inspect_pants_refuses_cylinder
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/cylinder.stl --no-curvature --pants-out ${out}/cyl_pants.ply)
+set_tests_properties(decompose.cli.inspect_pants_refuses_cylinder PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "cylinder.stl: --pants-out: neither a genus-0 surface with >= 3 boundaries nor any feature region")
