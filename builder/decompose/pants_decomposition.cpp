@@ -8,6 +8,8 @@
 #include <queue>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "mesh/topology.h"
 #include "surface/harmonic.h"
 #include "surface/point_location.h"
@@ -611,6 +613,50 @@ Result<SurfaceCurve> featureCycle(const TriMesh& mesh, int i, int j, const std::
   c.points.pop_back();
   c.closed = true;
   return R::success(std::move(c));
+}
+
+nlohmann::json pantsRecordToJson(const PantsRecord& r) {
+  nlohmann::json j{{"criterion", criterionName(r.criterion)}, {"boundaries", nlohmann::json::array()},
+                   {"steps", nlohmann::json::array()}};
+  for (size_t k = 0; k < r.centroids.size(); ++k)
+    j["boundaries"].push_back({{"centroid", {r.centroids[k][0], r.centroids[k][1], r.centroids[k][2]}},
+                               {"length", r.lengths[k]}});
+  for (const PantsStep& s : r.steps) j["steps"].push_back({s.a, s.b, s.cycle});
+  return j;
+}
+
+Result<PantsRecord> pantsRecordFromJson(const nlohmann::json& j, const std::string& source) {
+  using R = Result<PantsRecord>;
+  PantsRecord r;
+  try {
+    if (!parseCriterion(j.at("criterion").get<std::string>(), r.criterion))
+      return R::failure(source + ": unknown pants criterion " + j.at("criterion").dump());
+    for (const auto& b : j.at("boundaries")) {
+      const auto& c = b.at("centroid");
+      r.centroids.push_back(Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()));
+      r.lengths.push_back(b.at("length").get<double>());
+    }
+    for (const auto& s : j.at("steps")) r.steps.push_back({s.at(0).get<int>(), s.at(1).get<int>(), s.at(2).get<int>()});
+  } catch (const std::exception& e) {
+    return R::failure(source + ": bad pants record: " + e.what());
+  }
+  // Each step pairs two boundaries alive at that point and creates the next id.
+  const int n = int(r.centroids.size());
+  if (n < 3 || r.steps.size() != size_t(n - 3))
+    return R::failure(source + ": pants record has " + std::to_string(r.steps.size()) + " steps for " +
+                      std::to_string(n) + " boundaries (needs n - 3)");
+  std::set<int> alive;
+  for (int k = 0; k < n; ++k) alive.insert(k);
+  for (size_t k = 0; k < r.steps.size(); ++k) {
+    const PantsStep& s = r.steps[k];
+    if (s.a == s.b || !alive.count(s.a) || !alive.count(s.b) || s.cycle != n + int(k))
+      return R::failure(source + ": pants record step " + std::to_string(k + 1) + " {" + std::to_string(s.a) + "," +
+                        std::to_string(s.b) + "}->" + std::to_string(s.cycle) + " does not follow the earlier steps");
+    alive.erase(s.a);
+    alive.erase(s.b);
+    alive.insert(s.cycle);
+  }
+  return R::success(std::move(r));
 }
 
 std::string criterionName(PantsCriterion c) { return c == PantsCriterion::Length ? "length" : "balance"; }

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "mesh/tri_mesh.h"
 #include "surface/cut.h"
 #include "surface/result.h"
@@ -66,6 +68,11 @@ Result<SurfaceCurve> homotopicCycle(const TriMesh& mesh, int i, int j, PantsCrit
 // the order of the square map's v), built by partial line inverse mapping in the square map of
 // the sliced cylinder; error if a point lies on the slicing paths.
 Result<SurfaceCurve> featureCycle(const TriMesh& mesh, int i, int j, const std::vector<int>& feature_vertices);
+
+// Returns the record as JSON: {"criterion", "boundaries": [{"centroid", "length"}], "steps": [[a, b, cycle]]}.
+nlohmann::json pantsRecordToJson(const PantsRecord& r);
+// Returns the record read from JSON; error naming `source` on a missing field or inconsistent steps.
+Result<PantsRecord> pantsRecordFromJson(const nlohmann::json& j, const std::string& source);
 
 // Returns the name of a criterion ("length", "balance").
 std::string criterionName(PantsCriterion c);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "decompose/pants_decomposition.h"
 #include "mesh/topology.h"
 #include "support/shapes.h"
@@ -175,6 +177,30 @@ TEST(PantsDecomposition, ReplayOnPerturbedInstanceMakesTheSameChoices) {
     EXPECT_EQ(r.value.record.steps[k].b, d.value.record.steps[k].b);
   }
   EXPECT_EQ(r.value.pant_loops, d.value.pant_loops);
+}
+
+TEST(PantsDecomposition, RecordRoundTripsThroughJsonAndBadRecordsAreRefused) {
+  TriMesh ref = makeSphereWithHoles(8, centredHoles(8, 5));
+  auto d = decomposePants(ref, PantsCriterion::Balance);
+  ASSERT_TRUE(d.ok()) << d.error;
+  nlohmann::json j = pantsRecordToJson(d.value.record);
+  auto back = pantsRecordFromJson(nlohmann::json::parse(j.dump()), "layout.json");
+  ASSERT_TRUE(back.ok()) << back.error;
+  EXPECT_EQ(back.value.criterion, PantsCriterion::Balance);
+  auto r = replayPants(ref, back.value, "same mesh");
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.value.pant_loops, d.value.pant_loops);
+  // A step that reuses a boundary already cut off.
+  nlohmann::json bad = j;
+  bad["steps"][1][0] = bad["steps"][0][0];
+  auto e = pantsRecordFromJson(bad, "layout.json");
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error.find("layout.json: pants record step 2"), std::string::npos) << e.error;
+  bad = j;
+  bad.erase("boundaries");
+  e = pantsRecordFromJson(bad, "layout.json");
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error.find("layout.json: bad pants record"), std::string::npos) << e.error;
 }
 
 TEST(PantsDecomposition, ReplayRefusesADifferentBoundaryCount) {
