@@ -46,3 +46,12 @@ add_test(NAME decompose.cli.inspect_pants_refuses_cylinder
   COMMAND $<TARGET_FILE:isoquad> inspect ${out}/cylinder.stl --no-curvature --pants-out ${out}/cyl_pants.ply)
 set_tests_properties(decompose.cli.inspect_pants_refuses_cylinder PROPERTIES FIXTURES_REQUIRED decompose_shapes
   PASS_REGULAR_EXPRESSION "cylinder.stl: --pants-out: neither a genus-0 surface with >= 3 boundaries nor any feature region")
+add_test(NAME decompose.cli.inspect_pants_replay
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/pants_stretched.stl --no-curvature --pants-reference ${out}/pants.stl
+          --pants-out ${out}/pants_stretched_pants.ply)
+set_tests_properties(decompose.cli.inspect_pants_replay PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "whole surface: 1 pants \\(each genus 0, 3 boundaries\\), replayed")
+add_test(NAME decompose.cli.inspect_pants_bad_criterion
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/pants.stl --no-curvature --pants-criterion area --pants-out ${out}/x.ply)
+set_tests_properties(decompose.cli.inspect_pants_bad_criterion PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "pants.stl: --pants-out: unknown --pants-criterion 'area'")
