@@ -283,11 +283,21 @@ Result<bool> checkPant(const TriMesh& pant, const std::string& what) {
   return Result<bool>::success(true);
 }
 
+// The surface left to decompose, with maps onto the input.
+struct Piece {
+  TriMesh mesh;
+  std::vector<SurfacePoint> origin;  // vertex -> input point
+  std::vector<int> face_origin;      // face -> input face
+  std::vector<int> id;               // vertex -> id of the boundary through it, or -1
+};
+
 // Algorithm 1 on the input, choosing pairs (record == nullptr) or replaying a record's pairs.
 class PantsRun {
  public:
-  PantsRun(const TriMesh& input, PantsCriterion c, const PantsRecord* replay, std::string who)
-      : input_(input), criterion_(c), replay_(replay), who_(std::move(who)) {}
+  PantsRun(const TriMesh& input, PantsCriterion c, const PantsRecord* replay, std::string who,
+           std::vector<ForcedCycle> forced, std::vector<std::vector<int>> forced_points)
+      : input_(input), criterion_(c), replay_(replay), who_(std::move(who)), forced_(std::move(forced)),
+        forced_points_(std::move(forced_points)) {}
 
   Result<PantsDecomposition> run() {
     using R = Result<PantsDecomposition>;
@@ -330,12 +340,19 @@ class PantsRun {
     auto ok = assignInputIds();
     if (!ok) return R::failure(ok.error);
     out_.record.criterion = criterion_;
-    TriMesh current = work_;
-    std::vector<int> to_work(work_.n_vertices());
-    for (size_t v = 0; v < to_work.size(); ++v) to_work[v] = int(v);
+    Piece current;
+    current.mesh = work_;
+    current.origin = origin_;
+    current.id = id_;
+    current.face_origin = work_face_origin_;
+    if (current.face_origin.empty())
+      for (FaceHandle f : work_.faces()) current.face_origin.push_back(f.idx());
+    forced_used_ = 0;
     const int n = int(out_.boundaries.size());
+    if (!replay_ && forced_.size() > size_t(std::max(0, n - 3)))
+      return R::failure(std::to_string(forced_.size()) + " forced cycles for " + std::to_string(n - 3) + " steps");
     for (int step = 0; step + 3 < n; ++step) {
-      auto r = cutOnePant(current, to_work, step);
+      auto r = cutOnePant(current, step);
       if (!r) return R::failure("step " + std::to_string(step + 1) + ": " + r.error);
     }
     auto cut = cut_along(input_, out_.cycles);
@@ -402,10 +419,6 @@ class PantsRun {
     work_face_origin_ = std::move(face_origin);
   }
 
-  static int originVertex(const CutMesh& cut, const Patch& P, int v) {
-    return cut.refined.vertex_origin[P.vertex_refined[v]].index;
-  }
-
   // Input boundary loops get ids 0..n-1: their own order, or the record's by nearest
   // (centroid, length / 2 pi): concentric loops (a rim around a bore) share a centroid and are
   // told apart by their size.
@@ -448,55 +461,116 @@ class PantsRun {
     return Result<bool>::success(true);
   }
 
-  Result<bool> cutOnePant(TriMesh& current, std::vector<int>& to_work, int step) {
+  // The input point under point p of the piece (through the piece's face and its corners' origins).
+  SurfacePoint toInput(const Piece& cur, const SurfacePoint& p) const {
+    if (p.is_vertex()) return cur.origin[p.index];
+    FaceHandle f = incident_faces(cur.mesh, p).front();
+    std::array<double, 3> b{}, sum{0, 0, 0};
+    barycentric_in_face(cur.mesh, p, f, b);
+    FaceHandle F(cur.face_origin[f.idx()]);
+    auto corners = face_corners(cur.mesh, f);
+    for (int k = 0; k < 3; ++k) {
+      std::array<double, 3> bk{};
+      barycentric_in_face(input_, cur.origin[corners[k].idx()], F, bk);
+      for (int q = 0; q < 3; ++q) sum[q] += b[k] * bk[q];
+    }
+    return from_barycentric(input_, F, sum);
+  }
+
+  // The cycle of a forced step (Algorithm 3) on the piece: its feature vertices are input vertices.
+  Result<SurfaceCurve> forcedCycle(const Piece& cur, int a, int b, const std::vector<int>& features) const {
+    std::vector<int> on_piece;
+    for (int f : features) {
+      int found = -1;
+      for (size_t v = 0; v < cur.origin.size(); ++v)
+        if (cur.origin[v].is_vertex() && cur.origin[v].index == f) found = int(v);
+      if (found < 0) return Result<SurfaceCurve>::failure("feature vertex " + std::to_string(f) + " is not inside the surface left");
+      on_piece.push_back(found);
+    }
+    return featureCycle(cur.mesh, a, b, on_piece);
+  }
+
+  Result<bool> cutOnePant(Piece& cur, int step) {
     using R = Result<bool>;
-    auto loops = boundary_loops(current);
+    auto loops = boundary_loops(cur.mesh);
     std::vector<int> ids;
-    for (const auto& l : loops) ids.push_back(id_[to_work[l[0]]]);
-    const double target = meshArea(current) / double(loops.size() - 2);
-    int bi = -1, bj = -1;
-    Candidate best;
-    std::string errors;
-    auto consider = [&](int a, int b) {
-      auto c = bestCycle(current, loops, a, b, criterion_, target, keep_away_);
-      if (!c) {
-        errors += (errors.empty() ? "" : "; ") + std::string("pair {") + std::to_string(ids[a]) + "," +
-                  std::to_string(ids[b]) + "}: " + c.error;
-        return;
-      }
-      if (c.value.score < best.score) best = std::move(c.value), bi = a, bj = b;
-    };
+    for (const auto& l : loops) ids.push_back(cur.id[l[0]]);
+    auto position_of = [&](int id) { return int(std::find(ids.begin(), ids.end(), id) - ids.begin()); };
+    const double target = meshArea(cur.mesh) / double(loops.size() - 2);
     const int new_id = int(out_.boundaries.size()) + step;
+    int bi = -1, bj = -1;
+    SurfaceCurve cycle;
+    double cycle_length = 0;
+    // Which pair, and whether it is forced through feature points.
+    const std::vector<int>* features = nullptr;
+    int fa = -1, fb = -1;
     if (replay_) {
       const PantsStep& s = replay_->steps.at(size_t(step));
-      int a = int(std::find(ids.begin(), ids.end(), s.a) - ids.begin());
-      int b = int(std::find(ids.begin(), ids.end(), s.b) - ids.begin());
-      if (a == int(ids.size()) || b == int(ids.size()))
-        return R::failure("the record pairs boundaries " + std::to_string(s.a) + " and " + std::to_string(s.b) +
-                          ", which are not both left");
-      consider(a, b);
-    } else {
-      for (int a = 0; a < int(loops.size()); ++a)
-        for (int b = a + 1; b < int(loops.size()); ++b) consider(a, b);
+      fa = s.a, fb = s.b;
+      if (s.forced) {
+        if (forced_used_ >= forced_points_.size())
+          return R::failure("the record's step {" + std::to_string(s.a) + "," + std::to_string(s.b) +
+                            "} passes through feature points, and this instance's points were not given");
+        features = &forced_points_[forced_used_++];
+      }
+    } else if (size_t(step) < forced_.size()) {
+      fa = forced_[step].a, fb = forced_[step].b;
+      features = &forced_[step].vertices;
     }
-    if (bi < 0) return R::failure(errors);
-    PantsStep s{std::min(ids[bi], ids[bj]), std::max(ids[bi], ids[bj]), new_id};
+    if (fa >= 0) {
+      int a = position_of(fa), b = position_of(fb);
+      if (a == int(ids.size()) || b == int(ids.size()) || a == b)
+        return R::failure("boundaries " + std::to_string(fa) + " and " + std::to_string(fb) + " are not both left");
+      if (features) {
+        auto c = forcedCycle(cur, a, b, *features);
+        if (!c) return R::failure("pair {" + std::to_string(fa) + "," + std::to_string(fb) + "} through feature points: " + c.error);
+        cycle = std::move(c.value);
+        cycle_length = length(cur.mesh, cycle);
+      } else {
+        auto c = bestCycle(cur.mesh, loops, a, b, criterion_, target, keep_away_);
+        if (!c) return R::failure("pair {" + std::to_string(fa) + "," + std::to_string(fb) + "}: " + c.error);
+        cycle = curve_from_vertices(c.value.cycle, true);
+        cycle_length = c.value.length;
+      }
+      bi = a, bj = b;
+    } else {
+      Candidate best;
+      std::string errors;
+      for (int a = 0; a < int(loops.size()); ++a)
+        for (int b = a + 1; b < int(loops.size()); ++b) {
+          auto c = bestCycle(cur.mesh, loops, a, b, criterion_, target, keep_away_);
+          if (!c) {
+            errors += (errors.empty() ? "" : "; ") + std::string("pair {") + std::to_string(ids[a]) + "," +
+                      std::to_string(ids[b]) + "}: " + c.error;
+            continue;
+          }
+          if (c.value.score < best.score) best = std::move(c.value), bi = a, bj = b;
+        }
+      if (bi < 0) return R::failure(errors);
+      cycle = curve_from_vertices(best.cycle, true);
+      cycle_length = best.length;
+    }
+    PantsStep s{std::min(ids[bi], ids[bj]), std::max(ids[bi], ids[bj]), new_id, features != nullptr};
     out_.record.steps.push_back(s);
     // Cut the pant off; the other piece is the next step's surface.
-    auto cut = cut_along(current, {curve_from_vertices(best.cycle, true)});
+    auto cut = cut_along(cur.mesh, {cycle});
     if (!cut) return R::failure("cutting along the cycle: " + cut.error);
-    if (cut.value.patches.size() != 2)
+    const CutMesh& C = cut.value;
+    if (C.patches.size() != 2)
       return R::failure("the cycle around boundaries " + std::to_string(s.a) + " and " + std::to_string(s.b) +
-                        " does not separate the surface (" + std::to_string(cut.value.patches.size()) + " pieces)");
-    std::vector<int> cycle_work;
-    for (int v : best.cycle) cycle_work.push_back(to_work[v]);
-    for (int v : cycle_work) id_[v] = new_id;
+                        " does not separate the surface (" + std::to_string(C.patches.size()) + " pieces)");
+    std::vector<char> on_cycle(C.refined.mesh.n_vertices(), 0);
+    for (int r : C.refined.curve_vertices[0]) on_cycle[r] = 1;
+    auto id_of = [&](int r) {
+      const SurfacePoint& o = C.refined.vertex_origin[r];
+      return on_cycle[r] ? new_id : o.is_vertex() ? cur.id[o.index] : -1;
+    };
     int rest = -1;
     for (int p = 0; p < 2; ++p) {
-      const Patch& P = cut.value.patches[p];
+      const Patch& P = C.patches[p];
       bool holds_pair = false;
       for (const auto& l : boundary_loops(P.mesh)) {
-        int id = id_[to_work[originVertex(cut.value, P, l[0])]];
+        int id = id_of(P.vertex_refined[l[0]]);
         holds_pair |= id == s.a || id == s.b;
       }
       if (!holds_pair) rest = p;
@@ -507,16 +581,21 @@ class PantsRun {
       }
     }
     if (rest < 0) return R::failure("both pieces hold boundary " + std::to_string(s.a) + " or " + std::to_string(s.b));
-    const Patch& R2 = cut.value.patches[rest];
-    std::vector<int> next(R2.mesh.n_vertices());
-    for (size_t v = 0; v < next.size(); ++v) next[v] = to_work[originVertex(cut.value, R2, int(v))];
-    current = R2.mesh;
-    to_work = std::move(next);
     SurfaceCurve on_input;
     on_input.closed = true;
-    for (int v : cycle_work) on_input.points.push_back(origin_[v]);
+    for (const SurfacePoint& p : cycle.points) on_input.points.push_back(toInput(cur, p));
+    const Patch& P = C.patches[rest];
+    Piece next;
+    next.mesh = P.mesh;
+    for (size_t v = 0; v < P.vertex_refined.size(); ++v) {
+      int r = P.vertex_refined[v];
+      next.origin.push_back(toInput(cur, C.refined.vertex_origin[r]));
+      next.id.push_back(id_of(r));
+    }
+    for (int f : P.face_refined) next.face_origin.push_back(cur.face_origin[C.refined.face_origin[f]]);
+    cur = std::move(next);
     out_.cycles.push_back(std::move(on_input));
-    out_.cycle_lengths.push_back(best.length);
+    out_.cycle_lengths.push_back(cycle_length);
     return R::success(true);
   }
 
@@ -528,22 +607,27 @@ class PantsRun {
   TriMesh work_;                         // the input, subdivided when it is too coarse
   std::vector<SurfacePoint> origin_;     // work_ vertex -> point on the input
   std::vector<int> work_face_origin_;    // work_ face -> input face (empty: work_ is the input)
-  std::vector<int> id_;  // work_ vertex -> id of the boundary or cycle through it, or -1
+  std::vector<int> id_;  // work_ vertex -> id of the boundary through it, or -1
+  std::vector<ForcedCycle> forced_;                // choosing: the first steps, through feature points
+  std::vector<std::vector<int>> forced_points_;    // replaying: the instance's points of the forced steps
+  size_t forced_used_ = 0;
   PantsDecomposition out_;
 };
 
 }  // namespace
 
-Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion criterion) {
-  return PantsRun(mesh, criterion, nullptr, "").run();
+Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion criterion,
+                                          const std::vector<ForcedCycle>& forced) {
+  return PantsRun(mesh, criterion, nullptr, "", forced, {}).run();
 }
 
-Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance) {
+Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance,
+                                       const std::vector<std::vector<int>>& forced_points) {
   const std::string who = instance + ": ";
   if (record.centroids.size() != record.steps.size() + 3 || record.lengths.size() != record.centroids.size())
     return Result<PantsDecomposition>::failure(who + "pants record is inconsistent: " + std::to_string(record.steps.size()) +
                                                " steps for " + std::to_string(record.centroids.size()) + " boundaries");
-  return PantsRun(mesh, record.criterion, &record, who).run();
+  return PantsRun(mesh, record.criterion, &record, who, {}, forced_points).run();
 }
 
 Result<SurfaceCurve> homotopicCycle(const TriMesh& mesh, int i, int j, PantsCriterion criterion) {
@@ -621,7 +705,7 @@ nlohmann::json pantsRecordToJson(const PantsRecord& r) {
   for (size_t k = 0; k < r.centroids.size(); ++k)
     j["boundaries"].push_back({{"centroid", {r.centroids[k][0], r.centroids[k][1], r.centroids[k][2]}},
                                {"length", r.lengths[k]}});
-  for (const PantsStep& s : r.steps) j["steps"].push_back({s.a, s.b, s.cycle});
+  for (const PantsStep& s : r.steps) j["steps"].push_back({s.a, s.b, s.cycle, s.forced ? 1 : 0});
   return j;
 }
 
@@ -636,7 +720,8 @@ Result<PantsRecord> pantsRecordFromJson(const nlohmann::json& j, const std::stri
       r.centroids.push_back(Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()));
       r.lengths.push_back(b.at("length").get<double>());
     }
-    for (const auto& s : j.at("steps")) r.steps.push_back({s.at(0).get<int>(), s.at(1).get<int>(), s.at(2).get<int>()});
+    for (const auto& s : j.at("steps"))
+      r.steps.push_back({s.at(0).get<int>(), s.at(1).get<int>(), s.at(2).get<int>(), s.size() > 3 && s.at(3).get<int>() != 0});
   } catch (const std::exception& e) {
     return R::failure(source + ": bad pants record: " + e.what());
   }

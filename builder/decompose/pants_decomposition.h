@@ -32,6 +32,14 @@ enum class PantsCriterion {
 struct PantsStep {
   int a = -1, b = -1;  // boundary ids cut off together (ids: input loops 0..n-1, then cycles n, n+1, ...)
   int cycle = -1;      // id of the new boundary w_ab
+  bool forced = false; // the cycle passes through given feature points (Algorithm 3)
+};
+
+// A step made first, in the given order: boundaries a and b (ids as in PantsStep) cut off by
+// the Algorithm 3 cycle through the input vertices `vertices`.
+struct ForcedCycle {
+  int a = -1, b = -1;
+  std::vector<int> vertices;
 };
 
 // The choices made on the reference, to replay on other instances of a family.
@@ -55,10 +63,14 @@ struct PantsDecomposition {
 
 // Returns the decomposition of a connected genus-0 mesh with >= 3 boundary loops, each step's
 // pair chosen by `criterion`; error if the mesh has the wrong topology or a cycle cannot be traced.
-Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion criterion = PantsCriterion::Length);
+// `forced` steps come first (paper Fig. 5: a decomposition guided by feature points).
+Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion criterion = PantsCriterion::Length,
+                                          const std::vector<ForcedCycle>& forced = {});
 // Returns the decomposition of an instance making the record's choices (boundaries matched by
-// nearest centroid and length); error naming `instance` when it cannot follow the record.
-Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance);
+// nearest centroid and length; forced steps through `forced_points`, the instance's input
+// vertices for each forced step in order); error naming `instance` when it cannot follow.
+Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance,
+                                       const std::vector<std::vector<int>>& forced_points = {});
 
 // Algorithm 2: returns a simple cycle homotopic to w_i o w_j (i, j index boundary_loops(mesh))
 // on a genus-0 mesh: the best, by `criterion`, of the shortest edge paths that close across
@@ -69,7 +81,7 @@ Result<SurfaceCurve> homotopicCycle(const TriMesh& mesh, int i, int j, PantsCrit
 // the sliced cylinder; error if a point lies on the slicing paths.
 Result<SurfaceCurve> featureCycle(const TriMesh& mesh, int i, int j, const std::vector<int>& feature_vertices);
 
-// Returns the record as JSON: {"criterion", "boundaries": [{"centroid", "length"}], "steps": [[a, b, cycle]]}.
+// Returns the record as JSON: {"criterion", "boundaries": [{"centroid", "length"}], "steps": [[a, b, cycle, forced]]}.
 nlohmann::json pantsRecordToJson(const PantsRecord& r);
 // Returns the record read from JSON; error naming `source` on a missing field or inconsistent steps.
 Result<PantsRecord> pantsRecordFromJson(const nlohmann::json& j, const std::string& source);

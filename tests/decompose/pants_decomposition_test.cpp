@@ -153,6 +153,49 @@ TEST(PantsDecomposition, FeatureCyclePassesThroughItsPoints) {
   expectSeparates(m, c.value, 0, 1);
 }
 
+TEST(PantsDecomposition, ForcedFirstStepPassesThroughItsPointsAndReplays) {
+  // Holes +x, +y, +z, -x, -y; the first pant {+x, +y} is forced through two points below them.
+  auto nearestOn = [](const TriMesh& m, Vec3 dir) {
+    dir.normalize();
+    int best = -1;
+    double bd = 1e9;
+    for (auto v : m.vertices()) {
+      Vec3 p = m.point(v);
+      double d = (p / p.norm() - dir).norm();
+      if (d < bd) bd = d, best = v.idx();
+    }
+    return best;
+  };
+  auto featuresOn = [&](const TriMesh& m) {
+    return std::vector<int>{nearestOn(m, Vec3(1, -0.2, -0.9)), nearestOn(m, Vec3(-0.2, 1, -0.9))};
+  };
+  TriMesh m = makeSphereWithHoles(10, centredHoles(10, 5));
+  std::vector<ForcedCycle> forced{{0, 1, featuresOn(m)}};
+  auto d = decomposePants(m, PantsCriterion::Length, forced);
+  ASSERT_TRUE(d.ok()) << d.error;
+  expectPants(d.value, 3);
+  ASSERT_TRUE(d.value.record.steps[0].forced);
+  EXPECT_EQ(d.value.record.steps[0].a, 0);
+  EXPECT_EQ(d.value.record.steps[0].b, 1);
+  for (int p : forced[0].vertices) {
+    double best = 1e9;
+    for (const auto& q : d.value.cycles[0].points)
+      best = std::min(best, (position(m, q) - m.point(OpenMesh::VertexHandle(p))).norm());
+    EXPECT_LT(best, 1e-9) << "feature vertex " << p;
+  }
+  EXPECT_TRUE(std::count(d.value.pant_loops.begin(), d.value.pant_loops.end(), std::vector<int>{0, 1, 5}) == 1);
+  // The same choices on a perturbed instance, through its own corresponding points.
+  TriMesh inst = makeSphereWithHoles(10, centredHoles(10, 5, 1), Vec3(1.2, 0.9, 1.1));
+  auto r = replayPants(inst, d.value.record, "instance 2", {featuresOn(inst)});
+  ASSERT_TRUE(r.ok()) << r.error;
+  expectPants(r.value, 3);
+  EXPECT_EQ(r.value.pant_loops, d.value.pant_loops);
+  auto missing = replayPants(inst, d.value.record, "instance 2");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error.find("instance 2: "), std::string::npos) << missing.error;
+  EXPECT_NE(missing.error.find("this instance's points were not given"), std::string::npos) << missing.error;
+}
+
 TEST(PantsDecomposition, FeatureCycleRefusesAPointOnABoundary) {
   TriMesh m = makeSphereWithHoles(8, centredHoles(8, 4));
   auto loops = boundary_loops(m);
