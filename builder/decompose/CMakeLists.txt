@@ -9,6 +9,7 @@ add_library(isoquad_decompose STATIC
   pant_four_cuboid.cpp
   loop_nodes.cpp
   annulus_arcs.cpp
+  pants_decomposition.cpp
   decompose.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)
