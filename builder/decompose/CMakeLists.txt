@@ -6,6 +6,9 @@ add_library(isoquad_decompose STATIC
   feature_regions.cpp
   templates.cpp
   pant_ring.cpp
+  homology.cpp
+  disk_layout.cpp
+  torus_layout.cpp
   decompose.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)
