@@ -7,6 +7,8 @@ add_library(isoquad_decompose STATIC
   templates.cpp
   pant_ring.cpp
   homology.cpp
+  disk_layout.cpp
+  torus_layout.cpp
   decompose.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -122,6 +123,10 @@ class Builder {
     if (rec_ && out_.record.region_kinds != rec_->region_kinds)
       return R::failure("feature regions differ from the reference's (" + join(out_.record.region_kinds) +
                         " vs " + join(rec_->region_kinds) + ")");
+    if (auto direct = directLayout(regions.value)) {
+      if (!direct->empty()) return R::failure(out_.regions[0] + ": " + *direct);
+      return R::success(std::move(out_));
+    }
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const std::string& k = regions.value.regions[i].kind;
       if (k != "pant" && k != "annulus")
@@ -218,6 +223,48 @@ class Builder {
       c.points.push_back(out_.nodes[b]);
       addArc(std::move(c), a, b, true);
     }
+  }
+
+  // Surfaces without pants (issue 7, item 5): a whole mesh that is one smooth disk gets the
+  // O-grid, a smooth closed torus the one-patch layout. Returns no value when the surface is
+  // not of such a kind, else the error ("" = done).
+  std::optional<std::string> directLayout(const FeatureRegions& regions) {
+    if (regions.regions.size() != 1) return std::nullopt;
+    const Region& g = regions.regions[0];
+    if (loops_.empty() && g.kind == "genus-1-loops-0") return torus();
+    if (loops_.size() != 1 || loops_[0].sharp || g.kind != "disk") return std::nullopt;
+    std::optional<DiskFrame> frame;
+    if (rec_) {
+      if (rec_->disk_frames.size() != 1) return "the reference recorded no O-grid frame for this disk";
+      frame = rec_->disk_frames[0];
+    }
+    auto grid = oGridLayout(regions.cut.patches[g.patch].mesh, g.loops[0].vertices, frame);
+    if (!grid) return "O-grid: " + grid.error;
+    out_.record.disk_frames.push_back(grid.value.frame);
+    std::array<int, 4> rim, inner;
+    for (int k = 0; k < 4; ++k) rim[k] = addNode(to_original(mesh_, regions.cut, g.patch, grid.value.rim[k]), false);
+    for (int k = 0; k < 4; ++k) inner[k] = addNode(to_original(mesh_, regions.cut, g.patch, grid.value.inner[k]), false);
+    for (int k = 0; k < 4; ++k) {
+      addArc(to_original(mesh_, regions.cut, g.patch, grid.value.sides[k]), inner[k], inner[(k + 1) % 4], false);
+      addArc(to_original(mesh_, regions.cut, g.patch, grid.value.spokes[k]), inner[k], rim[k], false);
+    }
+    return std::string();
+  }
+
+  // The torus is the whole mesh (no loop was cut): its layout is computed on the input itself.
+  std::string torus() {
+    std::optional<TorusFrame> frame;
+    if (rec_) {
+      if (rec_->torus_frames.size() != 1) return "the reference recorded no torus frame";
+      frame = rec_->torus_frames[0];
+    }
+    auto t = torusLayout(mesh_, frame);
+    if (!t) return "torus layout: " + t.error;
+    out_.record.torus_frames.push_back(t.value.frame);
+    const int base = addNode(t.value.base, false);
+    addArc(t.value.meridian, base, base, false);
+    addArc(t.value.longitude, base, base, false);
+    return "";
   }
 
   std::string pants(const FeatureRegions& regions, std::vector<char>& hub_used) {
@@ -338,7 +385,12 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   nlohmann::json loops = nlohmann::json::array();
   for (auto& l : r.loops)
     loops.push_back({{"sharp", l.sharp}, {"centroid", {l.centroid[0], l.centroid[1], l.centroid[2]}}, {"length", l.length}});
-  return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds}};
+  nlohmann::json out{{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds}};
+  auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
+  for (auto& t : r.torus_frames)
+    out["torus_frames"].push_back({{"base", vec(t.base)}, {"meridian_dir", vec(t.meridian_dir)}, {"longitude_dir", vec(t.longitude_dir)}});
+  for (auto& d : r.disk_frames) out["disk_frames"].push_back({{"axis", {d.axis[0], d.axis[1], d.axis[2]}}, {"inner", d.inner}});
+  return out;
 }
 
 Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::string& source) {
@@ -355,6 +407,15 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
     }
     r.pant_hubs = j.at("pant_hubs").get<std::vector<int>>();
     r.region_kinds = j.at("region_kinds").get<std::vector<std::string>>();
+    if (j.contains("disk_frames"))  // absent in layouts of surfaces with no O-grid disk
+      for (auto& d : j.at("disk_frames")) {
+        auto a = d.at("axis");
+        r.disk_frames.push_back({Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()), d.at("inner").get<double>()});
+      }
+    auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
+    if (j.contains("torus_frames"))  // absent unless the surface is a torus
+      for (auto& t : j.at("torus_frames"))
+        r.torus_frames.push_back({vec(t.at("base")), vec(t.at("meridian_dir")), vec(t.at("longitude_dir"))});
   } catch (const std::exception& e) {
     return R::failure(source + ": bad \"decomposition\" record: " + e.what());
   }

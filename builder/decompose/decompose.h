@@ -6,7 +6,9 @@
 // reference's and makes the same choices, so the layout graphs agree (checked downstream).
 //
 // Scope: surfaces whose feature regions are pants and annuli bounded by boundary loops and
-// closed sharp curves (the T-shape family, smooth pants). Sharp graphs with corners and other
+// closed sharp curves (the T-shape family, smooth pants), and surfaces without pants laid out
+// directly: a smooth disk (O-grid, disk_layout.h) and a smooth closed torus (one patch,
+// torus_layout.h). Sharp graphs with corners and other
 // region classes stop with an error saying so.
 #include <optional>
 #include <string>
@@ -14,7 +16,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "decompose/disk_layout.h"
 #include "decompose/loops.h"
+#include "decompose/torus_layout.h"
 #include "decompose/templates.h"
 #include "mesh/sharp_features.h"
 #include "surface/result.h"
@@ -34,6 +38,8 @@ struct DecompositionRecord {
   std::vector<MeshLoop> loops;
   std::vector<int> pant_hubs;
   std::vector<std::string> region_kinds;
+  std::vector<DiskFrame> disk_frames;  // per O-grid disk (disk_layout.h), in region order
+  std::vector<TorusFrame> torus_frames;  // the one-patch torus (torus_layout.h), if any
 };
 
 struct CurveArc {

@@ -40,9 +40,8 @@ void checkArcs(const QuadLayout& l, const LayoutCheckOptions& o, std::vector<std
   for (size_t a = 0; a < l.arcs.size(); ++a) {
     const LayoutArc& arc = l.arcs[a];
     std::string name = "arc " + std::to_string(a);
-    if (arc.from == arc.to)
-      out.push_back(name + " starts and ends at node " + std::to_string(arc.from) +
-                    " (a loop cannot be the side of a patch with 4 distinct corners)");
+    // A loop arc (from == to) is allowed: the torus' one patch has loops for sides. A patch
+    // that uses one must have all four corners on that node (checkPatches).
     if (o.require_counts && arc.count < 1)
       out.push_back(name + " has subdivision count " + std::to_string(arc.count) +
                     " (must be >= 1)");
@@ -81,7 +80,10 @@ void checkPatches(const QuadLayout& l, const LayoutCheckOptions& o,
                       ") starts at node " + std::to_string(sideStart(l, t)));
     }
     std::array<int, 4> c = patchCorners(l, patch);
-    if (std::set<int>(c.begin(), c.end()).size() != 4)
+    bool all_loops = true;  // one node, four loop sides: the one-patch torus
+    for (const PatchSide& side : patch.sides) all_loops = all_loops && l.arcs[side.arc].from == l.arcs[side.arc].to;
+    const size_t distinct = std::set<int>(c.begin(), c.end()).size();
+    if (distinct != 4 && !(distinct == 1 && all_loops))
       out.push_back(name + ": corners " + std::to_string(c[0]) + "," + std::to_string(c[1]) +
                     "," + std::to_string(c[2]) + "," + std::to_string(c[3]) +
                     " are not 4 distinct nodes");

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "surface/harmonic.h"
 
@@ -67,6 +68,20 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
   std::set<std::pair<int, int>> sharp_pairs;
   for (const CurveArc& a : curves.arcs)
     if (a.sharp) sharp_pairs.insert({std::min(a.from, a.to), std::max(a.from, a.to)});
+  // Loop arcs (from == to, the torus): their end nodes cannot order or orient them, their
+  // curves do. Refined vertex inside a loop arc -> (arc, position along its curve).
+  std::map<int, std::pair<int, size_t>> loop_pos;
+  for (size_t a = 0; a < curves.arcs.size(); ++a)
+    if (curves.arcs[a].from == curves.arcs[a].to) {
+      const auto& ids = C.refined.curve_vertices[nclosed + a];
+      for (size_t i = 1; i + 1 < ids.size(); ++i) loop_pos[ids[i]] = {int(a), i};
+    }
+  // The loop arc a side (refined vertices, corner to corner) runs along, and whether it walks
+  // the curve's direction; (-1, true) for a side that is not along a loop arc.
+  auto loopSide = [&](const std::vector<int>& side) -> std::pair<int, bool> {
+    if (side.size() < 3 || !loop_pos.count(side[1]) || !loop_pos.count(side[side.size() - 2])) return {-1, true};
+    return {loop_pos[side[1]].first, loop_pos[side[1]].second < loop_pos[side[side.size() - 2]].second};
+  };
 
   // Patches: one boundary loop, four corners, counter-clockwise sides.
   std::vector<RawPatch> raw;
@@ -80,9 +95,20 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
       if (node_of_refined.count(P.vertex_refined[loop[i]])) at.push_back(i);
     if (at.size() != 4)
       return R::failure(patchName(C, int(p)) + " has " + std::to_string(at.size()) + " corner nodes, a quad layout patch needs 4");
+    // Corner 0: the smallest node; among copies of one node (the torus' patch), the corner
+    // where the lowest loop arc starts walked along its curve.
+    auto cornerKey = [&](size_t k) {
+      std::vector<int> side;
+      for (size_t i = at[k];; i = (i + 1) % loop.size()) {
+        side.push_back(P.vertex_refined[loop[i]]);
+        if (i == at[(k + 1) % 4]) break;
+      }
+      auto [arc, forward] = loopSide(side);
+      return std::tuple{node_of_refined[P.vertex_refined[loop[at[k]]]], arc, !forward};
+    };
     size_t first = 0;
     for (size_t k = 1; k < 4; ++k)
-      if (node_of_refined[P.vertex_refined[loop[at[k]]]] < node_of_refined[P.vertex_refined[loop[at[first]]]]) first = k;
+      if (cornerKey(k) < cornerKey(first)) first = k;
     RawPatch rp;
     rp.cut_patch = int(p);
     for (size_t k = 0; k < 4; ++k) {
@@ -108,12 +134,17 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
       std::vector<int> s = rp.sides[k];
       int a = rp.corner_nodes[k], b = rp.corner_nodes[(k + 1) % 4];
       if (a > b) std::reverse(s.begin(), s.end()), std::swap(a, b);
-      if (a == b) return R::failure("a patch side starts and ends at node " + std::to_string(a));
+      if (a == b) {
+        auto [arc, forward] = loopSide(s);
+        if (arc < 0) return R::failure("a patch side starts and ends at node " + std::to_string(a));
+        if (!forward) std::reverse(s.begin(), s.end());
+      }
       sides.emplace(std::move(s), std::pair{a, b});
     }
-  std::map<std::pair<int, int>, const std::vector<int>*> by_nodes;
+  // Keyed by the end nodes, and for loop arcs also by the arc (two loops share their ends).
+  std::map<std::tuple<int, int, int>, const std::vector<int>*> by_nodes;
   for (auto& [verts, ends] : sides)
-    if (!by_nodes.emplace(ends, &verts).second)
+    if (!by_nodes.emplace(std::tuple{ends.first, ends.second, ends.first == ends.second ? loopSide(verts).first : -1}, &verts).second)
       return R::failure("two arcs join nodes " + std::to_string(ends.first) + " and " + std::to_string(ends.second) +
                         ": their order would not be the same on every instance");
   QuadLayout& L = out->layout;
@@ -131,7 +162,8 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
     }
   }
   std::map<const std::vector<int>*, int> arc_of;
-  for (auto& [ends, verts] : by_nodes) {
+  for (auto& [key, verts] : by_nodes) {
+    const std::pair<int, int> ends{std::get<0>(key), std::get<1>(key)};
     LayoutArc arc;
     arc.from = ends.first, arc.to = ends.second;
     bool on_closed = true;
@@ -148,7 +180,7 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
     lp.id = int(p);
     for (int k = 0; k < 4; ++k) {
       std::vector<int> s = raw[p].sides[k];
-      bool forward = raw[p].corner_nodes[k] < raw[p].corner_nodes[(k + 1) % 4];
+      const bool forward = sides.count(s) > 0;  // arcs run from the smaller node (loop arcs: along their curve)
       if (!forward) std::reverse(s.begin(), s.end());
       lp.sides[k] = {arc_of[&sides.find(s)->first], forward};
     }

@@ -1,6 +1,6 @@
 # builder/decompose (+ param, family build_*): templates, feature regions, smooth-pant and
 # replay tests on generated shapes; CLI tests on them.
-add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp)
+add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp direct_layouts_test.cpp)
 target_link_libraries(test_decompose PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 target_compile_definitions(test_decompose PRIVATE
   ISOQUAD_TEMPLATES_FILE="${CMAKE_SOURCE_DIR}/builder/decompose/templates/default.json"
@@ -41,3 +41,30 @@ set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXP
 add_executable(test_handle_loops homology_test.cpp)
 target_link_libraries(test_handle_loops PRIVATE isoquad_decompose isoquad_test_shapes GTest::gtest_main)
 gtest_discover_tests(test_handle_loops DISCOVERY_TIMEOUT 30)
+
+# CLI: direct layouts (no pants step): disk O-grid and one-patch torus, each replayed on a
+# deformed copy with the same connectivity.
+foreach(shape disk torus)
+  if(shape STREQUAL "disk")
+    set(other disk_bent)
+    set(expect "region 0: disk .*5 patches")
+  else()
+    set(other torus_scaled)
+    set(expect "region 0: genus-1-loops-0 .*1 patches")
+  endif()
+  add_test(NAME decompose.cli.layout_${shape}
+    COMMAND $<TARGET_FILE:isoquad> layout ${out}/${shape}.stl -o ${out}/${shape}_layout.json --edge-length 0.1 --quiet)
+  set_tests_properties(decompose.cli.layout_${shape} PROPERTIES FIXTURES_REQUIRED decompose_shapes
+    FIXTURES_SETUP decompose_${shape}_layout PASS_REGULAR_EXPRESSION "${expect}")
+  foreach(m ${shape} ${other})
+    add_test(NAME decompose.cli.mesh_${m}
+      COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/${shape}_layout.json -o ${out}/${m}_quads.obj --quiet)
+    set_tests_properties(decompose.cli.mesh_${m} PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_${shape}_layout"
+      FIXTURES_SETUP decompose_${m}_quads PASS_REGULAR_EXPRESSION " 1.000 ")
+  endforeach()
+  add_test(NAME decompose.cli.same_connectivity_${shape}
+    COMMAND ${CMAKE_COMMAND} -DA=${out}/${shape}_quads.obj -DB=${out}/${other}_quads.obj
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+  set_tests_properties(decompose.cli.same_connectivity_${shape} PROPERTIES
+    FIXTURES_REQUIRED "decompose_${shape}_quads;decompose_${other}_quads")
+endforeach()

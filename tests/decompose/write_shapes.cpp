@@ -1,5 +1,6 @@
 // Writes the decompose CLI tests' meshes: a smooth pant and the same pant slightly stretched
-// (same feature graph, another geometry) as STL, into the folder given as argv[1].
+// (same feature graph, another geometry), a cylinder, and the direct-layout shapes (disk,
+// torus and deformed copies) as STL, into the folder given as argv[1].
 #include <cstdio>
 #include <string>
 
@@ -16,5 +17,20 @@ int main(int argc, char** argv) {
   }
   ok = ok && isoquad::test::writeMesh(pants, dir + "/pants_stretched.stl");
   ok = ok && isoquad::test::writeMesh(isoquad::test::makeCylinder(24, 8), dir + "/cylinder.stl");
+  // Direct layouts (no pants): a disk and a bent, stretched copy; a torus and a scaled copy.
+  isoquad::TriMesh disk = isoquad::test::makeDisk(24, 6);
+  ok = ok && isoquad::test::writeMesh(disk, dir + "/disk.stl");
+  for (auto v : disk.vertices()) {
+    auto p = disk.point(v);
+    disk.set_point(v, isoquad::Vec3(1.2 * p[0], 0.9 * p[1], 0.4 * (p[0] * p[0] + p[1] * p[1])));
+  }
+  ok = ok && isoquad::test::writeMesh(disk, dir + "/disk_bent.stl");
+  isoquad::TriMesh torus = isoquad::test::makeTorus(32, 16);
+  ok = ok && isoquad::test::writeMesh(torus, dir + "/torus.stl");
+  for (auto v : torus.vertices()) {
+    auto p = torus.point(v);
+    torus.set_point(v, isoquad::Vec3(1.2 * p[0], 0.9 * p[1], 1.1 * p[2]));
+  }
+  ok = ok && isoquad::test::writeMesh(torus, dir + "/torus_scaled.stl");
   return ok ? 0 : 1;
 }

@@ -1,0 +1,181 @@
+// The O-grid of a disk: rim nodes by the recorded frame, inner nodes and arcs in the circle map.
+#include "decompose/disk_layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "surface/point_location.h"
+#include "surface/square_map.h"
+
+namespace isoquad {
+
+namespace {
+
+using OpenMesh::VertexHandle;
+
+Vec3 loopCentroid(const TriMesh& m, const std::vector<int>& loop) {
+  Vec3 c(0, 0, 0);
+  double total = 0;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 a = m.point(VertexHandle(loop[i])), b = m.point(VertexHandle(loop[(i + 1) % loop.size()]));
+    const double l = (b - a).norm();
+    c += 0.5 * l * (a + b), total += l;
+  }
+  return total > 0 ? Vec3(c / total) : c;
+}
+
+// The point at parameter s from loop vertex a towards loop vertex b (an edge of the mesh).
+SurfacePoint onLoopEdge(const TriMesh& m, int a, int b, double s) {
+  if (s <= 1e-9) return SurfacePoint::at_vertex(VertexHandle(a));
+  if (s >= 1 - 1e-9) return SurfacePoint::at_vertex(VertexHandle(b));
+  auto h = m.find_halfedge(VertexHandle(a), VertexHandle(b));
+  auto e = m.edge_handle(h);
+  const bool forward = m.from_vertex_handle(m.halfedge_handle(e, 0)).idx() == a;
+  return SurfacePoint::on_edge(e, forward ? s : 1 - s);
+}
+
+// Longest principal direction of the loop's vertices; the sign makes its largest component
+// positive so the reference's choice does not depend on the vertex order.
+Vec3 principalAxis(const TriMesh& m, const std::vector<int>& loop) {
+  const Vec3 c = loopCentroid(m, loop);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int v : loop) {
+    const Vec3 d = m.point(VertexHandle(v)) - c;
+    const Eigen::Vector3d e(d[0], d[1], d[2]);
+    cov += e * e.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  Eigen::Vector3d a = es.eigenvectors().col(2);
+  Eigen::Index big;
+  a.cwiseAbs().maxCoeff(&big);
+  if (a[big] < 0) a = -a;
+  return Vec3(a[0], a[1], a[2]);
+}
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool insideConvex(const std::array<Eigen::Vector2d, 4>& q, const Eigen::Vector2d& p, double orientation) {
+  for (int k = 0; k < 4; ++k)
+    if (orientation * cross2(q[(k + 1) % 4] - q[k], p - q[k]) < 0) return false;
+  return true;
+}
+
+// Radius at which the central patch covers about a fifth of the surface area: the five
+// patches then have similar areas. Faces count by their uv centroid (bisection on a step
+// function, fine at the mesh's resolution).
+double equalAreaRadius(const TriMesh& m, const std::vector<Eigen::Vector2d>& uv, const std::array<Eigen::Vector2d, 4>& dirs,
+                       double orientation) {
+  std::vector<std::pair<Eigen::Vector2d, double>> faces;
+  double total = 0;
+  for (auto f : m.faces()) {
+    auto c = face_corners(m, f);
+    const Vec3 a = m.point(c[0]), b = m.point(c[1]), d = m.point(c[2]);
+    const double area = 0.5 * ((b - a) % (d - a)).norm();
+    faces.emplace_back((uv[c[0].idx()] + uv[c[1].idx()] + uv[c[2].idx()]) / 3.0, area);
+    total += area;
+  }
+  double lo = 0.15, hi = 0.85;
+  for (int it = 0; it < 40; ++it) {
+    const double s = 0.5 * (lo + hi);
+    std::array<Eigen::Vector2d, 4> q;
+    for (int k = 0; k < 4; ++k) q[k] = s * dirs[k];
+    double in = 0;
+    for (auto& [c, a] : faces) in += insideConvex(q, c, orientation) ? a : 0;
+    (in < 0.2 * total ? lo : hi) = s;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+Result<std::array<SurfacePoint, 4>> loopFrameNodes(const TriMesh& mesh, const std::vector<int>& loop, const Vec3& axis) {
+  using R = Result<std::array<SurfacePoint, 4>>;
+  if (loop.size() < 3) return R::failure("a loop of " + std::to_string(loop.size()) + " vertices has no frame");
+  const Vec3 c = loopCentroid(mesh, loop);
+  Vec3 n(0, 0, 0);
+  for (size_t i = 0; i < loop.size(); ++i)
+    n += (mesh.point(VertexHandle(loop[i])) - c) % (mesh.point(VertexHandle(loop[(i + 1) % loop.size()])) - c);
+  if (n.norm() <= 1e-12 * std::max(1.0, c.sqrnorm())) return R::failure("the loop spans no area: it has no plane to place nodes in");
+  n.normalize();
+  Vec3 a = axis - (axis | n) * n;
+  if (a.norm() < 0.2 * axis.norm() || a.norm() == 0)
+    return R::failure("the recorded node direction is nearly normal to the loop (the loop turned by more than about 80 degrees)");
+  a.normalize();
+  const Vec3 b = n % a;
+  std::vector<Eigen::Vector2d> q;
+  for (int v : loop) {
+    const Vec3 d = mesh.point(VertexHandle(v)) - c;
+    q.emplace_back(d | a, d | b);
+  }
+  std::array<SurfacePoint, 4> out;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d dir(std::cos(k * M_PI / 2), std::sin(k * M_PI / 2));
+    double best_t = -1, best_s = 0;
+    size_t best_i = 0;
+    for (size_t i = 0; i < q.size(); ++i) {
+      const Eigen::Vector2d p0 = q[i], e = q[(i + 1) % q.size()] - p0;
+      const double den = cross2(dir, e);
+      if (std::abs(den) < 1e-300) continue;
+      const double s = cross2(p0, dir) / den;  // p0 + s e = t dir
+      const double t = cross2(p0, e) / den;
+      // A ray through a loop vertex must hit one of its two edges despite rounding.
+      if (s < -1e-9 || s > 1 + 1e-9 || t <= 0) continue;
+      if (t > best_t) best_t = t, best_s = std::clamp(s, 0.0, 1.0), best_i = i;  // the outermost crossing
+    }
+    if (best_t < 0) return R::failure("the ray at " + std::to_string(90 * k) + " degrees from the node direction misses the loop");
+    out[size_t(k)] = onLoopEdge(mesh, loop[best_i], loop[(best_i + 1) % loop.size()], best_s);
+  }
+  return R::success(out);
+}
+
+Result<OGrid> oGridLayout(const TriMesh& disk, const std::vector<int>& loop, const std::optional<DiskFrame>& recorded) {
+  using R = Result<OGrid>;
+  if (loop.empty()) return R::failure("the disk has no boundary loop");
+  auto map = map_to_circle(disk, loop.front());
+  if (!map) return R::failure("circle map: " + map.error);
+  if (!map.value.flipped.empty())
+    return R::failure("circle map: " + std::to_string(map.value.flipped.size()) + " triangles flip");
+  OGrid g;
+  g.frame.axis = recorded ? recorded->axis : principalAxis(disk, loop);
+  auto rim = loopFrameNodes(disk, loop, g.frame.axis);
+  if (!rim) return R::failure("rim nodes: " + rim.error);
+  g.rim = rim.value;
+  UvLocator loc(disk, map.value.uv);
+  std::array<Eigen::Vector2d, 4> at, dir;
+  double turn = 0;
+  for (int k = 0; k < 4; ++k) at[k] = loc.image(g.rim[k]), dir[k] = at[k].normalized();
+  for (int k = 0; k < 4; ++k) {
+    const double gap = std::atan2(cross2(dir[k], dir[(k + 1) % 4]), dir[k].dot(dir[(k + 1) % 4]));
+    if (k && gap * turn <= 0) return R::failure("the rim nodes do not go round the circle map in order");
+    if (std::abs(gap) > 0.9 * M_PI)
+      return R::failure("two rim nodes are " + std::to_string(int(std::abs(gap) * 180 / M_PI)) +
+                        " degrees apart in the circle map: the central patch would not be convex");
+    turn += gap;
+  }
+  const double orientation = turn > 0 ? 1 : -1;
+  g.frame.inner = recorded ? recorded->inner : equalAreaRadius(disk, map.value.uv, dir, orientation);
+  if (!(g.frame.inner > 0.05 && g.frame.inner < 0.95))
+    return R::failure("inner radius " + std::to_string(g.frame.inner) + " outside (0.05, 0.95)");
+  std::array<Eigen::Vector2d, 4> in;
+  for (int k = 0; k < 4; ++k) {
+    in[k] = g.frame.inner * dir[k];
+    auto p = loc.locate(in[k]);
+    if (!p) return R::failure("inner node " + std::to_string(k) + ": " + p.error);
+    g.inner[k] = canonical(disk, p.value);
+  }
+  for (int k = 0; k < 4; ++k) {
+    auto side = loc.inverse_segment(in[k], in[(k + 1) % 4]);
+    if (!side) return R::failure("central patch side " + std::to_string(k) + ": " + side.error);
+    auto spoke = loc.inverse_segment(in[k], at[k]);
+    if (!spoke) return R::failure("spoke " + std::to_string(k) + ": " + spoke.error);
+    g.sides[k] = std::move(side.value);
+    g.sides[k].points.front() = g.inner[k], g.sides[k].points.back() = g.inner[(k + 1) % 4];
+    g.spokes[k] = std::move(spoke.value);
+    g.spokes[k].points.front() = g.inner[k], g.spokes[k].points.back() = g.rim[k];
+  }
+  return R::success(std::move(g));
+}
+
+}  // namespace isoquad

@@ -1,0 +1,236 @@
+// Direct layouts of surfaces without pants (issue 7, item 5): the O-grid of a smooth disk
+// (flat and a deep ventricle-like cup) and the one-patch torus, replayed on deformed copies
+// with identical connectivity.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "decompose/disk_layout.h"
+#include "family/build_instance.h"
+#include "family/replay_layout.h"
+#include "layout/layout_checks.h"
+#include "quads/family_checks.h"
+#include "quads/quad_topology.h"
+#include "support/shapes.h"
+#include "surface/harmonic.h"
+
+namespace isoquad {
+namespace {
+
+// The unit disk bent into a deep cup (past the equator, like the ventricle sample: a
+// truncated ellipsoid of revolution, apex at the centre vertex), long axis 1.6.
+TriMesh cup(int nu = 32, int rings = 10) {
+  TriMesh m = test::makeDisk(nu, rings);
+  for (auto v : m.vertices()) {
+    const Vec3 p = m.point(v);
+    const double r = std::hypot(p[0], p[1]), a = 0.6 * M_PI * r;
+    const double cx = r > 0 ? p[0] / r : 1, cy = r > 0 ? p[1] / r : 0;
+    m.set_point(v, Vec3(std::sin(a) * cx, std::sin(a) * cy, -1.6 * std::cos(a)));
+  }
+  return m;
+}
+
+// A smooth deformation of the kind the ventricle family has: squeeze, twist about z, scale.
+TriMesh deformed(TriMesh m, double twist_deg) {
+  for (auto v : m.vertices()) {
+    const Vec3 p = m.point(v);
+    const double t = twist_deg * M_PI / 180 * (0.5 - 0.3 * p[2]);
+    const double x = 1.1 * p[0], y = 0.85 * p[1];
+    m.set_point(v, Vec3(std::cos(t) * x - std::sin(t) * y, std::sin(t) * x + std::cos(t) * y, 0.9 * p[2]));
+  }
+  return m;
+}
+
+LayoutRequest coarse(double edge) {
+  LayoutRequest r;
+  r.edge_length = edge;
+  return r;
+}
+
+size_t irregularNodes(const QuadLayout& l) {
+  size_t n = 0;
+  for (auto& node : l.nodes) n += node.irregular;
+  return n;
+}
+
+TEST(DirectLayouts, FlatDiskGetsTheFivePatchOGrid) {
+  TriMesh m = test::makeDisk(24, 6);
+  std::vector<std::string> regions;
+  FamilyLayout f = layoutReference(m, coarse(0.1), "disk", &regions);
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_NE(regions[0].find("disk"), std::string::npos);
+  EXPECT_EQ(f.layout.nodes.size(), 8u);
+  EXPECT_EQ(f.layout.arcs.size(), 12u);  // 4 central sides, 4 spokes, 4 boundary arcs
+  EXPECT_EQ(f.layout.patches.size(), 5u);
+  LayoutCheckOptions o;
+  o.expected_euler = 1;
+  EXPECT_TRUE(checkLayout(f.layout, o).empty());
+  // The four inner nodes (valence 3) are the only irregular ones; rim nodes are regular
+  // boundary nodes (valence 3 on the boundary).
+  EXPECT_EQ(irregularNodes(f.layout), 4u);
+  for (auto& n : f.layout.nodes)
+    if (n.irregular) EXPECT_EQ(n.valence, 3);
+  ASSERT_EQ(f.record.disk_frames.size(), 1u);
+  EXPECT_GT(f.record.disk_frames[0].inner, 0.15);
+  EXPECT_LT(f.record.disk_frames[0].inner, 0.85);
+  InstanceQuads q = meshInstance(m, f, "disk");
+  EXPECT_EQ(q.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(q.quality.inverted, 0u);
+  EXPECT_EQ(q.flipped, 0u);
+  EXPECT_GT(q.quality.sj_min, 0.3);
+  EXPECT_EQ(q.irregular.interior.size() + q.irregular.boundary.size(), 4u);
+}
+
+TEST(DirectLayouts, CupReplaysOnADeformedCopyWithIdenticalConnectivity) {
+  TriMesh ref = cup();
+  FamilyLayout f = layoutReference(ref, coarse(0.12), "cup");
+  TriMesh other = deformed(cup(), 12);
+  InstanceQuads a = meshInstance(ref, f, "cup");
+  InstanceQuads b = meshInstance(other, f, "cup_deformed");
+  for (const InstanceQuads* q : {&a, &b}) {
+    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
+    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
+    EXPECT_EQ(q->flipped, 0u) << q->name;
+    EXPECT_GT(q->quality.sj_min, 0.3) << q->name;
+    EXPECT_GT(q->quality.sj_mean, 0.85) << q->name;
+    EXPECT_EQ(q->irregular_nodes, 4u) << q->name;
+  }
+  EXPECT_LT(a.distance.max, 0.01);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"cup", "cup_deformed"}));
+  // The recorded frame places the first rim node alike: the deformation rotates points near
+  // the rim by about 12 * 0.5 degrees only, so it stays on the same side of the cup.
+  const Vec3 ra = a.layout.nodes[0].position, rb = b.layout.nodes[0].position;
+  EXPECT_GT((ra[0] * rb[0] + ra[1] * rb[1]) / (std::hypot(ra[0], ra[1]) * std::hypot(rb[0], rb[1])), 0.95);
+}
+
+TEST(DirectLayouts, CentralPatchHasAboutAFifthOfTheArea) {
+  TriMesh m = cup();
+  FamilyLayout f = layoutReference(m, coarse(0.12), "cup");
+  InstanceQuads q = meshInstance(m, f, "cup", false);
+  ASSERT_EQ(q.quads.quad_patch.size(), q.quads.quads.size());
+  double total = 0, central = 0;
+  auto at = [&](uint32_t i) { return Vec3(q.quads.positions[i][0], q.quads.positions[i][1], q.quads.positions[i][2]); };
+  for (size_t i = 0; i < q.quads.quads.size(); ++i) {
+    const auto& c = q.quads.quads[i];
+    const double a = 0.5 * ((at(c[2]) - at(c[0])) % (at(c[3]) - at(c[1]))).norm();
+    total += a;
+    bool inner = true;  // the central patch is the one with no corner on the boundary
+    for (int n : patchCorners(q.layout, q.layout.patches[q.quads.quad_patch[i]])) inner = inner && !q.layout.nodes[n].on_boundary;
+    if (inner) central += a;
+  }
+  EXPECT_NEAR(central / total, 0.2, 0.05);
+}
+
+TEST(DirectLayouts, FrameRoundTripsThroughTheLayoutFile) {
+  TriMesh m = test::makeDisk(24, 6);
+  FamilyLayout f = layoutReference(m, coarse(0.1), "disk.stl");
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_disk_layout.json";
+  saveFamilyLayout(f, path);
+  FamilyLayout g = loadFamilyLayout(path);
+  ASSERT_EQ(g.record.disk_frames.size(), 1u);
+  EXPECT_EQ(g.record.disk_frames[0].inner, f.record.disk_frames[0].inner);
+  EXPECT_EQ(g.record.disk_frames[0].axis, f.record.disk_frames[0].axis);
+  InstanceQuads a = meshInstance(m, f, "a", false), b = meshInstance(m, g, "b", false);
+  EXPECT_EQ(a.quads.positions, b.quads.positions);
+}
+
+TEST(DirectLayouts, ReplayWithoutAFrameIsRefusedByName) {
+  TriMesh m = test::makeDisk(24, 6);
+  FamilyLayout f = layoutReference(m, coarse(0.1), "disk");
+  f.record.disk_frames.clear();
+  try {
+    meshInstance(m, f, "inst_3.stl", false);
+    FAIL() << "replayed a disk without its frame";
+  } catch (const LayoutError& e) {
+    EXPECT_NE(std::string(e.what()).find("inst_3.stl: layout replay failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no O-grid frame"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DirectLayouts, FrameNodesFollowTheAxisAndRefuseANormalAxis) {
+  TriMesh m = test::makeDisk(24, 6);
+  auto loops = boundary_loops(m);
+  ASSERT_EQ(loops.size(), 1u);
+  auto nodes = loopFrameNodes(m, loops[0], Vec3(1, 0.2, 0.5));
+  ASSERT_TRUE(nodes) << nodes.error;
+  const Vec3 p0 = position(m, nodes.value[0]), p2 = position(m, nodes.value[2]);
+  const Vec3 axis = Vec3(1, 0.2, 0).normalized();
+  EXPECT_NEAR(p0.normalized() | axis, 1.0, 1e-3);  // the projected axis
+  EXPECT_NEAR(p2.normalized() | axis, -1.0, 1e-3);
+  auto bad = loopFrameNodes(m, loops[0], Vec3(0, 0, 1));
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error.find("nearly normal"), std::string::npos) << bad.error;
+}
+
+TriMesh scaled(TriMesh m, Vec3 f) {
+  for (auto v : m.vertices()) {
+    const Vec3 p = m.point(v);
+    m.set_point(v, Vec3(f[0] * p[0], f[1] * p[1], f[2] * p[2] + 0.05 * p[0]));
+  }
+  return m;
+}
+
+TEST(DirectLayouts, TorusGetsOnePatchWithNoIrregularNode) {
+  TriMesh m = test::makeTorus(24, 12);
+  FamilyLayout f = layoutReference(m, coarse(0.1), "torus");
+  EXPECT_EQ(f.layout.nodes.size(), 1u);
+  EXPECT_EQ(f.layout.arcs.size(), 2u);
+  ASSERT_EQ(f.layout.patches.size(), 1u);
+  LayoutCheckOptions o;
+  o.expected_euler = 0;
+  EXPECT_TRUE(checkLayout(f.layout, o).empty());
+  EXPECT_EQ(f.layout.nodes[0].valence, 4);
+  EXPECT_FALSE(f.layout.nodes[0].irregular);
+  ASSERT_EQ(f.record.torus_frames.size(), 1u);
+  // The meridian is the short loop: about 2 pi 0.35 long on this torus (minor radius 0.35).
+  const auto& meridian = f.layout.arcs[0].polyline;
+  double len = 0;
+  for (size_t i = 1; i < meridian.size(); ++i) len += (meridian[i] - meridian[i - 1]).norm();
+  EXPECT_NEAR(len, 2 * M_PI * 0.35, 0.15);
+}
+
+TEST(DirectLayouts, TorusQuadsAreWatertightRegularAndReplayOnAScaledCopy) {
+  TriMesh ref = test::makeTorus(32, 16);
+  FamilyLayout f = layoutReference(ref, coarse(0.1), "torus");
+  TriMesh other = scaled(test::makeTorus(32, 16), Vec3(1.2, 0.9, 1.1));
+  InstanceQuads a = meshInstance(ref, f, "torus");
+  InstanceQuads b = meshInstance(other, f, "torus_scaled");
+  for (const InstanceQuads* q : {&a, &b}) {
+    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
+    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
+    EXPECT_EQ(q->flipped, 0u) << q->name;
+    EXPECT_GT(q->quality.sj_min, 0.3) << q->name;
+    EXPECT_EQ(q->irregular.interior.size() + q->irregular.boundary.size(), 0u) << q->name;
+    EXPECT_EQ(q->irregular_nodes, 0u) << q->name;
+    const QuadTopology t = analyzeQuadTopology(q->quads);
+    EXPECT_TRUE(t.conforming()) << q->name;
+    EXPECT_EQ(t.boundary_edges, 0u) << q->name;  // watertight
+    EXPECT_EQ(t.euler(), 0) << q->name;
+    for (size_t v = 0; v < t.valence.size(); ++v) EXPECT_EQ(t.valence[v], 4u) << q->name << " vertex " << v;
+  }
+  EXPECT_LT(a.distance.max, 0.02);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"torus", "torus_scaled"}));
+}
+
+TEST(DirectLayouts, TorusFrameRoundTripsAndMissingFrameIsRefused) {
+  TriMesh m = test::makeTorus(24, 12);
+  FamilyLayout f = layoutReference(m, coarse(0.1), "torus.stl");
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_torus_layout.json";
+  saveFamilyLayout(f, path);
+  FamilyLayout g = loadFamilyLayout(path);
+  ASSERT_EQ(g.record.torus_frames.size(), 1u);
+  EXPECT_EQ(g.record.torus_frames[0].base, f.record.torus_frames[0].base);
+  InstanceQuads a = meshInstance(m, f, "a", false), b = meshInstance(m, g, "b", false);
+  EXPECT_EQ(a.quads.positions, b.quads.positions);
+  g.record.torus_frames.clear();
+  try {
+    meshInstance(m, g, "t_2.stl", false);
+    FAIL() << "replayed a torus without its frame";
+  } catch (const LayoutError& e) {
+    EXPECT_NE(std::string(e.what()).find("t_2.stl: layout replay failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no torus frame"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace isoquad
