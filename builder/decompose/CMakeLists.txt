@@ -7,6 +7,8 @@ add_library(isoquad_decompose STATIC
   templates.cpp
   pant_ring.cpp
   homology.cpp
+  handle_loops.cpp
+  handle_loops_side.cpp
   disk_layout.cpp
   torus_layout.cpp
   decompose.cpp)

@@ -58,7 +58,8 @@ ShortestPathTree shortestPathTree(const TriMesh& mesh, int root, const std::vect
   t.cls.assign(n, 0);
   // Lexicographic key (boundary vertices passed, length): a path detours around the boundary
   // whenever it can, so loops built from the tree stay disjoint from boundaries and earlier cuts.
-  std::vector<int> crossings(n, std::numeric_limits<int>::max());
+  std::vector<int>& crossings = t.boundary_hops;
+  crossings.assign(n, std::numeric_limits<int>::max());
   std::vector<char> done(n, 0);
   using Key = std::tuple<int, double, int>;
   std::priority_queue<Key, std::vector<Key>, std::greater<Key>> queue;

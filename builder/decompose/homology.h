@@ -25,6 +25,7 @@ struct ShortestPathTree {
   std::vector<double> dist;          // per vertex: length of the tree path from the root
   std::vector<int> parent_halfedge;  // per vertex: halfedge parent -> vertex; -1 at the root
   std::vector<int> depth;            // per vertex: edges on the tree path
+  std::vector<int> boundary_hops;    // per vertex: boundary vertices the tree path passes through
   std::vector<uint64_t> cls;         // per vertex: homology class of the tree path (see below)
 };
 

@@ -38,8 +38,10 @@ add_test(NAME decompose.cli.mesh_needs_layout COMMAND $<TARGET_FILE:isoquad> mes
 set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXPRESSION "missing --layout")
 
 # Homology generators and handle loops: a separate executable, so it needs only isoquad_decompose.
-add_executable(test_handle_loops homology_test.cpp)
-target_link_libraries(test_handle_loops PRIVATE isoquad_decompose isoquad_test_shapes GTest::gtest_main)
+# handle_loops_test.cpp checks loops with CGAL's homotopy test (one CGAL TU).
+find_package(CGAL 5.5 REQUIRED)
+add_executable(test_handle_loops homology_test.cpp handle_loops_test.cpp)
+target_link_libraries(test_handle_loops PRIVATE isoquad_decompose isoquad_test_shapes CGAL::CGAL GTest::gtest_main)
 gtest_discover_tests(test_handle_loops DISCOVERY_TIMEOUT 30)
 
 # CLI: direct layouts (no pants step): disk O-grid and one-patch torus, each replayed on a

@@ -137,6 +137,10 @@ TriMesh makeGenus2Plate(int n) {
   return voxelSurface(voxels, [n](const Cell& c) { return scaled(c, 1.0 / n); });
 }
 
+TriMesh makeVoxelSolid(const std::set<Cell>& voxels, double cell) {
+  return voxelSurface(voxels, [cell](const Cell& c) { return scaled(c, cell); });
+}
+
 TriMesh makeCylinder(int nu, int nv) {
   return parametricGrid(nu, nv, false, [](double u, double t) {
     return Vec3(std::cos(u), std::sin(u), 2.0 * t);

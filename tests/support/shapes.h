@@ -2,6 +2,8 @@
 // Test fixtures generated in code: small triangle meshes of known topology that every area's
 // tests reuse. `n` is a resolution (cells along an edge / around a loop); all shapes stay at
 // hundreds to a few thousand triangles for the resolutions tests use (n <= 16).
+#include <array>
+#include <set>
 #include <string>
 
 #include "mesh/tri_mesh.h"
@@ -18,6 +20,9 @@ TriMesh makePants(int n = 8);
 // Slab [0,5]x[0,3]x[0,1] (scaled by 1/n per cell) with two square through-holes, sharp
 // edges everywhere at the rims: closed, chi=-2, g=2.
 TriMesh makeGenus2Plate(int n = 2);
+// Closed surface of a union of unit voxels {i,j,k} (faces between voxels dropped), scaled
+// by `cell`; sharp edges at every rim. For shapes of other genus (support/shapes_genus.h).
+TriMesh makeVoxelSolid(const std::set<std::array<int, 3>>& voxels, double cell);
 // Open cylinder (radius 1, height 2) with nu segments around and nv rows: chi=0, b=2.
 TriMesh makeCylinder(int nu = 24, int nv = 8);
 // Flat unit disk in z=0, `rings` rings of `nu` segments around a centre fan: chi=1, b=1.

@@ -1,0 +1,353 @@
+#include "decompose/handle_loops.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+
+#include "decompose/homology.h"
+#include "mesh/topology.h"
+
+namespace isoquad {
+namespace {
+
+using VH = OpenMesh::VertexHandle;
+using HH = OpenMesh::HalfedgeHandle;
+using EH = OpenMesh::EdgeHandle;
+
+struct Candidate {
+  std::vector<int> loop;  // vertices of the current (cut) mesh
+  uint64_t cls = 0;
+  double length = 0;
+  Vec3 centroid{0, 0, 0};
+  LoopKind kind = LoopKind::Unknown;
+};
+
+std::vector<Vec3> loopPoints(const TriMesh& mesh, const std::vector<int>& loop) {
+  std::vector<Vec3> p;
+  p.reserve(loop.size());
+  for (int v : loop) p.push_back(mesh.point(VH(v)));
+  return p;
+}
+
+Vec3 centroidOf(const std::vector<Vec3>& p) {
+  Vec3 c(0, 0, 0);
+  double total = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    double l = (b - a).norm();
+    c += 0.5 * l * (a + b);
+    total += l;
+  }
+  return total > 0 ? c / total : p.front();
+}
+
+double diagonal(const TriMesh& mesh) {
+  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (auto v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+  return (hi - lo).norm();
+}
+
+// The best (shortest through-root estimate) non-tree edge of each non-zero class, over trees.
+// Loops touching the boundary (the input's, or an earlier cut) are skipped: disjointness.
+void collectBest(const TriMesh& mesh, const ShortestPathTree& tree, const std::vector<uint64_t>& edge_class,
+                 uint64_t only_class, std::map<uint64_t, std::pair<double, std::vector<int>>>& best) {
+  for (auto e : mesh.edges()) {
+    HH h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
+    int u = mesh.from_vertex_handle(h0).idx(), v = mesh.to_vertex_handle(h0).idx();
+    if (tree.parent_halfedge[v] == h0.idx() || tree.parent_halfedge[u] == h1.idx()) continue;
+    if (mesh.is_boundary(VH(u)) || mesh.is_boundary(VH(v))) continue;
+    if (tree.boundary_hops[u] || tree.boundary_hops[v]) continue;
+    uint64_t c = tree.cls[u] ^ tree.cls[v] ^ edge_class[e.idx()];
+    if (c == 0 || (only_class && c != only_class)) continue;
+    double key = tree.dist[u] + tree.dist[v] + mesh.calc_edge_length(e);
+    auto it = best.find(c);
+    if (it != best.end() && it->second.first <= key) continue;
+    best[c] = {key, treeCycle(mesh, tree, e.idx())};
+  }
+}
+
+struct Context {
+  const std::vector<int>& to_input;  // current (cut) mesh vertex -> input vertex
+  const LoopSideTest& side;
+};
+
+Candidate realize(const TriMesh& mesh, std::vector<int> loop, uint64_t cls, const Context& ctx) {
+  Candidate c;
+  auto pts = loopPoints(mesh, loop);
+  std::vector<int> input;
+  for (int v : loop) input.push_back(ctx.to_input[v]);
+  c.loop = std::move(loop);
+  c.cls = cls;
+  c.length = cycleLength(mesh, c.loop);
+  c.centroid = centroidOf(pts);
+  c.kind = ctx.side.classify(input);
+  return c;
+}
+
+// The shortest realised loops of the `keep` shortest classes through the given roots.
+std::vector<Candidate> candidates(const TriMesh& mesh, const std::vector<uint64_t>& edge_class,
+                                  const std::vector<int>& roots, size_t keep, const Context& ctx) {
+  std::map<uint64_t, std::pair<double, std::vector<int>>> best;
+  for (int r : roots) collectBest(mesh, shortestPathTree(mesh, r, edge_class), edge_class, 0, best);
+  std::vector<std::pair<double, uint64_t>> order;
+  for (auto& [c, b] : best) order.emplace_back(b.first, c);
+  std::sort(order.begin(), order.end());
+  if (order.size() > keep) order.resize(keep);
+  std::vector<Candidate> out;
+  for (auto& [key, c] : order) out.push_back(realize(mesh, best[c].second, c, ctx));
+  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+  return out;
+}
+
+// Shortening: re-root at four of the loop's own vertices (spread round it) and take the
+// shortest loop of the same class through any of them, while that gets shorter (a tightening
+// pass on edges only: the loop does not leave the mesh edges).
+Candidate tighten(const TriMesh& mesh, const std::vector<uint64_t>& edge_class, Candidate c, int rounds,
+                  const Context& ctx) {
+  for (int i = 0; i < rounds; ++i) {
+    Candidate best_t;
+    for (int k = 0; k < 4; ++k) {
+      std::map<uint64_t, std::pair<double, std::vector<int>>> best;
+      int root = c.loop[(k * c.loop.size()) / 4 + c.loop.size() / 8];
+      collectBest(mesh, shortestPathTree(mesh, root, edge_class), edge_class, c.cls, best);
+      if (best.empty()) continue;
+      Candidate t = realize(mesh, best.begin()->second.second, c.cls, ctx);
+      if (c.kind == LoopKind::Handle && t.kind != LoopKind::Handle) continue;
+      if (best_t.loop.empty() || t.length < best_t.length) best_t = std::move(t);
+    }
+    if (best_t.loop.empty() || best_t.length >= c.length - 1e-12 * std::max(1.0, c.length)) break;
+    c = std::move(best_t);
+  }
+  return c;
+}
+
+std::vector<int> interiorVertices(const TriMesh& mesh) {
+  std::vector<int> out;
+  for (auto v : mesh.vertices())
+    if (!mesh.is_boundary(v)) out.push_back(v.idx());
+  return out;
+}
+
+// Farthest-point samples among interior vertices (graph distance), starting at the vertex
+// farthest from the first interior vertex.
+std::vector<int> spreadRoots(const TriMesh& mesh, const std::vector<int>& interior, int k) {
+  std::vector<double> mind(mesh.n_vertices(), std::numeric_limits<double>::infinity());
+  std::vector<int> roots;
+  int next = interior.front();
+  for (int i = 0; i <= k; ++i) {
+    auto t = shortestPathTree(mesh, next, {});
+    if (i > 0) roots.push_back(next);  // the first tree only finds a far start
+    double far = -1;
+    for (int v : interior) {
+      if (i > 0) mind[v] = std::min(mind[v], t.dist[v]);
+      double d = i > 0 ? mind[v] : t.dist[v];
+      if (d > far && std::isfinite(d)) far = d, next = v;
+    }
+    if (far <= 0) break;
+  }
+  return roots;
+}
+
+struct State {
+  TriMesh mesh;
+  std::vector<int> to_input;
+};
+
+Result<HomologyBasis> basisOf(const TriMesh& mesh, const std::vector<int>& interior) {
+  if (interior.empty()) return Result<HomologyBasis>::failure("no interior vertex left");
+  return homologyBasis(mesh, interior.front());
+}
+
+HandleLoop record(const TriMesh& input, const State& s, const Candidate& c) {
+  HandleLoop h;
+  for (int v : c.loop) h.vertices.push_back(s.to_input[v]);
+  h.curve = curve_from_vertices(h.vertices, true);
+  h.points = loopPoints(input, h.vertices);
+  h.kind = c.kind;
+  h.centroid = c.centroid;
+  h.length = c.length;
+  return h;
+}
+
+Result<State> cutStep(State s, const std::vector<int>& loop) {
+  std::vector<int> to_parent;
+  auto cut = cutAlongLoop(s.mesh, loop, to_parent);
+  if (!cut) return Result<State>::failure(cut.error);
+  State n;
+  n.mesh = std::move(cut.value);
+  for (int p : to_parent) n.to_input.push_back(s.to_input[p]);
+  return Result<State>::success(std::move(n));
+}
+
+Result<HandleLoops> finish(std::vector<HandleLoop> loops, State s, long genus, size_t boundaries, const std::string& who) {
+  Topology t = computeTopology(s.mesh);
+  size_t want = 2 * genus + boundaries;
+  if (t.components != 1 || t.genus != 0 || t.boundaries.size() != want)
+    return Result<HandleLoops>::failure(who + "after cutting along " + std::to_string(loops.size()) +
+                                        " handle loops: " + std::to_string(t.components) + " component(s), genus " +
+                                        std::to_string(t.genus) + ", " + std::to_string(t.boundaries.size()) +
+                                        " boundaries; expected 1 component, genus 0, " + std::to_string(want));
+  HandleLoops out;
+  out.loops = std::move(loops);
+  out.cut = std::move(s.mesh);
+  out.cut_to_input = std::move(s.to_input);
+  return Result<HandleLoops>::success(std::move(out));
+}
+
+Result<State> start(const TriMesh& mesh, const std::string& who, long& genus, size_t& boundaries) {
+  std::vector<int> comp;
+  if (mesh.n_faces() == 0) return Result<State>::failure(who + "the mesh has no faces");
+  if (int c = faceComponents(mesh, comp); c != 1)
+    return Result<State>::failure(who + "handle loops need one connected surface, found " + std::to_string(c) + " components");
+  Topology t = computeTopology(mesh);
+  genus = t.genus;
+  boundaries = t.boundaries.size();
+  State s;
+  s.mesh = mesh;
+  for (size_t v = 0; v < mesh.n_vertices(); ++v) s.to_input.push_back(int(v));
+  return Result<State>::success(std::move(s));
+}
+
+}  // namespace
+
+const char* loopKindName(LoopKind kind) {
+  switch (kind) {
+    case LoopKind::Handle: return "handle";
+    case LoopKind::Tunnel: return "tunnel";
+    default: return "unknown";
+  }
+}
+
+Result<TriMesh> cutAlongLoop(const TriMesh& mesh, const std::vector<int>& loop, std::vector<int>& to_parent) {
+  using R = Result<TriMesh>;
+  const size_t n = loop.size();
+  if (n < 3) return R::failure("cut along loop: a loop needs at least 3 vertices, got " + std::to_string(n));
+  if (std::set<int>(loop.begin(), loop.end()).size() != n) return R::failure("cut along loop: the loop is not simple");
+  // Per loop vertex, the faces on the left of the loop's direction: rotate from the outgoing
+  // loop edge to the incoming one.
+  std::set<std::pair<int, int>> left;  // (face, vertex)
+  for (size_t i = 0; i < n; ++i) {
+    int p = loop[(i + n - 1) % n], v = loop[i], nx = loop[(i + 1) % n];
+    if (mesh.is_boundary(VH(v)))
+      return R::failure("cut along loop: vertex " + std::to_string(v) + " is on the boundary");
+    HH h = mesh.find_halfedge(VH(v), VH(nx));
+    if (!h.is_valid() || !mesh.find_halfedge(VH(p), VH(v)).is_valid())
+      return R::failure("cut along loop: vertices " + std::to_string(v) + " and a neighbour on the loop share no edge");
+    for (size_t guard = 0; mesh.to_vertex_handle(h).idx() != p; ++guard) {
+      if (guard > mesh.valence(VH(v))) return R::failure("cut along loop: vertex " + std::to_string(v) + " is not manifold");
+      left.emplace(mesh.face_handle(h).idx(), v);
+      h = mesh.ccw_rotated_halfedge_handle(h);
+    }
+  }
+  TriMesh out;
+  to_parent.clear();
+  for (auto v : mesh.vertices()) out.add_vertex(mesh.point(v)), to_parent.push_back(v.idx());
+  std::map<int, int> copy;
+  for (int v : loop) copy[v] = int(out.add_vertex(mesh.point(VH(v))).idx()), to_parent.push_back(v);
+  for (auto f : mesh.faces()) {
+    std::vector<VH> c;
+    for (auto v : mesh.fv_range(f)) c.push_back(left.count({f.idx(), v.idx()}) ? VH(copy[v.idx()]) : VH(v.idx()));
+    if (!out.add_face(c).is_valid())
+      return R::failure("cut along loop: face " + std::to_string(f.idx()) + " could not be re-added (non-manifold cut)");
+  }
+  return R::success(std::move(out));
+}
+
+Result<HandleLoops> handleLoops(const TriMesh& mesh, const HandleLoopOptions& options) {
+  using R = Result<HandleLoops>;
+  long genus = 0;
+  size_t boundaries = 0;
+  auto st = start(mesh, "", genus, boundaries);
+  if (!st) return R::failure(st.error);
+  State s = std::move(st.value);
+  auto side = LoopSideTest::build(mesh);
+  if (!side) return R::failure(side.error);
+  std::vector<HandleLoop> loops;
+  for (long step = 0; step < genus; ++step) {
+    auto interior = interiorVertices(s.mesh);
+    auto basis = basisOf(s.mesh, interior);
+    if (!basis) return R::failure("handle loop " + std::to_string(step) + ": " + basis.error);
+    auto roots = spreadRoots(s.mesh, interior, std::max(1, options.roots));
+    Context ctx{s.to_input, side.value};
+    auto cands = candidates(s.mesh, basis.value.edge_class, roots, size_t(std::max(1, options.classified)), ctx);
+    if (cands.empty())
+      return R::failure("handle loop " + std::to_string(step) + ": no non-separating loop avoids the boundaries and earlier cuts");
+    const Candidate* pick = &cands.front();
+    if (options.prefer_handles)
+      for (const auto& c : cands)
+        if (c.kind == LoopKind::Handle) { pick = &c; break; }
+    Candidate chosen = tighten(s.mesh, basis.value.edge_class, *pick, options.tighten_rounds, ctx);
+    loops.push_back(record(mesh, s, chosen));
+    auto next = cutStep(std::move(s), chosen.loop);
+    if (!next) return R::failure("handle loop " + std::to_string(step) + ": " + next.error);
+    s = std::move(next.value);
+  }
+  return finish(std::move(loops), std::move(s), genus, boundaries, "");
+}
+
+Result<HandleLoops> replayHandleLoops(const TriMesh& mesh, const std::vector<HandleLoop>& reference,
+                                      const std::string& instance, const HandleLoopOptions& options) {
+  using R = Result<HandleLoops>;
+  const std::string who = instance + ": ";
+  long genus = 0;
+  size_t boundaries = 0;
+  auto st = start(mesh, who, genus, boundaries);
+  if (!st) return R::failure(st.error);
+  if (size_t(genus) != reference.size())
+    return R::failure(who + "genus " + std::to_string(genus) + ", the reference has " +
+                      std::to_string(reference.size()) + " handle loops");
+  State s = std::move(st.value);
+  auto side = LoopSideTest::build(mesh);
+  if (!side) return R::failure(who + side.error);
+  const double diag = diagonal(mesh);
+  std::vector<HandleLoop> loops;
+  for (size_t i = 0; i < reference.size(); ++i) {
+    const HandleLoop& ref = reference[i];
+    const std::string which = who + "reference handle loop " + std::to_string(i) + ": ";
+    if (ref.points.size() < 3) return R::failure(which + "it has fewer than 3 points");
+    auto interior = interiorVertices(s.mesh);
+    auto basis = basisOf(s.mesh, interior);
+    if (!basis) return R::failure(which + basis.error);
+    // Roots: the interior vertices nearest to three points spread along the reference loop.
+    std::vector<int> roots;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& q = ref.points[k * ref.points.size() / 3];
+      int best = -1;
+      double bd = std::numeric_limits<double>::max();
+      for (int v : interior)
+        if (double d = (s.mesh.point(VH(v)) - q).sqrnorm(); d < bd) bd = d, best = v;
+      roots.push_back(best);
+    }
+    Context ctx{s.to_input, side.value};
+    auto cands = candidates(s.mesh, basis.value.edge_class, roots, size_t(std::max(8, options.classified)), ctx);
+    if (cands.empty()) return R::failure(which + "no non-separating loop avoids the boundaries and earlier cuts");
+    std::sort(cands.begin(), cands.end(), [&](const Candidate& a, const Candidate& b) {
+      return (a.centroid - ref.centroid).norm() < (b.centroid - ref.centroid).norm();
+    });
+    const Candidate& c = cands.front();
+    double d1 = (c.centroid - ref.centroid).norm();
+    if (d1 > 0.1 * diag)
+      return R::failure(which + "no loop near it (nearest centroid " + std::to_string(d1) + " away, diagonal " +
+                        std::to_string(diag) + ")");
+    if (cands.size() > 1) {
+      double d2 = (cands[1].centroid - ref.centroid).norm();
+      if (d2 < 1.25 * d1)
+        return R::failure(which + "ambiguous: two loops of different classes are almost as near (centroids " +
+                          std::to_string(d1) + " and " + std::to_string(d2) + " away)");
+    }
+    if (ref.kind != LoopKind::Unknown && c.kind != ref.kind)
+      return R::failure(which + "the nearest loop is a " + loopKindName(c.kind) + ", the reference's is a " +
+                        loopKindName(ref.kind));
+    loops.push_back(record(mesh, s, c));
+    auto next = cutStep(std::move(s), c.loop);
+    if (!next) return R::failure(which + next.error);
+    s = std::move(next.value);
+  }
+  return finish(std::move(loops), std::move(s), genus, boundaries, who);
+}
+
+}  // namespace isoquad
