@@ -88,17 +88,23 @@ Candidate realize(const TriMesh& mesh, std::vector<int> loop, uint64_t cls, cons
   return c;
 }
 
-// The shortest realised loops of the `keep` shortest classes through the given roots.
+// The shortest realised loops of the `keep` shortest classes through the given roots: the best
+// over all roots per class, or (`per_root`) each root's own, so a class can appear once per root.
 std::vector<Candidate> candidates(const TriMesh& mesh, const std::vector<uint64_t>& edge_class,
-                                  const std::vector<int>& roots, size_t keep, const Context& ctx) {
-  std::map<uint64_t, std::pair<double, std::vector<int>>> best;
-  for (int r : roots) collectBest(mesh, shortestPathTree(mesh, r, edge_class), edge_class, 0, best);
-  std::vector<std::pair<double, uint64_t>> order;
-  for (auto& [c, b] : best) order.emplace_back(b.first, c);
-  std::sort(order.begin(), order.end());
-  if (order.size() > keep) order.resize(keep);
+                                  const std::vector<int>& roots, size_t keep, const Context& ctx,
+                                  bool per_root = false) {
   std::vector<Candidate> out;
-  for (auto& [key, c] : order) out.push_back(realize(mesh, best[c].second, c, ctx));
+  std::map<uint64_t, std::pair<double, std::vector<int>>> best;
+  for (size_t i = 0; i < roots.size(); ++i) {
+    collectBest(mesh, shortestPathTree(mesh, roots[i], edge_class), edge_class, 0, best);
+    if (!per_root && i + 1 < roots.size()) continue;
+    std::vector<std::pair<double, uint64_t>> order;
+    for (auto& [c, b] : best) order.emplace_back(b.first, c);
+    std::sort(order.begin(), order.end());
+    if (order.size() > keep) order.resize(keep);
+    for (auto& [key, c] : order) out.push_back(realize(mesh, best[c].second, c, ctx));
+    best.clear();
+  }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
   return out;
 }
@@ -323,7 +329,7 @@ Result<HandleLoops> replayHandleLoops(const TriMesh& mesh, const std::vector<Han
       roots.push_back(best);
     }
     Context ctx{s.to_input, side.value};
-    auto cands = candidates(s.mesh, basis.value.edge_class, roots, size_t(std::max(8, options.classified)), ctx);
+    auto cands = candidates(s.mesh, basis.value.edge_class, roots, size_t(std::max(8, options.classified)), ctx, true);
     if (cands.empty()) return R::failure(which + "no non-separating loop avoids the boundaries and earlier cuts");
     std::sort(cands.begin(), cands.end(), [&](const Candidate& a, const Candidate& b) {
       return (a.centroid - ref.centroid).norm() < (b.centroid - ref.centroid).norm();
@@ -333,8 +339,10 @@ Result<HandleLoops> replayHandleLoops(const TriMesh& mesh, const std::vector<Han
     if (d1 > 0.1 * diag)
       return R::failure(which + "no loop near it (nearest centroid " + std::to_string(d1) + " away, diagonal " +
                         std::to_string(diag) + ")");
-    if (cands.size() > 1) {
-      double d2 = (cands[1].centroid - ref.centroid).norm();
+    // Loops of the same class through other roots are alternatives, not rivals.
+    auto rival = std::find_if(cands.begin(), cands.end(), [&](const Candidate& k) { return k.cls != c.cls; });
+    if (rival != cands.end()) {
+      double d2 = (rival->centroid - ref.centroid).norm();
       if (d2 < 1.25 * d1)
         return R::failure(which + "ambiguous: two loops of different classes are almost as near (centroids " +
                           std::to_string(d1) + " and " + std::to_string(d2) + " away)");
