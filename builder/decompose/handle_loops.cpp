@@ -23,6 +23,7 @@ struct Candidate {
   double length = 0;
   Vec3 centroid{0, 0, 0};
   LoopKind kind = LoopKind::Unknown;
+  bool classified = false;  // the linking-number test is the costly part: run it on demand
 };
 
 std::vector<Vec3> loopPoints(const TriMesh& mesh, const std::vector<int>& loop) {
@@ -75,34 +76,40 @@ struct Context {
   const LoopSideTest& side;
 };
 
-Candidate realize(const TriMesh& mesh, std::vector<int> loop, uint64_t cls, const Context& ctx) {
+Candidate realize(const TriMesh& mesh, std::vector<int> loop, uint64_t cls) {
   Candidate c;
   auto pts = loopPoints(mesh, loop);
-  std::vector<int> input;
-  for (int v : loop) input.push_back(ctx.to_input[v]);
   c.loop = std::move(loop);
   c.cls = cls;
   c.length = cycleLength(mesh, c.loop);
   c.centroid = centroidOf(pts);
-  c.kind = ctx.side.classify(input);
   return c;
+}
+
+LoopKind kindOf(Candidate& c, const Context& ctx) {
+  if (!c.classified) {
+    std::vector<int> input;
+    for (int v : c.loop) input.push_back(ctx.to_input[v]);
+    c.kind = ctx.side.classify(input);
+    c.classified = true;
+  }
+  return c.kind;
 }
 
 // The shortest realised loops of the `keep` shortest classes through the given roots: the best
 // over all roots per class, or (`per_root`) each root's own, so a class can appear once per root.
 std::vector<Candidate> candidates(const TriMesh& mesh, const std::vector<uint64_t>& edge_class,
-                                  const std::vector<int>& roots, size_t keep, const Context& ctx,
-                                  bool per_root = false) {
+                                  const std::vector<ShortestPathTree>& trees, size_t keep, bool per_root = false) {
   std::vector<Candidate> out;
   std::map<uint64_t, std::pair<double, std::vector<int>>> best;
-  for (size_t i = 0; i < roots.size(); ++i) {
-    collectBest(mesh, shortestPathTree(mesh, roots[i], edge_class), edge_class, 0, best);
-    if (!per_root && i + 1 < roots.size()) continue;
+  for (size_t i = 0; i < trees.size(); ++i) {
+    collectBest(mesh, trees[i], edge_class, 0, best);
+    if (!per_root && i + 1 < trees.size()) continue;
     std::vector<std::pair<double, uint64_t>> order;
     for (auto& [c, b] : best) order.emplace_back(b.first, c);
     std::sort(order.begin(), order.end());
     if (order.size() > keep) order.resize(keep);
-    for (auto& [key, c] : order) out.push_back(realize(mesh, best[c].second, c, ctx));
+    for (auto& [key, c] : order) out.push_back(realize(mesh, best[c].second, c));
     best.clear();
   }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
@@ -121,13 +128,16 @@ Candidate tighten(const TriMesh& mesh, const std::vector<uint64_t>& edge_class, 
       int root = c.loop[(k * c.loop.size()) / 4 + c.loop.size() / 8];
       collectBest(mesh, shortestPathTree(mesh, root, edge_class), edge_class, c.cls, best);
       if (best.empty()) continue;
-      Candidate t = realize(mesh, best.begin()->second.second, c.cls, ctx);
-      if (c.kind == LoopKind::Handle && t.kind != LoopKind::Handle) continue;
-      if (best_t.loop.empty() || t.length < best_t.length) best_t = std::move(t);
+      Candidate t = realize(mesh, best.begin()->second.second, c.cls);
+      double bar = best_t.loop.empty() ? c.length : best_t.length;
+      if (t.length >= bar - 1e-12 * std::max(1.0, bar)) continue;
+      if (kindOf(c, ctx) == LoopKind::Handle && kindOf(t, ctx) != LoopKind::Handle) continue;
+      best_t = std::move(t);
     }
-    if (best_t.loop.empty() || best_t.length >= c.length - 1e-12 * std::max(1.0, c.length)) break;
+    if (best_t.loop.empty()) break;
     c = std::move(best_t);
   }
+  kindOf(c, ctx);
   return c;
 }
 
@@ -138,20 +148,20 @@ std::vector<int> interiorVertices(const TriMesh& mesh) {
   return out;
 }
 
-// Farthest-point samples among interior vertices (graph distance), starting at the vertex
-// farthest from the first interior vertex.
-std::vector<int> spreadRoots(const TriMesh& mesh, const std::vector<int>& interior, int k) {
+// Shortest-path trees from k farthest-point samples among interior vertices (graph distance),
+// starting at the first interior vertex; they carry the Z2 classes.
+std::vector<ShortestPathTree> spreadTrees(const TriMesh& mesh, const std::vector<int>& interior, int k,
+                                          const std::vector<uint64_t>& edge_class) {
   std::vector<double> mind(mesh.n_vertices(), std::numeric_limits<double>::infinity());
-  std::vector<int> roots;
+  std::vector<ShortestPathTree> roots;
   int next = interior.front();
-  for (int i = 0; i <= k; ++i) {
-    auto t = shortestPathTree(mesh, next, {});
-    if (i > 0) roots.push_back(next);  // the first tree only finds a far start
+  for (int i = 0; i < k; ++i) {
+    roots.push_back(shortestPathTree(mesh, next, edge_class));
+    const ShortestPathTree& t = roots.back();
     double far = -1;
     for (int v : interior) {
-      if (i > 0) mind[v] = std::min(mind[v], t.dist[v]);
-      double d = i > 0 ? mind[v] : t.dist[v];
-      if (d > far && std::isfinite(d)) far = d, next = v;
+      mind[v] = std::min(mind[v], t.dist[v]);
+      if (mind[v] > far && std::isfinite(mind[v])) far = mind[v], next = v;
     }
     if (far <= 0) break;
   }
@@ -277,15 +287,15 @@ Result<HandleLoops> handleLoops(const TriMesh& mesh, const HandleLoopOptions& op
     auto interior = interiorVertices(s.mesh);
     auto basis = basisOf(s.mesh, interior);
     if (!basis) return R::failure("handle loop " + std::to_string(step) + ": " + basis.error);
-    auto roots = spreadRoots(s.mesh, interior, std::max(1, options.roots));
+    auto trees = spreadTrees(s.mesh, interior, std::max(1, options.roots), basis.value.edge_class);
     Context ctx{s.to_input, side.value};
-    auto cands = candidates(s.mesh, basis.value.edge_class, roots, size_t(std::max(1, options.classified)), ctx);
+    auto cands = candidates(s.mesh, basis.value.edge_class, trees, size_t(std::max(1, options.classified)));
     if (cands.empty())
       return R::failure("handle loop " + std::to_string(step) + ": no non-separating loop avoids the boundaries and earlier cuts");
-    const Candidate* pick = &cands.front();
+    Candidate* pick = &cands.front();
     if (options.prefer_handles)
-      for (const auto& c : cands)
-        if (c.kind == LoopKind::Handle) { pick = &c; break; }
+      for (auto& c : cands)
+        if (kindOf(c, ctx) == LoopKind::Handle) { pick = &c; break; }
     Candidate chosen = tighten(s.mesh, basis.value.edge_class, *pick, options.tighten_rounds, ctx);
     loops.push_back(record(mesh, s, chosen));
     auto next = cutStep(std::move(s), chosen.loop);
@@ -329,12 +339,15 @@ Result<HandleLoops> replayHandleLoops(const TriMesh& mesh, const std::vector<Han
       roots.push_back(best);
     }
     Context ctx{s.to_input, side.value};
-    auto cands = candidates(s.mesh, basis.value.edge_class, roots, size_t(std::max(8, options.classified)), ctx, true);
+    std::vector<ShortestPathTree> trees;
+    for (int r : roots) trees.push_back(shortestPathTree(s.mesh, r, basis.value.edge_class));
+    auto cands = candidates(s.mesh, basis.value.edge_class, trees, size_t(std::max(8, options.classified)), true);
     if (cands.empty()) return R::failure(which + "no non-separating loop avoids the boundaries and earlier cuts");
     std::sort(cands.begin(), cands.end(), [&](const Candidate& a, const Candidate& b) {
       return (a.centroid - ref.centroid).norm() < (b.centroid - ref.centroid).norm();
     });
-    const Candidate& c = cands.front();
+    Candidate& c = cands.front();
+    kindOf(c, ctx);
     double d1 = (c.centroid - ref.centroid).norm();
     if (d1 > 0.1 * diag)
       return R::failure(which + "no loop near it (nearest centroid " + std::to_string(d1) + " away, diagonal " +
