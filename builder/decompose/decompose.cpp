@@ -389,7 +389,8 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
   for (auto& t : r.torus_frames)
     out["torus_frames"].push_back({{"base", vec(t.base)}, {"meridian_dir", vec(t.meridian_dir)}, {"longitude_dir", vec(t.longitude_dir)}});
-  for (auto& d : r.disk_frames) out["disk_frames"].push_back({{"axis", {d.axis[0], d.axis[1], d.axis[2]}}, {"inner", d.inner}});
+  for (auto& d : r.disk_frames)
+    out["disk_frames"].push_back({{"axis", vec(d.axis)}, {"inner", d.inner}, {"centre_deepest", d.centre_deepest}});
   return out;
 }
 
@@ -410,7 +411,8 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
     if (j.contains("disk_frames"))  // absent in layouts of surfaces with no O-grid disk
       for (auto& d : j.at("disk_frames")) {
         auto a = d.at("axis");
-        r.disk_frames.push_back({Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()), d.at("inner").get<double>()});
+        r.disk_frames.push_back({Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()), d.at("inner").get<double>(),
+                                 d.at("centre_deepest").get<bool>()});
       }
     auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
     if (j.contains("torus_frames"))  // absent unless the surface is a torus

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 
 #include <Eigen/Eigenvalues>
 
@@ -24,6 +25,71 @@ Vec3 loopCentroid(const TriMesh& m, const std::vector<int>& loop) {
     c += 0.5 * l * (a + b), total += l;
   }
   return total > 0 ? Vec3(c / total) : c;
+}
+
+// Unit normal of the loop's plane: its area vector (so it follows the loop's direction); zero
+// when the loop spans no area.
+Vec3 loopNormal(const TriMesh& m, const std::vector<int>& loop, const Vec3& c) {
+  Vec3 n(0, 0, 0);
+  for (size_t i = 0; i < loop.size(); ++i)
+    n += (m.point(VertexHandle(loop[i])) - c) % (m.point(VertexHandle(loop[(i + 1) % loop.size()])) - c);
+  return n.norm() <= 1e-12 * std::max(1.0, c.sqrnorm()) ? Vec3(0, 0, 0) : Vec3(n.normalized());
+}
+
+// The vertex farthest from the loop's plane, and that distance over the loop's mean radius.
+std::pair<int, double> deepestVertex(const TriMesh& m, const std::vector<int>& loop) {
+  const Vec3 c = loopCentroid(m, loop), n = loopNormal(m, loop, c);
+  double radius = 0;
+  for (int v : loop) radius += (m.point(VertexHandle(v)) - c).norm() / double(loop.size());
+  int best = -1;
+  double depth = 0;
+  for (auto v : m.vertices())
+    if (std::abs((m.point(v) - c) | n) > depth) depth = std::abs((m.point(v) - c) | n), best = v.idx();
+  return {best, radius > 0 ? depth / radius : 0};
+}
+
+// The uv image of the deepest point at sub-triangle precision: the stationary point of a
+// quadratic fitted (least squares) to the depth over the deepest vertex's two rings, kept
+// when it lies within them (else the vertex's own image). A vertex alone would quantise the
+// apex to the input's edge length, larger than the quads' on the sample families.
+Eigen::Vector2d deepestImage(const TriMesh& m, const std::vector<Eigen::Vector2d>& uv, const std::vector<int>& loop, int deepest) {
+  const Vec3 c = loopCentroid(m, loop), n = loopNormal(m, loop, c);
+  const Eigen::Vector2d z = uv[size_t(deepest)];
+  std::vector<int> ring{deepest};
+  for (int pass = 0; pass < 2; ++pass)
+    for (size_t i = 0, e = ring.size(); i < e; ++i)
+      for (auto w : m.vv_range(VertexHandle(ring[i])))
+        if (std::find(ring.begin(), ring.end(), w.idx()) == ring.end()) ring.push_back(w.idx());
+  if (ring.size() < 8) return z;
+  Eigen::MatrixXd A(ring.size(), 6);
+  Eigen::VectorXd b(ring.size());
+  double reach = 0;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const Eigen::Vector2d d = uv[size_t(ring[i])] - z;
+    A.row(Eigen::Index(i)) << 1, d.x(), d.y(), d.x() * d.x(), d.x() * d.y(), d.y() * d.y();
+    b[Eigen::Index(i)] = std::abs((m.point(VertexHandle(ring[i])) - c) | n);
+    reach = std::max(reach, d.norm());
+  }
+  const Eigen::VectorXd q = A.colPivHouseholderQr().solve(b);
+  Eigen::Matrix2d H;
+  H << 2 * q[3], q[4], q[4], 2 * q[5];
+  if (std::abs(H.determinant()) < 1e-300) return z;
+  const Eigen::Vector2d step = H.fullPivLu().solve(-Eigen::Vector2d(q[1], q[2]));
+  return step.allFinite() && step.norm() < 0.5 * reach ? Eigen::Vector2d(z + step) : z;
+}
+
+// The uv map composed with the Moebius automorphism of the unit disk taking z0 to 0 (the
+// boundary stays on the circle); error when that flips triangles.
+Result<bool> recentre(const TriMesh& m, PlanarMap& map, const Eigen::Vector2d& z0) {
+  const std::complex<double> a(z0.x(), z0.y());
+  for (auto& p : map.uv) {
+    const std::complex<double> z(p.x(), p.y()), w = (z - a) / (1.0 - std::conj(a) * z);
+    p = Eigen::Vector2d(w.real(), w.imag());
+  }
+  map.flipped = flipped_faces(m, map.uv, map.reversed);
+  if (!map.flipped.empty())
+    return Result<bool>::failure("recentring the circle map on the deepest point flips " + std::to_string(map.flipped.size()) + " triangles");
+  return Result<bool>::success(true);
 }
 
 // The point at parameter s from loop vertex a towards loop vertex b (an edge of the mesh).
@@ -93,12 +159,8 @@ double equalAreaRadius(const TriMesh& m, const std::vector<Eigen::Vector2d>& uv,
 Result<std::array<SurfacePoint, 4>> loopFrameNodes(const TriMesh& mesh, const std::vector<int>& loop, const Vec3& axis) {
   using R = Result<std::array<SurfacePoint, 4>>;
   if (loop.size() < 3) return R::failure("a loop of " + std::to_string(loop.size()) + " vertices has no frame");
-  const Vec3 c = loopCentroid(mesh, loop);
-  Vec3 n(0, 0, 0);
-  for (size_t i = 0; i < loop.size(); ++i)
-    n += (mesh.point(VertexHandle(loop[i])) - c) % (mesh.point(VertexHandle(loop[(i + 1) % loop.size()])) - c);
-  if (n.norm() <= 1e-12 * std::max(1.0, c.sqrnorm())) return R::failure("the loop spans no area: it has no plane to place nodes in");
-  n.normalize();
+  const Vec3 c = loopCentroid(mesh, loop), n = loopNormal(mesh, loop, c);
+  if (n.norm() == 0) return R::failure("the loop spans no area: it has no plane to place nodes in");
   Vec3 a = axis - (axis | n) * n;
   if (a.norm() < 0.2 * axis.norm() || a.norm() == 0)
     return R::failure("the recorded node direction is nearly normal to the loop (the loop turned by more than about 80 degrees)");
@@ -139,6 +201,13 @@ Result<OGrid> oGridLayout(const TriMesh& disk, const std::vector<int>& loop, con
     return R::failure("circle map: " + std::to_string(map.value.flipped.size()) + " triangles flip");
   OGrid g;
   g.frame.axis = recorded ? recorded->axis : principalAxis(disk, loop);
+  auto [deepest, depth] = deepestVertex(disk, loop);
+  g.frame.centre_deepest = recorded ? recorded->centre_deepest : depth > 0.25;
+  if (g.frame.centre_deepest) {
+    const Eigen::Vector2d z0 = deepestImage(disk, map.value.uv, loop, deepest);
+    if (z0.norm() > 0.8) return R::failure("the deepest point maps next to the circle's rim (|uv| = " + std::to_string(z0.norm()) + ")");
+    if (auto r = recentre(disk, map.value, z0); !r) return R::failure(r.error);
+  }
   auto rim = loopFrameNodes(disk, loop, g.frame.axis);
   if (!rim) return R::failure("rim nodes: " + rim.error);
   g.rim = rim.value;

@@ -4,7 +4,9 @@
 // a central patch and four patches around it. The inner nodes have valence 3: they are the
 // layout's irregular nodes (chi = 1 needs a valence deficit of 4 quarter turns).
 //
-// Built in the MVC map of the disk onto the unit circle (square_map.h): the inner nodes sit
+// Built in the MVC map of the disk onto the unit circle (square_map.h), for a deep disk
+// composed with the Moebius automorphism of the unit disk that moves its deepest point to the
+// centre (so the central patch sits on a cup's apex on every instance): the inner nodes sit
 // at radius `inner` on the rays through the rim nodes' images, the arcs are straight uv
 // segments pulled back onto the surface (UvLocator::inverse_segment).
 #include <array>
@@ -20,10 +22,12 @@ namespace isoquad {
 // What a family records for one disk so every instance places its nodes alike: a world
 // direction from the loop's centroid (projected onto the loop's plane on an instance) that
 // gives the first rim node, the others at 90, 180, 270 degrees around the loop's normal; and
-// the inner nodes' radius in the circle map.
+// the inner nodes' radius in the circle map; whether the circle map is recentred on the
+// disk's deepest point (farthest from the rim's plane: a cup's apex).
 struct DiskFrame {
   Vec3 axis{0, 0, 0};
   double inner = 0;
+  bool centre_deepest = false;
 };
 
 struct OGrid {
@@ -36,7 +40,8 @@ struct OGrid {
 
 // Returns the O-grid of `disk` (one boundary loop, `loop` its vertices in boundary order);
 // with no `recorded` frame it chooses one (axis: the loop's longest principal direction;
-// inner radius: the central patch gets about a fifth of the surface area); error when the
+// recentred when the disk is deeper than a quarter of the rim's mean radius; inner radius:
+// the central patch gets about a fifth of the surface area); error when the
 // mesh is not a disk, a rim ray misses the loop or a pulled-back segment leaves the domain.
 Result<OGrid> oGridLayout(const TriMesh& disk, const std::vector<int>& loop, const std::optional<DiskFrame>& recorded);
 

@@ -9,6 +9,7 @@
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
 #include "layout/layout_checks.h"
+#include "quads/extract_quads.h"
 #include "quads/family_checks.h"
 #include "quads/quad_topology.h"
 #include "support/shapes.h"
@@ -121,6 +122,54 @@ TEST(DirectLayouts, CentralPatchHasAboutAFifthOfTheArea) {
   EXPECT_NEAR(central / total, 0.2, 0.05);
 }
 
+// A deep cup whose bottom is tilted: its deepest point (farthest from the rim's plane) lies
+// off the apex vertex, towards +x.
+TriMesh tiltedCup() {
+  TriMesh m = cup();
+  for (auto v : m.vertices()) {
+    const Vec3 p = m.point(v);
+    m.set_point(v, Vec3(p[0], p[1], p[2] - 0.8 * p[0] * (0.5 - p[2]) / 2.1));
+  }
+  return m;
+}
+
+TEST(DirectLayouts, DeepDiskCentresTheInnerPatchOnItsDeepestPoint) {
+  TriMesh m = tiltedCup();
+  Vec3 deepest(0, 0, 1e9);  // the rim lies in a plane z = const: deepest = lowest
+  for (auto v : m.vertices())
+    if (m.point(v)[2] < deepest[2]) deepest = m.point(v);
+  FamilyLayout f = layoutReference(m, coarse(0.08), "tilted");
+  ASSERT_EQ(f.record.disk_frames.size(), 1u);
+  EXPECT_TRUE(f.record.disk_frames[0].centre_deepest);
+  FamilyLayout plain = f;
+  plain.record.disk_frames[0].centre_deepest = false;
+  InstanceQuads a = meshInstance(m, f, "centred", false), b = meshInstance(m, plain, "plain", false);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"centred", "plain"}));
+  // The middle grid vertex of the central patch (the one with no corner on the boundary).
+  auto middle = [&](const InstanceQuads& q) {
+    for (size_t p = 0; p < q.layout.patches.size(); ++p) {
+      bool inner = true;
+      for (int n : patchCorners(q.layout, q.layout.patches[p])) inner = inner && !q.layout.nodes[n].on_boundary;
+      if (!inner) continue;
+      const auto g = patchGridVertices(q.layout, int(p));
+      const int nu = q.layout.arcs[q.layout.patches[p].sides[0].arc].count;
+      const int nv = q.layout.arcs[q.layout.patches[p].sides[1].arc].count;
+      const auto& x = q.quads.positions[g[size_t(nv / 2) * size_t(nu + 1) + size_t(nu / 2)]];
+      return (Vec3(x[0], x[1], x[2]) - deepest).norm();
+    }
+    return 1e9;
+  };
+  // Within about 2.5 quad edges: the patch's own square map (embedding) is not the recentred
+  // circle map, so its middle is near, not at, the circle's centre.
+  EXPECT_LT(middle(a), 0.5 * middle(b));
+  EXPECT_LT(middle(a), 2.5 * 0.08);
+  // A flat disk has no depth: not recentred.
+  TriMesh flat = test::makeDisk(24, 6);
+  auto g = oGridLayout(flat, boundary_loops(flat)[0], std::nullopt);
+  ASSERT_TRUE(g) << g.error;
+  EXPECT_FALSE(g.value.frame.centre_deepest);
+}
+
 TEST(DirectLayouts, FrameRoundTripsThroughTheLayoutFile) {
   TriMesh m = test::makeDisk(24, 6);
   FamilyLayout f = layoutReference(m, coarse(0.1), "disk.stl");
@@ -130,6 +179,7 @@ TEST(DirectLayouts, FrameRoundTripsThroughTheLayoutFile) {
   ASSERT_EQ(g.record.disk_frames.size(), 1u);
   EXPECT_EQ(g.record.disk_frames[0].inner, f.record.disk_frames[0].inner);
   EXPECT_EQ(g.record.disk_frames[0].axis, f.record.disk_frames[0].axis);
+  EXPECT_EQ(g.record.disk_frames[0].centre_deepest, f.record.disk_frames[0].centre_deepest);
   InstanceQuads a = meshInstance(m, f, "a", false), b = meshInstance(m, g, "b", false);
   EXPECT_EQ(a.quads.positions, b.quads.positions);
 }
