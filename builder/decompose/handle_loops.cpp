@@ -61,6 +61,7 @@ void collectBest(const TriMesh& mesh, const ShortestPathTree& tree, const std::v
     int u = mesh.from_vertex_handle(h0).idx(), v = mesh.to_vertex_handle(h0).idx();
     if (tree.parent_halfedge[v] == h0.idx() || tree.parent_halfedge[u] == h1.idx()) continue;
     if (mesh.is_boundary(VH(u)) || mesh.is_boundary(VH(v))) continue;
+    if (!std::isfinite(tree.dist[u]) || !std::isfinite(tree.dist[v])) continue;  // not reached
     if (tree.boundary_hops[u] || tree.boundary_hops[v]) continue;
     uint64_t c = tree.cls[u] ^ tree.cls[v] ^ edge_class[e.idx()];
     if (c == 0 || (only_class && c != only_class)) continue;

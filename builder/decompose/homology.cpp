@@ -206,14 +206,17 @@ Result<uint64_t> cycleClass(const TriMesh& mesh, const std::vector<uint64_t>& ed
   return Result<uint64_t>::success(c);
 }
 
-bool separates(const TriMesh& mesh, const std::vector<int>& loop) {
+Result<bool> separates(const TriMesh& mesh, const std::vector<int>& loop) {
   std::vector<char> blocked(mesh.n_edges(), 0);
   const int before = blockedComponents(mesh, blocked);
   for (size_t i = 0; i < loop.size(); ++i) {
     int e = edgeBetween(mesh, loop[i], loop[(i + 1) % loop.size()]);
-    if (e >= 0) blocked[e] = 1;
+    if (e < 0)
+      return Result<bool>::failure("separates: vertices " + std::to_string(loop[i]) + " and " +
+                                   std::to_string(loop[(i + 1) % loop.size()]) + " share no edge");
+    blocked[e] = 1;
   }
-  return blockedComponents(mesh, blocked) > before;
+  return Result<bool>::success(blockedComponents(mesh, blocked) > before);
 }
 
 double cycleLength(const TriMesh& mesh, const std::vector<int>& loop) {

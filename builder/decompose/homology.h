@@ -56,8 +56,9 @@ Result<HomologyBasis> homologyBasis(const TriMesh& mesh, int root);
 // (0 means null-homologous on the hole-filled surface); error if two consecutive vertices share no edge.
 Result<uint64_t> cycleClass(const TriMesh& mesh, const std::vector<uint64_t>& edge_class, const std::vector<int>& loop);
 // Returns true if cutting the mesh along the closed edge cycle leaves its faces in more than
-// one piece (faces are connected across every edge not on the cycle).
-bool separates(const TriMesh& mesh, const std::vector<int>& loop);
+// one piece (faces are connected across every edge not on the cycle); error if two
+// consecutive vertices share no edge.
+Result<bool> separates(const TriMesh& mesh, const std::vector<int>& loop);
 // Returns the 3D length of a closed vertex cycle.
 double cycleLength(const TriMesh& mesh, const std::vector<int>& loop);
 

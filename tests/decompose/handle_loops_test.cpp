@@ -56,7 +56,7 @@ void expectValidHandleLoops(const TriMesh& m, const HandleLoops& r, long g, size
     const auto& l = r.loops[i].vertices;
     for (int v : l) EXPECT_TRUE(used.insert(v).second) << "loop " << i << " meets an earlier loop at vertex " << v;
     for (int v : l) EXPECT_FALSE(m.is_boundary(OpenMesh::VertexHandle(v))) << "loop " << i << " touches the boundary";
-    EXPECT_FALSE(separates(m, l)) << "loop " << i;
+    EXPECT_TRUE(separates(m, l).ok() && !separates(m, l).value) << "loop " << i;
     EXPECT_FALSE(contractible(sm, l)) << "loop " << i;
     EXPECT_EQ(r.loops[i].curve.points.size(), l.size());
     EXPECT_GT(r.loops[i].length, 0);
@@ -149,6 +149,34 @@ TEST(HandleLoops, ShortestRegardlessOfKindOnTorusIsStillTheMeridian) {
   ASSERT_TRUE(r.ok()) << r.error;
   expectValidHandleLoops(m, r.value, 1, 0);
   EXPECT_LT(r.value.loops[0].length, 2.3);
+}
+
+// A torus with a fat tube (minor radius 0.8): the tunnel round the hole (2 pi 0.2 = 1.26) is
+// far shorter than the meridian handle (2 pi 0.8 = 5.03).
+TriMesh fatTorus() {
+  TriMesh m = test::makeTorus(32, 24);
+  for (auto v : m.vertices()) {
+    Vec3 p = m.point(v);
+    double u = std::atan2(p[1], p[0]), t = std::atan2(p[2], std::hypot(p[0], p[1]) - 1.0);
+    m.set_point(v, Vec3((1 + 0.8 * std::cos(t)) * std::cos(u), (1 + 0.8 * std::cos(t)) * std::sin(u), 0.8 * std::sin(t)));
+  }
+  return m;
+}
+
+TEST(HandleLoops, HandlesArePreferredOverShorterTunnels) {
+  TriMesh m = fatTorus();
+  auto handle = handleLoops(m);
+  ASSERT_TRUE(handle.ok()) << handle.error;
+  expectValidHandleLoops(m, handle.value, 1, 0);
+  EXPECT_EQ(handle.value.loops[0].kind, LoopKind::Handle);
+  EXPECT_GT(handle.value.loops[0].length, 4.5);
+  HandleLoopOptions any;
+  any.prefer_handles = false;
+  auto shortest = handleLoops(m, any);
+  ASSERT_TRUE(shortest.ok()) << shortest.error;
+  expectValidHandleLoops(m, shortest.value, 1, 0);
+  EXPECT_EQ(shortest.value.loops[0].kind, LoopKind::Tunnel);
+  EXPECT_LT(shortest.value.loops[0].length, 1.5);
 }
 
 TEST(HandleLoops, Genus2PlateGivesTwoHandles) {
@@ -245,6 +273,12 @@ TEST(HandleLoops, ReplayRefusesOtherTopologyNamingTheInstance) {
   for (auto& p : moved[0].points) p += Vec3(10, 0, 0);
   moved[0].centroid += Vec3(10, 0, 0);
   auto far = replayHandleLoops(test::makeTorus(24, 12), moved, "torus_009");
+  auto tunnel = ref.value.loops;
+  tunnel[0].kind = LoopKind::Tunnel;
+  auto other = replayHandleLoops(test::makeTorus(24, 12), tunnel, "torus_010");
+  ASSERT_FALSE(other.ok());
+  EXPECT_NE(other.error.find("torus_010: reference handle loop 0: the nearest loop is a handle, the reference's is a tunnel"),
+            std::string::npos) << other.error;
   ASSERT_FALSE(far.ok());
   EXPECT_NE(far.error.find("torus_009: reference handle loop 0: no loop near it"), std::string::npos) << far.error;
 }

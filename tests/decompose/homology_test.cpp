@@ -28,7 +28,7 @@ TEST(Homology, TorusHasTwoNonSeparatingGenerators) {
   for (size_t k = 0; k < 2; ++k) {
     const auto& loop = basis.value.loops[k];
     expectSimpleEdgeCycle(m, loop);
-    EXPECT_FALSE(separates(m, loop)) << "generator " << k;
+    EXPECT_TRUE(separates(m, loop).ok() && !separates(m, loop).value) << "generator " << k;
     // Generator k pairs with dual cycle k only: its class is exactly bit k.
     auto cls = cycleClass(m, basis.value.edge_class, loop);
     ASSERT_TRUE(cls.ok()) << cls.error;
@@ -39,15 +39,15 @@ TEST(Homology, TorusHasTwoNonSeparatingGenerators) {
 }
 
 TEST(Homology, SeparatingCycleHasClassZero) {
-  // A meridian ring of the cylinder-like torus grid is non-separating; two meridians together
-  // separate. A small loop around one vertex separates and must be class 0.
+  // A small loop around one vertex separates and must be class 0; a broken cycle is an error.
   TriMesh m = test::makeTorus(24, 12);
   auto basis = homologyBasis(m, 5);
   ASSERT_TRUE(basis.ok()) << basis.error;
   std::vector<int> ring;
   auto v = OpenMesh::VertexHandle(40);
   for (auto w : m.vv_range(v)) ring.push_back(w.idx());  // the one-ring, in rotation order
-  EXPECT_TRUE(separates(m, ring));
+  EXPECT_TRUE(separates(m, ring).ok() && separates(m, ring).value);
+  EXPECT_FALSE(separates(m, {0, 100, 200}).ok());
   auto cls = cycleClass(m, basis.value.edge_class, ring);
   ASSERT_TRUE(cls.ok()) << cls.error;
   EXPECT_EQ(cls.value, 0u);
@@ -63,7 +63,7 @@ TEST(Homology, Genus2PlateHasFourIndependentGenerators) {
   ASSERT_EQ(basis.value.loops.size(), 4u);
   for (const auto& loop : basis.value.loops) {
     expectSimpleEdgeCycle(m, loop);
-    EXPECT_FALSE(separates(m, loop));
+    EXPECT_TRUE(separates(m, loop).ok() && !separates(m, loop).value);
   }
 }
 
