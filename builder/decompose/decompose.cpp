@@ -99,6 +99,7 @@ class Builder {
   Result<LayoutCurves> run() {
     using R = Result<LayoutCurves>;
     FeatureGraph fg = detectSharpFeatures(mesh_, opt_.features);
+    corners_ = fg.corners;
     auto loops = meshLoops(mesh_, fg);
     if (!loops) return R::failure(loops.error);
     loops_ = std::move(loops.value);
@@ -238,6 +239,9 @@ class Builder {
       if (rec_->disk_frames.size() != 1) return "the reference recorded no O-grid frame for this disk";
       frame = rec_->disk_frames[0];
     }
+    if (frame ? !frame->corners.empty() : !corners_.empty()) return cornerPatch(frame);
+    if (!corners_.empty())
+      return "the rim has " + std::to_string(corners_.size()) + " corners, the reference's disk had none (an O-grid)";
     auto grid = oGridLayout(regions.cut.patches[g.patch].mesh, g.loops[0].vertices, frame);
     if (!grid) return "O-grid: " + grid.error;
     out_.record.disk_frames.push_back(grid.value.frame);
@@ -249,6 +253,29 @@ class Builder {
       addArc(to_original(mesh_, regions.cut, g.patch, grid.value.spokes[k]), inner[k], rim[k], false);
     }
     return std::string();
+  }
+
+  // A disk with 4 corners on its rim (and no sharp curve): one patch, the rim split at the
+  // corners into its 4 sides. The disk is the whole mesh: computed on the input itself.
+  std::string cornerPatch(const std::optional<DiskFrame>& frame) {
+    const std::vector<int>& loop = loops_[0].vertices;
+    auto c = rimCorners(mesh_, loop, corners_, frame ? frame->corners : std::vector<Vec3>{});
+    if (!c) return "one-patch disk: " + c.error;
+    DiskFrame f;
+    std::array<int, 4> node;
+    for (int k = 0; k < 4; ++k) {
+      node[k] = addNode(SurfacePoint::at_vertex(VertexHandle(c.value[k])), true);
+      f.corners.push_back(mesh_.point(VertexHandle(c.value[k])));
+    }
+    out_.record.disk_frames.push_back(f);
+    const size_t n = loop.size();
+    for (int k = 0; k < 4; ++k) {
+      size_t i = size_t(std::find(loop.begin(), loop.end(), c.value[k]) - loop.begin());
+      std::vector<int> side{loop[i]};
+      while (loop[i] != c.value[(k + 1) % 4]) i = (i + 1) % n, side.push_back(loop[i]);
+      addArc(curve_from_vertices(side, false), node[k], node[(k + 1) % 4], false);
+    }
+    return "";
   }
 
   // The torus is the whole mesh (no loop was cut): its layout is computed on the input itself.
@@ -368,6 +395,7 @@ class Builder {
   const DecompositionRecord* rec_;
   double tol_;
   std::vector<MeshLoop> loops_;
+  std::vector<int> corners_;  // feature-graph corners of the input
   LayoutCurves out_;
 };
 
@@ -389,8 +417,11 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
   for (auto& t : r.torus_frames)
     out["torus_frames"].push_back({{"base", vec(t.base)}, {"meridian_dir", vec(t.meridian_dir)}, {"longitude_dir", vec(t.longitude_dir)}});
-  for (auto& d : r.disk_frames)
-    out["disk_frames"].push_back({{"axis", vec(d.axis)}, {"inner", d.inner}, {"centre_deepest", d.centre_deepest}});
+  for (auto& d : r.disk_frames) {
+    nlohmann::json corners = nlohmann::json::array();
+    for (auto& c : d.corners) corners.push_back(vec(c));
+    out["disk_frames"].push_back({{"axis", vec(d.axis)}, {"inner", d.inner}, {"centre_deepest", d.centre_deepest}, {"corners", corners}});
+  }
   return out;
 }
 
@@ -412,7 +443,9 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
       for (auto& d : j.at("disk_frames")) {
         auto a = d.at("axis");
         r.disk_frames.push_back({Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()), d.at("inner").get<double>(),
-                                 d.at("centre_deepest").get<bool>()});
+                                 d.at("centre_deepest").get<bool>(), {}});
+        for (auto& c : d.at("corners"))
+          r.disk_frames.back().corners.push_back(Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()));
       }
     auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
     if (j.contains("torus_frames"))  // absent unless the surface is a torus

@@ -192,6 +192,33 @@ Result<std::array<SurfacePoint, 4>> loopFrameNodes(const TriMesh& mesh, const st
   return R::success(out);
 }
 
+Result<std::array<int, 4>> rimCorners(const TriMesh& mesh, const std::vector<int>& loop, const std::vector<int>& corners,
+                                      const std::vector<Vec3>& recorded) {
+  using R = Result<std::array<int, 4>>;
+  std::vector<size_t> at;  // positions along the loop
+  for (size_t i = 0; i < loop.size(); ++i)
+    if (std::find(corners.begin(), corners.end(), loop[i]) != corners.end()) at.push_back(i);
+  if (at.size() != 4) return R::failure(std::to_string(at.size()) + " corners on the rim: a one-patch disk needs 4");
+  size_t first = 0;
+  if (!recorded.empty()) {
+    if (recorded.size() != 4) return R::failure("the reference recorded " + std::to_string(recorded.size()) + " rim corners, not 4");
+    auto nearest = [&](const Vec3& q) {
+      size_t best = 0;
+      for (size_t k = 1; k < 4; ++k)
+        if ((mesh.point(VertexHandle(loop[at[k]])) - q).norm() < (mesh.point(VertexHandle(loop[at[best]])) - q).norm()) best = k;
+      return best;
+    };
+    first = nearest(recorded[0]);
+    for (size_t k = 1; k < 4; ++k)
+      if (nearest(recorded[k]) != (first + k) % 4)
+        return R::failure("rim corner " + std::to_string(k) + " is not nearest the reference's corner " + std::to_string(k) +
+                          " in the same order round the rim");
+  }
+  std::array<int, 4> out;
+  for (size_t k = 0; k < 4; ++k) out[k] = loop[at[(first + k) % 4]];
+  return R::success(out);
+}
+
 Result<OGrid> oGridLayout(const TriMesh& disk, const std::vector<int>& loop, const std::optional<DiskFrame>& recorded) {
   using R = Result<OGrid>;
   if (loop.empty()) return R::failure("the disk has no boundary loop");

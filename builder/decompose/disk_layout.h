@@ -24,10 +24,13 @@ namespace isoquad {
 // gives the first rim node, the others at 90, 180, 270 degrees around the loop's normal; and
 // the inner nodes' radius in the circle map; whether the circle map is recentred on the
 // disk's deepest point (farthest from the rim's plane: a cup's apex).
+// A disk whose rim has 4 corners (a B-Rep face) is one patch instead: `corners` holds their
+// world positions (empty for an O-grid), an instance's corners are matched to them.
 struct DiskFrame {
   Vec3 axis{0, 0, 0};
   double inner = 0;
   bool centre_deepest = false;
+  std::vector<Vec3> corners;
 };
 
 struct OGrid {
@@ -44,6 +47,12 @@ struct OGrid {
 // the central patch gets about a fifth of the surface area); error when the
 // mesh is not a disk, a rim ray misses the loop or a pulled-back segment leaves the domain.
 Result<OGrid> oGridLayout(const TriMesh& disk, const std::vector<int>& loop, const std::optional<DiskFrame>& recorded);
+
+// Returns the 4 corner vertices among `corners` that lie on `loop`, in the loop's order: from
+// the first in loop order, or with `recorded` corner positions, corner k nearest recorded[k];
+// error unless exactly 4 lie on the loop and (with a record) they match one to one in order.
+Result<std::array<int, 4>> rimCorners(const TriMesh& mesh, const std::vector<int>& loop, const std::vector<int>& corners,
+                                      const std::vector<Vec3>& recorded);
 
 // Returns the points where the loop meets the rays from its centroid at 0, 90, 180, 270
 // degrees from `axis` projected onto the loop's plane (normal: the loop's area vector, so the

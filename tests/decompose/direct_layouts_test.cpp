@@ -170,6 +170,63 @@ TEST(DirectLayouts, DeepDiskCentresTheInnerPatchOnItsDeepestPoint) {
   EXPECT_FALSE(g.value.frame.centre_deepest);
 }
 
+// A gently curved square sheet (n x n cells, split into triangles): one boundary loop with
+// 4 corners (90 degree turns), no sharp edge: a B-Rep face.
+TriMesh sheet(int n, double bend) {
+  TriMesh m;
+  std::vector<OpenMesh::VertexHandle> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double x = double(i) / n, y = double(j) / n;
+      v.push_back(m.add_vertex(Vec3(1.3 * x, y, bend * std::sin(M_PI * x) * (0.5 + 0.5 * y))));
+    }
+  auto at = [&](int i, int j) { return v[size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+TEST(DirectLayouts, DiskWithFourRimCornersIsOnePatchAndReplays) {
+  TriMesh ref = sheet(12, 0.2);
+  FamilyLayout f = layoutReference(ref, coarse(0.1), "sheet");
+  EXPECT_EQ(f.layout.nodes.size(), 4u);
+  EXPECT_EQ(f.layout.arcs.size(), 4u);
+  ASSERT_EQ(f.layout.patches.size(), 1u);
+  LayoutCheckOptions o;
+  o.expected_euler = 1;
+  EXPECT_TRUE(checkLayout(f.layout, o).empty());
+  ASSERT_EQ(f.record.disk_frames.size(), 1u);
+  EXPECT_EQ(f.record.disk_frames[0].corners.size(), 4u);
+  TriMesh other = sheet(14, 0.35);  // another triangulation and shape, same corners' order
+  InstanceQuads a = meshInstance(ref, f, "sheet");
+  InstanceQuads b = meshInstance(other, f, "sheet_bent");
+  for (const InstanceQuads* q : {&a, &b}) {
+    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
+    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
+    EXPECT_GT(q->quality.sj_min, 0.8) << q->name;
+    EXPECT_EQ(q->irregular.interior.size(), 0u) << q->name;
+  }
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"sheet", "sheet_bent"}));
+  // Node k is the same corner on both.
+  for (size_t k = 0; k < 4; ++k) EXPECT_LT((a.layout.nodes[k].position - b.layout.nodes[k].position).norm(), 1e-9);
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_sheet_layout.json";
+  saveFamilyLayout(f, path);
+  FamilyLayout g = loadFamilyLayout(path);
+  EXPECT_EQ(g.record.disk_frames[0].corners, f.record.disk_frames[0].corners);
+  // A disk without corners cannot follow a one-patch disk: refused by name.
+  TriMesh round = test::makeDisk(24, 6);
+  try {
+    meshInstance(round, f, "round.stl", false);
+    FAIL() << "a round disk replayed a one-patch layout";
+  } catch (const LayoutError& e) {
+    EXPECT_NE(std::string(e.what()).find("round.stl: layout replay failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0 corners on the rim"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DirectLayouts, FrameRoundTripsThroughTheLayoutFile) {
   TriMesh m = test::makeDisk(24, 6);
   FamilyLayout f = layoutReference(m, coarse(0.1), "disk.stl");
