@@ -7,8 +7,8 @@
 //
 // Scope: surfaces whose feature regions are pants and annuli bounded by boundary loops and
 // closed sharp curves (the T-shape family, smooth pants), and surfaces without pants laid out
-// directly: a smooth disk (O-grid, disk_layout.h) and a smooth closed torus (one patch,
-// torus_layout.h). Sharp graphs with corners and other
+// directly: a smooth disk (O-grid; one patch when its rim has 4 corners; disk_layout.h) and
+// a smooth closed torus (one patch, torus_layout.h). Sharp graphs with corners and other
 // region classes stop with an error saying so.
 #include <optional>
 #include <string>
