@@ -48,6 +48,23 @@ LayoutRequest coarse(double edge) {
   return r;
 }
 
+// The LayoutError meshing `m` with `f` throws ("" when it does not throw).
+std::string replayError(TriMesh& m, const FamilyLayout& f, const std::string& name) {
+  try {
+    meshInstance(m, f, name, false);
+  } catch (const LayoutError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The family layout `f` written to layout.json under ISOQUAD_TEST_OUT and read back.
+FamilyLayout throughFile(const FamilyLayout& f, const std::string& stem) {
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/" + stem + ".json";
+  saveFamilyLayout(f, path);
+  return loadFamilyLayout(path);
+}
+
 size_t irregularNodes(const QuadLayout& l) {
   size_t n = 0;
   for (auto& node : l.nodes) n += node.irregular;
@@ -212,27 +229,19 @@ TEST(DirectLayouts, DiskWithFourRimCornersIsOnePatchAndReplays) {
   EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"sheet", "sheet_bent"}));
   // Node k is the same corner on both.
   for (size_t k = 0; k < 4; ++k) EXPECT_LT((a.layout.nodes[k].position - b.layout.nodes[k].position).norm(), 1e-9);
-  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_sheet_layout.json";
-  saveFamilyLayout(f, path);
-  FamilyLayout g = loadFamilyLayout(path);
+  FamilyLayout g = throughFile(f, "decompose_sheet_layout");
   EXPECT_EQ(g.record.disk_frames[0].corners, f.record.disk_frames[0].corners);
   // A disk without corners cannot follow a one-patch disk: refused by name.
   TriMesh round = test::makeDisk(24, 6);
-  try {
-    meshInstance(round, f, "round.stl", false);
-    FAIL() << "a round disk replayed a one-patch layout";
-  } catch (const LayoutError& e) {
-    EXPECT_NE(std::string(e.what()).find("round.stl: layout replay failed"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("0 corners on the rim"), std::string::npos) << e.what();
-  }
+  const std::string error = replayError(round, f, "round.stl");
+  EXPECT_NE(error.find("round.stl: layout replay failed"), std::string::npos) << error;
+  EXPECT_NE(error.find("0 corners on the rim"), std::string::npos) << error;
 }
 
 TEST(DirectLayouts, FrameRoundTripsThroughTheLayoutFile) {
   TriMesh m = test::makeDisk(24, 6);
   FamilyLayout f = layoutReference(m, coarse(0.1), "disk.stl");
-  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_disk_layout.json";
-  saveFamilyLayout(f, path);
-  FamilyLayout g = loadFamilyLayout(path);
+  FamilyLayout g = throughFile(f, "decompose_disk_layout");
   ASSERT_EQ(g.record.disk_frames.size(), 1u);
   EXPECT_EQ(g.record.disk_frames[0].inner, f.record.disk_frames[0].inner);
   EXPECT_EQ(g.record.disk_frames[0].axis, f.record.disk_frames[0].axis);
@@ -245,13 +254,9 @@ TEST(DirectLayouts, ReplayWithoutAFrameIsRefusedByName) {
   TriMesh m = test::makeDisk(24, 6);
   FamilyLayout f = layoutReference(m, coarse(0.1), "disk");
   f.record.disk_frames.clear();
-  try {
-    meshInstance(m, f, "inst_3.stl", false);
-    FAIL() << "replayed a disk without its frame";
-  } catch (const LayoutError& e) {
-    EXPECT_NE(std::string(e.what()).find("inst_3.stl: layout replay failed"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("no O-grid frame"), std::string::npos) << e.what();
-  }
+  const std::string error = replayError(m, f, "inst_3.stl");
+  EXPECT_NE(error.find("inst_3.stl: layout replay failed"), std::string::npos) << error;
+  EXPECT_NE(error.find("no O-grid frame"), std::string::npos) << error;
 }
 
 TEST(DirectLayouts, FrameNodesFollowTheAxisAndRefuseANormalAxis) {
@@ -322,21 +327,15 @@ TEST(DirectLayouts, TorusQuadsAreWatertightRegularAndReplayOnAScaledCopy) {
 TEST(DirectLayouts, TorusFrameRoundTripsAndMissingFrameIsRefused) {
   TriMesh m = test::makeTorus(24, 12);
   FamilyLayout f = layoutReference(m, coarse(0.1), "torus.stl");
-  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_torus_layout.json";
-  saveFamilyLayout(f, path);
-  FamilyLayout g = loadFamilyLayout(path);
+  FamilyLayout g = throughFile(f, "decompose_torus_layout");
   ASSERT_EQ(g.record.torus_frames.size(), 1u);
   EXPECT_EQ(g.record.torus_frames[0].base, f.record.torus_frames[0].base);
   InstanceQuads a = meshInstance(m, f, "a", false), b = meshInstance(m, g, "b", false);
   EXPECT_EQ(a.quads.positions, b.quads.positions);
   g.record.torus_frames.clear();
-  try {
-    meshInstance(m, g, "t_2.stl", false);
-    FAIL() << "replayed a torus without its frame";
-  } catch (const LayoutError& e) {
-    EXPECT_NE(std::string(e.what()).find("t_2.stl: layout replay failed"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("no torus frame"), std::string::npos) << e.what();
-  }
+  const std::string error = replayError(m, g, "t_2.stl");
+  EXPECT_NE(error.find("t_2.stl: layout replay failed"), std::string::npos) << error;
+  EXPECT_NE(error.find("no torus frame"), std::string::npos) << error;
 }
 
 }  // namespace
