@@ -65,6 +65,14 @@ FamilyLayout throughFile(const FamilyLayout& f, const std::string& stem) {
   return loadFamilyLayout(path);
 }
 
+// All quads, none inverted, no flipped map triangle, no quad worse than SJ 0.3.
+void expectCleanQuads(const InstanceQuads& q) {
+  EXPECT_EQ(q.quality.pure_quad_ratio, 1.0) << q.name;
+  EXPECT_EQ(q.quality.inverted, 0u) << q.name;
+  EXPECT_EQ(q.flipped, 0u) << q.name;
+  EXPECT_GT(q.quality.sj_min, 0.3) << q.name;
+}
+
 size_t irregularNodes(const QuadLayout& l) {
   size_t n = 0;
   for (auto& node : l.nodes) n += node.irregular;
@@ -92,10 +100,7 @@ TEST(DirectLayouts, FlatDiskGetsTheFivePatchOGrid) {
   EXPECT_GT(f.record.disk_frames[0].inner, 0.15);
   EXPECT_LT(f.record.disk_frames[0].inner, 0.85);
   InstanceQuads q = meshInstance(m, f, "disk");
-  EXPECT_EQ(q.quality.pure_quad_ratio, 1.0);
-  EXPECT_EQ(q.quality.inverted, 0u);
-  EXPECT_EQ(q.flipped, 0u);
-  EXPECT_GT(q.quality.sj_min, 0.3);
+  expectCleanQuads(q);
   EXPECT_EQ(q.irregular.interior.size() + q.irregular.boundary.size(), 4u);
 }
 
@@ -106,10 +111,7 @@ TEST(DirectLayouts, CupReplaysOnADeformedCopyWithIdenticalConnectivity) {
   InstanceQuads a = meshInstance(ref, f, "cup");
   InstanceQuads b = meshInstance(other, f, "cup_deformed");
   for (const InstanceQuads* q : {&a, &b}) {
-    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
-    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
-    EXPECT_EQ(q->flipped, 0u) << q->name;
-    EXPECT_GT(q->quality.sj_min, 0.3) << q->name;
+    expectCleanQuads(*q);
     EXPECT_GT(q->quality.sj_mean, 0.85) << q->name;
     EXPECT_EQ(q->irregular_nodes, 4u) << q->name;
   }
@@ -221,8 +223,7 @@ TEST(DirectLayouts, DiskWithFourRimCornersIsOnePatchAndReplays) {
   InstanceQuads a = meshInstance(ref, f, "sheet");
   InstanceQuads b = meshInstance(other, f, "sheet_bent");
   for (const InstanceQuads* q : {&a, &b}) {
-    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
-    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
+    expectCleanQuads(*q);
     EXPECT_GT(q->quality.sj_min, 0.8) << q->name;
     EXPECT_EQ(q->irregular.interior.size(), 0u) << q->name;
   }
@@ -308,10 +309,7 @@ TEST(DirectLayouts, TorusQuadsAreWatertightRegularAndReplayOnAScaledCopy) {
   InstanceQuads a = meshInstance(ref, f, "torus");
   InstanceQuads b = meshInstance(other, f, "torus_scaled");
   for (const InstanceQuads* q : {&a, &b}) {
-    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
-    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
-    EXPECT_EQ(q->flipped, 0u) << q->name;
-    EXPECT_GT(q->quality.sj_min, 0.3) << q->name;
+    expectCleanQuads(*q);
     EXPECT_EQ(q->irregular.interior.size() + q->irregular.boundary.size(), 0u) << q->name;
     EXPECT_EQ(q->irregular_nodes, 0u) << q->name;
     const QuadTopology t = analyzeQuadTopology(q->quads);
