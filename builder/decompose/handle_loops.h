@@ -8,7 +8,8 @@
 // fundamental cycle has a non-zero class is a non-separating loop through that root
 // (Erickson & Whittlesey: the shortest such loop through a root is among these). The
 // shortest loop of each class is kept, the few shortest classes are classified handle/tunnel,
-// the shortest handle is taken (or the shortest of any kind), tightened by re-rooting at its
+// the shortest handle is taken (or the shortest of any kind; also when none of the tried
+// classes is a handle: its kind is recorded), tightened by re-rooting at its
 // own vertices, and the mesh is cut along it. Loops run along mesh EDGES (first version;
 // design decision 1 wants surface curves: the loops are returned as SurfaceCurves through
 // their vertices, not shortened across faces).
@@ -27,7 +28,7 @@ enum class LoopKind { Unknown, Handle, Tunnel };
 
 struct HandleLoopOptions {
   int roots = 8;               // farthest-point-sampled roots per step
-  int classified = 6;          // shortest distinct classes classified per step
+  int classified = 6;          // shortest classes tried per step (classified in length order)
   bool prefer_handles = true;  // take the shortest handle; false: the shortest loop of any kind
   int tighten_rounds = 3;      // re-rootings at the chosen loop's vertices
 };
