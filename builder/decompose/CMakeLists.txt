@@ -10,6 +10,11 @@ add_library(isoquad_decompose STATIC
   loop_nodes.cpp
   annulus_arcs.cpp
   pants_decomposition.cpp
+  homology.cpp
+  handle_loops.cpp
+  handle_loops_side.cpp
+  disk_layout.cpp
+  torus_layout.cpp
   decompose.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)

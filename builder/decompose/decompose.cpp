@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -103,6 +104,7 @@ class Builder {
   Result<LayoutCurves> run() {
     using R = Result<LayoutCurves>;
     FeatureGraph fg = detectSharpFeatures(mesh_, opt_.features);
+    corners_ = fg.corners;
     auto loops = meshLoops(mesh_, fg);
     if (!loops) return R::failure(loops.error);
     loops_ = std::move(loops.value);
@@ -127,6 +129,10 @@ class Builder {
     if (rec_ && out_.record.region_kinds != rec_->region_kinds)
       return R::failure("feature regions differ from the reference's (" + join(out_.record.region_kinds) +
                         " vs " + join(rec_->region_kinds) + ")");
+    if (auto direct = directLayout(regions.value)) {
+      if (!direct->empty()) return R::failure(out_.regions[0] + ": " + *direct);
+      return R::success(std::move(out_));
+    }
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const std::string& k = regions.value.regions[i].kind;
       if (k != "pant" && k != "annulus")
@@ -223,6 +229,74 @@ class Builder {
       c.points.push_back(out_.nodes[b]);
       addArc(std::move(c), a, b, true);
     }
+  }
+
+  // Surfaces without pants (issue 7, item 5): a whole mesh that is one smooth disk gets the
+  // O-grid, a smooth closed torus the one-patch layout. Returns no value when the surface is
+  // not of such a kind, else the error ("" = done).
+  std::optional<std::string> directLayout(const FeatureRegions& regions) {
+    if (regions.regions.size() != 1) return std::nullopt;
+    const Region& g = regions.regions[0];
+    if (loops_.empty() && g.kind == "genus-1-loops-0") return torus();
+    if (loops_.size() != 1 || loops_[0].sharp || g.kind != "disk") return std::nullopt;
+    std::optional<DiskFrame> frame;
+    if (rec_) {
+      if (rec_->disk_frames.size() != 1) return "the reference recorded no O-grid frame for this disk";
+      frame = rec_->disk_frames[0];
+    }
+    if (frame ? !frame->corners.empty() : !corners_.empty()) return cornerPatch(frame);
+    if (!corners_.empty())
+      return "the rim has " + std::to_string(corners_.size()) + " corners, the reference's disk had none (an O-grid)";
+    auto grid = oGridLayout(regions.cut.patches[g.patch].mesh, g.loops[0].vertices, frame);
+    if (!grid) return "O-grid: " + grid.error;
+    out_.record.disk_frames.push_back(grid.value.frame);
+    std::array<int, 4> rim, inner;
+    for (int k = 0; k < 4; ++k) rim[k] = addNode(to_original(mesh_, regions.cut, g.patch, grid.value.rim[k]), false);
+    for (int k = 0; k < 4; ++k) inner[k] = addNode(to_original(mesh_, regions.cut, g.patch, grid.value.inner[k]), false);
+    for (int k = 0; k < 4; ++k) {
+      addArc(to_original(mesh_, regions.cut, g.patch, grid.value.sides[k]), inner[k], inner[(k + 1) % 4], false);
+      addArc(to_original(mesh_, regions.cut, g.patch, grid.value.spokes[k]), inner[k], rim[k], false);
+    }
+    return std::string();
+  }
+
+  // A disk with 4 corners on its rim (and no sharp curve): one patch, the rim split at the
+  // corners into its 4 sides. The disk is the whole mesh: computed on the input itself.
+  std::string cornerPatch(const std::optional<DiskFrame>& frame) {
+    const std::vector<int>& loop = loops_[0].vertices;
+    auto c = rimCorners(mesh_, loop, corners_, frame ? frame->corners : std::vector<Vec3>{});
+    if (!c) return "one-patch disk: " + c.error;
+    DiskFrame f;
+    std::array<int, 4> node;
+    for (int k = 0; k < 4; ++k) {
+      node[k] = addNode(SurfacePoint::at_vertex(VertexHandle(c.value[k])), true);
+      f.corners.push_back(mesh_.point(VertexHandle(c.value[k])));
+    }
+    out_.record.disk_frames.push_back(f);
+    const size_t n = loop.size();
+    for (int k = 0; k < 4; ++k) {
+      size_t i = size_t(std::find(loop.begin(), loop.end(), c.value[k]) - loop.begin());
+      std::vector<int> side{loop[i]};
+      while (loop[i] != c.value[(k + 1) % 4]) i = (i + 1) % n, side.push_back(loop[i]);
+      addArc(curve_from_vertices(side, false), node[k], node[(k + 1) % 4], false);
+    }
+    return "";
+  }
+
+  // The torus is the whole mesh (no loop was cut): its layout is computed on the input itself.
+  std::string torus() {
+    std::optional<TorusFrame> frame;
+    if (rec_) {
+      if (rec_->torus_frames.size() != 1) return "the reference recorded no torus frame";
+      frame = rec_->torus_frames[0];
+    }
+    auto t = torusLayout(mesh_, frame);
+    if (!t) return "torus layout: " + t.error;
+    out_.record.torus_frames.push_back(t.value.frame);
+    const int base = addNode(t.value.base, false);
+    addArc(t.value.meridian, base, base, false);
+    addArc(t.value.longitude, base, base, false);
+    return "";
   }
 
   std::string pants(const FeatureRegions& regions, std::vector<char>& hub_used) {
@@ -468,6 +542,7 @@ class Builder {
   const DecompositionRecord* rec_;
   double tol_;
   std::vector<MeshLoop> loops_;
+  std::vector<int> corners_;  // feature-graph corners of the input
   LayoutCurves out_;
 };
 
@@ -491,8 +566,17 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
     for (auto& v : per_loop) d.push_back({v[0], v[1], v[2]});
     dirs.push_back(d);
   }
-  return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds}, {"pant_schemes", r.pant_schemes},
-          {"loop_node_directions", dirs}};
+  nlohmann::json out{{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds},
+                     {"pant_schemes", r.pant_schemes}, {"loop_node_directions", dirs}};
+  auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
+  for (auto& t : r.torus_frames)
+    out["torus_frames"].push_back({{"base", vec(t.base)}, {"meridian_dir", vec(t.meridian_dir)}, {"longitude_dir", vec(t.longitude_dir)}});
+  for (auto& d : r.disk_frames) {
+    nlohmann::json corners = nlohmann::json::array();
+    for (auto& c : d.corners) corners.push_back(vec(c));
+    out["disk_frames"].push_back({{"axis", vec(d.axis)}, {"inner", d.inner}, {"centre_deepest", d.centre_deepest}, {"corners", corners}});
+  }
+  return out;
 }
 
 Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::string& source) {
@@ -525,6 +609,18 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
       }
       if (r.loop_directions.size() != r.loops.size()) throw std::runtime_error("loop_node_directions: not one list per loop");
     }
+    if (j.contains("disk_frames"))  // absent in layouts of surfaces with no O-grid disk
+      for (auto& d : j.at("disk_frames")) {
+        auto a = d.at("axis");
+        r.disk_frames.push_back({Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()), d.at("inner").get<double>(),
+                                 d.at("centre_deepest").get<bool>(), {}});
+        for (auto& c : d.at("corners"))
+          r.disk_frames.back().corners.push_back(Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()));
+      }
+    auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
+    if (j.contains("torus_frames"))  // absent unless the surface is a torus
+      for (auto& t : j.at("torus_frames"))
+        r.torus_frames.push_back({vec(t.at("base")), vec(t.at("meridian_dir")), vec(t.at("longitude_dir"))});
   } catch (const std::exception& e) {
     return R::failure(source + ": bad \"decomposition\" record: " + e.what());
   }
