@@ -118,6 +118,8 @@ class Builder {
       r.vertices.clear();
       out_.record.loops.push_back(std::move(r));
     }
+    // One list per loop even when no template places loop-rule nodes (direct layouts return early).
+    out_.record.loop_directions.assign(loops_.size(), {});
     std::vector<SurfaceCurve> sharp;
     for (auto& l : loops_)
       if (l.sharp) sharp.push_back(loopCurve(l));
@@ -418,7 +420,6 @@ class Builder {
     for (auto& a : out_.arcs) curves.push_back(a.curve);
     auto regions = featureRegions(mesh_, loops_, curves);
     if (!regions) return regions.error;
-    out_.record.loop_directions.assign(loops_.size(), {});
     struct Job { std::vector<int> key; int region; std::array<std::vector<std::pair<int, int>>, 2> found; };
     std::vector<Job> jobs;
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
