@@ -7,6 +7,8 @@ add_library(isoquad_decompose STATIC
   templates.cpp
   pant_ring.cpp
   pant_four_cuboid.cpp
+  pant_unit_maps.cpp
+  pant_feature_curves.cpp
   loop_nodes.cpp
   annulus_arcs.cpp
   decompose.cpp)

@@ -257,6 +257,7 @@ class Builder {
       if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
         FourCuboidOptions fo;
         fo.hub_square_level = opt_.templates.pant.hub_square_level;
+        fo.construction = opt_.templates.pant.construction;
         const bool sh = loops_[hub].sharp;
         auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
         if (!fc) return out_.regions[order[k].second] + ": " + fc.error;

@@ -19,6 +19,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "decompose/pant_feature_curves.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
@@ -134,6 +135,23 @@ std::vector<SurfaceCurve> splitCurve(const TriMesh& m, const SurfaceCurve& c,
   return out;
 }
 
+// Appends the hub square's four pieces between consecutive corners (nodes 0-3) to out.
+void appendHubPieces(const TriMesh& M, const std::vector<int>& h, const std::unordered_map<int, int>& at, FourCuboid& out) {
+  const size_t n = h.size();
+  for (int i = 0; i < 4; ++i) {
+    const SurfacePoint &a = out.nodes[i], &b = out.nodes[(i + 1) % 4];
+    const double ta = loopParameter(M, at, n, a);
+    double tb = loopParameter(M, at, n, b);
+    if (tb <= ta) tb += double(n);
+    SurfaceCurve c;
+    c.points.push_back(a);
+    for (long v = long(std::floor(ta)) + 1; double(v) < tb; ++v)
+      c.points.push_back(SurfacePoint::at_vertex(OpenMesh::VertexHandle(h[size_t(v) % n])));
+    c.points.push_back(b);
+    out.arcs.push_back({std::move(c), i, (i + 1) % 4, true});
+  }
+}
+
 // The construction on the core mesh M whose loops are h (the hub square), b1, b2.
 R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1, const std::vector<int>& b2,
          const FourCuboidOptions& o) {
@@ -173,6 +191,12 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
   FourCuboid out;
   out.nodes[0] = side[0].points.front(), out.nodes[1] = side[1].points.front();
   out.nodes[2] = side[1].points.back(), out.nodes[3] = side[0].points.back();
+  if (o.construction == "paper-maps") {
+    auto pm = paperMapsCuboid(M, h, b1, b2, {out.nodes[0], out.nodes[1], out.nodes[2], out.nodes[3]}, o.strip_split);
+    if (!pm) return pm;
+    appendHubPieces(M, h, at, pm.value);
+    return pm;
+  }
   // The two bottom edges: steepest ascents of g from the X- side to the X+ side.
   const double len0 = length(M, side[0]);
   std::vector<std::pair<size_t, SurfacePoint>> cuts[2];
@@ -207,19 +231,7 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
     for (int i = 0; i < 3; ++i) out.arcs.push_back({(s ? p1 : p0)[i], chain[s][i], chain[s][i + 1], false});
   out.arcs.push_back({bottom[0], 4, 6, false});
   out.arcs.push_back({bottom[1], 5, 7, false});
-  // The hub square's four pieces between consecutive corners.
-  for (int i = 0; i < 4; ++i) {
-    const SurfacePoint &a = out.nodes[i], &b = out.nodes[(i + 1) % 4];
-    const double ta = loopParameter(M, at, n, a);
-    double tb = loopParameter(M, at, n, b);
-    if (tb <= ta) tb += double(n);
-    SurfaceCurve c;
-    c.points.push_back(a);
-    for (long v = long(std::floor(ta)) + 1; double(v) < tb; ++v)
-      c.points.push_back(SurfacePoint::at_vertex(OpenMesh::VertexHandle(h[size_t(v) % n])));
-    c.points.push_back(b);
-    out.arcs.push_back({std::move(c), i, (i + 1) % 4, true});
-  }
+  appendHubPieces(M, h, at, out);
   return R::success(std::move(out));
 }
 

@@ -5,6 +5,7 @@
 // cuboid's 8 corners and 12 edges; the branch cuboids' side arcs (junction square -> boundary
 // loop) are the annulus template's gradient arcs, made afterwards by decompose.cpp.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "mesh/tri_mesh.h"
@@ -20,6 +21,9 @@ struct FourCuboidOptions {
   // Where the two edges under the central cuboid (Y+/Z- and Y-/Z-) leave the X- square's
   // free side, as fractions of that side's arc length.
   std::array<double, 2> strip_split{1.0 / 3.0, 2.0 / 3.0};
+  // "harmonic-lines": the edges below are iso-curves and gradient lines of g; "paper-maps":
+  // the same corners, the other edges by the paper's unit-square maps (pant_feature_curves.h).
+  std::string construction = "harmonic-lines";
 };
 
 struct FourCuboidArc {

@@ -22,6 +22,8 @@ struct PantTemplate {
   std::vector<std::string> hub_rule{"config", "sharp", "shortest"};  // tried in order
   double ring_level = 0.5;
   double hub_square_level = 0.25;
+  // four-cuboid: "harmonic-lines" or "paper-maps" (FourCuboidOptions::construction).
+  std::string construction = "harmonic-lines";
 };
 
 // Annulus ("gradient-arcs"): from each node on the loop that has nodes, the steepest descent

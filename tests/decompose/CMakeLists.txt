@@ -61,3 +61,26 @@ add_test(NAME decompose.cli.four_cuboid_tshape_same_faces
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.four_cuboid_tshape_same_faces PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_four_cuboid_tshape_000;decompose_four_cuboid_tshape_017")
+
+target_sources(test_decompose PRIVATE pant_unit_maps_test.cpp)
+# The four-cuboid by the paper's unit-square maps ("construction": "paper-maps") on the coarse
+# T-shape: same layout counts, pure quads, same faces on another instance.
+add_test(NAME decompose.cli.paper_maps_tshape_layout
+  COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/paper_maps_config.json
+          -o ${out}/tshape_paper_maps.json)
+set_tests_properties(decompose.cli.paper_maps_tshape_layout PROPERTIES FIXTURES_REQUIRED sample_t_shape
+  FIXTURES_SETUP decompose_paper_maps_tshape LABELS nosan
+  PASS_REGULAR_EXPRESSION "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
+foreach(i 000 017)
+  add_test(NAME decompose.cli.paper_maps_tshape_mesh_${i}
+    COMMAND $<TARGET_FILE:isoquad> mesh ${tshape}/tshape_${i}.stl --layout ${out}/tshape_paper_maps.json
+            -o ${out}/tshape_paper_maps_${i}.obj --quiet)
+  set_tests_properties(decompose.cli.paper_maps_tshape_mesh_${i} PROPERTIES
+    FIXTURES_REQUIRED "sample_t_shape;decompose_paper_maps_tshape" FIXTURES_SETUP decompose_paper_maps_tshape_${i}
+    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.paper_maps_tshape_same_faces
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/tshape_paper_maps_000.obj -DB=${out}/tshape_paper_maps_017.obj
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.paper_maps_tshape_same_faces PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "decompose_paper_maps_tshape_000;decompose_paper_maps_tshape_017")

@@ -1,0 +1,29 @@
+#pragma once
+// The central cuboid's edges by the paper's partial line inverse mapping (Step 1 [F], Step 3
+// [B]/[D] of "Feature-aware cuboid decomposition"), in U_3 of pant_unit_maps.h. The feature
+// points C are the hub square's 4 corners (given: the four-cuboid's quarter-length rule). In
+// U_3 they are classified by (u, v): c0, c3 (nearer B1) open W_S1, c1, c2 open W_S2. The free
+// side of the X- square (W_S1 minus its hub piece) is the inverse image of the straight segment
+// c0-c3, split at strip_split into 3 arcs; X+ likewise on c1-c2; the two bottom edges are the
+// inverse images of the segments joining those split points (Step 3 [D]).
+// Replaced / not done: the split points are placed by uv parameter, and the bottom edges'
+// ends are paired by equal parameter instead of by line-line intersection; W_S1 and W_S2 come
+// from U_3 alone (no U_T1, U_T2, U_1, U_2); D (the branch arcs' landing points) stays with
+// the annulus template and O is empty.
+#include <array>
+#include <vector>
+
+#include "decompose/pant_four_cuboid.h"
+#include "mesh/tri_mesh.h"
+#include "surface/result.h"
+#include "surface/surface_point.h"
+
+namespace isoquad {
+
+// Returns nodes 0-7 (0-3 = `corners`) and the 8 non-hub edges of the central cuboid on `core`
+// (loops hub, b1, b2), numbered as in FourCuboid; error naming the step or the edge that fails.
+Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
+                                   const std::vector<int>& b2, const std::array<SurfacePoint, 4>& corners,
+                                   const std::array<double, 2>& strip_split);
+
+}  // namespace isoquad

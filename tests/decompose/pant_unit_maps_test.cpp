@@ -1,0 +1,148 @@
+// The paper-maps construction of the four-cuboid pant (pant_unit_maps.h, pant_feature_curves.h)
+// on smooth pants: P_T3 is a cylinder, U_T3 has no flipped faces, the feature points C map into
+// U_T3 and back onto themselves, the layout is the four-cuboid's, replay keeps connectivity,
+// and layout.json carries the construction.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "decompose/decompose.h"
+#include "decompose/pant_four_cuboid.h"
+#include "decompose/pant_unit_maps.h"
+#include "family/build_instance.h"
+#include "family/replay_layout.h"
+#include "layout/layout_checks.h"
+#include "quads/family_checks.h"
+#include "support/shapes.h"
+#include "surface/harmonic.h"
+#include "surface/point_location.h"
+
+namespace isoquad {
+namespace {
+
+TriMesh stretched(TriMesh m) {
+  for (auto v : m.vertices()) {
+    Vec3 p = m.point(v);
+    m.set_point(v, Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]));
+  }
+  return m;
+}
+
+LayoutRequest paperRequest() {
+  LayoutRequest r;
+  r.edge_length = 0.1;
+  r.options.templates.pant.scheme = "four-cuboid";
+  r.options.templates.pant.construction = "paper-maps";
+  return r;
+}
+
+TEST(PantUnitMaps, TheTemporaryCylinderIsACylinderAndItsSquareMapHasNoFlips) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  ASSERT_EQ(loops.size(), 3u);
+  auto r = hubCylinderMap(m, loops[0], loops[1], loops[2]);
+  ASSERT_TRUE(r.ok()) << r.error;
+  const TriMesh& c = r.value.cylinder;
+  EXPECT_EQ(boundary_loops(c).size(), 2u);
+  EXPECT_EQ(long(c.n_vertices()) - long(c.n_edges()) + long(c.n_faces()), 0);
+  EXPECT_TRUE(r.value.map.map.flipped.empty());
+  EXPECT_EQ(r.value.map.cut.patches.size(), 1u);
+  // the seeds lie on B1 and B2, and the seam between them runs through the filled hub
+  EXPECT_LT(interpolate(c, r.value.map.u, r.value.seed_b1), 1e-9);
+  EXPECT_GT(interpolate(c, r.value.map.u, r.value.seed_b2), 1 - 1e-9);
+  size_t in_fill = 0;
+  for (auto& p : r.value.map.seam.points) in_fill += !onCore(r.value, p);
+  EXPECT_GT(in_fill, 0u);
+}
+
+TEST(PantUnitMaps, FeaturePointsMapIntoTheSquareAndBackOntoThemselves) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  auto lines = fourCuboid(m, loops[0], loops[1], loops[2], true);  // C: the quarter-length corners
+  ASSERT_TRUE(lines.ok()) << lines.error;
+  auto r = hubCylinderMap(m, loops[0], loops[1], loops[2]);
+  ASSERT_TRUE(r.ok()) << r.error;
+  UvLocator locator(r.value.map.cut.patches[0].mesh, r.value.map.map.uv);
+  for (int i = 0; i < 4; ++i) {
+    auto uv = unitSquareImage(r.value, lines.value.nodes[size_t(i)]);
+    ASSERT_TRUE(uv.ok()) << "c" << i << ": " << uv.error;
+    EXPECT_TRUE(uv.value.x() > 0 && uv.value.x() < 1 && uv.value.y() > 0 && uv.value.y() < 1) << "c" << i;
+    auto back = locator.locate(uv.value);
+    ASSERT_TRUE(back.ok()) << back.error;
+    const SurfacePoint p = to_original(r.value.cylinder, r.value.map.cut, 0, back.value);
+    EXPECT_LT((position(r.value.cylinder, p) - position(m, lines.value.nodes[size_t(i)])).norm(), 1e-9) << "c" << i;
+  }
+}
+
+TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLines) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboidOptions o;
+  o.construction = "paper-maps";
+  for (bool sharp : {true, false}) {
+    auto paper = fourCuboid(m, loops[0], loops[1], loops[2], sharp, o);
+    ASSERT_TRUE(paper.ok()) << paper.error;
+    auto lines = fourCuboid(m, loops[0], loops[1], loops[2], sharp);
+    ASSERT_TRUE(lines.ok()) << lines.error;
+    ASSERT_EQ(paper.value.arcs.size(), 12u);
+    std::vector<int> degree(8, 0);
+    for (auto& a : paper.value.arcs) {
+      ++degree[size_t(a.from)], ++degree[size_t(a.to)];
+      ASSERT_GE(a.curve.points.size(), 2u);
+      EXPECT_EQ(first_broken_segment(m, a.curve), -1);
+      // every edge starts and ends at its nodes: the W_S pieces pass through the points of C
+      EXPECT_LT((position(m, a.curve.points.front()) - position(m, paper.value.nodes[size_t(a.from)])).norm(), 1e-9);
+      EXPECT_LT((position(m, a.curve.points.back()) - position(m, paper.value.nodes[size_t(a.to)])).norm(), 1e-9);
+    }
+    for (int d : degree) EXPECT_EQ(d, 3);
+    for (int i = 0; i < 4; ++i)  // same feature points C ...
+      EXPECT_LT((position(m, paper.value.nodes[size_t(i)]) - position(m, lines.value.nodes[size_t(i)])).norm(), 1e-12);
+    double moved = 0;  // ... but other curves between them
+    for (int i = 4; i < 8; ++i)
+      moved = std::max(moved, (position(m, paper.value.nodes[size_t(i)]) - position(m, lines.value.nodes[size_t(i)])).norm());
+    EXPECT_GT(moved, 1e-4) << (sharp ? "sharp" : "smooth") << " hub";
+  }
+}
+
+TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
+  TriMesh ref = test::makePants(12);
+  FamilyLayout f = layoutReference(ref, paperRequest(), "pants");
+  EXPECT_EQ(f.layout.nodes.size(), 20u);
+  EXPECT_EQ(f.layout.patches.size(), 15u);
+  LayoutCheckOptions o;
+  o.expected_euler = -1;
+  auto problems = checkLayout(f.layout, o);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  size_t v5 = 0;
+  for (auto& n : f.layout.nodes) v5 += !n.on_boundary && n.valence == 5;
+  EXPECT_EQ(v5, 4u);
+  InstanceQuads a = meshInstance(ref, f, "pants");
+  TriMesh other = stretched(test::makePants(12));
+  InstanceQuads b = meshInstance(other, f, "pants_stretched");
+  EXPECT_EQ(a.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(b.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(a.flipped + b.flipped + a.quality.inverted + b.quality.inverted, 0u);
+  EXPECT_GT(a.quality.sj_min, 0.0);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"pants", "pants_stretched"}));
+  // layout.json records the construction, so a replay from the file uses it
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_paper_maps_layout.json";
+  saveFamilyLayout(f, path);
+  EXPECT_EQ(loadFamilyLayout(path).options.templates.pant.construction, "paper-maps");
+}
+
+TEST(PantUnitMaps, TemplatesSelectTheConstructionAndRefuseUnknownOnes) {
+  auto doc = nlohmann::json::parse(builtinTemplatesJson());
+  auto t = parseTemplates(doc, "built-in");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.value.pant.construction, "harmonic-lines");
+  doc["templates"][0]["construction"] = "paper-maps";
+  t = parseTemplates(doc, "mine.json");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.value.pant.construction, "paper-maps");
+  doc["templates"][0]["construction"] = "zeng";
+  t = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("mine.json: templates[0].construction 'zeng' is unknown"), std::string::npos) << t.error;
+}
+
+}  // namespace
+}  // namespace isoquad
