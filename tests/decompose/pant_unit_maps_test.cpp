@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
+#include "decompose/pant_feature_curves.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_unit_maps.h"
 #include "family/build_instance.h"
@@ -101,6 +102,27 @@ TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLin
       moved = std::max(moved, (position(m, paper.value.nodes[size_t(i)]) - position(m, lines.value.nodes[size_t(i)])).norm());
     EXPECT_GT(moved, 1e-4) << (sharp ? "sharp" : "smooth") << " hub";
   }
+}
+
+TEST(PantUnitMaps, FeaturePointsInTheWrongOrderOrOffTheLoopAreRefusedWithTheReason) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  auto lines = fourCuboid(m, loops[0], loops[1], loops[2], true);
+  ASSERT_TRUE(lines.ok()) << lines.error;
+  const auto& c = lines.value.nodes;
+  // X- and X+ swapped: c0, c3 are then nearer B2
+  auto swapped = paperMapsCuboid(m, loops[0], loops[1], loops[2], {c[1], c[0], c[3], c[2]}, {1.0 / 3, 2.0 / 3});
+  ASSERT_FALSE(swapped.ok());
+  EXPECT_NE(swapped.error.find("c0, c3 are not all nearer B1"), std::string::npos) << swapped.error;
+  // one pair reversed: the bottom edges would cross
+  auto crossed = paperMapsCuboid(m, loops[0], loops[1], loops[2], {c[0], c[2], c[1], c[3]}, {1.0 / 3, 2.0 / 3});
+  ASSERT_FALSE(crossed.ok());
+  EXPECT_NE(crossed.error.find("opposite directions"), std::string::npos) << crossed.error;
+  // a feature point inside a face is not a hub-square corner
+  std::array<SurfacePoint, 4> inside{c[0], c[1], c[2], SurfacePoint::in_face(OpenMesh::FaceHandle(0), {0.3, 0.3, 0.4})};
+  auto off = paperMapsCuboid(m, loops[0], loops[1], loops[2], inside, {1.0 / 3, 2.0 / 3});
+  ASSERT_FALSE(off.ok());
+  EXPECT_NE(off.error.find("feature point c3"), std::string::npos) << off.error;
 }
 
 TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
