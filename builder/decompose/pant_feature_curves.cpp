@@ -30,7 +30,11 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
   for (int e = 0; e < 2; ++e) {
     const double s = strip_split[size_t(e)];
     uv[size_t(4 + e)] = uv[0] + s * (uv[3] - uv[0]);
-    uv[size_t(6 + e)] = uv[1] + s * (uv[2] - uv[1]);
+    // Step 3 [D]: the X+ end is where the iso-v line through the X- point meets c1-c2.
+    const double dy = uv[2].y() - uv[1].y();
+    const double t = std::abs(dy) > 1e-12 ? (uv[size_t(4 + e)].y() - uv[1].y()) / dy : -1;
+    if (!(t > 0 && t < 1)) return R::failure("paper-maps: the iso-v line of bottom edge " + std::to_string(e) + " misses c1-c2 in U_3");
+    uv[size_t(6 + e)] = uv[1] + t * (uv[2] - uv[1]);
   }
   const Patch& P = m.map.cut.patches[0];
   UvLocator locator(P.mesh, m.map.map.uv);

@@ -4,10 +4,11 @@
 // points C are the hub square's 4 corners (given: the four-cuboid's quarter-length rule). In
 // U_3 they are classified by (u, v): c0, c3 (nearer B1) open W_S1, c1, c2 open W_S2. The free
 // side of the X- square (W_S1 minus its hub piece) is the inverse image of the straight segment
-// c0-c3, split at strip_split into 3 arcs; X+ likewise on c1-c2; the two bottom edges are the
-// inverse images of the segments joining those split points (Step 3 [D]).
-// Replaced / not done: the split points are placed by uv parameter, and the bottom edges'
-// ends are paired by equal parameter instead of by line-line intersection; W_S1 and W_S2 come
+// c0-c3, split at strip_split into 3 arcs; the two bottom edges run from those split points
+// along iso-v lines of U_3 to the segment c1-c2, their X+ ends found by line-line intersection
+// (Step 3 [D]), which splits the X+ side; every edge is the inverse image of its uv segment.
+// Replaced / not done: the split points are placed by uv parameter (not 3D arc length); the
+// line-line intersection is done in U_3's plane, not on the surface; W_S1 and W_S2 come
 // from U_3 alone (no U_T1, U_T2, U_1, U_2); D (the branch arcs' landing points) stays with
 // the annulus template and O is empty.
 #include <array>
