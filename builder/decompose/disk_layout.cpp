@@ -1,6 +1,8 @@
 // The O-grid of a disk: rim nodes by the recorded frame, inner nodes and arcs in the circle map.
 #include "decompose/disk_layout.h"
 
+#include "decompose/loop_nodes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -158,38 +160,18 @@ double equalAreaRadius(const TriMesh& m, const std::vector<Eigen::Vector2d>& uv,
 
 Result<std::array<SurfacePoint, 4>> loopFrameNodes(const TriMesh& mesh, const std::vector<int>& loop, const Vec3& axis) {
   using R = Result<std::array<SurfacePoint, 4>>;
-  if (loop.size() < 3) return R::failure("a loop of " + std::to_string(loop.size()) + " vertices has no frame");
-  const Vec3 c = loopCentroid(mesh, loop), n = loopNormal(mesh, loop, c);
-  if (n.norm() == 0) return R::failure("the loop spans no area: it has no plane to place nodes in");
+  const std::string name = "the disk's rim";
+  auto frame = loopFrame(mesh, loop, name);
+  if (!frame) return R::failure(frame.error);
+  const Vec3 n = frame.value.normal;
   Vec3 a = axis - (axis | n) * n;
   if (a.norm() < 0.2 * axis.norm() || a.norm() == 0)
     return R::failure("the recorded node direction is nearly normal to the loop (the loop turned by more than about 80 degrees)");
   a.normalize();
   const Vec3 b = n % a;
-  std::vector<Eigen::Vector2d> q;
-  for (int v : loop) {
-    const Vec3 d = mesh.point(VertexHandle(v)) - c;
-    q.emplace_back(d | a, d | b);
-  }
-  std::array<SurfacePoint, 4> out;
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d dir(std::cos(k * M_PI / 2), std::sin(k * M_PI / 2));
-    double best_t = -1, best_s = 0;
-    size_t best_i = 0;
-    for (size_t i = 0; i < q.size(); ++i) {
-      const Eigen::Vector2d p0 = q[i], e = q[(i + 1) % q.size()] - p0;
-      const double den = cross2(dir, e);
-      if (std::abs(den) < 1e-300) continue;
-      const double s = cross2(p0, dir) / den;  // p0 + s e = t dir
-      const double t = cross2(p0, e) / den;
-      // A ray through a loop vertex must hit one of its two edges despite rounding.
-      if (s < -1e-9 || s > 1 + 1e-9 || t <= 0) continue;
-      if (t > best_t) best_t = t, best_s = std::clamp(s, 0.0, 1.0), best_i = i;  // the outermost crossing
-    }
-    if (best_t < 0) return R::failure("the ray at " + std::to_string(90 * k) + " degrees from the node direction misses the loop");
-    out[size_t(k)] = onLoopEdge(mesh, loop[best_i], loop[(best_i + 1) % loop.size()], best_s);
-  }
-  return R::success(out);
+  auto nodes = loopNodesFromDirections(mesh, loop, {a, b, -a, -b}, name);
+  if (!nodes) return R::failure(nodes.error);
+  return R::success({nodes.value[0], nodes.value[1], nodes.value[2], nodes.value[3]});
 }
 
 Result<std::array<int, 4>> rimCorners(const TriMesh& mesh, const std::vector<int>& loop, const std::vector<int>& corners,

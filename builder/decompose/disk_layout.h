@@ -56,9 +56,9 @@ Result<std::array<int, 4>> rimCorners(const TriMesh& mesh, const std::vector<int
 
 // Returns the points where the loop meets the rays from its centroid at 0, 90, 180, 270
 // degrees from `axis` projected onto the loop's plane (normal: the loop's area vector, so the
-// turn follows the loop's direction). Minimal stand-in for main's decompose/loop_nodes.h
-// (developer "rims"): to be merged with it. Error when the axis is (nearly) normal to the
-// loop or a ray does not cross the loop.
+// turn follows the loop's direction): the loop-node rule of decompose/loop_nodes.h with the
+// four directions of one recorded axis. Error when the axis is (nearly) normal to the loop or
+// the loop is not star-shaped around its centroid.
 Result<std::array<SurfacePoint, 4>> loopFrameNodes(const TriMesh& mesh, const std::vector<int>& loop, const Vec3& axis);
 
 }  // namespace isoquad

@@ -85,6 +85,10 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   out.layout = e->layout;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.quality = elementQuality(out.quads);
+  // A folded quad is a wrong mesh, whatever the rest of the report says: refuse it by name.
+  if (out.quality.inverted)
+    throw LayoutError(name + ": " + std::to_string(out.quality.inverted) +
+                      " quads are inverted (scaled Jacobian <= 0): the layout folds on this instance");
   out.irregular = irregularVertices(out.quads, layoutBoundaryCorners(out.layout));
   for (const LayoutNode& n : out.layout.nodes) out.irregular_nodes += n.irregular;
   if (distance) out.distance = twoSidedDistance(out.quads, mesh);
