@@ -1,13 +1,22 @@
 // isoquad inspect: checks, topology, sharp features and curvature of meshes or of a family.
+#include <array>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "decompose/feature_regions.h"
+#include "decompose/loops.h"
+#include "decompose/pants_decomposition.h"
 #include "family/family_check.h"
 #include "mesh/inspect_mesh.h"
 #include "mesh/mesh_error.h"
+#include "mesh/topology.h"
 #include "util/progress.h"
 
 namespace isoquad::cli {
@@ -111,6 +120,176 @@ int runFamily(const Args& args, const InspectOptions& options, bool json, bool q
   return bad ? 1 : 0;
 }
 
+
+// --pants-out: a distinct colour per pant (golden-angle hues), grey outside every pant.
+std::array<int, 3> pantColour(int k) {
+  double h = std::fmod(k * 0.618033988749895, 1.0) * 6.0, x = 1.0 - std::abs(std::fmod(h, 2.0) - 1.0);
+  double rgb[6][3] = {{1, x, 0}, {x, 1, 0}, {0, 1, x}, {0, x, 1}, {x, 0, 1}, {1, 0, x}};
+  const double* c = rgb[int(h) % 6];
+  return {int(40 + 200 * c[0]), int(40 + 200 * c[1]), int(40 + 200 * c[2])};
+}
+
+// ASCII PLY with per-face colours (no existing writer colours faces); pant[f] < 0: grey.
+bool writePantsPly(const TriMesh& mesh, const std::vector<int>& pant, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) return false;
+  out << "ply\nformat ascii 1.0\nelement vertex " << mesh.n_vertices()
+      << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << mesh.n_faces()
+      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+         "end_header\n";
+  out.precision(17);
+  for (auto v : mesh.vertices()) {
+    const Vec3& p = mesh.point(v);
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  for (auto f : mesh.faces()) {
+    out << 3;
+    for (auto v : mesh.fv_range(f)) out << " " << v.idx();
+    std::array<int, 3> c = pant[f.idx()] < 0 ? std::array<int, 3>{160, 160, 160} : pantColour(pant[f.idx()]);
+    out << " " << c[0] << " " << c[1] << " " << c[2] << "\n";
+  }
+  return bool(out);
+}
+
+// One surface to decompose: the whole mesh or a feature region, keyed across instances by the
+// reference ids of the loops around it ("whole" for the whole mesh).
+struct PantsPiece {
+  std::string key, what;
+  const TriMesh* surface = nullptr;
+  std::vector<int> to_input;  // surface face -> input face
+};
+
+struct PantsInput {
+  LoadedMesh loaded;
+  std::vector<MeshLoop> loops;  // matched to the reference's order when there is one
+  FeatureRegions regions;
+  std::vector<PantsPiece> pieces;
+};
+
+// Reads `file` and lists its pieces with >= 3 loops; loops are matched to `ref` when given.
+std::string pantsPieces(const std::string& file, const InspectOptions& options, const std::vector<MeshLoop>* ref,
+                        PantsInput& in) {
+  LoadOptions lo = options.load;
+  lo.self_intersections = false;
+  in.loaded = loadMesh(file, lo);
+  if (!in.loaded.mesh) return "no valid triangle mesh";
+  TriMesh& mesh = *in.loaded.mesh;
+  Topology t = computeTopology(mesh);
+  if (t.genus == 0 && t.components == 1 && t.boundaries.size() >= 3) {
+    PantsPiece p{"whole", "whole surface", &mesh, std::vector<int>(mesh.n_faces())};
+    for (size_t f = 0; f < p.to_input.size(); ++f) p.to_input[f] = int(f);
+    in.pieces.push_back(std::move(p));
+    return "";
+  }
+  FeatureGraph fg = detectSharpFeatures(mesh, options.features);
+  auto loops = meshLoops(mesh, fg);
+  if (!loops) return loops.error;
+  in.loops = std::move(loops.value);
+  if (ref) {
+    // Not matchLoops (nearest centroid only): a casting's rim and bore circles share their
+    // centroid, so the size (length / 2 pi) is part of the distance, as in replayPants.
+    if (in.loops.size() != ref->size())
+      return std::to_string(in.loops.size()) + " loops, the reference has " + std::to_string(ref->size());
+    std::vector<MeshLoop> ordered(ref->size());
+    std::vector<int> taken(in.loops.size(), -1);
+    for (size_t r = 0; r < ref->size(); ++r) {
+      double best = 1e300;
+      int bi = -1;
+      for (size_t i = 0; i < in.loops.size(); ++i) {
+        if (in.loops[i].sharp != (*ref)[r].sharp) continue;
+        double d = (in.loops[i].centroid - (*ref)[r].centroid).norm() +
+                   std::abs(in.loops[i].length - (*ref)[r].length) / (2 * M_PI);
+        if (d < best) best = d, bi = int(i);
+      }
+      if (bi < 0 || taken[bi] >= 0)
+        return "cannot match loop " + std::to_string(r) + " of the reference to one of this mesh's loops";
+      taken[bi] = int(r);
+      ordered[r] = in.loops[bi];
+    }
+    in.loops = std::move(ordered);
+  }
+  std::vector<SurfaceCurve> sharp;
+  for (const auto& l : in.loops)
+    if (l.sharp) sharp.push_back(loopCurve(l));
+  auto regions = featureRegions(mesh, in.loops, sharp);
+  if (!regions) return regions.error;
+  in.regions = std::move(regions.value);
+  auto names = describeRegions(in.regions, in.loops);
+  for (size_t k = 0; k < in.regions.regions.size(); ++k) {
+    const Region& g = in.regions.regions[k];
+    if (g.kind != "pant" && g.kind.rfind("loops-", 0) != 0) continue;
+    const Patch& P = in.regions.cut.patches[g.patch];
+    PantsPiece p{"", names[k], &P.mesh, std::vector<int>(P.mesh.n_faces())};
+    std::vector<int> ids;
+    for (const RegionLoop& l : g.loops) ids.push_back(l.mesh_loop);
+    std::sort(ids.begin(), ids.end());
+    for (int i : ids) p.key += std::to_string(i) + ",";
+    for (size_t f = 0; f < p.to_input.size(); ++f) p.to_input[f] = in.regions.cut.refined.face_origin[P.face_refined[f]];
+    in.pieces.push_back(std::move(p));
+  }
+  if (in.pieces.empty())
+    return "neither a genus-0 surface with >= 3 boundaries nor any feature region with >= 3 loops (" +
+           std::to_string(t.boundaries.size()) + " boundaries, genus " + std::to_string(t.genus) + ")";
+  return "";
+}
+
+// Pants of the whole mesh (genus 0, >= 3 boundaries) or of each region of >= 3 loops between
+// its closed sharp curves, chosen on `file`, or on `reference` and replayed on `file`; writes
+// `out`. Returns 0, or 1 after printing the error.
+int inspectPants(const std::string& file, const InspectOptions& options, const std::string& criterion_name,
+                 const std::string& reference, const std::string& out, bool quiet) {
+  auto fail = [&](const std::string& where, const std::string& why) {
+    std::fprintf(stderr, "isoquad inspect: error: %s: --pants-out: %s\n", where.c_str(), why.c_str());
+    return 1;
+  };
+  PantsCriterion criterion;
+  if (!parseCriterion(criterion_name, criterion)) return fail(file, "unknown --pants-criterion '" + criterion_name + "'");
+  std::map<std::string, PantsRecord> records;
+  PantsInput ref;
+  if (!reference.empty()) {
+    if (auto e = pantsPieces(reference, options, nullptr, ref); !e.empty()) return fail(reference, e);
+    for (const PantsPiece& p : ref.pieces) {
+      auto d = decomposePants(*p.surface, criterion);
+      if (!d) return fail(reference, p.what + ": " + d.error);
+      records[p.key] = d.value.record;
+    }
+  }
+  PantsInput in;
+  if (auto e = pantsPieces(file, options, reference.empty() ? nullptr : &ref.loops, in); !e.empty())
+    return fail(file, e);
+  std::vector<int> pant(in.loaded.mesh->n_faces(), -1);
+  int next = 0;
+  for (const PantsPiece& p : in.pieces) {
+    auto t0 = std::chrono::steady_clock::now();
+    Result<PantsDecomposition> d;
+    if (reference.empty()) {
+      d = decomposePants(*p.surface, criterion);
+    } else {
+      auto r = records.find(p.key);
+      if (r == records.end()) return fail(file, p.what + ": the reference has no such region");
+      d = replayPants(*p.surface, r->second, p.what);
+    }
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!d) return fail(file, d.error);
+    const PantsDecomposition& r = d.value;
+    for (const Patch& P : r.cut.patches) {
+      for (int f : P.face_refined) pant[p.to_input[r.cut.refined.face_origin[f]]] = next;
+      ++next;
+    }
+    if (quiet) continue;
+    std::printf("  pants     %s: %zu pants (each genus 0, 3 boundaries), %s in %.2f s%s%s; steps:", p.what.c_str(),
+                r.cut.patches.size(), reference.empty() ? "chosen" : "replayed", s,
+                r.subdivisions ? (", on the " + std::to_string(r.subdivisions) + "x subdivision").c_str() : "",
+                r.kept_off_boundaries ? ", cycles kept off the boundaries" : "");
+    for (size_t k = 0; k < r.record.steps.size(); ++k)
+      std::printf(" {%d,%d}->%d (%.4g long)", r.record.steps[k].a, r.record.steps[k].b, r.record.steps[k].cycle,
+                  r.cycle_lengths[k]);
+    std::printf("\n");
+  }
+  if (!writePantsPly(*in.loaded.mesh, pant, out)) return fail(file, "cannot write " + out);
+  if (!quiet) std::printf("  pants     %d pants written to %s\n", next, out.c_str());
+  return 0;
+}
 }  // namespace
 
 int runInspect(int argc, char** argv) {
@@ -134,6 +313,10 @@ int runInspect(int argc, char** argv) {
   args.flag("strict", "refuse non-triangle faces instead of triangulating them");
   args.flag("no-self-intersections", "skip the self-intersection check (the slowest check)");
   args.flag("no-curvature", "skip the principal curvature fit");
+  args.option("pants-out", "PLY", "with one FILE: pants decomposition (whole genus-0 surface with >= 3 boundaries, or\n"
+              "each feature region with >= 3 loops) as a PLY with one face colour per pant");
+  args.option("pants-criterion", "NAME", "how cycles are chosen: length (shortest) or balance (even pant areas)", "length");
+  args.option("pants-reference", "MESH", "with --pants-out: make the choices on MESH and replay them on FILE");
   std::string error;
   if (int code = args.parseOrExit(argc, argv); code >= 0) return code;
   InspectOptions options;
@@ -155,6 +338,10 @@ int runInspect(int argc, char** argv) {
   }
   if (args.has("output") && (!args.has("repair") || files.size() != 1)) {
     std::fprintf(stderr, "isoquad inspect: --output needs --repair and exactly one FILE\n");
+    return 2;
+  }
+  if (args.has("pants-out") && files.size() != 1) {
+    std::fprintf(stderr, "isoquad inspect: --pants-out needs exactly one FILE\n");
     return 2;
   }
   options.features.sharp_angle_deg = angle;
@@ -195,6 +382,15 @@ int runInspect(int argc, char** argv) {
     }
   }
   if (files.size() > 1) progress.done("inspect", std::to_string(files.size()) + " files");
+  if (args.has("pants-out") && status == 0) {
+    try {
+      status = inspectPants(files[0], options, args.get("pants-criterion"), args.get("pants-reference"),
+                            args.get("pants-out"), quiet || json);
+    } catch (const MeshError& e) {
+      std::fprintf(stderr, "isoquad inspect: error: %s\n", e.what());
+      status = 1;
+    }
+  }
   if (json) std::cout << nlohmann::json{{"meshes", all}}.dump(2) << "\n";
   return status;
 }

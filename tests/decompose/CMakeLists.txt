@@ -1,6 +1,6 @@
 # builder/decompose (+ param, family build_*): templates, feature regions, smooth-pant and
 # replay tests on generated shapes; CLI tests on them.
-add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp)
+add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp pants_decomposition_test.cpp)
 target_link_libraries(test_decompose PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 target_compile_definitions(test_decompose PRIVATE
   ISOQUAD_TEMPLATES_FILE="${CMAKE_SOURCE_DIR}/builder/decompose/templates/default.json"
@@ -61,3 +61,21 @@ add_test(NAME decompose.cli.four_cuboid_tshape_same_faces
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.four_cuboid_tshape_same_faces PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_four_cuboid_tshape_000;decompose_four_cuboid_tshape_017")
+# inspect --pants-out: the smooth pant is one pant; a cylinder has no pants (named error).
+add_test(NAME decompose.cli.inspect_pants_out
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/pants.stl --no-curvature --pants-out ${out}/pants_pants.ply)
+set_tests_properties(decompose.cli.inspect_pants_out PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "whole surface: 1 pants .* 1 pants written to")
+add_test(NAME decompose.cli.inspect_pants_refuses_cylinder
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/cylinder.stl --no-curvature --pants-out ${out}/cyl_pants.ply)
+set_tests_properties(decompose.cli.inspect_pants_refuses_cylinder PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "cylinder.stl: --pants-out: neither a genus-0 surface with >= 3 boundaries nor any feature region")
+add_test(NAME decompose.cli.inspect_pants_replay
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/pants_stretched.stl --no-curvature --pants-reference ${out}/pants.stl
+          --pants-out ${out}/pants_stretched_pants.ply)
+set_tests_properties(decompose.cli.inspect_pants_replay PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "whole surface: 1 pants \\(each genus 0, 3 boundaries\\), replayed")
+add_test(NAME decompose.cli.inspect_pants_bad_criterion
+  COMMAND $<TARGET_FILE:isoquad> inspect ${out}/pants.stl --no-curvature --pants-criterion area --pants-out ${out}/x.ply)
+set_tests_properties(decompose.cli.inspect_pants_bad_criterion PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "pants.stl: --pants-out: unknown --pants-criterion 'area'")
