@@ -129,11 +129,25 @@ class Builder {
                         " vs " + join(rec_->region_kinds) + ")");
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const std::string& k = regions.value.regions[i].kind;
-      if (k != "pant" && k != "annulus")
-        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus)");
+      if (k != "pant" && k != "annulus" && k.rfind("loops-", 0) != 0)
+        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n)");
+    }
+    if (auto e = cutIntoPants(regions.value); !e.empty()) return R::failure(e);
+    // The pants of the loops-n regions are regions of the mesh cut along the sharp curves and
+    // the decompositions' cycles; the other regions are the same as before.
+    FeatureRegions pant_regions;
+    if (!cycles_.empty()) {
+      std::vector<SurfaceCurve> curves = sharp;
+      curves.insert(curves.end(), cycles_.begin(), cycles_.end());
+      auto r = featureRegions(mesh_, loops_, curves);
+      if (!r) return R::failure("cutting along the pants cycles: " + r.error);
+      pant_regions = std::move(r.value);
+      if (auto e = nameCycleLoops(pant_regions); !e.empty()) return R::failure(e);
+    } else {
+      pant_regions = std::move(regions.value);
     }
     std::vector<char> hub_used(loops_.size(), 0);
-    if (auto e = pants(regions.value, hub_used); !e.empty()) return R::failure(e);
+    if (auto e = pants(pant_regions, hub_used); !e.empty()) return R::failure(e);
     for (size_t k = 0; k < loops_.size(); ++k)
       if (loops_[k].sharp && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
     if (auto e = annuli(); !e.empty()) return R::failure(e);
@@ -141,6 +155,82 @@ class Builder {
   }
 
  private:
+  // Length-weighted centroid and length of a closed polyline.
+  static std::pair<Vec3, double> polylineMeasure(const std::vector<Vec3>& p) {
+    Vec3 sum(0, 0, 0);
+    double total = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const Vec3& a = p[i];
+      const Vec3& b = p[(i + 1) % p.size()];
+      const double l = (b - a).norm();
+      sum += 0.5 * l * (a + b), total += l;
+    }
+    return {total > 0 ? Vec3(sum / total) : sum, total};
+  }
+
+  // Each loops-n region (in the order of its sorted loop ids) is cut into pants (choosing on
+  // the reference, replaying the record on an instance); the cycles, mapped onto the input,
+  // become loops L, L+1, ... (cycles_), used only to cut the pants out: the layout's arcs cross
+  // them (the annuli between the junction squares of two neighbouring pants).
+  std::string cutIntoPants(const FeatureRegions& regions) {
+    std::vector<std::pair<std::vector<int>, int>> order;
+    for (size_t i = 0; i < regions.regions.size(); ++i) {
+      if (regions.regions[i].kind.rfind("loops-", 0) != 0) continue;
+      std::vector<int> ids;
+      for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
+      std::sort(ids.begin(), ids.end());
+      order.emplace_back(ids, int(i));
+    }
+    std::sort(order.begin(), order.end());
+    if (rec_ && order.size() != rec_->region_pants.size())
+      return std::to_string(order.size()) + " loops-n regions, the layout records pants decompositions of " +
+             std::to_string(rec_->region_pants.size()) + (rec_->region_pants.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : "");
+    for (size_t k = 0; k < order.size(); ++k) {
+      const Region& g = regions.regions[size_t(order[k].second)];
+      const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
+      const std::string where = out_.regions[size_t(order[k].second)];
+      auto pd = rec_ ? replayPants(rm, rec_->region_pants[k], where) : decomposePants(rm, PantsCriterion::Length);
+      if (!pd) return where + ": pants decomposition: " + pd.error;
+      for (const SurfaceCurve& c : pd.value.cycles) {
+        SurfaceCurve on_input = to_original(mesh_, regions.cut, g.patch, c);
+        on_input.closed = true;
+        std::vector<Vec3> pts;
+        for (auto& p : on_input.points) pts.push_back(position(mesh_, p));
+        auto [centroid, length] = polylineMeasure(pts);
+        cycle_centroids_.push_back(centroid), cycle_lengths_.push_back(length);
+        cycles_.push_back(std::move(on_input));
+      }
+      out_.record.region_pants.push_back(pd.value.record);
+    }
+    return "";
+  }
+
+  // Region loops along a cycle (mesh_loop -1 after featureRegions) get the cycle's loop id,
+  // the cycle nearest by centroid and length.
+  std::string nameCycleLoops(FeatureRegions& r) const {
+    for (size_t i = 0; i < r.regions.size(); ++i) {
+      Region& g = r.regions[i];
+      const TriMesh& pm = r.cut.patches[size_t(g.patch)].mesh;
+      std::vector<RegionLoop*> open;
+      std::vector<Vec3> c;
+      std::vector<double> len;
+      for (auto& l : g.loops) {
+        if (l.mesh_loop >= 0) continue;
+        std::vector<Vec3> pts;
+        for (int v : l.vertices) pts.push_back(pm.point(VertexHandle(v)));
+        auto [centroid, length] = polylineMeasure(pts);
+        open.push_back(&l), c.push_back(centroid), len.push_back(length);
+      }
+      if (open.empty()) continue;
+      auto m = matchByCentroidAndLength(cycle_centroids_, cycle_lengths_, c, len);
+      if (!m) return "region " + std::to_string(i) + " of the mesh cut into pants: its loops along cycles: " + m.error;
+      for (size_t k = 0; k < open.size(); ++k) open[k]->mesh_loop = int(loops_.size()) + m.value[k];
+    }
+    return "";
+  }
+
+  bool isSharp(int id) const { return id >= 0 && size_t(id) < loops_.size() && loops_[size_t(id)].sharp; }
+
   static std::string join(const std::vector<std::string>& v) {
     std::string s;
     for (auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -148,7 +238,10 @@ class Builder {
   }
 
   int addNode(const SurfacePoint& p, bool sharp) {
-    out_.nodes.push_back(canonical(mesh_, p));
+    // Snapped to an edge or vertex within 1e-6 (barycentric): a node a hair off an edge, mapped
+    // through two cuts (pants, then the region), otherwise shares no face with the next point
+    // of an arc that leaves it on the other side of that edge.
+    out_.nodes.push_back(canonical(mesh_, p, 1e-6));
     out_.node_sharp.push_back(sharp);
     return int(out_.nodes.size()) - 1;
   }
@@ -226,24 +319,39 @@ class Builder {
   }
 
   std::string pants(const FeatureRegions& regions, std::vector<char>& hub_used) {
+    std::vector<std::string> names;  // describeRegions, with the cycles named
+    for (size_t i = 0; i < regions.regions.size(); ++i) {
+      const Region& g = regions.regions[i];
+      std::string s = "region " + std::to_string(i) + ": " + g.kind + " (" +
+                      std::to_string(regions.cut.patches[size_t(g.patch)].mesh.n_faces()) + " faces), loops:";
+      for (const RegionLoop& l : g.loops)
+        s += l.mesh_loop < 0 ? std::string(" [cut arcs]")
+                             : " [" + std::string(size_t(l.mesh_loop) >= loops_.size() ? "cycle " : isSharp(l.mesh_loop) ? "sharp " : "boundary ") +
+                                   std::to_string(l.mesh_loop) + "]";
+      names.push_back(s);
+    }
     std::vector<std::pair<std::vector<int>, int>> order;
     for (size_t i = 0; i < regions.regions.size(); ++i) {
       if (regions.regions[i].kind != "pant") continue;
       std::vector<int> ids;
       for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
       std::sort(ids.begin(), ids.end());
-      if (ids.front() < 0) return out_.regions[i] + ": a pant loop does not follow one boundary or sharp curve";
+      if (ids.front() < 0) return names[i] + ": a pant loop does not follow one boundary or sharp curve";
       order.emplace_back(ids, int(i));
     }
     std::sort(order.begin(), order.end());
     for (size_t k = 0; k < order.size(); ++k) {
       const Region& g = regions.regions[order[k].second];
       const Patch& P = regions.cut.patches[g.patch];
+      if (size_t(order[k].first.back()) >= loops_.size()) {  // cut out of a loops-n region
+        if (auto e = cyclePant(regions, g, k, names[size_t(order[k].second)], hub_used); !e.empty()) return e;
+        continue;
+      }
       std::string error;
       const int hub = chooseHub(g, k, error);
-      if (hub < 0) return out_.regions[order[k].second] + ": " + error;
-      if (hub_used[hub]) return "loop " + std::to_string(hub) + " is the hub of two pants (no template for that)";
-      hub_used[hub] = 1;
+      if (hub < 0) return names[order[k].second] + ": " + error;
+      if (hub_used[size_t(hub)]) return "loop " + std::to_string(hub) + " is the hub of two pants (no template for that)";
+      hub_used[size_t(hub)] = 1;
       out_.record.pant_hubs.push_back(hub);
       std::vector<const RegionLoop*> others;
       const RegionLoop* hl = nullptr;
@@ -257,9 +365,9 @@ class Builder {
       if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
         FourCuboidOptions fo;
         fo.hub_square_level = opt_.templates.pant.hub_square_level;
-        const bool sh = loops_[hub].sharp;
+        const bool sh = isSharp(hub);
         auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
-        if (!fc) return out_.regions[order[k].second] + ": " + fc.error;
+        if (!fc) return names[order[k].second] + ": " + fc.error;
         std::array<int, 8> ids;
         for (int i = 0; i < 8; ++i) ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[i]), sh && i < 4);
         for (auto& a : fc.value.arcs)
@@ -267,17 +375,103 @@ class Builder {
         continue;
       }
       auto ring = hubRing(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, opt_.templates.pant.ring_level);
-      if (!ring) return out_.regions[order[k].second] + ": " + ring.error;
+      if (!ring) return names[order[k].second] + ": " + ring.error;
       std::array<int, 4> ids;
       for (int i = 0; i < 4; ++i)
-        ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, ring.value.nodes[i]), loops_[hub].sharp);
+        ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, ring.value.nodes[i]), isSharp(hub));
       addArc(to_original(mesh_, regions.cut, g.patch, ring.value.ring), ids[1], ids[3], false);
-      if (loops_[hub].sharp) hubPieces(loops_[hub], ids);
+      if (isSharp(hub)) hubPieces(loops_[size_t(hub)], ids);
     }
     return "";
   }
 
+  // A pant cut out of a loops-n region always takes four-cuboid: it puts 4 nodes on each of
+  // its loops, so neighbours across a cycle or a sharp curve meet with equal counts (hub-ring
+  // leaves 3 on a leg). Hub candidates on the reference: every loop (a sharp loop not yet a
+  // hub), the best cuboid of all kept and recorded (below); an instance takes the recorded hub.
+  std::string cyclePant(const FeatureRegions& regions, const Region& g, size_t k, const std::string& name,
+                        std::vector<char>& hub_used) {
+    std::vector<int> candidates, cycles;
+    if (rec_) {
+      if (k >= rec_->pant_hubs.size() || rec_->pant_schemes[k] != "four-cuboid")
+        return name + ": the reference has no four-cuboid pant " + std::to_string(k);
+      candidates = {rec_->pant_hubs[k]};
+    } else {
+      for (auto& l : g.loops) {
+        if (isSharp(l.mesh_loop) && !hub_used[size_t(l.mesh_loop)]) candidates.push_back(l.mesh_loop);
+        else if (!isSharp(l.mesh_loop)) cycles.push_back(l.mesh_loop);  // boundary loops and cycles: smooth hubs
+      }
+      std::sort(candidates.begin(), candidates.end());
+      std::sort(cycles.begin(), cycles.end());
+      candidates.insert(candidates.end(), cycles.begin(), cycles.end());
+    }
+    const TriMesh& pm = regions.cut.patches[size_t(g.patch)].mesh;
+    const double diag = bboxDiagonal(pm);
+    std::string errors;
+    struct Best { double score = -1; int hub = -1; double level = 0; FourCuboid fc; } best;
+    for (int hub : candidates) {
+      const RegionLoop* hl = nullptr;
+      std::vector<const RegionLoop*> others;
+      for (auto& l : g.loops) {
+        if (l.mesh_loop == hub) hl = &l;
+        else others.push_back(&l);
+      }
+      if (!hl) return name + ": not bounded by the reference's hub loop " + std::to_string(hub);
+      std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
+      const bool sh = isSharp(hub);
+      // A smooth hub's square is the iso-curve f3 = level. On a long pant (two holes wrapped by
+      // a shortest cycle: a dog bone) f3 stays low in the waist and the template's level splits
+      // the square in two or squeezes the cuboid, so lower levels are tried too (per hub the
+      // highest that works); the reference keeps the hub whose cuboid corners are farthest
+      // apart (a collapsed cuboid, the X- and X+ squares meeting, is no layout) and records hub
+      // and level; an instance replays them.
+      std::vector<double> levels;
+      if (rec_) {
+        if (levels_used_ >= rec_->pant_levels.size()) return name + ": the layout records no hub-square level for this pant";
+        levels = {rec_->pant_levels[levels_used_]};
+      } else if (sh) {
+        levels = {0.0};
+      } else {
+        for (double level = opt_.templates.pant.hub_square_level; level > 1e-6; level *= 0.25) levels.push_back(level);
+      }
+      for (double level : levels) {
+        FourCuboidOptions fo;
+        fo.hub_square_level = sh ? opt_.templates.pant.hub_square_level : level;
+        auto fc = fourCuboid(pm, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
+        if (!fc) {
+          errors += (errors.empty() ? "" : "; ") + std::string("hub ") + std::to_string(hub) + " level " + std::to_string(level) + ": " + fc.error;
+          continue;
+        }
+        double gap = std::numeric_limits<double>::infinity();
+        for (size_t a = 0; a < 8; ++a)
+          for (size_t b = a + 1; b < 8; ++b)
+            gap = std::min(gap, (position(pm, fc.value.nodes[a]) - position(pm, fc.value.nodes[b])).norm() / diag);
+        if (gap <= 1e-3) {
+          errors += (errors.empty() ? "" : "; ") + std::string("hub ") + std::to_string(hub) + " level " + std::to_string(level) +
+                    ": the cuboid's corners (nearly) coincide";
+          continue;
+        }
+        if (gap > best.score) best = {gap, hub, sh ? 0.0 : level, std::move(fc.value)};
+        break;  // the highest level that works: lower ones squeeze the square against the hub
+      }
+    }
+    if (best.hub >= 0) {
+      const bool sh = isSharp(best.hub);
+      if (sh) hub_used[size_t(best.hub)] = 1;
+      ++levels_used_;
+      out_.record.pant_levels.push_back(best.level);
+      out_.record.pant_hubs.push_back(best.hub);
+      out_.record.pant_schemes.push_back("four-cuboid");
+      std::array<int, 8> ids;
+      for (int i = 0; i < 8; ++i) ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, best.fc.nodes[size_t(i)]), sh && i < 4);
+      for (auto& a : best.fc.arcs) addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[a.from], ids[a.to], sh && a.on_hub);
+      return "";
+    }
+    return name + ": four-cuboid: " + errors;
+  }
+
   std::string loopName(int id) const {
+    if (id < 0) return "a loop of layout arcs";
     return "loop " + std::to_string(id) + (loops_[size_t(id)].sharp ? " (sharp curve)" : " (boundary)");
   }
 
@@ -339,17 +533,32 @@ class Builder {
   // loop (an open cylinder): four nodes per loop by the rule, at the world axes projected into
   // the lower-id loop's plane. Nodes on both loops: arcs between them. A sharp far loop
   // without nodes keeps the gradient arcs, landing where they land.
+  //
+  // Corner transfer (paper, "Feature-aware cuboid decomposition"): the annuli are processed in
+  // waves. Each wave cuts the mesh along everything so far, so nodes a processed neighbour
+  // placed on a loop are loop points of the next wave's annuli and are respected (arcs between
+  // the nodes of both loops, equal counts or a named error). Within a wave an annulus that
+  // shares a mesh loop with one processed earlier in the wave waits for the next (its view of
+  // that loop's nodes is stale). Order: by the ids of the nodes on its loops, deterministic.
   std::string annuli() {
-    std::vector<SurfaceCurve> curves = out_.closed_sharp;
-    for (auto& a : out_.arcs) curves.push_back(a.curve);
-    auto regions = featureRegions(mesh_, loops_, curves);
-    if (!regions) return regions.error;
     out_.record.loop_directions.assign(loops_.size(), {});
+    for (;;) {
+      std::vector<SurfaceCurve> curves = out_.closed_sharp;
+      for (auto& a : out_.arcs) curves.push_back(a.curve);
+      auto regions = featureRegions(mesh_, loops_, curves);
+      if (!regions) return regions.error;
+      if (auto e = annuliWave(regions.value); e != "more") return e;
+    }
+  }
+
+  // One wave of annuli(): "" when no annulus is left, "more" when some were processed, else an error.
+  std::string annuliWave(const FeatureRegions& fr) {
     struct Job { std::vector<int> key; int region; std::array<std::vector<std::pair<int, int>>, 2> found; };
     std::vector<Job> jobs;
-    for (size_t i = 0; i < regions.value.regions.size(); ++i) {
-      const Region& g = regions.value.regions[i];
-      const Patch& P = regions.value.cut.patches[g.patch];
+    std::string waiting;  // the first annulus with no node on either loop, no rule for it yet
+    for (size_t i = 0; i < fr.regions.size(); ++i) {
+      const Region& g = fr.regions[i];
+      const Patch& P = fr.cut.patches[g.patch];
       if (g.kind == "disk") continue;  // a finished patch (four-cuboid pant); the embedding checks its corners
       if (g.kind != "annulus")
         return "after the pant rings, region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
@@ -363,29 +572,41 @@ class Builder {
         for (auto& s : job.found[l]) job.key.push_back(s.first);
       }
       if (job.key.empty()) {
-        if (!isBoundaryLoop(g.loops[0], loops_) || !isBoundaryLoop(g.loops[1], loops_))
-          return "annulus region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
-                 " faces) has no node on either loop and is not bounded by two boundary loops: no rule places its nodes";
+        if (!isBoundaryLoop(g.loops[0], loops_) || !isBoundaryLoop(g.loops[1], loops_)) {
+          if (waiting.empty())
+            waiting = "annulus region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
+                      " faces) has no node on either loop and is not bounded by two boundary loops: no rule places its nodes";
+          continue;
+        }
         job.key = {std::numeric_limits<int>::max(), std::min(g.loops[0].mesh_loop, g.loops[1].mesh_loop)};  // after the others
       } else {
         std::sort(job.key.begin(), job.key.end());
       }
       jobs.push_back(std::move(job));
     }
+    if (jobs.empty()) return waiting;
     std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.key < b.key; });
+    std::vector<char> touched(loops_.size(), 0);
     for (const Job& job : jobs) {
-      const Region& g = regions.value.regions[job.region];
-      const Patch& P = regions.value.cut.patches[g.patch];
-      const std::string where = "annulus region " + std::to_string(job.region);
+      const Region& g = fr.regions[job.region];
+      const Patch& P = fr.cut.patches[g.patch];
+      const std::string where = "annulus region " + std::to_string(job.region) + " (" + loopName(g.loops[0].mesh_loop) +
+                                " and " + loopName(g.loops[1].mesh_loop) + ")";
+      bool stale = false;
+      for (const RegionLoop& l : g.loops) stale = stale || (l.mesh_loop >= 0 && touched[size_t(l.mesh_loop)]);
+      if (stale) continue;
+      for (const RegionLoop& l : g.loops)
+        if (l.mesh_loop >= 0) touched[size_t(l.mesh_loop)] = 1;
       if (!job.found[0].empty() && !job.found[1].empty()) {
         if (job.found[0].size() != job.found[1].size())
           return where + " has " + std::to_string(job.found[0].size()) + " nodes on one loop and " +
-                 std::to_string(job.found[1].size()) + " on the other: arcs between them need equal counts";
+                 std::to_string(job.found[1].size()) + " on the other: arcs between them need equal counts (loops " +
+                 loopName(g.loops[0].mesh_loop) + ", " + loopName(g.loops[1].mesh_loop) + ")";
         std::vector<SurfacePoint> pts[2];
         std::vector<int> ids[2];
         for (int l = 0; l < 2; ++l)
           for (auto [node, v] : job.found[l]) ids[l].push_back(node), pts[l].push_back(SurfacePoint::at_vertex(VertexHandle(v)));
-        if (auto e = arcsAcross(regions.value.cut, g.patch, pts[0], ids[0], pts[1], ids[1], nullptr, where); !e.empty()) return e;
+        if (auto e = arcsAcross(fr.cut, g.patch, pts[0], ids[0], pts[1], ids[1], nullptr, where); !e.empty()) return e;
         continue;
       }
       std::vector<SurfacePoint> near;
@@ -409,7 +630,7 @@ class Builder {
         if (!pts) return where + ": " + pts.error;
         out_.record.loop_directions[size_t(rl.mesh_loop)] = dirs;
         near = pts.value;
-        for (auto& p : near) near_ids.push_back(addNode(to_original(mesh_, regions.value.cut, g.patch, p), false));
+        for (auto& p : near) near_ids.push_back(addNode(to_original(mesh_, fr.cut, g.patch, p), false));
         far_dirs = dirs;  // the other rim starts at the same world directions
       } else {
         for (auto [node, v] : job.found[size_t(s)]) near_ids.push_back(node), near.push_back(SurfacePoint::at_vertex(VertexHandle(v)));
@@ -436,8 +657,8 @@ class Builder {
             landing.push_back(pts.back());
             continue;
           }
-          const int end = addNode(to_original(mesh_, regions.value.cut, g.patch, pts.back()), end_sharp);
-          addArc(to_original(mesh_, regions.value.cut, g.patch, tr.value.curve), node, end, false);
+          const int end = addNode(to_original(mesh_, fr.cut, g.patch, pts.back()), end_sharp);
+          addArc(to_original(mesh_, fr.cut, g.patch, tr.value.curve), node, end, false);
         }
         if (!far_rule) continue;
       }
@@ -457,10 +678,10 @@ class Builder {
       }
       auto far = loopNodesFromDirections(P.mesh, other.vertices, far_dirs, far_name);
       if (!far) return where + ": " + far.error;
-      if (auto e = arcsAcross(regions.value.cut, g.patch, near, near_ids, far.value, {}, &far_dirs, where); !e.empty()) return e;
+      if (auto e = arcsAcross(fr.cut, g.patch, near, near_ids, far.value, {}, &far_dirs, where); !e.empty()) return e;
       out_.record.loop_directions[size_t(other.mesh_loop)] = far_dirs;
     }
-    return "";
+    return "more";
   }
 
   TriMesh& mesh_;
@@ -468,6 +689,10 @@ class Builder {
   const DecompositionRecord* rec_;
   double tol_;
   std::vector<MeshLoop> loops_;
+  size_t levels_used_ = 0;             // replay: pant_levels taken so far
+  std::vector<SurfaceCurve> cycles_;  // loop L + k: cycle k of the pants decompositions, on the input
+  std::vector<Vec3> cycle_centroids_;
+  std::vector<double> cycle_lengths_;
   LayoutCurves out_;
 };
 
@@ -491,8 +716,10 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
     for (auto& v : per_loop) d.push_back({v[0], v[1], v[2]});
     dirs.push_back(d);
   }
+  nlohmann::json pants = nlohmann::json::array();
+  for (auto& p : r.region_pants) pants.push_back(pantsRecordToJson(p));
   return {{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds}, {"pant_schemes", r.pant_schemes},
-          {"loop_node_directions", dirs}};
+          {"loop_node_directions", dirs}, {"region_pants", pants}, {"pant_levels", r.pant_levels}};
 }
 
 Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::string& source) {
@@ -528,11 +755,29 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
   } catch (const std::exception& e) {
     return R::failure(source + ": bad \"decomposition\" record: " + e.what());
   }
+  try {
+    r.pant_levels = j.value("pant_levels", std::vector<double>{});
+  } catch (const std::exception& e) {
+    return R::failure(source + ": bad \"decomposition\" record: pant_levels: " + e.what());
+  }
+  for (double l : r.pant_levels)
+    if (!(l >= 0 && l < 1)) return R::failure(source + ": pant level " + std::to_string(l) + " is not in [0, 1)");
+  size_t cycles = 0;  // loop ids L.. name the pants cycles
+  if (j.contains("region_pants")) {
+    if (!j.at("region_pants").is_array()) return R::failure(source + ": bad \"decomposition\" record: region_pants is not a list");
+    for (auto& p : j.at("region_pants")) {
+      auto pr = pantsRecordFromJson(p, source + " (region_pants " + std::to_string(r.region_pants.size()) + ")");
+      if (!pr) return R::failure(pr.error);
+      cycles += pr.value.steps.size();
+      r.region_pants.push_back(std::move(pr.value));
+    }
+  }
   for (auto& s : r.pant_schemes)
     if (s != "hub-ring" && s != "four-cuboid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
   if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
   for (int h : r.pant_hubs)
-    if (h < 0 || size_t(h) >= r.loops.size()) return R::failure(source + ": pant hub " + std::to_string(h) + " names no loop");
+    if (h < 0 || size_t(h) >= r.loops.size() + cycles)
+      return R::failure(source + ": pant hub " + std::to_string(h) + " names no loop or pants cycle");
   return R::success(std::move(r));
 }
 

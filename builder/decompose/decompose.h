@@ -5,9 +5,10 @@
 // DecompositionRecord; replaying it on an instance matches the instance's loops to the
 // reference's and makes the same choices, so the layout graphs agree (checked downstream).
 //
-// Scope: surfaces whose feature regions are pants and annuli bounded by boundary loops and
-// closed sharp curves (the T-shape family, smooth pants). Sharp graphs with corners and other
-// region classes stop with an error saying so.
+// Scope: surfaces whose feature regions are pants, annuli and genus-0 regions with more loops
+// ("loops-n", cut into pants by pants_decomposition.h) bounded by boundary loops and closed
+// sharp curves (the T-shape family, smooth pants, the casting). Sharp graphs with corners and
+// other region classes stop with an error saying so.
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "decompose/loops.h"
+#include "decompose/pants_decomposition.h"
 #include "decompose/templates.h"
 #include "mesh/sharp_features.h"
 #include "surface/result.h"
@@ -28,8 +30,10 @@ struct DecomposeOptions {
   std::optional<Vec3> hub_near;  // config: the pant hub is the loop whose centroid is nearest
 };
 
-// What the reference decided: its loops (kind, centroid, length; no vertices) and, per pant
-// region in order, the id of its hub loop; plus the region kinds, to compare instances.
+// What the reference decided: its loops (kind, centroid, length; no vertices), the pants
+// decomposition of each loops-n region and, per pant in order, the id of its hub loop; plus
+// the region kinds, to compare instances. Loop ids: the mesh loops 0..L-1, then the cycles of
+// the pants decompositions in region order (L + step).
 struct DecompositionRecord {
   std::vector<MeshLoop> loops;
   std::vector<int> pant_hubs;
@@ -38,6 +42,11 @@ struct DecompositionRecord {
   // Per loop id, the world directions (loop_nodes.h) of the nodes the loop-node rule placed on
   // it, in node order; empty for loops whose nodes come from elsewhere.
   std::vector<std::vector<Vec3>> loop_directions;
+  // Per pant cut out of a loops-n region (in pant order), the level of its hub square's
+  // iso-curve (smooth hub; 0 for a sharp hub); other pants use the template's level.
+  std::vector<double> pant_levels;
+  // Per loops-n feature region (ordered by their sorted loop ids), its pants decomposition.
+  std::vector<PantsRecord> region_pants;
 };
 
 struct CurveArc {

@@ -1,6 +1,8 @@
 // Boundary loops and closed sharp curves, and their matching across a family.
 #include "decompose/loops.h"
 
+#include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -23,13 +25,6 @@ void measure(const TriMesh& mesh, MeshLoop& loop) {
   }
   loop.length = total;
   loop.centroid = total > 0 ? sum / total : sum;
-}
-
-std::string describe(const MeshLoop& l, size_t i) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "loop %zu (%s, centroid %.4g %.4g %.4g, length %.4g)", i,
-                l.sharp ? "sharp curve" : "boundary", l.centroid[0], l.centroid[1], l.centroid[2], l.length);
-  return buf;
 }
 
 }  // namespace
@@ -70,22 +65,42 @@ Result<std::vector<MeshLoop>> matchLoops(std::vector<MeshLoop> loops, const std:
       return R::failure(std::string("feature graph differs from the reference: ") + std::to_string(count(loops, sharp)) +
                         (sharp ? " closed sharp curves" : " boundary loops") + ", reference has " +
                         std::to_string(count(reference, sharp)));
+  std::vector<Vec3> c, rc;
+  std::vector<double> len, rlen;
+  std::vector<int> kind, rkind;
+  for (auto& l : loops) c.push_back(l.centroid), len.push_back(l.length), kind.push_back(l.sharp);
+  for (auto& l : reference) rc.push_back(l.centroid), rlen.push_back(l.length), rkind.push_back(l.sharp);
+  auto m = matchByCentroidAndLength(c, len, rc, rlen, kind, rkind);
+  if (!m) return R::failure("cannot match the loops to the reference's: " + m.error);
   std::vector<MeshLoop> out(reference.size());
-  std::vector<int> taken(loops.size(), -1);
-  for (size_t r = 0; r < reference.size(); ++r) {
+  for (size_t r = 0; r < reference.size(); ++r) out[r] = loops[size_t(m.value[r])];
+  return R::success(std::move(out));
+}
+
+Result<std::vector<int>> matchByCentroidAndLength(const std::vector<Vec3>& centroids, const std::vector<double>& lengths,
+                                                  const std::vector<Vec3>& ref_centroids,
+                                                  const std::vector<double>& ref_lengths, const std::vector<int>& kinds,
+                                                  const std::vector<int>& ref_kinds) {
+  using R = Result<std::vector<int>>;
+  std::vector<int> out(ref_centroids.size(), -1), taken(centroids.size(), -1);
+  for (size_t r = 0; r < ref_centroids.size(); ++r) {
     double best = std::numeric_limits<double>::infinity();
     int bi = -1;
-    for (size_t i = 0; i < loops.size(); ++i) {
-      if (loops[i].sharp != reference[r].sharp) continue;
-      double d = (loops[i].centroid - reference[r].centroid).norm();
+    for (size_t i = 0; i < centroids.size(); ++i) {
+      if (!kinds.empty() && kinds[i] != ref_kinds[r]) continue;
+      const double d = (centroids[i] - ref_centroids[r]).norm() + std::abs(lengths[i] - ref_lengths[r]) / (2 * M_PI);
       if (d < best) best = d, bi = int(i);
     }
-    if (taken[bi] >= 0)
-      return R::failure("cannot match the loops to the reference's: " + describe(loops[bi], bi) +
-                        " is the nearest to both reference loops " + std::to_string(taken[bi]) + " and " +
-                        std::to_string(r));
-    taken[bi] = int(r);
-    out[r] = loops[bi];
+    if (bi < 0) return R::failure("no candidate for reference loop " + std::to_string(r));
+    if (taken[size_t(bi)] >= 0) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "loop %d (centroid %.4g %.4g %.4g, length %.4g) is the nearest to both reference loops %d and %zu",
+                    bi, centroids[size_t(bi)][0], centroids[size_t(bi)][1], centroids[size_t(bi)][2], lengths[size_t(bi)],
+                    taken[size_t(bi)], r);
+      return R::failure(buf);
+    }
+    taken[size_t(bi)] = int(r);
+    out[r] = bi;
   }
   return R::success(std::move(out));
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Loops of a mesh that the layout must contain: the input's boundary loops and its closed
 // sharp curves. Each gets an id; on another instance of the family the loops are matched to
-// the reference's ids by nearest centroid (the loops of a CAD family move, never swap).
+// the reference's ids by nearest centroid and length (the loops of a CAD family move, never
+// swap; concentric loops, a rim around a bore, share a centroid and differ in size).
 #include <string>
 #include <vector>
 
@@ -23,8 +24,15 @@ struct MeshLoop {
 // as boundary_loops() finds them, then sharp curves); error on an open sharp curve or a corner
 // (feature graphs with corners have no template yet).
 Result<std::vector<MeshLoop>> meshLoops(const TriMesh& mesh, const FeatureGraph& features);
-// Returns the loops reordered so that loop i is the one nearest reference centroid i (same
-// kind); error naming what differs when counts, kinds or the nearest-centroid matching disagree.
+// Returns, per reference loop r, the index of the candidate nearest to it by centroid distance
+// plus |length difference| / 2 pi, among candidates of the same kind (kinds empty: all one
+// kind); error naming the candidate when it is the nearest to two reference loops.
+Result<std::vector<int>> matchByCentroidAndLength(const std::vector<Vec3>& centroids, const std::vector<double>& lengths,
+                                                  const std::vector<Vec3>& ref_centroids,
+                                                  const std::vector<double>& ref_lengths,
+                                                  const std::vector<int>& kinds = {}, const std::vector<int>& ref_kinds = {});
+// Returns the loops reordered so that loop i is the one matching reference loop i (same kind,
+// matchByCentroidAndLength); error naming what differs when counts, kinds or the matching disagree.
 Result<std::vector<MeshLoop>> matchLoops(std::vector<MeshLoop> loops, const std::vector<MeshLoop>& reference);
 // Returns the loop as a closed surface curve through its vertices.
 SurfaceCurve loopCurve(const MeshLoop& loop);

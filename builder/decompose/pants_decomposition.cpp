@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "decompose/loops.h"
 #include "mesh/topology.h"
 #include "surface/harmonic.h"
 #include "surface/point_location.h"
@@ -429,23 +430,13 @@ class PantsRun {
       if (loops.size() != replay_->centroids.size())
         return Result<bool>::failure("pants replay: " + std::to_string(loops.size()) + " boundary loops, reference has " +
                                      std::to_string(replay_->centroids.size()));
+      std::vector<Vec3> c;
+      std::vector<double> len;
+      for (const auto& l : loops) c.push_back(loopCentroid(work_, l)), len.push_back(vertexPathLength(work_, l, true));
+      auto m = matchByCentroidAndLength(c, len, replay_->centroids, replay_->lengths);
+      if (!m) return Result<bool>::failure("pants replay: boundary " + m.error);
       std::vector<std::vector<int>> ordered(loops.size());
-      std::vector<int> taken(loops.size(), -1);
-      for (size_t r = 0; r < loops.size(); ++r) {
-        double best = kInf;
-        int bi = -1;
-        for (size_t i = 0; i < loops.size(); ++i) {
-          double d = (loopCentroid(work_, loops[i]) - replay_->centroids[r]).norm() +
-                     std::abs(vertexPathLength(work_, loops[i], true) - replay_->lengths[r]) / (2 * M_PI);
-          if (d < best) best = d, bi = int(i);
-        }
-        if (taken[bi] >= 0)
-          return Result<bool>::failure("pants replay: boundary loop " + std::to_string(bi) +
-                                       " is the nearest to both reference loops " + std::to_string(taken[bi]) + " and " +
-                                       std::to_string(r));
-        taken[bi] = int(r);
-        ordered[r] = loops[bi];
-      }
+      for (size_t r = 0; r < loops.size(); ++r) ordered[r] = loops[size_t(m.value[r])];
       loops = std::move(ordered);
     }
     for (size_t k = 0; k < loops.size(); ++k) {
