@@ -9,8 +9,9 @@
 // (Step 3 [D]), which splits the X+ side; every edge is the inverse image of its uv segment.
 // Replaced / not done: the split points are placed by uv parameter (not 3D arc length); the
 // line-line intersection is done in U_3's plane, not on the surface; W_S1 and W_S2 come
-// from U_3 alone (no U_T1, U_T2, U_1, U_2); D (the branch arcs' landing points) stays with
-// the annulus template and O is empty.
+// from U_3 alone: U_T1, U_T2 exist (branchCylinderMap, pant_unit_maps.h) but are not used
+// here, and U_1, U_2 are not computed; D (the branch arcs' landing points) stays with the
+// annulus template and O is empty.
 #include <array>
 #include <vector>
 

@@ -11,12 +11,16 @@
 // Replaced / not done: the seed is found by descending u from the fill's centre instead of
 // selecting among all iso-v curves; U_T3 is the convex-boundary MVC square map (AnnulusMap::map,
 // bijective by Tutte/Floater), not the free-boundary harmonic_map; the fill triangles are
-// kept in the solve and excluded afterwards (curves entering them are refused). P_T1, P_T2 and
-// f1, f2 are not computed: the four-cuboid layout needs only U_3 (pant_feature_curves.h).
+// kept in the solve and excluded afterwards (curves entering them are refused).
+// branchCylinderMap does Step 1 [A]-[E] for a leg branch k = 1, 2 (f_k, W_Tk, P_Tk, U_Tk) on
+// the pant with a smooth hub, where C lies inside the pant. It is computed and tested but the
+// four-cuboid layout does not use U_T1 / U_T2 yet: W_S1, W_S2 still come from U_3
+// (pant_feature_curves.h), and Step 2 (P_1, P_2, U_1, U_2) is not done.
 #include <Eigen/Core>
 #include <vector>
 
 #include "mesh/tri_mesh.h"
+#include "surface/cut.h"
 #include "surface/hole_fill.h"
 #include "surface/result.h"
 #include "surface/square_map.h"
@@ -32,10 +36,24 @@ struct HubCylinderMap {
   AnnulusMap map;                 // U_T3 = map.map on map.cut.patches[0]
 };
 
-// Returns P_T3 and U_T3 for the core mesh with loops `hub`, `b1`, `b2`; error naming the step
-// that fails (fill, not a cylinder, seed line missing the fill, flipped faces in U_T3).
+// Returns P_Tk and U_Tk for a mesh with loops `hub` (the hole to fill), `b1` (u = 0), `b2` (u = 1);
+// error naming P_Tk's step that fails (fill, not a cylinder, seed line missing the fill, flips).
 Result<HubCylinderMap> hubCylinderMap(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
-                                      const std::vector<int>& b2);
+                                      const std::vector<int>& b2, int k = 3);
+struct BranchCylinderMap {
+  double level = 0;    // f_k's minimum over C: W_Tk is the iso-curve f_k = level
+  SurfaceCurve w_t;    // W_Tk on the pant
+  CutMesh pieces;      // the pant cut along W_Tk
+  int piece = -1;      // the piece without B_k (P_Tk before its hole is filled)
+  HubCylinderMap map;  // P_Tk filled at W_Tk, seeds on B_i / B_j, U_Tk (u: 0 on B_i, 1 on B_j)
+};
+
+// Returns Step 1 [A]-[E] for branch k (1 or 2: names in errors) of `pant` (loops bk, bi, bj) with feature
+// points C (points of `pant`); error naming the step (f_k, C on a loop, W_Tk not one closed curve, P_Tk).
+Result<BranchCylinderMap> branchCylinderMap(const TriMesh& pant, const std::vector<int>& bk, const std::vector<int>& bi,
+                                            const std::vector<int>& bj, const std::vector<SurfacePoint>& C, int k);
+// Returns the U_Tk image of c, a point of the pant on a vertex or edge on P_Tk's side of W_Tk (Step 1 [F]'s input).
+Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
 // Returns true if p (a point of m.cylinder) lies on the core, i.e. not inside the fill.
 bool onCore(const HubCylinderMap& m, const SurfacePoint& p);
 // Returns the U_T3 image of a core point lying on a vertex or an edge not crossed by the seam; error otherwise.

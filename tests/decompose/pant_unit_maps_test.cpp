@@ -3,6 +3,8 @@
 // U_T3 and back onto themselves, the layout is the four-cuboid's, replay keeps connectivity,
 // and layout.json carries the construction.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
@@ -102,6 +104,70 @@ TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLin
       moved = std::max(moved, (position(m, paper.value.nodes[size_t(i)]) - position(m, lines.value.nodes[size_t(i)])).norm());
     EXPECT_GT(moved, 1e-4) << (sharp ? "sharp" : "smooth") << " hub";
   }
+}
+
+TEST(PantUnitMaps, LegCylindersAreCylindersWithUnflippedSquareMapsHoldingC) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  auto lines = fourCuboid(m, loops[0], loops[1], loops[2], false);  // smooth hub: C inside the pant
+  ASSERT_TRUE(lines.ok()) << lines.error;
+  const std::vector<SurfacePoint> C(lines.value.nodes.begin(), lines.value.nodes.begin() + 4);
+  std::array<std::array<Eigen::Vector2d, 4>, 3> image;
+  for (int k : {1, 2}) {
+    auto r = branchCylinderMap(m, loops[size_t(k)], loops[0], loops[size_t(3 - k)], C, k);
+    ASSERT_TRUE(r.ok()) << "k=" << k << ": " << r.error;
+    const HubCylinderMap& cm = r.value.map;
+    EXPECT_EQ(boundary_loops(cm.cylinder).size(), 2u) << "P_T" << k;
+    EXPECT_EQ(long(cm.cylinder.n_vertices()) - long(cm.cylinder.n_edges()) + long(cm.cylinder.n_faces()), 0) << "P_T" << k;
+    EXPECT_TRUE(cm.map.map.flipped.empty()) << "U_T" << k;
+    EXPECT_GT(r.value.level, 0.0);
+    EXPECT_LT(r.value.level, 1.0);
+    size_t in_fill = 0;
+    for (auto& p : cm.map.seam.points) in_fill += !onCore(cm, p);
+    EXPECT_GT(in_fill, 0u) << "the seam of U_T" << k << " misses the filled W_T" << k;
+    // W_Tk passes through the point of C where f_k is least (its segments are straight in their faces)
+    double nearest = 1e300;
+    const auto& w = r.value.w_t.points;
+    for (auto& c : C)
+      for (size_t i = 0; i < w.size(); ++i) {
+        const Vec3 a = position(m, w[i]), d = position(m, w[(i + 1) % w.size()]) - a, x = position(m, c);
+        const double t = d.sqrnorm() > 0 ? std::clamp((x - a).dot(d) / d.sqrnorm(), 0.0, 1.0) : 0.0;
+        nearest = std::min(nearest, (a + t * d - x).norm());
+      }
+    EXPECT_LT(nearest, 1e-9) << "W_T" << k;
+    // every point of C maps into U_Tk and back onto itself
+    UvLocator locator(cm.map.cut.patches[0].mesh, cm.map.map.uv);
+    for (size_t i = 0; i < C.size(); ++i) {
+      auto uv = branchSquareImage(m, r.value, C[i]);
+      ASSERT_TRUE(uv.ok()) << "k=" << k << " c" << i << ": " << uv.error;
+      EXPECT_TRUE(uv.value.x() >= 0 && uv.value.x() <= 1 && uv.value.y() >= 0 && uv.value.y() <= 1) << "c" << i;
+      image[size_t(k)][i] = uv.value;
+      auto back = locator.locate(uv.value);
+      ASSERT_TRUE(back.ok()) << back.error;
+      const SurfacePoint onPiece = to_original(cm.cylinder, cm.map.cut, 0, back.value);
+      const SurfacePoint onPant = to_original(m, r.value.pieces, r.value.piece, onPiece);
+      EXPECT_LT((position(m, onPant) - position(m, C[i])).norm(), 1e-9) << "k=" << k << " c" << i;
+    }
+  }
+  // The generated pant is mirror-symmetric (B1 <-> B2, c0 <-> c1, c3 <-> c2): so are U_T1 and
+  // U_T2, up to the direction of v.
+  const int mirror[4] = {1, 0, 3, 2};
+  for (size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d a = image[1][i], b = image[2][size_t(mirror[i])];
+    EXPECT_NEAR(a.x(), b.x(), 1e-3) << "c" << i;
+    EXPECT_NEAR(a.y(), 1 - b.y(), 1e-3) << "c" << i;
+  }
+}
+
+TEST(PantUnitMaps, LegCylindersRefuseFeaturePointsOnTheLoops) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  auto lines = fourCuboid(m, loops[0], loops[1], loops[2], true);  // sharp hub: C on the hub loop
+  ASSERT_TRUE(lines.ok()) << lines.error;
+  const std::vector<SurfacePoint> C(lines.value.nodes.begin(), lines.value.nodes.begin() + 4);
+  auto r = branchCylinderMap(m, loops[1], loops[0], loops[2], C, 1);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("C must lie inside the pant"), std::string::npos) << r.error;
 }
 
 TEST(PantUnitMaps, FeaturePointsInTheWrongOrderOrOffTheLoopAreRefusedWithTheReason) {
