@@ -1,5 +1,5 @@
 // The paper-maps construction of the four-cuboid pant (pant_unit_maps.h, pant_feature_curves.h)
-// on smooth pants: P_T3 is a cylinder, U_T3 has no flipped faces, the feature points C map into
+// on smooth pants: P_T3 (and P_T1, P_T2 of the leg branches) is a cylinder, its U_Tk has no flipped faces, the feature points C map into
 // U_T3 and back onto themselves, the layout is the four-cuboid's, replay keeps connectivity,
 // and layout.json carries the construction.
 #include <gtest/gtest.h>
