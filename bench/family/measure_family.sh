@@ -11,6 +11,9 @@ fam=$1 out=$2 bld=${3:-build}
 shift $(( $# >= 3 ? 3 : $# ))
 [ "${1:-}" = "--" ] && shift
 iq=$bld/builder/cli/isoquad
+for tool in "$iq" "$bld/bench/family/family_drift" "$bld/bench/family/quad_distance"; do
+  [ -x "$tool" ] || { echo "measure_family: $tool is not built (cmake --build $bld --target isoquad family_drift quad_distance)" >&2; exit 2; }
+done
 mkdir -p "$out"
 echo "== build ($(date -u +%FT%TZ), $(nproc) cores)"
 /usr/bin/time -v "$iq" build "$fam/params.csv" -o "$out/model.iqrom" --quads-out "$out/quads" --threads 2 "$@" \
