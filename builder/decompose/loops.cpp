@@ -112,4 +112,18 @@ SurfaceCurve loopCurve(const MeshLoop& loop) {
   return c;
 }
 
+double loopPosition(const TriMesh& m, const std::unordered_map<int, int>& at, size_t n, const SurfacePoint& p) {
+  if (p.is_vertex()) {
+    auto it = at.find(p.index);
+    return it == at.end() ? -1 : it->second;
+  }
+  if (!p.is_edge()) return -1;
+  auto h = m.halfedge_handle(OpenMesh::EdgeHandle(p.index), 0);
+  auto a = at.find(m.from_vertex_handle(h).idx()), b = at.find(m.to_vertex_handle(h).idx());
+  if (a == at.end() || b == at.end()) return -1;
+  if (size_t(b->second) == (a->second + 1) % n) return a->second + p.t;
+  if (size_t(a->second) == (b->second + 1) % n) return b->second + (1 - p.t);
+  return -1;
+}
+
 }  // namespace isoquad

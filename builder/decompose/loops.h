@@ -4,6 +4,7 @@
 // the reference's ids by nearest centroid and length (the loops of a CAD family move, never
 // swap; concentric loops, a rim around a bore, share a centroid and differ in size).
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "mesh/sharp_features.h"
@@ -36,5 +37,9 @@ Result<std::vector<int>> matchByCentroidAndLength(const std::vector<Vec3>& centr
 Result<std::vector<MeshLoop>> matchLoops(std::vector<MeshLoop> loops, const std::vector<MeshLoop>& reference);
 // Returns the loop as a closed surface curve through its vertices.
 SurfaceCurve loopCurve(const MeshLoop& loop);
+// Returns p's position along a closed loop of n vertices whose vertex -> index map is `at`
+// (loop vertex k at k, a point on the edge from vertex k to vertex k+1 at k + t), or -1 when
+// p is not on the loop.
+double loopPosition(const TriMesh& m, const std::unordered_map<int, int>& at, size_t n, const SurfacePoint& p);
 
 }  // namespace isoquad

@@ -20,6 +20,7 @@
 #include <unordered_set>
 
 #include "decompose/pant_feature_curves.h"
+#include "decompose/loops.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
@@ -30,22 +31,6 @@ namespace isoquad {
 namespace {
 
 using R = Result<FourCuboid>;
-
-// Position of p along the loop (index of the loop vertex it sits at or after, plus the
-// fraction to the next one), or -1 when p is not on the loop. Same rule as pant_ring.cpp.
-double loopParameter(const TriMesh& m, const std::unordered_map<int, int>& at, size_t n, const SurfacePoint& p) {
-  if (p.is_vertex()) {
-    auto it = at.find(p.index);
-    return it == at.end() ? -1 : it->second;
-  }
-  if (!p.is_edge()) return -1;
-  auto h = m.halfedge_handle(OpenMesh::EdgeHandle(p.index), 0);
-  auto a = at.find(m.from_vertex_handle(h).idx()), b = at.find(m.to_vertex_handle(h).idx());
-  if (a == at.end() || b == at.end()) return -1;
-  if (size_t(b->second) == (a->second + 1) % n) return a->second + p.t;
-  if (size_t(a->second) == (b->second + 1) % n) return b->second + (1 - p.t);
-  return -1;
-}
 
 // The level c where the loop's length with f < c (below) or f > c (above) equals `target`.
 double levelForLength(const TriMesh& m, const std::vector<int>& loop, const std::vector<double>& f, double target,
@@ -140,8 +125,8 @@ void appendHubPieces(const TriMesh& M, const std::vector<int>& h, const std::uno
   const size_t n = h.size();
   for (int i = 0; i < 4; ++i) {
     const SurfacePoint &a = out.nodes[i], &b = out.nodes[(i + 1) % 4];
-    const double ta = loopParameter(M, at, n, a);
-    double tb = loopParameter(M, at, n, b);
+    const double ta = loopPosition(M, at, n, a);
+    double tb = loopPosition(M, at, n, b);
     if (tb <= ta) tb += double(n);
     SurfaceCurve c;
     c.points.push_back(a);
@@ -177,7 +162,7 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
     int found = 0;
     for (auto& cv : curves.value) {
       if (cv.closed || cv.points.size() < 2) continue;
-      double ta = loopParameter(M, at, n, cv.points.front()), tb = loopParameter(M, at, n, cv.points.back());
+      double ta = loopPosition(M, at, n, cv.points.front()), tb = loopPosition(M, at, n, cv.points.back());
       if (ta < 0 || tb < 0) continue;
       if (rel(ta) > rel(tb)) std::reverse(cv.points.begin(), cv.points.end()), std::swap(ta, tb);
       side[s] = std::move(cv), ends[s][0] = rel(ta), ends[s][1] = rel(tb), ++found;

@@ -6,30 +6,11 @@
 #include <string>
 #include <unordered_map>
 
+#include "decompose/loops.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
 
 namespace isoquad {
-
-namespace {
-
-// Position of p along the hub loop (index i of the hub vertex it sits at or after, plus the
-// fraction to the next one), or -1 when p is not on the hub.
-double hubParameter(const TriMesh& m, const std::unordered_map<int, int>& at, size_t n, const SurfacePoint& p) {
-  if (p.is_vertex()) {
-    auto it = at.find(p.index);
-    return it == at.end() ? -1 : it->second;
-  }
-  if (!p.is_edge()) return -1;
-  auto h = m.halfedge_handle(OpenMesh::EdgeHandle(p.index), 0);
-  auto a = at.find(m.from_vertex_handle(h).idx()), b = at.find(m.to_vertex_handle(h).idx());
-  if (a == at.end() || b == at.end()) return -1;
-  if (size_t(b->second) == (a->second + 1) % n) return a->second + p.t;
-  if (size_t(a->second) == (b->second + 1) % n) return b->second + (1 - p.t);
-  return -1;
-}
-
-}  // namespace
 
 Result<HubRing> hubRing(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& zero,
                         const std::vector<int>& one, double level) {
@@ -54,7 +35,7 @@ Result<HubRing> hubRing(const TriMesh& pant, const std::vector<int>& hub, const 
   std::vector<std::pair<double, SurfaceCurve>> rings;
   for (auto& cv : curves.value) {
     if (cv.closed || cv.points.size() < 2) continue;
-    double ta = hubParameter(pant, at, n, cv.points.front()), tb = hubParameter(pant, at, n, cv.points.back());
+    double ta = loopPosition(pant, at, n, cv.points.front()), tb = loopPosition(pant, at, n, cv.points.back());
     if (ta < 0 || tb < 0) continue;
     if (rel(ta) > rel(tb)) std::reverse(cv.points.begin(), cv.points.end()), std::swap(ta, tb);
     rings.emplace_back(length(pant, cv), std::move(cv));
@@ -64,8 +45,8 @@ Result<HubRing> hubRing(const TriMesh& pant, const std::vector<int>& hub, const 
                       std::to_string(rings.size()) + " pieces joining the hub, expected 1: g along the hub is not unimodal");
   HubRing out;
   out.ring = std::move(rings[0].second);
-  const double ts = rel(hubParameter(pant, at, n, out.ring.points.front()));
-  const double te = rel(hubParameter(pant, at, n, out.ring.points.back()));
+  const double ts = rel(loopPosition(pant, at, n, out.ring.points.front()));
+  const double te = rel(loopPosition(pant, at, n, out.ring.points.back()));
   const double tmin = rel(double(imin));
   if (!(ts > 0 && ts < tmin && tmin < te))
     return R::failure("the pant's ring ends do not separate g's max and min on the hub");
