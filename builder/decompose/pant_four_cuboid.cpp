@@ -19,8 +19,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "decompose/pant_feature_curves.h"
 #include "decompose/loops.h"
+#include "decompose/pant_feature_curves.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
