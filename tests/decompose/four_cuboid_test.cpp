@@ -15,14 +15,6 @@
 namespace isoquad {
 namespace {
 
-TriMesh stretched(TriMesh m) {
-  for (auto v : m.vertices()) {
-    Vec3 p = m.point(v);
-    m.set_point(v, Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]));
-  }
-  return m;
-}
-
 LayoutRequest fourCuboidRequest() {
   LayoutRequest r;
   r.edge_length = 0.1;
@@ -58,7 +50,7 @@ TEST(FourCuboid, SmoothPantGetsFifteenPatchesAndFourValenceFiveNodes) {
 TEST(FourCuboid, ReplayOnAStretchedPantGivesIdenticalConnectivity) {
   TriMesh ref = test::makePants(12);
   FamilyLayout f = layoutReference(ref, fourCuboidRequest(), "pants");
-  TriMesh other = stretched(test::makePants(12));
+  TriMesh other = test::stretched(test::makePants(12));
   InstanceQuads a = meshInstance(ref, f, "pants");
   InstanceQuads b = meshInstance(other, f, "pants_stretched");
   EXPECT_EQ(a.quality.pure_quad_ratio, 1.0);
@@ -78,7 +70,7 @@ TEST(FourCuboid, ReplayOnAStretchedPantGivesIdenticalConnectivity) {
 TEST(FourCuboid, TheRecordReplaysTheSchemeWhateverTheTemplatesSay) {
   TriMesh ref = test::makePants(8);
   FamilyLayout f = layoutReference(ref, fourCuboidRequest(), "pants");
-  TriMesh other = stretched(test::makePants(8));
+  TriMesh other = test::stretched(test::makePants(8));
   DecomposeOptions hubRing;
   hubRing.templates.pant.scheme = "hub-ring";
   auto replay = decomposeReplay(other, hubRing, f.record);

@@ -13,14 +13,6 @@
 namespace isoquad {
 namespace {
 
-TriMesh stretched(TriMesh m) {
-  for (auto v : m.vertices()) {
-    Vec3 p = m.point(v);
-    m.set_point(v, Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]));
-  }
-  return m;
-}
-
 LayoutRequest coarse() {
   LayoutRequest r;
   r.edge_length = 0.1;
@@ -49,7 +41,7 @@ TEST(PantLayout, SmoothPantGetsAValidLayout) {
 TEST(PantLayout, ReplayGivesIdenticalConnectivityAndGoodQuads) {
   TriMesh ref = test::makePants(12);
   FamilyLayout f = layoutReference(ref, coarse(), "pants");
-  TriMesh other = stretched(test::makePants(12));
+  TriMesh other = test::stretched(test::makePants(12));
   InstanceQuads a = meshInstance(ref, f, "pants");
   InstanceQuads b = meshInstance(other, f, "pants_stretched");
   EXPECT_EQ(a.quality.pure_quad_ratio, 1.0);
@@ -95,7 +87,7 @@ TEST(PantLayout, HubFromConfigChangesTheChoiceAndIsReplayed) {
   r.options.hub_near = Vec3(1, 0, 0);
   FamilyLayout g = layoutReference(ref, r, "pants");
   EXPECT_GT(g.record.loops[g.record.pant_hubs[0]].centroid[0], 0.5);
-  TriMesh other = stretched(test::makePants(8));
+  TriMesh other = test::stretched(test::makePants(8));
   EXPECT_NO_THROW(meshInstance(other, g, "pants_stretched", false));
 }
 

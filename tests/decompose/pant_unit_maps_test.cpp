@@ -22,14 +22,6 @@
 namespace isoquad {
 namespace {
 
-TriMesh stretched(TriMesh m) {
-  for (auto v : m.vertices()) {
-    Vec3 p = m.point(v);
-    m.set_point(v, Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]));
-  }
-  return m;
-}
-
 LayoutRequest paperRequest() {
   LayoutRequest r;
   r.edge_length = 0.1;
@@ -204,7 +196,7 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
   for (auto& n : f.layout.nodes) v5 += !n.on_boundary && n.valence == 5;
   EXPECT_EQ(v5, 4u);
   InstanceQuads a = meshInstance(ref, f, "pants");
-  TriMesh other = stretched(test::makePants(12));
+  TriMesh other = test::stretched(test::makePants(12));
   InstanceQuads b = meshInstance(other, f, "pants_stretched");
   EXPECT_EQ(a.quality.pure_quad_ratio, 1.0);
   EXPECT_EQ(b.quality.pure_quad_ratio, 1.0);

@@ -11,11 +11,7 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   isoquad::TriMesh pants = isoquad::test::makePants(8);
   bool ok = isoquad::test::writeMesh(pants, dir + "/pants.stl");
-  for (auto v : pants.vertices()) {
-    auto p = pants.point(v);
-    pants.set_point(v, isoquad::Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]));
-  }
-  ok = ok && isoquad::test::writeMesh(pants, dir + "/pants_stretched.stl");
+  ok = ok && isoquad::test::writeMesh(isoquad::test::stretched(pants), dir + "/pants_stretched.stl");
   ok = ok && isoquad::test::writeMesh(isoquad::test::makeCylinder(24, 8), dir + "/cylinder.stl");
   // Direct layouts (no pants): a disk and a bent, stretched copy; a torus and a scaled copy.
   isoquad::TriMesh disk = isoquad::test::makeDisk(24, 6);

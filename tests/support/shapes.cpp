@@ -173,4 +173,12 @@ TriMesh makeDisk(int nu, int rings) {
   return m;
 }
 
+TriMesh stretched(TriMesh mesh) {
+  for (auto v : mesh.vertices()) {
+    const Vec3 p = mesh.point(v);
+    mesh.set_point(v, Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]));
+  }
+  return mesh;
+}
+
 }  // namespace isoquad::test

@@ -17,6 +17,9 @@ TriMesh makeTorus(int nu = 24, int nv = 12);
 // Open "pair of pants": unit sphere (projected cube grid, 6 n^2 cells) with three holes
 // (centred on +x, +y, +z): genus 0, 3 boundary loops, chi=-1, no sharp edges.
 TriMesh makePants(int n = 8);
+// `mesh` stretched and sheared (x * 1.1, y * 0.95, z + 0.05 x): the "other instance" of the
+// pant replay tests, same connectivity, different geometry.
+TriMesh stretched(TriMesh mesh);
 // Slab [0,5]x[0,3]x[0,1] (scaled by 1/n per cell) with two square through-holes, sharp
 // edges everywhere at the rims: closed, chi=-2, g=2.
 TriMesh makeGenus2Plate(int n = 2);
