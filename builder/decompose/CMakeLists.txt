@@ -17,7 +17,8 @@ add_library(isoquad_decompose STATIC
   handle_loops_side.cpp
   disk_layout.cpp
   torus_layout.cpp
-  decompose.cpp)
+  decompose.cpp
+  decomposition_record.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)
 # The built-in templates are data: embed templates/default.json as a string at build time.

@@ -1,0 +1,109 @@
+// The DecompositionRecord as layout.json's "decomposition" object, and back (decompose.h).
+#include <cmath>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "decompose/decompose.h"
+
+namespace isoquad {
+
+nlohmann::json recordToJson(const DecompositionRecord& r) {
+  nlohmann::json loops = nlohmann::json::array();
+  for (auto& l : r.loops)
+    loops.push_back({{"sharp", l.sharp}, {"centroid", {l.centroid[0], l.centroid[1], l.centroid[2]}}, {"length", l.length}});
+  nlohmann::json dirs = nlohmann::json::array();
+  for (auto& per_loop : r.loop_directions) {
+    nlohmann::json d = nlohmann::json::array();
+    for (auto& v : per_loop) d.push_back({v[0], v[1], v[2]});
+    dirs.push_back(d);
+  }
+  nlohmann::json out{{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds},
+                     {"pant_schemes", r.pant_schemes}, {"loop_node_directions", dirs}};
+  nlohmann::json pants = nlohmann::json::array();
+  for (auto& p : r.region_pants) pants.push_back(pantsRecordToJson(p));
+  out["region_pants"] = pants;
+  out["pant_levels"] = r.pant_levels;
+  auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
+  for (auto& t : r.torus_frames)
+    out["torus_frames"].push_back({{"base", vec(t.base)}, {"meridian_dir", vec(t.meridian_dir)}, {"longitude_dir", vec(t.longitude_dir)}});
+  for (auto& d : r.disk_frames) {
+    nlohmann::json corners = nlohmann::json::array();
+    for (auto& c : d.corners) corners.push_back(vec(c));
+    out["disk_frames"].push_back({{"axis", vec(d.axis)}, {"inner", d.inner}, {"centre_deepest", d.centre_deepest}, {"corners", corners}});
+  }
+  return out;
+}
+
+Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::string& source) {
+  using R = Result<DecompositionRecord>;
+  DecompositionRecord r;
+  try {
+    for (auto& l : j.at("loops")) {
+      MeshLoop m;
+      m.sharp = l.at("sharp").get<bool>();
+      auto c = l.at("centroid");
+      m.centroid = Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>());
+      m.length = l.at("length").get<double>();
+      r.loops.push_back(m);
+    }
+    r.pant_hubs = j.at("pant_hubs").get<std::vector<int>>();
+    r.region_kinds = j.at("region_kinds").get<std::vector<std::string>>();
+    // Layout files from before the four-cuboid scheme used hub-ring on every pant.
+    r.pant_schemes = j.value("pant_schemes", std::vector<std::string>(r.pant_hubs.size(), "hub-ring"));
+    // Missing in layouts written before the loop-node rule: accepted, and a replay that needs
+    // the directions stops naming the loop (rerun 'isoquad layout').
+    if (j.contains("loop_node_directions")) {
+      for (auto& per_loop : j.at("loop_node_directions")) {
+        std::vector<Vec3> d;
+        for (auto& v : per_loop) {
+          Vec3 x(v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>());
+          if (!(std::abs(x.norm() - 1.0) < 1e-6)) throw std::runtime_error("loop_node_directions: not a unit vector");
+          d.push_back(x);
+        }
+        r.loop_directions.push_back(std::move(d));
+      }
+      if (r.loop_directions.size() != r.loops.size()) throw std::runtime_error("loop_node_directions: not one list per loop");
+    }
+    if (j.contains("disk_frames"))  // absent in layouts of surfaces with no O-grid disk
+      for (auto& d : j.at("disk_frames")) {
+        auto a = d.at("axis");
+        r.disk_frames.push_back({Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()), d.at("inner").get<double>(),
+                                 d.at("centre_deepest").get<bool>(), {}});
+        for (auto& c : d.at("corners"))
+          r.disk_frames.back().corners.push_back(Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()));
+      }
+    auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
+    if (j.contains("torus_frames"))  // absent unless the surface is a torus
+      for (auto& t : j.at("torus_frames"))
+        r.torus_frames.push_back({vec(t.at("base")), vec(t.at("meridian_dir")), vec(t.at("longitude_dir"))});
+  } catch (const std::exception& e) {
+    return R::failure(source + ": bad \"decomposition\" record: " + e.what());
+  }
+  try {
+    r.pant_levels = j.value("pant_levels", std::vector<double>{});
+  } catch (const std::exception& e) {
+    return R::failure(source + ": bad \"decomposition\" record: pant_levels: " + e.what());
+  }
+  for (double l : r.pant_levels)
+    if (!(l >= 0 && l < 1)) return R::failure(source + ": pant level " + std::to_string(l) + " is not in [0, 1)");
+  size_t cycles = 0;  // loop ids L.. name the pants cycles
+  if (j.contains("region_pants")) {
+    if (!j.at("region_pants").is_array()) return R::failure(source + ": bad \"decomposition\" record: region_pants is not a list");
+    for (auto& p : j.at("region_pants")) {
+      auto pr = pantsRecordFromJson(p, source + " (region_pants " + std::to_string(r.region_pants.size()) + ")");
+      if (!pr) return R::failure(pr.error);
+      cycles += pr.value.steps.size();
+      r.region_pants.push_back(std::move(pr.value));
+    }
+  }
+  for (auto& s : r.pant_schemes)
+    if (s != "hub-ring" && s != "four-cuboid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
+  if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
+  for (int h : r.pant_hubs)
+    if (h < 0 || size_t(h) >= r.loops.size() + cycles)
+      return R::failure(source + ": pant hub " + std::to_string(h) + " names no loop or pants cycle");
+  return R::success(std::move(r));
+}
+
+}  // namespace isoquad
