@@ -10,3 +10,6 @@ add_executable(family_drift family_drift.cpp)
 target_link_libraries(family_drift PRIVATE isoquad_family)
 add_executable(quad_distance quad_distance.cpp)
 target_link_libraries(quad_distance PRIVATE isoquad_family)
+# Timed handle loops on real files (builder/decompose/README.md): reference + replays.
+add_executable(handle_loops_measure handle_loops_measure.cpp)
+target_link_libraries(handle_loops_measure PRIVATE isoquad_decompose)

@@ -112,9 +112,6 @@ foreach(shape disk torus)
   set_tests_properties(decompose.cli.same_connectivity_${shape} PROPERTIES
     FIXTURES_REQUIRED "decompose_${shape}_quads;decompose_${other}_quads")
 endforeach()
-# Timed handle loops on real files (not a test: the family data lives outside the tree).
-add_executable(handle_loops_measure handle_loops_measure.cpp)
-target_link_libraries(handle_loops_measure PRIVATE isoquad_decompose)
 
 target_sources(test_decompose PRIVATE pant_unit_maps_test.cpp)
 # The four-cuboid by the paper's unit-square maps ("construction": "paper-maps") on the coarse
