@@ -12,6 +12,7 @@ add_library(isoquad_decompose STATIC
   loop_nodes.cpp
   annulus_arcs.cpp
   pants_decomposition.cpp
+  pants_relax.cpp
   homology.cpp
   handle_loops.cpp
   handle_loops_side.cpp

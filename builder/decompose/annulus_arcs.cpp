@@ -186,6 +186,9 @@ bool imageOf(const TriMesh& cyl, const AnnulusMap& am, const SurfacePoint& q, Ei
   return false;
 }
 
+// One period of the opened annulus up, none, down: its cover's copies of a segment.
+constexpr double kShifts[] = {-1.0, 0.0, 1.0};
+
 // Returns true if the open segments p0-p1 and q0-q1 cross.
 bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0, const Eigen::Vector2d& q1) {
   auto side = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
@@ -228,44 +231,44 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
     if (yn[i].empty()) return out.error = nn[i] + " is not on the rim of " + seed_name, out;
     if (yf[i].empty()) return out.error = fn[i] + " is not on the rim opposite " + seed_name, out;
   }
-  // Loop order = order of y; the pairing is the cyclic shift of least total twist.
+  // Loop order = order of y. In the strip's cover (period 1 in y) the far images of the
+  // sorted far nodes, continued past the period, are an increasing sequence; the pairing is
+  // the cyclic shift k of it, moved by whole periods m, of least total twist. Both ends
+  // then increase together, so the straight segments never cross in the cover; a segment
+  // whose far end leaves [0, 1] crosses the seam (pull() splits it there).
   std::vector<int> on(n), of(n);
   std::iota(on.begin(), on.end(), 0);
   std::iota(of.begin(), of.end(), 0);
   std::sort(on.begin(), on.end(), [&](int a, int b) { return yn[a][0] < yn[b][0]; });
   std::sort(of.begin(), of.end(), [&](int a, int b) { return yf[a][0] < yf[b][0]; });
-  auto twist = [&](int i, int j) { return std::remainder(yf[j][0] - yn[i][0], 1.0); };
+  auto farUp = [&](size_t i, size_t k, int m) { return yf[of[(i + k) % n]][0] + double((i + k) / n) + m; };
   size_t best = 0;
+  int best_m = 0;
   double best_total = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < n; ++k) {
-    double total = 0;
-    for (size_t i = 0; i < n; ++i) total += std::abs(twist(on[i], of[(i + k) % n]));
-    if (total < best_total - 1e-12) best_total = total, best = k;
-  }
+  for (size_t k = 0; k < n; ++k)
+    for (int m = -2; m <= 1; ++m) {
+      double total = 0;
+      for (size_t i = 0; i < n; ++i) total += std::abs(farUp(i, k, m) - yn[on[i]][0]);
+      if (total < best_total - 1e-12) best_total = total, best = k, best_m = m;
+    }
   out.arcs.partner.assign(n, -1);
   std::vector<Eigen::Vector2d> a(n), b(n);
   for (size_t i = 0; i < n; ++i) {
-    const int p = on[i], q = of[(i + best) % n];
-    out.arcs.partner[p] = q;
-    // A seam node has two images: take the pair whose segment realises the least twist.
-    const double w = twist(p, q);
-    double miss = std::numeric_limits<double>::infinity();
-    for (double ya : yn[p])
-      for (double yb : yf[q])
-        if (std::abs(yb - ya - w) < miss) miss = std::abs(yb - ya - w), a[p] = {0.0, ya}, b[p] = {1.0, yb};
-    if (miss > 1e-6) {
-      out.seed_dependent = true;
-      return out.error = "the arc from " + nn[p] + " to " + fn[q] + " would have to cross the annulus' seam (opened at " +
-                         seed_name + ")", out;
-    }
+    const int p = on[i];
+    out.arcs.partner[p] = of[(i + best) % n];
+    a[p] = {0.0, yn[p][0]};
+    b[p] = {1.0, farUp(i, best, best_m)};
   }
+  // Two straight segments from x = 0 to x = 1 cross iff their end orders differ, in the cover:
+  // compare each with the other's copies one period up and down.
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
-      if ((a[i].y() - a[j].y()) * (b[i].y() - b[j].y()) <= 0) {
-        out.seed_dependent = true;
-        return out.error = "the arcs from " + nn[i] + " and " + nn[j] + " would cross (to " + fn[out.arcs.partner[i]] +
-                           " and " + fn[out.arcs.partner[j]] + ")", out;
-      }
+      for (double k : kShifts)
+        if ((a[i].y() - a[j].y() - k) * (b[i].y() - b[j].y() - k) <= 0) {
+          out.seed_dependent = true;
+          return out.error = "the arcs from " + nn[i] + " and " + nn[j] + " would cross (to " + fn[out.arcs.partner[i]] +
+                             " and " + fn[out.arcs.partner[j]] + ")", out;
+        }
   // Corner nodes start with their bisector run; the segment then starts at the run's end.
   std::vector<std::vector<SurfacePoint>> runs(n);
   std::vector<Eigen::Vector2d> start = a;
@@ -275,24 +278,65 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
   }
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j)
-      if (i != j && !runs[i].empty() && segmentsCross(start[i], b[i], start[j], b[j])) {
+      if (i != j && !runs[i].empty() &&
+          std::any_of(std::begin(kShifts), std::end(kShifts), [&](double k) {
+            const Eigen::Vector2d up(0.0, k);
+            return segmentsCross(start[i], b[i], start[j] + up, b[j] + up);
+          })) {
         out.seed_dependent = true;
         return out.error = "the arc from " + nn[i] + " (after its corner run) would cross the arc from " + nn[j], out;
       }
   UvLocator loc(disk, uv);
-  // The pull-back of the segment from uv point a_i to b[i], as a curve on the cylinder.
-  auto pull = [&](const Eigen::Vector2d& a_i, size_t i) {
-    auto c = loc.inverse_segment(a_i, b[i]);
+  // The pull-back of one segment inside the square, as a curve on the cylinder.
+  auto piece = [&](const Eigen::Vector2d& p0, const Eigen::Vector2d& p1) {
+    auto c = loc.inverse_segment(p0, p1);
     // A segment through a uv vertex within round-off can lose a crossing; the same segment
-    // moved along the rims by a hair misses the vertex (its ends are re-attached below).
+    // moved by a hair along the sides its ends lie on misses the vertex (rim ends are
+    // re-attached below, seam ends joined by position).
+    auto nudge = [](Eigen::Vector2d q, double hair) {
+      const bool seam = q.y() <= 1e-12 || q.y() >= 1 - 1e-12;
+      double& c = seam ? q.x() : q.y();
+      c += c + hair < 0 || c + hair > 1 ? -hair : hair;
+      return q;
+    };
     for (double hair : {1e-6, -1e-6, 1e-5, -1e-5}) {
       if (c) break;
-      const Eigen::Vector2d da(0.0, a_i.y() + hair < 0 || a_i.y() + hair > 1 ? -hair : hair);
-      const Eigen::Vector2d db(0.0, b[i].y() + hair < 0 || b[i].y() + hair > 1 ? -hair : hair);
-      if (auto retry = loc.inverse_segment(a_i + da, b[i] + db)) c = retry;
+      if (auto retry = loc.inverse_segment(nudge(p0, hair), nudge(p1, hair))) c = retry;
     }
     if (c) c.value = to_original(cyl, am.value.cut, 0, c.value);
     return c;
+  };
+  // The pull-back of the segment from uv point a_i to b[i] (in the cover): split where it
+  // crosses the seam (y an integer), each piece moved into the square and pulled back, the
+  // pieces joined at the seam's two copies of one point.
+  auto pull = [&](const Eigen::Vector2d& a_i, size_t i) {
+    const Eigen::Vector2d& e = b[i];
+    std::vector<double> cuts{0.0};
+    const double lo = std::min(a_i.y(), e.y()), hi = std::max(a_i.y(), e.y());
+    for (double y = std::floor(lo) + 1; y < hi - 1e-12; y += 1)
+      if (y > lo + 1e-12) cuts.push_back((y - a_i.y()) / (e.y() - a_i.y()));
+    cuts.push_back(1.0);
+    std::sort(cuts.begin(), cuts.end());
+    Result<SurfaceCurve> arc = Result<SurfaceCurve>::failure("empty segment");
+    for (size_t c = 0; c + 1 < cuts.size(); ++c) {
+      Eigen::Vector2d p0 = a_i + cuts[c] * (e - a_i), p1 = a_i + cuts[c + 1] * (e - a_i);
+      const double period = std::floor(0.5 * (p0.y() + p1.y()));
+      p0.y() -= period, p1.y() -= period;
+      auto part = piece(p0, p1);
+      if (!part) return part;
+      if (c == 0) {
+        arc = std::move(part);
+        continue;
+      }
+      auto& p = arc.value.points;
+      const auto& q = part.value.points;
+      // The two copies of the seam point, up to a retry's hair (~1e-6 in uv).
+      const bool same = (position(cyl, p.back()) - position(cyl, q.front())).norm() <= 100 * tol;
+      if (!same && !common_face(cyl, p.back(), q.front()).is_valid())
+        return Result<SurfaceCurve>::failure("the pieces of the arc across the seam do not meet");
+      p.insert(p.end(), q.begin() + (same ? 1 : 0), q.end());
+    }
+    return arc;
   };
   for (size_t i = 0; i < n; ++i) {
     auto c = Result<SurfaceCurve>::failure("no run");
@@ -341,6 +385,43 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
 }
 
 }  // namespace
+
+Result<std::vector<SurfacePoint>> oppositeRimPoints(const TriMesh& cylinder, const std::vector<SurfacePoint>& near) {
+  using R = Result<std::vector<SurfacePoint>>;
+  const double tol = 1e-7 * bboxDiagonal(cylinder);
+  std::string first;
+  for (const SurfacePoint& seed : near) {
+    auto am = map_annulus(cylinder, seed);
+    if (!am) {
+      if (first.empty()) first = am.error;
+      continue;
+    }
+    const TriMesh& disk = am.value.cut.patches[0].mesh;
+    const auto& uv = am.value.map.uv;
+    std::vector<SurfacePoint> far;
+    for (size_t i = 0; i < near.size(); ++i) {
+      auto ys = rimImages(disk, uv, position(cylinder, near[i]), 0.0, tol);
+      if (ys.empty()) return R::failure("near node " + std::to_string(i) + " is not on the annulus' rim");
+      const double y = ys[0];
+      // The far rim's boundary edge spanning height y (x = 1 at both ends).
+      for (auto h : disk.halfedges()) {
+        if (!disk.is_boundary(h)) continue;
+        const int a = disk.from_vertex_handle(h).idx(), b = disk.to_vertex_handle(h).idx();
+        if (std::abs(uv[a].x() - 1) > 1e-9 || std::abs(uv[b].x() - 1) > 1e-9) continue;
+        const double ya = uv[a].y(), yb = uv[b].y();
+        if ((y - ya) * (y - yb) > 0 || ya == yb) continue;
+        const double t = (y - ya) / (yb - ya);
+        const auto e = disk.edge_handle(h);
+        const SurfacePoint on_disk = SurfacePoint::on_edge(e, disk.halfedge_handle(e, 0) == h ? t : 1 - t);
+        far.push_back(to_original(cylinder, am.value.cut, 0, on_disk));
+        break;
+      }
+      if (far.size() != i + 1) return R::failure("no point of the far rim at the height of near node " + std::to_string(i));
+    }
+    return R::success(std::move(far));
+  }
+  return R::failure("opening the annulus: " + first);
+}
 
 Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<SurfacePoint>& near,
                                 const std::vector<SurfacePoint>& far, const AnnulusArcsOptions& options) {

@@ -39,4 +39,11 @@ struct AnnulusArcs {
 Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<SurfacePoint>& near,
                                 const std::vector<SurfacePoint>& far, const AnnulusArcsOptions& options = {});
 
+// Returns, per near node (boundary points on one rim of `cylinder`), the point of the other rim
+// at the same height y of the annulus' square map (opened at near node 0, then the next ones):
+// the far ends of straight arcs without twist. They keep the near nodes' order and never
+// coincide (the map is bijective), unlike the landing points of gradient lines, which can
+// converge. Error when no seam can be opened or a node is off its rim.
+Result<std::vector<SurfacePoint>> oppositeRimPoints(const TriMesh& cylinder, const std::vector<SurfacePoint>& near);
+
 }  // namespace isoquad

@@ -7,12 +7,14 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
 #include "decompose/loop_nodes.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_ring.h"
+#include "decompose/pants_relax.h"
 #include "surface/harmonic.h"
 #include "surface/trace.h"
 
@@ -196,7 +198,9 @@ class Builder {
       const std::string where = out_.regions[size_t(order[k].second)];
       auto pd = rec_ ? replayPants(rm, rec_->region_pants[k], where) : decomposePants(rm, PantsCriterion::Length);
       if (!pd) return where + ": pants decomposition: " + pd.error;
-      for (const SurfaceCurve& c : pd.value.cycles) {
+      auto relaxed = relaxPantsCycles(rm, pd.value);
+      if (!relaxed) return where + ": pants cycles off the holes: " + relaxed.error;
+      for (const SurfaceCurve& c : relaxed.value.cycles) {
         SurfaceCurve on_input = to_original(mesh_, regions.cut, g.patch, c);
         on_input.closed = true;
         std::vector<Vec3> pts;
@@ -493,12 +497,15 @@ class Builder {
       if (!hl) return name + ": not bounded by the reference's hub loop " + std::to_string(hub);
       std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
       const bool sh = isSharp(hub);
-      // A smooth hub's square is the iso-curve f3 = level. On a long pant (two holes wrapped by
-      // a shortest cycle: a dog bone) f3 stays low in the waist and the template's level splits
-      // the square in two or squeezes the cuboid, so lower levels are tried too (per hub the
-      // highest that works); the reference keeps the hub whose cuboid corners are farthest
-      // apart (a collapsed cuboid, the X- and X+ squares meeting, is no layout) and records hub
-      // and level; an instance replays them.
+      const bool cycle = size_t(hub) >= loops_.size();
+      // Level 0: the hub's junction square is the hub loop itself (a sharp hub, or a cycle not
+      // yet the square of a neighbouring pant: its 4 nodes are then given to that neighbour,
+      // whose leg it is). Else the square is the iso-curve f3 = level. On a long pant (two
+      // holes wrapped by one cycle: a dog bone) f3 stays low in the waist and the template's
+      // level splits the square in two or squeezes the cuboid, so lower levels are tried too
+      // (per hub the highest that works); the reference keeps the hub whose cuboid has the
+      // most room (corners apart and off the legs' loops) and records hub and level; an
+      // instance replays them.
       std::vector<double> levels;
       if (rec_) {
         if (levels_used_ >= rec_->pant_levels.size()) return name + ": the layout records no hub-square level for this pant";
@@ -506,23 +513,27 @@ class Builder {
       } else if (sh) {
         levels = {0.0};
       } else {
+        if (cycle && !cycle_square_.count(hub)) levels.push_back(0.0);
         for (double level = opt_.templates.pant.hub_square_level; level > 1e-6; level *= 0.25) levels.push_back(level);
       }
       for (double level : levels) {
         FourCuboidOptions fo;
-        fo.hub_square_level = sh ? opt_.templates.pant.hub_square_level : level;
-        auto fc = fourCuboid(pm, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
+        fo.hub_square_level = level > 0 ? level : opt_.templates.pant.hub_square_level;
+        auto fc = fourCuboid(pm, hl->vertices, others[0]->vertices, others[1]->vertices, level == 0, fo);
         if (!fc) {
           errors += (errors.empty() ? "" : "; ") + std::string("hub ") + std::to_string(hub) + " level " + std::to_string(level) + ": " + fc.error;
           continue;
         }
         double gap = std::numeric_limits<double>::infinity();
-        for (size_t a = 0; a < 8; ++a)
-          for (size_t b = a + 1; b < 8; ++b)
-            gap = std::min(gap, (position(pm, fc.value.nodes[a]) - position(pm, fc.value.nodes[b])).norm() / diag);
+        for (size_t a = 0; a < 8; ++a) {
+          const Vec3 x = position(pm, fc.value.nodes[a]);
+          for (size_t b = a + 1; b < 8; ++b) gap = std::min(gap, (x - position(pm, fc.value.nodes[b])).norm() / diag);
+          for (const RegionLoop* leg : others)  // a corner on a leg's loop leaves its branch no room
+            for (int v : leg->vertices) gap = std::min(gap, (x - pm.point(VertexHandle(v))).norm() / diag);
+        }
         if (gap <= 1e-3) {
           errors += (errors.empty() ? "" : "; ") + std::string("hub ") + std::to_string(hub) + " level " + std::to_string(level) +
-                    ": the cuboid's corners (nearly) coincide";
+                    ": the cuboid's corners (nearly) coincide or touch a leg's loop";
           continue;
         }
         if (gap > best.score) best = {gap, hub, sh ? 0.0 : level, std::move(fc.value)};
@@ -532,6 +543,7 @@ class Builder {
     if (best.hub >= 0) {
       const bool sh = isSharp(best.hub);
       if (sh) hub_used[size_t(best.hub)] = 1;
+      if (best.level == 0 && size_t(best.hub) >= loops_.size()) cycle_square_.insert(best.hub);
       ++levels_used_;
       out_.record.pant_levels.push_back(best.level);
       out_.record.pant_hubs.push_back(best.hub);
@@ -553,6 +565,17 @@ class Builder {
     return l.mesh_loop >= 0 && !loops[size_t(l.mesh_loop)].sharp;
   }
 
+  // True if two of the points are closer than a quarter of the loop's length / their count.
+  static bool landingsCrowded(const TriMesh& m, const std::vector<int>& loop, const std::vector<SurfacePoint>& points) {
+    std::vector<Vec3> pts;
+    for (int v : loop) pts.push_back(m.point(VertexHandle(v)));
+    const double spacing = polylineMeasure(pts).second / double(std::max<size_t>(points.size(), 1));
+    for (size_t i = 0; i < points.size(); ++i)
+      for (size_t j = i + 1; j < points.size(); ++j)
+        if ((position(m, points[i]) - position(m, points[j])).norm() < 0.25 * spacing) return true;
+    return false;
+  }
+
   // The reference's node directions of loop `id` (replay only); error if the record lacks them.
   Result<std::vector<Vec3>> recordedDirections(int id, size_t count) const {
     using R = Result<std::vector<Vec3>>;
@@ -569,7 +592,7 @@ class Builder {
   // `far_dirs`) are reordered so that far i pairs with near i; an instance must pair the same way.
   std::string arcsAcross(const CutMesh& cut, int patch, const std::vector<SurfacePoint>& near, const std::vector<int>& near_ids,
                          std::vector<SurfacePoint> far, std::vector<int> far_ids, std::vector<Vec3>* far_dirs,
-                         const std::string& where) {
+                         const std::string& where, bool far_sharp = false) {
     const TriMesh& pm = cut.patches[size_t(patch)].mesh;
     AnnulusArcsOptions ao;
     for (int id : near_ids) ao.near_names.push_back("node " + std::to_string(id));
@@ -591,7 +614,7 @@ class Builder {
       }
       far = std::move(sorted);
       if (far_dirs) *far_dirs = std::move(dirs);
-      for (auto& p : far) far_ids.push_back(addNode(to_original(mesh_, cut, patch, p), false));
+      for (auto& p : far) far_ids.push_back(addNode(to_original(mesh_, cut, patch, p), far_sharp));
       for (size_t i = 0; i < partner.size(); ++i)
         addArc(to_original(mesh_, cut, patch, arcs.value.arcs[i]), near_ids[i], far_ids[i], false);
       return "";
@@ -606,7 +629,7 @@ class Builder {
   // the directions where the gradient arcs land), arcs by annulus_arcs.h. Nodes on neither
   // loop (an open cylinder): four nodes per loop by the rule, at the world axes projected into
   // the lower-id loop's plane. Nodes on both loops: arcs between them. A sharp far loop
-  // without nodes keeps the gradient arcs, landing where they land.
+  // without nodes gets its nodes straight across in the annulus' square map.
   //
   // Corner transfer (paper, "Feature-aware cuboid decomposition"): the annuli are processed in
   // waves. Each wave cuts the mesh along everything so far, so nodes a processed neighbour
@@ -710,12 +733,20 @@ class Builder {
       }
       const RegionLoop& start = g.loops[size_t(s)];
       const RegionLoop& other = g.loops[size_t(1 - s)];
-      const bool far_rule = isBoundaryLoop(other, loops_);
+      if (!isBoundaryLoop(other, loops_)) {
+        // A sharp far loop without nodes: far nodes straight across in the annulus' square map
+        // (no record needed: every instance computes them the same way). Gradient arcs, used
+        // here before, converge towards concave stretches of the loop and can land twice on
+        // one point (casting: a bolt hole's rim).
+        auto across = oppositeRimPoints(P.mesh, near);
+        if (!across) return where + ": far nodes straight across: " + across.error;
+        if (auto e = arcsAcross(fr.cut, g.patch, near, near_ids, across.value, {}, nullptr, where, true); !e.empty()) return e;
+        continue;
+      }
       std::vector<SurfacePoint> landing;
-      if (!far_rule || (!rec_ && far_dirs.empty())) {  // gradient arcs: the arcs themselves, or (reference) where they land
+      if (!rec_ && far_dirs.empty()) {  // reference: far directions where the gradient arcs land
         auto h = harmonic_function(P.mesh, other.vertices, start.vertices);
         if (!h) return "annulus harmonic function: " + h.error;
-        const bool end_sharp = other.mesh_loop >= 0 && loops_[size_t(other.mesh_loop)].sharp;
         const auto& lv = start.vertices;
         for (auto [node, v] : job.found[size_t(s)]) {
           const size_t i = size_t(std::find(lv.begin(), lv.end(), v) - lv.begin());
@@ -726,14 +757,8 @@ class Builder {
             return "the gradient arc from node " + std::to_string(node) + " stopped before the annulus' other loop (" +
                    std::to_string(pts.size()) + " points, stop " + std::to_string(int(tr.value.stop)) + ", h = " +
                    std::to_string(pts.empty() ? 1.0 : interpolate(P.mesh, h.value, pts.back())) + ")";
-          if (far_rule) {
-            landing.push_back(pts.back());
-            continue;
-          }
-          const int end = addNode(to_original(mesh_, fr.cut, g.patch, pts.back()), end_sharp);
-          addArc(to_original(mesh_, fr.cut, g.patch, tr.value.curve), node, end, false);
+          landing.push_back(pts.back());
         }
-        if (!far_rule) continue;
       }
       const std::string far_name = loopName(other.mesh_loop);
       if (rec_) {
@@ -743,6 +768,14 @@ class Builder {
       } else if (far_dirs.empty()) {
         auto f = loopFrame(P.mesh, other.vertices, far_name);
         if (!f) return where + ": " + f.error;
+        // Gradient lines can converge (towards a concave stretch of the far loop): landings
+        // closer than a quarter of the loop's mean node spacing would give (nearly) one node
+        // twice. Then the far nodes sit straight across in the annulus' square map instead.
+        if (landingsCrowded(P.mesh, other.vertices, landing)) {
+          auto across = oppositeRimPoints(P.mesh, near);
+          if (!across) return where + ": far nodes straight across: " + across.error;
+          landing = std::move(across.value);
+        }
         for (auto& p : landing) {
           auto d = loopDirection(f.value, position(P.mesh, p), far_name);
           if (!d) return where + ": " + d.error;
@@ -765,6 +798,7 @@ class Builder {
   std::vector<int> corners_;  // feature-graph corners of the input
   size_t levels_used_ = 0;             // replay: pant_levels taken so far
   std::vector<SurfaceCurve> cycles_;  // loop L + k: cycle k of the pants decompositions, on the input
+  std::set<int> cycle_square_;        // cycles that are a pant's hub square (their nodes are given to the other side)
   std::vector<Vec3> cycle_centroids_;
   std::vector<double> cycle_lengths_;
   LayoutCurves out_;

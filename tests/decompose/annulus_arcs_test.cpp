@@ -1,6 +1,6 @@
 // Arcs across an annulus between given nodes (partial line inverse mapping of straight
 // segments in the opened annulus): a straight cylinder and one with a twisted triangulation,
-// nodes at the seam, a segment that would cross the seam, bad node counts.
+// nodes at the seam, arcs crossing the seam, points straight across, bad node counts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,26 +119,71 @@ TEST(AnnulusArcs, TwistedCylinderPairsWithLeastTwistAndFollowsTheGeometry) {
   expectHelices(m, a.value, 10.0, 35.0, 3.0);
 }
 
-TEST(AnnulusArcs, RefusesASegmentAcrossTheSeamAndFindsAnotherSeam) {
+TEST(AnnulusArcs, ArcsCrossTheSeamWhereTheirTwistTakesThem) {
   // Near nodes 0 and 1 only 20° apart, all arcs turning 30° clockwise: opened at near node 0,
-  // the arc from near node 1 would have to cross the seam.
+  // the arc from near node 1 (at 20°, to -10°) crosses the seam line; it is pulled back in two
+  // pieces joined at the seam, and every arc still follows its helix.
   TriMesh m = test::makeCylinder(36, 10);
   Rims r = rims(m);
   auto near = nodes(m, r.bottom, {0, 20, 180, 200});
   auto far = nodes(m, r.top, {-30, -10, 150, 170});
-  AnnulusArcsOptions o;
-  o.seed = 0;
-  o.near_names = {"node 4", "node 5", "node 6", "node 7"};
-  auto bad = annulusArcs(m, near, far, o);
-  ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error.find("from node 5"), std::string::npos) << bad.error;
-  EXPECT_NE(bad.error.find("seam"), std::string::npos) << bad.error;
-  // Free to choose the seed, the next near node's seam works.
-  auto good = annulusArcs(m, near, far);
-  ASSERT_TRUE(good) << good.error;
-  EXPECT_EQ(good.value.partner, (std::vector<int>{0, 1, 2, 3}));
-  expectEndsAt(m, good.value, near, far);
-  EXPECT_GT(gap(m, good.value), 0.1);
+  for (int seed : {0, 1, 2, 3, -1}) {
+    AnnulusArcsOptions o;
+    o.seed = seed;
+    auto a = annulusArcs(m, near, far, o);
+    ASSERT_TRUE(a) << "seed " << seed << ": " << a.error;
+    EXPECT_EQ(a.value.partner, (std::vector<int>{0, 1, 2, 3})) << "seed " << seed;
+    expectEndsAt(m, a.value, near, far);
+    EXPECT_GT(gap(m, a.value), 0.1) << "seed " << seed;
+    const double start[4] = {0, 20, 180, 200};
+    for (size_t i = 0; i < 4; ++i)
+      for (const Vec3& p : positions(m, a.value.arcs[i])) {
+        const double want = start[i] - 30.0 * p[2] / 2.0;
+        EXPECT_NEAR(std::remainder(angleDeg(p) - want, 360.0), 0.0, 3.0) << "seed " << seed << " arc " << i << " z " << p[2];
+      }
+  }
+}
+
+TEST(AnnulusArcs, PairingTakesTheLeastTotalTwistInTheCover) {
+  // Every far node 80° on from a near node (nodes 90° apart): turning -10° to the previous far
+  // node twists less than +80°, so near i pairs with far i - 1, the cyclic order kept.
+  TriMesh m = test::makeCylinder(36, 10);
+  Rims r = rims(m);
+  auto near = nodes(m, r.bottom, {0, 90, 180, 270});
+  auto far = nodes(m, r.top, {80, 170, 260, 350});
+  auto a = annulusArcs(m, near, far);
+  ASSERT_TRUE(a) << a.error;
+  EXPECT_EQ(a.value.partner, (std::vector<int>{3, 0, 1, 2}));
+  expectEndsAt(m, a.value, near, far);
+  EXPECT_GT(gap(m, a.value), 0.3);
+  expectHelices(m, a.value, 0.0, -10.0, 3.0);
+}
+
+TEST(AnnulusArcs, OppositeRimPointsSitStraightAcross) {
+  // On a round cylinder the square map is (height, angle): the point straight across a node
+  // is at its angle on the other rim, in the nodes' order, never two at one place.
+  TriMesh m = test::makeCylinder(32, 10);
+  Rims r = rims(m);
+  const std::vector<double> degs{5, 60, 95, 200, 300};
+  auto near = nodes(m, r.bottom, degs);
+  auto far = oppositeRimPoints(m, near);
+  ASSERT_TRUE(far) << far.error;
+  ASSERT_EQ(far.value.size(), near.size());
+  for (size_t i = 0; i < near.size(); ++i) {
+    const Vec3 p = position(m, far.value[i]);
+    EXPECT_NEAR(p[2], 2.0, 1e-9) << "point " << i;
+    EXPECT_NEAR(std::remainder(angleDeg(p) - degs[i], 360.0), 0.0, 2.0) << "point " << i;
+  }
+  auto arcs = annulusArcs(m, near, far.value);
+  ASSERT_TRUE(arcs) << arcs.error;
+  EXPECT_EQ(arcs.value.partner, (std::vector<int>{0, 1, 2, 3, 4}));
+  // A point that is not on a rim is refused.
+  OpenMesh::VertexHandle middle;
+  for (auto v : m.vertices())
+    if (std::abs(m.point(v)[2] - 1.0) < 0.15) middle = v;
+  ASSERT_TRUE(middle.is_valid());
+  auto off = oppositeRimPoints(m, {SurfacePoint::at_vertex(middle)});
+  EXPECT_FALSE(off);
 }
 
 TEST(AnnulusArcs, RefusesUnequalCountsAndNodesOffTheRims) {

@@ -77,10 +77,10 @@ TEST(CastingLayout, ReferenceLayoutRoundTripsAndFoldedQuadsAreRefused) {
   }
 }
 
-// Fails today (2026-12-13): on a deformed copy the replayed four-cuboid pants either cannot
-// trace a bottom edge or leave a one-face sliver patch, and on the reference the quads along
-// the junction squares of smooth hubs fold (~10% inverted at n = 28: squares at low iso-levels
-// hug the cycles). Kept, disabled, as the target; see docs/layout.md "Casting part".
+// Fails today (2026-12-13 05:50): the reference folds 685 quads (n = 36) in the thin strips
+// between a pants cycle and the junction squares beside it (before: a deformed copy could
+// not trace a bottom edge or left a one-face sliver patch). Kept, disabled, as the target;
+// see docs/layout.md "Casting part".
 TEST(CastingLayout, DISABLED_DeformedPlateReplaysWithIdenticalConnectivityAndNoFolds) {
   TriMesh ref = test::makeFlatPlateSixLoops(36);
   FamilyLayout f = layoutReference(ref, request(), "plate6");
