@@ -6,9 +6,3 @@ add_executable(test_surface
 target_link_libraries(test_surface PRIVATE isoquad_surface isoquad_test_shapes GTest::gtest_main)
 gtest_discover_tests(test_surface DISCOVERY_TIMEOUT 30)
 
-# Timings on ~5k-triangle meshes (not a test: run it by hand, numbers go in the report).
-if(ISOQUAD_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
-  add_executable(bench_surface surface_bench.cpp)
-  target_link_libraries(bench_surface PRIVATE isoquad_surface isoquad_test_shapes benchmark::benchmark)
-endif()

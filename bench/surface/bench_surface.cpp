@@ -1,4 +1,4 @@
-// Timings of the surface machinery on ~5k-triangle meshes: run `bench_surface` by hand.
+// Timings of the surface machinery on ~5k-triangle meshes (bench/surface): run `bench_surface` by hand.
 #include <benchmark/benchmark.h>
 
 #include "fixtures.h"
