@@ -15,6 +15,7 @@ add_library(isoquad_decompose STATIC
   homology.cpp
   handle_loops.cpp
   handle_loops_side.cpp
+  handle_sides.cpp
   disk_layout.cpp
   torus_layout.cpp
   decompose.cpp

@@ -10,6 +10,7 @@
 
 #include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
+#include "decompose/handle_sides.h"
 #include "decompose/loop_nodes.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_ring.h"
@@ -134,8 +135,8 @@ class Builder {
     }
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const std::string& k = regions.value.regions[i].kind;
-      if (k != "pant" && k != "annulus" && k.rfind("loops-", 0) != 0)
-        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n)");
+      if (k != "pant" && k != "annulus" && k.rfind("loops-", 0) != 0 && k.rfind("genus-", 0) != 0)
+        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n, genus-g-loops-n)");
     }
     if (auto e = cutIntoPants(regions.value); !e.empty()) return R::failure(e);
     // The pants of the loops-n regions are regions of the mesh cut along the sharp curves and
@@ -196,40 +197,181 @@ class Builder {
       const std::string where = out_.regions[size_t(order[k].second)];
       auto pd = rec_ ? replayPants(rm, rec_->region_pants[k], where) : decomposePants(rm, PantsCriterion::Length);
       if (!pd) return where + ": pants decomposition: " + pd.error;
-      for (const SurfaceCurve& c : pd.value.cycles) {
-        SurfaceCurve on_input = to_original(mesh_, regions.cut, g.patch, c);
-        on_input.closed = true;
-        std::vector<Vec3> pts;
-        for (auto& p : on_input.points) pts.push_back(position(mesh_, p));
-        auto [centroid, length] = polylineMeasure(pts);
-        cycle_centroids_.push_back(centroid), cycle_lengths_.push_back(length);
-        cycles_.push_back(std::move(on_input));
-      }
+      for (const SurfaceCurve& c : pd.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
       out_.record.region_pants.push_back(pd.value.record);
+    }
+    return genusRegions(regions);
+  }
+
+  // A closed curve on the input becomes loop L + cycles_.size().
+  void addCycle(SurfaceCurve on_input, bool handle) {
+    on_input.closed = true;
+    std::vector<Vec3> pts;
+    for (auto& p : on_input.points) pts.push_back(position(mesh_, p));
+    auto [centroid, length] = polylineMeasure(pts);
+    cycle_centroids_.push_back(centroid), cycle_lengths_.push_back(length);
+    cycle_areas_.push_back(vectorArea(pts));
+    cycle_handle_.push_back(handle);
+    cycles_.push_back(std::move(on_input));
+  }
+
+  // Each genus-g region (g >= 1; in the order of its sorted loop ids) is cut along its g handle
+  // loops (handle_loops.h: chosen on the reference, replayed by centroid on an instance), then
+  // the genus-0 remainder (2g + b boundaries) into pants; both kinds of curve become cycles.
+  // A remainder with 3 boundaries is one pant (no pants step).
+  std::string genusRegions(const FeatureRegions& regions) {
+    std::vector<std::pair<std::vector<int>, int>> order;
+    for (size_t i = 0; i < regions.regions.size(); ++i) {
+      if (regions.regions[i].kind.rfind("genus-", 0) != 0) continue;
+      std::vector<int> ids;
+      for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
+      std::sort(ids.begin(), ids.end());
+      order.emplace_back(ids, int(i));
+    }
+    std::sort(order.begin(), order.end());
+    if (rec_ && order.size() != rec_->region_handles.size())
+      return std::to_string(order.size()) + " genus-g regions, the layout records handle loops of " +
+             std::to_string(rec_->region_handles.size()) +
+             (rec_->region_handles.empty() ? " (layout written before genus-g regions were cut along handle loops: rerun 'isoquad layout')" : "");
+    for (size_t k = 0; k < order.size(); ++k) {
+      const std::string where = out_.regions[size_t(order[k].second)];
+      auto r = genusRegion(regions, regions.regions[size_t(order[k].second)], rec_ ? &rec_->region_handles[k] : nullptr, where);
+      if (!r) return where + ": " + r.error;
+      out_.record.region_handles.push_back(std::move(r.value));
     }
     return "";
   }
 
+  Result<HandleRegionRecord> genusRegion(const FeatureRegions& regions, const Region& g, const HandleRegionRecord* rr,
+                                         const std::string& where) {
+    using R = Result<HandleRegionRecord>;
+    const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
+    if (rr && rr->areas.size() != rr->loops.size()) return R::failure("the layout's handle record is inconsistent (loops vs areas)");
+    auto hl = rr ? replayHandleLoops(rm, rr->loops, "handle loops") : handleLoops(rm);
+    if (!hl) return R::failure(rr ? hl.error : "handle loops: " + hl.error);
+    HandleRegionRecord out;
+    std::vector<int> handle_of(rm.n_vertices(), -1), at(rm.n_vertices(), -1), sign;
+    for (size_t j = 0; j < hl.value.loops.size(); ++j) {
+      const HandleLoop& h = hl.value.loops[j];
+      Vec3 area = vectorArea(h.points);
+      // An instance's loop may run either way: turned to the reference's direction, so that
+      // "left" and "right" name the same side on every instance.
+      const int s = rr && area.dot(rr->areas[j]) < 0 ? -1 : 1;
+      SurfaceCurve c = to_original(mesh_, regions.cut, g.patch, h.curve);
+      if (s < 0) std::reverse(c.points.begin(), c.points.end());
+      addCycle(std::move(c), true);
+      HandleLoop kept = h;
+      kept.vertices.clear(), kept.curve = SurfaceCurve();
+      out.loops.push_back(std::move(kept));
+      out.areas.push_back(double(s) * area);
+      sign.push_back(s);
+      for (size_t i = 0; i < h.vertices.size(); ++i) handle_of[size_t(h.vertices[i])] = int(j), at[size_t(h.vertices[i])] = int(i);
+    }
+    // Per boundary of the remainder: (handle loop, side) or (-1, the region loop's mesh loop).
+    const TriMesh& cm = hl.value.cut;
+    const auto& to_rm = hl.value.cut_to_input;
+    const auto bl = boundary_loops(cm);
+    std::vector<std::pair<int, int>> tag;
+    for (const auto& l : bl) {
+      const int a = to_rm[size_t(l[0])];
+      const int j = handle_of[size_t(a)];
+      if (j < 0) {
+        int id = -1;
+        for (auto& rl : g.loops)
+          if (std::find(rl.vertices.begin(), rl.vertices.end(), a) != rl.vertices.end()) id = rl.mesh_loop;
+        tag.emplace_back(-1, id);
+        continue;
+      }
+      // The loop run the way of the handle loop's input curve (reversed when s < 0).
+      std::vector<int> run = l;
+      const size_t n = hl.value.loops[size_t(j)].vertices.size();
+      const bool forward = size_t(at[size_t(to_rm[size_t(l[1])])]) == (size_t(at[size_t(a)]) + 1) % n;
+      if (forward != (sign[size_t(j)] > 0)) std::reverse(run.begin(), run.end());
+      std::vector<Vec3> pts;
+      for (int v : run) pts.push_back(cm.point(OpenMesh::VertexHandle(v)));
+      auto side = sideOfCurve(cm, l, vectorArea(pts));
+      if (!side) return R::failure("a side of handle loop " + std::to_string(j) + ": " + side.error);
+      tag.emplace_back(j, side.value);
+    }
+    for (size_t a = 0; a < tag.size(); ++a)
+      for (size_t b = a + 1; b < tag.size(); ++b)
+        if (tag[a] == tag[b])
+          return R::failure("two boundaries of the surface cut along its handle loops look alike (" +
+                            (tag[a].first < 0 ? "both on mesh loop " + std::to_string(tag[a].second)
+                                              : "both side " + std::to_string(tag[a].second) + " of handle loop " + std::to_string(tag[a].first)) + ")");
+    if (rr && rr->boundary_loop.size() != tag.size())
+      return R::failure("the surface cut along its handle loops has " + std::to_string(tag.size()) + " boundaries, the reference's had " +
+                        std::to_string(rr->boundary_loop.size()));
+    if (bl.size() == 3) {  // one pant: boundary ids in boundary_loops order
+      if (rr && !rr->pants.steps.empty()) return R::failure("the reference's remainder was cut into pants, this one is one pant");
+      for (size_t k = 0; k < 3; ++k) {
+        out.boundary_loop.push_back(tag[k].first), out.boundary_side.push_back(tag[k].second);
+        std::vector<Vec3> pts;
+        for (int v : bl[k]) pts.push_back(cm.point(OpenMesh::VertexHandle(v)));
+        auto [centroid, length] = polylineMeasure(pts);
+        out.pants.centroids.push_back(centroid), out.pants.lengths.push_back(length);
+      }
+      return R::success(std::move(out));
+    }
+    std::vector<int> ids;  // replay: per boundary loop of the remainder, the reference's id
+    if (rr)
+      for (auto& t : tag) {
+        int id = -1;
+        for (size_t r = 0; r < rr->boundary_loop.size(); ++r)
+          if (rr->boundary_loop[r] == t.first && rr->boundary_side[r] == t.second) id = int(r);
+        if (id < 0) return R::failure("a boundary of the remainder (handle loop " + std::to_string(t.first) + ", side " + std::to_string(t.second) + ") is not the reference's");
+        ids.push_back(id);
+      }
+    auto pd = rr ? replayPants(cm, rr->pants, "the surface cut along its handle loops", {}, ids) : decomposePants(cm, PantsCriterion::Length);
+    if (!pd) return R::failure((rr ? "" : "the surface cut along its handle loops: ") + std::string("pants decomposition: ") + pd.error);
+    // The record's boundary ids follow the decomposition's (its input loops in id order).
+    for (const auto& b : pd.value.boundaries) {
+      size_t k = 0;
+      while (k < bl.size() && (b.empty() || std::find(bl[k].begin(), bl[k].end(), b[0]) == bl[k].end())) ++k;
+      if (k == bl.size()) return R::failure("a boundary of the pants decomposition is no boundary of the remainder");
+      out.boundary_loop.push_back(tag[k].first), out.boundary_side.push_back(tag[k].second);
+    }
+    for (const SurfaceCurve& c : pd.value.cycles) {
+      auto on_rm = curveOnUncut(rm, cm, to_rm, c);
+      if (!on_rm) return R::failure("a pants cycle back across the handle cuts: " + on_rm.error);
+      addCycle(to_original(mesh_, regions.cut, g.patch, on_rm.value), false);
+    }
+    out.pants = pd.value.record;
+    return R::success(std::move(out));
+  }
+
   // Region loops along a cycle (mesh_loop -1 after featureRegions) get the cycle's loop id,
-  // the cycle nearest by centroid and length.
+  // the cycle nearest by centroid and length (matchByCentroidAndLength's measure). A region may
+  // lie on both sides of a handle loop: the side right of it gets id L + C + k (handle_sides.h).
   std::string nameCycleLoops(FeatureRegions& r) const {
+    const size_t C = cycles_.size();
     for (size_t i = 0; i < r.regions.size(); ++i) {
       Region& g = r.regions[i];
       const TriMesh& pm = r.cut.patches[size_t(g.patch)].mesh;
-      std::vector<RegionLoop*> open;
-      std::vector<Vec3> c;
-      std::vector<double> len;
+      const std::string which = "region " + std::to_string(i) + " of the mesh cut into pants: ";
+      std::vector<int> used;
       for (auto& l : g.loops) {
         if (l.mesh_loop >= 0) continue;
         std::vector<Vec3> pts;
         for (int v : l.vertices) pts.push_back(pm.point(VertexHandle(v)));
         auto [centroid, length] = polylineMeasure(pts);
-        open.push_back(&l), c.push_back(centroid), len.push_back(length);
+        size_t best = 0;
+        double bd = std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < C; ++k)
+          if (double d = (cycle_centroids_[k] - centroid).norm() + std::abs(cycle_lengths_[k] - length) / (2 * M_PI); d < bd)
+            bd = d, best = k;
+        if (C == 0) return which + "a loop along no cycle";
+        int id = int(loops_.size() + best);
+        if (cycle_handle_[best]) {
+          auto side = sideOfCurve(pm, l.vertices, cycle_areas_[best]);
+          if (!side) return which + "its loop along handle loop " + std::to_string(id) + ": " + side.error;
+          if (side.value == 1) id += int(C);
+        }
+        if (std::find(used.begin(), used.end(), id) != used.end())
+          return which + "two of its loops follow cycle " + std::to_string(best) + (cycle_handle_[best] ? " on the same side" : "");
+        used.push_back(id);
+        l.mesh_loop = id;
       }
-      if (open.empty()) continue;
-      auto m = matchByCentroidAndLength(cycle_centroids_, cycle_lengths_, c, len);
-      if (!m) return "region " + std::to_string(i) + " of the mesh cut into pants: its loops along cycles: " + m.error;
-      for (size_t k = 0; k < open.size(); ++k) open[k]->mesh_loop = int(loops_.size()) + m.value[k];
     }
     return "";
   }
@@ -767,6 +909,8 @@ class Builder {
   std::vector<SurfaceCurve> cycles_;  // loop L + k: cycle k of the pants decompositions, on the input
   std::vector<Vec3> cycle_centroids_;
   std::vector<double> cycle_lengths_;
+  std::vector<Vec3> cycle_areas_;   // vector area of cycle k as run on the input (handle_sides.h)
+  std::vector<char> cycle_handle_;  // cycle k is a handle loop: its two sides are loops L + k and L + C + k
   LayoutCurves out_;
 };
 

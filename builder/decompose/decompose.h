@@ -7,7 +7,8 @@
 //
 // Scope: surfaces whose feature regions are pants, annuli and genus-0 regions with more loops
 // ("loops-n", cut into pants by pants_decomposition.h; on the casting this stops with an error
-// today) bounded by boundary loops and closed sharp curves (the T-shape family, smooth pants),
+// today) or of genus g >= 1 (cut along handle loops, handle_loops.h, then into pants) bounded
+// by boundary loops and closed sharp curves (the T-shape family, smooth pants, smooth genus g),
 // and surfaces without pants laid out directly: a smooth disk (O-grid; one patch when its rim
 // has 4 corners; disk_layout.h) and a smooth closed torus (one patch, torus_layout.h). Sharp
 // graphs with corners and other region classes stop with an error saying so.
@@ -18,6 +19,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "decompose/disk_layout.h"
+#include "decompose/handle_loops.h"
 #include "decompose/loops.h"
 #include "decompose/torus_layout.h"
 #include "decompose/pants_decomposition.h"
@@ -36,8 +38,21 @@ struct DecomposeOptions {
 
 // What the reference decided: its loops (kind, centroid, length; no vertices), the pants
 // decomposition of each loops-n region and, per pant in order, the id of its hub loop; plus
-// the region kinds, to compare instances. Loop ids: the mesh loops 0..L-1, then the cycles of
-// the pants decompositions in region order (L + step).
+// the region kinds, to compare instances. Loop ids: the mesh loops 0..L-1, then the C cycles
+// (the pants decompositions' in region order, then per genus region its handle loops and its
+// remainder's pants cycles) as L + k; the faces right of handle loop k (the loop's second
+// side, handle_sides.h) are loop L + C + k.
+// How the reference cut one genus-g region (g >= 1) to genus 0: its handle loops, then the
+// pants decomposition of the remainder. Boundary ids of the remainder follow `pants`; each is
+// a side of a handle loop or a loop of the region.
+struct HandleRegionRecord {
+  std::vector<HandleLoop> loops;   // kind, points, centroid, length (no vertices): what replay matches
+  std::vector<Vec3> areas;         // per loop, its vector area run the reference's way (orients an instance's loop)
+  std::vector<int> boundary_loop;  // per remainder boundary id: the handle loop it is a side of, or -1
+  std::vector<int> boundary_side;  // 0 faces left of the loop, 1 right; for -1 above, the region loop's mesh loop id
+  PantsRecord pants;               // no steps when the remainder has 3 boundaries (one pant)
+};
+
 struct DecompositionRecord {
   std::vector<MeshLoop> loops;
   std::vector<int> pant_hubs;
@@ -53,6 +68,8 @@ struct DecompositionRecord {
   std::vector<double> pant_levels;
   // Per loops-n feature region (ordered by their sorted loop ids), its pants decomposition.
   std::vector<PantsRecord> region_pants;
+  // Per genus-g region (g >= 1, not the one-patch torus), ordered by sorted loop ids.
+  std::vector<HandleRegionRecord> region_handles;
 };
 
 struct CurveArc {

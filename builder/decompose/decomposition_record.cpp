@@ -25,6 +25,17 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   out["region_pants"] = pants;
   out["pant_levels"] = r.pant_levels;
   auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
+  for (auto& h : r.region_handles) {
+    nlohmann::json loops = nlohmann::json::array();
+    for (size_t k = 0; k < h.loops.size(); ++k) {
+      nlohmann::json pts = nlohmann::json::array();
+      for (auto& p : h.loops[k].points) pts.push_back(vec(p));
+      loops.push_back({{"kind", loopKindName(h.loops[k].kind)}, {"centroid", vec(h.loops[k].centroid)}, {"length", h.loops[k].length},
+                       {"area", vec(h.areas[k])}, {"points", pts}});
+    }
+    out["region_handles"].push_back({{"loops", loops}, {"boundary_loop", h.boundary_loop}, {"boundary_side", h.boundary_side},
+                                     {"pants", pantsRecordToJson(h.pants)}});
+  }
   for (auto& t : r.torus_frames)
     out["torus_frames"].push_back({{"base", vec(t.base)}, {"meridian_dir", vec(t.meridian_dir)}, {"longitude_dir", vec(t.longitude_dir)}});
   for (auto& d : r.disk_frames) {
@@ -87,7 +98,7 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
   }
   for (double l : r.pant_levels)
     if (!(l >= 0 && l < 1)) return R::failure(source + ": pant level " + std::to_string(l) + " is not in [0, 1)");
-  size_t cycles = 0;  // loop ids L.. name the pants cycles
+  size_t cycles = 0, handles = 0;  // loop ids L.. name the cycles; L + C.. the second sides of handle loops
   if (j.contains("region_pants")) {
     if (!j.at("region_pants").is_array()) return R::failure(source + ": bad \"decomposition\" record: region_pants is not a list");
     for (auto& p : j.at("region_pants")) {
@@ -97,11 +108,54 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
       r.region_pants.push_back(std::move(pr.value));
     }
   }
+  // Absent in layouts written before genus-g regions were cut along handle loops: accepted,
+  // and a replay that meets such a region stops saying so (rerun 'isoquad layout').
+  if (j.contains("region_handles")) {
+    const std::string where = source + ": bad \"decomposition\" record: region_handles";
+    if (!j.at("region_handles").is_array()) return R::failure(where + " is not a list");
+    for (auto& h : j.at("region_handles")) {
+      HandleRegionRecord hr;
+      nlohmann::json pants_json;
+      const std::string at = where + " " + std::to_string(r.region_handles.size());
+      try {
+        auto vec = [](const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
+        for (auto& l : h.at("loops")) {
+          HandleLoop loop;
+          const std::string kind = l.at("kind").get<std::string>();
+          loop.kind = kind == "handle" ? LoopKind::Handle : kind == "tunnel" ? LoopKind::Tunnel : LoopKind::Unknown;
+          if (kind != loopKindName(loop.kind)) throw std::runtime_error("loop kind '" + kind + "' is unknown");
+          loop.centroid = vec(l.at("centroid"));
+          loop.length = l.at("length").get<double>();
+          for (auto& p : l.at("points")) loop.points.push_back(vec(p));
+          if (loop.points.size() < 3) throw std::runtime_error("a handle loop with fewer than 3 points");
+          hr.areas.push_back(vec(l.at("area")));
+          hr.loops.push_back(std::move(loop));
+        }
+        hr.boundary_loop = h.at("boundary_loop").get<std::vector<int>>();
+        hr.boundary_side = h.at("boundary_side").get<std::vector<int>>();
+        pants_json = h.at("pants");
+      } catch (const std::exception& e) {
+        return R::failure(at + ": " + e.what());
+      }
+      auto pr = pantsRecordFromJson(pants_json, at);
+      if (!pr) return R::failure(pr.error);
+      hr.pants = std::move(pr.value);
+      const size_t b = hr.boundary_loop.size();
+      if (hr.boundary_side.size() != b || hr.pants.centroids.size() != b)
+        return R::failure(at + ": boundary_loop, boundary_side and the pants record disagree on the number of boundaries");
+      for (size_t k = 0; k < b; ++k)
+        if (hr.boundary_loop[k] >= int(hr.loops.size()) || (hr.boundary_loop[k] >= 0 && hr.boundary_side[k] != 0 && hr.boundary_side[k] != 1))
+          return R::failure(at + ": boundary " + std::to_string(k) + " names no side of a handle loop");
+      cycles += hr.loops.size() + hr.pants.steps.size();
+      handles += hr.loops.size();
+      r.region_handles.push_back(std::move(hr));
+    }
+  }
   for (auto& s : r.pant_schemes)
     if (s != "hub-ring" && s != "four-cuboid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
   if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
   for (int h : r.pant_hubs)
-    if (h < 0 || size_t(h) >= r.loops.size() + cycles)
+    if (h < 0 || size_t(h) >= r.loops.size() + cycles + (handles ? cycles : 0))
       return R::failure(source + ": pant hub " + std::to_string(h) + " names no loop or pants cycle");
   return R::success(std::move(r));
 }

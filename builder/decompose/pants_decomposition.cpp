@@ -296,9 +296,9 @@ struct Piece {
 class PantsRun {
  public:
   PantsRun(const TriMesh& input, PantsCriterion c, const PantsRecord* replay, std::string who,
-           std::vector<ForcedCycle> forced, std::vector<std::vector<int>> forced_points)
+           std::vector<ForcedCycle> forced, std::vector<std::vector<int>> forced_points, std::vector<int> boundary_ids = {})
       : input_(input), criterion_(c), replay_(replay), who_(std::move(who)), forced_(std::move(forced)),
-        forced_points_(std::move(forced_points)) {}
+        forced_points_(std::move(forced_points)), boundary_ids_(std::move(boundary_ids)) {}
 
   Result<PantsDecomposition> run() {
     using R = Result<PantsDecomposition>;
@@ -430,13 +430,32 @@ class PantsRun {
       if (loops.size() != replay_->centroids.size())
         return Result<bool>::failure("pants replay: " + std::to_string(loops.size()) + " boundary loops, reference has " +
                                      std::to_string(replay_->centroids.size()));
-      std::vector<Vec3> c;
-      std::vector<double> len;
-      for (const auto& l : loops) c.push_back(loopCentroid(work_, l)), len.push_back(vertexPathLength(work_, l, true));
-      auto m = matchByCentroidAndLength(c, len, replay_->centroids, replay_->lengths);
-      if (!m) return Result<bool>::failure("pants replay: boundary " + m.error);
       std::vector<std::vector<int>> ordered(loops.size());
-      for (size_t r = 0; r < loops.size(); ++r) ordered[r] = loops[size_t(m.value[r])];
+      if (!boundary_ids_.empty()) {  // the caller matched them (two sides of one handle loop look alike)
+        if (boundary_ids_.size() != loops.size())
+          return Result<bool>::failure("pants replay: " + std::to_string(boundary_ids_.size()) + " given boundary ids for " +
+                                       std::to_string(loops.size()) + " boundary loops");
+        std::vector<int> input_loop(input_.n_vertices(), -1);
+        auto in = boundary_loops(input_);
+        for (size_t k = 0; k < in.size(); ++k)
+          for (int v : in[k]) input_loop[size_t(v)] = int(k);
+        for (const auto& l : loops) {  // subdivision keeps the input's vertex ids
+          int k = -1;
+          for (int v : l)
+            if (size_t(v) < input_loop.size()) { k = input_loop[size_t(v)]; break; }
+          const int id = k < 0 ? -1 : boundary_ids_[size_t(k)];
+          if (id < 0 || size_t(id) >= ordered.size() || !ordered[size_t(id)].empty())
+            return Result<bool>::failure("pants replay: the given boundary ids are not a permutation of the boundaries");
+          ordered[size_t(id)] = l;
+        }
+      } else {
+        std::vector<Vec3> c;
+        std::vector<double> len;
+        for (const auto& l : loops) c.push_back(loopCentroid(work_, l)), len.push_back(vertexPathLength(work_, l, true));
+        auto m = matchByCentroidAndLength(c, len, replay_->centroids, replay_->lengths);
+        if (!m) return Result<bool>::failure("pants replay: boundary " + m.error);
+        for (size_t r = 0; r < loops.size(); ++r) ordered[r] = loops[size_t(m.value[r])];
+      }
       loops = std::move(ordered);
     }
     for (size_t k = 0; k < loops.size(); ++k) {
@@ -601,6 +620,7 @@ class PantsRun {
   std::vector<int> id_;  // work_ vertex -> id of the boundary through it, or -1
   std::vector<ForcedCycle> forced_;                // choosing: the first steps, through feature points
   std::vector<std::vector<int>> forced_points_;    // replaying: the instance's points of the forced steps
+  std::vector<int> boundary_ids_;                  // replaying: per input boundary loop, its record id (empty: matched)
   size_t forced_used_ = 0;
   PantsDecomposition out_;
 };
@@ -613,12 +633,12 @@ Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion cr
 }
 
 Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance,
-                                       const std::vector<std::vector<int>>& forced_points) {
+                                       const std::vector<std::vector<int>>& forced_points, const std::vector<int>& boundary_ids) {
   const std::string who = instance + ": ";
   if (record.centroids.size() != record.steps.size() + 3 || record.lengths.size() != record.centroids.size())
     return Result<PantsDecomposition>::failure(who + "pants record is inconsistent: " + std::to_string(record.steps.size()) +
                                                " steps for " + std::to_string(record.centroids.size()) + " boundaries");
-  return PantsRun(mesh, record.criterion, &record, who, {}, forced_points).run();
+  return PantsRun(mesh, record.criterion, &record, who, {}, forced_points, boundary_ids).run();
 }
 
 Result<SurfaceCurve> homotopicCycle(const TriMesh& mesh, int i, int j, PantsCriterion criterion) {

@@ -69,8 +69,11 @@ Result<PantsDecomposition> decomposePants(const TriMesh& mesh, PantsCriterion cr
 // Returns the decomposition of an instance making the record's choices (boundaries matched by
 // nearest centroid and length; forced steps through `forced_points`, the instance's input
 // vertices for each forced step in order); error naming `instance` when it cannot follow.
+// `boundary_ids` (optional): per loop of boundary_loops(mesh), its record id, instead of the
+// matching (the two sides of a cut handle loop have the same centroid and length).
 Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& record, const std::string& instance,
-                                       const std::vector<std::vector<int>>& forced_points = {});
+                                       const std::vector<std::vector<int>>& forced_points = {},
+                                       const std::vector<int>& boundary_ids = {});
 
 // Algorithm 2: returns a simple cycle homotopic to w_i o w_j (i, j index boundary_loops(mesh))
 // on a genus-0 mesh: the best, by `criterion`, of the shortest edge paths that close across

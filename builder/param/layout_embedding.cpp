@@ -25,6 +25,7 @@ struct RawPatch {
   std::array<int, 4> corner_nodes;     // counter-clockwise, smallest node first
   std::array<int, 4> corner_vertices;  // patch vertices, same order
   std::array<std::vector<int>, 4> sides;
+  std::array<int, 4> side_arcs{-1, -1, -1, -1};  // the decomposition's arc under each side (-1: none found)
 };
 
 std::string patchName(const CutMesh& cut, int p) {
@@ -68,16 +69,17 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
   std::set<std::pair<int, int>> sharp_pairs;
   for (const CurveArc& a : curves.arcs)
     if (a.sharp) sharp_pairs.insert({std::min(a.from, a.to), std::max(a.from, a.to)});
-  // Loop arcs (from == to, the torus): their end nodes cannot order or orient them, their
-  // curves do. Refined vertex inside a loop arc -> (arc, position along its curve).
+  // Loop arcs (from == to, the torus) and arcs sharing both end nodes (genus g: two pants
+  // glued along two loops): their end nodes cannot order or orient them, their curves do
+  // (the decomposition makes them in the same order on every instance). Refined vertex inside
+  // an arc -> (arc, position along its curve).
   std::map<int, std::pair<int, size_t>> loop_pos;
-  for (size_t a = 0; a < curves.arcs.size(); ++a)
-    if (curves.arcs[a].from == curves.arcs[a].to) {
-      const auto& ids = C.refined.curve_vertices[nclosed + a];
-      for (size_t i = 1; i + 1 < ids.size(); ++i) loop_pos[ids[i]] = {int(a), i};
-    }
-  // The loop arc a side (refined vertices, corner to corner) runs along, and whether it walks
-  // the curve's direction; (-1, true) for a side that is not along a loop arc.
+  for (size_t a = 0; a < curves.arcs.size(); ++a) {
+    const auto& ids = C.refined.curve_vertices[nclosed + a];
+    for (size_t i = 1; i + 1 < ids.size(); ++i) loop_pos[ids[i]] = {int(a), i};
+  }
+  // The arc a side (refined vertices, corner to corner) runs along, and whether it walks the
+  // curve's direction; (-1, true) for a side with no inner vertex on an arc.
   auto loopSide = [&](const std::vector<int>& side) -> std::pair<int, bool> {
     if (side.size() < 3 || !loop_pos.count(side[1]) || !loop_pos.count(side[side.size() - 2])) return {-1, true};
     return {loop_pos[side[1]].first, loop_pos[side[1]].second < loop_pos[side[side.size() - 2]].second};
@@ -122,9 +124,14 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
     }
     raw.push_back(std::move(rp));
   }
-  std::sort(raw.begin(), raw.end(), [](const RawPatch& a, const RawPatch& b) { return a.corner_nodes < b.corner_nodes; });
+  // Patches with the same corner nodes (possible once arcs share end nodes) by their sides' arcs.
+  for (RawPatch& rp : raw)
+    for (int k = 0; k < 4; ++k) rp.side_arcs[size_t(k)] = loopSide(rp.sides[size_t(k)]).first;
+  std::sort(raw.begin(), raw.end(), [](const RawPatch& a, const RawPatch& b) {
+    return std::tie(a.corner_nodes, a.side_arcs) < std::tie(b.corner_nodes, b.side_arcs);
+  });
   for (size_t i = 1; i < raw.size(); ++i)
-    if (raw[i].corner_nodes == raw[i - 1].corner_nodes)
+    if (raw[i].corner_nodes == raw[i - 1].corner_nodes && raw[i].side_arcs == raw[i - 1].side_arcs)
       return R::failure("two patches have the same corner nodes: their order would not be the same on every instance");
 
   // Arcs: one per distinct side, keyed by its refined vertices, ordered by their end nodes.
@@ -142,9 +149,11 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
       sides.emplace(std::move(s), std::pair{a, b});
     }
   // Keyed by the end nodes, and for loop arcs also by the arc (two loops share their ends).
+  std::map<std::pair<int, int>, int> between;  // sides per pair of end nodes
+  for (auto& [verts, ends] : sides) ++between[ends];
   std::map<std::tuple<int, int, int>, const std::vector<int>*> by_nodes;
   for (auto& [verts, ends] : sides)
-    if (!by_nodes.emplace(std::tuple{ends.first, ends.second, ends.first == ends.second ? loopSide(verts).first : -1}, &verts).second)
+    if (!by_nodes.emplace(std::tuple{ends.first, ends.second, between[ends] > 1 || ends.first == ends.second ? loopSide(verts).first : -1}, &verts).second)
       return R::failure("two arcs join nodes " + std::to_string(ends.first) + " and " + std::to_string(ends.second) +
                         ": their order would not be the same on every instance");
   QuadLayout& L = out->layout;

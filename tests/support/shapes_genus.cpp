@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "support/shapes.h"
 
@@ -16,6 +17,76 @@ TriMesh makeHoledSlab(int holes, int n) {
       for (int k = 0; k < n; ++k) voxels.insert({i, j, k});
     }
   return makeVoxelSolid(voxels, 1.0 / n);
+}
+
+namespace {
+
+// A smooth implicit genus-2 surface around the holed slab's bar centre lines (z = 0.5): the
+// frame x in {0.5, 4.5}, y in {0.5, 2.5} and the middle bar x = 2.5; a convolution surface
+// (Gaussians summed along the lines, level at distance ~0.45 from a straight bar), smooth at
+// the junctions. Returns F (negative outside) and its gradient at p.
+struct Bars {
+  std::vector<Vec3> q;
+  double s = 0.6, w = 0, level = 0;
+  Bars() {
+    const double h = 0.05;
+    auto line = [&](Vec3 a, Vec3 b) {
+      const int k = int(std::lround((b - a).norm() / h));
+      for (int i = 0; i < k; ++i) q.push_back(a + (b - a) * (double(i) / k));
+    };
+    const Vec3 c00(0.5, 0.5, 0.5), c10(4.5, 0.5, 0.5), c11(4.5, 2.5, 0.5), c01(0.5, 2.5, 0.5);
+    line(c00, c10), line(c10, c11), line(c11, c01), line(c01, c00);
+    line(Vec3(2.5, 0.5 + h, 0.5), Vec3(2.5, 2.5, 0.5));
+    w = h / (std::sqrt(M_PI) * s);  // a straight bar's sum is exp(-d^2 / s^2)
+    level = std::exp(-0.45 * 0.45 / (s * s));
+  }
+  double value(const Vec3& p, Vec3& grad) const {
+    double f = 0;
+    grad = Vec3(0, 0, 0);
+    for (const Vec3& c : q) {
+      const Vec3 d = p - c;
+      const double e = w * std::exp(-d.sqrnorm() / (s * s));
+      f += e, grad += (-2.0 / (s * s)) * e * d;
+    }
+    return f - level;
+  }
+};
+
+}  // namespace
+
+TriMesh makeSmoothGenus2(int n, int rounds) {
+  TriMesh m = makeHoledSlab(2, n);
+  // Taubin's lambda|mu rounds (uniform weights, no shrinking) round the rims off, but keep a
+  // cone at every voxel corner whatever the resolution (valence-3 vertices); so each round
+  // ends with Newton steps onto the implicit surface, which irons the cones out, the smoothing
+  // steps between acting as a tangential relaxation of the triangles.
+  const Bars bars;
+  std::vector<Vec3> next(m.n_vertices());
+  auto smooth = [&](double f) {
+    for (auto v : m.vertices()) {
+      Vec3 mean(0, 0, 0);
+      int k = 0;
+      for (auto w : m.vv_range(v)) mean += m.point(w), ++k;
+      next[size_t(v.idx())] = m.point(v) + f * (mean / double(k) - m.point(v));
+    }
+    for (auto v : m.vertices()) m.set_point(v, next[size_t(v.idx())]);
+  };
+  for (int r = 0; r < rounds; ++r) smooth(0.6307), smooth(-0.6732);
+  for (int r = 0; r < rounds; ++r) {
+    smooth(0.5);
+    for (auto v : m.vertices()) {
+      Vec3 p = m.point(v), g;
+      for (int it = 0; it < 20; ++it) {
+        const double f = bars.value(p, g);
+        if (std::abs(f) < 1e-12 || g.sqrnorm() == 0) break;
+        Vec3 step = (f / g.sqrnorm()) * g;
+        if (step.norm() > 0.05) step *= 0.05 / step.norm();  // the field is flat near the bars' centre lines
+        p -= step;
+      }
+      m.set_point(v, p);
+    }
+  }
+  return m;
 }
 
 TriMesh makePunchedTorus(int nu, int nv) {
