@@ -113,6 +113,24 @@ foreach(shape disk torus)
     FIXTURES_REQUIRED "decompose_${shape}_quads;decompose_${other}_quads")
 endforeach()
 
+# CLI: a smooth closed genus-2 surface (handle loops, then pants) laid out, meshed and replayed
+# on a stretched copy with the same connectivity.
+add_test(NAME decompose.cli.layout_genus2
+  COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl -o ${out}/genus2_layout.json --edge-length 0.12)
+set_tests_properties(decompose.cli.layout_genus2 PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  FIXTURES_SETUP decompose_genus2_layout PASS_REGULAR_EXPRESSION "region 0: genus-2-loops-0 .*16 nodes")
+foreach(m genus2 genus2_stretched)
+  add_test(NAME decompose.cli.mesh_${m}
+    COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/genus2_layout.json -o ${out}/${m}_quads.obj --quiet)
+  set_tests_properties(decompose.cli.mesh_${m} PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_genus2_layout"
+    FIXTURES_SETUP decompose_${m}_quads PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.same_connectivity_genus2
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/genus2_quads.obj -DB=${out}/genus2_stretched_quads.obj
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.same_connectivity_genus2 PROPERTIES
+  FIXTURES_REQUIRED "decompose_genus2_quads;decompose_genus2_stretched_quads")
+
 target_sources(test_decompose PRIVATE pant_unit_maps_test.cpp)
 # The four-cuboid by the paper's unit-square maps ("construction": "paper-maps") on the coarse
 # T-shape: same layout counts, pure quads, same faces on another instance.

@@ -1,10 +1,11 @@
 // Writes the decompose CLI tests' meshes: a smooth pant and the same pant slightly stretched
 // (same feature graph, another geometry), a cylinder, and the direct-layout shapes (disk,
-// torus and deformed copies) as STL, into the folder given as argv[1].
+// torus and deformed copies) and a smooth closed genus-2 surface and a stretched copy as STL, into the folder given as argv[1].
 #include <cstdio>
 #include <string>
 
 #include "support/shapes.h"
+#include "support/shapes_genus.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) return std::fprintf(stderr, "usage: write_shapes DIR\n"), 2;
@@ -28,5 +29,8 @@ int main(int argc, char** argv) {
     torus.set_point(v, isoquad::Vec3(1.2 * p[0], 0.9 * p[1], 1.1 * p[2]));
   }
   ok = ok && isoquad::test::writeMesh(torus, dir + "/torus_scaled.stl");
+  isoquad::TriMesh genus2 = isoquad::test::makeSmoothGenus2();
+  ok = ok && isoquad::test::writeMesh(genus2, dir + "/genus2.stl");
+  ok = ok && isoquad::test::writeMesh(isoquad::test::stretched(genus2), dir + "/genus2_stretched.stl");
   return ok ? 0 : 1;
 }
