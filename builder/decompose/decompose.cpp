@@ -247,9 +247,29 @@ class Builder {
     using R = Result<HandleRegionRecord>;
     const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
     if (rr && rr->areas.size() != rr->loops.size()) return R::failure("the layout's handle record is inconsistent (loops vs areas)");
-    auto hl = rr ? replayHandleLoops(rm, rr->loops, "handle loops") : handleLoops(rm);
-    if (!hl) return R::failure(rr ? hl.error : "handle loops: " + hl.error);
     HandleRegionRecord out;
+    out.box_lo = Vec3(std::numeric_limits<double>::max()), out.box_hi = Vec3(-std::numeric_limits<double>::max());
+    for (auto v : rm.vertices()) out.box_lo.minimize(rm.point(v)), out.box_hi.maximize(rm.point(v));
+    std::vector<HandleLoop> wanted;  // replay: the reference's loops moved into this region's box
+    if (rr) {
+      // A family's instances differ in size and proportion (a stretched part): the recorded
+      // points, matched by absolute position, would drift towards a neighbouring handle.
+      auto to_box = [&](const Vec3& p) {
+        Vec3 q;
+        for (int a = 0; a < 3; ++a) {
+          const double ref = rr->box_hi[a] - rr->box_lo[a];
+          q[a] = out.box_lo[a] + (ref > 0 ? (p[a] - rr->box_lo[a]) / ref : 0.5) * (out.box_hi[a] - out.box_lo[a]);
+        }
+        return q;
+      };
+      for (HandleLoop h : rr->loops) {
+        for (Vec3& p : h.points) p = to_box(p);
+        h.centroid = to_box(h.centroid);
+        wanted.push_back(std::move(h));
+      }
+    }
+    auto hl = rr ? replayHandleLoops(rm, wanted, "handle loops") : handleLoops(rm);
+    if (!hl) return R::failure(rr ? hl.error : "handle loops: " + hl.error);
     std::vector<int> handle_of(rm.n_vertices(), -1), at(rm.n_vertices(), -1), sign;
     for (size_t j = 0; j < hl.value.loops.size(); ++j) {
       const HandleLoop& h = hl.value.loops[j];

@@ -51,6 +51,7 @@ struct HandleRegionRecord {
   std::vector<int> boundary_loop;  // per remainder boundary id: the handle loop it is a side of, or -1
   std::vector<int> boundary_side;  // 0 faces left of the loop, 1 right; for -1 above, the region loop's mesh loop id
   PantsRecord pants;               // no steps when the remainder has 3 boundaries (one pant)
+  Vec3 box_lo{0, 0, 0}, box_hi{0, 0, 0};  // the region's bounding box: loops are matched in box coordinates
 };
 
 struct DecompositionRecord {

@@ -34,7 +34,7 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
                        {"area", vec(h.areas[k])}, {"points", pts}});
     }
     out["region_handles"].push_back({{"loops", loops}, {"boundary_loop", h.boundary_loop}, {"boundary_side", h.boundary_side},
-                                     {"pants", pantsRecordToJson(h.pants)}});
+                                     {"pants", pantsRecordToJson(h.pants)}, {"box", {vec(h.box_lo), vec(h.box_hi)}}});
   }
   for (auto& t : r.torus_frames)
     out["torus_frames"].push_back({{"base", vec(t.base)}, {"meridian_dir", vec(t.meridian_dir)}, {"longitude_dir", vec(t.longitude_dir)}});
@@ -134,6 +134,9 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
         hr.boundary_loop = h.at("boundary_loop").get<std::vector<int>>();
         hr.boundary_side = h.at("boundary_side").get<std::vector<int>>();
         pants_json = h.at("pants");
+        hr.box_lo = vec(h.at("box").at(0)), hr.box_hi = vec(h.at("box").at(1));
+        for (int a = 0; a < 3; ++a)
+          if (!(hr.box_hi[a] >= hr.box_lo[a])) throw std::runtime_error("box: its upper corner is below its lower one");
       } catch (const std::exception& e) {
         return R::failure(at + ": " + e.what());
       }

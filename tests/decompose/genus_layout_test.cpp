@@ -1,7 +1,8 @@
 // Genus-g regions in `layout` (issue 7, "What remains" (3)): a smooth closed genus-2 surface
 // and a punched torus are cut along their handle loops, the genus-0 remainder into pants, and
 // go through the pants' four-cuboids and the annulus waves to quads; the choices replay on a
-// deformed copy with identical connectivity, and through layout.json. An instance that cannot
+// stretched copy (handle loops matched in bounding-box coordinates) and on another
+// triangulation with identical connectivity, and through layout.json. An instance that cannot
 // follow, or a layout written without the handle record, is refused by name.
 #include <gtest/gtest.h>
 
@@ -175,6 +176,8 @@ TEST(GenusLayout, HandleRecordRoundTripsAndBadRecordsAreRefused) {
   const HandleRegionRecord &x = f.record.region_handles[0], &y = back.value.region_handles[0];
   EXPECT_EQ(y.boundary_loop, x.boundary_loop);
   EXPECT_EQ(y.boundary_side, x.boundary_side);
+  EXPECT_EQ(y.box_lo, x.box_lo);
+  EXPECT_EQ(y.box_hi, x.box_hi);
   ASSERT_EQ(y.loops.size(), x.loops.size());
   for (size_t k = 0; k < x.loops.size(); ++k) {
     EXPECT_EQ(y.loops[k].kind, x.loops[k].kind);

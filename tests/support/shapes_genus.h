@@ -11,7 +11,7 @@ TriMesh makeHoledSlab(int holes, int n = 1);
 // makeHoledSlab(2, n) smoothed by `rounds` uniform Laplacian rounds and projected onto a
 // smooth implicit surface round its bars (radius ~0.45): a smooth closed genus-2 surface
 // (no edge sharper than 35 degrees at the defaults), about 5 x 3 x 0.9 with two holes.
-TriMesh makeSmoothGenus2(int n = 5, int rounds = 20);
+TriMesh makeSmoothGenus2(int n = 5, int rounds = 10);
 // makeTorus(nu, nv) with the two triangles of one grid quad on the outer equator removed:
 // genus 1, one boundary loop of 4 edges, chi = -1.
 TriMesh makePunchedTorus(int nu = 24, int nv = 12);
