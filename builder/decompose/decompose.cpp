@@ -178,16 +178,22 @@ class Builder {
   // the reference, replaying the record on an instance); the cycles, mapped onto the input,
   // become loops L, L+1, ... (cycles_), used only to cut the pants out: the layout's arcs cross
   // them (the annuli between the junction squares of two neighbouring pants).
-  std::string cutIntoPants(const FeatureRegions& regions) {
+  // The regions whose kind starts with `prefix`, as (sorted loop ids, region index), in that order.
+  static std::vector<std::pair<std::vector<int>, int>> regionsByLoops(const FeatureRegions& regions, const std::string& prefix) {
     std::vector<std::pair<std::vector<int>, int>> order;
     for (size_t i = 0; i < regions.regions.size(); ++i) {
-      if (regions.regions[i].kind.rfind("loops-", 0) != 0) continue;
+      if (regions.regions[i].kind.rfind(prefix, 0) != 0) continue;
       std::vector<int> ids;
       for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
       std::sort(ids.begin(), ids.end());
       order.emplace_back(ids, int(i));
     }
     std::sort(order.begin(), order.end());
+    return order;
+  }
+
+  std::string cutIntoPants(const FeatureRegions& regions) {
+    const auto order = regionsByLoops(regions, "loops-");
     if (rec_ && order.size() != rec_->region_pants.size())
       return std::to_string(order.size()) + " loops-n regions, the layout records pants decompositions of " +
              std::to_string(rec_->region_pants.size()) + (rec_->region_pants.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : "");
@@ -220,15 +226,7 @@ class Builder {
   // the genus-0 remainder (2g + b boundaries) into pants; both kinds of curve become cycles.
   // A remainder with 3 boundaries is one pant (no pants step).
   std::string genusRegions(const FeatureRegions& regions) {
-    std::vector<std::pair<std::vector<int>, int>> order;
-    for (size_t i = 0; i < regions.regions.size(); ++i) {
-      if (regions.regions[i].kind.rfind("genus-", 0) != 0) continue;
-      std::vector<int> ids;
-      for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
-      std::sort(ids.begin(), ids.end());
-      order.emplace_back(ids, int(i));
-    }
-    std::sort(order.begin(), order.end());
+    const auto order = regionsByLoops(regions, "genus-");
     if (rec_ && order.size() != rec_->region_handles.size())
       return std::to_string(order.size()) + " genus-g regions, the layout records handle loops of " +
              std::to_string(rec_->region_handles.size()) +
