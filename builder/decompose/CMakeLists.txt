@@ -16,6 +16,7 @@ add_library(isoquad_decompose STATIC
   handle_loops.cpp
   handle_loops_side.cpp
   handle_sides.cpp
+  genus_cut.cpp
   disk_layout.cpp
   torus_layout.cpp
   decompose.cpp

@@ -10,6 +10,7 @@
 
 #include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
+#include "decompose/genus_cut.h"
 #include "decompose/handle_sides.h"
 #include "decompose/loop_nodes.h"
 #include "decompose/pant_four_cuboid.h"
@@ -222,9 +223,8 @@ class Builder {
   }
 
   // Each genus-g region (g >= 1; in the order of its sorted loop ids) is cut along its g handle
-  // loops (handle_loops.h: chosen on the reference, replayed by centroid on an instance), then
-  // the genus-0 remainder (2g + b boundaries) into pants; both kinds of curve become cycles.
-  // A remainder with 3 boundaries is one pant (no pants step).
+  // loops, then the genus-0 remainder into pants (genus_cut.h); both kinds of curve become
+  // cycles on the input, each handle loop once (its two sides get two ids: nameCycleLoops).
   std::string genusRegions(const FeatureRegions& regions) {
     const auto order = regionsByLoops(regions, "genus-");
     if (rec_ && order.size() != rec_->region_handles.size())
@@ -232,130 +232,14 @@ class Builder {
              std::to_string(rec_->region_handles.size()) +
              (rec_->region_handles.empty() ? " (layout written before genus-g regions were cut along handle loops: rerun 'isoquad layout')" : "");
     for (size_t k = 0; k < order.size(); ++k) {
-      const std::string where = out_.regions[size_t(order[k].second)];
-      auto r = genusRegion(regions, regions.regions[size_t(order[k].second)], rec_ ? &rec_->region_handles[k] : nullptr, where);
-      if (!r) return where + ": " + r.error;
-      out_.record.region_handles.push_back(std::move(r.value));
+      const Region& g = regions.regions[size_t(order[k].second)];
+      auto r = cutGenusRegion(regions.cut.patches[size_t(g.patch)].mesh, g.loops, rec_ ? &rec_->region_handles[k] : nullptr);
+      if (!r) return out_.regions[size_t(order[k].second)] + ": " + r.error;
+      for (auto& c : r.value.handles) addCycle(to_original(mesh_, regions.cut, g.patch, c), true);
+      for (auto& c : r.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
+      out_.record.region_handles.push_back(std::move(r.value.record));
     }
     return "";
-  }
-
-  Result<HandleRegionRecord> genusRegion(const FeatureRegions& regions, const Region& g, const HandleRegionRecord* rr,
-                                         const std::string& where) {
-    using R = Result<HandleRegionRecord>;
-    const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
-    if (rr && rr->areas.size() != rr->loops.size()) return R::failure("the layout's handle record is inconsistent (loops vs areas)");
-    HandleRegionRecord out;
-    out.box_lo = Vec3(std::numeric_limits<double>::max()), out.box_hi = Vec3(-std::numeric_limits<double>::max());
-    for (auto v : rm.vertices()) out.box_lo.minimize(rm.point(v)), out.box_hi.maximize(rm.point(v));
-    std::vector<HandleLoop> wanted;  // replay: the reference's loops moved into this region's box
-    if (rr) {
-      // A family's instances differ in size and proportion (a stretched part): the recorded
-      // points, matched by absolute position, would drift towards a neighbouring handle.
-      auto to_box = [&](const Vec3& p) {
-        Vec3 q;
-        for (int a = 0; a < 3; ++a) {
-          const double ref = rr->box_hi[a] - rr->box_lo[a];
-          q[a] = out.box_lo[a] + (ref > 0 ? (p[a] - rr->box_lo[a]) / ref : 0.5) * (out.box_hi[a] - out.box_lo[a]);
-        }
-        return q;
-      };
-      for (HandleLoop h : rr->loops) {
-        for (Vec3& p : h.points) p = to_box(p);
-        h.centroid = to_box(h.centroid);
-        wanted.push_back(std::move(h));
-      }
-    }
-    auto hl = rr ? replayHandleLoops(rm, wanted, "handle loops") : handleLoops(rm);
-    if (!hl) return R::failure(rr ? hl.error : "handle loops: " + hl.error);
-    std::vector<int> handle_of(rm.n_vertices(), -1), at(rm.n_vertices(), -1), sign;
-    for (size_t j = 0; j < hl.value.loops.size(); ++j) {
-      const HandleLoop& h = hl.value.loops[j];
-      Vec3 area = vectorArea(h.points);
-      // An instance's loop may run either way: turned to the reference's direction, so that
-      // "left" and "right" name the same side on every instance.
-      const int s = rr && area.dot(rr->areas[j]) < 0 ? -1 : 1;
-      SurfaceCurve c = to_original(mesh_, regions.cut, g.patch, h.curve);
-      if (s < 0) std::reverse(c.points.begin(), c.points.end());
-      addCycle(std::move(c), true);
-      HandleLoop kept = h;
-      kept.vertices.clear(), kept.curve = SurfaceCurve();
-      out.loops.push_back(std::move(kept));
-      out.areas.push_back(double(s) * area);
-      sign.push_back(s);
-      for (size_t i = 0; i < h.vertices.size(); ++i) handle_of[size_t(h.vertices[i])] = int(j), at[size_t(h.vertices[i])] = int(i);
-    }
-    // Per boundary of the remainder: (handle loop, side) or (-1, the region loop's mesh loop).
-    const TriMesh& cm = hl.value.cut;
-    const auto& to_rm = hl.value.cut_to_input;
-    const auto bl = boundary_loops(cm);
-    std::vector<std::pair<int, int>> tag;
-    for (const auto& l : bl) {
-      const int a = to_rm[size_t(l[0])];
-      const int j = handle_of[size_t(a)];
-      if (j < 0) {
-        int id = -1;
-        for (auto& rl : g.loops)
-          if (std::find(rl.vertices.begin(), rl.vertices.end(), a) != rl.vertices.end()) id = rl.mesh_loop;
-        tag.emplace_back(-1, id);
-        continue;
-      }
-      // The loop run the way of the handle loop's input curve (reversed when s < 0).
-      std::vector<int> run = l;
-      const size_t n = hl.value.loops[size_t(j)].vertices.size();
-      const bool forward = size_t(at[size_t(to_rm[size_t(l[1])])]) == (size_t(at[size_t(a)]) + 1) % n;
-      if (forward != (sign[size_t(j)] > 0)) std::reverse(run.begin(), run.end());
-      std::vector<Vec3> pts;
-      for (int v : run) pts.push_back(cm.point(OpenMesh::VertexHandle(v)));
-      auto side = sideOfCurve(cm, l, vectorArea(pts));
-      if (!side) return R::failure("a side of handle loop " + std::to_string(j) + ": " + side.error);
-      tag.emplace_back(j, side.value);
-    }
-    for (size_t a = 0; a < tag.size(); ++a)
-      for (size_t b = a + 1; b < tag.size(); ++b)
-        if (tag[a] == tag[b])
-          return R::failure("two boundaries of the surface cut along its handle loops look alike (" +
-                            (tag[a].first < 0 ? "both on mesh loop " + std::to_string(tag[a].second)
-                                              : "both side " + std::to_string(tag[a].second) + " of handle loop " + std::to_string(tag[a].first)) + ")");
-    if (rr && rr->boundary_loop.size() != tag.size())
-      return R::failure("the surface cut along its handle loops has " + std::to_string(tag.size()) + " boundaries, the reference's had " +
-                        std::to_string(rr->boundary_loop.size()));
-    if (bl.size() == 3) {  // one pant: boundary ids in boundary_loops order
-      if (rr && !rr->pants.steps.empty()) return R::failure("the reference's remainder was cut into pants, this one is one pant");
-      for (size_t k = 0; k < 3; ++k) {
-        out.boundary_loop.push_back(tag[k].first), out.boundary_side.push_back(tag[k].second);
-        std::vector<Vec3> pts;
-        for (int v : bl[k]) pts.push_back(cm.point(OpenMesh::VertexHandle(v)));
-        auto [centroid, length] = polylineMeasure(pts);
-        out.pants.centroids.push_back(centroid), out.pants.lengths.push_back(length);
-      }
-      return R::success(std::move(out));
-    }
-    std::vector<int> ids;  // replay: per boundary loop of the remainder, the reference's id
-    if (rr)
-      for (auto& t : tag) {
-        int id = -1;
-        for (size_t r = 0; r < rr->boundary_loop.size(); ++r)
-          if (rr->boundary_loop[r] == t.first && rr->boundary_side[r] == t.second) id = int(r);
-        if (id < 0) return R::failure("a boundary of the remainder (handle loop " + std::to_string(t.first) + ", side " + std::to_string(t.second) + ") is not the reference's");
-        ids.push_back(id);
-      }
-    auto pd = rr ? replayPants(cm, rr->pants, "the surface cut along its handle loops", {}, ids) : decomposePants(cm, PantsCriterion::Length);
-    if (!pd) return R::failure((rr ? "" : "the surface cut along its handle loops: ") + std::string("pants decomposition: ") + pd.error);
-    // The record's boundary ids follow the decomposition's (its input loops in id order).
-    for (const auto& b : pd.value.boundaries) {
-      size_t k = 0;
-      while (k < bl.size() && (b.empty() || std::find(bl[k].begin(), bl[k].end(), b[0]) == bl[k].end())) ++k;
-      if (k == bl.size()) return R::failure("a boundary of the pants decomposition is no boundary of the remainder");
-      out.boundary_loop.push_back(tag[k].first), out.boundary_side.push_back(tag[k].second);
-    }
-    for (const SurfaceCurve& c : pd.value.cycles) {
-      auto on_rm = curveOnUncut(rm, cm, to_rm, c);
-      if (!on_rm) return R::failure("a pants cycle back across the handle cuts: " + on_rm.error);
-      addCycle(to_original(mesh_, regions.cut, g.patch, on_rm.value), false);
-    }
-    out.pants = pd.value.record;
-    return R::success(std::move(out));
   }
 
   // Region loops along a cycle (mesh_loop -1 after featureRegions) get the cycle's loop id,

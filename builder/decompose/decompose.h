@@ -19,7 +19,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "decompose/disk_layout.h"
-#include "decompose/handle_loops.h"
+#include "decompose/genus_cut.h"
 #include "decompose/loops.h"
 #include "decompose/torus_layout.h"
 #include "decompose/pants_decomposition.h"
@@ -42,18 +42,6 @@ struct DecomposeOptions {
 // (the pants decompositions' in region order, then per genus region its handle loops and its
 // remainder's pants cycles) as L + k; the faces right of handle loop k (the loop's second
 // side, handle_sides.h) are loop L + C + k.
-// How the reference cut one genus-g region (g >= 1) to genus 0: its handle loops, then the
-// pants decomposition of the remainder. Boundary ids of the remainder follow `pants`; each is
-// a side of a handle loop or a loop of the region.
-struct HandleRegionRecord {
-  std::vector<HandleLoop> loops;   // kind, points, centroid, length (no vertices): what replay matches
-  std::vector<Vec3> areas;         // per loop, its vector area run the reference's way (orients an instance's loop)
-  std::vector<int> boundary_loop;  // per remainder boundary id: the handle loop it is a side of, or -1
-  std::vector<int> boundary_side;  // 0 faces left of the loop, 1 right; for -1 above, the region loop's mesh loop id
-  PantsRecord pants;               // no steps when the remainder has 3 boundaries (one pant)
-  Vec3 box_lo{0, 0, 0}, box_hi{0, 0, 0};  // the region's bounding box: loops are matched in box coordinates
-};
-
 struct DecompositionRecord {
   std::vector<MeshLoop> loops;
   std::vector<int> pant_hubs;
