@@ -1,6 +1,7 @@
-// Genus-g regions in `layout` (issue 7, "What remains" (3)): a smooth closed genus-2 surface
-// and a punched torus are cut along their handle loops, the genus-0 remainder into pants, and
-// go through the pants' four-cuboids and the annulus waves to quads; the choices replay on a
+// Genus-g regions in `layout` (issue 7, "What remains" (3)): smooth closed genus-2 and
+// genus-3 surfaces and a punched torus are cut along their handle loops, the genus-0
+// remainder into pants, and go through the pants' four-cuboids and the annulus waves to
+// quads; the choices replay on a
 // stretched copy (handle loops matched in bounding-box coordinates) and on another
 // triangulation with identical connectivity, and through layout.json. An instance that cannot
 // follow, or a layout written without the handle record, is refused by name.
@@ -118,6 +119,25 @@ TEST(GenusLayout, SmoothGenus2ReplaysOnAnotherTriangulation) {
   EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"genus2", "genus2_fine"}));
   for (size_t k = 0; k < a.layout.nodes.size(); ++k)
     EXPECT_LT((a.layout.nodes[k].position - b.layout.nodes[k].position).norm(), 0.3) << "node " << k;
+}
+
+TEST(GenusLayout, SmoothGenus3ClosedGetsFourPantsAndReplays) {
+  TriMesh ref = test::makeSmoothHoledSlab(3);
+  FamilyLayout f = layoutReference(ref, coarse(0.15), "genus3");
+  ASSERT_EQ(f.record.region_handles.size(), 1u);
+  EXPECT_EQ(f.record.region_handles[0].loops.size(), 3u);
+  EXPECT_EQ(f.record.region_handles[0].pants.steps.size(), 3u);  // 6 boundaries: 3 cycles, 4 pants
+  EXPECT_EQ(f.record.pant_hubs.size(), 4u);
+  LayoutCheckOptions o;
+  o.expected_euler = -4;
+  const auto problems = checkLayout(f.layout, o);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  TriMesh other = test::stretched(test::makeSmoothHoledSlab(3));
+  InstanceQuads a = meshInstance(ref, f, "genus3", false);
+  InstanceQuads b = meshInstance(other, f, "genus3_stretched", false);
+  expectCleanQuads(a);
+  expectCleanQuads(b);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"genus3", "genus3_stretched"}));
 }
 
 TEST(GenusLayout, PunchedTorusIsOnePantAfterItsHandleLoop) {

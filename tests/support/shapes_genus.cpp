@@ -21,22 +21,22 @@ TriMesh makeHoledSlab(int holes, int n) {
 
 namespace {
 
-// A smooth implicit genus-2 surface around the holed slab's bar centre lines (z = 0.5): the
-// frame x in {0.5, 4.5}, y in {0.5, 2.5} and the middle bar x = 2.5; a convolution surface
-// (Gaussians summed along the lines, level at distance ~0.45 from a straight bar), smooth at
-// the junctions. Returns F (negative outside) and its gradient at p.
+// A smooth implicit genus-h surface around the holed slab's bar centre lines (z = 0.5): the
+// frame x in {0.5, 2h + 0.5}, y in {0.5, 2.5} and the bars x = 2.5, 4.5, ... between the holes;
+// a convolution surface (Gaussians summed along the lines, level at distance ~0.45 from a
+// straight bar), smooth at the junctions. value() returns F (negative outside) and its gradient.
 struct Bars {
   std::vector<Vec3> q;
   double s = 0.6, w = 0, level = 0;
-  Bars() {
-    const double h = 0.05;
+  explicit Bars(int holes) {
+    const double h = 0.05, x1 = 2.0 * holes + 0.5;
     auto line = [&](Vec3 a, Vec3 b) {
       const int k = int(std::lround((b - a).norm() / h));
       for (int i = 0; i < k; ++i) q.push_back(a + (b - a) * (double(i) / k));
     };
-    const Vec3 c00(0.5, 0.5, 0.5), c10(4.5, 0.5, 0.5), c11(4.5, 2.5, 0.5), c01(0.5, 2.5, 0.5);
+    const Vec3 c00(0.5, 0.5, 0.5), c10(x1, 0.5, 0.5), c11(x1, 2.5, 0.5), c01(0.5, 2.5, 0.5);
     line(c00, c10), line(c10, c11), line(c11, c01), line(c01, c00);
-    line(Vec3(2.5, 0.5 + h, 0.5), Vec3(2.5, 2.5, 0.5));
+    for (int b = 1; b < holes; ++b) line(Vec3(0.5 + 2.0 * b, 0.5 + h, 0.5), Vec3(0.5 + 2.0 * b, 2.5, 0.5));
     w = h / (std::sqrt(M_PI) * s);  // a straight bar's sum is exp(-d^2 / s^2)
     level = std::exp(-0.45 * 0.45 / (s * s));
   }
@@ -54,13 +54,13 @@ struct Bars {
 
 }  // namespace
 
-TriMesh makeSmoothGenus2(int n, int rounds) {
-  TriMesh m = makeHoledSlab(2, n);
+TriMesh makeSmoothHoledSlab(int holes, int n, int rounds) {
+  TriMesh m = makeHoledSlab(holes, n);
   // Taubin's lambda|mu rounds (uniform weights, no shrinking) round the rims off, but keep a
   // cone at every voxel corner whatever the resolution (valence-3 vertices); so each round
   // ends with Newton steps onto the implicit surface, which irons the cones out, the smoothing
   // steps between acting as a tangential relaxation of the triangles.
-  const Bars bars;
+  const Bars bars(holes);
   std::vector<Vec3> next(m.n_vertices());
   auto smooth = [&](double f) {
     for (auto v : m.vertices()) {
