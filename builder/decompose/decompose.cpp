@@ -175,10 +175,6 @@ class Builder {
     return {total > 0 ? Vec3(sum / total) : sum, total};
   }
 
-  // Each loops-n region (in the order of its sorted loop ids) is cut into pants (choosing on
-  // the reference, replaying the record on an instance); the cycles, mapped onto the input,
-  // become loops L, L+1, ... (cycles_), used only to cut the pants out: the layout's arcs cross
-  // them (the annuli between the junction squares of two neighbouring pants).
   // The regions whose kind starts with `prefix`, as (sorted loop ids, region index), in that order.
   static std::vector<std::pair<std::vector<int>, int>> regionsByLoops(const FeatureRegions& regions, const std::string& prefix) {
     std::vector<std::pair<std::vector<int>, int>> order;
@@ -193,6 +189,11 @@ class Builder {
     return order;
   }
 
+  // Each loops-n region (in the order of its sorted loop ids) is cut into pants (choosing on
+  // the reference, replaying the record on an instance); the cycles, mapped onto the input,
+  // become loops L, L+1, ... (cycles_), used only to cut the pants out: the layout's arcs cross
+  // them (the annuli between the junction squares of two neighbouring pants). Then the genus-g
+  // regions, the same way after their handle loops (genusRegions).
   std::string cutIntoPants(const FeatureRegions& regions) {
     const auto order = regionsByLoops(regions, "loops-");
     if (rec_ && order.size() != rec_->region_pants.size())
@@ -257,12 +258,12 @@ class Builder {
         std::vector<Vec3> pts;
         for (int v : l.vertices) pts.push_back(pm.point(VertexHandle(v)));
         auto [centroid, length] = polylineMeasure(pts);
+        if (C == 0) return which + "a loop along no cycle";
         size_t best = 0;
         double bd = std::numeric_limits<double>::infinity();
         for (size_t k = 0; k < C; ++k)
           if (double d = (cycle_centroids_[k] - centroid).norm() + std::abs(cycle_lengths_[k] - length) / (2 * M_PI); d < bd)
             bd = d, best = k;
-        if (C == 0) return which + "a loop along no cycle";
         int id = int(loops_.size() + best);
         if (cycle_handle_[best]) {
           auto side = sideOfCurve(pm, l.vertices, cycle_areas_[best]);
