@@ -1,6 +1,6 @@
 # builder/decompose (+ param, family build_*): templates, feature regions, smooth-pant and
 # replay tests on generated shapes; CLI tests on them.
-add_executable(test_decompose genus_layout_test.cpp templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp pants_decomposition_test.cpp direct_layouts_test.cpp casting_layout_test.cpp)
+add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp pants_decomposition_test.cpp direct_layouts_test.cpp casting_layout_test.cpp)
 target_link_libraries(test_decompose PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 target_compile_definitions(test_decompose PRIVATE
   ISOQUAD_TEMPLATES_FILE="${CMAKE_SOURCE_DIR}/builder/decompose/templates/default.json"
@@ -113,22 +113,28 @@ foreach(shape disk torus)
     FIXTURES_REQUIRED "decompose_${shape}_quads;decompose_${other}_quads")
 endforeach()
 
+# Genus-g layouts (handle loops, then pants): 8 layouts of 2.5-3.4k-triangle genus-2/3 shapes
+# take 6-76 s each under Debug ASan+UBSan (clean, 2026-12-13): nosan, in their own executable.
+add_executable(test_genus_layout genus_layout_test.cpp)
+target_link_libraries(test_genus_layout PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
+target_compile_definitions(test_genus_layout PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
+gtest_discover_tests(test_genus_layout DISCOVERY_TIMEOUT 30 PROPERTIES LABELS nosan)
 # CLI: a smooth closed genus-2 surface (handle loops, then pants) laid out, meshed and replayed
-# on a stretched copy with the same connectivity.
+# on a stretched copy with the same connectivity (nosan: 20-40 s each under ASan).
 add_test(NAME decompose.cli.layout_genus2
   COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl -o ${out}/genus2_layout.json --edge-length 0.12)
 set_tests_properties(decompose.cli.layout_genus2 PROPERTIES FIXTURES_REQUIRED decompose_shapes
-  FIXTURES_SETUP decompose_genus2_layout PASS_REGULAR_EXPRESSION "region 0: genus-2-loops-0 .*16 nodes")
+  FIXTURES_SETUP decompose_genus2_layout LABELS nosan PASS_REGULAR_EXPRESSION "region 0: genus-2-loops-0 .*16 nodes")
 foreach(m genus2 genus2_stretched)
   add_test(NAME decompose.cli.mesh_${m}
     COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/genus2_layout.json -o ${out}/${m}_quads.obj --quiet)
   set_tests_properties(decompose.cli.mesh_${m} PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_genus2_layout"
-    FIXTURES_SETUP decompose_${m}_quads PASS_REGULAR_EXPRESSION " 1.000 ")
+    FIXTURES_SETUP decompose_${m}_quads LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
 endforeach()
 add_test(NAME decompose.cli.same_connectivity_genus2
   COMMAND ${CMAKE_COMMAND} -DA=${out}/genus2_quads.obj -DB=${out}/genus2_stretched_quads.obj
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.same_connectivity_genus2 PROPERTIES
+set_tests_properties(decompose.cli.same_connectivity_genus2 PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_genus2_quads;decompose_genus2_stretched_quads")
 
 target_sources(test_decompose PRIVATE pant_unit_maps_test.cpp)
