@@ -11,6 +11,8 @@
 
 #include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
+#include "decompose/genus_cut.h"
+#include "decompose/handle_sides.h"
 #include "decompose/loop_nodes.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_ring.h"
@@ -136,8 +138,8 @@ class Builder {
     }
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const std::string& k = regions.value.regions[i].kind;
-      if (k != "pant" && k != "annulus" && k.rfind("loops-", 0) != 0)
-        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n)");
+      if (k != "pant" && k != "annulus" && k.rfind("loops-", 0) != 0 && k.rfind("genus-", 0) != 0)
+        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n, genus-g-loops-n)");
     }
     if (auto e = cutIntoPants(regions.value); !e.empty()) return R::failure(e);
     // The pants of the loops-n regions are regions of the mesh cut along the sharp curves and
@@ -175,20 +177,27 @@ class Builder {
     return {total > 0 ? Vec3(sum / total) : sum, total};
   }
 
-  // Each loops-n region (in the order of its sorted loop ids) is cut into pants (choosing on
-  // the reference, replaying the record on an instance); the cycles, mapped onto the input,
-  // become loops L, L+1, ... (cycles_), used only to cut the pants out: the layout's arcs cross
-  // them (the annuli between the junction squares of two neighbouring pants).
-  std::string cutIntoPants(const FeatureRegions& regions) {
+  // The regions whose kind starts with `prefix`, as (sorted loop ids, region index), in that order.
+  static std::vector<std::pair<std::vector<int>, int>> regionsByLoops(const FeatureRegions& regions, const std::string& prefix) {
     std::vector<std::pair<std::vector<int>, int>> order;
     for (size_t i = 0; i < regions.regions.size(); ++i) {
-      if (regions.regions[i].kind.rfind("loops-", 0) != 0) continue;
+      if (regions.regions[i].kind.rfind(prefix, 0) != 0) continue;
       std::vector<int> ids;
       for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
       std::sort(ids.begin(), ids.end());
       order.emplace_back(ids, int(i));
     }
     std::sort(order.begin(), order.end());
+    return order;
+  }
+
+  // Each loops-n region (in the order of its sorted loop ids) is cut into pants (choosing on
+  // the reference, replaying the record on an instance); the cycles, mapped onto the input,
+  // become loops L, L+1, ... (cycles_), used only to cut the pants out: the layout's arcs cross
+  // them (the annuli between the junction squares of two neighbouring pants). Then the genus-g
+  // regions, the same way after their handle loops (genusRegions).
+  std::string cutIntoPants(const FeatureRegions& regions) {
+    const auto order = regionsByLoops(regions, "loops-");
     if (rec_ && order.size() != rec_->region_pants.size())
       return std::to_string(order.size()) + " loops-n regions, the layout records pants decompositions of " +
              std::to_string(rec_->region_pants.size()) + (rec_->region_pants.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : "");
@@ -200,40 +209,76 @@ class Builder {
       if (!pd) return where + ": pants decomposition: " + pd.error;
       auto relaxed = relaxPantsCycles(rm, pd.value);
       if (!relaxed) return where + ": pants cycles off the holes: " + relaxed.error;
-      for (const SurfaceCurve& c : relaxed.value.cycles) {
-        SurfaceCurve on_input = to_original(mesh_, regions.cut, g.patch, c);
-        on_input.closed = true;
-        std::vector<Vec3> pts;
-        for (auto& p : on_input.points) pts.push_back(position(mesh_, p));
-        auto [centroid, length] = polylineMeasure(pts);
-        cycle_centroids_.push_back(centroid), cycle_lengths_.push_back(length);
-        cycles_.push_back(std::move(on_input));
-      }
+      for (const SurfaceCurve& c : relaxed.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
       out_.record.region_pants.push_back(pd.value.record);
+    }
+    return genusRegions(regions);
+  }
+
+  // A closed curve on the input becomes loop L + cycles_.size().
+  void addCycle(SurfaceCurve on_input, bool handle) {
+    on_input.closed = true;
+    std::vector<Vec3> pts;
+    for (auto& p : on_input.points) pts.push_back(position(mesh_, p));
+    auto [centroid, length] = polylineMeasure(pts);
+    cycle_centroids_.push_back(centroid), cycle_lengths_.push_back(length);
+    cycle_areas_.push_back(vectorArea(pts));
+    cycle_handle_.push_back(handle);
+    cycles_.push_back(std::move(on_input));
+  }
+
+  // Each genus-g region (g >= 1; in the order of its sorted loop ids) is cut along its g handle
+  // loops, then the genus-0 remainder into pants (genus_cut.h); both kinds of curve become
+  // cycles on the input, each handle loop once (its two sides get two ids: nameCycleLoops).
+  std::string genusRegions(const FeatureRegions& regions) {
+    const auto order = regionsByLoops(regions, "genus-");
+    if (rec_ && order.size() != rec_->region_handles.size())
+      return std::to_string(order.size()) + " genus-g regions, the layout records handle loops of " +
+             std::to_string(rec_->region_handles.size()) +
+             (rec_->region_handles.empty() ? " (layout written before genus-g regions were cut along handle loops: rerun 'isoquad layout')" : "");
+    for (size_t k = 0; k < order.size(); ++k) {
+      const Region& g = regions.regions[size_t(order[k].second)];
+      auto r = cutGenusRegion(regions.cut.patches[size_t(g.patch)].mesh, g.loops, rec_ ? &rec_->region_handles[k] : nullptr);
+      if (!r) return out_.regions[size_t(order[k].second)] + ": " + r.error;
+      for (auto& c : r.value.handles) addCycle(to_original(mesh_, regions.cut, g.patch, c), true);
+      for (auto& c : r.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
+      out_.record.region_handles.push_back(std::move(r.value.record));
     }
     return "";
   }
 
   // Region loops along a cycle (mesh_loop -1 after featureRegions) get the cycle's loop id,
-  // the cycle nearest by centroid and length.
+  // the cycle nearest by centroid and length (matchByCentroidAndLength's measure). A region may
+  // lie on both sides of a handle loop: the side right of it gets id L + C + k (handle_sides.h).
   std::string nameCycleLoops(FeatureRegions& r) const {
+    const size_t C = cycles_.size();
     for (size_t i = 0; i < r.regions.size(); ++i) {
       Region& g = r.regions[i];
       const TriMesh& pm = r.cut.patches[size_t(g.patch)].mesh;
-      std::vector<RegionLoop*> open;
-      std::vector<Vec3> c;
-      std::vector<double> len;
+      const std::string which = "region " + std::to_string(i) + " of the mesh cut into pants: ";
+      std::vector<int> used;
       for (auto& l : g.loops) {
         if (l.mesh_loop >= 0) continue;
         std::vector<Vec3> pts;
         for (int v : l.vertices) pts.push_back(pm.point(VertexHandle(v)));
         auto [centroid, length] = polylineMeasure(pts);
-        open.push_back(&l), c.push_back(centroid), len.push_back(length);
+        if (C == 0) return which + "a loop along no cycle";
+        size_t best = 0;
+        double bd = std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < C; ++k)
+          if (double d = (cycle_centroids_[k] - centroid).norm() + std::abs(cycle_lengths_[k] - length) / (2 * M_PI); d < bd)
+            bd = d, best = k;
+        int id = int(loops_.size() + best);
+        if (cycle_handle_[best]) {
+          auto side = sideOfCurve(pm, l.vertices, cycle_areas_[best]);
+          if (!side) return which + "its loop along handle loop " + std::to_string(id) + ": " + side.error;
+          if (side.value == 1) id += int(C);
+        }
+        if (std::find(used.begin(), used.end(), id) != used.end())
+          return which + "two of its loops follow cycle " + std::to_string(best) + (cycle_handle_[best] ? " on the same side" : "");
+        used.push_back(id);
+        l.mesh_loop = id;
       }
-      if (open.empty()) continue;
-      auto m = matchByCentroidAndLength(cycle_centroids_, cycle_lengths_, c, len);
-      if (!m) return "region " + std::to_string(i) + " of the mesh cut into pants: its loops along cycles: " + m.error;
-      for (size_t k = 0; k < open.size(); ++k) open[k]->mesh_loop = int(loops_.size()) + m.value[k];
     }
     return "";
   }
@@ -801,6 +846,8 @@ class Builder {
   std::set<int> cycle_square_;        // cycles that are a pant's hub square (their nodes are given to the other side)
   std::vector<Vec3> cycle_centroids_;
   std::vector<double> cycle_lengths_;
+  std::vector<Vec3> cycle_areas_;   // vector area of cycle k as run on the input (handle_sides.h)
+  std::vector<char> cycle_handle_;  // cycle k is a handle loop: its two sides are loops L + k and L + C + k
   LayoutCurves out_;
 };
 

@@ -1,11 +1,13 @@
 // Writes the decompose CLI tests' meshes: a smooth pant and the same pant slightly stretched
 // (same feature graph, another geometry), a cylinder, and the direct-layout shapes (disk,
-// torus and deformed copies) and a six-loop flat plate as STL, into the folder given as argv[1].
+// torus and deformed copies), a six-loop flat plate, and a smooth closed genus-2 surface with a
+// stretched copy as STL, into the folder given as argv[1].
 #include <cstdio>
 #include <string>
 
 #include "support/shapes.h"
 #include "support/shapes_holes.h"
+#include "support/shapes_genus.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) return std::fprintf(stderr, "usage: write_shapes DIR\n"), 2;
@@ -31,5 +33,8 @@ int main(int argc, char** argv) {
   ok = ok && isoquad::test::writeMesh(torus, dir + "/torus_scaled.stl");
   // A flat plate with six loops (a loops-6 region: four pants), as in casting_layout_test.cpp.
   ok = ok && isoquad::test::writeMesh(isoquad::test::makeFlatPlateSixLoops(36), dir + "/plate6.stl");
+  isoquad::TriMesh genus2 = isoquad::test::makeSmoothGenus2();
+  ok = ok && isoquad::test::writeMesh(genus2, dir + "/genus2.stl");
+  ok = ok && isoquad::test::writeMesh(isoquad::test::stretched(genus2), dir + "/genus2_stretched.stl");
   return ok ? 0 : 1;
 }
