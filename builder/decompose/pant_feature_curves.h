@@ -28,4 +28,24 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
                                    const std::vector<int>& b2, const std::array<SurfacePoint, 4>& corners,
                                    const std::array<double, 2>& strip_split);
 
+
+// The leg branches' feature cutting curves W_S1 (round B1) and W_S2 (round B2), Step 1 [F].
+struct LegFeatureCurves {
+  SurfaceCurve w_s1, w_s2;              // closed: hub piece c3-c0 + free side c0-c3; hub piece c1-c2 + free side c2-c1
+  std::array<SurfaceCurve, 3> x_minus;  // W_S1's free side from U_T2, split at n4, n5: c0-n4, n4-n5, n5-c3
+  std::array<SurfaceCurve, 3> x_plus;   // W_S2's free side from U_T1, split at n6, n7: c1-n6, n6-n7, n7-c2
+  SurfacePoint n4, n5, n6, n7;          // the X- and X+ squares' corners under the cuboid (nodes 4-7)
+  std::array<bool, 2> overlap{};        // W_S1 / W_S2 crossed the seam off the fallback rule (W_T1, W_T2 overlap)
+};
+
+// Returns W_S1, W_S2 on `pant` (loops hub, b1, b2; smooth hub) for the hub-square corners c0-c3 (hub_part's nodes
+// 0-3) and its pieces (hub_part's arcs); error naming the map or the classification that fails.
+Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
+                                          const std::vector<int>& b2, const FourCuboid& hub_part,
+                                          const std::array<double, 2>& strip_split);
+// Returns hub_part (nodes 0-3, the 4 hub-square pieces on `pant`) completed with nodes 4-7 and the 8 other edges:
+// the free sides from legFeatureCurves, the bottom edges straight in U_1 (Step 2); error naming the step that fails.
+Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
+                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
+
 }  // namespace isoquad

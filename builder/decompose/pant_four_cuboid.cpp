@@ -138,8 +138,9 @@ void appendHubPieces(const TriMesh& M, const std::vector<int>& h, const std::uno
 }
 
 // The construction on the core mesh M whose loops are h (the hub square), b1, b2.
+// legs_later: paper-maps on a smooth hub, where only the corners and hub pieces come from here.
 R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1, const std::vector<int>& b2,
-         const FourCuboidOptions& o) {
+         const FourCuboidOptions& o, bool legs_later) {
   auto gr = harmonic_function(M, b1, b2);
   if (!gr) return R::failure("four-cuboid harmonic function g: " + gr.error);
   const std::vector<double>& g = gr.value;
@@ -176,6 +177,10 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
   FourCuboid out;
   out.nodes[0] = side[0].points.front(), out.nodes[1] = side[1].points.front();
   out.nodes[2] = side[1].points.back(), out.nodes[3] = side[0].points.back();
+  if (o.construction == "paper-maps" && legs_later) {
+    appendHubPieces(M, h, at, out);
+    return R::success(std::move(out));
+  }
   if (o.construction == "paper-maps") {
     auto pm = paperMapsCuboid(M, h, b1, b2, {out.nodes[0], out.nodes[1], out.nodes[2], out.nodes[3]}, o.strip_split);
     if (!pm) return pm;
@@ -224,7 +229,7 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
 
 Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
                               const std::vector<int>& b2, bool hub_sharp, const FourCuboidOptions& options) {
-  if (hub_sharp) return onCore(pant, hub, b1, b2, options);
+  if (hub_sharp) return onCore(pant, hub, b1, b2, options, false);
   // Smooth hub: its branch cuboid has length; the junction square is an iso-curve of f3.
   std::vector<int> rest = b1;
   rest.insert(rest.end(), b2.begin(), b2.end());
@@ -253,10 +258,13 @@ Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, 
       else if (o.is_vertex() && in2.count(o.index)) l2 = &l;
     }
     if (!h || !l1 || !l2) return R::failure("four-cuboid: the core's loops are not the hub square, B1 and B2");
-    auto core = onCore(P.mesh, *h, *l1, *l2, options);
+    const bool legs = options.construction == "paper-maps";
+    auto core = onCore(P.mesh, *h, *l1, *l2, options, legs);
     if (!core) return core;
     for (auto& p : core.value.nodes) p = to_original(pant, cut.value, int(pi), p);
     for (auto& a : core.value.arcs) a.curve = to_original(pant, cut.value, int(pi), a.curve);
+    // C inside the pant: the leg branches' maps U_T1, U_T2, U_1 give the other edges.
+    if (legs) return paperMapsLegs(pant, hub, b1, b2, std::move(core.value), options.strip_split);
     return core;
   }
   return R::failure("four-cuboid: cutting along the hub square left no piece bounded by three loops");

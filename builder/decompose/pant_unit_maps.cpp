@@ -3,6 +3,7 @@
 #include "decompose/pant_unit_maps.h"
 
 #include <string>
+#include <cmath>
 #include <algorithm>
 #include <unordered_map>
 #include <unordered_set>
@@ -10,6 +11,7 @@
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
 #include "surface/trace.h"
+#include "surface/point_location.h"
 
 namespace isoquad {
 
@@ -22,8 +24,7 @@ bool onCore(const HubCylinderMap& m, const SurfacePoint& p) {
 }
 
 Result<HubCylinderMap> hubCylinderMap(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
-                                      const std::vector<int>& b2, int k) {
-  const std::string K = std::to_string(k);
+                                      const std::vector<int>& b2, const std::string& K) {
   if (hub.size() < 3 || b1.empty() || b2.empty()) return R::failure("paper-maps: a pant loop is empty");
   HubCylinderMap out;
   out.cylinder = core;
@@ -31,29 +32,29 @@ Result<HubCylinderMap> hubCylinderMap(const TriMesh& core, const std::vector<int
   OpenMesh::HalfedgeHandle hb;
   for (auto h : out.cylinder.voh_range(OpenMesh::VertexHandle(hub[0])))
     if (out.cylinder.is_boundary(h)) hb = h;
-  if (!hb.is_valid()) return R::failure("paper-maps: the first vertex of the hole of P_T" + K + " is not on the boundary");
+  if (!hb.is_valid()) return R::failure("paper-maps: the first vertex of the hole of P_" + K + " is not on the boundary");
   auto fill = fill_hole(out.cylinder, hb);
-  if (!fill) return R::failure("paper-maps: filling the hole of P_T" + K + ": " + fill.error);
+  if (!fill) return R::failure("paper-maps: filling the hole of P_" + K + ": " + fill.error);
   out.fill = fill.value;
   // Step 1 [D]: the gradient line of u through the filled hub; descending from the fill's
   // centre finds its seed on B1, map_annulus ascends from there to B2 and cuts along it.
   auto u = harmonic_function(out.cylinder, b1, b2);
-  if (!u) return R::failure("paper-maps: harmonic u on P_T" + K + ": " + u.error);
+  if (!u) return R::failure("paper-maps: harmonic u on P_" + K + ": " + u.error);
   TraceOptions down;
   down.descend = true;
   auto tr = trace_gradient(out.cylinder, u.value, SurfacePoint::at_vertex(out.fill.centre), down);
   if (!tr || tr.value.stop != TraceStop::Boundary || interpolate(out.cylinder, u.value, tr.value.curve.points.back()) > 1e-6)
-    return R::failure("paper-maps: the descent of u from the filled hole of P_T" + K + " did not reach its first loop" + (tr ? "" : ": " + tr.error));
+    return R::failure("paper-maps: the descent of u from the filled hole of P_" + K + " did not reach its first loop" + (tr ? "" : ": " + tr.error));
   out.seed_b1 = tr.value.curve.points.back();
   auto map = map_annulus(out.cylinder, out.seed_b1);
-  if (!map) return R::failure("paper-maps: U_T" + K + ": " + map.error);
+  if (!map) return R::failure("paper-maps: U_" + K + ": " + map.error);
   out.map = std::move(map.value);
   out.seed_b2 = out.map.seam.points.back();
   bool meets_fill = false;
   for (auto& p : out.map.seam.points) meets_fill = meets_fill || !onCore(out, p);
-  if (!meets_fill) return R::failure("paper-maps: the seam of U_T" + K + " misses the filled hole");
+  if (!meets_fill) return R::failure("paper-maps: the seam of U_" + K + " misses the filled hole");
   if (!out.map.map.flipped.empty())
-    return R::failure("paper-maps: U_T" + K + " has " + std::to_string(out.map.map.flipped.size()) + " flipped faces");
+    return R::failure("paper-maps: U_" + K + " has " + std::to_string(out.map.map.flipped.size()) + " flipped faces");
   return R::success(std::move(out));
 }
 
@@ -80,30 +81,128 @@ Result<BranchCylinderMap> branchCylinderMap(const TriMesh& pant, const std::vect
   if (closed != 1)
     return RB::failure("paper-maps: W_T" + std::to_string(k) + " (f" + std::to_string(k) + " = " + std::to_string(out.level) + ") has " + std::to_string(closed) +
                        " closed pieces, expected 1");
-  // Step 1 [C]: the piece bounded by W_Tk, B_i, B_j.
-  auto cut = cut_along(pant, {out.w_t});
-  if (!cut) return RB::failure("paper-maps: cutting along W_T" + std::to_string(k) + ": " + cut.error);
+  // Step 1 [C]-[E] on the piece bounded by W_Tk, B_i, B_j.
+  auto cyl = cylinderBeyond(pant, out.w_t, bi, bj, "T" + std::to_string(k));
+  if (!cyl) return cyl;
+  cyl.value.level = out.level, cyl.value.f = std::move(f.value);
+  return cyl;
+}
+
+namespace {
+
+// U_name without the fill: the core cut along seam_in (B_i -> rim) and seam_out (rim -> B_j), mapped onto the square.
+Result<OpenSquareMap> openSquareMap(const TriMesh& core, SurfaceCurve seam_in, SurfaceCurve seam_out, const std::string& name);
+
+// The core pieces of the filled cylinder's seam.
+Result<OpenSquareMap> openSquareMap(const TriMesh& core, const HubCylinderMap& m, const std::string& name) {
+  using RO = Result<OpenSquareMap>;
+  OpenSquareMap out;
+  const auto& s = m.map.seam.points;
+  size_t first_in = s.size(), last_in = 0;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (!onCore(m, s[i])) first_in = std::min(first_in, i), last_in = i;
+  if (first_in == 0 || first_in >= s.size() || last_in + 1 >= s.size())
+    return RO::failure("paper-maps: the seam of U_" + name + " does not run rim - fill - rim");
+  for (size_t i = first_in; i < last_in; ++i)
+    if (onCore(m, s[i])) return RO::failure("paper-maps: the seam of U_" + name + " leaves the filled hole and enters it again");
+  out.seam_in.points.assign(s.begin(), s.begin() + long(first_in));
+  out.seam_out.points.assign(s.begin() + long(last_in) + 1, s.end());
+  return openSquareMap(core, std::move(out.seam_in), std::move(out.seam_out), name);
+}
+
+Result<OpenSquareMap> openSquareMap(const TriMesh& core, SurfaceCurve seam_in, SurfaceCurve seam_out, const std::string& name) {
+  using RO = Result<OpenSquareMap>;
+  OpenSquareMap out;
+  out.seam_in = std::move(seam_in), out.seam_out = std::move(seam_out);
+  if (out.seam_in.points.size() < 2 || out.seam_out.points.size() < 2)
+    return RO::failure("paper-maps: a piece of the seam of U_" + name + " outside the fill is a single point");
+  auto cut = cut_along(core, {out.seam_in, out.seam_out});
+  if (!cut) return RO::failure("paper-maps: opening P_" + name + " along its seam: " + cut.error);
+  out.cut = std::move(cut.value);
+  if (out.cut.patches.size() != 1) return RO::failure("paper-maps: opening P_" + name + " along its seam did not give one piece");
+  const Patch& P = out.cut.patches[0];
+  auto disk = check_disk(P.mesh);
+  if (!disk) return RO::failure("paper-maps: P_" + name + " opened along its seam: " + disk.error);
+  const int s_id = out.cut.refined.curve_vertices[0].front(), e_id = out.cut.refined.curve_vertices[1].back();
+  int sl = -1, sr = -1, el = -1, er = -1;
+  for (size_t v = 0; v < P.vertex_refined.size(); ++v) {
+    const int r = P.vertex_refined[v], side = P.cut_side[v];
+    if (r == s_id) (side == 1 ? sl : sr) = int(v);
+    if (r == e_id) (side == 1 ? el : er) = int(v);
+  }
+  if (sl < 0 || sr < 0 || el < 0 || er < 0) return RO::failure("paper-maps: opened P_" + name + " lacks the seam's corner copies");
+  std::array<int, 4> corners{sl, el, er, sr};
+  if (corner_order(P.mesh, corners) <= 0) corners = {sr, er, el, sl};
+  auto map = map_to_square(P.mesh, corners);
+  if (!map) return RO::failure("paper-maps: U_" + name + ": " + map.error);
+  out.map = std::move(map.value);
+  // Ears of the flattened rim (all three corners on one side of the square) have zero area;
+  // they fold nothing and no segment between two points of the square enters them.
+  std::vector<int> folded;
+  for (int f : out.map.flipped) {
+    std::array<Eigen::Vector2d, 3> q;
+    int n = 0, nb = 0;
+    for (auto v : P.mesh.fv_range(OpenMesh::FaceHandle(f))) q[size_t(n++)] = out.map.uv[size_t(v.idx())], nb += P.mesh.is_boundary(v);
+    const double area = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+    if (!(nb == 3 && std::abs(area) < 1e-14)) folded.push_back(f);
+  }
+  out.map.flipped = std::move(folded);
+  if (!out.map.flipped.empty())
+    return RO::failure("paper-maps: U_" + name + " has " + std::to_string(out.map.flipped.size()) + " flipped faces");
+  return RO::success(std::move(out));
+}
+
+}  // namespace
+
+Result<BranchCylinderMap> cylinderBeyond(const TriMesh& pant, const SurfaceCurve& w, const std::vector<int>& bi,
+                                        const std::vector<int>& bj, const std::string& name) {
+  using RB = Result<BranchCylinderMap>;
+  BranchCylinderMap out;
+  out.w_t = w;
+  auto cut = cut_along(pant, {w});
+  if (!cut) return RB::failure("paper-maps: cutting the pant along the boundary of P_" + name + ": " + cut.error);
   out.pieces = std::move(cut.value);
   const std::unordered_set<int> in_i(bi.begin(), bi.end()), in_j(bj.begin(), bj.end());
   for (size_t pi = 0; pi < out.pieces.patches.size(); ++pi) {
     const Patch& P = out.pieces.patches[pi];
     auto loops = boundary_loops(P.mesh);
     if (loops.size() != 3) continue;
-    const std::vector<int>*w = nullptr, *li = nullptr, *lj = nullptr;
+    const std::vector<int>*wl = nullptr, *li = nullptr, *lj = nullptr;
     for (auto& l : loops) {
       const SurfacePoint o = out.pieces.refined.vertex_origin[size_t(P.vertex_refined[size_t(l[0])])];
-      if (P.cut_side[size_t(l[0])] != 0) w = &l;
+      if (P.cut_side[size_t(l[0])] != 0) wl = &l;
       else if (o.is_vertex() && in_i.count(o.index)) li = &l;
       else if (o.is_vertex() && in_j.count(o.index)) lj = &l;
     }
-    if (!w || !li || !lj) return RB::failure("paper-maps: the piece beyond W_T" + std::to_string(k) + " is not bounded by it and the two other loops");
-    // Step 1 [C]-[E] on that piece: the same fill, u, seeds and square map as for k = 3.
-    auto m = hubCylinderMap(P.mesh, *w, *li, *lj, k);
+    if (!wl || !li || !lj) return RB::failure("paper-maps: the piece P_" + name + " is not bounded by its cut and the two other loops");
+    // the same fill, u, seeds and square map as for the hub branch
+    auto m = hubCylinderMap(P.mesh, *wl, *li, *lj, name);
     if (!m) return RB::failure(m.error);
-    out.piece = int(pi), out.map = std::move(m.value);
+    auto open = openSquareMap(P.mesh, m.value, name);
+    if (!open) return RB::failure(open.error);
+    out.piece = int(pi), out.map = std::move(m.value), out.open = std::move(open.value);
     return RB::success(std::move(out));
   }
-  return RB::failure("paper-maps: cutting along W_T" + std::to_string(k) + " left no piece bounded by three loops");
+  return RB::failure("paper-maps: cutting along the boundary of P_" + name + " left no piece bounded by three loops");
+}
+
+Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& m, const UvLocator& locator,
+                                  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& parts,
+                                  const std::vector<SurfacePoint>& joints) {
+  using RC = Result<SurfaceCurve>;
+  if (joints.size() + 1 != parts.size()) return RC::failure("openSegments: one joint between each two parts expected");
+  const TriMesh& core = m.pieces.patches[size_t(m.piece)].mesh;
+  SurfaceCurve out;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    auto seg = locator.inverse_segment(parts[i].first, parts[i].second);
+    if (!seg) return RC::failure(seg.error);
+    SurfaceCurve c = to_original(pant, m.pieces, m.piece, to_original(core, m.open.cut, 0, seg.value));
+    // The joint is known exactly: a point on the square's side can be located in a zero-area ear.
+    if (i > 0) c.points.front() = joints[i - 1];
+    if (i + 1 < parts.size()) c.points.back() = joints[i];
+    out.points.insert(out.points.end(), c.points.begin() + (i > 0 ? 1 : 0), c.points.end());
+  }
+  return RC::success(std::move(out));
 }
 
 Result<Eigen::Vector2d> unitSquareImage(const HubCylinderMap& m, const SurfacePoint& p0) {
@@ -138,32 +237,23 @@ Result<Eigen::Vector2d> unitSquareImage(const HubCylinderMap& m, const SurfacePo
 
 namespace isoquad {
 
-Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c0) {
-  using RV = Result<Eigen::Vector2d>;
+namespace {
+
+// The distinct images of pant point c in the map `uv` of patch U, by position: the faces of U
+// whose pant face (`toPant`, -1 for a fill triangle) holds c and whose triangle contains it.
+template <class ToPant>
+Result<std::vector<Eigen::Vector2d>> imagesByPosition(const TriMesh& pant, const Patch& U, const std::vector<Eigen::Vector2d>& uvs,
+                                                      const SurfacePoint& c0, ToPant toPant) {
+  using RV = Result<std::vector<Eigen::Vector2d>>;
   const SurfacePoint c = canonical(pant, c0);
-  if (!is_valid(pant, c)) return RV::failure("the feature point is not a point of the pant");
-  // C may lie inside pant faces (the smooth hub square's corners), so the image is found by
-  // position: a face of U_Tk whose face in the pant (through both cuts) holds c and whose
-  // triangle contains it; two such faces with different uv mean c lies on the seam.
+  if (!is_valid(pant, c)) return RV::failure("the point is not a point of the pant");
   std::vector<int> holders;
-  if (c.is_face()) holders.push_back(c.index);
-  else if (c.is_edge()) {
-    const auto e = OpenMesh::EdgeHandle(c.index);
-    for (int s = 0; s < 2; ++s)
-      if (auto f = pant.face_handle(pant.halfedge_handle(e, s)); f.is_valid()) holders.push_back(f.idx());
-  } else
-    for (auto f : pant.vf_range(OpenMesh::VertexHandle(c.index))) holders.push_back(f.idx());
+  for (auto f : incident_faces(pant, c)) holders.push_back(f.idx());
   const Vec3 x = position(pant, c);
-  const Patch& piece = m.pieces.patches[size_t(m.piece)];
-  const HubCylinderMap& cm = m.map;
-  const Patch& U = cm.map.cut.patches[0];
-  bool found = false;
-  Eigen::Vector2d uv;
+  std::vector<Eigen::Vector2d> out;
   for (auto f : U.mesh.faces()) {
-    const int cyl = cm.map.cut.refined.face_origin[size_t(U.face_refined[size_t(f.idx())])];
-    if (size_t(cyl) >= cm.core_faces) continue;  // a fill triangle
-    const int orig = m.pieces.refined.face_origin[size_t(piece.face_refined[size_t(cyl)])];
-    if (std::find(holders.begin(), holders.end(), orig) == holders.end()) continue;
+    const int orig = toPant(f.idx());
+    if (orig < 0 || std::find(holders.begin(), holders.end(), orig) == holders.end()) continue;
     std::array<OpenMesh::VertexHandle, 3> v;
     int n = 0;
     for (auto fv : U.mesh.fv_range(f)) v[size_t(n++)] = fv;
@@ -174,13 +264,41 @@ Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylin
     const double wb = (x - a).cross(d - a).dot(nrm) / area2, wd = (b - a).cross(x - a).dot(nrm) / area2;
     const double wa = 1 - wb - wd, tol = 1e-9;
     if (wa < -tol || wb < -tol || wd < -tol) continue;
-    const Eigen::Vector2d q = wa * cm.map.map.uv[size_t(v[0].idx())] + wb * cm.map.map.uv[size_t(v[1].idx())] +
-                              wd * cm.map.map.uv[size_t(v[2].idx())];
-    if (found && (q - uv).norm() > 1e-9) return RV::failure("the feature point lies on the seam of U_Tk");
-    found = true, uv = q;
+    const Eigen::Vector2d q = wa * uvs[size_t(v[0].idx())] + wb * uvs[size_t(v[1].idx())] + wd * uvs[size_t(v[2].idx())];
+    bool known = false;
+    for (auto& o : out) known = known || (o - q).norm() < 1e-9;
+    if (!known) out.push_back(q);
   }
-  if (!found) return RV::failure("the feature point is not in P_Tk (beyond W_Tk)");
-  return RV::success(uv);
+  if (out.empty()) return RV::failure("the point is not in the piece (beyond its cut)");
+  return RV::success(std::move(out));
+}
+
+}  // namespace
+
+Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c) {
+  using RV = Result<Eigen::Vector2d>;
+  // C may lie inside pant faces (the smooth hub square's corners), so the image is found by
+  // position through both cuts; two images mean c lies on the seam.
+  const Patch& piece = m.pieces.patches[size_t(m.piece)];
+  const HubCylinderMap& cm = m.map;
+  const Patch& U = cm.map.cut.patches[0];
+  auto im = imagesByPosition(pant, U, cm.map.map.uv, c, [&](int f) {
+    const int cyl = cm.map.cut.refined.face_origin[size_t(U.face_refined[size_t(f)])];
+    if (size_t(cyl) >= cm.core_faces) return -1;  // a fill triangle
+    return m.pieces.refined.face_origin[size_t(piece.face_refined[size_t(cyl)])];
+  });
+  if (!im) return RV::failure(im.error);
+  if (im.value.size() > 1) return RV::failure("the feature point lies on the seam of U_Tk");
+  return RV::success(im.value[0]);
+}
+
+Result<std::vector<Eigen::Vector2d>> openSquareImages(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c) {
+  const Patch& piece = m.pieces.patches[size_t(m.piece)];
+  const Patch& U = m.open.cut.patches[0];
+  return imagesByPosition(pant, U, m.open.map.uv, c, [&](int f) {
+    const int pf = m.open.cut.refined.face_origin[size_t(U.face_refined[size_t(f)])];
+    return m.pieces.refined.face_origin[size_t(piece.face_refined[size_t(pf)])];
+  });
 }
 
 }  // namespace isoquad

@@ -17,11 +17,13 @@
 // four-cuboid layout does not use U_T1 / U_T2 yet: W_S1, W_S2 still come from U_3
 // (pant_feature_curves.h), and Step 2 (P_1, P_2, U_1, U_2) is not done.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "mesh/tri_mesh.h"
 #include "surface/cut.h"
 #include "surface/hole_fill.h"
+#include "surface/point_location.h"
 #include "surface/result.h"
 #include "surface/square_map.h"
 #include "surface/surface_point.h"
@@ -39,20 +41,46 @@ struct HubCylinderMap {
 // Returns P_Tk and U_Tk for a mesh with loops `hub` (the hole to fill), `b1` (u = 0), `b2` (u = 1);
 // error naming P_Tk's step that fails (fill, not a cylinder, seed line missing the fill, flips).
 Result<HubCylinderMap> hubCylinderMap(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
-                                      const std::vector<int>& b2, int k = 3);
+                                      const std::vector<int>& b2, const std::string& name = "T3");
+// The paper's U_Tk / U_k for a leg branch with "triangles from filling removed": the core (the
+// piece, unfilled) cut along the two core pieces of the filled cylinder's seam into a disk and
+// mapped onto the unit square, x from B_i (0) to B_j (1), the seam's copies and the two halves
+// of the hole's rim on y = 0 and y = 1 (convex boundary: MVC map bijective, straight segments
+// between its points stay inside it).
+struct OpenSquareMap {
+  SurfaceCurve seam_in, seam_out;  // on the core: B_i -> the hole's rim, the hole's rim -> B_j
+  CutMesh cut;                     // the core cut along both: one disk
+  PlanarMap map;                   // on cut.patches[0]
+};
+
+// A leg branch removed from the pant: P_Tk (Step 1, cut along W_Tk) or P_k (Step 2, along W_Sk).
 struct BranchCylinderMap {
-  double level = 0;    // f_k's minimum over C: W_Tk is the iso-curve f_k = level
-  SurfaceCurve w_t;    // W_Tk on the pant
-  CutMesh pieces;      // the pant cut along W_Tk
-  int piece = -1;      // the piece without B_k (P_Tk before its hole is filled)
-  HubCylinderMap map;  // P_Tk filled at W_Tk, seeds on B_i / B_j, U_Tk (u: 0 on B_i, 1 on B_j)
+  double level = 0;    // Step 1: f_k's minimum over C, W_Tk is the iso-curve f_k = level
+  SurfaceCurve w_t;    // the cut on the pant: W_Tk, or W_Sk for P_k
+  CutMesh pieces;      // the pant cut along w_t
+  int piece = -1;      // the piece without B_k (P_Tk / P_k before its hole is filled)
+  HubCylinderMap map;  // the piece filled at w_t, seeds on B_i / B_j, its seam (u: 0 on B_i, 1 on B_j)
+  OpenSquareMap open;  // U_Tk / U_k: the piece opened along that seam, without the fill
+  std::vector<double> f;  // Step 1: f_k on the pant
 };
 
 // Returns Step 1 [A]-[E] for branch k (1 or 2: names in errors) of `pant` (loops bk, bi, bj) with feature
 // points C (points of `pant`); error naming the step (f_k, C on a loop, W_Tk not one closed curve, P_Tk).
 Result<BranchCylinderMap> branchCylinderMap(const TriMesh& pant, const std::vector<int>& bk, const std::vector<int>& bi,
                                             const std::vector<int>& bj, const std::vector<SurfacePoint>& C, int k);
-// Returns the U_Tk image of c, a point of the pant on a vertex or edge on P_Tk's side of W_Tk (Step 1 [F]'s input).
+// Returns the piece of `pant` cut along the closed curve w that is bounded by w, bi, bj, filled at w, with
+// its seeds and square maps (Step 1 [C]-[E] / Step 2); `name` ("T1", "2") names P_name, U_name in errors.
+Result<BranchCylinderMap> cylinderBeyond(const TriMesh& pant, const SurfaceCurve& w, const std::vector<int>& bi,
+                                        const std::vector<int>& bj, const std::string& name);
+// Returns the pant curve whose image in m.open's square (`locator` over it) is the chain of straight segments
+// `parts`, parts i and i+1 joined at the pant point joints[i] (e.g. a seam point, at its two copies); error if
+// a part leaves the square.
+Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& m, const UvLocator& locator,
+                                  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& parts,
+                                  const std::vector<SurfacePoint>& joints = {});
+// Returns the images in m.open's square of a pant point on the piece (two for a point on the seam, else one).
+Result<std::vector<Eigen::Vector2d>> openSquareImages(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
+// Returns the U_Tk (or U_k) image of c, a point of the pant on P_Tk's side of W_Tk or on it (Step 1 [F]'s input).
 Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
 // Returns true if p (a point of m.cylinder) lies on the core, i.e. not inside the fill.
 bool onCore(const HubCylinderMap& m, const SurfacePoint& p);

@@ -112,6 +112,9 @@ TEST(PantUnitMaps, LegCylindersAreCylindersWithUnflippedSquareMapsHoldingC) {
     EXPECT_EQ(boundary_loops(cm.cylinder).size(), 2u) << "P_T" << k;
     EXPECT_EQ(long(cm.cylinder.n_vertices()) - long(cm.cylinder.n_edges()) + long(cm.cylinder.n_faces()), 0) << "P_T" << k;
     EXPECT_TRUE(cm.map.map.flipped.empty()) << "U_T" << k;
+    // the paper's U_Tk (fill triangles removed): the piece opened into one disk, no folded face
+    EXPECT_TRUE(check_disk(r.value.open.cut.patches[0].mesh).ok()) << "open U_T" << k;
+    EXPECT_TRUE(r.value.open.map.flipped.empty()) << "open U_T" << k;
     EXPECT_GT(r.value.level, 0.0);
     EXPECT_LT(r.value.level, 1.0);
     size_t in_fill = 0;
@@ -149,6 +152,70 @@ TEST(PantUnitMaps, LegCylindersAreCylindersWithUnflippedSquareMapsHoldingC) {
     EXPECT_NEAR(a.x(), b.x(), 1e-3) << "c" << i;
     EXPECT_NEAR(a.y(), 1 - b.y(), 1e-3) << "c" << i;
   }
+}
+
+// The hub-square corners and pieces of the paper-maps construction on a smooth hub (on the pant).
+FourCuboid hubPart(const TriMesh& m, const std::vector<std::vector<int>>& loops) {
+  FourCuboidOptions o;
+  o.construction = "paper-maps";
+  auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
+  EXPECT_TRUE(r.ok()) << r.error;
+  FourCuboid h;
+  if (!r.ok()) return h;
+  h.nodes = r.value.nodes;
+  for (auto& a : r.value.arcs)
+    if (a.on_hub) h.arcs.push_back(a);
+  return h;
+}
+
+bool passesThrough(const TriMesh& m, const SurfaceCurve& c, const SurfacePoint& p) {
+  for (auto& q : c.points)
+    if ((position(m, q) - position(m, p)).norm() < 1e-12) return true;
+  return false;
+}
+
+TEST(PantUnitMaps, LegFeatureCurvesPassThroughCAndBoundLegCylindersWithUnflippedMaps) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboid h = hubPart(m, loops);
+  ASSERT_EQ(h.arcs.size(), 4u);
+  auto L = legFeatureCurves(m, loops[0], loops[1], loops[2], h, {1.0 / 3, 2.0 / 3});
+  ASSERT_TRUE(L.ok()) << L.error;
+  const SurfaceCurve* w[2] = {&L.value.w_s1, &L.value.w_s2};
+  const int through[2][2] = {{0, 3}, {1, 2}};
+  for (int s = 0; s < 2; ++s) {
+    EXPECT_TRUE(w[s]->closed);
+    EXPECT_EQ(first_broken_segment(m, *w[s]), -1) << "W_S" << s + 1;
+    for (int i : through[s]) EXPECT_TRUE(passesThrough(m, *w[s], h.nodes[size_t(i)])) << "W_S" << s + 1 << " misses c" << i;
+  }
+  EXPECT_TRUE(passesThrough(m, L.value.w_s1, L.value.n4) && passesThrough(m, L.value.w_s1, L.value.n5));
+  EXPECT_TRUE(passesThrough(m, L.value.w_s2, L.value.n6) && passesThrough(m, L.value.w_s2, L.value.n7));
+  // Step 2: P_k = the pant cut along W_Sk without B_k's branch, filled: a cylinder whose
+  // square map U_k has no flipped face; the other piece holds B_k alone (W_Sk goes round it).
+  for (int k : {1, 2}) {
+    auto P = cylinderBeyond(m, *w[k - 1], loops[0], loops[size_t(3 - k)], std::to_string(k));
+    ASSERT_TRUE(P.ok()) << "P_" << k << ": " << P.error;
+    const TriMesh& c = P.value.map.cylinder;
+    EXPECT_EQ(boundary_loops(c).size(), 2u) << "P_" << k;
+    EXPECT_EQ(long(c.n_vertices()) - long(c.n_edges()) + long(c.n_faces()), 0) << "P_" << k;
+    EXPECT_TRUE(P.value.map.map.map.flipped.empty()) << "U_" << k;
+    EXPECT_TRUE(P.value.open.map.flipped.empty()) << "open U_" << k;
+    ASSERT_EQ(P.value.pieces.patches.size(), 2u) << "P_" << k;
+    EXPECT_EQ(boundary_loops(P.value.pieces.patches[size_t(1 - P.value.piece)].mesh).size(), 2u) << "B_" << k << "'s branch";
+  }
+  // The generated pant is mirror-symmetric (B1 <-> B2): so are the two free sides.
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(length(m, L.value.x_plus[size_t(i)]), length(m, L.value.x_minus[size_t(i)]), 1e-3) << "free-side piece " << i;
+}
+
+TEST(PantUnitMaps, LegFeatureCurvesRefuseCOutOfHubOrderAlongV) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboid h = hubPart(m, loops);
+  std::swap(h.nodes[1], h.nodes[3]);  // C no longer in hub-loop order
+  auto L = legFeatureCurves(m, loops[0], loops[1], loops[2], h, {1.0 / 3, 2.0 / 3});
+  ASSERT_FALSE(L.ok());
+  EXPECT_NE(L.error.find("not in the order"), std::string::npos) << L.error;
 }
 
 TEST(PantUnitMaps, LegCylindersRefuseFeaturePointsOnTheLoops) {
