@@ -1,4 +1,4 @@
-// Partial line inverse mapping of the central cuboid's edges in U_3 (pant_feature_curves.h).
+// Partial line inverse mapping of the central cuboid's edges in U_1 (pant_feature_curves.h).
 #include "decompose/pant_feature_curves.h"
 
 #include <algorithm>
@@ -23,18 +23,18 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
     if (!im) return R::failure("paper-maps: feature point c" + std::to_string(i) + ": " + im.error);
     uv[size_t(i)] = im.value;
   }
-  // Classification in U_3: x runs from B1 (0) to B2 (1), y around the hub branch.
+  // Classification in U_1: x runs from B1 (0) to B2 (1), y around the hub branch.
   if (!(std::max(uv[0].x(), uv[3].x()) < std::min(uv[1].x(), uv[2].x())))
-    return R::failure("paper-maps: in U_3 the corners c0, c3 are not all nearer B1 than c1, c2");
+    return R::failure("paper-maps: in U_1 the corners c0, c3 are not all nearer B1 than c1, c2");
   if ((uv[0].y() - uv[3].y()) * (uv[1].y() - uv[2].y()) <= 0)
-    return R::failure("paper-maps: in U_3 the X- and X+ corner pairs run in opposite directions around the branch");
+    return R::failure("paper-maps: in U_1 the X- and X+ corner pairs run in opposite directions around the branch");
   for (int e = 0; e < 2; ++e) {
     const double s = strip_split[size_t(e)];
     uv[size_t(4 + e)] = uv[0] + s * (uv[3] - uv[0]);
     // Step 3 [D]: the X+ end is where the iso-v line through the X- point meets c1-c2.
     const double dy = uv[2].y() - uv[1].y();
     const double t = std::abs(dy) > 1e-12 ? (uv[size_t(4 + e)].y() - uv[1].y()) / dy : -1;
-    if (!(t > 0 && t < 1)) return R::failure("paper-maps: the iso-v line of bottom edge " + std::to_string(e) + " misses c1-c2 in U_3");
+    if (!(t > 0 && t < 1)) return R::failure("paper-maps: the iso-v line of bottom edge " + std::to_string(e) + " misses c1-c2 in U_1");
     uv[size_t(6 + e)] = uv[1] + t * (uv[2] - uv[1]);
   }
   const Patch& P = m.map.cut.patches[0];
@@ -46,10 +46,10 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
   for (auto& e : edges) {
     const std::string name = "paper-maps: edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]);
     auto seg = locator.inverse_segment(uv[size_t(e[0])], uv[size_t(e[1])]);
-    if (!seg) return R::failure(name + " (partial line inverse mapping in U_3): " + seg.error);
+    if (!seg) return R::failure(name + " (partial line inverse mapping in U_1): " + seg.error);
     SurfaceCurve c = to_original(m.cylinder, m.map.cut, 0, seg.value);
     for (auto& p : c.points)
-      if (!is_valid(m.cylinder, p) || !onCore(m, p)) return R::failure(name + " crosses the filled hub hole in U_3");
+      if (!is_valid(m.cylinder, p) || !onCore(m, p)) return R::failure(name + " crosses the filled hub hole in U_1");
     for (int end = 0; end < 2; ++end) {
       const size_t n = size_t(e[end]);
       SurfacePoint& p = end == 0 ? c.points.front() : c.points.back();
@@ -64,7 +64,7 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
 
 }  // namespace isoquad
 
-// The leg branches (Step 1 [F] in U_T1, U_T2; Step 2 and the bottom edges in U_3). All these
+// The leg branches (Step 1 [F] in U_T1, U_T2; Step 2 and the bottom edges in U_1). All these
 // maps are the "open" ones of pant_unit_maps.h (fill triangles removed): the hole's rim lies on
 // the square's sides y = 0, 1, so a straight segment between two points of the square never
 // enters it. (With the fill kept in the solve the fill's fan takes most of the square, x from
@@ -82,9 +82,14 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
 // from the second corner on in the same y direction to the seam, across it, on to the first
 // corner. It crosses the seam where the other leg's temporary curve W_Tj does (f_j at W_Tj's
 // level, on the seam piece beyond the hole): two straight segments of U_Tk merged there.
-// Replaced / not done: that crossing point is snapped to the nearest seam point; nodes 4-7
-// split the free sides at strip_split of their uv length and the bottom edges are straight in
-// U_1 between equal fractions (no line-line intersection); U_2 is computed only by tests.
+// Replaced / not done: that crossing point is snapped to the nearest seam point, and when the
+// seam leaves the hole already past W_Tj (the temporary curves overlap in the crotch: f_j is
+// below W_Tj's level on the whole seam piece, as on every generated pant tested) it is the
+// seam's first point beyond the rim; nodes 4-7 split the free sides at strip_split of their
+// 3D length (by uv length the X+ pieces came out lopsided and quads folded) and the bottom
+// edges are straight in U_1 between equal fractions (no line-line intersection). Step 2's U_1
+// was tried for them: its seam leaves W_S1 between a bottom node and the hub, so a straight
+// bottom edge would have to cross it; U_1, U_2 are computed only by tests.
 namespace isoquad {
 
 namespace {
@@ -254,32 +259,23 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
   using R = Result<FourCuboid>;
   auto L = legFeatureCurves(pant, hub, b1, b2, hub_part, strip_split);
   if (!L) return R::failure(L.error);
-  // Step 3 [D] in U_3 (= U_T3: the core bounded by the hub square, B1, B2, opened along the
-  // seam of its filled hub), where both free sides lie away from the seam.
-  SurfaceCurve square;
-  for (int i = 0; i < 4; ++i) {
-    const FourCuboidArc* a = nullptr;
-    for (auto& h : hub_part.arcs)
-      if (h.on_hub && h.from == i) a = &h;
-    if (!a) return R::failure("paper-maps: a piece of the hub square is missing");
-    append(square, a->curve);
-  }
-  square.points.pop_back(), square.closed = true;
-  auto P3 = cylinderBeyond(pant, square, b1, b2, "3");
-  if (!P3) return R::failure(P3.error);
-  UvLocator loc(P3.value.open.cut.patches[0].mesh, P3.value.open.map.uv);
-  // Step 3 [D] in U_3: the bottom edges, straight from nodes 4, 5 (on the hole's rim) to 6, 7.
+  // Step 2 for k = 1: P_1 = the pant cut along W_S1 without B1's branch, U_1 its open map
+  // (u: 0 on the hub, 1 on B2). Step 3 [D] in U_1: the bottom edges.
+  auto P1 = cylinderBeyond(pant, L.value.w_s1, hub, b2, "1");
+  if (!P1) return R::failure(P1.error);
+  UvLocator loc(P1.value.open.cut.patches[0].mesh, P1.value.open.map.uv);
+  // Step 3 [D] in U_1: the bottom edges, straight from nodes 4, 5 (on the hole's rim) to 6, 7.
   const SurfacePoint from[2] = {L.value.n4, L.value.n5}, to[2] = {L.value.n6, L.value.n7};
   SurfaceCurve bottom[2];
   for (int e = 0; e < 2; ++e) {
     const std::string name = "paper-maps: bottom edge " + std::to_string(4 + e) + "-" + std::to_string(6 + e);
-    auto a = oneImage(pant, P3.value, from[e], name + ": its start in U_3");
+    auto a = oneImage(pant, P1.value, from[e], name + ": its start in U_1");
     if (!a) return R::failure(a.error);
-    auto b = oneImage(pant, P3.value, to[e], name + ": its end in U_3");
+    auto b = oneImage(pant, P1.value, to[e], name + ": its end in U_1");
     if (!b) return R::failure(b.error);
-    if (std::abs(a.value.y() - b.value.y()) > 0.5) return R::failure(name + ": the seam of U_3 runs between its ends");
-    auto c = openSegments(pant, P3.value, loc, {{a.value, b.value}});
-    if (!c) return R::failure(name + " (partial line inverse mapping in U_3): " + c.error);
+    if (std::abs(a.value.y() - b.value.y()) > 0.5) return R::failure(name + ": the seam of U_1 runs between its ends");
+    auto c = openSegments(pant, P1.value, loc, {{a.value, b.value}});
+    if (!c) return R::failure(name + " (partial line inverse mapping in U_1): " + c.error);
     c.value.points.front() = from[e], c.value.points.back() = to[e];
     if (first_broken_segment(pant, c.value) >= 0) return R::failure(name + " has a segment outside every face of the pant");
     bottom[e] = std::move(c.value);

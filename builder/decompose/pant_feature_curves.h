@@ -1,17 +1,23 @@
 #pragma once
 // The central cuboid's edges by the paper's partial line inverse mapping (Step 1 [F], Step 3
-// [B]/[D] of "Feature-aware cuboid decomposition"), in U_3 of pant_unit_maps.h. The feature
-// points C are the hub square's 4 corners (given: the four-cuboid's quarter-length rule). In
-// U_3 they are classified by (u, v): c0, c3 (nearer B1) open W_S1, c1, c2 open W_S2. The free
-// side of the X- square (W_S1 minus its hub piece) is the inverse image of the straight segment
-// c0-c3, split at strip_split into 3 arcs; the two bottom edges run from those split points
-// along iso-v lines of U_3 to the segment c1-c2, their X+ ends found by line-line intersection
-// (Step 3 [D]), which splits the X+ side; every edge is the inverse image of its uv segment.
-// Replaced / not done: the split points are placed by uv parameter (not 3D arc length); the
-// line-line intersection is done in U_3's plane, not on the surface; W_S1 and W_S2 come
-// from U_3 alone: U_T1, U_T2 exist (branchCylinderMap, pant_unit_maps.h) but are not used
-// here, and U_1, U_2 are not computed; D (the branch arcs' landing points) stays with the
-// annulus template and O is empty.
+// [D] of "Feature-aware cuboid decomposition"). The feature points C are the hub square's 4
+// corners (given: the four-cuboid's quarter-length rule).
+// Sharp hub (the T-shape): everything in U_3 (pant_unit_maps.h), paperMapsCuboid. C classified
+// by (u, v): c0, c3 (nearer B1) open W_S1, c1, c2 open W_S2. The X- free side is the inverse
+// image of the straight segment c0-c3, split at strip_split of its uv length; the bottom edges
+// run from those points along iso-v lines to c1-c2, their ends by line-line intersection in
+// U_3's plane. The leg maps cannot be used there: C lies on B3, where f1 = f2 = 1.
+// Smooth hub: paperMapsLegs. W_S1's free side from U_T2, W_S2's from U_T1 (the maps in which
+// they are not cut by their own leg's hole), classified by the seam position and the order of
+// C along v (pant_feature_curves.cpp says why that is sound), each two straight segments
+// merged where they cross the seam; merged with the hub pieces into closed W_S1, W_S2. Nodes
+// 4-7 at strip_split of the free sides' 3D length; bottom edges straight in U_1 (Step 2: the
+// pant cut along W_S1 without B1's branch, open map).
+// Replaced / not done: the seam crossing is the seam point at W_Tj's level of f_j, or, when
+// the two legs' temporary curves overlap in the crotch (so on every generated pant tested),
+// the seam's first point beyond the hole's rim; bottom edges by equal length fractions, not
+// line-line intersection; U_2 is computed only by tests; D (the branch arcs' landing points)
+// stays with the annulus template (Step 3 [B] not done) and O is empty.
 #include <array>
 #include <vector>
 

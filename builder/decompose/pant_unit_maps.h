@@ -12,10 +12,13 @@
 // selecting among all iso-v curves; U_T3 is the convex-boundary MVC square map (AnnulusMap::map,
 // bijective by Tutte/Floater), not the free-boundary harmonic_map; the fill triangles are
 // kept in the solve and excluded afterwards (curves entering them are refused).
-// branchCylinderMap does Step 1 [A]-[E] for a leg branch k = 1, 2 (f_k, W_Tk, P_Tk, U_Tk) on
-// the pant with a smooth hub, where C lies inside the pant. It is computed and tested but the
-// four-cuboid layout does not use U_T1 / U_T2 yet: W_S1, W_S2 still come from U_3
-// (pant_feature_curves.h), and Step 2 (P_1, P_2, U_1, U_2) is not done.
+// Leg branches k = 1, 2 (smooth hub, C inside the pant): branchCylinderMap does Step 1
+// [A]-[E] (f_k, W_Tk, P_Tk, seeds) and cylinderBeyond Step 2 [A]-[C] for a given cut (W_Sk ->
+// P_k, U_k; also the core bounded by the hub square -> U_3). Their square map `open` is the
+// paper's "triangles from filling removed": the unfilled piece cut along the filled seam's two
+// core pieces into a disk, convex MVC map (the hole's rim lands on the sides y = 0, 1). The
+// fill is still used to find the seam. Zero-area ears of the flattened rim are not counted as
+// folds. Used by the layout through pant_feature_curves.h (legFeatureCurves, paperMapsLegs).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
