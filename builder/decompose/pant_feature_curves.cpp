@@ -80,16 +80,18 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
 // checked, not assumed. The other leg's square side (c1-c2 in U_T1, c3-c0 in U_T2) is the hub
 // piece between two y-neighbours; its free side closes the loop round that leg the other way:
 // from the second corner on in the same y direction to the seam, across it, on to the first
-// corner. It crosses the seam where the other leg's temporary curve W_Tj does (f_j at W_Tj's
-// level, on the seam piece beyond the hole): two straight segments of U_Tk merged there.
-// Replaced / not done: that crossing point is snapped to the nearest seam point, and when the
-// seam leaves the hole already past W_Tj (the temporary curves overlap in the crotch: f_j is
-// below W_Tj's level on the whole seam piece, as on every generated pant tested) it is the
-// seam's first point beyond the rim; nodes 4-7 split the free sides at strip_split of their
-// 3D length (by uv length the X+ pieces came out lopsided and quads folded) and the bottom
-// edges are straight in U_1 between equal fractions (no line-line intersection). Step 2's U_1
-// was tried for them: its seam leaves W_S1 between a bottom node and the hub, so a straight
-// bottom edge would have to cross it; U_1, U_2 are computed only by tests.
+// corner, crossing the seam where it leaves the hole: two straight segments of U_Tk merged
+// at the seam's first point beyond the hole's rim.
+// Replaced / not done: the crossing was first taken where the seam meets the other leg's
+// temporary curve W_Tj (f_j at W_Tj's level), but on every generated pant W_T1 and W_T2
+// overlap in the crotch (the seam leaves the hole with f_j already 0.55 below W_Tj's level
+// on makePants(8)), so the rule is the seam's exit from the hole, snapped to the next seam
+// point. Nodes 4-7 split the free sides at strip_split of their 3D length (by uv length the
+// X+ pieces came out lopsided and quads folded); the bottom edges are straight in U_1 between
+// equal fractions (no line-line intersection; refused if U_1's seam runs between a bottom
+// edge's ends); U_2 is computed only by tests (Step 3 [B], the branch arcs from D in U_k, is
+// not done). With hub_square_level 0.4 on makePants(12) W_S1 is refused (a segment of its
+// free side outside the pant's faces near the seam crossing): not solved.
 namespace isoquad {
 
 namespace {
@@ -138,24 +140,11 @@ Result<Parts> acrossSeam(const TriMesh& pant, const BranchCylinderMap& T, const 
   return Result<Parts>::success(dir > 0 ? Parts{{a, hi}, {lo, b}} : Parts{{a, lo}, {hi, b}});
 }
 
-// The point of T's seam beyond the hole where f (on the pant) first crosses `level` (nearest
-// seam point); when the seam leaves the hole already past that level (the two legs' temporary
-// curves overlap in the crotch), the first seam point off the hole's rim.
-Result<SurfacePoint> seamCrossing(const TriMesh& pant, const BranchCylinderMap& T, const std::vector<double>& f, double level,
-                                  bool* overlap) {
+// The seam's first point beyond the hole's rim (its piece towards the other leg).
+Result<SurfacePoint> seamCrossing(const TriMesh& pant, const BranchCylinderMap& T) {
   const auto& s = T.open.seam_out.points;
-  std::vector<double> v;
-  std::vector<SurfacePoint> q;
-  for (auto& p : s) q.push_back(to_original(pant, T.pieces, T.piece, p)), v.push_back(interpolate(pant, f, q.back()) - level);
-  *overlap = false;
-  for (size_t j = 0; j + 1 < s.size(); ++j)
-    if (v[j] * v[j + 1] <= 0) {
-      const size_t i = std::abs(v[j]) <= std::abs(v[j + 1]) ? j : j + 1;
-      return Result<SurfacePoint>::success(q[std::clamp<size_t>(i, 1, s.size() - 2)]);
-    }
   if (s.size() < 3) return Result<SurfacePoint>::failure("the seam beyond the hole has no inner point");
-  *overlap = true;
-  return Result<SurfacePoint>::success(q[1]);
+  return Result<SurfacePoint>::success(canonical(pant, to_original(pant, T.pieces, T.piece, s[1])));
 }
 
 // c cut at the fractions fr of its 3D length into 3 curves (false if a cut point has no common face).
@@ -208,9 +197,9 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
   if (d1 == 0) return RL::failure("paper-maps: in U_T1 the points of C are not in the order c0, c1, c2, c3 along v (the seam crosses the hub square off its B1 quarter)");
   if (d2 == 0) return RL::failure("paper-maps: in U_T2 the points of C are not in the order c2, c3, c0, c1 along v (the seam crosses the hub square off its B2 quarter)");
   LegFeatureCurves out;
-  // W_S1's free side in U_T2: c0 -> (W_T1 on the seam) -> c3, split at strip_split of its length (nodes 4, 5).
+  // W_S1's free side in U_T2: c0 -> (the seam beyond W_T2) -> c3, split at strip_split of its length (nodes 4, 5).
   {
-    auto x = seamCrossing(pant, T2.value, T1.value.f, T1.value.level, &out.overlap[0]);
+    auto x = seamCrossing(pant, T2.value);
     if (!x) return RL::failure("paper-maps: U_T2: " + x.error);
     auto chain = acrossSeam(pant, T2.value, x.value, im2[0], im2[3], d2);
     if (!chain) return RL::failure("paper-maps: W_S1's free side in U_T2: " + chain.error);
@@ -222,9 +211,9 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
       return RL::failure("paper-maps: W_S1's free side cannot be split at strip_split");
     out.n4 = out.x_minus[0].points.back(), out.n5 = out.x_minus[1].points.back();
   }
-  // W_S2's free side in U_T1: c2 -> (W_T2 on the seam) -> c1, reversed, split like W_S1's (nodes 6, 7).
+  // W_S2's free side in U_T1: c2 -> (the seam beyond W_T1) -> c1, reversed, split like W_S1's (nodes 6, 7).
   {
-    auto x = seamCrossing(pant, T1.value, T2.value.f, T2.value.level, &out.overlap[1]);
+    auto x = seamCrossing(pant, T1.value);
     if (!x) return RL::failure("paper-maps: U_T1: " + x.error);
     auto chain = acrossSeam(pant, T1.value, x.value, im1[2], im1[1], d1);
     if (!chain) return RL::failure("paper-maps: W_S2's free side in U_T1: " + chain.error);

@@ -13,9 +13,9 @@
 // merged where they cross the seam; merged with the hub pieces into closed W_S1, W_S2. Nodes
 // 4-7 at strip_split of the free sides' 3D length; bottom edges straight in U_1 (Step 2: the
 // pant cut along W_S1 without B1's branch, open map).
-// Replaced / not done: the seam crossing is the seam point at W_Tj's level of f_j, or, when
-// the two legs' temporary curves overlap in the crotch (so on every generated pant tested),
-// the seam's first point beyond the hole's rim; bottom edges by equal length fractions, not
+// Replaced / not done: a free side crosses the seam at the seam's first point beyond the
+// hole's rim (not a feature point: the other leg's W_Tj, tried first, overlaps W_Tk in the
+// crotch on every generated pant); bottom edges by equal length fractions, not
 // line-line intersection; U_2 is computed only by tests; D (the branch arcs' landing points)
 // stays with the annulus template (Step 3 [B] not done) and O is empty.
 #include <array>
@@ -41,7 +41,6 @@ struct LegFeatureCurves {
   std::array<SurfaceCurve, 3> x_minus;  // W_S1's free side from U_T2, split at n4, n5: c0-n4, n4-n5, n5-c3
   std::array<SurfaceCurve, 3> x_plus;   // W_S2's free side from U_T1, split at n6, n7: c1-n6, n6-n7, n7-c2
   SurfacePoint n4, n5, n6, n7;          // the X- and X+ squares' corners under the cuboid (nodes 4-7)
-  std::array<bool, 2> overlap{};        // W_S1 / W_S2 crossed the seam off the fallback rule (W_T1, W_T2 overlap)
 };
 
 // Returns W_S1, W_S2 on `pant` (loops hub, b1, b2; smooth hub) for the hub-square corners c0-c3 (hub_part's nodes

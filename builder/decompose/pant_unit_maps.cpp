@@ -84,7 +84,7 @@ Result<BranchCylinderMap> branchCylinderMap(const TriMesh& pant, const std::vect
   // Step 1 [C]-[E] on the piece bounded by W_Tk, B_i, B_j.
   auto cyl = cylinderBeyond(pant, out.w_t, bi, bj, "T" + std::to_string(k));
   if (!cyl) return cyl;
-  cyl.value.level = out.level, cyl.value.f = std::move(f.value);
+  cyl.value.level = out.level;
   return cyl;
 }
 
@@ -194,10 +194,16 @@ Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& 
   const TriMesh& core = m.pieces.patches[size_t(m.piece)].mesh;
   SurfaceCurve out;
   for (size_t i = 0; i < parts.size(); ++i) {
-    auto seg = locator.inverse_segment(parts[i].first, parts[i].second);
+    // A joint lies on the square's side, where it can be located in a zero-area ear of the
+    // flattened rim: the segment stops just short of it, inside a triangle at the joint's
+    // copy, and the joint itself (known exactly) replaces that end.
+    Eigen::Vector2d a = parts[i].first, b = parts[i].second;
+    const Eigen::Vector2d d = 1e-7 * (b - a);
+    if (i > 0) a += d;
+    if (i + 1 < parts.size()) b -= d;
+    auto seg = locator.inverse_segment(a, b);
     if (!seg) return RC::failure(seg.error);
     SurfaceCurve c = to_original(pant, m.pieces, m.piece, to_original(core, m.open.cut, 0, seg.value));
-    // The joint is known exactly: a point on the square's side can be located in a zero-area ear.
     if (i > 0) c.points.front() = joints[i - 1];
     if (i + 1 < parts.size()) c.points.back() = joints[i];
     out.points.insert(out.points.end(), c.points.begin() + (i > 0 ? 1 : 0), c.points.end());

@@ -64,7 +64,6 @@ struct BranchCylinderMap {
   int piece = -1;      // the piece without B_k (P_Tk / P_k before its hole is filled)
   HubCylinderMap map;  // the piece filled at w_t, seeds on B_i / B_j, its seam (u: 0 on B_i, 1 on B_j)
   OpenSquareMap open;  // U_Tk / U_k: the piece opened along that seam, without the fill
-  std::vector<double> f;  // Step 1: f_k on the pant
 };
 
 // Returns Step 1 [A]-[E] for branch k (1 or 2: names in errors) of `pant` (loops bk, bi, bj) with feature
