@@ -91,7 +91,9 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
 // equal fractions (no line-line intersection; refused if U_1's seam runs between a bottom
 // edge's ends); U_2 is computed only by tests (Step 3 [B], the branch arcs from D in U_k, is
 // not done). With hub_square_level 0.4 on makePants(12) W_S1 is refused (a segment of its
-// free side outside the pant's faces near the seam crossing): not solved.
+// free side outside the pant's faces at the seam crossing, which there is the apex of a fan
+// of zero-area ears; taking the next seam point avoided it but moved the crossing on the
+// stretched replay and halved its SJ min): not solved.
 namespace isoquad {
 
 namespace {
@@ -206,7 +208,7 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
     UvLocator loc(T2.value.open.cut.patches[0].mesh, T2.value.open.map.uv);
     auto c = openSegments(pant, T2.value, loc, chain.value, {x.value});
     if (!c) return RL::failure("paper-maps: W_S1's free side (U_T2): " + c.error);
-    c.value.points.front() = hub_part.nodes[0], c.value.points.back() = hub_part.nodes[3];
+    pinEnd(pant, c.value, hub_part.nodes[0], true), pinEnd(pant, c.value, hub_part.nodes[3], false);
     if (!splitByLength(pant, c.value, strip_split, out.x_minus))
       return RL::failure("paper-maps: W_S1's free side cannot be split at strip_split");
     out.n4 = out.x_minus[0].points.back(), out.n5 = out.x_minus[1].points.back();
@@ -221,7 +223,7 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
     auto c = openSegments(pant, T1.value, loc, chain.value, {x.value});
     if (!c) return RL::failure("paper-maps: W_S2's free side (U_T1): " + c.error);
     std::reverse(c.value.points.begin(), c.value.points.end());
-    c.value.points.front() = hub_part.nodes[1], c.value.points.back() = hub_part.nodes[2];
+    pinEnd(pant, c.value, hub_part.nodes[1], true), pinEnd(pant, c.value, hub_part.nodes[2], false);
     if (!splitByLength(pant, c.value, strip_split, out.x_plus))
       return RL::failure("paper-maps: W_S2's free side cannot be split at strip_split");
     out.n6 = out.x_plus[0].points.back(), out.n7 = out.x_plus[1].points.back();
@@ -265,7 +267,7 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
     if (std::abs(a.value.y() - b.value.y()) > 0.5) return R::failure(name + ": the seam of U_1 runs between its ends");
     auto c = openSegments(pant, P1.value, loc, {{a.value, b.value}});
     if (!c) return R::failure(name + " (partial line inverse mapping in U_1): " + c.error);
-    c.value.points.front() = from[e], c.value.points.back() = to[e];
+    pinEnd(pant, c.value, from[e], true), pinEnd(pant, c.value, to[e], false);
     if (first_broken_segment(pant, c.value) >= 0) return R::failure(name + " has a segment outside every face of the pant");
     bottom[e] = std::move(c.value);
   }

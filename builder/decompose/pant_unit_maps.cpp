@@ -186,6 +186,17 @@ Result<BranchCylinderMap> cylinderBeyond(const TriMesh& pant, const SurfaceCurve
   return RB::failure("paper-maps: cutting along the boundary of P_" + name + " left no piece bounded by three loops");
 }
 
+void pinEnd(const TriMesh& pant, SurfaceCurve& c, const SurfacePoint& p, bool front) {
+  // A point on the square's side can be the apex of a zero-area ear of the flattened rim: a
+  // segment from it is located in the triangle beyond the ear, at the ear's far edge. The
+  // point itself then precedes that end (both lie on the ear's face of the pant).
+  SurfacePoint& end = front ? c.points.front() : c.points.back();
+  const Vec3 x = position(pant, p);
+  if ((position(pant, end) - x).norm() <= 1e-9 * (1 + x.norm())) end = p;
+  else if (front) c.points.insert(c.points.begin(), p);
+  else c.points.push_back(p);
+}
+
 Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& m, const UvLocator& locator,
                                   const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& parts,
                                   const std::vector<SurfacePoint>& joints) {
@@ -194,18 +205,11 @@ Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& 
   const TriMesh& core = m.pieces.patches[size_t(m.piece)].mesh;
   SurfaceCurve out;
   for (size_t i = 0; i < parts.size(); ++i) {
-    // A joint lies on the square's side, where it can be located in a zero-area ear of the
-    // flattened rim: the segment stops just short of it, inside a triangle at the joint's
-    // copy, and the joint itself (known exactly) replaces that end.
-    Eigen::Vector2d a = parts[i].first, b = parts[i].second;
-    const Eigen::Vector2d d = 1e-7 * (b - a);
-    if (i > 0) a += d;
-    if (i + 1 < parts.size()) b -= d;
-    auto seg = locator.inverse_segment(a, b);
+    auto seg = locator.inverse_segment(parts[i].first, parts[i].second);
     if (!seg) return RC::failure(seg.error);
     SurfaceCurve c = to_original(pant, m.pieces, m.piece, to_original(core, m.open.cut, 0, seg.value));
-    if (i > 0) c.points.front() = joints[i - 1];
-    if (i + 1 < parts.size()) c.points.back() = joints[i];
+    if (i > 0) pinEnd(pant, c, joints[i - 1], true);
+    if (i + 1 < parts.size()) pinEnd(pant, c, joints[i], false);
     out.points.insert(out.points.end(), c.points.begin() + (i > 0 ? 1 : 0), c.points.end());
   }
   return RC::success(std::move(out));

@@ -80,6 +80,9 @@ Result<BranchCylinderMap> cylinderBeyond(const TriMesh& pant, const SurfaceCurve
 Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& m, const UvLocator& locator,
                                   const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& parts,
                                   const std::vector<SurfacePoint>& joints = {});
+// Sets c's first (front) or last point to p when it is p up to rounding, else adds p at that end (an
+// inverse-mapped end located at the far edge of a zero-area ear whose apex is p).
+void pinEnd(const TriMesh& pant, SurfaceCurve& c, const SurfacePoint& p, bool front);
 // Returns the images in m.open's square of a pant point on the piece (two for a point on the seam, else one).
 Result<std::vector<Eigen::Vector2d>> openSquareImages(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
 // Returns the U_Tk (or U_k) image of c, a point of the pant on P_Tk's side of W_Tk or on it (Step 1 [F]'s input).

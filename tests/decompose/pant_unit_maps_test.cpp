@@ -218,6 +218,27 @@ TEST(PantUnitMaps, LegFeatureCurvesRefuseCOutOfHubOrderAlongV) {
   EXPECT_NE(L.error.find("not in the order"), std::string::npos) << L.error;
 }
 
+TEST(PantUnitMaps, LegConstructionHoldsOverHubSquareLevelsAndRefusesALowOneByItsClassification) {
+  for (int n : {8, 12}) {
+    TriMesh m = test::makePants(n);
+    auto loops = boundary_loops(m);
+    FourCuboidOptions o;
+    o.construction = "paper-maps";
+    for (double level : {0.25, 0.3, 0.35}) {
+      o.hub_square_level = level;
+      auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
+      ASSERT_TRUE(r.ok()) << "makePants(" << n << ") level " << level << ": " << r.error;
+      EXPECT_EQ(r.value.arcs.size(), 12u);
+      for (auto& a : r.value.arcs) EXPECT_EQ(first_broken_segment(m, a.curve), -1);
+    }
+    // Near the hub, U_T1's seam crosses the hub square off its B1 quarter: refused by name.
+    o.hub_square_level = 0.15;
+    auto low = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
+    ASSERT_FALSE(low.ok());
+    EXPECT_NE(low.error.find("not in the order c0, c1, c2, c3 along v"), std::string::npos) << low.error;
+  }
+}
+
 TEST(PantUnitMaps, LegCylindersRefuseFeaturePointsOnTheLoops) {
   TriMesh m = test::makePants(8);
   auto loops = boundary_loops(m);
