@@ -34,7 +34,6 @@ Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& 
                                    const std::vector<int>& b2, const std::array<SurfacePoint, 4>& corners,
                                    const std::array<double, 2>& strip_split);
 
-
 // The leg branches' feature cutting curves W_S1 (round B1) and W_S2 (round B2), Step 1 [F].
 struct LegFeatureCurves {
   SurfaceCurve w_s1, w_s2;              // closed: hub piece c3-c0 + free side c0-c3; hub piece c1-c2 + free side c2-c1

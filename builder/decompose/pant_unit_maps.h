@@ -14,7 +14,7 @@
 // kept in the solve and excluded afterwards (curves entering them are refused).
 // Leg branches k = 1, 2 (smooth hub, C inside the pant): branchCylinderMap does Step 1
 // [A]-[E] (f_k, W_Tk, P_Tk, seeds) and cylinderBeyond Step 2 [A]-[C] for a given cut (W_Sk ->
-// P_k, U_k; also the core bounded by the hub square -> U_3). Their square map `open` is the
+// P_k, U_k). Their square map `open` is the
 // paper's "triangles from filling removed": the unfilled piece cut along the filled seam's two
 // core pieces into a disk, convex MVC map (the hole's rim lands on the sides y = 0, 1). The
 // fill is still used to find the seam. Zero-area ears of the flattened rim are not counted as
