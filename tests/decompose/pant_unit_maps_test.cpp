@@ -1,7 +1,8 @@
 // The paper-maps construction of the four-cuboid pant (pant_unit_maps.h, pant_feature_curves.h)
-// on smooth pants: P_T3 (and P_T1, P_T2 of the leg branches) is a cylinder, its U_Tk has no flipped faces, the feature points C map into
-// U_T3 and back onto themselves, the layout is the four-cuboid's, replay keeps connectivity,
-// and layout.json carries the construction.
+// on smooth pants: P_T3, P_T1, P_T2 are cylinders with unflipped maps (also the open ones, fill
+// removed), C maps into U_Tk and back onto itself, W_S1 / W_S2 from the leg maps pass through
+// their points of C and bound P_1 / P_2 with unflipped U_1 / U_2, C out of hub order is refused,
+// the layout is the four-cuboid's, replay keeps connectivity, and layout.json carries the construction.
 #include <gtest/gtest.h>
 
 #include <algorithm>
