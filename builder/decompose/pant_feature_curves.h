@@ -1,17 +1,23 @@
 #pragma once
 // The central cuboid's edges by the paper's partial line inverse mapping (Step 1 [F], Step 3
-// [B]/[D] of "Feature-aware cuboid decomposition"), in U_3 of pant_unit_maps.h. The feature
-// points C are the hub square's 4 corners (given: the four-cuboid's quarter-length rule). In
-// U_3 they are classified by (u, v): c0, c3 (nearer B1) open W_S1, c1, c2 open W_S2. The free
-// side of the X- square (W_S1 minus its hub piece) is the inverse image of the straight segment
-// c0-c3, split at strip_split into 3 arcs; the two bottom edges run from those split points
-// along iso-v lines of U_3 to the segment c1-c2, their X+ ends found by line-line intersection
-// (Step 3 [D]), which splits the X+ side; every edge is the inverse image of its uv segment.
-// Replaced / not done: the split points are placed by uv parameter (not 3D arc length); the
-// line-line intersection is done in U_3's plane, not on the surface; W_S1 and W_S2 come
-// from U_3 alone: U_T1, U_T2 exist (branchCylinderMap, pant_unit_maps.h) but are not used
-// here, and U_1, U_2 are not computed; D (the branch arcs' landing points) stays with the
-// annulus template and O is empty.
+// [D] of "Feature-aware cuboid decomposition"). The feature points C are the hub square's 4
+// corners (given: the four-cuboid's quarter-length rule).
+// Sharp hub (the T-shape): everything in U_3 (pant_unit_maps.h), paperMapsCuboid. C classified
+// by (u, v): c0, c3 (nearer B1) open W_S1, c1, c2 open W_S2. The X- free side is the inverse
+// image of the straight segment c0-c3, split at strip_split of its uv length; the bottom edges
+// run from those points along iso-v lines to c1-c2, their ends by line-line intersection in
+// U_3's plane. The leg maps cannot be used there: C lies on B3, where f1 = f2 = 1.
+// Smooth hub: paperMapsLegs. W_S1's free side from U_T2, W_S2's from U_T1 (the maps in which
+// they are not cut by their own leg's hole), classified by the seam position and the order of
+// C along v (pant_feature_curves.cpp says why that is sound), each two straight segments
+// merged where they cross the seam; merged with the hub pieces into closed W_S1, W_S2. Nodes
+// 4-7 at strip_split of the free sides' 3D length; bottom edges straight in U_1 (Step 2: the
+// pant cut along W_S1 without B1's branch, open map).
+// Replaced / not done: a free side crosses the seam at the seam's first point beyond the
+// hole's rim (not a feature point: the other leg's W_Tj, tried first, overlaps W_Tk in the
+// crotch on every generated pant); bottom edges by equal length fractions, not
+// line-line intersection; U_2 is computed only by tests; D (the branch arcs' landing points)
+// stays with the annulus template (Step 3 [B] not done) and O is empty.
 #include <array>
 #include <vector>
 
@@ -27,5 +33,23 @@ namespace isoquad {
 Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
                                    const std::vector<int>& b2, const std::array<SurfacePoint, 4>& corners,
                                    const std::array<double, 2>& strip_split);
+
+// The leg branches' feature cutting curves W_S1 (round B1) and W_S2 (round B2), Step 1 [F].
+struct LegFeatureCurves {
+  SurfaceCurve w_s1, w_s2;              // closed: hub piece c3-c0 + free side c0-c3; hub piece c1-c2 + free side c2-c1
+  std::array<SurfaceCurve, 3> x_minus;  // W_S1's free side from U_T2, split at n4, n5: c0-n4, n4-n5, n5-c3
+  std::array<SurfaceCurve, 3> x_plus;   // W_S2's free side from U_T1, split at n6, n7: c1-n6, n6-n7, n7-c2
+  SurfacePoint n4, n5, n6, n7;          // the X- and X+ squares' corners under the cuboid (nodes 4-7)
+};
+
+// Returns W_S1, W_S2 on `pant` (loops hub, b1, b2; smooth hub) for the hub-square corners c0-c3 (hub_part's nodes
+// 0-3) and its pieces (hub_part's arcs); error naming the map or the classification that fails.
+Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
+                                          const std::vector<int>& b2, const FourCuboid& hub_part,
+                                          const std::array<double, 2>& strip_split);
+// Returns hub_part (nodes 0-3, the 4 hub-square pieces on `pant`) completed with nodes 4-7 and the 8 other edges:
+// the free sides from legFeatureCurves, the bottom edges straight in U_1 (Step 2); error naming the step that fails.
+Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
+                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
 
 }  // namespace isoquad
