@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
@@ -102,6 +103,8 @@ class Builder {
     using R = Result<LayoutCurves>;
     FeatureGraph fg = detectSharpFeatures(mesh_, opt_.features);
     corners_ = fg.corners;
+    for (const FeatureCurve& c : fg.curves)
+      if (!c.closed && !c.boundary) open_sharp_.push_back(curve_from_vertices(c.vertices, false));
     auto loops = meshLoops(mesh_, fg);
     if (!loops) return R::failure(loops.error);
     loops_ = std::move(loops.value);
@@ -117,9 +120,11 @@ class Builder {
     }
     // One list per loop even when no template places loop-rule nodes (direct layouts return early).
     out_.record.loop_directions.assign(loops_.size(), {});
+    // Cut along every sharp curve once: the closed ones and the open ones (corner loops share them).
     std::vector<SurfaceCurve> sharp;
     for (auto& l : loops_)
-      if (l.sharp) sharp.push_back(loopCurve(l));
+      if (l.sharp && !isCornerLoop(l)) sharp.push_back(loopCurve(l));
+    sharp.insert(sharp.end(), open_sharp_.begin(), open_sharp_.end());
     auto regions = featureRegions(mesh_, loops_, sharp);
     if (!regions) return R::failure(regions.error);
     out_.regions = describeRegions(regions.value, loops_);
@@ -132,11 +137,13 @@ class Builder {
       if (!direct->empty()) return R::failure(out_.regions[0] + ": " + *direct);
       return R::success(std::move(out_));
     }
+    if (auto e = cornerRegions(regions.value); !e.empty()) return R::failure(e);
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const std::string& k = regions.value.regions[i].kind;
-      if (k != "pant" && k != "annulus" && k.rfind("loops-", 0) != 0)
-        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n)");
+      if (k != "pant" && k != "annulus" && k != "disk" && k.rfind("loops-", 0) != 0)
+        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n, disk with 4 corners)");
     }
+    cornerNodes();
     if (auto e = cutIntoPants(regions.value); !e.empty()) return R::failure(e);
     // The pants of the loops-n regions are regions of the mesh cut along the sharp curves and
     // the decompositions' cycles; the other regions are the same as before.
@@ -153,8 +160,8 @@ class Builder {
     }
     std::vector<char> hub_used(loops_.size(), 0);
     if (auto e = pants(pant_regions, hub_used); !e.empty()) return R::failure(e);
-    for (size_t k = 0; k < loops_.size(); ++k)
-      if (loops_[k].sharp && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
+    for (size_t k = 0; k < loops_.size(); ++k)  // corner loops are in the layout as their sides
+      if (loops_[k].sharp && !isCornerLoop(loops_[k]) && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
     if (auto e = annuli(); !e.empty()) return R::failure(e);
     return R::success(std::move(out_));
   }
@@ -257,9 +264,13 @@ class Builder {
     out_.arcs.push_back({std::move(c), from, to, sharp});
   }
 
+  // A corner loop is never the hub (its corners are its nodes; the four-cuboid's hub square
+  // would need its own): the rules choose among the pant's other loops.
   int chooseHub(const Region& g, size_t pant_index, std::string& error) const {
     std::vector<int> ids;
-    for (auto& l : g.loops) ids.push_back(l.mesh_loop);
+    for (auto& l : g.loops)
+      if (!isCornerLoop(loops_[size_t(l.mesh_loop)])) ids.push_back(l.mesh_loop);
+    if (ids.empty()) return error = "all three loops have corners: no loop can be the hub", -1;
     if (rec_) {
       if (pant_index >= rec_->pant_hubs.size()) return error = "more pant regions than the reference has", -1;
       int h = rec_->pant_hubs[pant_index];
@@ -323,6 +334,70 @@ class Builder {
     }
   }
 
+  // Feature regions with corner loops (templates.h "corner-patch", "corner-nodes"): a disk
+  // needs templates.disk.corners (4) on its rim, a pant loop none or pant_leg_corners (4), an
+  // annulus or a loops-n region none (no template places corners there). Returns the error.
+  std::string cornerRegions(const FeatureRegions& fr) const {
+    bool any = false;
+    for (const MeshLoop& l : loops_) any = any || isCornerLoop(l);
+    for (size_t i = 0; i < fr.regions.size(); ++i) {
+      const Region& g = fr.regions[i];
+      const std::string& name = out_.regions[i];
+      if (g.kind == "disk" && g.loops.size() == 1 && (g.loops[0].mesh_loop < 0 || !isCornerLoop(loops_[size_t(g.loops[0].mesh_loop)])))
+        return name + ": a disk with 0 corners on its rim inside a larger surface: no template (a one-patch disk needs " +
+               std::to_string(opt_.templates.disk.corners) + " corners; the O-grid is for a whole-mesh disk)";
+      if (!any) continue;
+      for (const RegionLoop& l : g.loops) {
+        if (l.mesh_loop < 0) return name + ": a loop follows no boundary, closed sharp curve or face rim";
+        const size_t c = loops_[size_t(l.mesh_loop)].corner_points.size();
+        const std::string count = std::to_string(c) + " corners on loop " + std::to_string(l.mesh_loop);
+        if (g.kind == "disk") {
+          if (c != size_t(opt_.templates.disk.corners))
+            return name + ": a disk with " + count + ": the one-patch disk template needs " + std::to_string(opt_.templates.disk.corners);
+        } else if (g.kind == "pant") {
+          if (c != 0 && c != size_t(opt_.templates.corner_loop.pant_leg_corners))
+            return name + ": " + count + ": a pant loop with corners needs " + std::to_string(opt_.templates.corner_loop.pant_leg_corners) +
+                   " (the four-cuboid's branch square has 4 nodes)";
+        } else if (c != 0) {
+          return name + ": " + count + ": no template puts corners on the loops of a region of kind " + g.kind;
+        }
+      }
+    }
+    return "";
+  }
+
+  // Corner loops (templates.h "corner-nodes"), in loop order: each corner becomes a node (one per
+  // vertex), each piece of the loop between two corners a sharp arc (a side shared by two faces
+  // once). Fixed order, so an instance (loops and corners matched) numbers them alike.
+  void cornerNodes() {
+    for (const MeshLoop& l : loops_) {
+      if (!isCornerLoop(l)) continue;
+      for (size_t k = 0; k < l.corners.size(); ++k) sideArc(l.vertices, l.corners[k], l.corners[(k + 1) % l.corners.size()], true);
+    }
+  }
+
+  // The node at input vertex v (made on first use).
+  int cornerNode(int v) {
+    auto it = corner_node_.find(v);
+    if (it != corner_node_.end()) return it->second;
+    return corner_node_[v] = addNode(SurfacePoint::at_vertex(VertexHandle(v)), true);
+  }
+
+  // The arc along closed `loop` from vertex a to the next occurrence of b (after a), between
+  // their corner nodes; skipped when that piece (either way round) is an arc already.
+  void sideArc(const std::vector<int>& loop, int a, int b, bool sharp) {
+    const size_t n = loop.size();
+    size_t i = size_t(std::find(loop.begin(), loop.end(), a) - loop.begin());
+    std::vector<int> side{loop[i]};
+    do i = (i + 1) % n, side.push_back(loop[i]);
+    while (loop[i] != b);
+    std::vector<int> key = side, back(side.rbegin(), side.rend());
+    key = std::min(key, back);
+    if (!sides_.insert(key).second) return;
+    const int from = cornerNode(a), to = cornerNode(b);
+    addArc(curve_from_vertices(side, false), from, to, sharp);
+  }
+
   // Surfaces without pants (issue 7, item 5): a whole mesh that is one smooth disk gets the
   // O-grid, a smooth closed torus the one-patch layout. Returns no value when the surface is
   // not of such a kind, else the error ("" = done).
@@ -352,26 +427,20 @@ class Builder {
     return std::string();
   }
 
-  // A disk with 4 corners on its rim (and no sharp curve): one patch, the rim split at the
-  // corners into its 4 sides. The disk is the whole mesh: computed on the input itself.
+  // A whole-mesh disk with 4 corners on its boundary (and no sharp curve): one patch, the rim
+  // split at the corners into its 4 sides (boundary arcs), the corners recorded as its frame.
+  // A disk region inside a surface (bounded by a corner loop) is one patch by cornerNodes alone.
   std::string cornerPatch(const std::optional<DiskFrame>& frame) {
     const std::vector<int>& loop = loops_[0].vertices;
     auto c = rimCorners(mesh_, loop, corners_, frame ? frame->corners : std::vector<Vec3>{});
     if (!c) return "one-patch disk: " + c.error;
     DiskFrame f;
-    std::array<int, 4> node;
     for (int k = 0; k < 4; ++k) {
-      node[k] = addNode(SurfacePoint::at_vertex(VertexHandle(c.value[k])), true);
+      cornerNode(c.value[k]);
       f.corners.push_back(mesh_.point(VertexHandle(c.value[k])));
     }
     out_.record.disk_frames.push_back(f);
-    const size_t n = loop.size();
-    for (int k = 0; k < 4; ++k) {
-      size_t i = size_t(std::find(loop.begin(), loop.end(), c.value[k]) - loop.begin());
-      std::vector<int> side{loop[i]};
-      while (loop[i] != c.value[(k + 1) % 4]) i = (i + 1) % n, side.push_back(loop[i]);
-      addArc(curve_from_vertices(side, false), node[k], node[(k + 1) % 4], false);
-    }
+    for (int k = 0; k < 4; ++k) sideArc(loop, c.value[k], c.value[(k + 1) % 4], false);
     return "";
   }
 
@@ -399,7 +468,9 @@ class Builder {
                       std::to_string(regions.cut.patches[size_t(g.patch)].mesh.n_faces()) + " faces), loops:";
       for (const RegionLoop& l : g.loops)
         s += l.mesh_loop < 0 ? std::string(" [cut arcs]")
-                             : " [" + std::string(size_t(l.mesh_loop) >= loops_.size() ? "cycle " : isSharp(l.mesh_loop) ? "sharp " : "boundary ") +
+                             : " [" + std::string(size_t(l.mesh_loop) >= loops_.size() ? "cycle "
+                                                  : isCornerLoop(loops_[size_t(l.mesh_loop)]) ? "corner loop "
+                                                  : isSharp(l.mesh_loop) ? "sharp " : "boundary ") +
                                    std::to_string(l.mesh_loop) + "]";
       names.push_back(s);
     }
@@ -763,6 +834,9 @@ class Builder {
   double tol_;
   std::vector<MeshLoop> loops_;
   std::vector<int> corners_;  // feature-graph corners of the input
+  std::vector<SurfaceCurve> open_sharp_;  // its open sharp curves (corner to corner)
+  std::map<int, int> corner_node_;        // input vertex -> node (cornerNode)
+  std::set<std::vector<int>> sides_;      // arcs along loops between corners, as vertex lists (sideArc)
   size_t levels_used_ = 0;             // replay: pant_levels taken so far
   std::vector<SurfaceCurve> cycles_;  // loop L + k: cycle k of the pants decompositions, on the input
   std::vector<Vec3> cycle_centroids_;

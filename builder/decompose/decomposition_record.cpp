@@ -10,8 +10,10 @@ namespace isoquad {
 
 nlohmann::json recordToJson(const DecompositionRecord& r) {
   nlohmann::json loops = nlohmann::json::array();
-  for (auto& l : r.loops)
+  for (auto& l : r.loops) {
     loops.push_back({{"sharp", l.sharp}, {"centroid", {l.centroid[0], l.centroid[1], l.centroid[2]}}, {"length", l.length}});
+    for (auto& c : l.corner_points) loops.back()["corners"].push_back({c[0], c[1], c[2]});  // corner loops only
+  }
   nlohmann::json dirs = nlohmann::json::array();
   for (auto& per_loop : r.loop_directions) {
     nlohmann::json d = nlohmann::json::array();
@@ -45,6 +47,8 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
       auto c = l.at("centroid");
       m.centroid = Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>());
       m.length = l.at("length").get<double>();
+      if (l.contains("corners"))
+        for (auto& p : l.at("corners")) m.corner_points.push_back(Vec3(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()));
       r.loops.push_back(m);
     }
     r.pant_hubs = j.at("pant_hubs").get<std::vector<int>>();

@@ -1,6 +1,7 @@
 // Cutting into regions and classifying them by Euler characteristic and boundary loops.
 #include "decompose/feature_regions.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "surface/harmonic.h"
@@ -31,9 +32,12 @@ Result<FeatureRegions> featureRegions(const TriMesh& mesh, const std::vector<Mes
   if (!cut) return R::failure("cutting along the layout curves failed: " + cut.error);
   FeatureRegions out;
   out.cut = std::move(cut.value);
-  std::unordered_map<int, int> loop_of_vertex;  // original vertex -> mesh loop
+  // Original vertex -> the mesh loops through it (corner loops share their sides: a vertex on
+  // a box edge lies on two, a corner on three); a region loop lies along the one loop through
+  // all of its vertices.
+  std::unordered_map<int, std::vector<int>> loops_of_vertex;
   for (size_t k = 0; k < loops.size(); ++k)
-    for (int v : loops[k].vertices) loop_of_vertex[v] = int(k);
+    for (int v : loops[k].vertices) loops_of_vertex[v].push_back(int(k));
   for (size_t p = 0; p < out.cut.patches.size(); ++p) {
     const Patch& P = out.cut.patches[p];
     Region r;
@@ -41,14 +45,27 @@ Result<FeatureRegions> featureRegions(const TriMesh& mesh, const std::vector<Mes
     r.euler = long(P.mesh.n_vertices()) - long(P.mesh.n_edges()) + long(P.mesh.n_faces());
     for (auto& vs : boundary_loops(P.mesh)) {
       RegionLoop rl;
-      int id = -2;
+      std::vector<int> common;
+      bool first = true;
       for (int v : vs) {
         const SurfacePoint& o = out.cut.refined.vertex_origin[P.vertex_refined[v]];
-        auto it = o.is_vertex() ? loop_of_vertex.find(o.index) : loop_of_vertex.end();
-        int k = it == loop_of_vertex.end() ? -1 : it->second;
-        id = id == -2 ? k : (id == k ? id : -1);
+        auto it = o.is_vertex() ? loops_of_vertex.find(o.index) : loops_of_vertex.end();
+        if (it == loops_of_vertex.end()) {
+          common.clear();
+          break;
+        }
+        if (first) {
+          common = it->second, first = false;
+          continue;
+        }
+        std::vector<int> keep;
+        for (int k : common)
+          if (std::find(it->second.begin(), it->second.end(), k) != it->second.end()) keep.push_back(k);
+        common = std::move(keep);
+        if (common.empty()) break;
       }
-      rl.mesh_loop = id < 0 ? -1 : id;
+      const int id = common.size() == 1 ? common[0] : -1;
+      rl.mesh_loop = id;
       rl.vertices = std::move(vs);
       r.loops.push_back(std::move(rl));
     }
@@ -66,6 +83,8 @@ std::vector<std::string> describeRegions(const FeatureRegions& r, const std::vec
                     std::to_string(r.cut.patches[g.patch].mesh.n_faces()) + " faces), loops:";
     for (const RegionLoop& l : g.loops) {
       if (l.mesh_loop < 0) s += " [cut arcs]";
+      else if (isCornerLoop(loops[l.mesh_loop]))
+        s += " [corner loop " + std::to_string(l.mesh_loop) + ": " + std::to_string(loops[l.mesh_loop].corner_points.size()) + " corners]";
       else s += std::string(" [") + (loops[l.mesh_loop].sharp ? "sharp " : "boundary ") + std::to_string(l.mesh_loop) + "]";
     }
     out.push_back(s);

@@ -1,5 +1,5 @@
 #pragma once
-// Feature regions (design brief, decision 7): the surface cut along curves (its closed sharp
+// Feature regions (design brief, decision 7): the surface cut along curves (its sharp
 // curves, later also layout arcs) into connected regions, each classified by its topology:
 // a disk, an annulus, a pant (three loops) or more loops.
 #include <string>
@@ -29,7 +29,8 @@ struct FeatureRegions {
 };
 
 // Returns `mesh` cut along `curves` into regions, their loops identified with `loops` (a loop
-// lies along MeshLoop k when every one of its vertices comes from a vertex of k).
+// lies along MeshLoop k when k is the only loop through every one of its vertices: corner
+// loops share their sides).
 Result<FeatureRegions> featureRegions(const TriMesh& mesh, const std::vector<MeshLoop>& loops,
                                       const std::vector<SurfaceCurve>& curves);
 // Returns one line per region: its kind and the loops bounding it.

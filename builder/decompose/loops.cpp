@@ -1,9 +1,11 @@
-// Boundary loops and closed sharp curves, and their matching across a family.
+// Boundary loops, closed sharp curves and corner loops, and their matching across a family.
 #include "decompose/loops.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 #include <string>
 
 #include "surface/harmonic.h"
@@ -11,6 +13,8 @@
 namespace isoquad {
 
 namespace {
+
+using OpenMesh::VertexHandle;
 
 void measure(const TriMesh& mesh, MeshLoop& loop) {
   Vec3 sum(0, 0, 0);
@@ -27,6 +31,102 @@ void measure(const TriMesh& mesh, MeshLoop& loop) {
   loop.centroid = total > 0 ? sum / total : sum;
 }
 
+// Kind for matching: 0 boundary loop, 1 closed sharp curve, 2 corner loop.
+int kindOf(const MeshLoop& l) { return isCornerLoop(l) ? 2 : l.sharp ? 1 : 0; }
+
+const char* kindName(int k) { return k == 2 ? " corner loops" : k == 1 ? " closed sharp curves" : " boundary loops"; }
+
+// The rims through the open sharp curves: from every unvisited side (halfedge with a face) of
+// an open curve's edge, walk the region on its left: at the end vertex rotate through the
+// region's faces to the next feature or boundary edge. A rim is closed when the walk returns.
+Result<std::vector<MeshLoop>> cornerLoops(const TriMesh& mesh, const FeatureGraph& features) {
+  using R = Result<std::vector<MeshLoop>>;
+  using OpenMesh::HalfedgeHandle;
+  std::vector<int> curve_of_edge(mesh.n_edges(), -1);
+  for (size_t c = 0; c < features.curves.size(); ++c) {
+    const FeatureCurve& fc = features.curves[c];
+    const size_t n = fc.vertices.size(), edges = fc.closed ? n : n - 1;
+    for (size_t i = 0; i < edges; ++i) {
+      auto h = mesh.find_halfedge(VertexHandle(fc.vertices[i]), VertexHandle(fc.vertices[(i + 1) % n]));
+      if (h.is_valid()) curve_of_edge[size_t(mesh.edge_handle(h).idx())] = int(c);
+    }
+  }
+  auto wall = [&](HalfedgeHandle h) { return mesh.is_boundary(mesh.edge_handle(h)) || curve_of_edge[size_t(mesh.edge_handle(h).idx())] >= 0; };
+  const std::set<int> corner_set(features.corners.begin(), features.corners.end());
+  std::vector<char> visited(mesh.n_halfedges(), 0);
+  std::vector<MeshLoop> out;
+  for (const FeatureCurve& fc : features.curves) {
+    if (fc.closed || fc.boundary) continue;
+    for (size_t i = 0; i + 1 < fc.vertices.size(); ++i) {
+      auto e = mesh.edge_handle(mesh.find_halfedge(VertexHandle(fc.vertices[i]), VertexHandle(fc.vertices[i + 1])));
+      for (int side = 0; side < 2; ++side) {
+        const HalfedgeHandle start = mesh.halfedge_handle(e, side);
+        if (visited[size_t(start.idx())] || !mesh.face_handle(start).is_valid()) continue;
+        MeshLoop l;
+        l.sharp = true;
+        std::set<int> edges_seen;
+        bool boundary = false;
+        HalfedgeHandle h = start;
+        do {
+          visited[size_t(h.idx())] = 1;
+          const int v = mesh.from_vertex_handle(h).idx();
+          if (!edges_seen.insert(mesh.edge_handle(h).idx()).second)
+            return R::failure("an open sharp curve ends inside a face (the rim through vertex " + std::to_string(v) +
+                              " runs along both of its sides): no layout template for dangling sharp curves");
+          boundary = boundary || mesh.is_boundary(mesh.edge_handle(h));
+          l.vertices.push_back(v);
+          HalfedgeHandle next = mesh.next_halfedge_handle(h);
+          for (size_t turns = 0; !wall(next) && turns < mesh.n_halfedges(); ++turns)
+            next = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(next));
+          h = next;
+        } while (h != start && l.vertices.size() <= mesh.n_halfedges());
+        if (boundary)
+          return R::failure("the rim through open sharp curves at vertex " + std::to_string(l.vertices.front()) +
+                            " also runs along the mesh boundary: no layout template for a face bounded by both");
+        std::set<int> seen;
+        for (int v : l.vertices) {
+          if (!seen.insert(v).second)
+            return R::failure("the rim of a face passes vertex " + std::to_string(v) + " twice (a face touching itself): no layout template for it");
+          if (corner_set.count(v)) l.corners.push_back(v);
+        }
+        // Start at the corner of lowest id (a fixed rule; an instance is rotated to the reference's order).
+        if (!l.corners.empty()) {
+          const int first = *std::min_element(l.corners.begin(), l.corners.end());
+          std::rotate(l.vertices.begin(), std::find(l.vertices.begin(), l.vertices.end(), first), l.vertices.end());
+          std::rotate(l.corners.begin(), std::find(l.corners.begin(), l.corners.end(), first), l.corners.end());
+        }
+        for (int c : l.corners) l.corner_points.push_back(mesh.point(VertexHandle(c)));
+        measure(mesh, l);
+        out.push_back(std::move(l));
+      }
+    }
+  }
+  return R::success(std::move(out));
+}
+
+// Rotates corner loop `l` so that corner k is the one nearest the reference's corner k.
+std::string alignCorners(MeshLoop& l, const MeshLoop& ref, size_t id) {
+  const size_t n = l.corners.size();
+  const std::string name = "corner loop " + std::to_string(id);
+  if (n != ref.corner_points.size())
+    return name + " has " + std::to_string(n) + " corners, the reference's has " + std::to_string(ref.corner_points.size());
+  auto nearest = [&](const Vec3& q) {
+    size_t best = 0;
+    for (size_t k = 1; k < n; ++k)
+      if ((l.corner_points[k] - q).norm() < (l.corner_points[best] - q).norm()) best = k;
+    return best;
+  };
+  const size_t first = nearest(ref.corner_points[0]);
+  for (size_t k = 1; k < n; ++k)
+    if (nearest(ref.corner_points[k]) != (first + k) % n)
+      return name + ": its corner nearest the reference's corner " + std::to_string(k) + " is not the " + std::to_string(k) +
+             "-th after the one nearest corner 0 (corners swapped or the rim runs the other way)";
+  std::rotate(l.corners.begin(), l.corners.begin() + long(first), l.corners.end());
+  std::rotate(l.corner_points.begin(), l.corner_points.begin() + long(first), l.corner_points.end());
+  std::rotate(l.vertices.begin(), std::find(l.vertices.begin(), l.vertices.end(), l.corners[0]), l.vertices.end());
+  return "";
+}
+
 }  // namespace
 
 Result<std::vector<MeshLoop>> meshLoops(const TriMesh& mesh, const FeatureGraph& features) {
@@ -39,41 +139,43 @@ Result<std::vector<MeshLoop>> meshLoops(const TriMesh& mesh, const FeatureGraph&
     out.push_back(std::move(l));
   }
   for (const FeatureCurve& c : features.curves) {
-    if (c.boundary) continue;
-    if (!c.closed)
-      return R::failure("the sharp-feature graph has an open curve (corners at vertices " +
-                        std::to_string(c.vertices.front()) + " and " + std::to_string(c.vertices.back()) +
-                        "): only closed sharp curves have a layout template so far");
+    if (c.boundary || !c.closed) continue;
     MeshLoop l;
     l.sharp = true;
     l.vertices = c.vertices;
     measure(mesh, l);
     out.push_back(std::move(l));
   }
+  auto corner = cornerLoops(mesh, features);
+  if (!corner) return R::failure(corner.error);
+  for (auto& l : corner.value) out.push_back(std::move(l));
   return R::success(std::move(out));
 }
 
 Result<std::vector<MeshLoop>> matchLoops(std::vector<MeshLoop> loops, const std::vector<MeshLoop>& reference) {
   using R = Result<std::vector<MeshLoop>>;
-  auto count = [](const std::vector<MeshLoop>& v, bool sharp) {
+  auto count = [](const std::vector<MeshLoop>& v, int kind) {
     size_t n = 0;
-    for (auto& l : v) n += l.sharp == sharp;
+    for (auto& l : v) n += kindOf(l) == kind;
     return n;
   };
-  for (bool sharp : {false, true})
-    if (count(loops, sharp) != count(reference, sharp))
-      return R::failure(std::string("feature graph differs from the reference: ") + std::to_string(count(loops, sharp)) +
-                        (sharp ? " closed sharp curves" : " boundary loops") + ", reference has " +
-                        std::to_string(count(reference, sharp)));
+  for (int kind : {0, 1, 2})
+    if (count(loops, kind) != count(reference, kind))
+      return R::failure(std::string("feature graph differs from the reference: ") + std::to_string(count(loops, kind)) +
+                        kindName(kind) + ", reference has " + std::to_string(count(reference, kind)));
   std::vector<Vec3> c, rc;
   std::vector<double> len, rlen;
   std::vector<int> kind, rkind;
-  for (auto& l : loops) c.push_back(l.centroid), len.push_back(l.length), kind.push_back(l.sharp);
-  for (auto& l : reference) rc.push_back(l.centroid), rlen.push_back(l.length), rkind.push_back(l.sharp);
+  for (auto& l : loops) c.push_back(l.centroid), len.push_back(l.length), kind.push_back(kindOf(l));
+  for (auto& l : reference) rc.push_back(l.centroid), rlen.push_back(l.length), rkind.push_back(kindOf(l));
   auto m = matchByCentroidAndLength(c, len, rc, rlen, kind, rkind);
   if (!m) return R::failure("cannot match the loops to the reference's: " + m.error);
   std::vector<MeshLoop> out(reference.size());
-  for (size_t r = 0; r < reference.size(); ++r) out[r] = loops[size_t(m.value[r])];
+  for (size_t r = 0; r < reference.size(); ++r) {
+    out[r] = loops[size_t(m.value[r])];
+    if (isCornerLoop(out[r]))
+      if (auto e = alignCorners(out[r], reference[r], r); !e.empty()) return R::failure(e);
+  }
   return R::success(std::move(out));
 }
 

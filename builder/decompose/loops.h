@@ -1,6 +1,7 @@
 #pragma once
-// Loops of a mesh that the layout must contain: the input's boundary loops and its closed
-// sharp curves. Each gets an id; on another instance of the family the loops are matched to
+// Loops of a mesh that the layout must contain: the input's boundary loops, its closed
+// sharp curves and the closed chains of open sharp curves through corners (a B-Rep face's
+// rim on a box: a "corner loop", its corners marked). Each gets an id; on another instance of the family the loops are matched to
 // the reference's ids by nearest centroid and length (the loops of a CAD family move, never
 // swap; concentric loops, a rim around a bore, share a centroid and differ in size).
 #include <string>
@@ -15,15 +16,25 @@
 namespace isoquad {
 
 struct MeshLoop {
-  bool sharp = false;         // a closed sharp curve (else a boundary loop of the input)
+  bool sharp = false;         // a closed sharp curve or a corner loop (else a boundary loop of the input)
   std::vector<int> vertices;  // in order; a boundary loop runs along its boundary halfedges
   Vec3 centroid{0, 0, 0};     // length-weighted
   double length = 0;
+  // Corner loop only: its feature-graph corners in loop order (vertices[0] == corners[0]) and
+  // their positions (kept in the record: an instance's corners are matched to them).
+  std::vector<int> corners;
+  std::vector<Vec3> corner_points;
 };
 
-// Returns the boundary loops and closed sharp curves of `mesh`, in a fixed order (boundaries
-// as boundary_loops() finds them, then sharp curves); error on an open sharp curve or a corner
-// (feature graphs with corners have no template yet).
+// Returns whether the loop is a chain of open sharp curves through corners.
+inline bool isCornerLoop(const MeshLoop& l) { return !l.corner_points.empty(); }
+
+// Returns the boundary loops, closed sharp curves and corner loops of `mesh`, in a fixed order
+// (boundaries as boundary_loops() finds them, closed sharp curves, corner loops). Corner loops
+// are the rims of the regions the open sharp curves bound: each side of each open curve is
+// walked with the region on its left, turning at every vertex to the next feature edge.
+// Error on a dangling open curve (its two sides on one rim), a rim mixing open sharp curves
+// with boundary edges, or a rim through a corner twice.
 Result<std::vector<MeshLoop>> meshLoops(const TriMesh& mesh, const FeatureGraph& features);
 // Returns, per reference loop r, the index of the candidate nearest to it by centroid distance
 // plus |length difference| / 2 pi, among candidates of the same kind (kinds empty: all one
@@ -33,7 +44,9 @@ Result<std::vector<int>> matchByCentroidAndLength(const std::vector<Vec3>& centr
                                                   const std::vector<double>& ref_lengths,
                                                   const std::vector<int>& kinds = {}, const std::vector<int>& ref_kinds = {});
 // Returns the loops reordered so that loop i is the one matching reference loop i (same kind,
-// matchByCentroidAndLength); error naming what differs when counts, kinds or the matching disagree.
+// matchByCentroidAndLength), a corner loop's corners (and vertices) rotated so that corner k
+// is the one nearest the reference's corner k; error naming what differs when counts, kinds,
+// the matching or the corners' order disagree.
 Result<std::vector<MeshLoop>> matchLoops(std::vector<MeshLoop> loops, const std::vector<MeshLoop>& reference);
 // Returns the loop as a closed surface curve through its vertices.
 SurfaceCurve loopCurve(const MeshLoop& loop);

@@ -22,7 +22,7 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
     return fail("not an isoquad template file (\"format\": \"isoquad-templates\" missing)");
   if (doc.value("version", 0) != 1) return fail("unsupported version (this build reads version 1)");
   if (!doc.contains("templates") || !doc["templates"].is_array()) return fail("\"templates\" must be an array");
-  bool pant = false, annulus = false;
+  bool pant = false, annulus = false, disk = false, corner_loop = false;
   for (size_t i = 0; i < doc["templates"].size(); ++i) {
     const auto& e = doc["templates"][i];
     const std::string where = "templates[" + std::to_string(i) + "]";
@@ -57,10 +57,25 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
       t.annulus.corners_from = e.value("corners_from", "loop-with-nodes");
       if (t.annulus.corners_from != "loop-with-nodes") return fail(where + ".corners_from must be loop-with-nodes");
       annulus = true;
+    } else if (region == "disk") {
+      if (scheme != "corner-patch") return fail(where + ": disk scheme '" + scheme + "' is unknown (known: corner-patch)");
+      if (disk) return fail(where + ": a second template for \"disk\"");
+      t.disk.corners = e.value("corners", 4);
+      if (t.disk.corners != 4) return fail(where + ".corners: " + std::to_string(t.disk.corners) + " (this build lays out 4-corner disks only)");
+      disk = true;
+    } else if (region == "corner-loop") {
+      if (scheme != "corner-nodes") return fail(where + ": corner-loop scheme '" + scheme + "' is unknown (known: corner-nodes)");
+      if (corner_loop) return fail(where + ": a second template for \"corner-loop\"");
+      t.corner_loop.pant_leg_corners = e.value("pant_leg_corners", 4);
+      if (t.corner_loop.pant_leg_corners != 4)
+        return fail(where + ".pant_leg_corners: " + std::to_string(t.corner_loop.pant_leg_corners) +
+                    " (the four-cuboid's branch square has 4 nodes)");
+      corner_loop = true;
     } else {
-      return fail(where + ": region class '" + region + "' has no scheme in this build (known: pant, annulus)");
+      return fail(where + ": region class '" + region + "' has no scheme in this build (known: pant, annulus, disk, corner-loop)");
     }
   }
+  // disk and corner-loop may be left out (files written before them): their defaults apply.
   if (!pant || !annulus) return fail("needs one template for \"pant\" and one for \"annulus\"");
   return R::success(std::move(t));
 }

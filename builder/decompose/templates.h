@@ -32,9 +32,28 @@ struct AnnulusTemplate {
   std::string corners_from = "loop-with-nodes";
 };
 
+// Disk region bounded by a corner loop (loops.h; a B-Rep face of a box): "corner-patch", one
+// patch whose corners are the feature-graph corners on its rim, `corners` of them (this build
+// lays out 4 only); its sides are the sharp curves between them.
+struct DiskTemplate {
+  std::string scheme = "corner-patch";
+  int corners = 4;
+};
+
+// A region loop that is a corner loop: "corner-nodes", its corners are the loop's nodes and the
+// sharp curves between them its (sharp) arcs. On a pant it is a leg, never the hub (the hub rule
+// chooses among the other loops), with `pant_leg_corners` corners: the four-cuboid's branch
+// square has 4 and the annulus template joins them to the corners one to one.
+struct CornerLoopTemplate {
+  std::string scheme = "corner-nodes";
+  int pant_leg_corners = 4;
+};
+
 struct Templates {
   PantTemplate pant;
   AnnulusTemplate annulus;
+  DiskTemplate disk;
+  CornerLoopTemplate corner_loop;
   std::string source = "built-in";
 };
 

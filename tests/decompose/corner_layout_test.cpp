@@ -1,0 +1,168 @@
+// Corner loops (open sharp curves through corners: B-Rep face rims) and their templates: a
+// 4-corner face is one patch, corners are nodes, sides are sharp arcs; the cube end to end and
+// replayed on a deformed copy; faces and loops with corner counts no template takes refused by
+// name.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "decompose/decompose.h"
+#include "decompose/loops.h"
+#include "family/build_instance.h"
+#include "family/replay_layout.h"
+#include "layout/layout_checks.h"
+#include "mesh/sharp_features.h"
+#include "quads/family_checks.h"
+#include "support/shapes.h"
+#include "support/shapes_genus.h"
+
+namespace isoquad {
+namespace {
+
+LayoutRequest coarse(double edge) {
+  LayoutRequest r;
+  r.edge_length = edge;
+  return r;
+}
+
+// The error text decomposing `m` as a reference gives ("" when it succeeds).
+std::string referenceError(TriMesh m) {
+  auto r = decomposeReference(m, DecomposeOptions{});
+  return r ? "" : r.error;
+}
+
+// Regular tetrahedron, each face an n-subdivided triangle (vertices shared along the edges):
+// four 3-corner faces.
+TriMesh tetrahedron(int n) {
+  const Vec3 c[4] = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
+  const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  TriMesh m;
+  std::map<std::array<long, 3>, OpenMesh::VertexHandle> at;
+  auto vertex = [&](const Vec3& p) {
+    const std::array<long, 3> key{std::lround(p[0] * 1e6), std::lround(p[1] * 1e6), std::lround(p[2] * 1e6)};
+    auto it = at.find(key);
+    return it != at.end() ? it->second : (at[key] = m.add_vertex(p));
+  };
+  for (auto& f : faces) {
+    auto p = [&](int i, int j) { return vertex(c[f[0]] + (c[f[1]] - c[f[0]]) * (double(i) / n) + (c[f[2]] - c[f[0]]) * (double(j) / n)); };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        m.add_face(p(i, j), p(i + 1, j), p(i, j + 1));
+        if (i + j + 1 < n) m.add_face(p(i + 1, j), p(i + 1, j + 1), p(i, j + 1));
+      }
+  }
+  return m;
+}
+
+TEST(CornerLayout, CubeHasSixCornerLoopsOfFourCorners) {
+  TriMesh m = test::makeCube(4);
+  FeatureGraph fg = detectSharpFeatures(m);
+  auto loops = meshLoops(m, fg);
+  ASSERT_TRUE(loops) << loops.error;
+  ASSERT_EQ(loops.value.size(), 6u);
+  for (const MeshLoop& l : loops.value) {
+    EXPECT_TRUE(isCornerLoop(l));
+    ASSERT_EQ(l.corners.size(), 4u);
+    EXPECT_EQ(l.vertices.front(), l.corners.front());
+    EXPECT_NEAR(l.length, 4.0, 1e-9);  // a unit square's rim
+  }
+}
+
+TEST(CornerLayout, CubeIsSixPatchesWithEightValenceThreeNodes) {
+  TriMesh m = test::makeCube(4);
+  std::vector<std::string> regions;
+  FamilyLayout f = layoutReference(m, coarse(0.125), "cube", &regions);
+  ASSERT_EQ(regions.size(), 6u);
+  for (auto& r : regions) EXPECT_NE(r.find("disk"), std::string::npos) << r;
+  EXPECT_EQ(f.layout.nodes.size(), 8u);
+  EXPECT_EQ(f.layout.arcs.size(), 12u);
+  EXPECT_EQ(f.layout.patches.size(), 6u);
+  LayoutCheckOptions o;
+  o.expected_euler = 2;
+  const auto problems = checkLayout(f.layout, o);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  for (auto& n : f.layout.nodes) {
+    EXPECT_EQ(n.valence, 3);
+    EXPECT_TRUE(n.on_sharp);
+  }
+  InstanceQuads q = meshInstance(m, f, "cube");
+  EXPECT_EQ(q.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(q.quality.inverted, 0u);
+  EXPECT_EQ(q.flipped, 0u);
+  EXPECT_GT(q.quality.sj_min, 0.9);  // flat square faces: (near) square quads
+  EXPECT_LT(q.distance.max, 1e-6);
+}
+
+TEST(CornerLayout, CubeReplaysOnAStretchedFinerCopyWithIdenticalConnectivity) {
+  TriMesh ref = test::makeCube(4);
+  FamilyLayout f = layoutReference(ref, coarse(0.125), "cube");
+  TriMesh other = test::stretched(test::makeCube(5));  // other triangulation and geometry
+  InstanceQuads a = meshInstance(ref, f, "cube", false);
+  InstanceQuads b = meshInstance(other, f, "cube_stretched", false);
+  for (const InstanceQuads* q : {&a, &b}) {
+    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
+    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
+    EXPECT_EQ(q->flipped, 0u) << q->name;
+  }
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"cube", "cube_stretched"}));
+  // Node k is the same cube corner on both: stretched() maps (x, y, z) to (1.1 x, 0.95 y, z + 0.05 x).
+  for (size_t k = 0; k < 8; ++k) {
+    const Vec3 p = a.layout.nodes[k].position;
+    EXPECT_LT((Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]) - b.layout.nodes[k].position).norm(), 1e-9) << k;
+  }
+}
+
+TEST(CornerLayout, CornersRoundTripThroughTheLayoutFile) {
+  TriMesh m = test::makeCube(3);
+  FamilyLayout f = layoutReference(m, coarse(0.2), "cube");
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_cube_layout.json";
+  saveFamilyLayout(f, path);
+  FamilyLayout g = loadFamilyLayout(path);
+  ASSERT_EQ(g.record.loops.size(), 6u);
+  for (size_t k = 0; k < 6; ++k) EXPECT_EQ(g.record.loops[k].corner_points, f.record.loops[k].corner_points);
+  InstanceQuads a = meshInstance(m, f, "a", false), b = meshInstance(m, g, "b", false);
+  EXPECT_EQ(a.quads.positions, b.quads.positions);
+}
+
+TEST(CornerLayout, ReplayRefusesAnInstanceWithOtherCornersByName) {
+  TriMesh m = test::makeCube(3);
+  FamilyLayout f = layoutReference(m, coarse(0.2), "cube");
+  for (auto& l : f.record.loops) l.corner_points.pop_back();  // a reference with 3-corner faces
+  TriMesh other = test::makeCube(3);
+  std::string error;
+  try {
+    meshInstance(other, f, "inst_7.stl", false);
+  } catch (const LayoutError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("inst_7.stl"), std::string::npos) << error;
+  EXPECT_NE(error.find("has 4 corners, the reference's has 3"), std::string::npos) << error;
+}
+
+TEST(CornerLayout, ThreeCornerFaceIsRefusedNamingRegionAndCount) {
+  const std::string error = referenceError(tetrahedron(4));
+  EXPECT_NE(error.find("region "), std::string::npos) << error;
+  EXPECT_NE(error.find("a disk with 3 corners on loop"), std::string::npos) << error;
+  EXPECT_NE(error.find("needs 4"), std::string::npos) << error;
+}
+
+// The slab with square through-holes: its top and bottom faces are pants whose three loops
+// all have 4 corners (outer rim and both square hole rims); a corner loop is never the hub and
+// no template makes the hub square from corners yet, so this is refused by name.
+TEST(CornerLayout, PantWithCornersOnAllThreeLoopsIsRefusedByName) {
+  const std::string error = referenceError(test::makeGenus2Plate(2));
+  EXPECT_NE(error.find("pant"), std::string::npos) << error;
+  EXPECT_NE(error.find("all three loops have corners"), std::string::npos) << error;
+}
+
+// A square hole through a cube-like slab: its top face is an annulus between two corner loops.
+TEST(CornerLayout, CornersOnAnAnnulusAreRefusedByName) {
+  const std::string error = referenceError(test::makeHoledSlab(1, 1));
+  EXPECT_NE(error.find("annulus"), std::string::npos) << error;
+  EXPECT_NE(error.find("4 corners on loop"), std::string::npos) << error;
+  EXPECT_NE(error.find("no template puts corners on the loops of a region of kind annulus"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace isoquad
