@@ -12,6 +12,7 @@
 #include "decompose/annulus_arcs.h"
 #include "decompose/feature_regions.h"
 #include "decompose/loop_nodes.h"
+#include "decompose/pant_corner_hub.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_ring.h"
 #include "surface/harmonic.h"
@@ -264,13 +265,16 @@ class Builder {
     out_.arcs.push_back({std::move(c), from, to, sharp});
   }
 
-  // A corner loop is never the hub (its corners are its nodes; the four-cuboid's hub square
-  // would need its own): the rules choose among the pant's other loops.
+  // A pant's corner loop is its hub (templates.h "corner-nodes": its corners are the hub
+  // square's, pant_corner_hub.h), whatever the rules say; two corner loops have no template.
   int chooseHub(const Region& g, size_t pant_index, std::string& error) const {
-    std::vector<int> ids;
-    for (auto& l : g.loops)
-      if (!isCornerLoop(loops_[size_t(l.mesh_loop)])) ids.push_back(l.mesh_loop);
-    if (ids.empty()) return error = "all three loops have corners: no loop can be the hub", -1;
+    std::vector<int> ids, corner;
+    for (auto& l : g.loops) {
+      ids.push_back(l.mesh_loop);
+      if (isCornerLoop(loops_[size_t(l.mesh_loop)])) corner.push_back(l.mesh_loop);
+    }
+    if (corner.size() > 1)
+      return error = std::to_string(corner.size()) + " of its loops have corners: only one can be the hub (no template for more)", -1;
     if (rec_) {
       if (pant_index >= rec_->pant_hubs.size()) return error = "more pant regions than the reference has", -1;
       int h = rec_->pant_hubs[pant_index];
@@ -278,6 +282,7 @@ class Builder {
         return error = "pant " + std::to_string(pant_index) + " is not bounded by the reference's hub loop " + std::to_string(h), -1;
       return h;
     }
+    if (!corner.empty()) return corner[0];
     for (const std::string& rule : opt_.templates.pant.hub_rule) {
       if (rule == "config" && opt_.hub_near) {
         return *std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
@@ -506,6 +511,11 @@ class Builder {
       std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
       const std::string scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k] : opt_.templates.pant.scheme;
       out_.record.pant_schemes.push_back(scheme);
+      if (isCornerLoop(loops_[size_t(hub)])) {
+        if (scheme != "four-cuboid") return names[order[k].second] + ": the " + scheme + " scheme has no corner-loop hub (four-cuboid has)";
+        if (auto e = cornerHubPant(regions, g, *hl, hub, others, names[order[k].second]); !e.empty()) return e;
+        continue;
+      }
       if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
         FourCuboidOptions fo;
         fo.hub_square_level = opt_.templates.pant.hub_square_level;
@@ -527,6 +537,38 @@ class Builder {
       addArc(to_original(mesh_, regions.cut, g.patch, ring.value.ring), ids[1], ids[3], false);
       if (isSharp(hub)) hubPieces(loops_[size_t(hub)], ids);
     }
+    return "";
+  }
+
+  // The four-cuboid of a pant whose hub is corner loop `hub` (pant_corner_hub.h): its corners
+  // are the hub square's (their nodes exist: cornerNodes), the hub pieces its side arcs.
+  std::string cornerHubPant(const FeatureRegions& regions, const Region& g, const RegionLoop& hl, int hub,
+                            const std::vector<const RegionLoop*>& others, const std::string& name) {
+    const Patch& P = regions.cut.patches[size_t(g.patch)];
+    const std::vector<int>& cs = loops_[size_t(hub)].corners;
+    // Corner k of the loop (matched to the reference's corner k) on the pant's mesh: the square
+    // map puts it at the same square corner on every instance.
+    std::vector<int> pc(cs.size(), -1), input = cs;
+    for (int v : hl.vertices) {
+      const SurfacePoint o = to_original(mesh_, regions.cut, g.patch, SurfacePoint::at_vertex(VertexHandle(v)));
+      const auto it = o.is_vertex() ? std::find(cs.begin(), cs.end(), o.index) : cs.end();
+      if (it != cs.end()) pc[size_t(it - cs.begin())] = v;
+    }
+    if (pc.size() != 4 || std::count(pc.begin(), pc.end(), -1))
+      return name + ": hub loop " + std::to_string(hub) + " has " + std::to_string(cs.size()) + " corners, " +
+             std::to_string(std::count_if(pc.begin(), pc.end(), [](int v) { return v >= 0; })) + " of them on the pant's rim; expected 4";
+    auto fc = cornerHubCuboid(P.mesh, {pc[0], pc[1], pc[2], pc[3]}, others[0]->vertices, others[1]->vertices);
+    if (!fc) return name + ": " + fc.error;
+    std::array<int, 8> ids;
+    for (int i = 0; i < 8; ++i) {
+      if (i < 4) {
+        const int v = fc.value.nodes[size_t(i)].index;
+        ids[size_t(i)] = cornerNode(input[size_t(std::find(pc.begin(), pc.end(), v) - pc.begin())]);
+      } else {
+        ids[size_t(i)] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[size_t(i)]), false);
+      }
+    }
+    for (auto& a : fc.value.arcs) addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[size_t(a.from)], ids[size_t(a.to)], false);
     return "";
   }
 

@@ -29,10 +29,10 @@ TEST(Templates, RefusesUnknownSchemeAndRegion) {
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error.find("mine.json: templates[0]: pant scheme 'four-cuboids' is unknown"), std::string::npos) << t.error;
   doc = nlohmann::json::parse(builtinTemplatesJson());
-  doc["templates"].push_back({{"region", "disk"}, {"scheme", "one-patch"}});
+  doc["templates"].push_back({{"region", "sphere"}, {"scheme", "one-patch"}});
   t = parseTemplates(doc, "mine.json");
   ASSERT_FALSE(t.ok());
-  EXPECT_NE(t.error.find("region class 'disk' has no scheme"), std::string::npos) << t.error;
+  EXPECT_NE(t.error.find("region class 'sphere' has no scheme"), std::string::npos) << t.error;
 }
 
 TEST(Templates, RefusesRingLevelOutOfRangeAndMissingClass) {
