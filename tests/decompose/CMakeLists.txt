@@ -135,3 +135,24 @@ add_test(NAME decompose.cli.paper_maps_tshape_same_faces
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.paper_maps_tshape_same_faces PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_paper_maps_tshape_000;decompose_paper_maps_tshape_017")
+
+# Corner loops (the plate: box faces, two holes): the coarse sample plate laid out on
+# plate_000 (4 side faces one patch each, top and bottom four-cuboid pants with the rim's
+# corners as hub corners, 2 hole walls), replayed on plate_017: pure quads, same faces.
+set(plate ${ISOQUAD_TEST_OUT}/samples/plate)
+add_test(NAME decompose.cli.plate_layout
+  COMMAND $<TARGET_FILE:isoquad> layout ${plate}/plate_000.stl -o ${out}/plate_layout.json)
+set_tests_properties(decompose.cli.plate_layout PROPERTIES FIXTURES_REQUIRED sample_plate
+  FIXTURES_SETUP decompose_plate_layout LABELS nosan
+  PASS_REGULAR_EXPRESSION "pant .*corner loop 7: 4 corners.*layout: 32 nodes \\(8 irregular\\), 68 arcs, 34 patches")
+foreach(i 000 017)
+  add_test(NAME decompose.cli.plate_mesh_${i}
+    COMMAND $<TARGET_FILE:isoquad> mesh ${plate}/plate_${i}.stl --layout ${out}/plate_layout.json -o ${out}/plate_${i}.obj --no-distance --quiet)
+  set_tests_properties(decompose.cli.plate_mesh_${i} PROPERTIES
+    FIXTURES_REQUIRED "sample_plate;decompose_plate_layout" FIXTURES_SETUP decompose_plate_${i}
+    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.plate_same_faces
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/plate_000.obj -DB=${out}/plate_017.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.plate_same_faces PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "decompose_plate_000;decompose_plate_017")

@@ -5,13 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <map>
+
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "decompose/decompose.h"
 #include "decompose/loops.h"
+#include "decompose/templates.h"
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
 #include "layout/layout_checks.h"
+#include "mesh/load_mesh.h"
 #include "mesh/sharp_features.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
@@ -153,7 +157,7 @@ TEST(CornerLayout, ThreeCornerFaceIsRefusedNamingRegionAndCount) {
 TEST(CornerLayout, PantWithCornersOnAllThreeLoopsIsRefusedByName) {
   const std::string error = referenceError(test::makeGenus2Plate(2));
   EXPECT_NE(error.find("pant"), std::string::npos) << error;
-  EXPECT_NE(error.find("all three loops have corners"), std::string::npos) << error;
+  EXPECT_NE(error.find("3 of its loops have corners: only one can be the hub"), std::string::npos) << error;
 }
 
 // A square hole through a cube-like slab: its top face is an annulus between two corner loops.
@@ -162,6 +166,48 @@ TEST(CornerLayout, CornersOnAnAnnulusAreRefusedByName) {
   EXPECT_NE(error.find("annulus"), std::string::npos) << error;
   EXPECT_NE(error.find("4 corners on loop"), std::string::npos) << error;
   EXPECT_NE(error.find("no template puts corners on the loops of a region of kind annulus"), std::string::npos) << error;
+}
+
+// The corner templates are data (templates/default.json): read back, and values no scheme of
+// this build lays out refused by field.
+TEST(CornerLayout, CornerTemplatesParseAndRefuseOtherCounts) {
+  Templates t = builtinTemplates();
+  EXPECT_EQ(t.disk.scheme, "corner-patch");
+  EXPECT_EQ(t.disk.corners, 4);
+  EXPECT_EQ(t.corner_loop.scheme, "corner-nodes");
+  auto doc = nlohmann::json::parse(builtinTemplatesJson());
+  for (auto& e : doc["templates"])
+    if (e["region"] == "disk") e["corners"] = 3;
+  auto r = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("mine.json: templates[2].corners: 3"), std::string::npos) << r.error;
+  doc = nlohmann::json::parse(builtinTemplatesJson());
+  for (auto& e : doc["templates"])
+    if (e["region"] == "corner-loop") e["scheme"] = "corner-arcs";
+  r = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("corner-loop scheme 'corner-arcs' is unknown"), std::string::npos) << r.error;
+}
+
+// Failing reproducer (issue 7, the plate), DISABLED until fixed: the coarse plate family
+// (fixture sample_plate, tests/samples: run `ctest -R samples.plate.generate_coarse` first)
+// laid out on plate_000 at the default edge length replays with the same graph on every
+// instance, but on plate_031 (r1 = 4, sep = 30) and plate_035 (r1 = r2 = 4) two quads fold in
+// the X- branch patch between the cuboid's square and the small hole's rim (both faces).
+// Run with --gtest_also_run_disabled_tests.
+TEST(CornerLayout, DISABLED_CoarsePlateSmallHoleInstanceHasNoFoldedQuad) {
+  const std::string dir = std::string(ISOQUAD_TEST_OUT) + "/samples/plate/";
+  auto ref = loadMesh(dir + "plate_000.stl", LoadOptions{});
+  auto other = loadMesh(dir + "plate_031.stl", LoadOptions{});
+  ASSERT_TRUE(ref.mesh && other.mesh) << "generate the sample first";
+  FamilyLayout f = layoutReference(*ref.mesh, LayoutRequest{}, "plate_000.stl");
+  EXPECT_EQ(f.layout.patches.size(), 34u);
+  try {
+    InstanceQuads q = meshInstance(*other.mesh, f, "plate_031.stl", false);
+    EXPECT_EQ(q.quality.inverted, 0u);
+  } catch (const LayoutError& e) {
+    ADD_FAILURE() << e.what();  // today: "plate_031.stl: 2 quads are inverted (scaled Jacobian <= 0): ..."
+  }
 }
 
 }  // namespace
