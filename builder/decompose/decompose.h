@@ -9,8 +9,10 @@
 // ("loops-n", cut into pants by pants_decomposition.h; on the casting this stops with an error
 // today) bounded by boundary loops and closed sharp curves (the T-shape family, smooth pants),
 // and surfaces without pants laid out directly: a smooth disk (O-grid; one patch when its rim
-// has 4 corners; disk_layout.h) and a smooth closed torus (one patch, torus_layout.h). Sharp
-// graphs with corners and other region classes stop with an error saying so.
+// has 4 corners; disk_layout.h) and a smooth closed torus (one patch, torus_layout.h). Corner
+// loops (box faces, loops.h): 4-corner disk regions are one patch, a pant's 4-corner loop is
+// its hub (pant_corner_hub.h); other corner counts and other region classes stop with an
+// error saying so.
 #include <optional>
 #include <string>
 #include <vector>
