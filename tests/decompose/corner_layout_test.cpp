@@ -11,6 +11,7 @@
 
 #include "decompose/decompose.h"
 #include "decompose/loops.h"
+#include "decompose/pant_corner_hub.h"
 #include "decompose/templates.h"
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
@@ -20,6 +21,7 @@
 #include "quads/family_checks.h"
 #include "support/shapes.h"
 #include "support/shapes_genus.h"
+#include "surface/harmonic.h"
 
 namespace isoquad {
 namespace {
@@ -187,6 +189,73 @@ TEST(CornerLayout, CornerTemplatesParseAndRefuseOtherCounts) {
   r = parseTemplates(doc, "mine.json");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("corner-loop scheme 'corner-arcs' is unknown"), std::string::npos) << r.error;
+}
+
+// Flat plate [0,2] x [0,1] on a 20 x 10 grid with two square holes (cells [4,6) x [4,6) and
+// [14,16) x [4,6)): the plate's top face as a pant, its outer rim's 4 corners the hub's.
+struct FlatPant {
+  TriMesh mesh;
+  std::vector<int> outer, left, right;  // boundary loops
+  std::array<int, 4> corners;           // on `outer`, in its order
+};
+
+FlatPant flatPant() {
+  FlatPant p;
+  std::map<std::pair<int, int>, OpenMesh::VertexHandle> at;
+  auto v = [&](int i, int j) {
+    auto it = at.find({i, j});
+    return it != at.end() ? it->second : (at[{i, j}] = p.mesh.add_vertex(Vec3(0.1 * i, 0.1 * j, 0)));
+  };
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j) {
+      if (j >= 4 && j < 6 && ((i >= 4 && i < 6) || (i >= 14 && i < 16))) continue;
+      p.mesh.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+      p.mesh.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+    }
+  for (auto& l : boundary_loops(p.mesh)) {
+    const double x = p.mesh.point(OpenMesh::VertexHandle(l[0]))[0];
+    (l.size() > 8 ? p.outer : x < 1 ? p.left : p.right) = l;
+  }
+  size_t k = 0;
+  for (int w : p.outer) {
+    const Vec3 q = p.mesh.point(OpenMesh::VertexHandle(w));
+    if ((q[0] < 1e-9 || q[0] > 2 - 1e-9) && (q[1] < 1e-9 || q[1] > 1 - 1e-9) && k < 4) p.corners[k++] = w;
+  }
+  return p;
+}
+
+TEST(CornerLayout, CornerHubCuboidPutsTheSquaresRoundTheHolesAndTheBottomEdgesBetween) {
+  FlatPant p = flatPant();
+  ASSERT_EQ(p.outer.size(), 60u);
+  for (bool swap : {false, true}) {  // B1 = the left hole, then the right one: the X- side follows B1
+    auto fc = cornerHubCuboid(p.mesh, p.corners, swap ? p.right : p.left, swap ? p.left : p.right);
+    ASSERT_TRUE(fc) << fc.error;
+    const FourCuboid& c = fc.value;
+    auto pos = [&](int k) { return position(p.mesh, c.nodes[size_t(k)]); };
+    const double xm = swap ? 2 : 0;  // the X- side's hub corners 0 and 3
+    for (int k : {0, 3}) EXPECT_NEAR(pos(k)[0], xm, 1e-12) << k;
+    for (int k : {1, 2}) EXPECT_NEAR(pos(k)[0], 2 - xm, 1e-12) << k;
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(c.nodes[size_t(k)].is_vertex());
+    EXPECT_GT(pos(0)[1], 0.5);  // Y+ (node 0) above Y- (node 3)
+    EXPECT_LT(pos(3)[1], 0.5);
+    // Lower corners between the holes (x in (0.6, 1.4)), above / below them (y 0.4..0.6).
+    for (int k = 4; k < 8; ++k) {
+      EXPECT_GT(pos(k)[0], 0.6) << k;
+      EXPECT_LT(pos(k)[0], 1.4) << k;
+    }
+    for (int k : {4, 6}) EXPECT_GT(pos(k)[1], 0.6) << k;
+    for (int k : {5, 7}) EXPECT_LT(pos(k)[1], 0.4) << k;
+    ASSERT_EQ(c.arcs.size(), 8u);  // 3 + 3 square sides, 2 bottom edges
+    for (const FourCuboidArc& a : c.arcs) {
+      EXPECT_LT((position(p.mesh, a.curve.points.front()) - pos(a.from)).norm(), 1e-12);
+      EXPECT_LT((position(p.mesh, a.curve.points.back()) - pos(a.to)).norm(), 1e-12);
+      for (const SurfacePoint& q : a.curve.points) {  // never on a hole's rim
+        const Vec3 x = position(p.mesh, q);
+        const bool in_hole_box = x[1] > 0.4 - 1e-9 && x[1] < 0.6 + 1e-9 && ((x[0] > 0.4 - 1e-9 && x[0] < 0.6 + 1e-9) || (x[0] > 1.4 - 1e-9 && x[0] < 1.6 + 1e-9));
+        EXPECT_FALSE(in_hole_box) << a.from << "-" << a.to;
+      }
+    }
+  }
 }
 
 // Failing reproducer (issue 7, the plate), DISABLED until fixed: the coarse plate family
