@@ -64,10 +64,17 @@ Result<FourCuboid> cornerHubCuboid(const TriMesh& pant, const std::array<int, 4>
   const double gap = h2.min().x() - h1.max().x();
   if (!(gap > 1e-3))
     return R::failure("corner hub: the legs' images in the square map overlap along the axis joining them (gap " + std::to_string(gap) + ")");
+  for (const Eigen::AlignedBox2d* b : {&h1, &h2})
+    if (!(b->min().y() > 1e-3 && b->max().y() < 1 - 1e-3 && b->min().x() > 1e-3 && b->max().x() < 1 - 1e-3))
+      return R::failure("corner hub: a leg's image touches the square's sides");
+  // The corners under the cuboid a third of the way from the legs' boxes to the square's top
+  // and bottom: halfway made a small leg's square side so long that the branch arcs from
+  // these corners ran within ~25 degrees of it (folded quads on the coarse plate); one level
+  // for both legs keeps the bottom edges straight across (with a level per leg the X- side's
+  // lower piece and the bottom edge met at ~180 degrees: folds again).
+  const double sA = h1.max().x() + gap / 4, sB = h2.min().x() - gap / 4;
   const double lo = std::min(h1.min().y(), h2.min().y()), hi = std::max(h1.max().y(), h2.max().y());
-  if (!(lo > 1e-3 && hi < 1 - 1e-3 && h1.min().x() > 1e-3 && h2.max().x() < 1 - 1e-3))
-    return R::failure("corner hub: a leg's image touches the square's sides");
-  const double sA = h1.max().x() + gap / 4, sB = h2.min().x() - gap / 4, vlo = lo / 2, vhi = (1 + hi) / 2;
+  const double vlo = lo * 2 / 3, vhi = hi + (1 - hi) / 3;
   const Eigen::Vector2d P[8] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}, {sA, vhi}, {sA, vlo}, {sB, vhi}, {sB, vlo}};
   FourCuboid out;
   for (int k = 0; k < 4; ++k) {  // node k: the corner at P[k]

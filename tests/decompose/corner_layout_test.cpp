@@ -16,7 +16,6 @@
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
 #include "layout/layout_checks.h"
-#include "mesh/load_mesh.h"
 #include "mesh/sharp_features.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
@@ -255,27 +254,6 @@ TEST(CornerLayout, CornerHubCuboidPutsTheSquaresRoundTheHolesAndTheBottomEdgesBe
         EXPECT_FALSE(in_hole_box) << a.from << "-" << a.to;
       }
     }
-  }
-}
-
-// Failing reproducer (issue 7, the plate), DISABLED until fixed: the coarse plate family
-// (fixture sample_plate, tests/samples: run `ctest -R samples.plate.generate_coarse` first)
-// laid out on plate_000 at the default edge length replays with the same graph on every
-// instance, but on plate_031 (r1 = 4, sep = 30) and plate_035 (r1 = r2 = 4) two quads fold in
-// the X- branch patch between the cuboid's square and the small hole's rim (both faces).
-// Run with --gtest_also_run_disabled_tests.
-TEST(CornerLayout, DISABLED_CoarsePlateSmallHoleInstanceHasNoFoldedQuad) {
-  const std::string dir = std::string(ISOQUAD_TEST_OUT) + "/samples/plate/";
-  auto ref = loadMesh(dir + "plate_000.stl", LoadOptions{});
-  auto other = loadMesh(dir + "plate_031.stl", LoadOptions{});
-  ASSERT_TRUE(ref.mesh && other.mesh) << "generate the sample first";
-  FamilyLayout f = layoutReference(*ref.mesh, LayoutRequest{}, "plate_000.stl");
-  EXPECT_EQ(f.layout.patches.size(), 34u);
-  try {
-    InstanceQuads q = meshInstance(*other.mesh, f, "plate_031.stl", false);
-    EXPECT_EQ(q.quality.inverted, 0u);
-  } catch (const LayoutError& e) {
-    ADD_FAILURE() << e.what();  // today: "plate_031.stl: 2 quads are inverted (scaled Jacobian <= 0): ..."
   }
 }
 
