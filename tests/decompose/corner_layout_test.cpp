@@ -169,6 +169,23 @@ TEST(CornerLayout, CornersOnAnAnnulusAreRefusedByName) {
   EXPECT_NE(error.find("no template puts corners on the loops of a region of kind annulus"), std::string::npos) << error;
 }
 
+// An open box (the cube without its top face): the side faces' rims run along three box
+// edges and the open top's boundary; no template for such a face, refused by name.
+TEST(CornerLayout, RimMixingSharpAndBoundaryEdgesIsRefusedByName) {
+  TriMesh m = test::makeCube(3);
+  m.request_face_status(), m.request_edge_status(), m.request_vertex_status();
+  for (auto f : m.faces()) {
+    bool top = true;
+    for (auto v : m.fv_range(f)) top = top && m.point(v)[2] > 1 - 1e-9;
+    if (top) m.delete_face(f, true);
+  }
+  m.garbage_collection();
+  FeatureGraph fg = detectSharpFeatures(m);
+  auto loops = meshLoops(m, fg);
+  ASSERT_FALSE(loops);
+  EXPECT_NE(loops.error.find("also runs along the mesh boundary"), std::string::npos) << loops.error;
+}
+
 // The corner templates are data (templates/default.json): read back, and values no scheme of
 // this build lays out refused by field.
 TEST(CornerLayout, CornerTemplatesParseAndRefuseOtherCounts) {
