@@ -197,10 +197,10 @@ bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const E
   return side(p0, p1, q0) * side(p0, p1, q1) < 0 && side(q0, q1, p0) * side(q0, q1, p1) < 0;
 }
 
-// One try with the seam from `seed`.
+// One try with the seam from `seed`; `straight`: far is ignored, each arc runs across at its near node's height.
 Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const std::vector<SurfacePoint>& far,
                 const SurfacePoint& seed, const std::string& seed_name, const std::vector<std::string>& nn,
-                const std::vector<std::string>& fn, double tol) {
+                const std::vector<std::string>& fn, double tol, bool straight) {
   Attempt out;
   auto am = map_annulus(cyl, seed);
   out.seed_dependent = true;  // the seam (a gradient curve from the seed) may fail from a corner: try another seed
@@ -227,8 +227,8 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
   std::vector<std::vector<double>> yn(n), yf(n);
   for (size_t i = 0; i < n; ++i) {
     yn[i] = rimImages(disk, uv, position(cyl, near[i]), 0.0, tol);
-    yf[i] = rimImages(disk, uv, position(cyl, far[i]), 1.0, tol);
     if (yn[i].empty()) return out.error = nn[i] + " is not on the rim of " + seed_name, out;
+    yf[i] = straight ? yn[i] : rimImages(disk, uv, position(cyl, far[i]), 1.0, tol);
     if (yf[i].empty()) return out.error = fn[i] + " is not on the rim opposite " + seed_name, out;
   }
   // Loop order = order of y. In the strip's cover (period 1 in y) the far images of the
@@ -352,7 +352,10 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
     if (!c) c = pull(a[i], i);
     if (!c) return out.error = "arc from " + nn[i] + ": " + c.error, out;
     SurfaceCurve arc = std::move(c.value);
-    const SurfacePoint& to = far[out.arcs.partner[i]];
+    if (straight) {  // its end on the far rim is the far node
+      arc.points.back() = canonical(cyl, arc.points.back());
+    }
+    const SurfacePoint& to = straight ? arc.points.back() : far[out.arcs.partner[i]];
     // Usually the pulled-back end is the node up to round-off; next to collapsed ears the arc
     // runs from the node across them first (leadIn).
     auto attach = [&](SurfacePoint& end, const SurfacePoint& node, bool front) {
@@ -377,7 +380,7 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
     };
     if (!attach(arc.points.front(), near[i], true))
       return out.error = "the arc from " + nn[i] + " does not start at it (the map's image of it lies elsewhere)", out;
-    if (!attach(arc.points.back(), to, false))
+    if (!straight && !attach(arc.points.back(), to, false))
       return out.error = "the arc from " + nn[i] + " does not end at " + fn[out.arcs.partner[i]], out;
     out.arcs.arcs.push_back(std::move(arc));
   }
@@ -387,46 +390,21 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
 }  // namespace
 
 Result<std::vector<SurfacePoint>> oppositeRimPoints(const TriMesh& cylinder, const std::vector<SurfacePoint>& near) {
-  using R = Result<std::vector<SurfacePoint>>;
-  const double tol = 1e-7 * bboxDiagonal(cylinder);
-  std::string first;
-  for (const SurfacePoint& seed : near) {
-    auto am = map_annulus(cylinder, seed);
-    if (!am) {
-      if (first.empty()) first = am.error;
-      continue;
-    }
-    const TriMesh& disk = am.value.cut.patches[0].mesh;
-    const auto& uv = am.value.map.uv;
-    std::vector<SurfacePoint> far;
-    for (size_t i = 0; i < near.size(); ++i) {
-      auto ys = rimImages(disk, uv, position(cylinder, near[i]), 0.0, tol);
-      if (ys.empty()) return R::failure("near node " + std::to_string(i) + " is not on the annulus' rim");
-      const double y = ys[0];
-      // The far rim's boundary edge spanning height y (x = 1 at both ends).
-      for (auto h : disk.halfedges()) {
-        if (!disk.is_boundary(h)) continue;
-        const int a = disk.from_vertex_handle(h).idx(), b = disk.to_vertex_handle(h).idx();
-        if (std::abs(uv[a].x() - 1) > 1e-9 || std::abs(uv[b].x() - 1) > 1e-9) continue;
-        const double ya = uv[a].y(), yb = uv[b].y();
-        if ((y - ya) * (y - yb) > 0 || ya == yb) continue;
-        const double t = (y - ya) / (yb - ya);
-        const auto e = disk.edge_handle(h);
-        const SurfacePoint on_disk = SurfacePoint::on_edge(e, disk.halfedge_handle(e, 0) == h ? t : 1 - t);
-        far.push_back(to_original(cylinder, am.value.cut, 0, on_disk));
-        break;
-      }
-      if (far.size() != i + 1) return R::failure("no point of the far rim at the height of near node " + std::to_string(i));
-    }
-    return R::success(std::move(far));
-  }
-  return R::failure("opening the annulus: " + first);
+  AnnulusArcsOptions o;
+  o.straight_across = true;
+  auto arcs = annulusArcs(cylinder, near, {}, o);
+  if (!arcs) return Result<std::vector<SurfacePoint>>::failure(arcs.error);
+  std::vector<SurfacePoint> far;
+  for (const SurfaceCurve& c : arcs.value.arcs) far.push_back(c.points.back());
+  return Result<std::vector<SurfacePoint>>::success(std::move(far));
 }
 
 Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<SurfacePoint>& near,
                                 const std::vector<SurfacePoint>& far, const AnnulusArcsOptions& options) {
   using R = Result<AnnulusArcs>;
-  if (near.empty() || near.size() != far.size())
+  const bool straight = options.straight_across;
+  if (straight && !far.empty()) return R::failure("straight-across arcs take no far nodes");
+  if (near.empty() || (!straight && near.size() != far.size()))
     return R::failure("annulus arcs need equal, non-zero node counts on both loops (" + std::to_string(near.size()) + " and " +
                       std::to_string(far.size()) + ")");
   const size_t n = near.size();
@@ -439,7 +417,7 @@ Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<Surfa
   const auto nn = names(options.near_names, n, "near node"), fn = names(options.far_names, n, "far node");
   for (size_t i = 0; i < n; ++i) {
     if (!is_valid(cylinder, near[i])) return R::failure(nn[i] + " is not a point of the annulus mesh");
-    if (!is_valid(cylinder, far[i])) return R::failure(fn[i] + " is not a point of the annulus mesh");
+    if (!straight && !is_valid(cylinder, far[i])) return R::failure(fn[i] + " is not a point of the annulus mesh");
   }
   if (options.seed >= int(n)) return R::failure("seed " + std::to_string(options.seed) + " names no near node");
   const double tol = 1e-7 * bboxDiagonal(cylinder);
@@ -453,7 +431,7 @@ Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<Surfa
   }
   std::string first;
   for (auto& [seed, name] : seeds) {
-    Attempt a = attempt(cylinder, near, far, seed, name, nn, fn, tol);
+    Attempt a = attempt(cylinder, near, far, seed, name, nn, fn, tol, straight);
     if (a.error.empty()) return R::success(std::move(a.arcs));
     if (first.empty()) first = a.error;
     if (!a.seed_dependent) break;

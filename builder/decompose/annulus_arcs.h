@@ -25,6 +25,11 @@ struct AnnulusArcsOptions {
   int seed = -1;
   // Node names for error messages (default: "near node i" / "far node j").
   std::vector<std::string> near_names, far_names;
+  // No far nodes given: arc i runs straight across the opened annulus from near node i (at
+  // its height y) and its end on the other rim is far node i (partner = identity). Arcs and
+  // far nodes come from one map, so they never cross, and never meet the way gradient lines
+  // converging on a concave stretch of the far loop do.
+  bool straight_across = false;
 };
 
 struct AnnulusArcs {
@@ -39,11 +44,8 @@ struct AnnulusArcs {
 Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<SurfacePoint>& near,
                                 const std::vector<SurfacePoint>& far, const AnnulusArcsOptions& options = {});
 
-// Returns, per near node (boundary points on one rim of `cylinder`), the point of the other rim
-// at the same height y of the annulus' square map (opened at near node 0, then the next ones):
-// the far ends of straight arcs without twist. They keep the near nodes' order and never
-// coincide (the map is bijective), unlike the landing points of gradient lines, which can
-// converge. Error when no seam can be opened or a node is off its rim.
+// Returns, per near node (boundary points on one rim of `cylinder`), the end of its straight-
+// across arc (annulusArcs with `straight_across`): the point of the other rim at its height.
 Result<std::vector<SurfacePoint>> oppositeRimPoints(const TriMesh& cylinder, const std::vector<SurfacePoint>& near);
 
 }  // namespace isoquad

@@ -14,6 +14,7 @@
 #include "decompose/genus_cut.h"
 #include "decompose/handle_sides.h"
 #include "decompose/loop_nodes.h"
+#include "decompose/pant_corner_hub.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_ring.h"
 #include "decompose/pants_relax.h"
@@ -106,6 +107,8 @@ class Builder {
     using R = Result<LayoutCurves>;
     FeatureGraph fg = detectSharpFeatures(mesh_, opt_.features);
     corners_ = fg.corners;
+    for (const FeatureCurve& c : fg.curves)
+      if (!c.closed && !c.boundary) open_sharp_.push_back(curve_from_vertices(c.vertices, false));
     auto loops = meshLoops(mesh_, fg);
     if (!loops) return R::failure(loops.error);
     loops_ = std::move(loops.value);
@@ -121,9 +124,11 @@ class Builder {
     }
     // One list per loop even when no template places loop-rule nodes (direct layouts return early).
     out_.record.loop_directions.assign(loops_.size(), {});
+    // Cut along every sharp curve once: the closed ones and the open ones (corner loops share them).
     std::vector<SurfaceCurve> sharp;
     for (auto& l : loops_)
-      if (l.sharp) sharp.push_back(loopCurve(l));
+      if (l.sharp && !isCornerLoop(l)) sharp.push_back(loopCurve(l));
+    sharp.insert(sharp.end(), open_sharp_.begin(), open_sharp_.end());
     auto regions = featureRegions(mesh_, loops_, sharp);
     if (!regions) return R::failure(regions.error);
     out_.regions = describeRegions(regions.value, loops_);
@@ -136,11 +141,13 @@ class Builder {
       if (!direct->empty()) return R::failure(out_.regions[0] + ": " + *direct);
       return R::success(std::move(out_));
     }
+    if (auto e = cornerRegions(regions.value); !e.empty()) return R::failure(e);
     for (size_t i = 0; i < regions.value.regions.size(); ++i) {
       const std::string& k = regions.value.regions[i].kind;
-      if (k != "pant" && k != "annulus" && k.rfind("loops-", 0) != 0 && k.rfind("genus-", 0) != 0)
-        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n, genus-g-loops-n)");
+      if (k != "pant" && k != "annulus" && k != "disk" && k.rfind("loops-", 0) != 0 && k.rfind("genus-", 0) != 0)
+        return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n, genus-g-loops-n, disk with 4 corners)");
     }
+    cornerNodes();
     if (auto e = cutIntoPants(regions.value); !e.empty()) return R::failure(e);
     // The pants of the loops-n regions are regions of the mesh cut along the sharp curves and
     // the decompositions' cycles; the other regions are the same as before.
@@ -157,8 +164,8 @@ class Builder {
     }
     std::vector<char> hub_used(loops_.size(), 0);
     if (auto e = pants(pant_regions, hub_used); !e.empty()) return R::failure(e);
-    for (size_t k = 0; k < loops_.size(); ++k)
-      if (loops_[k].sharp && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
+    for (size_t k = 0; k < loops_.size(); ++k)  // corner loops are in the layout as their sides
+      if (loops_[k].sharp && !isCornerLoop(loops_[k]) && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
     if (auto e = annuli(); !e.empty()) return R::failure(e);
     return R::success(std::move(out_));
   }
@@ -306,9 +313,16 @@ class Builder {
     out_.arcs.push_back({std::move(c), from, to, sharp});
   }
 
+  // A pant's corner loop is its hub (templates.h "corner-nodes": its corners are the hub
+  // square's, pant_corner_hub.h), whatever the rules say; two corner loops have no template.
   int chooseHub(const Region& g, size_t pant_index, std::string& error) const {
-    std::vector<int> ids;
-    for (auto& l : g.loops) ids.push_back(l.mesh_loop);
+    std::vector<int> ids, corner;
+    for (auto& l : g.loops) {
+      ids.push_back(l.mesh_loop);
+      if (isCornerLoop(loops_[size_t(l.mesh_loop)])) corner.push_back(l.mesh_loop);
+    }
+    if (corner.size() > 1)
+      return error = std::to_string(corner.size()) + " of its loops have corners: only one can be the hub (no template for more)", -1;
     if (rec_) {
       if (pant_index >= rec_->pant_hubs.size()) return error = "more pant regions than the reference has", -1;
       int h = rec_->pant_hubs[pant_index];
@@ -316,6 +330,7 @@ class Builder {
         return error = "pant " + std::to_string(pant_index) + " is not bounded by the reference's hub loop " + std::to_string(h), -1;
       return h;
     }
+    if (!corner.empty()) return corner[0];
     for (const std::string& rule : opt_.templates.pant.hub_rule) {
       if (rule == "config" && opt_.hub_near) {
         return *std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
@@ -372,6 +387,70 @@ class Builder {
     }
   }
 
+  // Feature regions with corner loops (templates.h "corner-patch", "corner-nodes"): a disk
+  // needs templates.disk.corners (4) on its rim, a pant loop none or pant_leg_corners (4), an
+  // annulus or a loops-n region none (no template places corners there). Returns the error.
+  std::string cornerRegions(const FeatureRegions& fr) const {
+    bool any = false;
+    for (const MeshLoop& l : loops_) any = any || isCornerLoop(l);
+    for (size_t i = 0; i < fr.regions.size(); ++i) {
+      const Region& g = fr.regions[i];
+      const std::string& name = out_.regions[i];
+      if (g.kind == "disk" && g.loops.size() == 1 && (g.loops[0].mesh_loop < 0 || !isCornerLoop(loops_[size_t(g.loops[0].mesh_loop)])))
+        return name + ": a disk with 0 corners on its rim inside a larger surface: no template (a one-patch disk needs " +
+               std::to_string(opt_.templates.disk.corners) + " corners; the O-grid is for a whole-mesh disk)";
+      if (!any) continue;
+      for (const RegionLoop& l : g.loops) {
+        if (l.mesh_loop < 0) return name + ": a loop follows no boundary, closed sharp curve or face rim";
+        const size_t c = loops_[size_t(l.mesh_loop)].corner_points.size();
+        const std::string count = std::to_string(c) + " corners on loop " + std::to_string(l.mesh_loop);
+        if (g.kind == "disk") {
+          if (c != size_t(opt_.templates.disk.corners))
+            return name + ": a disk with " + count + ": the one-patch disk template needs " + std::to_string(opt_.templates.disk.corners);
+        } else if (g.kind == "pant") {
+          if (c != 0 && c != size_t(opt_.templates.corner_loop.pant_leg_corners))
+            return name + ": " + count + ": a pant loop with corners needs " + std::to_string(opt_.templates.corner_loop.pant_leg_corners) +
+                   " (the four-cuboid's branch square has 4 nodes)";
+        } else if (c != 0) {
+          return name + ": " + count + ": no template puts corners on the loops of a region of kind " + g.kind;
+        }
+      }
+    }
+    return "";
+  }
+
+  // Corner loops (templates.h "corner-nodes"), in loop order: each corner becomes a node (one per
+  // vertex), each piece of the loop between two corners a sharp arc (a side shared by two faces
+  // once). Fixed order, so an instance (loops and corners matched) numbers them alike.
+  void cornerNodes() {
+    for (const MeshLoop& l : loops_) {
+      if (!isCornerLoop(l)) continue;
+      for (size_t k = 0; k < l.corners.size(); ++k) sideArc(l.vertices, l.corners[k], l.corners[(k + 1) % l.corners.size()], true);
+    }
+  }
+
+  // The node at input vertex v (made on first use).
+  int cornerNode(int v) {
+    auto it = corner_node_.find(v);
+    if (it != corner_node_.end()) return it->second;
+    return corner_node_[v] = addNode(SurfacePoint::at_vertex(VertexHandle(v)), true);
+  }
+
+  // The arc along closed `loop` from vertex a to the next occurrence of b (after a), between
+  // their corner nodes; skipped when that piece (either way round) is an arc already.
+  void sideArc(const std::vector<int>& loop, int a, int b, bool sharp) {
+    const size_t n = loop.size();
+    size_t i = size_t(std::find(loop.begin(), loop.end(), a) - loop.begin());
+    std::vector<int> side{loop[i]};
+    do i = (i + 1) % n, side.push_back(loop[i]);
+    while (loop[i] != b);
+    std::vector<int> key = side, back(side.rbegin(), side.rend());
+    key = std::min(key, back);
+    if (!sides_.insert(key).second) return;
+    const int from = cornerNode(a), to = cornerNode(b);
+    addArc(curve_from_vertices(side, false), from, to, sharp);
+  }
+
   // Surfaces without pants (issue 7, item 5): a whole mesh that is one smooth disk gets the
   // O-grid, a smooth closed torus the one-patch layout. Returns no value when the surface is
   // not of such a kind, else the error ("" = done).
@@ -401,26 +480,20 @@ class Builder {
     return std::string();
   }
 
-  // A disk with 4 corners on its rim (and no sharp curve): one patch, the rim split at the
-  // corners into its 4 sides. The disk is the whole mesh: computed on the input itself.
+  // A whole-mesh disk with 4 corners on its boundary (and no sharp curve): one patch, the rim
+  // split at the corners into its 4 sides (boundary arcs), the corners recorded as its frame.
+  // A disk region inside a surface (bounded by a corner loop) is one patch by cornerNodes alone.
   std::string cornerPatch(const std::optional<DiskFrame>& frame) {
     const std::vector<int>& loop = loops_[0].vertices;
     auto c = rimCorners(mesh_, loop, corners_, frame ? frame->corners : std::vector<Vec3>{});
     if (!c) return "one-patch disk: " + c.error;
     DiskFrame f;
-    std::array<int, 4> node;
     for (int k = 0; k < 4; ++k) {
-      node[k] = addNode(SurfacePoint::at_vertex(VertexHandle(c.value[k])), true);
+      cornerNode(c.value[k]);
       f.corners.push_back(mesh_.point(VertexHandle(c.value[k])));
     }
     out_.record.disk_frames.push_back(f);
-    const size_t n = loop.size();
-    for (int k = 0; k < 4; ++k) {
-      size_t i = size_t(std::find(loop.begin(), loop.end(), c.value[k]) - loop.begin());
-      std::vector<int> side{loop[i]};
-      while (loop[i] != c.value[(k + 1) % 4]) i = (i + 1) % n, side.push_back(loop[i]);
-      addArc(curve_from_vertices(side, false), node[k], node[(k + 1) % 4], false);
-    }
+    for (int k = 0; k < 4; ++k) sideArc(loop, c.value[k], c.value[(k + 1) % 4], false);
     return "";
   }
 
@@ -448,7 +521,9 @@ class Builder {
                       std::to_string(regions.cut.patches[size_t(g.patch)].mesh.n_faces()) + " faces), loops:";
       for (const RegionLoop& l : g.loops)
         s += l.mesh_loop < 0 ? std::string(" [cut arcs]")
-                             : " [" + std::string(size_t(l.mesh_loop) >= loops_.size() ? "cycle " : isSharp(l.mesh_loop) ? "sharp " : "boundary ") +
+                             : " [" + std::string(size_t(l.mesh_loop) >= loops_.size() ? "cycle "
+                                                  : isCornerLoop(loops_[size_t(l.mesh_loop)]) ? "corner loop "
+                                                  : isSharp(l.mesh_loop) ? "sharp " : "boundary ") +
                                    std::to_string(l.mesh_loop) + "]";
       names.push_back(s);
     }
@@ -484,6 +559,11 @@ class Builder {
       std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
       const std::string scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k] : opt_.templates.pant.scheme;
       out_.record.pant_schemes.push_back(scheme);
+      if (isCornerLoop(loops_[size_t(hub)])) {
+        if (scheme != "four-cuboid") return names[order[k].second] + ": the " + scheme + " scheme has no corner-loop hub (four-cuboid has)";
+        if (auto e = cornerHubPant(regions, g, *hl, hub, others, names[order[k].second]); !e.empty()) return e;
+        continue;
+      }
       if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
         FourCuboidOptions fo;
         fo.hub_square_level = opt_.templates.pant.hub_square_level;
@@ -505,6 +585,38 @@ class Builder {
       addArc(to_original(mesh_, regions.cut, g.patch, ring.value.ring), ids[1], ids[3], false);
       if (isSharp(hub)) hubPieces(loops_[size_t(hub)], ids);
     }
+    return "";
+  }
+
+  // The four-cuboid of a pant whose hub is corner loop `hub` (pant_corner_hub.h): its corners
+  // are the hub square's (their nodes exist: cornerNodes), the hub pieces its side arcs.
+  std::string cornerHubPant(const FeatureRegions& regions, const Region& g, const RegionLoop& hl, int hub,
+                            const std::vector<const RegionLoop*>& others, const std::string& name) {
+    const Patch& P = regions.cut.patches[size_t(g.patch)];
+    const std::vector<int>& cs = loops_[size_t(hub)].corners;
+    // Corner k of the loop (matched to the reference's corner k) on the pant's mesh: the square
+    // map puts it at the same square corner on every instance.
+    std::vector<int> pc(cs.size(), -1), input = cs;
+    for (int v : hl.vertices) {
+      const SurfacePoint o = to_original(mesh_, regions.cut, g.patch, SurfacePoint::at_vertex(VertexHandle(v)));
+      const auto it = o.is_vertex() ? std::find(cs.begin(), cs.end(), o.index) : cs.end();
+      if (it != cs.end()) pc[size_t(it - cs.begin())] = v;
+    }
+    if (pc.size() != 4 || std::count(pc.begin(), pc.end(), -1))
+      return name + ": hub loop " + std::to_string(hub) + " has " + std::to_string(cs.size()) + " corners, " +
+             std::to_string(std::count_if(pc.begin(), pc.end(), [](int v) { return v >= 0; })) + " of them on the pant's rim; expected 4";
+    auto fc = cornerHubCuboid(P.mesh, {pc[0], pc[1], pc[2], pc[3]}, others[0]->vertices, others[1]->vertices);
+    if (!fc) return name + ": " + fc.error;
+    std::array<int, 8> ids;
+    for (int i = 0; i < 8; ++i) {
+      if (i < 4) {
+        const int v = fc.value.nodes[size_t(i)].index;
+        ids[size_t(i)] = cornerNode(input[size_t(std::find(pc.begin(), pc.end(), v) - pc.begin())]);
+      } else {
+        ids[size_t(i)] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[size_t(i)]), false);
+      }
+    }
+    for (auto& a : fc.value.arcs) addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[size_t(a.from)], ids[size_t(a.to)], false);
     return "";
   }
 
@@ -633,7 +745,8 @@ class Builder {
   }
 
   // Arcs (annulus_arcs.h) between near nodes `near_ids` and far points `far` of patch P; the far
-  // points become new nodes unless `far_ids` names them. On the reference the far points (and
+  // points become new nodes unless `far_ids` names them; no far points: the arcs run straight
+  // across and their ends are the new far nodes. On the reference the far points (and
   // `far_dirs`) are reordered so that far i pairs with near i; an instance must pair the same way.
   std::string arcsAcross(const CutMesh& cut, int patch, const std::vector<SurfacePoint>& near, const std::vector<int>& near_ids,
                          std::vector<SurfacePoint> far, std::vector<int> far_ids, std::vector<Vec3>* far_dirs,
@@ -643,8 +756,11 @@ class Builder {
     for (int id : near_ids) ao.near_names.push_back("node " + std::to_string(id));
     for (size_t k = 0; k < far.size(); ++k)
       ao.far_names.push_back(far_ids.empty() ? "far node " + std::to_string(k) : "node " + std::to_string(far_ids[k]));
+    ao.straight_across = far.empty();
     auto arcs = annulusArcs(pm, near, far, ao);
     if (!arcs) return where + ": " + arcs.error;
+    if (ao.straight_across)
+      for (const SurfaceCurve& c : arcs.value.arcs) far.push_back(c.points.back());
     const auto& partner = arcs.value.partner;
     if (far_ids.empty()) {
       for (size_t i = 0; i < partner.size(); ++i)
@@ -674,7 +790,8 @@ class Builder {
   // the directions where the gradient arcs land), arcs by annulus_arcs.h. Nodes on neither
   // loop (an open cylinder): four nodes per loop by the rule, at the world axes projected into
   // the lower-id loop's plane. Nodes on both loops: arcs between them. A sharp far loop
-  // without nodes gets its nodes straight across in the annulus' square map.
+  // without nodes keeps the gradient arcs, landing where they land (straight across in the
+  // annulus' square map where two landings crowd).
   //
   // Corner transfer (paper, "Feature-aware cuboid decomposition"): the annuli are processed in
   // waves. Each wave cuts the mesh along everything so far, so nodes a processed neighbour
@@ -778,18 +895,10 @@ class Builder {
       }
       const RegionLoop& start = g.loops[size_t(s)];
       const RegionLoop& other = g.loops[size_t(1 - s)];
-      if (!isBoundaryLoop(other, loops_)) {
-        // A sharp far loop without nodes: far nodes straight across in the annulus' square map
-        // (no record needed: every instance computes them the same way). Gradient arcs, used
-        // here before, converge towards concave stretches of the loop and can land twice on
-        // one point (casting: a bolt hole's rim).
-        auto across = oppositeRimPoints(P.mesh, near);
-        if (!across) return where + ": far nodes straight across: " + across.error;
-        if (auto e = arcsAcross(fr.cut, g.patch, near, near_ids, across.value, {}, nullptr, where, true); !e.empty()) return e;
-        continue;
-      }
+      const bool far_rule = isBoundaryLoop(other, loops_);
       std::vector<SurfacePoint> landing;
-      if (!rec_ && far_dirs.empty()) {  // reference: far directions where the gradient arcs land
+      std::vector<SurfaceCurve> descents;
+      if (!far_rule || (!rec_ && far_dirs.empty())) {  // gradient arcs: the arcs themselves, or (reference) where they land
         auto h = harmonic_function(P.mesh, other.vertices, start.vertices);
         if (!h) return "annulus harmonic function: " + h.error;
         const auto& lv = start.vertices;
@@ -803,7 +912,26 @@ class Builder {
                    std::to_string(pts.size()) + " points, stop " + std::to_string(int(tr.value.stop)) + ", h = " +
                    std::to_string(pts.empty() ? 1.0 : interpolate(P.mesh, h.value, pts.back())) + ")";
           landing.push_back(pts.back());
+          descents.push_back(std::move(tr.value.curve));
         }
+      }
+      // Gradient lines can converge (towards a concave stretch of the far loop): landings closer
+      // than a quarter of the loop's mean node spacing would give (nearly) one node twice (the
+      // casting: two on one vertex of a bolt hole's rim). Then the far nodes sit straight across
+      // in the annulus' square map instead. Decided per instance, not recorded: either way the
+      // annulus gets the same arcs and nodes, only their places differ.
+      const bool crowded = !landing.empty() && landingsCrowded(P.mesh, other.vertices, landing);
+      if (!far_rule) {  // a sharp far loop without nodes: the gradient arcs, landing where they land
+        if (crowded) {
+          if (auto e = arcsAcross(fr.cut, g.patch, near, near_ids, {}, {}, nullptr, where, true); !e.empty()) return e;
+          continue;
+        }
+        const bool end_sharp = other.mesh_loop >= 0 && loops_[size_t(other.mesh_loop)].sharp;
+        for (size_t i = 0; i < descents.size(); ++i) {
+          const int end = addNode(to_original(mesh_, fr.cut, g.patch, landing[i]), end_sharp);
+          addArc(to_original(mesh_, fr.cut, g.patch, descents[i]), near_ids[i], end, false);
+        }
+        continue;
       }
       const std::string far_name = loopName(other.mesh_loop);
       if (rec_) {
@@ -813,10 +941,7 @@ class Builder {
       } else if (far_dirs.empty()) {
         auto f = loopFrame(P.mesh, other.vertices, far_name);
         if (!f) return where + ": " + f.error;
-        // Gradient lines can converge (towards a concave stretch of the far loop): landings
-        // closer than a quarter of the loop's mean node spacing would give (nearly) one node
-        // twice. Then the far nodes sit straight across in the annulus' square map instead.
-        if (landingsCrowded(P.mesh, other.vertices, landing)) {
+        if (crowded) {  // as above; the directions of the straight-across nodes are recorded
           auto across = oppositeRimPoints(P.mesh, near);
           if (!across) return where + ": far nodes straight across: " + across.error;
           landing = std::move(across.value);
@@ -841,6 +966,9 @@ class Builder {
   double tol_;
   std::vector<MeshLoop> loops_;
   std::vector<int> corners_;  // feature-graph corners of the input
+  std::vector<SurfaceCurve> open_sharp_;  // its open sharp curves (corner to corner)
+  std::map<int, int> corner_node_;        // input vertex -> node (cornerNode)
+  std::set<std::vector<int>> sides_;      // arcs along loops between corners, as vertex lists (sideArc)
   size_t levels_used_ = 0;             // replay: pant_levels taken so far
   std::vector<SurfaceCurve> cycles_;  // loop L + k: cycle k of the pants decompositions, on the input
   std::set<int> cycle_square_;        // cycles that are a pant's hub square (their nodes are given to the other side)

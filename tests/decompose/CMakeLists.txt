@@ -1,6 +1,6 @@
 # builder/decompose (+ param, family build_*): templates, feature regions, smooth-pant and
 # replay tests on generated shapes; CLI tests on them.
-add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp pants_decomposition_test.cpp pants_relax_test.cpp direct_layouts_test.cpp casting_layout_test.cpp)
+add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp pants_decomposition_test.cpp pants_relax_test.cpp direct_layouts_test.cpp casting_layout_test.cpp corner_layout_test.cpp)
 target_link_libraries(test_decompose PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 target_compile_definitions(test_decompose PRIVATE
   ISOQUAD_TEMPLATES_FILE="${CMAKE_SOURCE_DIR}/builder/decompose/templates/default.json"
@@ -159,3 +159,26 @@ add_test(NAME decompose.cli.paper_maps_tshape_same_faces
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.paper_maps_tshape_same_faces PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_paper_maps_tshape_000;decompose_paper_maps_tshape_017")
+
+# Corner loops (the plate: box faces, two holes): the coarse sample plate laid out on
+# plate_000 (4 side faces one patch each, top and bottom four-cuboid pants with the rim's
+# corners as hub corners, 2 hole walls), replayed on plate_017: pure quads, same faces; and on
+# plate_031 (r1 = 4, sep = 30), plate_035 (r1 = r2 = 4), plate_037 (r1 = 9, r2 = 4), where
+# earlier placements of the cuboid's lower corners folded quads (meshing refuses folds).
+set(plate ${ISOQUAD_TEST_OUT}/samples/plate)
+add_test(NAME decompose.cli.plate_layout
+  COMMAND $<TARGET_FILE:isoquad> layout ${plate}/plate_000.stl -o ${out}/plate_layout.json)
+set_tests_properties(decompose.cli.plate_layout PROPERTIES FIXTURES_REQUIRED sample_plate
+  FIXTURES_SETUP decompose_plate_layout LABELS nosan
+  PASS_REGULAR_EXPRESSION "pant .*corner loop 7: 4 corners.*layout: 32 nodes \\(8 irregular\\), 68 arcs, 34 patches")
+foreach(i 000 017 031 035 037)
+  add_test(NAME decompose.cli.plate_mesh_${i}
+    COMMAND $<TARGET_FILE:isoquad> mesh ${plate}/plate_${i}.stl --layout ${out}/plate_layout.json -o ${out}/plate_${i}.obj --no-distance --quiet)
+  set_tests_properties(decompose.cli.plate_mesh_${i} PROPERTIES
+    FIXTURES_REQUIRED "sample_plate;decompose_plate_layout" FIXTURES_SETUP decompose_plate_${i}
+    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.plate_same_faces
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/plate_000.obj -DB=${out}/plate_017.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.plate_same_faces PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "decompose_plate_000;decompose_plate_017")

@@ -1,0 +1,278 @@
+// Corner loops (open sharp curves through corners: B-Rep face rims) and their templates: a
+// 4-corner face is one patch, corners are nodes, sides are sharp arcs; the cube end to end and
+// replayed on a deformed copy; faces and loops with corner counts no template takes refused by
+// name.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "decompose/decompose.h"
+#include "decompose/loops.h"
+#include "decompose/pant_corner_hub.h"
+#include "decompose/templates.h"
+#include "family/build_instance.h"
+#include "family/replay_layout.h"
+#include "layout/layout_checks.h"
+#include "mesh/sharp_features.h"
+#include "quads/family_checks.h"
+#include "support/shapes.h"
+#include "support/shapes_genus.h"
+#include "surface/harmonic.h"
+
+namespace isoquad {
+namespace {
+
+LayoutRequest coarse(double edge) {
+  LayoutRequest r;
+  r.edge_length = edge;
+  return r;
+}
+
+// The error text decomposing `m` as a reference gives ("" when it succeeds).
+std::string referenceError(TriMesh m) {
+  auto r = decomposeReference(m, DecomposeOptions{});
+  return r ? "" : r.error;
+}
+
+// Regular tetrahedron, each face an n-subdivided triangle (vertices shared along the edges):
+// four 3-corner faces.
+TriMesh tetrahedron(int n) {
+  const Vec3 c[4] = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
+  const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  TriMesh m;
+  std::map<std::array<long, 3>, OpenMesh::VertexHandle> at;
+  auto vertex = [&](const Vec3& p) {
+    const std::array<long, 3> key{std::lround(p[0] * 1e6), std::lround(p[1] * 1e6), std::lround(p[2] * 1e6)};
+    auto it = at.find(key);
+    return it != at.end() ? it->second : (at[key] = m.add_vertex(p));
+  };
+  for (auto& f : faces) {
+    auto p = [&](int i, int j) { return vertex(c[f[0]] + (c[f[1]] - c[f[0]]) * (double(i) / n) + (c[f[2]] - c[f[0]]) * (double(j) / n)); };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        m.add_face(p(i, j), p(i + 1, j), p(i, j + 1));
+        if (i + j + 1 < n) m.add_face(p(i + 1, j), p(i + 1, j + 1), p(i, j + 1));
+      }
+  }
+  return m;
+}
+
+TEST(CornerLayout, CubeHasSixCornerLoopsOfFourCorners) {
+  TriMesh m = test::makeCube(4);
+  FeatureGraph fg = detectSharpFeatures(m);
+  auto loops = meshLoops(m, fg);
+  ASSERT_TRUE(loops) << loops.error;
+  ASSERT_EQ(loops.value.size(), 6u);
+  for (const MeshLoop& l : loops.value) {
+    EXPECT_TRUE(isCornerLoop(l));
+    ASSERT_EQ(l.corners.size(), 4u);
+    EXPECT_EQ(l.vertices.front(), l.corners.front());
+    EXPECT_NEAR(l.length, 4.0, 1e-9);  // a unit square's rim
+  }
+}
+
+TEST(CornerLayout, CubeIsSixPatchesWithEightValenceThreeNodes) {
+  TriMesh m = test::makeCube(4);
+  std::vector<std::string> regions;
+  FamilyLayout f = layoutReference(m, coarse(0.125), "cube", &regions);
+  ASSERT_EQ(regions.size(), 6u);
+  for (auto& r : regions) EXPECT_NE(r.find("disk"), std::string::npos) << r;
+  EXPECT_EQ(f.layout.nodes.size(), 8u);
+  EXPECT_EQ(f.layout.arcs.size(), 12u);
+  EXPECT_EQ(f.layout.patches.size(), 6u);
+  LayoutCheckOptions o;
+  o.expected_euler = 2;
+  const auto problems = checkLayout(f.layout, o);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  for (auto& n : f.layout.nodes) {
+    EXPECT_EQ(n.valence, 3);
+    EXPECT_TRUE(n.on_sharp);
+  }
+  InstanceQuads q = meshInstance(m, f, "cube");
+  EXPECT_EQ(q.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(q.quality.inverted, 0u);
+  EXPECT_EQ(q.flipped, 0u);
+  EXPECT_GT(q.quality.sj_min, 0.9);  // flat square faces: (near) square quads
+  EXPECT_LT(q.distance.max, 1e-6);
+}
+
+TEST(CornerLayout, CubeReplaysOnAStretchedFinerCopyWithIdenticalConnectivity) {
+  TriMesh ref = test::makeCube(4);
+  FamilyLayout f = layoutReference(ref, coarse(0.125), "cube");
+  TriMesh other = test::stretched(test::makeCube(5));  // other triangulation and geometry
+  InstanceQuads a = meshInstance(ref, f, "cube", false);
+  InstanceQuads b = meshInstance(other, f, "cube_stretched", false);
+  for (const InstanceQuads* q : {&a, &b}) {
+    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
+    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
+    EXPECT_EQ(q->flipped, 0u) << q->name;
+  }
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"cube", "cube_stretched"}));
+  // Node k is the same cube corner on both: stretched() maps (x, y, z) to (1.1 x, 0.95 y, z + 0.05 x).
+  for (size_t k = 0; k < 8; ++k) {
+    const Vec3 p = a.layout.nodes[k].position;
+    EXPECT_LT((Vec3(1.1 * p[0], 0.95 * p[1], p[2] + 0.05 * p[0]) - b.layout.nodes[k].position).norm(), 1e-9) << k;
+  }
+}
+
+TEST(CornerLayout, CornersRoundTripThroughTheLayoutFile) {
+  TriMesh m = test::makeCube(3);
+  FamilyLayout f = layoutReference(m, coarse(0.2), "cube");
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_cube_layout.json";
+  saveFamilyLayout(f, path);
+  FamilyLayout g = loadFamilyLayout(path);
+  ASSERT_EQ(g.record.loops.size(), 6u);
+  for (size_t k = 0; k < 6; ++k) EXPECT_EQ(g.record.loops[k].corner_points, f.record.loops[k].corner_points);
+  InstanceQuads a = meshInstance(m, f, "a", false), b = meshInstance(m, g, "b", false);
+  EXPECT_EQ(a.quads.positions, b.quads.positions);
+}
+
+TEST(CornerLayout, ReplayRefusesAnInstanceWithOtherCornersByName) {
+  TriMesh m = test::makeCube(3);
+  FamilyLayout f = layoutReference(m, coarse(0.2), "cube");
+  for (auto& l : f.record.loops) l.corner_points.pop_back();  // a reference with 3-corner faces
+  TriMesh other = test::makeCube(3);
+  std::string error;
+  try {
+    meshInstance(other, f, "inst_7.stl", false);
+  } catch (const LayoutError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("inst_7.stl"), std::string::npos) << error;
+  EXPECT_NE(error.find("has 4 corners, the reference's has 3"), std::string::npos) << error;
+}
+
+TEST(CornerLayout, ThreeCornerFaceIsRefusedNamingRegionAndCount) {
+  const std::string error = referenceError(tetrahedron(4));
+  EXPECT_NE(error.find("region "), std::string::npos) << error;
+  EXPECT_NE(error.find("a disk with 3 corners on loop"), std::string::npos) << error;
+  EXPECT_NE(error.find("needs 4"), std::string::npos) << error;
+}
+
+// The slab with square through-holes: its top and bottom faces are pants whose three loops
+// all have 4 corners (outer rim and both square hole rims); a corner loop is never the hub and
+// no template makes the hub square from corners yet, so this is refused by name.
+TEST(CornerLayout, PantWithCornersOnAllThreeLoopsIsRefusedByName) {
+  const std::string error = referenceError(test::makeGenus2Plate(2));
+  EXPECT_NE(error.find("pant"), std::string::npos) << error;
+  EXPECT_NE(error.find("3 of its loops have corners: only one can be the hub"), std::string::npos) << error;
+}
+
+// A square hole through a cube-like slab: its top face is an annulus between two corner loops.
+TEST(CornerLayout, CornersOnAnAnnulusAreRefusedByName) {
+  const std::string error = referenceError(test::makeHoledSlab(1, 1));
+  EXPECT_NE(error.find("annulus"), std::string::npos) << error;
+  EXPECT_NE(error.find("4 corners on loop"), std::string::npos) << error;
+  EXPECT_NE(error.find("no template puts corners on the loops of a region of kind annulus"), std::string::npos) << error;
+}
+
+// An open box (the cube without its top face): the side faces' rims run along three box
+// edges and the open top's boundary; no template for such a face, refused by name.
+TEST(CornerLayout, RimMixingSharpAndBoundaryEdgesIsRefusedByName) {
+  TriMesh m = test::makeCube(3);
+  m.request_face_status(), m.request_edge_status(), m.request_vertex_status();
+  for (auto f : m.faces()) {
+    bool top = true;
+    for (auto v : m.fv_range(f)) top = top && m.point(v)[2] > 1 - 1e-9;
+    if (top) m.delete_face(f, true);
+  }
+  m.garbage_collection();
+  FeatureGraph fg = detectSharpFeatures(m);
+  auto loops = meshLoops(m, fg);
+  ASSERT_FALSE(loops);
+  EXPECT_NE(loops.error.find("also runs along the mesh boundary"), std::string::npos) << loops.error;
+}
+
+// The corner templates are data (templates/default.json): read back, and values no scheme of
+// this build lays out refused by field.
+TEST(CornerLayout, CornerTemplatesParseAndRefuseOtherCounts) {
+  Templates t = builtinTemplates();
+  EXPECT_EQ(t.disk.scheme, "corner-patch");
+  EXPECT_EQ(t.disk.corners, 4);
+  EXPECT_EQ(t.corner_loop.scheme, "corner-nodes");
+  auto doc = nlohmann::json::parse(builtinTemplatesJson());
+  for (auto& e : doc["templates"])
+    if (e["region"] == "disk") e["corners"] = 3;
+  auto r = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("mine.json: templates[2].corners: 3"), std::string::npos) << r.error;
+  doc = nlohmann::json::parse(builtinTemplatesJson());
+  for (auto& e : doc["templates"])
+    if (e["region"] == "corner-loop") e["scheme"] = "corner-arcs";
+  r = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("corner-loop scheme 'corner-arcs' is unknown"), std::string::npos) << r.error;
+}
+
+// Flat plate [0,2] x [0,1] on a 20 x 10 grid with two square holes (cells [4,6) x [4,6) and
+// [14,16) x [4,6)): the plate's top face as a pant, its outer rim's 4 corners the hub's.
+struct FlatPant {
+  TriMesh mesh;
+  std::vector<int> outer, left, right;  // boundary loops
+  std::array<int, 4> corners;           // on `outer`, in its order
+};
+
+FlatPant flatPant() {
+  FlatPant p;
+  std::map<std::pair<int, int>, OpenMesh::VertexHandle> at;
+  auto v = [&](int i, int j) {
+    auto it = at.find({i, j});
+    return it != at.end() ? it->second : (at[{i, j}] = p.mesh.add_vertex(Vec3(0.1 * i, 0.1 * j, 0)));
+  };
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j) {
+      if (j >= 4 && j < 6 && ((i >= 4 && i < 6) || (i >= 14 && i < 16))) continue;
+      p.mesh.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+      p.mesh.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+    }
+  for (auto& l : boundary_loops(p.mesh)) {
+    const double x = p.mesh.point(OpenMesh::VertexHandle(l[0]))[0];
+    (l.size() > 8 ? p.outer : x < 1 ? p.left : p.right) = l;
+  }
+  size_t k = 0;
+  for (int w : p.outer) {
+    const Vec3 q = p.mesh.point(OpenMesh::VertexHandle(w));
+    if ((q[0] < 1e-9 || q[0] > 2 - 1e-9) && (q[1] < 1e-9 || q[1] > 1 - 1e-9) && k < 4) p.corners[k++] = w;
+  }
+  return p;
+}
+
+TEST(CornerLayout, CornerHubCuboidPutsTheSquaresRoundTheHolesAndTheBottomEdgesBetween) {
+  FlatPant p = flatPant();
+  ASSERT_EQ(p.outer.size(), 60u);
+  for (bool swap : {false, true}) {  // B1 = the left hole, then the right one: the X- side follows B1
+    auto fc = cornerHubCuboid(p.mesh, p.corners, swap ? p.right : p.left, swap ? p.left : p.right);
+    ASSERT_TRUE(fc) << fc.error;
+    const FourCuboid& c = fc.value;
+    auto pos = [&](int k) { return position(p.mesh, c.nodes[size_t(k)]); };
+    const double xm = swap ? 2 : 0;  // the X- side's hub corners 0 and 3
+    for (int k : {0, 3}) EXPECT_NEAR(pos(k)[0], xm, 1e-12) << k;
+    for (int k : {1, 2}) EXPECT_NEAR(pos(k)[0], 2 - xm, 1e-12) << k;
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(c.nodes[size_t(k)].is_vertex());
+    EXPECT_GT(pos(0)[1], 0.5);  // Y+ (node 0) above Y- (node 3)
+    EXPECT_LT(pos(3)[1], 0.5);
+    // Lower corners between the holes (x in (0.6, 1.4)), above / below them (y 0.4..0.6).
+    for (int k = 4; k < 8; ++k) {
+      EXPECT_GT(pos(k)[0], 0.6) << k;
+      EXPECT_LT(pos(k)[0], 1.4) << k;
+    }
+    for (int k : {4, 6}) EXPECT_GT(pos(k)[1], 0.6) << k;
+    for (int k : {5, 7}) EXPECT_LT(pos(k)[1], 0.4) << k;
+    ASSERT_EQ(c.arcs.size(), 8u);  // 3 + 3 square sides, 2 bottom edges
+    for (const FourCuboidArc& a : c.arcs) {
+      EXPECT_LT((position(p.mesh, a.curve.points.front()) - pos(a.from)).norm(), 1e-12);
+      EXPECT_LT((position(p.mesh, a.curve.points.back()) - pos(a.to)).norm(), 1e-12);
+      for (const SurfacePoint& q : a.curve.points) {  // never on a hole's rim
+        const Vec3 x = position(p.mesh, q);
+        const bool in_hole_box = x[1] > 0.4 - 1e-9 && x[1] < 0.6 + 1e-9 && ((x[0] > 0.4 - 1e-9 && x[0] < 0.6 + 1e-9) || (x[0] > 1.4 - 1e-9 && x[0] < 1.6 + 1e-9));
+        EXPECT_FALSE(in_hole_box) << a.from << "-" << a.to;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace isoquad
