@@ -16,12 +16,6 @@ namespace isoquad {
 
 namespace {
 
-double bboxDiagonal(const TriMesh& m) {
-  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
-  return m.n_vertices() ? (hi - lo).norm() : 0;
-}
-
 // The y coordinates (around the annulus) of the images of a rim point: one, or two for a
 // point at the seam (y = 0 and y = 1). Found geometrically on the opened disk's rim edges
 // x = rim, so a node given on the cylinder needs no map through the cut's refinement.
@@ -420,7 +414,7 @@ Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<Surfa
     if (!straight && !is_valid(cylinder, far[i])) return R::failure(fn[i] + " is not a point of the annulus mesh");
   }
   if (options.seed >= int(n)) return R::failure("seed " + std::to_string(options.seed) + " names no near node");
-  const double tol = 1e-7 * bboxDiagonal(cylinder);
+  const double tol = 1e-7 * boundingBoxDiagonal(cylinder);
   std::vector<std::pair<SurfacePoint, std::string>> seeds;
   if (options.seed >= 0) {
     seeds.emplace_back(near[size_t(options.seed)], nn[size_t(options.seed)]);

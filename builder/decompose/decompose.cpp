@@ -27,12 +27,6 @@ namespace {
 
 using OpenMesh::VertexHandle;
 
-double bboxDiagonal(const TriMesh& m) {
-  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
-  return m.n_vertices() ? (hi - lo).norm() : 0;
-}
-
 // Steepest descent of h from boundary vertex v. At a corner of the start loop (a ring end,
 // where the region's angle at v is well below 180 degrees) the continuous descent leaves
 // along the wedge's bisector, but the discrete gradient of the first triangles there is
@@ -101,7 +95,7 @@ Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const 
 class Builder {
  public:
   Builder(TriMesh& mesh, const DecomposeOptions& o, const DecompositionRecord* rec)
-      : mesh_(mesh), opt_(o), rec_(rec), tol_(1e-7 * bboxDiagonal(mesh)) {}
+      : mesh_(mesh), opt_(o), rec_(rec), tol_(1e-7 * boundingBoxDiagonal(mesh)) {}
 
   Result<LayoutCurves> run() {
     using R = Result<LayoutCurves>;
@@ -641,7 +635,7 @@ class Builder {
       candidates.insert(candidates.end(), cycles.begin(), cycles.end());
     }
     const TriMesh& pm = regions.cut.patches[size_t(g.patch)].mesh;
-    const double diag = bboxDiagonal(pm);
+    const double diag = boundingBoxDiagonal(pm);
     std::string errors;
     struct Best { double score = -1; int hub = -1; double level = 0; FourCuboid fc; } best;
     for (int hub : candidates) {

@@ -46,12 +46,6 @@ Vec3 centroidOf(const std::vector<Vec3>& p) {
   return total > 0 ? c / total : p.front();
 }
 
-double diagonal(const TriMesh& mesh) {
-  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (auto v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
-  return (hi - lo).norm();
-}
-
 // The best (shortest through-root estimate) non-tree edge of each non-zero class, over trees.
 // Loops touching the boundary (the input's, or an earlier cut) are skipped: disjointness.
 void collectBest(const TriMesh& mesh, const ShortestPathTree& tree, const std::vector<uint64_t>& edge_class,
@@ -320,7 +314,7 @@ Result<HandleLoops> replayHandleLoops(const TriMesh& mesh, const std::vector<Han
   State s = std::move(st.value);
   auto side = LoopSideTest::build(mesh);
   if (!side) return R::failure(who + side.error);
-  const double diag = diagonal(mesh);
+  const double diag = boundingBoxDiagonal(mesh);
   std::vector<HandleLoop> loops;
   for (size_t i = 0; i < reference.size(); ++i) {
     const HandleLoop& ref = reference[i];

@@ -701,9 +701,7 @@ Result<SurfaceCurve> featureCycle(const TriMesh& mesh, int i, int j, const std::
   for (const auto& p : c.points)
     if (p.index < 0) return R::failure("the cycle could not be mapped back onto the mesh");
   Vec3 a = position(mesh, c.points.front()), b = position(mesh, c.points.back());
-  Vec3 lo = mesh.point(VertexHandle(0)), hi = lo;
-  for (VertexHandle v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
-  if ((a - b).norm() > 1e-7 * (hi - lo).norm())
+  if ((a - b).norm() > 1e-7 * boundingBoxDiagonal(mesh))
     return R::failure("the cycle's two ends on gamma do not meet (" + std::to_string((a - b).norm()) + " apart)");
   c.points.pop_back();
   c.closed = true;

@@ -41,12 +41,6 @@ bool same(const LoopShape& a, const LoopShape& b, double tol) {
   return (a.centroid - b.centroid).norm() <= tol && std::abs(a.length - b.length) <= tol;
 }
 
-double diagonal(const TriMesh& m) {
-  Vec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
-  return m.n_vertices() ? (hi - lo).norm() : 0;
-}
-
 }  // namespace
 
 Result<RelaxedCycles> relaxPantsCycles(const TriMesh& mesh, const PantsDecomposition& pd) {
@@ -55,7 +49,7 @@ Result<RelaxedCycles> relaxPantsCycles(const TriMesh& mesh, const PantsDecomposi
   out.cycles = pd.cycles;
   out.moved.assign(pd.cycles.size(), 0);
   out.levels.assign(pd.cycles.size(), 0.0);
-  const double tol = 1e-6 * diagonal(mesh);
+  const double tol = 1e-6 * boundingBoxDiagonal(mesh);
   for (size_t k = 0; k < out.cycles.size(); ++k) {
     const std::string which = "cycle " + std::to_string(k);
     const LoopShape ck = shapeOf(positions(mesh, out.cycles[k]));

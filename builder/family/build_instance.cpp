@@ -15,12 +15,6 @@ namespace isoquad {
 
 namespace {
 
-double bboxDiagonal(const TriMesh& m) {
-  Vec3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
-  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
-  return m.n_vertices() ? (hi - lo).norm() : 0;
-}
-
 std::shared_ptr<EmbeddedLayout> embed(TriMesh& mesh, const LayoutCurves& curves, const std::string& name) {
   auto e = embedLayout(mesh, curves);
   if (!e) throw LayoutError(name + ": " + e.error);
@@ -60,7 +54,7 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
     setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
     f.edge_length = 0;
   } else {
-    f.edge_length = request.edge_length ? *request.edge_length : 0.01 * bboxDiagonal(mesh);
+    f.edge_length = request.edge_length ? *request.edge_length : 0.01 * boundingBoxDiagonal(mesh);
     setCounts(f.layout, countsForEdgeLength(f.layout, f.edge_length));
   }
   requireValidLayout(f.layout, name, checks(mesh));

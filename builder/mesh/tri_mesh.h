@@ -21,4 +21,13 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
 using Vec3 = OpenMesh::Vec3d;
 
+// Returns the length of the diagonal of the mesh's axis-aligned bounding box (0 without
+// vertices): the length unit of the builder's tolerances.
+inline double boundingBoxDiagonal(const TriMesh& mesh) {
+  if (mesh.n_vertices() == 0) return 0;
+  Vec3 lo = mesh.point(*mesh.vertices_begin()), hi = lo;
+  for (auto v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+  return (hi - lo).norm();
+}
+
 }  // namespace isoquad
