@@ -19,17 +19,14 @@
 #include "mesh/sharp_features.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
+#include "layout_test_support.h"
 #include "support/shapes_genus.h"
 #include "surface/harmonic.h"
 
 namespace isoquad {
 namespace {
 
-LayoutRequest coarse(double edge) {
-  LayoutRequest r;
-  r.edge_length = edge;
-  return r;
-}
+using test::coarse;
 
 // The error text decomposing `m` as a reference gives ("" when it succeeds).
 std::string referenceError(TriMesh m) {

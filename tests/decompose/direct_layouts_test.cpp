@@ -13,10 +13,14 @@
 #include "quads/family_checks.h"
 #include "quads/quad_topology.h"
 #include "support/shapes.h"
+#include "layout_test_support.h"
 #include "surface/harmonic.h"
 
 namespace isoquad {
 namespace {
+
+using test::coarse;
+using test::replayError;
 
 // The unit disk bent into a deep cup (past the equator, like the ventricle sample: a
 // truncated ellipsoid of revolution, apex at the centre vertex), long axis 1.6.
@@ -40,22 +44,6 @@ TriMesh deformed(TriMesh m, double twist_deg) {
     m.set_point(v, Vec3(std::cos(t) * x - std::sin(t) * y, std::sin(t) * x + std::cos(t) * y, 0.9 * p[2]));
   }
   return m;
-}
-
-LayoutRequest coarse(double edge) {
-  LayoutRequest r;
-  r.edge_length = edge;
-  return r;
-}
-
-// The LayoutError meshing `m` with `f` throws ("" when it does not throw).
-std::string replayError(TriMesh& m, const FamilyLayout& f, const std::string& name) {
-  try {
-    meshInstance(m, f, name, false);
-  } catch (const LayoutError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // The family layout `f` written to layout.json under ISOQUAD_TEST_OUT and read back.

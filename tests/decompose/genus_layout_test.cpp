@@ -17,26 +17,14 @@
 #include "mesh/topology.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
+#include "layout_test_support.h"
 #include "support/shapes_genus.h"
 
 namespace isoquad {
 namespace {
 
-LayoutRequest coarse(double edge) {
-  LayoutRequest r;
-  r.edge_length = edge;
-  return r;
-}
-
-// The LayoutError meshing `m` with `f` throws ("" when it does not throw).
-std::string replayError(TriMesh& m, const FamilyLayout& f, const std::string& name) {
-  try {
-    meshInstance(m, f, name, false);
-  } catch (const LayoutError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::coarse;
+using test::replayError;
 
 void expectCleanQuads(const InstanceQuads& q) {
   EXPECT_EQ(q.quality.pure_quad_ratio, 1.0) << q.name;
