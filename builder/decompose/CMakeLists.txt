@@ -12,6 +12,7 @@ add_library(isoquad_decompose STATIC
   pant_feature_curves.cpp
   loop_nodes.cpp
   annulus_arcs.cpp
+  loops_sectors.cpp
   pants_decomposition.cpp
   pants_relax.cpp
   homology.cpp

@@ -14,6 +14,7 @@
 #include "decompose/genus_cut.h"
 #include "decompose/handle_sides.h"
 #include "decompose/loop_nodes.h"
+#include "decompose/loops_sectors.h"
 #include "decompose/pant_corner_hub.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_ring.h"
@@ -192,28 +193,93 @@ class Builder {
     return order;
   }
 
-  // Each loops-n region (in the order of its sorted loop ids) is cut into pants (choosing on
-  // the reference, replaying the record on an instance); the cycles, mapped onto the input,
-  // become loops L, L+1, ... (cycles_), used only to cut the pants out: the layout's arcs cross
-  // them (the annuli between the junction squares of two neighbouring pants). Then the genus-g
-  // regions, the same way after their handle loops (genusRegions).
+  // Each loops-n region (in the order of its sorted loop ids) takes the loops-n template: sectors
+  // (sectorRegion) or pants. Pants: cut into pants (choosing on the reference, replaying the
+  // record on an instance); the cycles, mapped onto the input, become loops L, L+1, ...
+  // (cycles_), used only to cut the pants out: the layout's arcs cross them (the annuli between
+  // the junction squares of two neighbouring pants). Then the genus-g regions, the same way
+  // after their handle loops (genusRegions).
   std::string cutIntoPants(const FeatureRegions& regions) {
     const auto order = regionsByLoops(regions, "loops-");
-    if (rec_ && order.size() != rec_->region_pants.size())
-      return std::to_string(order.size()) + " loops-n regions, the layout records pants decompositions of " +
-             std::to_string(rec_->region_pants.size()) + (rec_->region_pants.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : "");
+    if (rec_ && order.size() != rec_->region_schemes.size())
+      return std::to_string(order.size()) + " loops-n regions, the layout records the schemes of " +
+             std::to_string(rec_->region_schemes.size()) + (rec_->region_schemes.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : "");
+    size_t sectors_used = 0, pants_used = 0;
     for (size_t k = 0; k < order.size(); ++k) {
       const Region& g = regions.regions[size_t(order[k].second)];
       const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
-      const std::string where = out_.regions[size_t(order[k].second)];
-      auto pd = rec_ ? replayPants(rm, rec_->region_pants[k], where) : decomposePants(rm, PantsCriterion::Length);
+      std::string& where = out_.regions[size_t(order[k].second)];
+      std::string scheme = rec_ ? rec_->region_schemes[k] : opt_.templates.loops.scheme;
+      if (scheme == "sectors") {
+        const SectorsRecord* sr = rec_ ? &rec_->region_sectors[sectors_used++] : nullptr;
+        const std::string e = sectorRegion(regions, g, where, sr);
+        if (e.empty()) {
+          out_.record.region_schemes.push_back(scheme);
+          continue;
+        }
+        if (rec_ || opt_.templates.loops.fallback.empty()) return e;
+        where += " (sectors do not apply: " + e + "; pants instead)";
+        scheme = opt_.templates.loops.fallback;
+      }
+      if (rec_ && pants_used >= rec_->region_pants.size()) return where + ": the layout records no pants decomposition for it";
+      auto pd = rec_ ? replayPants(rm, rec_->region_pants[pants_used++], where) : decomposePants(rm, PantsCriterion::Length);
       if (!pd) return where + ": pants decomposition: " + pd.error;
       auto relaxed = relaxPantsCycles(rm, pd.value);
       if (!relaxed) return where + ": pants cycles off the holes: " + relaxed.error;
       for (const SurfaceCurve& c : relaxed.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
       out_.record.region_pants.push_back(pd.value.record);
+      out_.record.region_schemes.push_back("pants");
     }
     return genusRegions(regions);
+  }
+
+  // A loops-n region split into sectors (loops_sectors.h): the reference takes the longest loop
+  // as the outer one and the next longest as the inner one, the others are the holes; an
+  // instance takes the recorded loops and must meet its holes in the recorded order. The
+  // radials' ends are nodes, the radials arcs; each sector is left to the annulus waves as an
+  // annulus round its hole. Returns the error.
+  std::string sectorRegion(const FeatureRegions& regions, const Region& g, const std::string& where, const SectorsRecord* rec) {
+    std::vector<int> ids;
+    for (const RegionLoop& l : g.loops) {
+      if (l.mesh_loop < 0 || size_t(l.mesh_loop) >= loops_.size()) return where + ": a loop follows no boundary or closed sharp curve";
+      if (isCornerLoop(loops_[size_t(l.mesh_loop)])) return where + ": a loop has corners (no sector template for that)";
+      ids.push_back(l.mesh_loop);
+    }
+    SectorsRecord r;
+    if (rec) {
+      r = *rec;
+    } else {
+      std::vector<int> by_length = ids;
+      std::sort(by_length.begin(), by_length.end(), [&](int a, int b) { return loops_[size_t(a)].length > loops_[size_t(b)].length; });
+      r.outer = by_length[0], r.inner = by_length[1];
+    }
+    auto loop = [&](int id) -> const std::vector<int>* {
+      for (const RegionLoop& l : g.loops)
+        if (l.mesh_loop == id) return &l.vertices;
+      return nullptr;
+    };
+    if (!loop(r.inner) || !loop(r.outer))
+      return where + ": not bounded by the reference's inner and outer loops " + std::to_string(r.inner) + ", " + std::to_string(r.outer);
+    std::vector<int> hole_ids;
+    std::vector<std::vector<int>> holes;
+    std::sort(ids.begin(), ids.end());
+    for (int id : ids)
+      if (id != r.inner && id != r.outer) hole_ids.push_back(id), holes.push_back(*loop(id));
+    const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
+    auto s = sectorRadials(rm, *loop(r.inner), *loop(r.outer), holes, where + ", sectors round " + loopName(r.inner));
+    if (!s) return s.error;
+    std::vector<int> order;
+    for (int h : s.value.hole_order) order.push_back(hole_ids[size_t(h)]);
+    if (rec && order != rec->holes)
+      return where + ": its holes lie round " + loopName(r.inner) + " in another order than on the reference";
+    r.holes = order;
+    for (size_t k = 0; k < s.value.radials.size(); ++k) {
+      const int a = addNode(to_original(mesh_, regions.cut, g.patch, s.value.inner[k]), isSharp(r.inner));
+      const int b = addNode(to_original(mesh_, regions.cut, g.patch, s.value.outer[k]), isSharp(r.outer));
+      addArc(to_original(mesh_, regions.cut, g.patch, s.value.radials[k]), a, b, false);
+    }
+    out_.record.region_sectors.push_back(std::move(r));
+    return "";
   }
 
   // A closed curve on the input becomes loop L + cycles_.size().
@@ -293,17 +359,33 @@ class Builder {
   }
 
   int addNode(const SurfacePoint& p, bool sharp) {
-    // Snapped to an edge or vertex within 1e-6 (barycentric): a node a hair off an edge, mapped
+    // Snapped to an edge or vertex within 1e-4 (barycentric): a node a hair off an edge, mapped
     // through two cuts (pants, then the region), otherwise shares no face with the next point
-    // of an arc that leaves it on the other side of that edge.
-    out_.nodes.push_back(canonical(mesh_, p, 1e-6));
+    // of an arc that leaves it on the other side of that edge; and a node a hair off a vertex
+    // becomes a loop vertex of its own beside it (a sliver the next wave's arcs, pulled back
+    // from a square map, cross without a point in it: casting_009).
+    out_.nodes.push_back(canonical(mesh_, p, 1e-4));
     out_.node_sharp.push_back(sharp);
     return int(out_.nodes.size()) - 1;
   }
 
+  // The arc's own ends lie within tol_ of its nodes and are replaced by them. An arc traced in a
+  // cut mesh from the loop vertex nearest a node may leave through a face the node's element
+  // does not touch (node and vertex a hair apart, casting_003): then the own end stays between.
   void addArc(SurfaceCurve c, int from, int to, bool sharp) {
-    c.points.front() = out_.nodes[from];
-    c.points.back() = out_.nodes[to];
+    auto attach = [&](const SurfacePoint& node, bool front) {
+      auto& p = c.points;
+      if (p.size() < 2 || common_face(mesh_, node, front ? p[1] : p[p.size() - 2]).is_valid()) {
+        (front ? p.front() : p.back()) = node;
+      } else if (front) {
+        p.insert(p.begin(), node);
+      } else {
+        p.push_back(node);
+      }
+    };
+    if (c.points.empty()) c.points = {out_.nodes[from], out_.nodes[to]};
+    attach(out_.nodes[from], true);
+    attach(out_.nodes[to], false);
     out_.arcs.push_back({std::move(c), from, to, sharp});
   }
 
@@ -817,10 +899,16 @@ class Builder {
                " faces) is a " + g.kind + ", expected an annulus";
       Job job{{}, int(i), {}};
       for (size_t l = 0; l < 2; ++l) {
+        // Per node the loop vertex nearest to it within tol_: a node a hair off a mesh vertex is a
+        // loop vertex of its own beside that one (the cut snaps at 1e-9 only).
+        std::map<int, std::pair<double, int>> nearest;  // node -> (distance, loop vertex)
         for (int v : g.loops[l].vertices)
           for (size_t n = 0; n < out_.nodes.size(); ++n)
-            if ((P.mesh.point(VertexHandle(v)) - position(mesh_, out_.nodes[n])).norm() <= tol_) job.found[l].emplace_back(int(n), v);
-        std::sort(job.found[l].begin(), job.found[l].end());
+            if (double d = (P.mesh.point(VertexHandle(v)) - position(mesh_, out_.nodes[n])).norm(); d <= tol_) {
+              auto it = nearest.find(int(n));
+              if (it == nearest.end() || d < it->second.first) nearest[int(n)] = {d, v};
+            }
+        for (auto& [node, dv] : nearest) job.found[l].emplace_back(node, dv.second);
         for (auto& s : job.found[l]) job.key.push_back(s.first);
       }
       if (job.key.empty()) {

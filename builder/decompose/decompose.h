@@ -6,8 +6,9 @@
 // reference's and makes the same choices, so the layout graphs agree (checked downstream).
 //
 // Scope: surfaces whose feature regions are pants, annuli and genus-0 regions with more loops
-// ("loops-n", cut into pants by pants_decomposition.h; on the casting this stops with an error
-// today) or of genus g >= 1 (cut along handle loops, handle_loops.h, then into pants) bounded
+// ("loops-n": split into one sector per hole between an inner and an outer loop,
+// loops_sectors.h, or cut into pants by pants_decomposition.h) or of genus g >= 1 (cut along
+// handle loops, handle_loops.h, then into pants) bounded
 // by boundary loops and closed sharp curves (the T-shape family, smooth pants, smooth genus g),
 // and surfaces without pants laid out directly: a smooth disk (O-grid; one patch when its rim
 // has 4 corners; disk_layout.h) and a smooth closed torus (one patch, torus_layout.h). Corner
@@ -38,6 +39,13 @@ struct DecomposeOptions {
   std::optional<Vec3> hub_near;  // config: the pant hub is the loop whose centroid is nearest
 };
 
+// A loops-n region split into sectors (loops_sectors.h): its inner and outer loop (ids) and
+// its holes in angular order round the inner loop (radial k runs after holes[k]).
+struct SectorsRecord {
+  int inner = -1, outer = -1;
+  std::vector<int> holes;
+};
+
 // What the reference decided: its loops (kind, centroid, length; no vertices), the pants
 // decomposition of each loops-n region and, per pant in order, the id of its hub loop; plus
 // the region kinds, to compare instances. Loop ids: the mesh loops 0..L-1, then the C cycles
@@ -57,7 +65,12 @@ struct DecompositionRecord {
   // Per pant cut out of a loops-n region (in pant order), the level of its hub square's
   // iso-curve (smooth hub; 0 for a sharp hub); other pants use the template's level.
   std::vector<double> pant_levels;
-  // Per loops-n feature region (ordered by their sorted loop ids), its pants decomposition.
+  // Per loops-n feature region (ordered by their sorted loop ids), its scheme: "sectors" or
+  // "pants" (layouts written before sectors: all "pants").
+  std::vector<std::string> region_schemes;
+  // Per loops-n region laid out as sectors, in that order.
+  std::vector<SectorsRecord> region_sectors;
+  // Per loops-n region cut into pants, in that order, its pants decomposition.
   std::vector<PantsRecord> region_pants;
   // Per genus-g region (g >= 1, not the one-patch torus), ordered by sorted loop ids.
   std::vector<HandleRegionRecord> region_handles;

@@ -1,4 +1,5 @@
 // The DecompositionRecord as layout.json's "decomposition" object, and back (decompose.h).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -25,6 +26,9 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   nlohmann::json pants = nlohmann::json::array();
   for (auto& p : r.region_pants) pants.push_back(pantsRecordToJson(p));
   out["region_pants"] = pants;
+  out["region_schemes"] = r.region_schemes;
+  out["region_sectors"] = nlohmann::json::array();
+  for (auto& s : r.region_sectors) out["region_sectors"].push_back({{"inner", s.inner}, {"outer", s.outer}, {"holes", s.holes}});
   out["pant_levels"] = r.pant_levels;
   auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
   for (auto& h : r.region_handles) {
@@ -157,6 +161,28 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
       handles += hr.loops.size();
       r.region_handles.push_back(std::move(hr));
     }
+  }
+  // Absent in layouts written before the sectors scheme: every loops-n region was cut into pants.
+  try {
+    r.region_schemes = j.value("region_schemes", std::vector<std::string>(r.region_pants.size(), "pants"));
+    if (j.contains("region_sectors"))
+      for (auto& s : j.at("region_sectors"))
+        r.region_sectors.push_back({s.at("inner").get<int>(), s.at("outer").get<int>(), s.at("holes").get<std::vector<int>>()});
+  } catch (const std::exception& e) {
+    return R::failure(source + ": bad \"decomposition\" record: region_schemes / region_sectors: " + e.what());
+  }
+  const auto sector_regions = size_t(std::count(r.region_schemes.begin(), r.region_schemes.end(), "sectors"));
+  if (sector_regions != r.region_sectors.size() || r.region_schemes.size() - sector_regions != r.region_pants.size())
+    return R::failure(source + ": region_schemes names " + std::to_string(sector_regions) + " sector and " +
+                      std::to_string(r.region_schemes.size() - sector_regions) + " pants regions, the record has " +
+                      std::to_string(r.region_sectors.size()) + " and " + std::to_string(r.region_pants.size()));
+  for (auto& s : r.region_schemes)
+    if (s != "sectors" && s != "pants") return R::failure(source + ": loops-n scheme '" + s + "' is unknown");
+  for (auto& s : r.region_sectors) {
+    std::vector<int> ids = s.holes;
+    ids.push_back(s.inner), ids.push_back(s.outer);
+    for (int id : ids)
+      if (id < 0 || size_t(id) >= r.loops.size()) return R::failure(source + ": a sectors record names loop " + std::to_string(id) + ", not a mesh loop");
   }
   for (auto& s : r.pant_schemes)
     if (s != "hub-ring" && s != "four-cuboid") return R::failure(source + ": pant scheme '" + s + "' is unknown");

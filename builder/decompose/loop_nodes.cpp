@@ -109,9 +109,15 @@ Result<std::vector<SurfacePoint>> loopNodesFromDirections(const TriMesh& mesh, c
       return R::failure(name + ": recorded direction " + std::to_string(k) + " is (nearly) normal to the loop's plane");
     const Eigen::Vector2d r(d.dot(e1), d.dot(e2));
     const double phi = std::atan2(r.y(), r.x());
+    // The edge whose angular interval holds phi; phi a round-off below a vertex's angle (a
+    // direction through a vertex: the axis points of CAD circles) counts as on that vertex.
+    auto holds = [&](size_t i) {
+      const double a = wrapPositive(phi - theta[i]);
+      return a < step[i] || a > 2 * M_PI - 1e-9;
+    };
     size_t i = 0;
-    while (i < n && !(wrapPositive(phi - theta[i]) < step[i])) ++i;
-    if (i == n) i = n - 1;  // only by round-off at the last vertex's angle
+    while (i < n && !holds(i)) ++i;
+    if (i == n) return R::failure(name + ": direction " + std::to_string(k) + " falls between the loop's edges (round-off)");
     const Eigen::Vector2d a = q[i], b = q[(i + 1) % n];
     auto cross = [](const Eigen::Vector2d& x, const Eigen::Vector2d& y) { return x.x() * y.y() - x.y() * y.x(); };
     const double den = cross(b - a, r);

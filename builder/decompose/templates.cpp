@@ -22,7 +22,7 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
     return fail("not an isoquad template file (\"format\": \"isoquad-templates\" missing)");
   if (doc.value("version", 0) != 1) return fail("unsupported version (this build reads version 1)");
   if (!doc.contains("templates") || !doc["templates"].is_array()) return fail("\"templates\" must be an array");
-  bool pant = false, annulus = false, disk = false, corner_loop = false;
+  bool pant = false, annulus = false, disk = false, corner_loop = false, loops = false;
   for (size_t i = 0; i < doc["templates"].size(); ++i) {
     const auto& e = doc["templates"][i];
     const std::string where = "templates[" + std::to_string(i) + "]";
@@ -71,11 +71,18 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
         return fail(where + ".pant_leg_corners: " + std::to_string(t.corner_loop.pant_leg_corners) +
                     " (the four-cuboid's branch square has 4 nodes)");
       corner_loop = true;
+    } else if (region == "loops-n") {
+      if (scheme != "sectors" && scheme != "pants") return fail(where + ": loops-n scheme '" + scheme + "' is unknown (known: sectors, pants)");
+      if (loops) return fail(where + ": a second template for \"loops-n\"");
+      t.loops.scheme = scheme;
+      t.loops.fallback = e.value("fallback", std::string(scheme == "sectors" ? "pants" : ""));
+      if (t.loops.fallback != "" && t.loops.fallback != "pants") return fail(where + ".fallback must be \"pants\" or \"\"");
+      loops = true;
     } else {
-      return fail(where + ": region class '" + region + "' has no scheme in this build (known: pant, annulus, disk, corner-loop)");
+      return fail(where + ": region class '" + region + "' has no scheme in this build (known: pant, annulus, disk, corner-loop, loops-n)");
     }
   }
-  // disk and corner-loop may be left out (files written before them): their defaults apply.
+  // disk, corner-loop and loops-n may be left out (files written before them): their defaults apply.
   if (!pant || !annulus) return fail("needs one template for \"pant\" and one for \"annulus\"");
   return R::success(std::move(t));
 }

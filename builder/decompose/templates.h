@@ -49,8 +49,18 @@ struct CornerLoopTemplate {
   int pant_leg_corners = 4;
 };
 
+// A genus-0 region with n >= 4 loops ("loops-n"): "sectors" (loops_sectors.h: radials from the
+// inner loop, the second longest, to the outer, the longest, between the holes; each sector an
+// annulus round its hole) or "pants" (pants decomposition, then every pant four-cuboid). When
+// the scheme does not apply on the reference, `fallback` ("pants" or "" for none) is used.
+struct LoopsTemplate {
+  std::string scheme = "sectors";
+  std::string fallback = "pants";
+};
+
 struct Templates {
   PantTemplate pant;
+  LoopsTemplate loops;
   AnnulusTemplate annulus;
   DiskTemplate disk;
   CornerLoopTemplate corner_loop;

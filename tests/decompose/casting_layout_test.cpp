@@ -1,8 +1,10 @@
 // A loops-n region end to end (the casting's base faces): the flat plate with six boundary
-// loops is one loops-6 region, cut into 4 pants by the pants decomposition; every pant takes
-// the four-cuboid scheme with a cycle as hub and the annuli carry the nodes across (corner
-// transfer). Layout valid, pure quads on the reference through layout.json; the deformed
-// replay is the (disabled, failing) target.
+// loops (outer square, central bore, four holes) is one loops-6 region. Default template
+// "sectors" (loops_sectors.h): four radials from the bore to the outer square between the
+// holes, each sector an annulus round its hole, O-grid by the annulus waves; meshes without a
+// fold and replays on a deformed copy. Template "pants": cut into 4 pants, every pant the
+// four-cuboid with a cycle as hub, the annuli carry the nodes across (corner transfer); that
+// route still folds quads in the thin strips beside the cycles (refused by name).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,14 +12,19 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
+#include "decompose/loops_sectors.h"
 #include "family/build_family.h"
 #include "family/build_instance.h"
 #include "layout/layout_checks.h"
 #include "quads/family_checks.h"
 #include "support/shapes_holes.h"
+#include "surface/harmonic.h"
+#include "layout_test_support.h"
 
 namespace isoquad {
 namespace {
+
+using OpenMesh::VertexHandle;
 
 TriMesh deformed(TriMesh m) {
   for (auto v : m.vertices()) {
@@ -33,12 +40,100 @@ LayoutRequest request() {
   return r;
 }
 
-TEST(CastingLayout, SixLoopPlateGetsFourPantsAndAValidLayout) {
+LayoutRequest pantsRequest() {
+  LayoutRequest r = request();
+  r.options.templates.loops.scheme = "pants";
+  r.options.templates.loops.fallback = "";
+  return r;
+}
+
+TEST(CastingLayout, SixLoopPlateGetsFourSectorsAndMeshesWithoutFolds) {
   TriMesh m = test::makeFlatPlateSixLoops(36);
   std::vector<std::string> regions;
   FamilyLayout f = layoutReference(m, request(), "plate6", &regions);
   ASSERT_EQ(regions.size(), 1u);
   EXPECT_NE(regions[0].find("loops-6"), std::string::npos) << regions[0];
+  EXPECT_EQ(f.record.region_schemes, std::vector<std::string>{"sectors"});
+  ASSERT_EQ(f.record.region_sectors.size(), 1u);
+  EXPECT_TRUE(f.record.region_pants.empty());
+  const SectorsRecord& s = f.record.region_sectors[0];
+  EXPECT_EQ(s.holes.size(), 4u);
+  // The outer square is the longest loop, the bore the next.
+  EXPECT_GT(f.record.loops[size_t(s.outer)].length, f.record.loops[size_t(s.inner)].length);
+  for (int h : s.holes) EXPECT_GT(f.record.loops[size_t(s.inner)].length, f.record.loops[size_t(h)].length);
+  LayoutCheckOptions o;
+  o.expected_euler = 2 - 6;
+  EXPECT_TRUE(checkLayout(f.layout, o).empty());
+  EXPECT_EQ(f.layout.patches.size(), 16u);  // 4 sectors, an O-grid of 4 patches each
+  size_t on_boundary = 0;
+  for (auto& n : f.layout.nodes) on_boundary += n.on_boundary;
+  EXPECT_EQ(on_boundary, 24u);  // 4 on the bore, 4 on the outer square, 4 on each hole
+  TriMesh again = test::makeFlatPlateSixLoops(36);
+  InstanceQuads q = meshInstance(again, f, "plate6");
+  EXPECT_EQ(q.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(q.quality.inverted, 0u);
+  EXPECT_GT(q.quality.sj_min, 0.3);
+}
+
+TEST(CastingLayout, SectorsReplayOnADeformedPlateWithIdenticalConnectivity) {
+  TriMesh ref = test::makeFlatPlateSixLoops(36);
+  FamilyLayout f = layoutReference(ref, request(), "plate6");
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_plate6_sectors_layout.json";
+  saveFamilyLayout(f, path);
+  FamilyLayout g = loadFamilyLayout(path);
+  ASSERT_EQ(g.record.region_sectors.size(), 1u);
+  EXPECT_EQ(g.record.region_sectors[0].holes, f.record.region_sectors[0].holes);
+  TriMesh again = test::makeFlatPlateSixLoops(36);
+  TriMesh other = deformed(test::makeFlatPlateSixLoops(36));
+  InstanceQuads a = meshInstance(again, g, "plate6");
+  InstanceQuads b = meshInstance(other, g, "plate6_deformed");
+  EXPECT_EQ(b.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(b.quality.inverted, 0u);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"plate6", "plate6_deformed"}));
+}
+
+TEST(CastingLayout, SectorsReplayRefusesHolesInAnotherOrder) {
+  TriMesh ref = test::makeFlatPlateSixLoops(36);
+  FamilyLayout f = layoutReference(ref, request(), "plate6");
+  FamilyLayout g = f;
+  auto& holes = g.record.region_sectors[0].holes;
+  std::swap(holes[1], holes[2]);
+  TriMesh other = test::makeFlatPlateSixLoops(36);
+  const std::string e = test::replayError(other, g, "plate6_b.stl");
+  EXPECT_NE(e.find("plate6_b.stl"), std::string::npos) << e;
+  EXPECT_NE(e.find("in another order than on the reference"), std::string::npos) << e;
+}
+
+// Seen from a corner hole, the bore and the opposite hole lie at one angle: no radial fits
+// between them, and the error says which holes.
+TEST(CastingLayout, SectorsNeedTheHolesAtDisjointAngles) {
+  TriMesh m = test::makeFlatPlateSixLoops(36);
+  auto loops = boundary_loops(m);
+  ASSERT_EQ(loops.size(), 6u);
+  auto length = [&](const std::vector<int>& l) {
+    double s = 0;
+    for (size_t i = 0; i < l.size(); ++i) s += (m.point(VertexHandle(l[i])) - m.point(VertexHandle(l[(i + 1) % l.size()]))).norm();
+    return s;
+  };
+  std::sort(loops.begin(), loops.end(), [&](auto& a, auto& b) { return length(a) > length(b); });
+  // loops[0]: the outer square, [1]: the bore, [2..5]: the holes.
+  std::vector<std::vector<int>> holes{loops[1], loops[3], loops[4], loops[5]};
+  auto r = sectorRadials(m, loops[2], loops[0], holes, "plate6");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error.find("overlap in angle round the inner loop"), std::string::npos) << r.error;
+  auto good = sectorRadials(m, loops[1], loops[0], {loops[2], loops[3], loops[4], loops[5]}, "plate6");
+  ASSERT_TRUE(good) << good.error;
+  EXPECT_EQ(good.value.radials.size(), 4u);
+  EXPECT_EQ(good.value.hole_order[0], 0);
+}
+
+TEST(CastingLayout, PantsTemplateGetsFourPantsAndAValidLayout) {
+  TriMesh m = test::makeFlatPlateSixLoops(36);
+  std::vector<std::string> regions;
+  FamilyLayout f = layoutReference(m, pantsRequest(), "plate6", &regions);
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_NE(regions[0].find("loops-6"), std::string::npos) << regions[0];
+  EXPECT_EQ(f.record.region_schemes, std::vector<std::string>{"pants"});
   ASSERT_EQ(f.record.region_pants.size(), 1u);
   EXPECT_EQ(f.record.region_pants[0].steps.size(), 3u);  // 6 loops -> 4 pants, 3 cycles
   ASSERT_EQ(f.record.pant_hubs.size(), 4u);
@@ -54,16 +149,17 @@ TEST(CastingLayout, SixLoopPlateGetsFourPantsAndAValidLayout) {
   EXPECT_EQ(on_boundary, 24u);
 }
 
-// The layout round-trips through layout.json; meshing it today folds quads along the smooth
-// hubs' junction squares (see the disabled test below), and a folded mesh is refused by name,
-// never written. When the fold is fixed this test fails: assert pure, unfolded quads then.
-TEST(CastingLayout, ReferenceLayoutRoundTripsAndFoldedQuadsAreRefused) {
+// The pants layout round-trips through layout.json; meshing it folds quads along the smooth
+// hubs' junction squares (the thin strips beside the cycles), and a folded mesh is refused by
+// name, never written. When the fold is fixed this test fails: assert pure, unfolded quads then.
+TEST(CastingLayout, PantsLayoutRoundTripsAndFoldedQuadsAreRefused) {
   TriMesh ref = test::makeFlatPlateSixLoops(36);
-  FamilyLayout f = layoutReference(ref, request(), "plate6");
+  FamilyLayout f = layoutReference(ref, pantsRequest(), "plate6");
   const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_plate6_layout.json";
   saveFamilyLayout(f, path);
   FamilyLayout g = loadFamilyLayout(path);
   ASSERT_EQ(g.record.region_pants.size(), 1u);
+  EXPECT_EQ(g.record.region_schemes, std::vector<std::string>{"pants"});
   EXPECT_EQ(g.record.pant_hubs, f.record.pant_hubs);
   EXPECT_EQ(g.record.pant_levels, f.record.pant_levels);
   TriMesh again = test::makeFlatPlateSixLoops(36);
@@ -77,42 +173,49 @@ TEST(CastingLayout, ReferenceLayoutRoundTripsAndFoldedQuadsAreRefused) {
   }
 }
 
-// Fails today (2026-12-13 05:50): the reference folds 685 quads (n = 36) in the thin strips
-// between a pants cycle and the junction squares beside it (before: a deformed copy could
-// not trace a bottom edge or left a one-face sliver patch). Kept, disabled, as the target;
-// see docs/layout.md "Casting part".
-TEST(CastingLayout, DISABLED_DeformedPlateReplaysWithIdenticalConnectivityAndNoFolds) {
-  TriMesh ref = test::makeFlatPlateSixLoops(36);
-  FamilyLayout f = layoutReference(ref, request(), "plate6");
-  TriMesh other = deformed(test::makeFlatPlateSixLoops(36));
-  InstanceQuads a = meshInstance(ref, f, "plate6");
-  InstanceQuads b = meshInstance(other, f, "plate6_deformed");
-  EXPECT_EQ(b.quality.pure_quad_ratio, 1.0);
-  EXPECT_EQ(a.quality.inverted, 0u);
-  EXPECT_EQ(b.quality.inverted, 0u);
-  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"plate6", "plate6_deformed"}));
-}
-
 TEST(CastingLayout, ReplayOnAnotherTopologyNamesTheInstance) {
   TriMesh ref = test::makeFlatPlateSixLoops(36);
-  FamilyLayout f = layoutReference(ref, request(), "plate6");
-  DecompositionRecord broken = f.record;
-  broken.region_pants.clear();
+  FamilyLayout f = layoutReference(ref, pantsRequest(), "plate6");
   FamilyLayout g = f;
-  g.record = broken;
+  g.record.region_pants.clear();
   TriMesh other = test::makeFlatPlateSixLoops(36);
-  try {
-    meshInstance(other, g, "plate6_b.stl", false);
-    FAIL() << "a replay without the pants record went through";
-  } catch (const LayoutError& e) {
-    EXPECT_NE(std::string(e.what()).find("plate6_b.stl"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("pants decompositions"), std::string::npos) << e.what();
-  }
+  const std::string e = test::replayError(other, g, "plate6_b.stl");
+  EXPECT_NE(e.find("plate6_b.stl"), std::string::npos) << e;
+  EXPECT_NE(e.find("records no pants decomposition"), std::string::npos) << e;
+  g.record.region_schemes.clear();
+  const std::string e2 = test::replayError(other, g, "plate6_b.stl");
+  EXPECT_NE(e2.find("1 loops-n regions, the layout records the schemes of 0"), std::string::npos) << e2;
+}
+
+// Layouts written before the sectors scheme (no region_schemes) replay as pants; a sectors
+// record naming no mesh loop is refused.
+TEST(CastingLayout, RecordSchemesDefaultToPantsAndSectorLoopsAreChecked) {
+  TriMesh ref = test::makeFlatPlateSixLoops(36);
+  FamilyLayout p = layoutReference(ref, pantsRequest(), "plate6");
+  nlohmann::json j = recordToJson(p.record);
+  j.erase("region_schemes");
+  j.erase("region_sectors");
+  auto old = recordFromJson(j, "old.json");
+  ASSERT_TRUE(old) << old.error;
+  EXPECT_EQ(old.value.region_schemes, std::vector<std::string>{"pants"});
+  FamilyLayout s = layoutReference(ref, request(), "plate6");
+  nlohmann::json k = recordToJson(s.record);
+  auto back = recordFromJson(k, "s.json");
+  ASSERT_TRUE(back) << back.error;
+  EXPECT_EQ(back.value.region_sectors[0].holes, s.record.region_sectors[0].holes);
+  k["region_sectors"][0]["inner"] = 6;  // 6 loops: ids 0..5
+  auto bad = recordFromJson(k, "s.json");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error.find("s.json: a sectors record names loop 6, not a mesh loop"), std::string::npos) << bad.error;
+  k["region_schemes"] = {"sectors", "sectors"};
+  auto twice = recordFromJson(k, "s.json");
+  ASSERT_FALSE(twice);
+  EXPECT_NE(twice.error.find("region_schemes names 2 sector"), std::string::npos) << twice.error;
 }
 
 TEST(CastingLayout, RecordWithAHubBeyondTheCyclesIsRefused) {
   TriMesh ref = test::makeFlatPlateSixLoops(36);
-  FamilyLayout f = layoutReference(ref, request(), "plate6");
+  FamilyLayout f = layoutReference(ref, pantsRequest(), "plate6");
   nlohmann::json j = recordToJson(f.record);
   j["pant_hubs"][0] = 9;  // 6 loops + 3 cycles: ids 0..8
   auto r = recordFromJson(j, "x.json");
