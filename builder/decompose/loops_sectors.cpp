@@ -6,7 +6,6 @@
 #include <numeric>
 
 #include "decompose/loop_nodes.h"
-#include "surface/harmonic.h"
 #include "surface/trace.h"
 
 namespace isoquad {
@@ -86,26 +85,35 @@ Result<SectorRadials> sectorRadials(const TriMesh& m, const std::vector<int>& in
   if (!nodes) return R::failure(nodes.error);
   out.inner = nodes.value;
 
-  auto u = harmonic_function(m, outer, inner);
-  if (!u) return R::failure(where + ": harmonic function from the inner to the outer loop: " + u.error);
-  std::vector<char> on_hole(m.n_vertices(), 0);
-  for (auto& h : holes)
-    for (int v : h) on_hole[size_t(v)] = 1;
+  // Radial k: the line of constant angle round the inner loop's axis through its inner node
+  // (the integral curve of the in-plane radial direction, straight on a planar face), so it
+  // meets the outer loop at the inner node's angle on every instance.
+  std::vector<Vec3> radial(m.n_faces());
+  for (auto f : m.faces()) {
+    Vec3 c(0, 0, 0);
+    for (auto v : m.fv_range(f)) c += m.point(v) / 3.0;
+    Vec3 d = c - af.centroid;
+    d -= d.dot(n) * n;
+    radial[size_t(f.idx())] = d.norm() > 0 ? Vec3(d.normalized()) : Vec3(0, 0, 0);
+  }
+  std::vector<char> on_outer(m.n_vertices(), 0);
+  for (int v : outer) on_outer[size_t(v)] = 1;
+  auto onOuter = [&](const SurfacePoint& p) {
+    if (p.is_vertex()) return on_outer[size_t(p.index)] != 0;
+    if (!p.is_edge()) return false;
+    const auto h = m.halfedge_handle(OpenMesh::EdgeHandle(p.index), 0);
+    return on_outer[size_t(m.from_vertex_handle(h).idx())] && on_outer[size_t(m.to_vertex_handle(h).idx())];
+  };
   for (size_t k = 0; k < out.inner.size(); ++k) {
-    TraceOptions to;
-    to.descend = true;
-    to.target = 0.0;
-    auto tr = trace_gradient(m, u.value, out.inner[k], to);
+    auto tr = trace_field(m, radial, out.inner[k]);
     const std::string which = where + ": radial " + std::to_string(k);
     if (!tr) return R::failure(which + ": " + tr.error);
-    const auto& pts = tr.value.curve.points;
-    if (pts.size() < 2 || interpolate(m, u.value, pts.back()) > 1e-6)
-      return R::failure(which + " stopped before the outer loop (u = " +
-                        std::to_string(pts.empty() ? 1.0 : interpolate(m, u.value, pts.back())) + ")");
-    for (const SurfacePoint& p : pts)
-      if (p.is_vertex() && on_hole[size_t(p.index)]) return R::failure(which + " runs into a hole");
-    out.outer.push_back(pts.back());
-    out.radials.push_back(tr.value.curve);
+    SurfaceCurve c = std::move(tr.value.curve);
+    if (c.points.size() < 2 || !onOuter(canonical(m, c.points.back(), 1e-9)))
+      return R::failure(which + " (at " + std::to_string(int(std::lround(std::atan2(dirs[k].dot(af.e2), dirs[k].dot(af.e1)) * 180 / M_PI))) +
+                        " degrees) stops before the outer loop: it runs into a hole, or the face is not flat enough round the inner loop's axis");
+    out.outer.push_back(c.points.back());
+    out.radials.push_back(std::move(c));
   }
   return R::success(std::move(out));
 }

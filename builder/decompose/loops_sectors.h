@@ -7,13 +7,15 @@
 // which the annulus template turns into an O-grid (four arcs from the sector's corners to the
 // hole). Unlike a pants decomposition it leaves no two layout curves running side by side in
 // a narrow waist, and every node sits at a family-consistent place: the radials at the middle
-// of the holes' angular gaps (seen round the inner loop), landing where the gradient takes them.
+// of the holes' angular gaps, seen round the inner loop's axis (the normal of its best-fit
+// plane through its centroid).
 //
-// A radial is the steepest descent of u (harmonic, 1 on the inner loop, 0 on the outer, the
-// holes left free: natural boundary, so the gradient runs round them, not into them) from its
-// inner node. Needs the inner loop star-shaped round its centroid in its best-fit plane and the
-// holes at disjoint angles round it; otherwise the error says which, and the caller may fall
-// back to the pants route.
+// A radial is the line of constant angle round that axis from its inner node: the integral
+// curve of the radial direction projected into each face, straight on a planar face. Meant for
+// flat or gently curved faces round an axis (CAD flanges, plates); needs the inner loop
+// star-shaped round its centroid in its plane, the holes at disjoint angles round it and each
+// radial reaching the outer loop; otherwise the error says which, and the caller may fall back
+// to the pants route.
 #include <string>
 #include <vector>
 
