@@ -43,9 +43,8 @@ Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const 
   const VertexHandle vh(v);
   const Vec3 p = m.point(vh);
   double wedge = 0, edge = 0;
-  int edges = 0;
   for (auto hh : m.voh_range(vh)) {
-    edge += m.calc_edge_length(hh), ++edges;
+    edge = std::max(edge, m.calc_edge_length(hh));
     if (m.face_handle(hh).is_valid()) {
       Vec3 a = m.point(m.to_vertex_handle(hh)) - p, b = m.point(m.to_vertex_handle(m.next_halfedge_handle(hh))) - p;
       wedge += std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
@@ -54,14 +53,9 @@ Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const 
   const bool corner = wedge < 150.0 * M_PI / 180.0;
   auto tr = trace_gradient(m, h, SurfacePoint::at_vertex(vh), to);
   if (!corner && (!tr || tr.value.curve.points.size() > 1)) return tr;
-  // About two edge lengths: of v's star, or of the whole patch where the star is a sliver's
-  // (a node inserted a hair from a vertex: casting, a 0.26 mm run left the arc hugging one side).
-  double mean_edge = 0;
-  if (corner) {
-    for (auto e : m.edges()) mean_edge += m.calc_edge_length(e);
-    mean_edge /= double(std::max<size_t>(m.n_edges(), 1));
-  }
-  const double run = corner ? 2.0 * std::max(edge / std::max(edges, 1), mean_edge) : 0.0;
+  // Two of v's longest edges: the mean would count a sliver's edge where a node was inserted a
+  // hair from a vertex (casting: a 0.26 mm run, the arc then hugged one side of the wedge).
+  const double run = corner ? 2.0 * edge : 0.0;
   // The loop's directions at v, each towards the first loop vertex at least `run` away (the
   // immediate neighbours can be a sliver's width away where a curve was inserted).
   auto away = [&](int step) {
