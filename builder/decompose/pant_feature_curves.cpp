@@ -10,58 +10,6 @@
 
 namespace isoquad {
 
-Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
-                                   const std::vector<int>& b2, const std::array<SurfacePoint, 4>& corners,
-                                   const std::array<double, 2>& strip_split) {
-  using R = Result<FourCuboid>;
-  auto mr = hubCylinderMap(core, hub, b1, b2);
-  if (!mr) return R::failure(mr.error);
-  const HubCylinderMap& m = mr.value;
-  std::array<Eigen::Vector2d, 8> uv;
-  for (int i = 0; i < 4; ++i) {
-    auto im = unitSquareImage(m, corners[size_t(i)]);
-    if (!im) return R::failure("paper-maps: feature point c" + std::to_string(i) + ": " + im.error);
-    uv[size_t(i)] = im.value;
-  }
-  // Classification in U_1: x runs from B1 (0) to B2 (1), y around the hub branch.
-  if (!(std::max(uv[0].x(), uv[3].x()) < std::min(uv[1].x(), uv[2].x())))
-    return R::failure("paper-maps: in U_1 the corners c0, c3 are not all nearer B1 than c1, c2");
-  if ((uv[0].y() - uv[3].y()) * (uv[1].y() - uv[2].y()) <= 0)
-    return R::failure("paper-maps: in U_1 the X- and X+ corner pairs run in opposite directions around the branch");
-  for (int e = 0; e < 2; ++e) {
-    const double s = strip_split[size_t(e)];
-    uv[size_t(4 + e)] = uv[0] + s * (uv[3] - uv[0]);
-    // Step 3 [D]: the X+ end is where the iso-v line through the X- point meets c1-c2.
-    const double dy = uv[2].y() - uv[1].y();
-    const double t = std::abs(dy) > 1e-12 ? (uv[size_t(4 + e)].y() - uv[1].y()) / dy : -1;
-    if (!(t > 0 && t < 1)) return R::failure("paper-maps: the iso-v line of bottom edge " + std::to_string(e) + " misses c1-c2 in U_1");
-    uv[size_t(6 + e)] = uv[1] + t * (uv[2] - uv[1]);
-  }
-  const Patch& P = m.map.cut.patches[0];
-  UvLocator locator(P.mesh, m.map.map.uv);
-  FourCuboid out;
-  for (int i = 0; i < 4; ++i) out.nodes[size_t(i)] = corners[size_t(i)];
-  std::array<bool, 8> placed{true, true, true, true, false, false, false, false};
-  static const int edges[8][2] = {{0, 4}, {4, 5}, {5, 3}, {1, 6}, {6, 7}, {7, 2}, {4, 6}, {5, 7}};
-  for (auto& e : edges) {
-    const std::string name = "paper-maps: edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]);
-    auto seg = locator.inverse_segment(uv[size_t(e[0])], uv[size_t(e[1])]);
-    if (!seg) return R::failure(name + " (partial line inverse mapping in U_1): " + seg.error);
-    SurfaceCurve c = to_original(m.cylinder, m.map.cut, 0, seg.value);
-    for (auto& p : c.points)
-      if (!is_valid(m.cylinder, p) || !onCore(m, p)) return R::failure(name + " crosses the filled hub hole in U_1");
-    for (int end = 0; end < 2; ++end) {
-      const size_t n = size_t(e[end]);
-      SurfacePoint& p = end == 0 ? c.points.front() : c.points.back();
-      if (!placed[n]) out.nodes[n] = p, placed[n] = true;
-      else p = out.nodes[n];  // the located end is this node up to rounding: use the node itself
-    }
-    if (first_broken_segment(core, c) >= 0) return R::failure(name + " has a segment outside every face of the core");
-    out.arcs.push_back({std::move(c), e[0], e[1], false});
-  }
-  return R::success(std::move(out));
-}
-
 }  // namespace isoquad
 
 // The leg branches (Step 1 [F] in U_T1, U_T2; Step 2 and the bottom edges in U_1). All these
@@ -174,6 +122,41 @@ bool splitByLength(const TriMesh& m, const SurfaceCurve& c, const std::array<dou
   return k == 2 && out[0].points.size() > 1 && out[1].points.size() > 1 && out[2].points.size() > 1;
 }
 
+// One leg's free side (Step 1 [F]) in the other leg's map T: two straight segments from C's image im[from] to
+// the seam crossing and on from its other copy to im[to] (dir: the seam copy first reached), pulled back,
+// reversed if `reverse`, its ends pinned to the nodes and cut at strip_split of its 3D length.
+Result<std::array<SurfaceCurve, 3>> freeSide(const TriMesh& pant, const BranchCylinderMap& T, const std::array<Eigen::Vector2d, 4>& im,
+                                             const std::array<SurfacePoint, 8>& nodes, int from, int to, int dir, bool reverse,
+                                             const std::array<double, 2>& strip_split, const std::string& w, const std::string& map) {
+  using RS = Result<std::array<SurfaceCurve, 3>>;
+  auto x = seamCrossing(pant, T);
+  if (!x) return RS::failure("paper-maps: " + map + ": " + x.error);
+  auto chain = acrossSeam(pant, T, x.value, im[size_t(from)], im[size_t(to)], dir);
+  if (!chain) return RS::failure("paper-maps: " + w + "'s free side in " + map + ": " + chain.error);
+  UvLocator loc(T.open.cut.patches[0].mesh, T.open.map.uv);
+  auto c = openSegments(pant, T, loc, chain.value, {x.value});
+  if (!c) return RS::failure("paper-maps: " + w + "'s free side (" + map + "): " + c.error);
+  if (reverse) std::reverse(c.value.points.begin(), c.value.points.end()), std::swap(from, to);
+  pinEnd(pant, c.value, nodes[size_t(from)], true), pinEnd(pant, c.value, nodes[size_t(to)], false);
+  std::array<SurfaceCurve, 3> out;
+  if (!splitByLength(pant, c.value, strip_split, out)) return RS::failure("paper-maps: " + w + "'s free side cannot be split at strip_split");
+  return RS::success(std::move(out));
+}
+
+// The central cuboid from the hub part (nodes 0-3, hub pieces), the free sides and the two bottom edges.
+Result<FourCuboid> assemble(FourCuboid hub_part, const LegFeatureCurves& L, const SurfaceCurve (&bottom)[2]) {
+  FourCuboid out;
+  for (int i = 0; i < 4; ++i) out.nodes[size_t(i)] = hub_part.nodes[size_t(i)];
+  out.nodes[4] = L.n4, out.nodes[5] = L.n5, out.nodes[6] = L.n6, out.nodes[7] = L.n7;
+  const int chain[2][4] = {{0, 4, 5, 3}, {1, 6, 7, 2}};
+  for (int i = 0; i < 3; ++i) out.arcs.push_back({L.x_minus[size_t(i)], chain[0][i], chain[0][i + 1], false});
+  for (int i = 0; i < 3; ++i) out.arcs.push_back({L.x_plus[size_t(i)], chain[1][i], chain[1][i + 1], false});
+  out.arcs.push_back({bottom[0], 4, 6, false});
+  out.arcs.push_back({bottom[1], 5, 7, false});
+  for (auto& a : hub_part.arcs) out.arcs.push_back(std::move(a));
+  return Result<FourCuboid>::success(std::move(out));
+}
+
 }  // namespace
 
 Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
@@ -199,35 +182,15 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
   if (d1 == 0) return RL::failure("paper-maps: in U_T1 the points of C are not in the order c0, c1, c2, c3 along v (the seam crosses the hub square off its B1 quarter)");
   if (d2 == 0) return RL::failure("paper-maps: in U_T2 the points of C are not in the order c2, c3, c0, c1 along v (the seam crosses the hub square off its B2 quarter)");
   LegFeatureCurves out;
-  // W_S1's free side in U_T2: c0 -> (the seam beyond W_T2) -> c3, split at strip_split of its length (nodes 4, 5).
-  {
-    auto x = seamCrossing(pant, T2.value);
-    if (!x) return RL::failure("paper-maps: U_T2: " + x.error);
-    auto chain = acrossSeam(pant, T2.value, x.value, im2[0], im2[3], d2);
-    if (!chain) return RL::failure("paper-maps: W_S1's free side in U_T2: " + chain.error);
-    UvLocator loc(T2.value.open.cut.patches[0].mesh, T2.value.open.map.uv);
-    auto c = openSegments(pant, T2.value, loc, chain.value, {x.value});
-    if (!c) return RL::failure("paper-maps: W_S1's free side (U_T2): " + c.error);
-    pinEnd(pant, c.value, hub_part.nodes[0], true), pinEnd(pant, c.value, hub_part.nodes[3], false);
-    if (!splitByLength(pant, c.value, strip_split, out.x_minus))
-      return RL::failure("paper-maps: W_S1's free side cannot be split at strip_split");
-    out.n4 = out.x_minus[0].points.back(), out.n5 = out.x_minus[1].points.back();
-  }
-  // W_S2's free side in U_T1: c2 -> (the seam beyond W_T1) -> c1, reversed, split like W_S1's (nodes 6, 7).
-  {
-    auto x = seamCrossing(pant, T1.value);
-    if (!x) return RL::failure("paper-maps: U_T1: " + x.error);
-    auto chain = acrossSeam(pant, T1.value, x.value, im1[2], im1[1], d1);
-    if (!chain) return RL::failure("paper-maps: W_S2's free side in U_T1: " + chain.error);
-    UvLocator loc(T1.value.open.cut.patches[0].mesh, T1.value.open.map.uv);
-    auto c = openSegments(pant, T1.value, loc, chain.value, {x.value});
-    if (!c) return RL::failure("paper-maps: W_S2's free side (U_T1): " + c.error);
-    std::reverse(c.value.points.begin(), c.value.points.end());
-    pinEnd(pant, c.value, hub_part.nodes[1], true), pinEnd(pant, c.value, hub_part.nodes[2], false);
-    if (!splitByLength(pant, c.value, strip_split, out.x_plus))
-      return RL::failure("paper-maps: W_S2's free side cannot be split at strip_split");
-    out.n6 = out.x_plus[0].points.back(), out.n7 = out.x_plus[1].points.back();
-  }
+  // W_S1's free side in U_T2: c0 -> (the seam beyond W_T2) -> c3, split at strip_split of its length (nodes 4, 5);
+  // W_S2's free side in U_T1: c2 -> (the seam beyond W_T1) -> c1, reversed to run c1 -> c2 (nodes 6, 7).
+  auto xm = freeSide(pant, T2.value, im2, hub_part.nodes, 0, 3, d2, false, strip_split, "W_S1", "U_T2");
+  if (!xm) return RL::failure(xm.error);
+  auto xp = freeSide(pant, T1.value, im1, hub_part.nodes, 2, 1, d1, true, strip_split, "W_S2", "U_T1");
+  if (!xp) return RL::failure(xp.error);
+  out.x_minus = std::move(xm.value), out.x_plus = std::move(xp.value);
+  out.n4 = out.x_minus[0].points.back(), out.n5 = out.x_minus[1].points.back();
+  out.n6 = out.x_plus[0].points.back(), out.n7 = out.x_plus[1].points.back();
   // Merged with the hub pieces: the closed feature cutting curves.
   append(out.w_s1, h30->curve);
   for (auto& c : out.x_minus) append(out.w_s1, c);
@@ -271,16 +234,59 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
     if (first_broken_segment(pant, c.value) >= 0) return R::failure(name + " has a segment outside every face of the pant");
     bottom[e] = std::move(c.value);
   }
-  FourCuboid out;
-  for (int i = 0; i < 4; ++i) out.nodes[size_t(i)] = hub_part.nodes[size_t(i)];
-  out.nodes[4] = L.value.n4, out.nodes[5] = L.value.n5, out.nodes[6] = L.value.n6, out.nodes[7] = L.value.n7;
-  const int chain[2][4] = {{0, 4, 5, 3}, {1, 6, 7, 2}};
-  for (int i = 0; i < 3; ++i) out.arcs.push_back({L.value.x_minus[size_t(i)], chain[0][i], chain[0][i + 1], false});
-  for (int i = 0; i < 3; ++i) out.arcs.push_back({L.value.x_plus[size_t(i)], chain[1][i], chain[1][i + 1], false});
-  out.arcs.push_back({bottom[0], 4, 6, false});
-  out.arcs.push_back({bottom[1], 5, 7, false});
-  for (auto& a : hub_part.arcs) out.arcs.push_back(std::move(a));
-  return R::success(std::move(out));
+  return assemble(std::move(hub_part), L.value, bottom);
+}
+
+// The sharp hub (C on B3, where f1 = f2 = 1): the paper's pant for the T-shape still has its
+// third arm beyond the junction, so C lies inside it and W_T1, W_T2 are ordinary iso-curves.
+// Our feature regions cut that arm off at the junction curve; the flange (pant_unit_maps.h)
+// stands in for it, so the leg construction above runs unchanged on the flanged pant and every
+// curve it returns must stay on the pant. Rejected: W_Tk = the level set f_k = 1 - eps (for
+// every eps below 1 - f_k's saddle value it has two pieces, one round B3 and one round the
+// other leg, so there is no P_Tk; just past the saddle it pinches between them); W_Tk = the hub
+// arc facing B_k closed by an iso-curve (P_Tk is then a cylinder whose hub end is W_Tk itself,
+// the seam leaves it at u = 0 and the other leg's free side would run along W_Tk).
+// Simplified: the flange is the hub loop scaled towards its centroid (not the real arm, which
+// is another feature region), at kHubFlangeScale.
+
+Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
+                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split) {
+  using R = Result<FourCuboid>;
+  auto F = hubFlange(pant, hub, kHubFlangeScale);
+  if (!F) return R::failure(F.error);
+  auto L = legFeatureCurves(F.value.mesh, F.value.rim, b1, b2, hub_part, strip_split);
+  if (!L) return R::failure("sharp hub (flanged pant): " + L.error);
+  for (const SurfaceCurve* w : {&L.value.w_s1, &L.value.w_s2}) {
+    const std::string name = std::string("paper-maps, sharp hub: ") + (w == &L.value.w_s1 ? "W_S1" : "W_S2");
+    for (auto& p : w->points)
+      if (!onPant(F.value, p)) return R::failure(name + " enters the hub flange");
+    if (first_broken_segment(pant, *w) >= 0) return R::failure(name + " has a segment outside every face of the pant");
+  }
+  // Step 3 [D] in U_3 (the pant with the hub hole filled; W_S3 = W_T3 = the hub): the bottom
+  // edges straight from nodes 4, 5 to 6, 7. Not in U_1 as for a smooth hub: on the T-shape
+  // U_1's seam (from the flange through W_S1's hole) leaves the hole under the cuboid and
+  // runs between the bottom edges' ends; U_3's runs through the hub fill, above them.
+  auto m3 = hubCylinderMap(pant, hub, b1, b2, "3");
+  if (!m3) return R::failure(m3.error);
+  const HubCylinderMap& m = m3.value;
+  UvLocator loc(m.map.cut.patches[0].mesh, m.map.map.uv);
+  const SurfacePoint from[2] = {L.value.n4, L.value.n5}, to[2] = {L.value.n6, L.value.n7};
+  SurfaceCurve bottom[2];
+  for (int e = 0; e < 2; ++e) {
+    const std::string name = "paper-maps, sharp hub: bottom edge " + std::to_string(4 + e) + "-" + std::to_string(6 + e);
+    auto a = cylinderSquareImages(m, from[e]), b = cylinderSquareImages(m, to[e]);
+    if (!a || !b) return R::failure(name + ": its ends in U_3: " + (a ? b.error : a.error));
+    if (a.value.size() != 1 || b.value.size() != 1) return R::failure(name + ": an end lies on the seam of U_3");
+    auto seg = loc.inverse_segment(a.value[0], b.value[0]);
+    if (!seg) return R::failure(name + " (partial line inverse mapping in U_3): " + seg.error);
+    SurfaceCurve c = to_original(m.cylinder, m.map.cut, 0, seg.value);
+    for (auto& p : c.points)
+      if (!is_valid(m.cylinder, p) || !onCore(m, p)) return R::failure(name + " crosses the filled hub hole in U_3");
+    pinEnd(pant, c, from[e], true), pinEnd(pant, c, to[e], false);
+    if (first_broken_segment(pant, c) >= 0) return R::failure(name + " has a segment outside every face of the pant");
+    bottom[e] = std::move(c);
+  }
+  return assemble(std::move(hub_part), L.value, bottom);
 }
 
 }  // namespace isoquad

@@ -28,12 +28,6 @@
 
 namespace isoquad {
 
-// Returns nodes 0-7 (0-3 = `corners`) and the 8 non-hub edges of the central cuboid on `core`
-// (loops hub, b1, b2), numbered as in FourCuboid; error naming the step or the edge that fails.
-Result<FourCuboid> paperMapsCuboid(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
-                                   const std::vector<int>& b2, const std::array<SurfacePoint, 4>& corners,
-                                   const std::array<double, 2>& strip_split);
-
 // The leg branches' feature cutting curves W_S1 (round B1) and W_S2 (round B2), Step 1 [F].
 struct LegFeatureCurves {
   SurfaceCurve w_s1, w_s2;              // closed: hub piece c3-c0 + free side c0-c3; hub piece c1-c2 + free side c2-c1
@@ -51,5 +45,10 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
 // the free sides from legFeatureCurves, the bottom edges straight in U_1 (Step 2); error naming the step that fails.
 Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
                                  const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
+
+// Returns paperMapsLegs for a sharp hub (hub_part's corners on the hub loop): run on the pant with a flange glued
+// to the hub (its stand-in branch), every node and edge checked to lie on `pant`; error naming the step or edge.
+Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
+                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
 
 }  // namespace isoquad

@@ -181,11 +181,9 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
     appendHubPieces(M, h, at, out);
     return R::success(std::move(out));
   }
-  if (o.construction == "paper-maps") {
-    auto pm = paperMapsCuboid(M, h, b1, b2, {out.nodes[0], out.nodes[1], out.nodes[2], out.nodes[3]}, o.strip_split);
-    if (!pm) return pm;
-    appendHubPieces(M, h, at, pm.value);
-    return pm;
+  if (o.construction == "paper-maps") {  // sharp hub: the leg maps on the flanged pant
+    appendHubPieces(M, h, at, out);
+    return paperMapsSharpHub(M, h, b1, b2, std::move(out), o.strip_split);
   }
   // The two bottom edges: steepest ascents of g from the X- side to the X+ side.
   const double len0 = length(M, side[0]);

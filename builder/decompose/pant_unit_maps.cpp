@@ -23,6 +23,43 @@ bool onCore(const HubCylinderMap& m, const SurfacePoint& p) {
   return size_t(p.index) < m.core_faces;
 }
 
+Result<HubFlange> hubFlange(const TriMesh& pant, const std::vector<int>& hub, double scale) {
+  using RF = Result<HubFlange>;
+  if (hub.size() < 3 || !(scale > 0 && scale < 1)) return RF::failure("paper-maps: the hub flange needs a loop and a scale in (0, 1)");
+  HubFlange out;
+  out.mesh = pant;
+  out.pant_vertices = pant.n_vertices(), out.pant_edges = pant.n_edges(), out.pant_faces = pant.n_faces();
+  Vec3 centroid(0, 0, 0);
+  double total = 0;
+  for (size_t i = 0; i < hub.size(); ++i) {  // length-weighted, like fill_hole's centre
+    const Vec3 a = pant.point(OpenMesh::VertexHandle(hub[i])), b = pant.point(OpenMesh::VertexHandle(hub[(i + 1) % hub.size()]));
+    centroid += 0.5 * (b - a).norm() * (a + b), total += (b - a).norm();
+  }
+  if (!(total > 0)) return RF::failure("paper-maps: the hub loop has zero length");
+  centroid /= total;
+  for (int v : hub) {
+    const Vec3 x = pant.point(OpenMesh::VertexHandle(v));
+    out.rim.push_back(out.mesh.add_vertex(centroid + scale * (x - centroid)).idx());
+  }
+  for (size_t i = 0; i < hub.size(); ++i) {
+    const size_t j = (i + 1) % hub.size();
+    OpenMesh::VertexHandle a(hub[i]), b(hub[j]), a2(out.rim[i]), b2(out.rim[j]);
+    // Each flange face takes the hub's boundary halfedge a -> b, so it continues the pant's orientation.
+    auto h = out.mesh.find_halfedge(a, b);
+    if (!h.is_valid() || !out.mesh.is_boundary(h)) std::swap(a, b), std::swap(a2, b2), h = out.mesh.find_halfedge(a, b);
+    if (!h.is_valid() || !out.mesh.is_boundary(h)) return RF::failure("paper-maps: the hub loop is not a boundary loop of the pant");
+    if (!out.mesh.add_face(a, b, b2).is_valid() || !out.mesh.add_face(a, b2, a2).is_valid())
+      return RF::failure("paper-maps: the hub flange could not be glued (non-manifold hub vertex)");
+  }
+  return RF::success(std::move(out));
+}
+
+bool onPant(const HubFlange& f, const SurfacePoint& p) {
+  if (p.is_vertex()) return size_t(p.index) < f.pant_vertices;
+  if (p.is_edge()) return size_t(p.index) < f.pant_edges;
+  return size_t(p.index) < f.pant_faces;
+}
+
 Result<HubCylinderMap> hubCylinderMap(const TriMesh& core, const std::vector<int>& hub, const std::vector<int>& b1,
                                       const std::vector<int>& b2, const std::string& K) {
   if (hub.size() < 3 || b1.empty() || b2.empty()) return R::failure("paper-maps: a pant loop is empty");
@@ -53,8 +90,13 @@ Result<HubCylinderMap> hubCylinderMap(const TriMesh& core, const std::vector<int
   bool meets_fill = false;
   for (auto& p : out.map.seam.points) meets_fill = meets_fill || !onCore(out, p);
   if (!meets_fill) return R::failure("paper-maps: the seam of U_" + K + " misses the filled hole");
-  if (!out.map.map.flipped.empty())
-    return R::failure("paper-maps: U_" + K + " has " + std::to_string(out.map.map.flipped.size()) + " flipped faces");
+  // Only the core's faces count: a fan over a non-convex hole can hold flat triangles the map
+  // folds, and a curve that would enter the fill is refused by its users anyway.
+  const Patch& P = out.map.cut.patches[0];
+  size_t folded = 0;
+  for (int f : out.map.map.flipped)
+    folded += size_t(out.map.cut.refined.face_origin[size_t(P.face_refined[size_t(f)])]) < out.core_faces;
+  if (folded > 0) return R::failure("paper-maps: U_" + K + " has " + std::to_string(folded) + " flipped faces");
   return R::success(std::move(out));
 }
 
@@ -215,34 +257,6 @@ Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& 
   return RC::success(std::move(out));
 }
 
-Result<Eigen::Vector2d> unitSquareImage(const HubCylinderMap& m, const SurfacePoint& p0) {
-  using RV = Result<Eigen::Vector2d>;
-  const SurfacePoint p = canonical(m.cylinder, p0);
-  const Patch& P = m.map.cut.patches[0];
-  // The patch copy of a cylinder vertex; -1 if it has none, -2 if the seam doubled it.
-  auto copyOf = [&](int v) {
-    int found = -1;
-    for (size_t i = 0; i < P.vertex_refined.size(); ++i) {
-      const SurfacePoint& o = m.map.cut.refined.vertex_origin[size_t(P.vertex_refined[i])];
-      if (o.is_vertex() && o.index == v) found = found == -1 ? int(i) : -2;
-    }
-    return found;
-  };
-  if (p.is_vertex()) {
-    const int a = copyOf(p.index);
-    if (a < 0) return RV::failure("vertex " + std::to_string(p.index) + (a == -2 ? " lies on the seam of U_T3" : " is not in U_T3"));
-    return RV::success(m.map.map.uv[size_t(a)]);
-  }
-  if (!p.is_edge()) return RV::failure("a point inside a face has no corner image in U_T3 (expected a loop point)");
-  auto h = m.cylinder.halfedge_handle(OpenMesh::EdgeHandle(p.index), 0);
-  const int a = copyOf(m.cylinder.from_vertex_handle(h).idx()), b = copyOf(m.cylinder.to_vertex_handle(h).idx());
-  bool joined = false;
-  if (a >= 0 && b >= 0)
-    for (auto vv : P.mesh.vv_range(OpenMesh::VertexHandle(a))) joined = joined || vv.idx() == b;
-  if (!joined) return RV::failure("edge " + std::to_string(p.index) + " is crossed by the seam of U_T3");
-  return RV::success((1 - p.t) * m.map.map.uv[size_t(a)] + p.t * m.map.map.uv[size_t(b)]);
-}
-
 }  // namespace isoquad
 
 namespace isoquad {
@@ -300,6 +314,14 @@ Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylin
   if (!im) return RV::failure(im.error);
   if (im.value.size() > 1) return RV::failure("the feature point lies on the seam of U_Tk");
   return RV::success(im.value[0]);
+}
+
+Result<std::vector<Eigen::Vector2d>> cylinderSquareImages(const HubCylinderMap& m, const SurfacePoint& c) {
+  const Patch& U = m.map.cut.patches[0];
+  return imagesByPosition(m.cylinder, U, m.map.map.uv, c, [&](int f) {
+    const int cyl = m.map.cut.refined.face_origin[size_t(U.face_refined[size_t(f)])];
+    return size_t(cyl) < m.core_faces ? cyl : -1;  // -1: a fill triangle
+  });
 }
 
 Result<std::vector<Eigen::Vector2d>> openSquareImages(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c) {

@@ -85,11 +85,31 @@ Result<SurfaceCurve> openSegments(const TriMesh& pant, const BranchCylinderMap& 
 void pinEnd(const TriMesh& pant, SurfaceCurve& c, const SurfacePoint& p, bool front);
 // Returns the images in m.open's square of a pant point on the piece (two for a point on the seam, else one).
 Result<std::vector<Eigen::Vector2d>> openSquareImages(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
+// Returns the images in U_T3 (m.map) of a core point c (two for a point on the seam, else one); error if c is not on the core.
+Result<std::vector<Eigen::Vector2d>> cylinderSquareImages(const HubCylinderMap& m, const SurfacePoint& c);
 // Returns the U_Tk (or U_k) image of c, a point of the pant on P_Tk's side of W_Tk or on it (Step 1 [F]'s input).
 Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
+// The sharp hub's stand-in branch (pant_feature_curves.h says why): the pant with an annular
+// flange glued to its hub loop, the hub's vertices moved towards their centroid by `scale`, so
+// the hub loop becomes an interior curve at the flange's foot. Appended elements only: every
+// pant handle keeps its index, so a pant point or curve is one of `mesh` too.
+struct HubFlange {
+  TriMesh mesh;
+  std::vector<int> rim;  // the flange's free loop (the stand-in hub), in the hub loop's order
+  size_t pant_vertices = 0, pant_edges = 0, pant_faces = 0;
+};
+
+// The flange's inner loop: the hub loop scaled towards its centroid by this much. The smaller,
+// the longer the stand-in branch (conformally) and the further C lies from the stand-in hub;
+// on the full T-shape family (37 + 4) 0.1 lays out every instance, 0.15 / 0.2 / 0.25 fail on
+// 2 / 3 / 7 (U_Tk's seam off the hub square's B_k quarter, flipped U_Tk), as the smooth hub
+// does with its hub square too near the hub.
+constexpr double kHubFlangeScale = 0.1;
+// Returns the pant with the flange on its hub loop `hub` (boundary order); error if hub is not a boundary loop.
+Result<HubFlange> hubFlange(const TriMesh& pant, const std::vector<int>& hub, double scale);
+// Returns true if p (a point of f.mesh) lies on the pant, i.e. not strictly inside the flange.
+bool onPant(const HubFlange& f, const SurfacePoint& p);
 // Returns true if p (a point of m.cylinder) lies on the core, i.e. not inside the fill.
 bool onCore(const HubCylinderMap& m, const SurfacePoint& p);
-// Returns the U_T3 image of a core point lying on a vertex or an edge not crossed by the seam; error otherwise.
-Result<Eigen::Vector2d> unitSquareImage(const HubCylinderMap& m, const SurfacePoint& p);
 
 }  // namespace isoquad

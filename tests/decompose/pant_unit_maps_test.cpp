@@ -59,10 +59,12 @@ TEST(PantUnitMaps, FeaturePointsMapIntoTheSquareAndBackOntoThemselves) {
   ASSERT_TRUE(r.ok()) << r.error;
   UvLocator locator(r.value.map.cut.patches[0].mesh, r.value.map.map.uv);
   for (int i = 0; i < 4; ++i) {
-    auto uv = unitSquareImage(r.value, lines.value.nodes[size_t(i)]);
-    ASSERT_TRUE(uv.ok()) << "c" << i << ": " << uv.error;
-    EXPECT_TRUE(uv.value.x() > 0 && uv.value.x() < 1 && uv.value.y() > 0 && uv.value.y() < 1) << "c" << i;
-    auto back = locator.locate(uv.value);
+    auto im = cylinderSquareImages(r.value, lines.value.nodes[size_t(i)]);
+    ASSERT_TRUE(im.ok()) << "c" << i << ": " << im.error;
+    ASSERT_EQ(im.value.size(), 1u) << "c" << i << " on the seam";
+    const Eigen::Vector2d uv = im.value[0];
+    EXPECT_TRUE(uv.x() > 0 && uv.x() < 1 && uv.y() > 0 && uv.y() < 1) << "c" << i;
+    auto back = locator.locate(uv);
     ASSERT_TRUE(back.ok()) << back.error;
     const SurfacePoint p = to_original(r.value.cylinder, r.value.map.cut, 0, back.value);
     EXPECT_LT((position(r.value.cylinder, p) - position(m, lines.value.nodes[size_t(i)])).norm(), 1e-9) << "c" << i;
@@ -175,6 +177,18 @@ bool passesThrough(const TriMesh& m, const SurfaceCurve& c, const SurfacePoint& 
   return false;
 }
 
+// The hub-square corners and pieces of a sharp hub (the hub loop itself), with C by the quarter-length rule.
+FourCuboid sharpHubPart(const TriMesh& m, const std::vector<std::vector<int>>& loops) {
+  auto r = fourCuboid(m, loops[0], loops[1], loops[2], true);  // the corners and hub pieces do not depend on the construction
+  EXPECT_TRUE(r.ok()) << r.error;
+  FourCuboid h;
+  if (!r.ok()) return h;
+  h.nodes = r.value.nodes;
+  for (auto& a : r.value.arcs)
+    if (a.on_hub) h.arcs.push_back(a);
+  return h;
+}
+
 TEST(PantUnitMaps, LegFeatureCurvesPassThroughCAndBoundLegCylindersWithUnflippedMaps) {
   TriMesh m = test::makePants(8);
   auto loops = boundary_loops(m);
@@ -251,25 +265,21 @@ TEST(PantUnitMaps, LegCylindersRefuseFeaturePointsOnTheLoops) {
   EXPECT_NE(r.error.find("C must lie inside the pant"), std::string::npos) << r.error;
 }
 
-TEST(PantUnitMaps, FeaturePointsInTheWrongOrderOrOffTheLoopAreRefusedWithTheReason) {
+TEST(PantUnitMaps, SharpHubRefusesFeaturePointsOutOfHubOrderAndOffThePant) {
   TriMesh m = test::makePants(8);
   auto loops = boundary_loops(m);
-  auto lines = fourCuboid(m, loops[0], loops[1], loops[2], true);
-  ASSERT_TRUE(lines.ok()) << lines.error;
-  const auto& c = lines.value.nodes;
-  // X- and X+ swapped: c0, c3 are then nearer B2
-  auto swapped = paperMapsCuboid(m, loops[0], loops[1], loops[2], {c[1], c[0], c[3], c[2]}, {1.0 / 3, 2.0 / 3});
-  ASSERT_FALSE(swapped.ok());
-  EXPECT_NE(swapped.error.find("c0, c3 are not all nearer B1"), std::string::npos) << swapped.error;
-  // one pair reversed: the bottom edges would cross
-  auto crossed = paperMapsCuboid(m, loops[0], loops[1], loops[2], {c[0], c[2], c[1], c[3]}, {1.0 / 3, 2.0 / 3});
-  ASSERT_FALSE(crossed.ok());
-  EXPECT_NE(crossed.error.find("opposite directions"), std::string::npos) << crossed.error;
-  // a feature point inside a face is not a hub-square corner
-  std::array<SurfacePoint, 4> inside{c[0], c[1], c[2], SurfacePoint::in_face(OpenMesh::FaceHandle(0), {0.3, 0.3, 0.4})};
-  auto off = paperMapsCuboid(m, loops[0], loops[1], loops[2], inside, {1.0 / 3, 2.0 / 3});
-  ASSERT_FALSE(off.ok());
-  EXPECT_NE(off.error.find("feature point c3"), std::string::npos) << off.error;
+  FourCuboid h = sharpHubPart(m, loops);
+  FourCuboid swapped = h;
+  std::swap(swapped.nodes[1], swapped.nodes[3]);  // C no longer in hub-loop order
+  auto r = paperMapsSharpHub(m, loops[0], loops[1], loops[2], swapped, {1.0 / 3, 2.0 / 3});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("not in the order"), std::string::npos) << r.error;
+  // a point of C that is not a point of the pant
+  FourCuboid off = h;
+  off.nodes[3] = SurfacePoint::in_face(OpenMesh::FaceHandle(int(m.n_faces()) + 5), {0.3, 0.3, 0.4});
+  auto o = paperMapsSharpHub(m, loops[0], loops[1], loops[2], off, {1.0 / 3, 2.0 / 3});
+  ASSERT_FALSE(o.ok());
+  EXPECT_NE(o.error.find("c3"), std::string::npos) << o.error;
 }
 
 TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
@@ -296,6 +306,136 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
   const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_paper_maps_layout.json";
   saveFamilyLayout(f, path);
   EXPECT_EQ(loadFamilyLayout(path).options.templates.pant.construction, "paper-maps");
+}
+
+TEST(PantUnitMaps, SharpHubLegCurvesPassThroughCAndStayOffTheFlange) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboid h = sharpHubPart(m, loops);
+  ASSERT_EQ(h.arcs.size(), 4u);
+  auto F = hubFlange(m, loops[0], kHubFlangeScale);
+  ASSERT_TRUE(F.ok()) << F.error;
+  // the flange keeps every pant handle and turns the hub into an interior curve: still a pant
+  EXPECT_EQ(boundary_loops(F.value.mesh).size(), 3u);
+  EXPECT_EQ(long(F.value.mesh.n_vertices()) - long(F.value.mesh.n_edges()) + long(F.value.mesh.n_faces()), -1);
+  for (int v : loops[0]) EXPECT_FALSE(F.value.mesh.is_boundary(OpenMesh::VertexHandle(v)));
+  // C lies inside the flanged pant: f1, f2 at C below 1, so W_T1, W_T2 are iso-curves (Step 1 [B])
+  const std::vector<SurfacePoint> C(h.nodes.begin(), h.nodes.begin() + 4);
+  for (int k : {1, 2}) {
+    auto T = branchCylinderMap(F.value.mesh, loops[size_t(k)], F.value.rim, loops[size_t(3 - k)], C, k);
+    ASSERT_TRUE(T.ok()) << "k=" << k << ": " << T.error;
+    EXPECT_GT(T.value.level, 0.0);
+    EXPECT_LT(T.value.level, 1.0);
+    EXPECT_TRUE(T.value.open.map.flipped.empty()) << "open U_T" << k;
+  }
+  auto L = legFeatureCurves(F.value.mesh, F.value.rim, loops[1], loops[2], h, {1.0 / 3, 2.0 / 3});
+  ASSERT_TRUE(L.ok()) << L.error;
+  const SurfaceCurve* w[2] = {&L.value.w_s1, &L.value.w_s2};
+  const int through[2][2] = {{0, 3}, {1, 2}};
+  for (int s = 0; s < 2; ++s) {
+    EXPECT_TRUE(w[s]->closed);
+    EXPECT_EQ(first_broken_segment(m, *w[s]), -1) << "W_S" << s + 1 << " on the pant";
+    for (auto& p : w[s]->points) EXPECT_TRUE(onPant(F.value, p)) << "W_S" << s + 1 << " enters the flange";
+    for (int i : through[s]) EXPECT_TRUE(passesThrough(m, *w[s], h.nodes[size_t(i)])) << "W_S" << s + 1 << " misses c" << i;
+  }
+  // Step 2 on the flanged pant: U_1, U_2 without folds
+  for (int k : {1, 2}) {
+    auto P = cylinderBeyond(F.value.mesh, *w[k - 1], F.value.rim, loops[size_t(3 - k)], std::to_string(k));
+    ASSERT_TRUE(P.ok()) << "P_" << k << ": " << P.error;
+    EXPECT_TRUE(P.value.map.map.map.flipped.empty()) << "U_" << k;
+    EXPECT_TRUE(P.value.open.map.flipped.empty()) << "open U_" << k;
+  }
+  // mirror-symmetric pant (B1 <-> B2): so are the two free sides, up to the flange's diagonals
+  // (every flange quad split the same way round, which the mirror does not keep: 4% here; a
+  // fan per quad kept the symmetry but its slivers folded U_T1)
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(length(m, L.value.x_plus[size_t(i)]) / length(m, L.value.x_minus[size_t(i)]), 1.0, 0.06) << "free-side piece " << i;
+}
+
+TEST(PantUnitMaps, SharpHubRefusesAFlangeOnALoopThatIsNotABoundary) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  auto F = hubFlange(m, loops[0], kHubFlangeScale);
+  ASSERT_TRUE(F.ok()) << F.error;
+  auto again = hubFlange(F.value.mesh, loops[0], kHubFlangeScale);  // the hub is interior now
+  ASSERT_FALSE(again.ok());
+  EXPECT_NE(again.error.find("not a boundary loop"), std::string::npos) << again.error;
+  EXPECT_FALSE(hubFlange(m, loops[0], 1.0).ok());
+}
+
+// makePants(n) with a vertical collar (2 rows, height 0.3) on the hole centred on +z: the rim
+// becomes a sharp closed curve (the sphere meets the collar at ~65 degrees), the hub of a
+// pant region whose third branch is the collar, as the T-shape's junction curve is.
+TriMesh collaredPants(int n) {
+  TriMesh m = test::makePants(n);
+  auto loops = boundary_loops(m);
+  size_t top = 0;
+  auto cz = [&](const std::vector<int>& l) {
+    double z = 0;
+    for (int v : l) z += m.point(OpenMesh::VertexHandle(v))[2];
+    return z / double(l.size());
+  };
+  for (size_t i = 1; i < loops.size(); ++i)
+    if (cz(loops[i]) > cz(loops[top])) top = i;
+  std::vector<int> ring = loops[top];
+  // the rim (the block's square on the sphere) rounded onto one circle of latitude, so that
+  // the collar's walls meet at small angles (square corners would make them sharp creases)
+  double polar = 0;
+  for (int v : ring) polar += std::acos(std::clamp(double(m.point(OpenMesh::VertexHandle(v))[2]), -1.0, 1.0)) / double(ring.size());
+  for (int v : ring) {
+    const Vec3 p = m.point(OpenMesh::VertexHandle(v));
+    const double az = std::atan2(p[1], p[0]);
+    m.set_point(OpenMesh::VertexHandle(v), Vec3(std::sin(polar) * std::cos(az), std::sin(polar) * std::sin(az), std::cos(polar)));
+  }
+  for (int row = 1; row <= 2; ++row) {
+    std::vector<int> next;
+    for (int v : ring) next.push_back(m.add_vertex(m.point(OpenMesh::VertexHandle(v)) + Vec3(0, 0, 0.15)).idx());
+    for (size_t i = 0; i < ring.size(); ++i) {
+      const size_t j = (i + 1) % ring.size();
+      OpenMesh::VertexHandle a(ring[i]), b(ring[j]), a2(next[i]), b2(next[j]);
+      auto h = m.find_halfedge(a, b);
+      if (!h.is_valid() || !m.is_boundary(h)) std::swap(a, b), std::swap(a2, b2);
+      m.add_face(a, b, b2), m.add_face(a, b2, a2);
+    }
+    ring = next;
+  }
+  return m;
+}
+
+TEST(PantUnitMaps, SharpHubLayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
+  TriMesh ref = collaredPants(12);
+  LayoutRequest r = paperRequest();
+  r.options.features.corner_turn_deg = 170;  // the square-ish rim's turns are not corners
+  std::vector<std::string> regions;
+  FamilyLayout f = layoutReference(ref, r, "collared", &regions);
+  ASSERT_EQ(regions.size(), 2u);  // the pant (hub: the sharp rim) and the collar annulus
+  EXPECT_EQ(f.layout.nodes.size(), 20u);
+  EXPECT_EQ(f.layout.patches.size(), 15u);
+  LayoutCheckOptions o;
+  o.expected_euler = -1;
+  auto problems = checkLayout(f.layout, o);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  size_t v5 = 0;
+  for (auto& n : f.layout.nodes) v5 += !n.on_boundary && n.valence == 5;
+  EXPECT_EQ(v5, 4u);
+  InstanceQuads a = meshInstance(ref, f, "collared");
+  TriMesh other = test::stretched(collaredPants(12));
+  InstanceQuads b = meshInstance(other, f, "collared_stretched");
+  EXPECT_EQ(a.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(b.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(a.flipped + b.flipped + a.quality.inverted + b.quality.inverted, 0u);
+  EXPECT_GT(a.quality.sj_min, 0.0);
+  EXPECT_GT(b.quality.sj_min, 0.0);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"collared", "collared_stretched"}));
+  // the free sides differ from the harmonic-lines construction's (same nodes 0-3, other curves)
+  LayoutRequest lines = r;
+  lines.options.templates.pant.construction = "harmonic-lines";
+  TriMesh ref2 = collaredPants(12);
+  FamilyLayout g = layoutReference(ref2, lines, "collared");
+  ASSERT_EQ(g.layout.nodes.size(), f.layout.nodes.size());
+  double moved = 0;
+  for (size_t i = 0; i < f.layout.nodes.size(); ++i) moved = std::max(moved, (f.layout.nodes[i].position - g.layout.nodes[i].position).norm());
+  EXPECT_GT(moved, 1e-3);
 }
 
 TEST(PantUnitMaps, TemplatesSelectTheConstructionAndRefuseUnknownOnes) {
