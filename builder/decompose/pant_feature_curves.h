@@ -2,22 +2,24 @@
 // The central cuboid's edges by the paper's partial line inverse mapping (Step 1 [F], Step 3
 // [D] of "Feature-aware cuboid decomposition"). The feature points C are the hub square's 4
 // corners (given: the four-cuboid's quarter-length rule).
-// Sharp hub (the T-shape): everything in U_3 (pant_unit_maps.h), paperMapsCuboid. C classified
-// by (u, v): c0, c3 (nearer B1) open W_S1, c1, c2 open W_S2. The X- free side is the inverse
-// image of the straight segment c0-c3, split at strip_split of its uv length; the bottom edges
-// run from those points along iso-v lines to c1-c2, their ends by line-line intersection in
-// U_3's plane. The leg maps cannot be used there: C lies on B3, where f1 = f2 = 1.
-// Smooth hub: paperMapsLegs. W_S1's free side from U_T2, W_S2's from U_T1 (the maps in which
-// they are not cut by their own leg's hole), classified by the seam position and the order of
-// C along v (pant_feature_curves.cpp says why that is sound), each two straight segments
-// merged where they cross the seam; merged with the hub pieces into closed W_S1, W_S2. Nodes
-// 4-7 at strip_split of the free sides' 3D length; bottom edges straight in U_1 (Step 2: the
-// pant cut along W_S1 without B1's branch, open map).
+// Smooth hub (C inside the pant): paperMapsLegs. W_S1's free side from U_T2, W_S2's from U_T1
+// (the maps in which they are not cut by their own leg's hole), classified by the seam
+// position and the order of C along v (pant_feature_curves.cpp says why that is sound), each
+// two straight segments merged where they cross the seam; merged with the hub pieces into
+// closed W_S1, W_S2. Nodes 4-7 at strip_split of the free sides' 3D length; bottom edges
+// straight in U_1 (Step 2: the pant cut along W_S1 without B1's branch, open map).
+// Sharp hub (the T-shape: C on B3, where f1 = f2 = 1): paperMapsSharpHub. The same leg maps
+// on the pant with a flange glued to the hub (pant_unit_maps.h: the stand-in for the branch
+// our feature regions cut off, so C lies inside a pant as in the paper's T), every curve
+// checked to stay on the pant; the bottom edges straight in U_3 (the pant with the hub hole
+// filled), whose seam runs above them (U_1's, on the T-shape, runs between their ends).
 // Replaced / not done: a free side crosses the seam at the seam's first point beyond the
-// hole's rim (not a feature point: the other leg's W_Tj, tried first, overlaps W_Tk in the
-// crotch on every generated pant); bottom edges by equal length fractions, not
-// line-line intersection; U_2 is computed only by tests; D (the branch arcs' landing points)
-// stays with the annulus template (Step 3 [B] not done) and O is empty.
+// hole's rim (not a feature point: there is no feature point proposal in this build, and the
+// other leg's W_Tj, tried first, overlaps W_Tk in the crotch on every generated pant); bottom
+// edges join the nodes at equal length fractions, no line-line intersection; U_2 is computed
+// only by tests, and the sharp hub uses neither U_1 nor U_2; D (the branch arcs' landing
+// points) stays with the annulus template (Step 3 [B] not done) and O is empty; the flange is
+// the hub loop scaled towards its centroid, not the real branch.
 #include <array>
 #include <vector>
 

@@ -11,14 +11,20 @@
 // Replaced / not done: the seed is found by descending u from the fill's centre instead of
 // selecting among all iso-v curves; U_T3 is the convex-boundary MVC square map (AnnulusMap::map,
 // bijective by Tutte/Floater), not the free-boundary harmonic_map; the fill triangles are
-// kept in the solve and excluded afterwards (curves entering them are refused).
+// kept in the solve and excluded afterwards (curves entering them are refused), and folds
+// among them are not counted (a fan over a non-convex hole, e.g. a flanged pant's W_Tk, can
+// hold slivers; added with the flange, not shown to be needed by any sample).
 // Leg branches k = 1, 2 (smooth hub, C inside the pant): branchCylinderMap does Step 1
 // [A]-[E] (f_k, W_Tk, P_Tk, seeds) and cylinderBeyond Step 2 [A]-[C] for a given cut (W_Sk ->
 // P_k, U_k). Their square map `open` is the
 // paper's "triangles from filling removed": the unfilled piece cut along the filled seam's two
 // core pieces into a disk, convex MVC map (the hole's rim lands on the sides y = 0, 1). The
 // fill is still used to find the seam. Zero-area ears of the flattened rim are not counted as
-// folds. Used by the layout through pant_feature_curves.h (legFeatureCurves, paperMapsLegs).
+// folds. Used by the layout through pant_feature_curves.h (legFeatureCurves, paperMapsLegs,
+// paperMapsSharpHub). hubCylinderMap on the pant itself (P_3 = U_3, sharp hub) serves the
+// sharp hub's bottom edges. hubFlange gives a sharp hub a stand-in branch (a ring of
+// triangles from the hub loop to a copy scaled towards its centroid), so that the leg maps,
+// which need C inside the pant, apply to it.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
