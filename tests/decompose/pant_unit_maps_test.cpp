@@ -3,6 +3,10 @@
 // removed), C maps into U_Tk and back onto itself, W_S1 / W_S2 from the leg maps pass through
 // their points of C and bound P_1 / P_2 with unflipped U_1 / U_2, C out of hub order is refused,
 // the layout is the four-cuboid's, replay keeps connectivity, and layout.json carries the construction.
+// Sharp hub (C on the hub loop): the flanged pant is still a pant with C inside, its W_S1 / W_S2
+// pass through C and stay off the flange, its U_1 / U_2 have no folds, C out of order or off
+// the pant is refused, and a pant whose hub is a sharp rim (a collar on one hole) lays out as
+// the four-cuboid and replays on a stretched copy with identical connectivity.
 #include <gtest/gtest.h>
 
 #include <algorithm>
