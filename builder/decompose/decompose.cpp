@@ -42,9 +42,10 @@ Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const 
   to.target = 0.0;
   const VertexHandle vh(v);
   const Vec3 p = m.point(vh);
-  double wedge = 0, edge = 0;
+  double wedge = 0;
+  std::vector<double> star;
   for (auto hh : m.voh_range(vh)) {
-    edge = std::max(edge, m.calc_edge_length(hh));
+    star.push_back(m.calc_edge_length(hh));
     if (m.face_handle(hh).is_valid()) {
       Vec3 a = m.point(m.to_vertex_handle(hh)) - p, b = m.point(m.to_vertex_handle(m.next_halfedge_handle(hh))) - p;
       wedge += std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
@@ -53,9 +54,14 @@ Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const 
   const bool corner = wedge < 150.0 * M_PI / 180.0;
   auto tr = trace_gradient(m, h, SurfacePoint::at_vertex(vh), to);
   if (!corner && (!tr || tr.value.curve.points.size() > 1)) return tr;
-  // Two of v's longest edges: the mean would count a sliver's edge where a node was inserted a
-  // hair from a vertex (casting: a 0.26 mm run, the arc then hugged one side of the wedge).
-  const double run = corner ? 2.0 * edge : 0.0;
+  // Two mean edges of v's star, not counting a sliver's (under a tenth of the longest: a node
+  // inserted a hair from a vertex; counted, it cut the casting's run to 0.26 mm and the arc
+  // hugged one side of the wedge).
+  double edge = 0, longest = star.empty() ? 0.0 : *std::max_element(star.begin(), star.end());
+  int edges = 0;
+  for (double l : star)
+    if (l >= 0.1 * longest) edge += l, ++edges;
+  const double run = corner ? 2.0 * edge / std::max(edges, 1) : 0.0;
   // The loop's directions at v, each towards the first loop vertex at least `run` away (the
   // immediate neighbours can be a sliver's width away where a curve was inserted).
   auto away = [&](int step) {

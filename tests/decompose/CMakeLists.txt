@@ -182,3 +182,26 @@ add_test(NAME decompose.cli.plate_same_faces
   COMMAND ${CMAKE_COMMAND} -DA=${out}/plate_000.obj -DB=${out}/plate_017.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.plate_same_faces PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_plate_000;decompose_plate_017")
+
+# The casting (genus 5, flange faces with 4 bolt holes: loops-6 regions, "sectors" template):
+# the coarse sample laid out on casting_000 (4 radials per flange face, an O-grid round each
+# hole, the annulus waves up the hub and down the bore and bolt walls), replayed on casting_010
+# (which failed as a reference under the pants route) and casting_017: pure quads, same faces.
+# (5 of the 65 coarse instances fold 1-6 quads: docs/layout.md "Casting part".)
+set(casting ${ISOQUAD_TEST_OUT}/samples/casting)
+add_test(NAME decompose.cli.casting_layout
+  COMMAND $<TARGET_FILE:isoquad> layout ${casting}/casting_000.stl -o ${out}/casting_layout.json)
+set_tests_properties(decompose.cli.casting_layout PROPERTIES FIXTURES_REQUIRED sample_casting
+  FIXTURES_SETUP decompose_casting_layout LABELS nosan
+  PASS_REGULAR_EXPRESSION "loops-6.*loops-6.*layout: 56 nodes \\(16 irregular\\), 128 arcs, 64 patches")
+foreach(i 000 010 017)
+  add_test(NAME decompose.cli.casting_mesh_${i}
+    COMMAND $<TARGET_FILE:isoquad> mesh ${casting}/casting_${i}.stl --layout ${out}/casting_layout.json -o ${out}/casting_${i}.obj --no-distance --quiet)
+  set_tests_properties(decompose.cli.casting_mesh_${i} PROPERTIES
+    FIXTURES_REQUIRED "sample_casting;decompose_casting_layout" FIXTURES_SETUP decompose_casting_${i}
+    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.casting_same_faces
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/casting_010.obj -DB=${out}/casting_017.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.casting_same_faces PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "decompose_casting_010;decompose_casting_017")
