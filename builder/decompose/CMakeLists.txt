@@ -23,6 +23,9 @@ add_library(isoquad_decompose STATIC
   disk_layout.cpp
   torus_layout.cpp
   decompose.cpp
+  decompose_pants.cpp
+  decompose_corners.cpp
+  decompose_annuli.cpp
   decomposition_record.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)
