@@ -43,14 +43,16 @@ Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const 
   const bool corner = wedge < 150.0 * M_PI / 180.0;
   auto tr = trace_gradient(m, h, SurfacePoint::at_vertex(vh), to);
   if (!corner && (!tr || tr.value.curve.points.size() > 1)) return tr;
-  // Two mean edges of v's star, not counting a sliver's (under a tenth of the longest: a node
-  // inserted a hair from a vertex; counted, it cut the casting's run to 0.26 mm and the arc
-  // hugged one side of the wedge).
-  double edge = 0, longest = star.empty() ? 0.0 : *std::max_element(star.begin(), star.end());
-  int edges = 0;
-  for (double l : star)
-    if (l >= 0.1 * longest) edge += l, ++edges;
-  const double run = corner ? 2.0 * edge / std::max(edges, 1) : 0.0;
+  // Two edge lengths: of v's star, or of the whole patch where the star is a sliver's (a node
+  // inserted a hair from a vertex: casting, a 0.26 mm run left the arc hugging one side).
+  double edge = 0, mean_edge = 0;
+  for (double l : star) edge += l;
+  edge /= double(std::max<size_t>(star.size(), 1));
+  if (corner) {
+    for (auto e : m.edges()) mean_edge += m.calc_edge_length(e);
+    mean_edge /= double(std::max<size_t>(m.n_edges(), 1));
+  }
+  const double run = corner ? 2.0 * std::max(edge, mean_edge) : 0.0;
   // The loop's directions at v, each towards the first loop vertex at least `run` away (the
   // immediate neighbours can be a sliver's width away where a curve was inserted).
   auto away = [&](int step) {
