@@ -187,7 +187,7 @@ set_tests_properties(decompose.cli.plate_same_faces PROPERTIES LABELS nosan
 # the coarse sample laid out on casting_000 (4 radials per flange face, an O-grid round each
 # hole, the annulus waves up the hub and down the bore and bolt walls), replayed on casting_010
 # (which failed as a reference under the pants route) and casting_017: pure quads, same faces.
-# (5 of the 65 coarse instances fold 1-6 quads: docs/layout.md "Casting part".)
+# (casting_032 folds one quad on the coarse family: docs/layout.md "Casting part".)
 set(casting ${ISOQUAD_TEST_OUT}/samples/casting)
 add_test(NAME decompose.cli.casting_layout
   COMMAND $<TARGET_FILE:isoquad> layout ${casting}/casting_000.stl -o ${out}/casting_layout.json)
