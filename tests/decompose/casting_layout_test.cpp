@@ -127,6 +127,28 @@ TEST(CastingLayout, SectorsNeedTheHolesAtDisjointAngles) {
   EXPECT_EQ(good.value.hole_order[0], 0);
 }
 
+// A sphere with holes on four cube faces: seen round any hole's axis the others are not at
+// disjoint angles inside a flat face, so the reference falls back to pants and says why.
+TEST(CastingLayout, SectorsFallBackToPantsWhereTheyDoNotApply) {
+  TriMesh m = test::makeSphereWithHoles(8, test::centredHoles(8, 4));
+  std::vector<std::string> regions;
+  FamilyLayout f = layoutReference(m, request(), "sphere4", &regions);
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_NE(regions[0].find("(sectors do not apply: "), std::string::npos) << regions[0];
+  EXPECT_NE(regions[0].find("; pants instead)"), std::string::npos) << regions[0];
+  EXPECT_EQ(f.record.region_schemes, std::vector<std::string>{"pants"});
+  EXPECT_TRUE(f.record.region_sectors.empty());
+  LayoutRequest strict = request();
+  strict.options.templates.loops.fallback = "";
+  TriMesh again = test::makeSphereWithHoles(8, test::centredHoles(8, 4));
+  try {
+    layoutReference(again, strict, "sphere4");
+    ADD_FAILURE() << "sectors without a fallback laid out a sphere with four holes";
+  } catch (const LayoutError& e) {
+    EXPECT_NE(std::string(e.what()).find("sectors round"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CastingLayout, PantsTemplateGetsFourPantsAndAValidLayout) {
   TriMesh m = test::makeFlatPlateSixLoops(36);
   std::vector<std::string> regions;
