@@ -103,11 +103,12 @@ std::vector<SurfacePoint> leadIn(const TriMesh& cyl, const SurfacePoint& node, c
 }
 
 // Returns the straight run from a corner node (a rim vertex whose interior angle is below
-// 150°, as at a ring end) along the bisector of the rim's directions, about two edge lengths
-// long and never touching the rim again, starting with the node; empty for other nodes.
+// 150°, as at a ring end), about two edge lengths long and never touching the rim again,
+// starting with the node; empty for other nodes. Its direction turns from the rim's forward
+// direction towards its backward one by the fraction `t` of the wedge (0.5: the bisector).
 // There the straight segment of the square map would leave the corner at whatever angle the
-// map squeezes the wedge to (poor quads); the gradient arcs started the same way (decompose.cpp).
-std::vector<SurfacePoint> cornerRun(const TriMesh& cyl, const SurfacePoint& node) {
+// discrete map squeezes the wedge to (poor quads); the gradient arcs started the same way.
+std::vector<SurfacePoint> cornerRun(const TriMesh& cyl, const SurfacePoint& node, double t) {
   if (!node.is_vertex()) return {};
   const OpenMesh::VertexHandle vh(node.index);
   if (!cyl.is_boundary(vh)) return {};
@@ -136,7 +137,10 @@ std::vector<SurfacePoint> cornerRun(const TriMesh& cyl, const SurfacePoint& node
     }
     return Vec3(0, 0, 0);
   };
-  const Vec3 d = away(true) + away(false);
+  const Vec3 f = away(true), g = away(false);
+  const double w = std::acos(std::clamp(f.dot(g), -1.0, 1.0));
+  if (!(w > 1e-3)) return {};
+  const Vec3 d = f * (std::sin((1 - t) * w) / std::sin(w)) + g * (std::sin(t * w) / std::sin(w));
   if (!(d.norm() > 1e-9)) return {};
   TraceOptions straight;
   straight.max_steps = 256;
@@ -154,6 +158,53 @@ std::vector<SurfacePoint> cornerRun(const TriMesh& cyl, const SurfacePoint& node
     if ((position(cyl, q) - p).norm() >= run) break;
   }
   return out.size() > 1 ? out : std::vector<SurfacePoint>{};
+}
+
+// Returns true after replacing the first `fraction` (by 3D length) of `arc` by the straight 3D
+// ray from its start towards the point there (up to the first point sharing a face with it);
+// false, arc unchanged, if that stretch is not flat, or the ray touches the rim again or misses. For arcs from corner nodes: near a
+// corner the input's few large triangles (CAD fans) give the map a strongly varying affine
+// piece per triangle, so a straight uv segment pulls back zigzagging at their vertices
+// (±15-30° on the plate's box corners: its worst quads, SJ 0.12); farther out the map is smooth.
+bool chordStart(const TriMesh& cyl, SurfaceCurve& arc, double fraction) {
+  const auto& pts = arc.points;
+  std::vector<double> cum{0.0};
+  for (size_t k = 1; k < pts.size(); ++k) cum.push_back(cum.back() + (position(cyl, pts[k]) - position(cyl, pts[k - 1])).norm());
+  if (pts.size() < 3 || !(cum.back() > 0)) return false;
+  size_t q = 1;
+  while (q + 1 < pts.size() && cum[q] < fraction * cum.back()) ++q;
+  if (q + 1 >= pts.size()) return false;
+  // Only on a flat stretch (a CAD face's plane: normals within ~5°): a straight 3D ray on a
+  // curved one leaves the map's curve (the smooth genus-2 fell from SJ 0.3 to 0.13).
+  Vec3 n0(0, 0, 0);
+  for (size_t k = 0; k <= q; ++k)
+    for (auto f : incident_faces(cyl, pts[k])) {
+      const Vec3 n = cyl.calc_face_normal(f);
+      if (n0.sqrnorm() == 0) n0 = n;
+      if (n.dot(n0) < std::cos(5.0 * M_PI / 180)) return false;
+    }
+  TraceOptions straight;
+  straight.max_steps = 256;
+  straight.stop_at_boundary = false;
+  const Vec3 d = position(cyl, pts[q]) - position(cyl, pts[0]);
+  auto ray = trace_field(cyl, std::vector<Vec3>(cyl.n_faces(), d), pts[0], straight);
+  if (!ray) return false;
+  const auto& r = ray.value.curve.points;
+  auto onRim = [&](const SurfacePoint& x) {
+    return (x.is_vertex() && cyl.is_boundary(OpenMesh::VertexHandle(x.index))) || (x.is_edge() && cyl.is_boundary(OpenMesh::EdgeHandle(x.index)));
+  };
+  for (size_t k = 1; k < r.size(); ++k) {
+    if (onRim(r[k])) return false;
+    if (!common_face(cyl, r[k], pts[q]).is_valid()) continue;
+    // The ray's last point dropped where it is the arc's point itself (no zero-length piece).
+    const bool same = (position(cyl, r[k]) - position(cyl, pts[q])).norm() < 1e-12 * (1 + cum.back()) && k > 1 &&
+                      common_face(cyl, r[k - 1], pts[q]).is_valid();
+    std::vector<SurfacePoint> out(r.begin(), r.begin() + long(same ? k : k + 1));
+    out.insert(out.end(), pts.begin() + long(q), pts.end());
+    arc.points = std::move(out);
+    return true;
+  }
+  return false;
 }
 
 // Returns the uv image of a cylinder point `q` off the seam under the opened annulus map; false if not found.
@@ -194,7 +245,7 @@ bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const E
 // One try with the seam from `seed`; `straight`: far is ignored, each arc runs across at its near node's height.
 Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const std::vector<SurfacePoint>& far,
                 const SurfacePoint& seed, const std::string& seed_name, const std::vector<std::string>& nn,
-                const std::vector<std::string>& fn, double tol, bool straight) {
+                const std::vector<std::string>& fn, double tol, bool straight, bool in_order) {
   Attempt out;
   auto am = map_annulus(cyl, seed);
   out.seed_dependent = true;  // the seam (a gradient curve from the seed) may fail from a corner: try another seed
@@ -239,8 +290,17 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
   size_t best = 0;
   int best_m = 0;
   double best_total = std::numeric_limits<double>::infinity();
+  size_t k_given = 0;  // in_order: the shift that pairs far i with near i
+  if (in_order && !straight) {
+    while (k_given < n && of[k_given] != on[0]) ++k_given;
+    for (size_t i = 0; i < n; ++i)
+      if (of[(i + k_given) % n] != on[i])
+        return out.error = "the far nodes are not in the near nodes' order round the annulus (" + fn[of[(i + k_given) % n]] +
+                           " comes where " + fn[on[i]] + " should)", out;
+  }
   for (size_t k = 0; k < n; ++k)
     for (int m = -2; m <= 1; ++m) {
+      if (in_order && !straight && k != k_given) continue;
       double total = 0;
       for (size_t i = 0; i < n; ++i) total += std::abs(farUp(i, k, m) - yn[on[i]][0]);
       if (total < best_total - 1e-12) best_total = total, best = k, best_m = m;
@@ -263,12 +323,29 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
           return out.error = "the arcs from " + nn[i] + " and " + nn[j] + " would cross (to " + fn[out.arcs.partner[i]] +
                              " and " + fn[out.arcs.partner[j]] + ")", out;
         }
-  // Corner nodes start with their bisector run; the segment then starts at the run's end.
+  // Corner nodes start with a straight run; the segment then starts at the run's end. The
+  // map opens a corner's wedge (angle w) to the rim's 180° about like z^(180°/w), which turns
+  // a ray at angle θ from a rim side into one at θ·180°/w: so the run leaves at the fraction
+  // φ/180° of the wedge, φ the segment's angle in uv, and the segment from its end goes on
+  // in (nearly) the same direction. (The bisector for every corner made the arcs of twisted
+  // pairs zigzag by ~30° at the run's end: the plate's worst quads, SJ 0.12.) Which rim side
+  // is φ = 0 is not known on the cylinder: the run whose end's image is nearer the segment wins.
   std::vector<std::vector<SurfacePoint>> runs(n);
   std::vector<Eigen::Vector2d> start = a;
   for (size_t i = 0; i < n; ++i) {
-    runs[i] = cornerRun(cyl, near[i]);
-    if (!runs[i].empty() && !imageOf(cyl, am.value, runs[i].back(), start[i])) runs[i].clear();
+    const Eigen::Vector2d s = (b[i] - a[i]).normalized();
+    const double phi = std::atan2(s.x(), s.y());  // from the rim's +y direction, in (0, 180°)
+    double best = std::numeric_limits<double>::infinity();
+    for (double t : {phi / M_PI, 1 - phi / M_PI}) {
+      auto run = cornerRun(cyl, near[i], t);
+      Eigen::Vector2d end;
+      if (run.empty() || !imageOf(cyl, am.value, run.back(), end)) continue;
+      // Distance of the run end's image from the segment's line (in the cover: the end's period nearest a).
+      end.y() -= std::round(end.y() - a[i].y());
+      const Eigen::Vector2d r = end - a[i];
+      const double off = std::abs(r.x() * s.y() - r.y() * s.x());
+      if (off < best) best = off, runs[i] = std::move(run), start[i] = end;
+    }
   }
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j)
@@ -378,6 +455,38 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
       return out.error = "the arc from " + nn[i] + " does not end at " + fn[out.arcs.partner[i]], out;
     out.arcs.arcs.push_back(std::move(arc));
   }
+  // Corner nodes: the first third of the arc straight in 3D (chordStart), kept only if its uv
+  // image crosses no other arc's segment or chord (in the cover).
+  std::vector<std::vector<Eigen::Vector2d>> chord_uv(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (runs[i].empty()) continue;
+    SurfaceCurve c = out.arcs.arcs[i];
+    if (!chordStart(cyl, c, 1.0 / 3)) continue;
+    std::vector<Eigen::Vector2d> poly{a[i]};
+    bool mapped = true;
+    for (size_t k = 1; k < c.points.size() && mapped; ++k) {
+      Eigen::Vector2d x;
+      mapped = imageOf(cyl, am.value, c.points[k], x);
+      x.y() -= std::round(x.y() - poly.back().y());
+      poly.push_back(x);
+      if (x.x() > 0.5) break;  // the chord ends well before the far rim
+    }
+    if (!mapped) continue;
+    bool crosses = false;
+    for (size_t j = 0; j < n && !crosses; ++j) {
+      if (j == i) continue;
+      std::vector<Eigen::Vector2d> other = chord_uv[j];
+      if (other.empty()) other = {start[j], b[j]};
+      else other.push_back(b[j]);
+      for (double k : kShifts)
+        for (size_t u = 0; u + 1 < poly.size() && !crosses; ++u)
+          for (size_t v = 0; v + 1 < other.size() && !crosses; ++v)
+            crosses = segmentsCross(poly[u], poly[u + 1], other[v] + Eigen::Vector2d(0, k), other[v + 1] + Eigen::Vector2d(0, k));
+    }
+    if (crosses) continue;
+    chord_uv[i] = std::move(poly);
+    out.arcs.arcs[i] = std::move(c);
+  }
   return out;
 }
 
@@ -425,7 +534,7 @@ Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<Surfa
   }
   std::string first;
   for (auto& [seed, name] : seeds) {
-    Attempt a = attempt(cylinder, near, far, seed, name, nn, fn, tol, straight);
+    Attempt a = attempt(cylinder, near, far, seed, name, nn, fn, tol, straight, options.pair_in_order);
     if (a.error.empty()) return R::success(std::move(a.arcs));
     if (first.empty()) first = a.error;
     if (!a.seed_dependent) break;

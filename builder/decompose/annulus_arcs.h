@@ -30,6 +30,10 @@ struct AnnulusArcsOptions {
   // far nodes come from one map, so they never cross, and never meet the way gradient lines
   // converging on a concave stretch of the far loop do.
   bool straight_across = false;
+  // Far node i pairs with near node i (an instance replaying the reference's pairing): only
+  // the whole turns of the cover are chosen by least twist; error if the far nodes are not in
+  // the near nodes' cyclic order. Otherwise the cyclic shift of least total twist pairs them.
+  bool pair_in_order = false;
 };
 
 struct AnnulusArcs {

@@ -741,16 +741,20 @@ class Builder {
   // Arcs (annulus_arcs.h) between near nodes `near_ids` and far points `far` of patch P; the far
   // points become new nodes unless `far_ids` names them; no far points: the arcs run straight
   // across and their ends are the new far nodes. On the reference the far points (and
-  // `far_dirs`) are reordered so that far i pairs with near i; an instance must pair the same way.
+  // `far_dirs`) are reordered so that far i pairs with near i (`in_order`: they are given so);
+  // an instance pairs the same way.
   std::string arcsAcross(const CutMesh& cut, int patch, const std::vector<SurfacePoint>& near, const std::vector<int>& near_ids,
                          std::vector<SurfacePoint> far, std::vector<int> far_ids, std::vector<Vec3>* far_dirs,
-                         const std::string& where, bool far_sharp = false) {
+                         const std::string& where, bool far_sharp = false, bool in_order = false) {
     const TriMesh& pm = cut.patches[size_t(patch)].mesh;
     AnnulusArcsOptions ao;
     for (int id : near_ids) ao.near_names.push_back("node " + std::to_string(id));
     for (size_t k = 0; k < far.size(); ++k)
       ao.far_names.push_back(far_ids.empty() ? "far node " + std::to_string(k) : "node " + std::to_string(far_ids[k]));
     ao.straight_across = far.empty();
+    // An instance pairs as the reference did (far i with near i); so does the reference when
+    // far i is where near i's gradient arc landed (`in_order`).
+    ao.pair_in_order = (rec_ || in_order) && far_ids.empty();
     auto arcs = annulusArcs(pm, near, far, ao);
     if (!arcs) return where + ": " + arcs.error;
     if (ao.straight_across)
@@ -784,8 +788,9 @@ class Builder {
   // the directions where the gradient arcs land), arcs by annulus_arcs.h. Nodes on neither
   // loop (an open cylinder): four nodes per loop by the rule, at the world axes projected into
   // the lower-id loop's plane. Nodes on both loops: arcs between them. A sharp far loop
-  // without nodes keeps the gradient arcs, landing where they land (straight across in the
-  // annulus' square map where two landings crowd).
+  // without nodes (a hole's rim) gets its far nodes by the loop-node rule too, at the
+  // directions where the reference's gradient arcs land (straight across in the annulus'
+  // square map where two landings crowd; gradient arcs if the rim is not star-shaped).
   //
   // Corner transfer (paper, "Feature-aware cuboid decomposition"): the annuli are processed in
   // waves. Each wave cuts the mesh along everything so far, so nodes a processed neighbour
@@ -890,9 +895,16 @@ class Builder {
       const RegionLoop& start = g.loops[size_t(s)];
       const RegionLoop& other = g.loops[size_t(1 - s)];
       const bool far_rule = isBoundaryLoop(other, loops_);
+      // A sharp mesh loop as far loop (a hole's rim): the far nodes at the world directions
+      // where the reference's gradient arcs landed (recorded), so they land on corresponding
+      // points across the family; arcs between the nodes by annulus_arcs.h.
+      const bool sharp_far = !far_rule && other.mesh_loop >= 0 && size_t(other.mesh_loop) < loops_.size() &&
+                             loops_[size_t(other.mesh_loop)].sharp;
+      const bool sharp_recorded = sharp_far && rec_ && size_t(other.mesh_loop) < rec_->loop_directions.size() &&
+                                  !rec_->loop_directions[size_t(other.mesh_loop)].empty();
       std::vector<SurfacePoint> landing;
       std::vector<SurfaceCurve> descents;
-      if (!far_rule || (!rec_ && far_dirs.empty())) {  // gradient arcs: the arcs themselves, or (reference) where they land
+      if ((!far_rule && !sharp_recorded) || (!rec_ && far_dirs.empty())) {  // gradient arcs: the arcs themselves, or (reference) where they land
         auto h = harmonic_function(P.mesh, other.vertices, start.vertices);
         if (!h) return "annulus harmonic function: " + h.error;
         const auto& lv = start.vertices;
@@ -915,6 +927,30 @@ class Builder {
       // in the annulus' square map instead. Decided per instance, not recorded: either way the
       // annulus gets the same arcs and nodes, only their places differ.
       const bool crowded = !landing.empty() && landingsCrowded(P.mesh, other.vertices, landing);
+      if (sharp_recorded || (sharp_far && !rec_ && !crowded)) {
+        const std::string far_name = loopName(other.mesh_loop);
+        std::vector<Vec3> dirs;
+        if (rec_) {
+          auto d = recordedDirections(other.mesh_loop, near.size());
+          if (!d) return where + ": " + d.error;
+          dirs = d.value;
+        } else if (auto f = loopFrame(P.mesh, other.vertices, far_name)) {
+          for (auto& p : landing) {
+            auto d = loopDirection(f.value, position(P.mesh, p), far_name);
+            if (!d) break;
+            dirs.push_back(d.value);
+          }
+        }
+        // Reference: a rim that is not star-shaped round its centroid keeps the gradient arcs (nothing recorded).
+        auto far = dirs.size() == near.size() ? loopNodesFromDirections(P.mesh, other.vertices, dirs, far_name)
+                                              : Result<std::vector<SurfacePoint>>::failure("no direction for every landing");
+        if (far || rec_) {
+          if (!far) return where + ": " + far.error;
+          if (auto e = arcsAcross(fr.cut, g.patch, near, near_ids, far.value, {}, &dirs, where, true, true); !e.empty()) return e;
+          out_.record.loop_directions[size_t(other.mesh_loop)] = dirs;
+          continue;
+        }
+      }
       if (!far_rule) {  // a sharp far loop without nodes: the gradient arcs, landing where they land
         if (crowded) {
           if (auto e = arcsAcross(fr.cut, g.patch, near, near_ids, {}, {}, nullptr, where, true); !e.empty()) return e;

@@ -67,14 +67,19 @@ Result<FourCuboid> cornerHubCuboid(const TriMesh& pant, const std::array<int, 4>
   for (const Eigen::AlignedBox2d* b : {&h1, &h2})
     if (!(b->min().y() > 1e-3 && b->max().y() < 1 - 1e-3 && b->min().x() > 1e-3 && b->max().x() < 1 - 1e-3))
       return R::failure("corner hub: a leg's image touches the square's sides");
-  // The corners under the cuboid a third of the way from the legs' boxes to the square's top
-  // and bottom: halfway made a small leg's square side so long that the branch arcs from
-  // these corners ran within ~25 degrees of it (folded quads on the coarse plate); one level
-  // for both legs keeps the bottom edges straight across (with a level per leg the X- side's
-  // lower piece and the bottom edge met at ~180 degrees: folds again).
+  // The corners under the cuboid a fifth of the way from the legs' boxes to the square's top
+  // and bottom. The patches between the hub's long sides and the bottom edges are trapezoids
+  // whose angle at the box corners is the plate's worst (a third of the way: 16.6-19.4°, SJ min
+  // 0.285-0.33 over the full family; a fifth: SJ min 0.333). Halfway made a small leg's square
+  // side so long that the branch arcs from these corners ran within ~25 degrees of it (folded
+  // quads on the coarse plate); 0.15 failed two full-size replays (rim nodes paired otherwise,
+  // before instances took the reference's pairing).
+  // One level for both legs keeps the bottom edges straight across (with a level per leg the X-
+  // side's lower piece and the bottom edge met at ~180 degrees: folds again).
   const double sA = h1.max().x() + gap / 4, sB = h2.min().x() - gap / 4;
   const double lo = std::min(h1.min().y(), h2.min().y()), hi = std::max(h1.max().y(), h2.max().y());
-  const double vlo = lo * 2 / 3, vhi = hi + (1 - hi) / 3;
+  constexpr double kLevel = 0.2;
+  const double vlo = lo * (1 - kLevel), vhi = hi + (1 - hi) * kLevel;
   const Eigen::Vector2d P[8] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}, {sA, vhi}, {sA, vlo}, {sB, vhi}, {sB, vlo}};
   FourCuboid out;
   for (int k = 0; k < 4; ++k) {  // node k: the corner at P[k]

@@ -6,7 +6,7 @@
 // Built in the MVC map of the pant with both holes filled (hole_fill.h) onto the unit square,
 // corners at the square's corners and B1's image on the u = 0 side of B2's. With the holes'
 // images inside [a1,b1] x [c1,d1] and [a2,b2] x [c2,d2] (b1 < a2), gap = a2 - b1:
-// sA = b1 + gap / 4, sB = a2 - gap / 4, vlo = 2/3 min(c1, c2), vhi = max(d1, d2) + (1 - max(d1, d2)) / 3;
+// sA = b1 + gap / 4, sB = a2 - gap / 4, vlo = 4/5 min(c1, c2), vhi = max(d1, d2) + (1 - max(d1, d2)) / 5;
 // the X- square's free side is (0,1) -> (sA,vhi) -> (sA,vlo) -> (0,0), the X+ one mirrored at
 // sB, the bottom edges (sA,vhi) -> (sB,vhi) and (sA,vlo) -> (sB,vlo); each straight segment is
 // pulled back onto the surface (UvLocator::inverse_segment: the paper's partial line inverse

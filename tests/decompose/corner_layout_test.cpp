@@ -4,6 +4,7 @@
 // name.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -268,6 +269,111 @@ TEST(CornerLayout, CornerHubCuboidPutsTheSquaresRoundTheHolesAndTheBottomEdgesBe
         EXPECT_FALSE(in_hole_box) << a.from << "-" << a.to;
       }
     }
+  }
+}
+
+// The sample plate's shape, small: the slab [-2,2] x [-1.2,1.2] x [0,0.3] with round holes of
+// radii r1, r2 at (-sep/2, 0) and (sep/2, 0). Each half [-2,0], [0,2] of a face is a ring grid:
+// `around` points on the half's rectangle (uniform per side, shared along x = 0), the circle's
+// point on the same ray from the hole's centre, `rings` rows between; walls of 2 rows.
+TriMesh roundHolePlate(double r1, double r2, double sep, int around = 48, int rings = 5) {
+  const double H = 1.2, T = 0.3;
+  TriMesh m;
+  std::map<std::array<long, 3>, OpenMesh::VertexHandle> at;
+  auto vertex = [&](const Vec3& p) {
+    const std::array<long, 3> key{std::lround(p[0] * 1e7), std::lround(p[1] * 1e7), std::lround(p[2] * 1e7)};
+    auto it = at.find(key);
+    return it != at.end() ? it->second : (at[key] = m.add_vertex(p));
+  };
+  // Quad a-b-c-d (counter-clockwise seen from outside) as two triangles over the shorter diagonal.
+  auto quad = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    auto A = vertex(a), B = vertex(b), C = vertex(c), D = vertex(d);
+    if ((a - c).norm() <= (b - d).norm()) {
+      m.add_face(A, B, C), m.add_face(A, C, D);
+    } else {
+      m.add_face(A, B, D), m.add_face(B, C, D);
+    }
+  };
+  const int side = around / 4;
+  for (int half = 0; half < 2; ++half) {
+    const double x0 = half ? 0.0 : -2.0, x1 = x0 + 2, cx = half ? sep / 2 : -sep / 2, r = half ? r2 : r1;
+    // The rectangle's point k (counter-clockwise from (x1, -H)) and the circle's on its ray.
+    auto rect = [&](int k) {
+      k %= around;
+      const double t = double(k % side) / side;
+      switch (k / side) {
+        case 0: return Vec3(x1, -H + 2 * H * t, 0);
+        case 1: return Vec3(x1 - 2 * t, H, 0);
+        case 2: return Vec3(x0, H - 2 * H * t, 0);
+        default: return Vec3(x0 + 2 * t, -H, 0);
+      }
+    };
+    auto grid = [&](int k, int i, double z) {
+      const Vec3 q = rect(k), c(cx, 0, 0), d = (q - c).normalized();
+      const Vec3 p = c + d * r + (q - c - d * r) * (double(i) / rings);
+      return Vec3(p[0], p[1], z);
+    };
+    for (int k = 0; k < around; ++k) {
+      for (int i = 0; i < rings; ++i) {
+        quad(grid(k, i, T), grid(k, i + 1, T), grid(k + 1, i + 1, T), grid(k + 1, i, T));  // top, normal +z
+        quad(grid(k, i, 0), grid(k + 1, i, 0), grid(k + 1, i + 1, 0), grid(k, i + 1, 0));  // bottom, normal -z
+      }
+      for (int w = 0; w < 2; ++w) {  // the hole's wall, normal towards its axis
+        const double z0 = T * w / 2, z1 = T * (w + 1) / 2;
+        quad(grid(k, 0, z0), grid(k, 0, z1), grid(k + 1, 0, z1), grid(k + 1, 0, z0));
+      }
+    }
+  }
+  // The outer wall, counter-clockwise round the slab (outward normal), spacing as the faces'.
+  std::vector<Vec3> rim;
+  const int side2 = around / 4;
+  for (int k = 0; k < 2 * side2; ++k) rim.push_back(Vec3(-2 + 4.0 * k / (2 * side2), -H, 0));
+  for (int k = 0; k < side2; ++k) rim.push_back(Vec3(2, -H + 2 * H * k / side2, 0));
+  for (int k = 0; k < 2 * side2; ++k) rim.push_back(Vec3(2 - 4.0 * k / (2 * side2), H, 0));
+  for (int k = 0; k < side2; ++k) rim.push_back(Vec3(-2, H - 2 * H * k / side2, 0));
+  for (size_t k = 0; k < rim.size(); ++k)
+    for (int w = 0; w < 2; ++w) {
+      const Vec3 a = rim[k], b = rim[(k + 1) % rim.size()], up0(0, 0, T * w / 2), up1(0, 0, T * (w + 1) / 2);
+      quad(a + up0, b + up0, b + up1, a + up1);
+    }
+  return m;
+}
+
+TEST(CornerLayout, RoundHolePlateIsAClosedGenus2Slab) {
+  TriMesh m = roundHolePlate(0.45, 0.45, 2.0);
+  int boundary = 0;
+  for (auto h : m.halfedges()) boundary += m.is_boundary(h);
+  EXPECT_EQ(boundary, 0);
+  EXPECT_EQ(int(m.n_vertices()) - int(m.n_edges()) + int(m.n_faces()), -2);  // genus 2
+}
+
+// The hole rims' nodes (where the branch annuli's arcs land) sit at the reference's directions
+// from the hole's centre on every instance, whatever the hole's radius and place: the drift
+// of the plate's hole landmarks came from gradient arcs landing elsewhere on each instance.
+TEST(CornerLayout, RoundHolePlateRimNodesKeepTheirDirectionsOnAnInstance) {
+  const double sep = 2.0;
+  TriMesh ref = roundHolePlate(0.45, 0.45, sep);
+  FamilyLayout f = layoutReference(ref, coarse(0.1), "plate");
+  TriMesh other = roundHolePlate(0.3, 0.6, 2.3, 40, 6);  // other radii, separation and triangulation
+  InstanceQuads a = meshInstance(ref, f, "plate", false);
+  InstanceQuads b = meshInstance(other, f, "plate_b", false);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"plate", "plate_b"}));
+  // Node k on a rim of the reference: its angle round its hole, and the same node's on the instance.
+  int on_rims = 0;
+  for (size_t k = 0; k < a.layout.nodes.size(); ++k) {
+    const Vec3 p = a.layout.nodes[k].position, q = b.layout.nodes[k].position;
+    const double c = p[0] < 0 ? -sep / 2 : sep / 2;
+    if (std::abs(std::hypot(p[0] - c, p[1]) - 0.45) > 0.01 || p[2] < -1e-9) continue;  // on a rim's polygon (chords sag < 0.01)
+    ++on_rims;
+    const double cq = q[0] < 0 ? -1.15 : 1.15, rq = q[0] < 0 ? 0.3 : 0.6;
+    ASSERT_NEAR(std::hypot(q[0] - cq, q[1]), rq, 0.01) << "node " << k << " is not on its hole's rim on the instance";
+    const double da = std::remainder(std::atan2(q[1], q[0] - cq) - std::atan2(p[1], p[0] - c), 2 * M_PI);
+    EXPECT_LT(std::abs(da), 0.01) << "node " << k << " turned by " << da << " rad";  // the ray hits a chord: < 1/100 rad
+  }
+  EXPECT_EQ(on_rims, 16);  // 4 per rim, 2 rims per hole
+  for (const InstanceQuads* q : {&a, &b}) {
+    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
+    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
   }
 }
 
