@@ -159,6 +159,28 @@ TEST(AnnulusArcs, PairingTakesTheLeastTotalTwistInTheCover) {
   expectHelices(m, a.value, 0.0, -10.0, 3.0);
 }
 
+TEST(AnnulusArcs, PairInOrderKeepsTheGivenPairingAgainstTheLeastTwist) {
+  // As above, but far i must pair with near i (an instance replaying the reference): the arcs
+  // turn +80° instead of -10°; far nodes out of the near nodes' cyclic order are refused by name.
+  TriMesh m = test::makeCylinder(36, 10);
+  Rims r = rims(m);
+  auto near = nodes(m, r.bottom, {0, 90, 180, 270});
+  auto far = nodes(m, r.top, {80, 170, 260, 350});
+  AnnulusArcsOptions o;
+  o.pair_in_order = true;
+  auto a = annulusArcs(m, near, far, o);
+  ASSERT_TRUE(a) << a.error;
+  EXPECT_EQ(a.value.partner, (std::vector<int>{0, 1, 2, 3}));
+  expectEndsAt(m, a.value, near, far);
+  EXPECT_GT(gap(m, a.value), 0.3);
+  expectHelices(m, a.value, 0.0, 80.0, 4.0);
+  auto swapped = far;
+  std::swap(swapped[1], swapped[2]);
+  auto b = annulusArcs(m, near, swapped, o);
+  ASSERT_FALSE(b);
+  EXPECT_NE(b.error.find("not in the near nodes' order"), std::string::npos) << b.error;
+}
+
 TEST(AnnulusArcs, OppositeRimPointsSitStraightAcross) {
   // On a round cylinder the square map is (height, angle): the point straight across a node
   // is at its angle on the other rim, in the nodes' order, never two at one place.

@@ -371,6 +371,27 @@ TEST(CornerLayout, RoundHolePlateRimNodesKeepTheirDirectionsOnAnInstance) {
     EXPECT_LT(std::abs(da), 0.01) << "node " << k << " turned by " << da << " rad";  // the ray hits a chord: < 1/100 rad
   }
   EXPECT_EQ(on_rims, 16);  // 4 per rim, 2 rims per hole
+  // The arcs from the box corners into the branch annuli start straight (a third of their
+  // length): the pulled-back map segment zigzags at the triangulation's vertices there.
+  for (const InstanceQuads* q : {&a, &b}) {
+    int straight_starts = 0;
+    for (const LayoutArc& arc : q->layout.arcs) {
+      const Vec3 c = arc.polyline.front();
+      const bool box_corner = std::abs(std::abs(c[0]) - 2) < 1e-9 && std::abs(std::abs(c[1]) - 1.2) < 1e-9;
+      const Vec3 e = arc.polyline.back();
+      if (!box_corner || std::abs(std::hypot(std::abs(e[0]) - 1.15, e[1]) - 0.45) > 0.2 || arc.polyline.size() < 3) continue;
+      double len = 0;
+      for (size_t k = 1; k < arc.polyline.size(); ++k) len += (arc.polyline[k] - arc.polyline[k - 1]).norm();
+      double run = 0;
+      size_t k = 1;
+      while (k + 1 < arc.polyline.size() && run + (arc.polyline[k] - arc.polyline[k - 1]).norm() < 0.3 * len)
+        run += (arc.polyline[k] - arc.polyline[k - 1]).norm(), ++k;
+      const Vec3 d = (arc.polyline[k - 1] - c).normalized();
+      for (size_t j = 1; j < k; ++j) EXPECT_LT(((arc.polyline[j] - c) - d * (arc.polyline[j] - c).dot(d)).norm(), 1e-6) << q->name;
+      ++straight_starts;
+    }
+    EXPECT_EQ(straight_starts, 8) << q->name;  // 4 box corners, top and bottom
+  }
   for (const InstanceQuads* q : {&a, &b}) {
     EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
     EXPECT_EQ(q->quality.inverted, 0u) << q->name;
