@@ -162,10 +162,12 @@ std::vector<SurfacePoint> cornerRun(const TriMesh& cyl, const SurfacePoint& node
 
 // Returns true after replacing the first `fraction` (by 3D length) of `arc` by the straight 3D
 // ray from its start towards the point there (up to the first point sharing a face with it);
-// false, arc unchanged, if that stretch is not flat, or the ray touches the rim again or misses. For arcs from corner nodes: near a
-// corner the input's few large triangles (CAD fans) give the map a strongly varying affine
+// false, arc unchanged, if that stretch is not flat, or the ray touches the rim again or
+// misses. For arcs from corner nodes: near a corner the input's few large triangles (CAD
+// fans) give the map a strongly varying affine
 // piece per triangle, so a straight uv segment pulls back zigzagging at their vertices
-// (±15-30° on the plate's box corners: its worst quads, SJ 0.12); farther out the map is smooth.
+// (±15-30° on the plate's box corners: its worst quads, SJ 0.12; on a coarse triangulation
+// all along the arc). A fraction of 1 makes the whole arc the straight 3D segment.
 bool chordStart(const TriMesh& cyl, SurfaceCurve& arc, double fraction) {
   const auto& pts = arc.points;
   std::vector<double> cum{0.0};
@@ -173,7 +175,6 @@ bool chordStart(const TriMesh& cyl, SurfaceCurve& arc, double fraction) {
   if (pts.size() < 3 || !(cum.back() > 0)) return false;
   size_t q = 1;
   while (q + 1 < pts.size() && cum[q] < fraction * cum.back()) ++q;
-  if (q + 1 >= pts.size()) return false;
   // Only on a flat stretch (a CAD face's plane: normals within ~5°): a straight 3D ray on a
   // curved one leaves the map's curve (the smooth genus-2 fell from SJ 0.3 to 0.13).
   Vec3 n0(0, 0, 0);
@@ -455,13 +456,15 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
       return out.error = "the arc from " + nn[i] + " does not end at " + fn[out.arcs.partner[i]], out;
     out.arcs.arcs.push_back(std::move(arc));
   }
-  // Corner nodes: the first third of the arc straight in 3D (chordStart), kept only if its uv
-  // image crosses no other arc's segment or chord (in the cover).
+  // Corner nodes on a flat stretch: the whole arc straight in 3D (chordStart), kept only if its
+  // uv image crosses no other arc's segment or chord (in the cover). A third of it straight
+  // (then the map's curve) left the coarse plate's zigzags farther out: SJ min 0.001-0.24 on
+  // its worst instances; the whole arc: 0.315-0.40 (full plate 0.321-0.40).
   std::vector<std::vector<Eigen::Vector2d>> chord_uv(n);
   for (size_t i = 0; i < n; ++i) {
     if (runs[i].empty()) continue;
     SurfaceCurve c = out.arcs.arcs[i];
-    if (!chordStart(cyl, c, 1.0 / 3)) continue;
+    if (!chordStart(cyl, c, 1.0)) continue;
     std::vector<Eigen::Vector2d> poly{a[i]};
     bool mapped = true;
     for (size_t k = 1; k < c.points.size() && mapped; ++k) {
@@ -469,7 +472,6 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
       mapped = imageOf(cyl, am.value, c.points[k], x);
       x.y() -= std::round(x.y() - poly.back().y());
       poly.push_back(x);
-      if (x.x() > 0.5) break;  // the chord ends well before the far rim
     }
     if (!mapped) continue;
     bool crosses = false;
