@@ -324,29 +324,14 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
           return out.error = "the arcs from " + nn[i] + " and " + nn[j] + " would cross (to " + fn[out.arcs.partner[i]] +
                              " and " + fn[out.arcs.partner[j]] + ")", out;
         }
-  // Corner nodes start with a straight run; the segment then starts at the run's end. The
-  // map opens a corner's wedge (angle w) to the rim's 180° about like z^(180°/w), which turns
-  // a ray at angle θ from a rim side into one at θ·180°/w: so the run leaves at the fraction
-  // φ/180° of the wedge, φ the segment's angle in uv, and the segment from its end goes on
-  // in (nearly) the same direction. (The bisector for every corner made the arcs of twisted
-  // pairs zigzag by ~30° at the run's end: the plate's worst quads, SJ 0.12.) Which rim side
-  // is φ = 0 is not known on the cylinder: the run whose end's image is nearer the segment wins.
+  // Corner nodes start with their bisector run; the segment then starts at the run's end.
+  // (A run at the segment's uv angle scaled to the wedge instead moved the T-shape's SJ min
+  // from 0.66 to 0.63; on the plate's flat faces chordStart below replaces these arcs anyway.)
   std::vector<std::vector<SurfacePoint>> runs(n);
   std::vector<Eigen::Vector2d> start = a;
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d s = (b[i] - a[i]).normalized();
-    const double phi = std::atan2(s.x(), s.y());  // from the rim's +y direction, in (0, 180°)
-    double best = std::numeric_limits<double>::infinity();
-    for (double t : {phi / M_PI, 1 - phi / M_PI}) {
-      auto run = cornerRun(cyl, near[i], t);
-      Eigen::Vector2d end;
-      if (run.empty() || !imageOf(cyl, am.value, run.back(), end)) continue;
-      // Distance of the run end's image from the segment's line (in the cover: the end's period nearest a).
-      end.y() -= std::round(end.y() - a[i].y());
-      const Eigen::Vector2d r = end - a[i];
-      const double off = std::abs(r.x() * s.y() - r.y() * s.x());
-      if (off < best) best = off, runs[i] = std::move(run), start[i] = end;
-    }
+    runs[i] = cornerRun(cyl, near[i], 0.5);
+    if (!runs[i].empty() && !imageOf(cyl, am.value, runs[i].back(), start[i])) runs[i].clear();
   }
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j)
