@@ -8,7 +8,10 @@
 // Not purely straight in uv at a corner node (a ring end, interior angle < 150°): the arc first
 // runs ~2 edge lengths along the wedge's bisector on the surface and the segment starts there
 // (checked against the other segments), since the map squeezes the wedge and a segment from
-// its tip leaves at a poor angle.
+// its tip leaves at a poor angle. And where the whole arc from a corner node lies on a flat
+// stretch (a CAD face's plane), it is the straight 3D segment to its far node instead (if it
+// reaches it without touching the rim and crosses no other arc in the map): the pulled-back
+// segment zigzags at the vertices of the large triangles there.
 #include <string>
 #include <vector>
 
