@@ -246,7 +246,8 @@ bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const E
 // One try with the seam from `seed`; `straight`: far is ignored, each arc runs across at its near node's height.
 Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const std::vector<SurfacePoint>& far,
                 const SurfacePoint& seed, const std::string& seed_name, const std::vector<std::string>& nn,
-                const std::vector<std::string>& fn, double tol, bool straight, bool in_order) {
+                const std::vector<std::string>& fn, double tol, bool straight, bool in_order,
+                const std::vector<bool>& straight_from) {
   Attempt out;
   auto am = map_annulus(cyl, seed);
   out.seed_dependent = true;  // the seam (a gradient curve from the seed) may fail from a corner: try another seed
@@ -441,13 +442,15 @@ Attempt attempt(const TriMesh& cyl, const std::vector<SurfacePoint>& near, const
       return out.error = "the arc from " + nn[i] + " does not end at " + fn[out.arcs.partner[i]], out;
     out.arcs.arcs.push_back(std::move(arc));
   }
-  // Corner nodes on a flat stretch: the whole arc straight in 3D (chordStart), kept only if its
-  // uv image crosses no other arc's segment or chord (in the cover). A third of it straight
+  // Corner nodes allowed by `straight_from` on a flat stretch: the whole arc straight in 3D
+  // (chordStart), kept only if its uv image crosses no other arc's segment or chord (in the
+  // cover). Not everywhere: on the casting's bolt-hole sectors straight arcs lowered SJ min
+  // from 0.52 to 0.36. A third of it straight
   // (then the map's curve) left the coarse plate's zigzags farther out: SJ min 0.001-0.24 on
   // its worst instances; the whole arc: 0.315-0.40 (full plate 0.321-0.40).
   std::vector<std::vector<Eigen::Vector2d>> chord_uv(n);
   for (size_t i = 0; i < n; ++i) {
-    if (runs[i].empty()) continue;
+    if (runs[i].empty() || !(i < straight_from.size() && straight_from[i])) continue;
     SurfaceCurve c = out.arcs.arcs[i];
     if (!chordStart(cyl, c, 1.0)) continue;
     std::vector<Eigen::Vector2d> poly{a[i]};
@@ -521,7 +524,7 @@ Result<AnnulusArcs> annulusArcs(const TriMesh& cylinder, const std::vector<Surfa
   }
   std::string first;
   for (auto& [seed, name] : seeds) {
-    Attempt a = attempt(cylinder, near, far, seed, name, nn, fn, tol, straight, options.pair_in_order);
+    Attempt a = attempt(cylinder, near, far, seed, name, nn, fn, tol, straight, options.pair_in_order, options.straight_from);
     if (a.error.empty()) return R::success(std::move(a.arcs));
     if (first.empty()) first = a.error;
     if (!a.seed_dependent) break;

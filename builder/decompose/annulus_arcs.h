@@ -8,10 +8,10 @@
 // Not purely straight in uv at a corner node (a ring end, interior angle < 150°): the arc first
 // runs ~2 edge lengths along the wedge's bisector on the surface and the segment starts there
 // (checked against the other segments), since the map squeezes the wedge and a segment from
-// its tip leaves at a poor angle. And where the whole arc from a corner node lies on a flat
-// stretch (a CAD face's plane), it is the straight 3D segment to its far node instead (if it
-// reaches it without touching the rim and crosses no other arc in the map): the pulled-back
-// segment zigzags at the vertices of the large triangles there.
+// its tip leaves at a poor angle. And where the whole arc from a corner node allowed by
+// options.straight_from lies on a flat stretch, it is the straight 3D segment to its far
+// node instead (if it reaches it without touching the rim and crosses no other arc in the
+// map): the pulled-back segment zigzags at the vertices of the large triangles there.
 #include <string>
 #include <vector>
 
@@ -37,6 +37,11 @@ struct AnnulusArcsOptions {
   // the whole turns of the cover are chosen by least twist; error if the far nodes are not in
   // the near nodes' cyclic order. Otherwise the cyclic shift of least total twist pairs them.
   bool pair_in_order = false;
+  // Per near node: true where straight arcs may start (the caller: in the annuli of CAD faces
+  // with vertices, where CAD meshers leave fans of large triangles): there, if the node is a
+  // corner of the annulus and its whole arc lies on a flat stretch, the arc is the straight 3D
+  // segment to its far node. Empty: none.
+  std::vector<bool> straight_from;
 };
 
 struct AnnulusArcs {

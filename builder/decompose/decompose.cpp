@@ -755,6 +755,13 @@ class Builder {
     // An instance pairs as the reference did (far i with near i); so does the reference when
     // far i is where near i's gradient arc landed (`in_order`).
     ao.pair_in_order = (rec_ || in_order) && far_ids.empty();
+    // Straight corner arcs (annulus_arcs.h) in the annuli of CAD faces with vertices: those
+    // whose near loop holds a feature-graph corner (the plate's branch annuli; the casting's
+    // sectors have none, and straight arcs there lowered SJ min from 0.52 to 0.36).
+    const bool cad_vertex = std::any_of(near_ids.begin(), near_ids.end(), [&](int id) {
+      return std::any_of(corner_node_.begin(), corner_node_.end(), [&](const auto& c) { return c.second == id; });
+    });
+    ao.straight_from.assign(near_ids.size(), cad_vertex);
     auto arcs = annulusArcs(pm, near, far, ao);
     if (!arcs) return where + ": " + arcs.error;
     if (ao.straight_across)
