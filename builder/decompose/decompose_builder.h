@@ -65,7 +65,7 @@ class Builder {
   Result<std::vector<Vec3>> recordedDirections(int id, size_t count) const;
   std::string arcsAcross(const CutMesh& cut, int patch, const std::vector<SurfacePoint>& near, const std::vector<int>& near_ids,
                          std::vector<SurfacePoint> far, std::vector<int> far_ids, std::vector<Vec3>* far_dirs,
-                         const std::string& where, bool far_sharp = false);
+                         const std::string& where, bool far_sharp = false, bool in_order = false);
   std::string annuli();
   std::string annuliWave(const FeatureRegions& fr);
 
