@@ -186,15 +186,15 @@ set_tests_properties(decompose.cli.plate_same_faces PROPERTIES LABELS nosan
 # The casting (genus 5, flange faces with 4 bolt holes: loops-6 regions, "sectors" template):
 # the coarse sample laid out on casting_000 (4 radials per flange face, an O-grid round each
 # hole, the annulus waves up the hub and down the bore and bolt walls), replayed on casting_010
-# (which failed as a reference under the pants route) and casting_017: pure quads, same faces.
-# (casting_032 folds one quad on the coarse family: docs/layout.md "Casting part".)
+# and casting_032 (both failed as references under the pants route) and casting_049 (folded
+# a quad with gradient O-grid arcs): pure quads, same faces.
 set(casting ${ISOQUAD_TEST_OUT}/samples/casting)
 add_test(NAME decompose.cli.casting_layout
   COMMAND $<TARGET_FILE:isoquad> layout ${casting}/casting_000.stl -o ${out}/casting_layout.json)
 set_tests_properties(decompose.cli.casting_layout PROPERTIES FIXTURES_REQUIRED sample_casting
   FIXTURES_SETUP decompose_casting_layout LABELS nosan
   PASS_REGULAR_EXPRESSION "loops-6.*loops-6.*layout: 56 nodes \\(16 irregular\\), 128 arcs, 64 patches")
-foreach(i 000 010 017)
+foreach(i 000 010 032 049)
   add_test(NAME decompose.cli.casting_mesh_${i}
     COMMAND $<TARGET_FILE:isoquad> mesh ${casting}/casting_${i}.stl --layout ${out}/casting_layout.json -o ${out}/casting_${i}.obj --no-distance --quiet)
   set_tests_properties(decompose.cli.casting_mesh_${i} PROPERTIES
@@ -202,6 +202,6 @@ foreach(i 000 010 017)
     LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
 endforeach()
 add_test(NAME decompose.cli.casting_same_faces
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/casting_010.obj -DB=${out}/casting_017.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/casting_010.obj -DB=${out}/casting_032.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.casting_same_faces PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_casting_010;decompose_casting_017")
+  FIXTURES_REQUIRED "decompose_casting_010;decompose_casting_032")
