@@ -83,19 +83,6 @@ Result<LayoutCurves> Builder::run() {
   return R::success(std::move(out_));
 }
 
-// Length-weighted centroid and length of a closed polyline.
-std::pair<Vec3, double> Builder::polylineMeasure(const std::vector<Vec3>& p) {
-  Vec3 sum(0, 0, 0);
-  double total = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % p.size()];
-    const double l = (b - a).norm();
-    sum += 0.5 * l * (a + b), total += l;
-  }
-  return {total > 0 ? Vec3(sum / total) : sum, total};
-}
-
 // The regions whose kind starts with `prefix`, as (sorted loop ids, region index), in that order.
 std::vector<std::pair<std::vector<int>, int>> Builder::regionsByLoops(const FeatureRegions& regions, const std::string& prefix) {
   std::vector<std::pair<std::vector<int>, int>> order;
@@ -204,7 +191,7 @@ void Builder::addCycle(SurfaceCurve on_input, bool handle) {
   on_input.closed = true;
   std::vector<Vec3> pts;
   for (auto& p : on_input.points) pts.push_back(position(mesh_, p));
-  auto [centroid, length] = polylineMeasure(pts);
+  auto [centroid, length] = closedPolylineShape(pts);
   cycle_centroids_.push_back(centroid), cycle_lengths_.push_back(length);
   cycle_areas_.push_back(vectorArea(pts));
   cycle_handle_.push_back(handle);
@@ -243,9 +230,7 @@ std::string Builder::nameCycleLoops(FeatureRegions& r) const {
     std::vector<int> used;
     for (auto& l : g.loops) {
       if (l.mesh_loop >= 0) continue;
-      std::vector<Vec3> pts;
-      for (int v : l.vertices) pts.push_back(pm.point(VertexHandle(v)));
-      auto [centroid, length] = polylineMeasure(pts);
+      auto [centroid, length] = loopShape(pm, l.vertices);
       if (C == 0) return which + "a loop along no cycle";
       size_t best = 0;
       double bd = std::numeric_limits<double>::infinity();

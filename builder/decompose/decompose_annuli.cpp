@@ -99,9 +99,7 @@ bool Builder::isBoundaryLoop(const RegionLoop& l, const std::vector<MeshLoop>& l
 
 // True if two of the points are closer than a quarter of the loop's length / their count.
 bool Builder::landingsCrowded(const TriMesh& m, const std::vector<int>& loop, const std::vector<SurfacePoint>& points) {
-  std::vector<Vec3> pts;
-  for (int v : loop) pts.push_back(m.point(VertexHandle(v)));
-  const double spacing = polylineMeasure(pts).second / double(std::max<size_t>(points.size(), 1));
+  const double spacing = loopShape(m, loop).length / double(std::max<size_t>(points.size(), 1));
   for (size_t i = 0; i < points.size(); ++i)
     for (size_t j = i + 1; j < points.size(); ++j)
       if ((position(m, points[i]) - position(m, points[j])).norm() < 0.25 * spacing) return true;

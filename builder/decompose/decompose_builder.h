@@ -28,7 +28,6 @@ class Builder {
 
  private:
   // decompose.cpp: loops, regions, loops-n and genus-g regions, nodes and arcs.
-  static std::pair<Vec3, double> polylineMeasure(const std::vector<Vec3>& p);
   static std::vector<std::pair<std::vector<int>, int>> regionsByLoops(const FeatureRegions& regions, const std::string& prefix);
   std::string cutIntoPants(const FeatureRegions& regions);
   std::string sectorRegion(const FeatureRegions& regions, const Region& g, const std::string& where, const SectorsRecord* rec);

@@ -17,18 +17,9 @@ namespace {
 using OpenMesh::VertexHandle;
 
 void measure(const TriMesh& mesh, MeshLoop& loop) {
-  Vec3 sum(0, 0, 0);
-  double total = 0;
-  const size_t n = loop.vertices.size();
-  for (size_t i = 0; i < n; ++i) {
-    Vec3 a = mesh.point(OpenMesh::VertexHandle(loop.vertices[i]));
-    Vec3 b = mesh.point(OpenMesh::VertexHandle(loop.vertices[(i + 1) % n]));
-    double l = (b - a).norm();
-    sum += 0.5 * l * (a + b);
-    total += l;
-  }
-  loop.length = total;
-  loop.centroid = total > 0 ? sum / total : sum;
+  const LoopShape shape = loopShape(mesh, loop.vertices);
+  loop.length = shape.length;
+  loop.centroid = shape.centroid;
 }
 
 // Kind for matching: 0 boundary loop, 1 closed sharp curve, 2 corner loop.
@@ -128,6 +119,27 @@ std::string alignCorners(MeshLoop& l, const MeshLoop& ref, size_t id) {
 }
 
 }  // namespace
+
+LoopShape closedPolylineShape(const std::vector<Vec3>& points) {
+  LoopShape s;
+  Vec3 sum(0, 0, 0);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3& a = points[i];
+    const Vec3& b = points[(i + 1) % points.size()];
+    const double l = (b - a).norm();
+    sum += 0.5 * l * (a + b);
+    s.length += l;
+  }
+  s.centroid = s.length > 0 ? Vec3(sum / s.length) : sum;
+  return s;
+}
+
+LoopShape loopShape(const TriMesh& mesh, const std::vector<int>& loop) {
+  std::vector<Vec3> p;
+  p.reserve(loop.size());
+  for (int v : loop) p.push_back(mesh.point(OpenMesh::VertexHandle(v)));
+  return closedPolylineShape(p);
+}
 
 Result<std::vector<MeshLoop>> meshLoops(const TriMesh& mesh, const FeatureGraph& features) {
   using R = Result<std::vector<MeshLoop>>;

@@ -26,6 +26,16 @@ struct MeshLoop {
   std::vector<Vec3> corner_points;
 };
 
+// Length-weighted centroid and length of a closed polyline: how loops are measured and matched.
+struct LoopShape {
+  Vec3 centroid{0, 0, 0};
+  double length = 0;
+};
+// Returns the shape of the closed polyline through `points` (centroid 0 when its length is 0).
+LoopShape closedPolylineShape(const std::vector<Vec3>& points);
+// Returns the shape of the closed loop through vertices `loop` of `mesh`.
+LoopShape loopShape(const TriMesh& mesh, const std::vector<int>& loop);
+
 // Returns whether the loop is a chain of open sharp curves through corners.
 inline bool isCornerLoop(const MeshLoop& l) { return !l.corner_points.empty(); }
 

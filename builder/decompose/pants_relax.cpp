@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "decompose/loops.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
@@ -13,28 +14,6 @@
 namespace isoquad {
 
 namespace {
-
-struct LoopShape {
-  Vec3 centroid{0, 0, 0};
-  double length = 0;
-};
-
-LoopShape shapeOf(const std::vector<Vec3>& p) {
-  LoopShape s;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec3 &a = p[i], &b = p[(i + 1) % p.size()];
-    const double l = (b - a).norm();
-    s.centroid += 0.5 * l * (a + b), s.length += l;
-  }
-  if (s.length > 0) s.centroid /= s.length;
-  return s;
-}
-
-LoopShape shapeOf(const TriMesh& m, const std::vector<int>& loop) {
-  std::vector<Vec3> p;
-  for (int v : loop) p.push_back(m.point(OpenMesh::VertexHandle(v)));
-  return shapeOf(p);
-}
 
 // Two loops are the same curve: same centroid and length, within tol.
 bool same(const LoopShape& a, const LoopShape& b, double tol) {
@@ -52,7 +31,7 @@ Result<RelaxedCycles> relaxPantsCycles(const TriMesh& mesh, const PantsDecomposi
   const double tol = 1e-6 * boundingBoxDiagonal(mesh);
   for (size_t k = 0; k < out.cycles.size(); ++k) {
     const std::string which = "cycle " + std::to_string(k);
-    const LoopShape ck = shapeOf(positions(mesh, out.cycles[k]));
+    const LoopShape ck = closedPolylineShape(positions(mesh, out.cycles[k]));
     // The two pants along cycle k, with the cycles as they are now; their other loops.
     auto pants = cut_along(mesh, out.cycles);
     if (!pants) return R::failure(which + ": cutting into pants: " + pants.error);
@@ -62,7 +41,7 @@ Result<RelaxedCycles> relaxPantsCycles(const TriMesh& mesh, const PantsDecomposi
       std::vector<LoopShape> loops;
       bool along = false;
       for (const auto& l : boundary_loops(P.mesh)) {
-        LoopShape s = shapeOf(P.mesh, l);
+        LoopShape s = loopShape(P.mesh, l);
         if (same(s, ck, tol)) along = true;
         else loops.push_back(s);
       }
@@ -86,7 +65,7 @@ Result<RelaxedCycles> relaxPantsCycles(const TriMesh& mesh, const PantsDecomposi
       std::vector<int> z, o;
       size_t matched = 0;
       for (const auto& l : loops) {
-        const LoopShape s = shapeOf(pm, l);
+        const LoopShape s = loopShape(pm, l);
         for (int sd = 0; sd < 2; ++sd)
           for (const LoopShape& t : side[sd])
             if (same(s, t, tol)) (sd ? o : z).insert((sd ? o : z).end(), l.begin(), l.end()), ++matched;

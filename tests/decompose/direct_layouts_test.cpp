@@ -82,8 +82,11 @@ TEST(DirectLayouts, FlatDiskGetsTheFivePatchOGrid) {
   // The four inner nodes (valence 3) are the only irregular ones; rim nodes are regular
   // boundary nodes (valence 3 on the boundary).
   EXPECT_EQ(irregularNodes(f.layout), 4u);
-  for (auto& n : f.layout.nodes)
-    if (n.irregular) EXPECT_EQ(n.valence, 3);
+  for (auto& n : f.layout.nodes) {
+    if (n.irregular) {
+      EXPECT_EQ(n.valence, 3);
+    }
+  }
   ASSERT_EQ(f.record.disk_frames.size(), 1u);
   EXPECT_GT(f.record.disk_frames[0].inner, 0.15);
   EXPECT_LT(f.record.disk_frames[0].inner, 0.85);
