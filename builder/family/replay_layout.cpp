@@ -18,7 +18,10 @@ nlohmann::json templatesJson(const Templates& t) {
           {"templates",
            {{{"region", "pant"}, {"scheme", t.pant.scheme}, {"hub", t.pant.hub_rule}, {"ring_level", t.pant.ring_level},
              {"hub_square_level", t.pant.hub_square_level}, {"construction", t.pant.construction}},
-            {{"region", "annulus"}, {"scheme", "gradient-arcs"}, {"corners_from", t.annulus.corners_from}}}}};
+            {{"region", "annulus"}, {"scheme", "gradient-arcs"}, {"corners_from", t.annulus.corners_from}},
+            {{"region", "disk"}, {"scheme", t.disk.scheme}, {"corners", t.disk.corners}},
+            {{"region", "loops-n"}, {"scheme", t.loops.scheme}, {"fallback", t.loops.fallback}},
+            {{"region", "corner-loop"}, {"scheme", t.corner_loop.scheme}, {"pant_leg_corners", t.corner_loop.pant_leg_corners}}}}};
 }
 
 }  // namespace

@@ -182,6 +182,8 @@ TEST(CastingLayout, PantsLayoutRoundTripsAndFoldedQuadsAreRefused) {
   FamilyLayout g = loadFamilyLayout(path);
   ASSERT_EQ(g.record.region_pants.size(), 1u);
   EXPECT_EQ(g.record.region_schemes, std::vector<std::string>{"pants"});
+  EXPECT_EQ(g.options.templates.loops.scheme, "pants");  // the family's templates travel with it
+  EXPECT_EQ(g.options.templates.loops.fallback, "");
   EXPECT_EQ(g.record.pant_hubs, f.record.pant_hubs);
   EXPECT_EQ(g.record.pant_levels, f.record.pant_levels);
   TriMesh again = test::makeFlatPlateSixLoops(36);
