@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "decompose/loop_nodes.h"
+#include "decompose/loops.h"
 #include "surface/trace.h"
 
 namespace isoquad {
@@ -48,9 +49,7 @@ Result<SectorRadials> sectorRadials(const TriMesh& m, const std::vector<int>& in
   struct Extent { double mid, lo, hi; };
   std::vector<Extent> ext;
   for (size_t h = 0; h < holes.size(); ++h) {
-    auto f = loopFrame(m, holes[h], where + ", hole " + std::to_string(h));
-    if (!f) return R::failure(f.error);
-    const double mid = af(f.value.centroid);
+    const double mid = af(loopShape(m, holes[h]).centroid);
     double lo = 0, hi = 0;
     for (int v : holes[h]) {
       const double a = wrap(af(m.point(OpenMesh::VertexHandle(v))) - mid);
