@@ -106,6 +106,22 @@ bool Builder::landingsCrowded(const TriMesh& m, const std::vector<int>& loop, co
   return false;
 }
 
+// The nodes on `loop` of patch mesh m, as (node, loop vertex), by node id: per node the loop
+// vertex nearest to it within tol_ (a node a hair off a mesh vertex is a loop vertex of its own
+// beside that one: the cut snaps at 1e-9 only).
+std::vector<std::pair<int, int>> Builder::nodesOnLoop(const TriMesh& m, const std::vector<int>& loop) const {
+  std::map<int, std::pair<double, int>> nearest;  // node -> (distance, loop vertex)
+  for (int v : loop)
+    for (size_t n = 0; n < out_.nodes.size(); ++n)
+      if (double d = (m.point(VertexHandle(v)) - position(mesh_, out_.nodes[n])).norm(); d <= tol_) {
+        auto it = nearest.find(int(n));
+        if (it == nearest.end() || d < it->second.first) nearest[int(n)] = {d, v};
+      }
+  std::vector<std::pair<int, int>> out;
+  for (auto& [node, dv] : nearest) out.emplace_back(node, dv.second);
+  return out;
+}
+
 // The reference's node directions of loop `id` (replay only); error if the record lacks them.
 Result<std::vector<Vec3>> Builder::recordedDirections(int id, size_t count) const {
   using R = Result<std::vector<Vec3>>;
@@ -199,25 +215,24 @@ std::string Builder::annuliWave(const FeatureRegions& fr) {
   struct Job { std::vector<int> key; int region; std::array<std::vector<std::pair<int, int>>, 2> found; };
   std::vector<Job> jobs;
   std::string waiting;  // the first annulus with no node on either loop, no rule for it yet
+  bool split = false;   // a corner patch was split
   for (size_t i = 0; i < fr.regions.size(); ++i) {
     const Region& g = fr.regions[i];
     const Patch& P = fr.cut.patches[g.patch];
-    if (g.kind == "disk") continue;  // a finished patch (four-cuboid pant); the embedding checks its corners
+    if (g.kind == "disk") {  // a finished patch (four-cuboid pant; the embedding checks its corners), or a face to split
+      if (g.loops.size() != 1) continue;
+      auto found = nodesOnLoop(P.mesh, g.loops[0].vertices);
+      if (found.size() <= 4) continue;
+      if (auto e = splitCornerPatch(fr.cut, g.patch, g.loops[0].vertices, found, "disk region " + std::to_string(i)); !e.empty()) return e;
+      split = true;
+      continue;
+    }
     if (g.kind != "annulus")
       return "after the pant rings, region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
              " faces) is a " + g.kind + ", expected an annulus";
     Job job{{}, int(i), {}};
     for (size_t l = 0; l < 2; ++l) {
-      // Per node the loop vertex nearest to it within tol_: a node a hair off a mesh vertex is a
-      // loop vertex of its own beside that one (the cut snaps at 1e-9 only).
-      std::map<int, std::pair<double, int>> nearest;  // node -> (distance, loop vertex)
-      for (int v : g.loops[l].vertices)
-        for (size_t n = 0; n < out_.nodes.size(); ++n)
-          if (double d = (P.mesh.point(VertexHandle(v)) - position(mesh_, out_.nodes[n])).norm(); d <= tol_) {
-            auto it = nearest.find(int(n));
-            if (it == nearest.end() || d < it->second.first) nearest[int(n)] = {d, v};
-          }
-      for (auto& [node, dv] : nearest) job.found[l].emplace_back(node, dv.second);
+      job.found[l] = nodesOnLoop(P.mesh, g.loops[l].vertices);
       for (auto& s : job.found[l]) job.key.push_back(s.first);
     }
     if (job.key.empty()) {
@@ -233,7 +248,7 @@ std::string Builder::annuliWave(const FeatureRegions& fr) {
     }
     jobs.push_back(std::move(job));
   }
-  if (jobs.empty()) return waiting;
+  if (jobs.empty()) return split ? "more" : waiting;
   std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.key < b.key; });
   std::vector<char> touched(loops_.size(), 0);
   for (const Job& job : jobs) {

@@ -45,7 +45,7 @@ class Builder {
   void hubPieces(const MeshLoop& loop, const std::array<int, 4>& nodes);
   std::string pants(const FeatureRegions& regions, std::vector<char>& hub_used);
   std::string cornerHubPant(const FeatureRegions& regions, const Region& g, const RegionLoop& hl, int hub,
-                            const std::vector<const RegionLoop*>& others, const std::string& name);
+                            const std::vector<const RegionLoop*>& others, const std::string& name, bool grid);
   std::string cyclePant(const FeatureRegions& regions, const Region& g, size_t k, const std::string& name,
                         std::vector<char>& hub_used);
 
@@ -57,8 +57,11 @@ class Builder {
   std::optional<std::string> directLayout(const FeatureRegions& regions);
   std::string cornerPatch(const std::optional<DiskFrame>& frame);
   std::string torus();
+  std::string splitCornerPatch(const CutMesh& cut, int patch, const std::vector<int>& loop,
+                               const std::vector<std::pair<int, int>>& found, const std::string& where);
 
   // decompose_annuli.cpp: the annuli, in waves (corner transfer).
+  std::vector<std::pair<int, int>> nodesOnLoop(const TriMesh& m, const std::vector<int>& loop) const;
   static bool isBoundaryLoop(const RegionLoop& l, const std::vector<MeshLoop>& loops);
   static bool landingsCrowded(const TriMesh& m, const std::vector<int>& loop, const std::vector<SurfacePoint>& points);
   Result<std::vector<Vec3>> recordedDirections(int id, size_t count) const;

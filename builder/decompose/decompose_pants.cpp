@@ -132,13 +132,18 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       else others.push_back(&l);
     }
     std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
-    const std::string scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k] : opt_.templates.pant.scheme;
+    const bool corner_hub = isCornerLoop(loops_[size_t(hub)]);
+    const std::string scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k]
+                               : corner_hub                          ? opt_.templates.pant.corner_hub
+                                                                     : opt_.templates.pant.scheme;
     out_.record.pant_schemes.push_back(scheme);
-    if (isCornerLoop(loops_[size_t(hub)])) {
-      if (scheme != "four-cuboid") return names[order[k].second] + ": the " + scheme + " scheme has no corner-loop hub (four-cuboid has)";
-      if (auto e = cornerHubPant(regions, g, *hl, hub, others, names[order[k].second]); !e.empty()) return e;
+    if (corner_hub) {
+      if (scheme != "four-cuboid" && scheme != "corner-grid")
+        return names[order[k].second] + ": the " + scheme + " scheme has no corner-loop hub (corner-grid and four-cuboid have)";
+      if (auto e = cornerHubPant(regions, g, *hl, hub, others, names[order[k].second], scheme == "corner-grid"); !e.empty()) return e;
       continue;
     }
+    if (scheme == "corner-grid") return names[order[k].second] + ": the corner-grid scheme needs a corner-loop hub";
     if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
       FourCuboidOptions fo;
       fo.hub_square_level = opt_.templates.pant.hub_square_level;
@@ -163,10 +168,11 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
   return "";
 }
 
-// The four-cuboid of a pant whose hub is corner loop `hub` (pant_corner_hub.h): its corners
-// are the hub square's (their nodes exist: cornerNodes), the hub pieces its side arcs.
+// A pant whose hub is corner loop `hub` (pant_corner_hub.h): `grid`, the corner grid (its rim
+// nodes sharp, on the hub loop), else the four-cuboid whose corners are the hub
+// square's (their nodes exist: cornerNodes), the hub pieces its side arcs.
 std::string Builder::cornerHubPant(const FeatureRegions& regions, const Region& g, const RegionLoop& hl, int hub,
-                          const std::vector<const RegionLoop*>& others, const std::string& name) {
+                          const std::vector<const RegionLoop*>& others, const std::string& name, bool grid) {
   const Patch& P = regions.cut.patches[size_t(g.patch)];
   const std::vector<int>& cs = loops_[size_t(hub)].corners;
   // Corner k of the loop (matched to the reference's corner k) on the pant's mesh: the square
@@ -180,6 +186,20 @@ std::string Builder::cornerHubPant(const FeatureRegions& regions, const Region& 
   if (pc.size() != 4 || std::count(pc.begin(), pc.end(), -1))
     return name + ": hub loop " + std::to_string(hub) + " has " + std::to_string(cs.size()) + " corners, " +
            std::to_string(std::count_if(pc.begin(), pc.end(), [](int v) { return v >= 0; })) + " of them on the pant's rim; expected 4";
+  if (grid) {
+    auto cg = cornerHubGrid(P.mesh, {pc[0], pc[1], pc[2], pc[3]}, others[0]->vertices, others[1]->vertices);
+    if (!cg) return name + ": " + cg.error;
+    std::vector<int> ids;
+    for (size_t i = 0; i < cg.value.nodes.size(); ++i) {
+      if (const int c = cg.value.corner[i]; c >= 0) {
+        ids.push_back(cornerNode(input[size_t(c)]));
+      } else {
+        ids.push_back(addNode(to_original(mesh_, regions.cut, g.patch, cg.value.nodes[i]), cg.value.on_rim[i] != 0));
+      }
+    }
+    for (auto& a : cg.value.arcs) addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[size_t(a.from)], ids[size_t(a.to)], false);
+    return "";
+  }
   auto fc = cornerHubCuboid(P.mesh, {pc[0], pc[1], pc[2], pc[3]}, others[0]->vertices, others[1]->vertices);
   if (!fc) return name + ": " + fc.error;
   std::array<int, 8> ids;

@@ -185,7 +185,7 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
       if (id < 0 || size_t(id) >= r.loops.size()) return R::failure(source + ": a sectors record names loop " + std::to_string(id) + ", not a mesh loop");
   }
   for (auto& s : r.pant_schemes)
-    if (s != "hub-ring" && s != "four-cuboid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
+    if (s != "hub-ring" && s != "four-cuboid" && s != "corner-grid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
   if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
   for (int h : r.pant_hubs)
     if (h < 0 || size_t(h) >= r.loops.size() + cycles + (handles ? cycles : 0))

@@ -51,6 +51,9 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
       t.pant.construction = e.value("construction", "harmonic-lines");
       if (t.pant.construction != "harmonic-lines" && t.pant.construction != "paper-maps")
         return fail(where + ".construction '" + t.pant.construction + "' is unknown (known: harmonic-lines, paper-maps)");
+      t.pant.corner_hub = e.value("corner_hub", "corner-grid");
+      if (t.pant.corner_hub != "corner-grid" && t.pant.corner_hub != "four-cuboid")
+        return fail(where + ".corner_hub '" + t.pant.corner_hub + "' is unknown (known: corner-grid, four-cuboid)");
       pant = true;
     } else if (region == "annulus") {
       if (scheme != "gradient-arcs") return fail(where + ": annulus scheme '" + scheme + "' is unknown (known: gradient-arcs)");

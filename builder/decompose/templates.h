@@ -24,6 +24,9 @@ struct PantTemplate {
   double hub_square_level = 0.25;
   // four-cuboid: "harmonic-lines" or "paper-maps" (FourCuboidOptions::construction).
   std::string construction = "harmonic-lines";
+  // A pant whose hub is a corner loop (pant_corner_hub.h): "corner-grid" (a grid of rectangles
+  // with an O-grid round each leg) or "four-cuboid".
+  std::string corner_hub = "corner-grid";
 };
 
 // Annulus ("gradient-arcs"): from each node on the loop that has nodes, the steepest descent

@@ -161,17 +161,18 @@ set_tests_properties(decompose.cli.paper_maps_tshape_same_faces PROPERTIES LABEL
   FIXTURES_REQUIRED "decompose_paper_maps_tshape_000;decompose_paper_maps_tshape_017")
 
 # Corner loops (the plate: box faces, two holes): the coarse sample plate laid out on
-# plate_000 (4 side faces one patch each, top and bottom four-cuboid pants with the rim's
-# corners as hub corners, 2 hole walls), replayed on plate_017: pure quads, same faces; and on
-# plate_031 (r1 = 4, sep = 30), plate_035 (r1 = r2 = 4), plate_037 (r1 = 9, r2 = 4), where
-# earlier placements of the cuboid's lower corners folded quads (meshing refuses folds).
+# plate_000 (top and bottom corner-grid pants: 13 rectangles and an O-grid block round each
+# hole; the side faces split where the grid's lines meet the rim, 2 hole walls), replayed on
+# plate_017: pure quads, same faces; on plate_031 (r1 = 4, sep = 30), plate_035 (r1 = r2 = 4),
+# plate_037 (r1 = 9, r2 = 4), where the four-cuboid's lower corners once folded quads, and
+# plate_006 (sep = 40), where a grid node snapped after its lines were drawn lost a patch corner.
 set(plate ${ISOQUAD_TEST_OUT}/samples/plate)
 add_test(NAME decompose.cli.plate_layout
   COMMAND $<TARGET_FILE:isoquad> layout ${plate}/plate_000.stl -o ${out}/plate_layout.json)
 set_tests_properties(decompose.cli.plate_layout PROPERTIES FIXTURES_REQUIRED sample_plate
   FIXTURES_SETUP decompose_plate_layout LABELS nosan
-  PASS_REGULAR_EXPRESSION "pant .*corner loop 7: 4 corners.*layout: 32 nodes \\(8 irregular\\), 68 arcs, 34 patches")
-foreach(i 000 017 031 035 037)
+  PASS_REGULAR_EXPRESSION "pant .*corner loop 7: 4 corners.*layout: 64 nodes \\(24 irregular\\), 132 arcs, 66 patches")
+foreach(i 000 006 017 031 035 037)
   add_test(NAME decompose.cli.plate_mesh_${i}
     COMMAND $<TARGET_FILE:isoquad> mesh ${plate}/plate_${i}.stl --layout ${out}/plate_layout.json -o ${out}/plate_${i}.obj --no-distance --quiet)
   set_tests_properties(decompose.cli.plate_mesh_${i} PROPERTIES

@@ -272,6 +272,52 @@ TEST(CornerLayout, CornerHubCuboidPutsTheSquaresRoundTheHolesAndTheBottomEdgesBe
   }
 }
 
+// On a flat face the square map is affine (MVC's linear precision), so the grid's lines are
+// the straight lines x = const, y = const at the fractions of the room round the holes
+// (pant_corner_hub.h): columns 0.4 of the way from a hole's box to the rim and a third of the
+// way across the gap, rows from the boxes' mean extent; B1's columns come first either way.
+TEST(CornerLayout, CornerHubGridCutsTheFaceIntoBlocksRoundTheHolesAndRectangles) {
+  FlatPant p = flatPant();
+  for (bool swap : {false, true}) {
+    auto g = cornerHubGrid(p.mesh, p.corners, swap ? p.right : p.left, swap ? p.left : p.right);
+    ASSERT_TRUE(g) << g.error;
+    const CornerGrid& c = g.value;
+    ASSERT_EQ(c.nodes.size(), 24u);  // 6 columns x 4 rows of crossings
+    ASSERT_EQ(c.arcs.size(), 22u);   // 2 rows of 5 pieces, 4 columns of 3
+    // The hole boxes in x: [0.4, 0.6], [1.4, 1.6]; rim at 0 and 2, gap 0.8: columns at
+    // 0.4 - 0.4 * 0.4, 0.6 + 0.8 / 3, 1.4 - 0.8 / 3, 1.6 + 0.4 * 0.4 (mirrored when B1 is the right hole).
+    std::vector<double> xs{0, 0.24, 0.6 + 0.8 / 3, 1.4 - 0.8 / 3, 1.76, 2};
+    if (swap) std::reverse(xs.begin(), xs.end());
+    const double ys[4] = {0, 0.24, 0.76, 1};  // rows: 0.4 of the room from the boxes [0.4, 0.6]
+    std::vector<double> got_y;
+    for (size_t j = 0; j < 4; ++j)
+      for (size_t i = 0; i < 6; ++i) {
+        const size_t k = j * 6 + i;
+        const Vec3 x = position(p.mesh, c.nodes[k]);
+        EXPECT_NEAR(x[0], xs[i], 1e-6) << "node " << k << (swap ? " (swapped)" : "");
+        got_y.push_back(x[1]);
+        EXPECT_EQ(c.on_rim[k] != 0, i == 0 || i == 5 || j == 0 || j == 3) << k;
+        EXPECT_EQ(c.corner[k] >= 0, (i == 0 || i == 5) && (j == 0 || j == 3)) << k;
+      }
+    // Rows at 0.24 and 0.76, or mirrored in y (the map's orientation follows the corners).
+    const bool flipped_y = got_y[6] > 0.5;
+    for (size_t j = 0; j < 4; ++j)
+      for (size_t i = 0; i < 6; ++i) EXPECT_NEAR(got_y[j * 6 + i], flipped_y ? 1 - ys[j] : ys[j], 1e-6) << j << "," << i;
+    for (const FourCuboidArc& a : c.arcs) {
+      const Vec3 from = position(p.mesh, c.nodes[size_t(a.from)]), to = position(p.mesh, c.nodes[size_t(a.to)]);
+      EXPECT_LT((position(p.mesh, a.curve.points.front()) - from).norm(), 1e-12);
+      EXPECT_LT((position(p.mesh, a.curve.points.back()) - to).norm(), 1e-12);
+      for (const SurfacePoint& q : a.curve.points) {  // straight, and never into a hole
+        const Vec3 x = position(p.mesh, q);
+        const Vec3 d = to - from;
+        EXPECT_LT(std::abs((x - from)[0] * d[1] - (x - from)[1] * d[0]) / d.norm(), 1e-6) << a.from << "-" << a.to;
+        const bool in_hole = x[1] > 0.4 + 1e-9 && x[1] < 0.6 - 1e-9 && ((x[0] > 0.4 + 1e-9 && x[0] < 0.6 - 1e-9) || (x[0] > 1.4 + 1e-9 && x[0] < 1.6 - 1e-9));
+        EXPECT_FALSE(in_hole) << a.from << "-" << a.to;
+      }
+    }
+  }
+}
+
 // The sample plate's shape, small: the slab [-2,2] x [-1.2,1.2] x [0,0.3] with round holes of
 // radii r1, r2 at (-sep/2, 0) and (sep/2, 0). Each half [-2,0], [0,2] of a face is a ring grid:
 // `around` points on the half's rectangle (uniform per side, shared along x = 0), the circle's
@@ -353,7 +399,9 @@ TEST(CornerLayout, RoundHolePlateIsAClosedGenus2Slab) {
 TEST(CornerLayout, RoundHolePlateRimNodesKeepTheirDirectionsOnAnInstance) {
   const double sep = 2.0;
   TriMesh ref = roundHolePlate(0.45, 0.45, sep);
-  FamilyLayout f = layoutReference(ref, coarse(0.1), "plate");
+  LayoutRequest r = coarse(0.1);
+  r.options.templates.pant.corner_hub = "four-cuboid";  // the box corners' arcs run to the holes there
+  FamilyLayout f = layoutReference(ref, r, "plate");
   TriMesh other = roundHolePlate(0.3, 0.6, 2.3, 40, 6);  // other radii, separation and triangulation
   InstanceQuads a = meshInstance(ref, f, "plate", false);
   InstanceQuads b = meshInstance(other, f, "plate_b", false);
@@ -396,6 +444,64 @@ TEST(CornerLayout, RoundHolePlateRimNodesKeepTheirDirectionsOnAnInstance) {
     EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
     EXPECT_EQ(q->quality.inverted, 0u) << q->name;
   }
+}
+
+// The default corner hub, corner-grid: 13 rectangles and an O-grid block round each hole per
+// face, the side faces split where the grid lines meet the rim; 66 patches, the 8 box corners
+// (valence 3) and the 16 block corners (valence 5) irregular. Replayed on a plate with other
+// radii, separation and triangulation: the same quads, and the quality the template is for.
+TEST(CornerLayout, RoundHolePlateCornerGridReplaysWithSquareQuads) {
+  TriMesh ref = roundHolePlate(0.45, 0.45, 2.0);
+  FamilyLayout f = layoutReference(ref, coarse(0.1), "plate");
+  EXPECT_EQ(f.layout.patches.size(), 66u);
+  ASSERT_EQ(f.record.pant_schemes.size(), 2u);
+  for (const std::string& s : f.record.pant_schemes) EXPECT_EQ(s, "corner-grid");
+  TriMesh other = roundHolePlate(0.3, 0.6, 2.3, 40, 6);
+  InstanceQuads a = meshInstance(ref, f, "plate", false);
+  InstanceQuads b = meshInstance(other, f, "plate_b", false);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"plate", "plate_b"}));
+  for (const InstanceQuads* q : {&a, &b}) {
+    EXPECT_EQ(q->quality.pure_quad_ratio, 1.0) << q->name;
+    EXPECT_EQ(q->quality.inverted, 0u) << q->name;
+    EXPECT_EQ(q->irregular_nodes, 24u) << q->name;
+    EXPECT_GT(q->quality.sj_min, 0.4) << q->name;
+    EXPECT_GT(q->quality.sj_mean, 0.9) << q->name;
+  }
+  // The four-cuboid corner hub on the same meshes: its long trapezoids bend many more quads.
+  LayoutRequest r4 = coarse(0.1);
+  r4.options.templates.pant.corner_hub = "four-cuboid";
+  FamilyLayout f4 = layoutReference(ref, r4, "plate");
+  for (auto [mesh, grid] : {std::pair{&ref, &a}, std::pair{&other, &b}}) {
+    InstanceQuads q4 = meshInstance(*mesh, f4, grid->name + "_four_cuboid", false);
+    EXPECT_GT(grid->quality.sj_mean, q4.quality.sj_mean + 0.05) << grid->name << " " << q4.quality.sj_mean;
+  }
+  // The layout survives layout.json with its scheme.
+  const std::string path = ::testing::TempDir() + "/corner_grid_layout.json";
+  saveFamilyLayout(f, path);
+  FamilyLayout back = loadFamilyLayout(path);
+  EXPECT_EQ(back.record.pant_schemes, f.record.pant_schemes);
+  EXPECT_EQ(back.options.templates.pant.corner_hub, "corner-grid");
+  TriMesh again = roundHolePlate(0.3, 0.6, 2.3, 40, 6);
+  InstanceQuads c = meshInstance(again, back, "plate_c", false);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &c.quads}, {"plate", "plate_c"}));
+}
+
+// A side face whose rim nodes do not pair across it (here the bottom face replayed as a
+// four-cuboid, so the grid's nodes lie on the side faces' top edges only) is refused by name.
+TEST(CornerLayout, SideFaceWithNodesOnOneSideOnlyIsRefusedByName) {
+  TriMesh ref = roundHolePlate(0.45, 0.45, 2.0);
+  FamilyLayout f = layoutReference(ref, coarse(0.1), "plate");
+  ASSERT_EQ(f.record.pant_schemes.size(), 2u);
+  f.record.pant_schemes[1] = "four-cuboid";
+  TriMesh other = roundHolePlate(0.45, 0.45, 2.0);
+  std::string error;
+  try {
+    meshInstance(other, f, "plate_9.stl", false);
+  } catch (const LayoutError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("plate_9.stl"), std::string::npos) << error;
+  EXPECT_NE(error.find("a face is split only between two opposite sides with the same number of nodes"), std::string::npos) << error;
 }
 
 }  // namespace
