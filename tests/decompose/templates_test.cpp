@@ -20,6 +20,24 @@ TEST(Templates, ShippedFileParsesAndIsTheBuiltIn) {
   ASSERT_TRUE(t.ok()) << t.error;
   EXPECT_EQ(t.value.pant.hub_rule, (std::vector<std::string>{"config", "sharp", "shortest"}));
   EXPECT_DOUBLE_EQ(t.value.pant.ring_level, 0.5);
+  EXPECT_EQ(t.value.pant.corner_hub, "corner-grid");
+}
+
+// A corner-loop hub takes corner-grid unless the file says four-cuboid; anything else is named.
+TEST(Templates, CornerHubDefaultsToTheGridAndRefusesUnknownSchemes) {
+  auto doc = nlohmann::json::parse(builtinTemplatesJson());
+  doc["templates"][0].erase("corner_hub");
+  auto t = parseTemplates(doc, "mine.json");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.value.pant.corner_hub, "corner-grid");
+  doc["templates"][0]["corner_hub"] = "four-cuboid";
+  t = parseTemplates(doc, "mine.json");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.value.pant.corner_hub, "four-cuboid");
+  doc["templates"][0]["corner_hub"] = "corner-split";
+  t = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("mine.json: templates[0].corner_hub 'corner-split' is unknown (known: corner-grid, four-cuboid)"), std::string::npos) << t.error;
 }
 
 TEST(Templates, RefusesUnknownSchemeAndRegion) {
