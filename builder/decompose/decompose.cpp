@@ -52,6 +52,7 @@ Result<LayoutCurves> Builder::run() {
                       " vs " + join(rec_->region_kinds) + ")");
   if (auto direct = directLayout(regions.value)) {
     if (!direct->empty()) return R::failure(out_.regions[0] + ": " + *direct);
+    if (auto e = unusedFeaturePoint(); !e.empty()) return R::failure(e);
     return R::success(std::move(out_));
   }
   if (auto e = cornerRegions(regions.value); !e.empty()) return R::failure(e);
@@ -77,6 +78,7 @@ Result<LayoutCurves> Builder::run() {
   }
   std::vector<char> hub_used(loops_.size(), 0);
   if (auto e = pants(pant_regions, hub_used); !e.empty()) return R::failure(e);
+  if (auto e = unusedFeaturePoint(); !e.empty()) return R::failure(e);
   for (size_t k = 0; k < loops_.size(); ++k)  // corner loops are in the layout as their sides
     if (loops_[k].sharp && !isCornerLoop(loops_[k]) && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
   if (auto e = annuli(); !e.empty()) return R::failure(e);

@@ -15,6 +15,7 @@
 // loops (box faces, loops.h): 4-corner disk regions are one patch, a pant's 4-corner loop is
 // its hub (pant_corner_hub.h); other corner counts and other region classes stop with an
 // error saying so.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +38,11 @@ struct DecomposeOptions {
   FeatureOptions features;
   Templates templates = builtinTemplates();
   std::optional<Vec3> hub_near;  // config: the pant hub is the loop whose centroid is nearest
+  // Config (the paper's set C, user-picked): world points near which a four-cuboid pant's hub
+  // square gets its corners. Each belongs to the mesh loop nearest to it; the pant whose hub it
+  // is takes 4 or none (FourCuboidOptions::corner_points). Reference only: the record keeps
+  // the fractions they gave.
+  std::vector<Vec3> feature_points;
 };
 
 // A loops-n region split into sectors (loops_sectors.h): its inner and outer loop (ids) and
@@ -57,6 +63,9 @@ struct DecompositionRecord {
   std::vector<int> pant_hubs;
   std::vector<std::string> region_kinds;
   std::vector<std::string> pant_schemes;  // per pant region, the template scheme used (replayed as is)
+  // Per pant (as pant_hubs), the four-cuboid's corner fractions (FourCuboidOptions): 1/4, 1/4
+  // unless feature points moved them (and for the other schemes). Older layouts: all 1/4.
+  std::vector<std::array<double, 2>> pant_corner_fractions;
   // Per loop id, the world directions (loop_nodes.h) of the nodes the loop-node rule placed on
   // it, in node order; empty for loops whose nodes come from elsewhere.
   std::vector<std::vector<Vec3>> loop_directions;

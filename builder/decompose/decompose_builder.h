@@ -46,6 +46,9 @@ class Builder {
   std::string pants(const FeatureRegions& regions, std::vector<char>& hub_used);
   std::string cornerHubPant(const FeatureRegions& regions, const Region& g, const RegionLoop& hl, int hub,
                             const std::vector<const RegionLoop*>& others, const std::string& name, bool grid);
+  int nearestLoop(const Vec3& p) const;
+  std::vector<Vec3> featurePointsOf(int hub);
+  std::string unusedFeaturePoint() const;
   std::string cyclePant(const FeatureRegions& regions, const Region& g, size_t k, const std::string& name,
                         std::vector<char>& hub_used);
 
@@ -87,6 +90,7 @@ class Builder {
   std::vector<double> cycle_lengths_;
   std::vector<Vec3> cycle_areas_;   // vector area of cycle k as run on the input (handle_sides.h)
   std::vector<char> cycle_handle_;  // cycle k is a handle loop: its two sides are loops L + k and L + C + k
+  std::vector<char> feature_used_;     // per config feature point: a pant's hub took it
   LayoutCurves out_;
 };
 

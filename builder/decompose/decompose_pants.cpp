@@ -132,11 +132,17 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       else others.push_back(&l);
     }
     std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
+    const std::vector<Vec3> points = featurePointsOf(hub);
     const bool corner_hub = isCornerLoop(loops_[size_t(hub)]);
     const std::string scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k]
                                : corner_hub                          ? opt_.templates.pant.corner_hub
                                                                      : opt_.templates.pant.scheme;
     out_.record.pant_schemes.push_back(scheme);
+    if (!points.empty() && scheme != "four-cuboid")
+      return names[order[k].second] + ": " + std::to_string(points.size()) + " feature points lie nearest its hub loop " +
+             std::to_string(hub) + ", but its scheme " + scheme + (corner_hub ? " (a corner-loop hub)" : "") +
+             " takes none: only a four-cuboid's hub square takes feature points";
+    if (scheme != "four-cuboid") out_.record.pant_corner_fractions.push_back({0.25, 0.25});
     if (corner_hub) {
       if (scheme != "four-cuboid" && scheme != "corner-grid")
         return names[order[k].second] + ": the " + scheme + " scheme has no corner-loop hub (corner-grid and four-cuboid have)";
@@ -148,9 +154,16 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       FourCuboidOptions fo;
       fo.hub_square_level = opt_.templates.pant.hub_square_level;
       fo.construction = opt_.templates.pant.construction;
+      if (rec_) {
+        if (k >= rec_->pant_corner_fractions.size()) return names[order[k].second] + ": the layout records no corner fractions for it";
+        fo.corner_fractions = rec_->pant_corner_fractions[k];
+      } else {
+        fo.corner_points = points;
+      }
       const bool sh = isSharp(hub);
       auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
       if (!fc) return names[order[k].second] + ": " + fc.error;
+      out_.record.pant_corner_fractions.push_back(fc.value.corner_fractions);
       std::array<int, 8> ids;
       for (int i = 0; i < 8; ++i) ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[i]), sh && i < 4);
       for (auto& a : fc.value.arcs)
@@ -166,6 +179,40 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
     if (isSharp(hub)) hubPieces(loops_[size_t(hub)], ids);
   }
   return "";
+}
+
+// The first config feature point no pant's hub took (reference only), as an error; "" if none.
+std::string Builder::unusedFeaturePoint() const {
+  if (rec_) return "";
+  for (size_t i = 0; i < opt_.feature_points.size(); ++i)
+    if (i >= feature_used_.size() || !feature_used_[i]) {
+      const Vec3& p = opt_.feature_points[i];
+      const int l = nearestLoop(p);
+      return "feature point " + std::to_string(i) + " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+             std::to_string(p[2]) + ") lies nearest " + (l < 0 ? std::string("no loop") : loopName(l)) +
+             ", which is no pant's hub: it would be ignored";
+    }
+  return "";
+}
+
+// The mesh loop whose vertices come nearest to p.
+int Builder::nearestLoop(const Vec3& p) const {
+  int best = -1;
+  double bd = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < loops_.size(); ++k)
+    for (int v : loops_[k].vertices)
+      if (double d = (mesh_.point(VertexHandle(v)) - p).sqrnorm(); d < bd) bd = d, best = int(k);
+  return best;
+}
+
+// The config's feature points (reference only) that lie nearest to mesh loop `hub`, marked used.
+std::vector<Vec3> Builder::featurePointsOf(int hub) {
+  std::vector<Vec3> out;
+  if (rec_) return out;
+  feature_used_.resize(opt_.feature_points.size(), 0);
+  for (size_t i = 0; i < opt_.feature_points.size(); ++i)
+    if (nearestLoop(opt_.feature_points[i]) == hub) out.push_back(opt_.feature_points[i]), feature_used_[i] = 1;
+  return out;
 }
 
 // A pant whose hub is corner loop `hub` (pant_corner_hub.h): `grid`, the corner grid (its rim
@@ -300,6 +347,7 @@ std::string Builder::cyclePant(const FeatureRegions& regions, const Region& g, s
     out_.record.pant_levels.push_back(best.level);
     out_.record.pant_hubs.push_back(best.hub);
     out_.record.pant_schemes.push_back("four-cuboid");
+    out_.record.pant_corner_fractions.push_back(best.fc.corner_fractions);
     std::array<int, 8> ids;
     for (int i = 0; i < 8; ++i) ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, best.fc.nodes[size_t(i)]), sh && i < 4);
     for (auto& a : best.fc.arcs) addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[a.from], ids[a.to], sh && a.on_hub);

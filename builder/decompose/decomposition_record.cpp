@@ -30,6 +30,7 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   out["region_sectors"] = nlohmann::json::array();
   for (auto& s : r.region_sectors) out["region_sectors"].push_back({{"inner", s.inner}, {"outer", s.outer}, {"holes", s.holes}});
   out["pant_levels"] = r.pant_levels;
+  out["pant_corner_fractions"] = r.pant_corner_fractions;
   auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
   for (auto& h : r.region_handles) {
     nlohmann::json loops = nlohmann::json::array();
@@ -70,6 +71,8 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
     r.region_kinds = j.at("region_kinds").get<std::vector<std::string>>();
     // Layout files from before the four-cuboid scheme used hub-ring on every pant.
     r.pant_schemes = j.value("pant_schemes", std::vector<std::string>(r.pant_hubs.size(), "hub-ring"));
+    // Layout files from before feature points: every four-cuboid by the quarter-length rule.
+    r.pant_corner_fractions = j.value("pant_corner_fractions", std::vector<std::array<double, 2>>(r.pant_hubs.size(), {0.25, 0.25}));
     // Missing in layouts written before the loop-node rule: accepted, and a replay that needs
     // the directions stops naming the loop (rerun 'isoquad layout').
     if (j.contains("loop_node_directions")) {
@@ -187,6 +190,10 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
   for (auto& s : r.pant_schemes)
     if (s != "hub-ring" && s != "four-cuboid" && s != "corner-grid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
   if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
+  if (r.pant_corner_fractions.size() != r.pant_hubs.size())
+    return R::failure(source + ": pant_corner_fractions and pant_hubs differ in length");
+  for (auto& f : r.pant_corner_fractions)
+    if (!(f[0] > 0 && f[1] > 0 && f[0] + f[1] < 1)) return R::failure(source + ": pant_corner_fractions: each in (0, 1), their sum below 1");
   for (int h : r.pant_hubs)
     if (h < 0 || size_t(h) >= r.loops.size() + cycles + (handles ? cycles : 0))
       return R::failure(source + ": pant hub " + std::to_string(h) + " names no loop or pants cycle");

@@ -3,14 +3,16 @@
 // 1 on B2. The X- and X+ squares' free sides are the iso-curves g = lo and g = hi, each
 // joining two points of the hub square; lo and hi are chosen so that the hub square's pieces
 // with g < lo and g > hi are each a quarter of its length (on a round junction: corners 90
-// degrees apart, whatever the instance's proportions). The two edges under the cuboid are
+// degrees apart, whatever the instance's proportions), or the fractions feature points give. The two edges under the cuboid are
 // the steepest ascents of g from the points at `strip_split` of the g = lo side to g = hi.
 //
-// Simplified with respect to the paper (Steps 1-3): no temporary cylinders P_Tk with seeds
-// and unit-square maps U_Tk / U_k, no partial line inverse mapping; the corners come from the
-// quarter-length rule above instead of user-picked feature points (sets C, D, O), the edges
-// from iso-curves and gradient lines of one harmonic function. Every rule is evaluated again
-// on each instance, so corners land at corresponding places across a family.
+// The corners are the paper's set C: proposed by the quarter-length rule, or placed near
+// user-picked feature points (FourCuboidOptions::corner_points, the family config), both as
+// length fractions that every instance evaluates again, so corners land at corresponding
+// places across a family. Simplified with respect to the paper (Steps 1-3), this default
+// construction: no temporary cylinders P_Tk with seeds and unit-square maps U_Tk / U_k, no
+// partial line inverse mapping (the "paper-maps" construction has them); the edges come from
+// iso-curves and gradient lines of one harmonic function.
 #include "decompose/pant_four_cuboid.h"
 
 #include <algorithm>
@@ -32,20 +34,23 @@ namespace {
 
 using R = Result<FourCuboid>;
 
+// The length of `loop` where f < c (below) or f > c (above), linear along each edge.
+double lengthBeyond(const TriMesh& m, const std::vector<int>& loop, const std::vector<double>& f, double c, bool below) {
+  double s = 0;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const int a = loop[i], b = loop[(i + 1) % loop.size()];
+    double fa = below ? c - f[a] : f[a] - c, fb = below ? c - f[b] : f[b] - c;  // > 0: inside
+    const double len = (m.point(OpenMesh::VertexHandle(a)) - m.point(OpenMesh::VertexHandle(b))).norm();
+    if (fa > 0 && fb > 0) s += len;
+    else if (fa > 0 || fb > 0) s += len * std::max(fa, fb) / (std::abs(fa) + std::abs(fb));
+  }
+  return s;
+}
+
 // The level c where the loop's length with f < c (below) or f > c (above) equals `target`.
 double levelForLength(const TriMesh& m, const std::vector<int>& loop, const std::vector<double>& f, double target,
                       bool below) {
-  auto measure = [&](double c) {
-    double s = 0;
-    for (size_t i = 0; i < loop.size(); ++i) {
-      const int a = loop[i], b = loop[(i + 1) % loop.size()];
-      double fa = below ? c - f[a] : f[a] - c, fb = below ? c - f[b] : f[b] - c;  // > 0: inside
-      const double len = (m.point(OpenMesh::VertexHandle(a)) - m.point(OpenMesh::VertexHandle(b))).norm();
-      if (fa > 0 && fb > 0) s += len;
-      else if (fa > 0 || fb > 0) s += len * std::max(fa, fb) / (std::abs(fa) + std::abs(fb));
-    }
-    return s;
-  };
+  auto measure = [&](double c) { return lengthBeyond(m, loop, f, c, below); };
   double lo = 1e300, hi = -1e300;
   for (int v : loop) lo = std::min(lo, f[v]), hi = std::max(hi, f[v]);
   for (int it = 0; it < 60; ++it) {
@@ -54,6 +59,31 @@ double levelForLength(const TriMesh& m, const std::vector<int>& loop, const std:
     else hi = c;
   }
   return 0.5 * (lo + hi);
+}
+
+// The corner fractions (FourCuboidOptions::corner_fractions) that 4 given points ask for: g
+// at the hub-square vertex nearest to each; lo, hi the means of the lower and the higher two.
+Result<std::array<double, 2>> fractionsFromPoints(const TriMesh& m, const std::vector<int>& h, const std::vector<double>& g,
+                                                  double total, const std::vector<Vec3>& points) {
+  using F = Result<std::array<double, 2>>;
+  if (points.size() != 4)
+    return F::failure("four-cuboid: " + std::to_string(points.size()) + " feature points for the hub square's corners, it takes 4");
+  std::vector<double> at;
+  for (const Vec3& p : points) {
+    int best = h.front();
+    for (int v : h)
+      if ((m.point(OpenMesh::VertexHandle(v)) - p).sqrnorm() < (m.point(OpenMesh::VertexHandle(best)) - p).sqrnorm()) best = v;
+    at.push_back(g[size_t(best)]);
+  }
+  std::sort(at.begin(), at.end());
+  const double lo = 0.5 * (at[0] + at[1]), hi = 0.5 * (at[2] + at[3]);
+  const std::array<double, 2> f{lengthBeyond(m, h, g, lo, true) / total, lengthBeyond(m, h, g, hi, false) / total};
+  // Each side at least 5 % of the square, and the pieces between the sides too.
+  if (!(hi > lo) || !(f[0] > 0.05) || !(f[1] > 0.05) || !(f[0] + f[1] < 0.9))
+    return F::failure("four-cuboid: the feature points put the hub square's corners at " + std::to_string(f[0]) + " and " +
+                      std::to_string(f[1]) + " of its length (g < " + std::to_string(lo) + ", g > " + std::to_string(hi) +
+                      "): each needs more than 0.05 and both less than 0.9 (two points near each end of the square, one pair on each side)");
+  return F::success(f);
 }
 
 // The point at arc length s along c, in a face shared by points k and k+1 (k returned).
@@ -154,7 +184,13 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
   std::unordered_map<int, int> at;
   for (size_t i = 0; i < n; ++i) at[h[i]] = int(i);
   auto rel = [&](double t) { return std::fmod(t - double(imin) + double(n), double(n)); };
-  const double levels[2] = {levelForLength(M, h, g, 0.25 * total, true), levelForLength(M, h, g, 0.25 * total, false)};
+  std::array<double, 2> fractions = o.corner_fractions;
+  if (!o.corner_points.empty()) {
+    auto f = fractionsFromPoints(M, h, g, total, o.corner_points);
+    if (!f) return R::failure(f.error);
+    fractions = f.value;
+  }
+  const double levels[2] = {levelForLength(M, h, g, fractions[0] * total, true), levelForLength(M, h, g, fractions[1] * total, false)};
   SurfaceCurve side[2];  // the X- (g = lo) and X+ (g = hi) squares' free sides, oriented along the hub
   double ends[2][2];
   for (int s = 0; s < 2; ++s) {
@@ -175,6 +211,7 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
   if (!(ends[0][0] < ends[1][0] && ends[1][0] < ends[1][1] && ends[1][1] < ends[0][1]))
     return R::failure("four-cuboid: the square sides' ends are not in the order lo, hi, hi, lo along the hub");
   FourCuboid out;
+  out.corner_fractions = fractions;
   out.nodes[0] = side[0].points.front(), out.nodes[1] = side[1].points.front();
   out.nodes[2] = side[1].points.back(), out.nodes[3] = side[0].points.back();
   if (o.construction == "paper-maps" && legs_later) {

@@ -24,6 +24,15 @@ struct FourCuboidOptions {
   // "harmonic-lines": the edges below are iso-curves and gradient lines of g; "paper-maps":
   // the same corners, the other edges by the paper's unit-square maps (pant_feature_curves.h).
   std::string construction = "harmonic-lines";
+  // The hub square's corners (the paper's set C): the square's pieces with g < lo and g > hi
+  // are these fractions of its length (the quarter-length rule: 1/4 each; on a round junction
+  // the corners sit 90 degrees apart). Given `corner_points` (4 world points, the family
+  // config's feature points near this hub), lo and hi are instead the mean g at the hub-square
+  // vertices nearest to the two points of lower and of higher g, and the fractions they give
+  // are returned (FourCuboid::corner_fractions) for the record: every instance then takes the
+  // reference's fractions, so its corners land at corresponding places.
+  std::array<double, 2> corner_fractions{0.25, 0.25};
+  std::vector<Vec3> corner_points;
 };
 
 struct FourCuboidArc {
@@ -37,6 +46,7 @@ struct FourCuboid {
   // 4-5: the X- square's corners under the cuboid (Y+, Y-); 6-7: the X+ square's ones.
   std::array<SurfacePoint, 8> nodes;
   std::vector<FourCuboidArc> arcs;  // 4 hub-square pieces, 3 + 3 X-/X+ square sides, 2 bottom edges
+  std::array<double, 2> corner_fractions{0.25, 0.25};  // the fractions the corners were placed at
 };
 
 // Returns the central cuboid's corners and edges on `pant`, whose loops are `hub`, `b1`, `b2`

@@ -27,7 +27,7 @@ LayoutRequest readBuildConfig(const std::string& path) {
   nlohmann::json j = readJson(path);
   LayoutRequest r;
   if (!j.is_object()) throw LayoutError(path + ": the config must be a JSON object");
-  static const char* known[] = {"sharp_angle_deg", "corner_turn_deg", "edge_length", "faces", "hub_near", "templates", "note"};
+  static const char* known[] = {"sharp_angle_deg", "corner_turn_deg", "edge_length", "faces", "hub_near", "feature_points", "templates", "note"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return it.key() == k; }) == std::end(known))
       throw LayoutError(path + ": unknown field \"" + it.key() + "\"");
@@ -45,6 +45,16 @@ LayoutRequest readBuildConfig(const std::string& path) {
     if (!h.is_array() || h.size() != 3 || !h[0].is_number() || !h[1].is_number() || !h[2].is_number())
       throw LayoutError(path + ": \"hub_near\" must be [x, y, z]");
     r.options.hub_near = Vec3(h[0].get<double>(), h[1].get<double>(), h[2].get<double>());
+  }
+  if (j.contains("feature_points")) {
+    const auto& f = j["feature_points"];
+    if (!f.is_array()) throw LayoutError(path + ": \"feature_points\" must be a list of [x, y, z]");
+    for (size_t i = 0; i < f.size(); ++i) {
+      const auto& h = f[i];
+      if (!h.is_array() || h.size() != 3 || !h[0].is_number() || !h[1].is_number() || !h[2].is_number())
+        throw LayoutError(path + ": \"feature_points\"[" + std::to_string(i) + "] must be [x, y, z]");
+      r.options.feature_points.push_back(Vec3(h[0].get<double>(), h[1].get<double>(), h[2].get<double>()));
+    }
   }
   if (j.contains("templates")) {
     nlohmann::json doc = j["templates"];

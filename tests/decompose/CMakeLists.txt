@@ -61,6 +61,35 @@ add_test(NAME decompose.cli.four_cuboid_tshape_same_faces
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.four_cuboid_tshape_same_faces PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_four_cuboid_tshape_000;decompose_four_cuboid_tshape_017")
+# Feature points (config "feature_points", the paper's set C): 4 points on the coarse T-shape's
+# junction, 35 degrees off the main tube's axis, set the hub square's corners on the reference;
+# the recorded fractions replay on another instance (pure quads, same faces as the reference);
+# 3 points are refused by name.
+add_test(NAME decompose.cli.feature_points_tshape_layout
+  COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/feature_points_config.json
+          -o ${out}/tshape_feature_points.json)
+set_tests_properties(decompose.cli.feature_points_tshape_layout PROPERTIES FIXTURES_REQUIRED sample_t_shape
+  FIXTURES_SETUP decompose_feature_points_tshape LABELS nosan
+  PASS_REGULAR_EXPRESSION "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
+foreach(i 000 017)
+  add_test(NAME decompose.cli.feature_points_tshape_mesh_${i}
+    COMMAND $<TARGET_FILE:isoquad> mesh ${tshape}/tshape_${i}.stl --layout ${out}/tshape_feature_points.json
+            -o ${out}/tshape_feature_points_${i}.obj --quiet)
+  set_tests_properties(decompose.cli.feature_points_tshape_mesh_${i} PROPERTIES
+    FIXTURES_REQUIRED "sample_t_shape;decompose_feature_points_tshape" FIXTURES_SETUP decompose_feature_points_tshape_${i}
+    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.feature_points_tshape_same_faces
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/tshape_feature_points_000.obj -DB=${out}/tshape_feature_points_017.obj
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.feature_points_tshape_same_faces PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "decompose_feature_points_tshape_000;decompose_feature_points_tshape_017")
+add_test(NAME decompose.cli.feature_points_three_refused
+  COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/feature_points_three_config.json
+          -o ${out}/tshape_feature_points_three.json)
+set_tests_properties(decompose.cli.feature_points_three_refused PROPERTIES FIXTURES_REQUIRED sample_t_shape LABELS nosan
+  PASS_REGULAR_EXPRESSION "tshape_000.stl: region 0: pant .*: four-cuboid: 3 feature points for the hub square's corners, it takes 4")
+
 # inspect --pants-out: the smooth pant is one pant; a cylinder has no pants (named error).
 add_test(NAME decompose.cli.inspect_pants_out
   COMMAND $<TARGET_FILE:isoquad> inspect ${out}/pants.stl --no-curvature --pants-out ${out}/pants_pants.ply)

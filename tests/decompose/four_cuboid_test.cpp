@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
+#include "decompose/loops.h"
 #include "decompose/pant_four_cuboid.h"
 #include "family/build_instance.h"
 #include "layout/layout_checks.h"
@@ -152,6 +153,116 @@ TEST(FourCuboid, TemplatesSelectTheSchemeAndCheckItsLevel) {
   t = parseTemplates(doc, "mine.json");
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error.find("mine.json: templates[0].hub_square_level must lie in"), std::string::npos) << t.error;
+}
+
+
+// Feature points (the paper's set C, user-picked; config "feature_points"): 4 points near the
+// hub set the hub square's corners, the fractions they give are returned for the record, and
+// the fractions alone put the corners at the same places again (the replay on an instance).
+// On the loop itself (a sharp junction's case) and on a smooth hub's iso-curve square.
+TEST(FourCuboid, FeaturePointsMoveTheHubCornersAndTheirFractionsReplayThem) {
+  TriMesh m = test::makePants(12);
+  auto loops = boundary_loops(m);
+  for (bool on_loop : {true, false}) {
+    FourCuboidOptions moved;
+    moved.corner_fractions = {0.15, 0.2};
+    auto target = fourCuboid(m, loops[0], loops[1], loops[2], on_loop, moved);
+    ASSERT_TRUE(target.ok()) << target.error;
+    FourCuboidOptions picked;
+    for (int i = 0; i < 4; ++i) picked.corner_points.push_back(position(m, target.value.nodes[size_t(i)]));
+    auto got = fourCuboid(m, loops[0], loops[1], loops[2], on_loop, picked);
+    ASSERT_TRUE(got.ok()) << got.error;
+    // Nearest hub vertices and the mean g per side: within a few percent of the square.
+    EXPECT_NEAR(got.value.corner_fractions[0], 0.15, 0.03) << on_loop;
+    EXPECT_NEAR(got.value.corner_fractions[1], 0.2, 0.03) << on_loop;
+    const auto def = fourCuboid(m, loops[0], loops[1], loops[2], on_loop);
+    ASSERT_TRUE(def.ok()) << def.error;
+    EXPECT_EQ(def.value.corner_fractions, (std::array<double, 2>{0.25, 0.25}));
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 p = position(m, got.value.nodes[size_t(i)]);
+      // Nearer the picked point than the quarter-length rule's corner is.
+      EXPECT_LT((p - picked.corner_points[size_t(i)]).norm(), (position(m, def.value.nodes[size_t(i)]) - picked.corner_points[size_t(i)]).norm())
+          << "corner " << i << (on_loop ? " on the loop" : " on the iso-curve square");
+    }
+    FourCuboidOptions replay;
+    replay.corner_fractions = got.value.corner_fractions;
+    auto again = fourCuboid(m, loops[0], loops[1], loops[2], on_loop, replay);
+    ASSERT_TRUE(again.ok()) << again.error;
+    for (int i = 0; i < 8; ++i)
+      EXPECT_LT((position(m, again.value.nodes[size_t(i)]) - position(m, got.value.nodes[size_t(i)])).norm(), 1e-9) << i;
+  }
+}
+
+TEST(FourCuboid, FeaturePointsThatCannotBeCornersAreRefusedWithTheReason) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboidOptions three;
+  three.corner_points = {Vec3(0, 0, 1), Vec3(0, 1, 1), Vec3(1, 0, 1)};
+  auto r = fourCuboid(m, loops[0], loops[1], loops[2], true, three);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("3 feature points for the hub square's corners, it takes 4"), std::string::npos) << r.error;
+  FourCuboidOptions one_place;
+  const Vec3 p = m.point(OpenMesh::VertexHandle(loops[0][0]));
+  one_place.corner_points = {p, p, p, p};
+  r = fourCuboid(m, loops[0], loops[1], loops[2], true, one_place);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("each needs more than 0.05"), std::string::npos) << r.error;
+}
+
+// Through the builder: the config's points near the hub loop move the corners, the record keeps
+// the fractions (layout.json round trip; old files: 1/4), a stretched instance replays them
+// with identical connectivity; a point that no hub takes is refused, not ignored.
+TEST(FourCuboid, ConfigFeaturePointsAreRecordedAndReplayed) {
+  TriMesh ref = test::makePants(12);
+  LayoutRequest plain = fourCuboidRequest();
+  FamilyLayout f0 = layoutReference(ref, plain, "pants");
+  ASSERT_EQ(f0.record.pant_hubs.size(), 1u);
+  const int hub = f0.record.pant_hubs[0];
+  auto loops = boundary_loops(ref);
+  // The hub's loop among the boundary loops: the one nearest to the recorded centroid.
+  size_t h = 0;
+  for (size_t k = 0; k < loops.size(); ++k)
+    if ((loopShape(ref, loops[k]).centroid - f0.record.loops[size_t(hub)].centroid).norm() <
+        (loopShape(ref, loops[h]).centroid - f0.record.loops[size_t(hub)].centroid).norm())
+      h = k;
+  std::vector<int> others;
+  for (size_t k = 0; k < loops.size(); ++k)
+    if (k != h) others.push_back(int(k));
+  FourCuboidOptions moved;
+  moved.corner_fractions = {0.2, 0.3};
+  auto target = fourCuboid(ref, loops[h], loops[size_t(others[0])], loops[size_t(others[1])], false, moved);
+  ASSERT_TRUE(target.ok()) << target.error;
+  LayoutRequest r = fourCuboidRequest();
+  for (int i = 0; i < 4; ++i) r.options.feature_points.push_back(position(ref, target.value.nodes[size_t(i)]));
+  FamilyLayout f = layoutReference(ref, r, "pants");
+  ASSERT_EQ(f.record.pant_corner_fractions.size(), 1u);
+  EXPECT_NEAR(f.record.pant_corner_fractions[0][0], 0.2, 0.02);
+  EXPECT_NEAR(f.record.pant_corner_fractions[0][1], 0.3, 0.02);
+  auto back = recordFromJson(recordToJson(f.record), "layout.json");
+  ASSERT_TRUE(back.ok()) << back.error;
+  EXPECT_EQ(back.value.pant_corner_fractions, f.record.pant_corner_fractions);
+  nlohmann::json old = recordToJson(f.record);
+  old.erase("pant_corner_fractions");
+  back = recordFromJson(old, "old.json");
+  ASSERT_TRUE(back.ok()) << back.error;
+  EXPECT_EQ(back.value.pant_corner_fractions, (std::vector<std::array<double, 2>>{{0.25, 0.25}}));
+  TriMesh other = test::stretched(test::makePants(12));
+  InstanceQuads a = meshInstance(ref, f, "pants", false);
+  InstanceQuads b = meshInstance(other, f, "pants_stretched", false);
+  EXPECT_EQ(b.quality.pure_quad_ratio, 1.0);
+  EXPECT_EQ(b.quality.inverted, 0u);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"pants", "pants_stretched"}));
+  // A point nearest another loop (a leg's rim) is no hub's: refused by name.
+  LayoutRequest stray = r;
+  stray.options.feature_points.push_back(ref.point(OpenMesh::VertexHandle(loops[size_t(others[0])][0])));
+  std::string error;
+  try {
+    layoutReference(ref, stray, "pants_9.stl");
+  } catch (const LayoutError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("feature point 4"), std::string::npos) << error;
+  EXPECT_NE(error.find("which is no pant's hub: it would be ignored"), std::string::npos) << error;
 }
 
 }  // namespace
