@@ -10,6 +10,7 @@ add_library(isoquad_decompose STATIC
   pant_corner_hub.cpp
   pant_unit_maps.cpp
   pant_feature_curves.cpp
+  pant_branch_arcs.cpp
   loop_nodes.cpp
   annulus_arcs.cpp
   loops_sectors.cpp

@@ -143,13 +143,25 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       FourCuboidOptions fo;
       fo.hub_square_level = opt_.templates.pant.hub_square_level;
       fo.construction = opt_.templates.pant.construction;
+      // paper-maps: the legs' D points at the reference's directions (pant_branch_arcs.h)
+      for (size_t l = 0; l < 2 && rec_; ++l)
+        if (size_t(others[l]->mesh_loop) < rec_->loop_directions.size())
+          fo.leg_directions[l] = rec_->loop_directions[size_t(others[l]->mesh_loop)];
+      if (rec_ && fo.construction == "paper-maps" && (fo.leg_directions[0].size() != 4 || fo.leg_directions[1].size() != 4))
+        return names[order[k].second] + ": the layout records no 4 directions of D on the legs' loops (" +
+               loopName(others[0]->mesh_loop) + ", " + loopName(others[1]->mesh_loop) + "): rerun 'isoquad layout'";
       const bool sh = isSharp(hub);
       auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
       if (!fc) return names[order[k].second] + ": " + fc.error;
-      std::array<int, 8> ids;
-      for (int i = 0; i < 8; ++i) ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[i]), sh && i < 4);
+      // nodes 0-7: the central cuboid; 8-15 (paper-maps): D on the legs, their branch arcs finish the legs' annuli
+      std::vector<int> ids(8 + fc.value.leg_nodes.size());
+      for (int i = 0; i < 8; ++i) ids[size_t(i)] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[size_t(i)]), sh && i < 4);
+      for (size_t i = 0; i < fc.value.leg_nodes.size(); ++i)
+        ids[8 + i] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.leg_nodes[i]), false);
       for (auto& a : fc.value.arcs)
-        addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[a.from], ids[a.to], sh && a.on_hub);
+        addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[size_t(a.from)], ids[size_t(a.to)], sh && a.on_hub);
+      for (size_t l = 0; l < 2; ++l)
+        if (!fc.value.leg_directions[l].empty()) out_.record.loop_directions[size_t(others[l]->mesh_loop)] = fc.value.leg_directions[l];
       continue;
     }
     auto ring = hubRing(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, opt_.templates.pant.ring_level);

@@ -250,7 +250,8 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
 // is another feature region), at kHubFlangeScale.
 
 Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
-                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split) {
+                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
+                                     HubCylinderMap* u3) {
   using R = Result<FourCuboid>;
   auto F = hubFlange(pant, hub, kHubFlangeScale);
   if (!F) return R::failure(F.error);
@@ -286,7 +287,9 @@ Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>
     if (first_broken_segment(pant, c) >= 0) return R::failure(name + " has a segment outside every face of the pant");
     bottom[e] = std::move(c);
   }
-  return assemble(std::move(hub_part), L.value, bottom);
+  auto out = assemble(std::move(hub_part), L.value, bottom);
+  if (u3) *u3 = std::move(m3.value);
+  return out;
 }
 
 }  // namespace isoquad

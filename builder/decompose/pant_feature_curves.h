@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "decompose/pant_four_cuboid.h"
+#include "decompose/pant_unit_maps.h"
 #include "mesh/tri_mesh.h"
 #include "surface/result.h"
 #include "surface/surface_point.h"
@@ -50,7 +51,9 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
 
 // Returns paperMapsLegs for a sharp hub (hub_part's corners on the hub loop): run on the pant with a flange glued
 // to the hub (its stand-in branch), every node and edge checked to lie on `pant`; error naming the step or edge.
+// `u3`, if given, receives U_3 (the pant with the hub hole filled), for the branch arcs (pant_branch_arcs.h).
 Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
-                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
+                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
+                                     HubCylinderMap* u3 = nullptr);
 
 }  // namespace isoquad

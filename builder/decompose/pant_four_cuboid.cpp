@@ -20,6 +20,7 @@
 #include <unordered_set>
 
 #include "decompose/loops.h"
+#include "decompose/pant_branch_arcs.h"
 #include "decompose/pant_feature_curves.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
@@ -181,9 +182,14 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
     appendHubPieces(M, h, at, out);
     return R::success(std::move(out));
   }
-  if (o.construction == "paper-maps") {  // sharp hub: the leg maps on the flanged pant
+  if (o.construction == "paper-maps") {  // sharp hub: the leg maps on the flanged pant, then Step 3 [B] in U_3
     appendHubPieces(M, h, at, out);
-    return paperMapsSharpHub(M, h, b1, b2, std::move(out), o.strip_split);
+    HubCylinderMap u3;
+    auto cuboid = paperMapsSharpHub(M, h, b1, b2, std::move(out), o.strip_split, &u3);
+    if (!cuboid) return cuboid;
+    auto legs = legBranchArcs(M, u3, b1, b2, cuboid.value, o.leg_directions);
+    if (!legs) return R::failure(legs.error);
+    return R::success(withBranchArcs(std::move(cuboid.value), legs.value));
   }
   // The two bottom edges: steepest ascents of g from the X- side to the X+ side.
   const double len0 = length(M, side[0]);
@@ -261,9 +267,16 @@ Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, 
     if (!core) return core;
     for (auto& p : core.value.nodes) p = to_original(pant, cut.value, int(pi), p);
     for (auto& a : core.value.arcs) a.curve = to_original(pant, cut.value, int(pi), a.curve);
-    // C inside the pant: the leg branches' maps U_T1, U_T2, U_1 give the other edges.
-    if (legs) return paperMapsLegs(pant, hub, b1, b2, std::move(core.value), options.strip_split);
-    return core;
+    if (!legs) return core;
+    // C inside the pant: the leg branches' maps U_T1, U_T2, U_1 give the other edges, and
+    // U_3 (P_3 = this core, hub square filled) the legs' branch arcs (Step 3 [B]).
+    auto cuboid = paperMapsLegs(pant, hub, b1, b2, std::move(core.value), options.strip_split);
+    if (!cuboid) return cuboid;
+    auto p3 = cylinderBeyond(pant, closed[0], b1, b2, "3", false);
+    if (!p3) return R::failure(p3.error);
+    auto arcs = legBranchArcs(pant, p3.value, b1, b2, cuboid.value, options.leg_directions);
+    if (!arcs) return R::failure(arcs.error);
+    return R::success(withBranchArcs(std::move(cuboid.value), arcs.value));
   }
   return R::failure("four-cuboid: cutting along the hub square left no piece bounded by three loops");
 }

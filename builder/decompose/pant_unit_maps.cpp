@@ -197,7 +197,7 @@ Result<OpenSquareMap> openSquareMap(const TriMesh& core, SurfaceCurve seam_in, S
 }  // namespace
 
 Result<BranchCylinderMap> cylinderBeyond(const TriMesh& pant, const SurfaceCurve& w, const std::vector<int>& bi,
-                                        const std::vector<int>& bj, const std::string& name) {
+                                        const std::vector<int>& bj, const std::string& name, bool open_map) {
   using RB = Result<BranchCylinderMap>;
   BranchCylinderMap out;
   out.w_t = w;
@@ -220,9 +220,13 @@ Result<BranchCylinderMap> cylinderBeyond(const TriMesh& pant, const SurfaceCurve
     // the same fill, u, seeds and square map as for the hub branch
     auto m = hubCylinderMap(P.mesh, *wl, *li, *lj, name);
     if (!m) return RB::failure(m.error);
-    auto open = openSquareMap(P.mesh, m.value, name);
-    if (!open) return RB::failure(open.error);
-    out.piece = int(pi), out.map = std::move(m.value), out.open = std::move(open.value);
+    out.piece = int(pi);
+    if (open_map) {
+      auto open = openSquareMap(P.mesh, m.value, name);
+      if (!open) return RB::failure(open.error);
+      out.open = std::move(open.value);
+    }
+    out.map = std::move(m.value);
     return RB::success(std::move(out));
   }
   return RB::failure("paper-maps: cutting along the boundary of P_" + name + " left no piece bounded by three loops");
@@ -299,18 +303,22 @@ Result<std::vector<Eigen::Vector2d>> imagesByPosition(const TriMesh& pant, const
 
 }  // namespace
 
-Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c) {
-  using RV = Result<Eigen::Vector2d>;
+Result<std::vector<Eigen::Vector2d>> branchSquareImages(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c) {
   // C may lie inside pant faces (the smooth hub square's corners), so the image is found by
   // position through both cuts; two images mean c lies on the seam.
   const Patch& piece = m.pieces.patches[size_t(m.piece)];
   const HubCylinderMap& cm = m.map;
   const Patch& U = cm.map.cut.patches[0];
-  auto im = imagesByPosition(pant, U, cm.map.map.uv, c, [&](int f) {
+  return imagesByPosition(pant, U, cm.map.map.uv, c, [&](int f) {
     const int cyl = cm.map.cut.refined.face_origin[size_t(U.face_refined[size_t(f)])];
     if (size_t(cyl) >= cm.core_faces) return -1;  // a fill triangle
     return m.pieces.refined.face_origin[size_t(piece.face_refined[size_t(cyl)])];
   });
+}
+
+Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c) {
+  using RV = Result<Eigen::Vector2d>;
+  auto im = branchSquareImages(pant, m, c);
   if (!im) return RV::failure(im.error);
   if (im.value.size() > 1) return RV::failure("the feature point lies on the seam of U_Tk");
   return RV::success(im.value[0]);

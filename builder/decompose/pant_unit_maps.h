@@ -77,9 +77,10 @@ struct BranchCylinderMap {
 Result<BranchCylinderMap> branchCylinderMap(const TriMesh& pant, const std::vector<int>& bk, const std::vector<int>& bi,
                                             const std::vector<int>& bj, const std::vector<SurfacePoint>& C, int k);
 // Returns the piece of `pant` cut along the closed curve w that is bounded by w, bi, bj, filled at w, with
-// its seeds and square maps (Step 1 [C]-[E] / Step 2); `name` ("T1", "2") names P_name, U_name in errors.
+// its seeds and square maps (Step 1 [C]-[E] / Step 2); `name` ("T1", "2") names P_name, U_name in errors;
+// `open` false: without the open map (only the fill-kept one is used, U_3 of pant_branch_arcs.h).
 Result<BranchCylinderMap> cylinderBeyond(const TriMesh& pant, const SurfaceCurve& w, const std::vector<int>& bi,
-                                        const std::vector<int>& bj, const std::string& name);
+                                        const std::vector<int>& bj, const std::string& name, bool open = true);
 // Returns the pant curve whose image in m.open's square (`locator` over it) is the chain of straight segments
 // `parts`, parts i and i+1 joined at the pant point joints[i] (e.g. a seam point, at its two copies); error if
 // a part leaves the square.
@@ -95,6 +96,8 @@ Result<std::vector<Eigen::Vector2d>> openSquareImages(const TriMesh& pant, const
 Result<std::vector<Eigen::Vector2d>> cylinderSquareImages(const HubCylinderMap& m, const SurfacePoint& c);
 // Returns the U_Tk (or U_k) image of c, a point of the pant on P_Tk's side of W_Tk or on it (Step 1 [F]'s input).
 Result<Eigen::Vector2d> branchSquareImage(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
+// Returns the images of c in U_Tk (or U_k; m.map, fill kept): two for a point on its seam, else one.
+Result<std::vector<Eigen::Vector2d>> branchSquareImages(const TriMesh& pant, const BranchCylinderMap& m, const SurfacePoint& c);
 // The sharp hub's stand-in branch (pant_feature_curves.h says why): the pant with an annular
 // flange glued to its hub loop, the hub's vertices moved towards their centroid by `scale`, so
 // the hub loop becomes an interior curve at the flange's foot. Appended elements only: every

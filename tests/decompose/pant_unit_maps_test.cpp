@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
+#include "decompose/pant_branch_arcs.h"
 #include "decompose/pant_feature_curves.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_unit_maps.h"
@@ -21,6 +22,7 @@
 #include "layout/layout_checks.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
+#include "surface/curve_intersection.h"
 #include "surface/harmonic.h"
 #include "surface/point_location.h"
 
@@ -85,17 +87,20 @@ TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLin
     ASSERT_TRUE(paper.ok()) << paper.error;
     auto lines = fourCuboid(m, loops[0], loops[1], loops[2], sharp);
     ASSERT_TRUE(lines.ok()) << lines.error;
-    ASSERT_EQ(paper.value.arcs.size(), 12u);
-    std::vector<int> degree(8, 0);
+    // 12 cuboid edges and 8 branch arcs (Step 3 [B]) to the 8 points of D on the legs
+    ASSERT_EQ(paper.value.arcs.size(), 20u);
+    ASSERT_EQ(paper.value.leg_nodes.size(), 8u);
+    auto node = [&](int i) { return i < 8 ? paper.value.nodes[size_t(i)] : paper.value.leg_nodes[size_t(i - 8)]; };
+    std::vector<int> degree(16, 0);
     for (auto& a : paper.value.arcs) {
       ++degree[size_t(a.from)], ++degree[size_t(a.to)];
       ASSERT_GE(a.curve.points.size(), 2u);
       EXPECT_EQ(first_broken_segment(m, a.curve), -1);
       // every edge starts and ends at its nodes: the W_S pieces pass through the points of C
-      EXPECT_LT((position(m, a.curve.points.front()) - position(m, paper.value.nodes[size_t(a.from)])).norm(), 1e-9);
-      EXPECT_LT((position(m, a.curve.points.back()) - position(m, paper.value.nodes[size_t(a.to)])).norm(), 1e-9);
+      EXPECT_LT((position(m, a.curve.points.front()) - position(m, node(a.from))).norm(), 1e-9);
+      EXPECT_LT((position(m, a.curve.points.back()) - position(m, node(a.to))).norm(), 1e-9);
     }
-    for (int d : degree) EXPECT_EQ(d, 3);
+    for (int i = 0; i < 16; ++i) EXPECT_EQ(degree[size_t(i)], i < 8 ? 4 : 1) << "node " << i;
     for (int i = 0; i < 4; ++i)  // same feature points C ...
       EXPECT_LT((position(m, paper.value.nodes[size_t(i)]) - position(m, lines.value.nodes[size_t(i)])).norm(), 1e-12);
     double moved = 0;  // ... but other curves between them
@@ -247,7 +252,7 @@ TEST(PantUnitMaps, LegConstructionHoldsOverHubSquareLevelsAndRefusesALowOneByIts
       o.hub_square_level = level;
       auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
       ASSERT_TRUE(r.ok()) << "makePants(" << n << ") level " << level << ": " << r.error;
-      EXPECT_EQ(r.value.arcs.size(), 12u);
+      EXPECT_EQ(r.value.arcs.size(), 20u);
       for (auto& a : r.value.arcs) EXPECT_EQ(first_broken_segment(m, a.curve), -1);
     }
     // Near the hub, U_T1's seam crosses the hub square off its B1 quarter: refused by name.
@@ -306,6 +311,35 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
   EXPECT_EQ(a.flipped + b.flipped + a.quality.inverted + b.quality.inverted, 0u);
   EXPECT_GT(a.quality.sj_min, 0.0);
   EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"pants", "pants_stretched"}));
+  // the legs' nodes are the pant's own D (Step 3 [B]), not the annulus template's: each of the
+  // fourCuboid's D points on this mesh is a layout node
+  auto loops = boundary_loops(ref);
+  auto recordId = [&](const std::vector<int>& l) {  // the record's loop with this loop's centroid
+    Vec3 c(0, 0, 0);
+    for (int v : l) c += ref.point(OpenMesh::VertexHandle(v)) / double(l.size());
+    int best = 0;
+    for (size_t i = 1; i < f.record.loops.size(); ++i)
+      if ((f.record.loops[i].centroid - c).norm() < (f.record.loops[size_t(best)].centroid - c).norm()) best = int(i);
+    return best;
+  };
+  ASSERT_EQ(f.record.pant_hubs.size(), 1u);
+  std::vector<std::pair<int, size_t>> legs;
+  size_t hub = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    if (recordId(loops[i]) == f.record.pant_hubs[0]) hub = i;
+    else legs.emplace_back(recordId(loops[i]), i);
+  }
+  ASSERT_EQ(legs.size(), 2u);
+  std::sort(legs.begin(), legs.end());  // B1: the lower loop id
+  FourCuboidOptions fo;
+  fo.construction = "paper-maps";
+  auto fc = fourCuboid(ref, loops[hub], loops[legs[0].second], loops[legs[1].second], false, fo);
+  ASSERT_TRUE(fc.ok()) << fc.error;
+  for (auto& d : fc.value.leg_nodes) {
+    double nearest = 1e300;
+    for (auto& n : f.layout.nodes) nearest = std::min(nearest, (n.position - position(ref, d)).norm());
+    EXPECT_LT(nearest, 1e-6);
+  }
   // layout.json records the construction, so a replay from the file uses it
   const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_paper_maps_layout.json";
   saveFamilyLayout(f, path);
@@ -440,6 +474,90 @@ TEST(PantUnitMaps, SharpHubLayoutIsTheFourCuboidsAndReplaysWithIdenticalConnecti
   double moved = 0;
   for (size_t i = 0; i < f.layout.nodes.size(); ++i) moved = std::max(moved, (f.layout.nodes[i].position - g.layout.nodes[i].position).norm());
   EXPECT_GT(moved, 1e-3);
+}
+
+double distanceToLoop(const TriMesh& m, const std::vector<int>& loop, const Vec3& x) {
+  double best = 1e300;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 a = m.point(OpenMesh::VertexHandle(loop[i])), d = m.point(OpenMesh::VertexHandle(loop[(i + 1) % loop.size()])) - a;
+    const double t = d.sqrnorm() > 0 ? std::clamp((x - a).dot(d) / d.sqrnorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * d - x).norm());
+  }
+  return best;
+}
+
+// Step 3 [B]: each leg's 4 branch arcs run from the junction square's corners (X-: c0, n4, n5,
+// c3; X+: c1, n6, n7, c2) to the points of D on B1 / B2, and no two of the 20 arcs meet except
+// at a node they share; D placed again at its own recorded directions is the same D.
+TEST(PantUnitMaps, BranchArcsJoinTheirCornersToDOnTheLegLoopsWithoutCrossings) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboidOptions o;
+  o.construction = "paper-maps";
+  for (bool sharp : {true, false}) {
+    const std::string hub = sharp ? "sharp hub" : "smooth hub";
+    auto r = fourCuboid(m, loops[0], loops[1], loops[2], sharp, o);
+    ASSERT_TRUE(r.ok()) << hub << ": " << r.error;
+    const FourCuboid& f = r.value;
+    ASSERT_EQ(f.leg_nodes.size(), 8u);
+    auto node = [&](int i) { return position(m, i < 8 ? f.nodes[size_t(i)] : f.leg_nodes[size_t(i - 8)]); };
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_EQ(f.leg_directions[size_t(k)].size(), 4u) << hub;
+      for (int i = 0; i < 4; ++i) {
+        const int d = 8 + 4 * k + i;
+        EXPECT_LT(distanceToLoop(m, loops[size_t(1 + k)], node(d)), 1e-9) << hub << ": D node " << d << " off B" << k + 1;
+        EXPECT_GT(distanceToLoop(m, loops[size_t(2 - k)], node(d)), 0.1) << hub << ": D node " << d;
+        size_t found = 0;
+        for (auto& a : f.arcs) found += a.from == kLegCorners[size_t(k)][size_t(i)] && a.to == d;
+        EXPECT_EQ(found, 1u) << hub << ": the arc from node " << kLegCorners[size_t(k)][size_t(i)] << " to D node " << d;
+      }
+    }
+    for (size_t a = 0; a < f.arcs.size(); ++a)
+      for (size_t b = a + 1; b < f.arcs.size(); ++b) {
+        const FourCuboidArc &A = f.arcs[a], &B = f.arcs[b];
+        for (const CurveCrossing& c : intersect_curves(m, A.curve, B.curve)) {
+          bool shared = false;
+          for (int na : {A.from, A.to})
+            for (int nb : {B.from, B.to}) shared = shared || (na == nb && (position(m, c.point) - node(na)).norm() < 1e-9);
+          EXPECT_TRUE(shared) << hub << ": arcs " << A.from << "-" << A.to << " and " << B.from << "-" << B.to << " cross";
+        }
+      }
+    // replay: D at the recorded directions is D again
+    FourCuboidOptions again = o;
+    again.leg_directions = f.leg_directions;
+    auto r2 = fourCuboid(m, loops[0], loops[1], loops[2], sharp, again);
+    ASSERT_TRUE(r2.ok()) << hub << ": " << r2.error;
+    for (size_t i = 0; i < 8; ++i) EXPECT_LT((position(m, r2.value.leg_nodes[i]) - node(int(8 + i))).norm(), 1e-9) << hub;
+    if (!sharp)  // the smooth pant is mirror-symmetric (B1 <-> B2): so are the two legs' arcs
+      for (size_t i = 0; i < 4; ++i) {
+        double len[2] = {0, 0};
+        for (auto& a : f.arcs)
+          for (int k = 0; k < 2; ++k)
+            if (a.to == int(8 + 4 * k + i)) len[k] = length(m, a.curve);
+        EXPECT_NEAR(len[0] / len[1], 1.0, 0.03) << "branch arc " << i;
+      }
+  }
+}
+
+TEST(PantUnitMaps, BranchArcsRefuseRecordedDirectionsOutOfOrderOrMissing) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboidOptions o;
+  o.construction = "paper-maps";
+  auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
+  ASSERT_TRUE(r.ok()) << r.error;
+  FourCuboidOptions swapped = o;
+  swapped.leg_directions = r.value.leg_directions;
+  std::swap(swapped.leg_directions[0][1], swapped.leg_directions[0][2]);  // n4's and n5's D exchanged
+  auto s = fourCuboid(m, loops[0], loops[1], loops[2], false, swapped);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error.find("B1: the points of D are not in the order of their corners"), std::string::npos) << s.error;
+  FourCuboidOptions three = o;
+  three.leg_directions = r.value.leg_directions;
+  three.leg_directions[1].pop_back();
+  auto t = fourCuboid(m, loops[0], loops[1], loops[2], true, three);
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("B2: the layout records 3 directions for D"), std::string::npos) << t.error;
 }
 
 TEST(PantUnitMaps, TemplatesSelectTheConstructionAndRefuseUnknownOnes) {
