@@ -143,25 +143,27 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       FourCuboidOptions fo;
       fo.hub_square_level = opt_.templates.pant.hub_square_level;
       fo.construction = opt_.templates.pant.construction;
-      // paper-maps: the legs' D points at the reference's directions (pant_branch_arcs.h)
-      for (size_t l = 0; l < 2 && rec_; ++l)
-        if (size_t(others[l]->mesh_loop) < rec_->loop_directions.size())
-          fo.leg_directions[l] = rec_->loop_directions[size_t(others[l]->mesh_loop)];
-      if (rec_ && fo.construction == "paper-maps" && (fo.leg_directions[0].size() != 4 || fo.leg_directions[1].size() != 4))
-        return names[order[k].second] + ": the layout records no 4 directions of D on the legs' loops (" +
-               loopName(others[0]->mesh_loop) + ", " + loopName(others[1]->mesh_loop) + "): rerun 'isoquad layout'";
+      // paper-maps: D on the legs' (and a smooth hub's) loops at the reference's directions (pant_branch_arcs.h)
       const bool sh = isSharp(hub);
+      const int branch_loop[3] = {others[0]->mesh_loop, others[1]->mesh_loop, hub};
+      for (size_t l = 0; l < 3 && rec_; ++l)
+        if (size_t(branch_loop[l]) < rec_->loop_directions.size()) fo.branch_directions[l] = rec_->loop_directions[size_t(branch_loop[l])];
+      for (size_t l = 0; l < (sh ? 2u : 3u) && rec_ && fo.construction == "paper-maps"; ++l)
+        if (fo.branch_directions[l].size() != 4)
+          return names[order[k].second] + ": the layout records " + std::to_string(fo.branch_directions[l].size()) +
+                 " directions of D on " + loopName(branch_loop[l]) + ", paper-maps needs 4: rerun 'isoquad layout'";
+      if (sh) fo.branch_directions[2].clear();  // a sharp hub's branch (another region) keeps the annulus template's
       auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
       if (!fc) return names[order[k].second] + ": " + fc.error;
-      // nodes 0-7: the central cuboid; 8-15 (paper-maps): D on the legs, their branch arcs finish the legs' annuli
-      std::vector<int> ids(8 + fc.value.leg_nodes.size());
+      // nodes 0-7: the central cuboid; 8- (paper-maps): D, whose branch arcs finish the branches' annuli
+      std::vector<int> ids(8 + fc.value.branch_nodes.size());
       for (int i = 0; i < 8; ++i) ids[size_t(i)] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[size_t(i)]), sh && i < 4);
-      for (size_t i = 0; i < fc.value.leg_nodes.size(); ++i)
-        ids[8 + i] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.leg_nodes[i]), false);
+      for (size_t i = 0; i < fc.value.branch_nodes.size(); ++i)
+        ids[8 + i] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.branch_nodes[i]), false);
       for (auto& a : fc.value.arcs)
         addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[size_t(a.from)], ids[size_t(a.to)], sh && a.on_hub);
-      for (size_t l = 0; l < 2; ++l)
-        if (!fc.value.leg_directions[l].empty()) out_.record.loop_directions[size_t(others[l]->mesh_loop)] = fc.value.leg_directions[l];
+      for (size_t l = 0; l < 3; ++l)
+        if (!fc.value.branch_directions[l].empty()) out_.record.loop_directions[size_t(branch_loop[l])] = fc.value.branch_directions[l];
       continue;
     }
     auto ring = hubRing(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, opt_.templates.pant.ring_level);

@@ -209,7 +209,8 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
 }
 
 Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
-                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split) {
+                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
+                                 LegFeatureCurves* curves) {
   using R = Result<FourCuboid>;
   auto L = legFeatureCurves(pant, hub, b1, b2, hub_part, strip_split);
   if (!L) return R::failure(L.error);
@@ -234,7 +235,9 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
     if (first_broken_segment(pant, c.value) >= 0) return R::failure(name + " has a segment outside every face of the pant");
     bottom[e] = std::move(c.value);
   }
-  return assemble(std::move(hub_part), L.value, bottom);
+  auto out = assemble(std::move(hub_part), L.value, bottom);
+  if (curves) *curves = std::move(L.value);
+  return out;
 }
 
 // The sharp hub (C on B3, where f1 = f2 = 1): the paper's pant for the T-shape still has its

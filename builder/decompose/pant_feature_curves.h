@@ -46,8 +46,10 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
                                           const std::array<double, 2>& strip_split);
 // Returns hub_part (nodes 0-3, the 4 hub-square pieces on `pant`) completed with nodes 4-7 and the 8 other edges:
 // the free sides from legFeatureCurves, the bottom edges straight in U_1 (Step 2); error naming the step that fails.
+// `curves`, if given, receives W_S1, W_S2 (for U_2 of pant_branch_arcs.h).
 Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
-                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
+                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
+                                 LegFeatureCurves* curves = nullptr);
 
 // Returns paperMapsLegs for a sharp hub (hub_part's corners on the hub loop): run on the pant with a flange glued
 // to the hub (its stand-in branch), every node and edge checked to lie on `pant`; error naming the step or edge.

@@ -187,9 +187,9 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
     HubCylinderMap u3;
     auto cuboid = paperMapsSharpHub(M, h, b1, b2, std::move(out), o.strip_split, &u3);
     if (!cuboid) return cuboid;
-    auto legs = legBranchArcs(M, u3, b1, b2, cuboid.value, o.leg_directions);
+    auto legs = legBranchArcs(M, u3, b1, b2, cuboid.value, {o.branch_directions[0], o.branch_directions[1]});
     if (!legs) return R::failure(legs.error);
-    return R::success(withBranchArcs(std::move(cuboid.value), legs.value));
+    return R::success(withBranchArcs(std::move(cuboid.value), {legs.value[0], legs.value[1]}));
   }
   // The two bottom edges: steepest ascents of g from the X- side to the X+ side.
   const double len0 = length(M, side[0]);
@@ -268,15 +268,21 @@ Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, 
     for (auto& p : core.value.nodes) p = to_original(pant, cut.value, int(pi), p);
     for (auto& a : core.value.arcs) a.curve = to_original(pant, cut.value, int(pi), a.curve);
     if (!legs) return core;
-    // C inside the pant: the leg branches' maps U_T1, U_T2, U_1 give the other edges, and
-    // U_3 (P_3 = this core, hub square filled) the legs' branch arcs (Step 3 [B]).
-    auto cuboid = paperMapsLegs(pant, hub, b1, b2, std::move(core.value), options.strip_split);
+    // C inside the pant: the leg branches' maps U_T1, U_T2, U_1 give the other edges; Step 3
+    // [B]: U_3 (P_3 = this core, hub square filled) the legs' branch arcs, U_2 the hub's.
+    LegFeatureCurves L;
+    auto cuboid = paperMapsLegs(pant, hub, b1, b2, std::move(core.value), options.strip_split, &L);
     if (!cuboid) return cuboid;
+    const auto& dirs = options.branch_directions;
     auto p3 = cylinderBeyond(pant, closed[0], b1, b2, "3", false);
     if (!p3) return R::failure(p3.error);
-    auto arcs = legBranchArcs(pant, p3.value, b1, b2, cuboid.value, options.leg_directions);
-    if (!arcs) return R::failure(arcs.error);
-    return R::success(withBranchArcs(std::move(cuboid.value), arcs.value));
+    auto arms = legBranchArcs(pant, p3.value, b1, b2, cuboid.value, {dirs[0], dirs[1]});
+    if (!arms) return R::failure(arms.error);
+    auto p2 = cylinderBeyond(pant, L.w_s2, hub, b1, "2", false);
+    if (!p2) return R::failure(p2.error);
+    auto top = hubBranchArcs(pant, p2.value, hub, cuboid.value, {arms.value[0], arms.value[1]}, dirs[2]);
+    if (!top) return R::failure(top.error);
+    return R::success(withBranchArcs(std::move(cuboid.value), {arms.value[0], arms.value[1], top.value}));
   }
   return R::failure("four-cuboid: cutting along the hub square left no piece bounded by three loops");
 }

@@ -4,8 +4,8 @@
 // Z+ (branch of the hub). Computed on the pant region's own mesh, this returns the central
 // cuboid's 8 corners and 12 edges; the branch cuboids' side arcs (junction square -> boundary
 // loop) are the annulus template's gradient arcs, made afterwards by decompose.cpp, except for
-// "paper-maps", which also returns the legs' branch arcs and their nodes on B1, B2
-// (pant_branch_arcs.h; the hub's branch stays with the annulus template).
+// "paper-maps", which also returns the branch arcs and their nodes on B1, B2 and (smooth hub)
+// the hub loop (pant_branch_arcs.h; a sharp hub's branch stays with the annulus template).
 #include <array>
 #include <string>
 #include <vector>
@@ -26,9 +26,9 @@ struct FourCuboidOptions {
   // "harmonic-lines": the edges below are iso-curves and gradient lines of g; "paper-maps":
   // the same corners, the other edges by the paper's unit-square maps (pant_feature_curves.h).
   std::string construction = "harmonic-lines";
-  // paper-maps, replay: the reference's world directions of the D points on B1, B2 (4 each,
-  // loop_nodes.h); empty on the reference, which takes them from U_3 (pant_branch_arcs.h).
-  std::array<std::vector<Vec3>, 2> leg_directions;
+  // paper-maps, replay: the reference's world directions of the D points on B1, B2 and (smooth
+  // hub) the hub loop, 4 each (loop_nodes.h); empty on the reference (pant_branch_arcs.h).
+  std::array<std::vector<Vec3>, 3> branch_directions;
 };
 
 struct FourCuboidArc {
@@ -42,10 +42,11 @@ struct FourCuboid {
   // 4-5: the X- square's corners under the cuboid (Y+, Y-); 6-7: the X+ square's ones.
   std::array<SurfacePoint, 8> nodes;
   std::vector<FourCuboidArc> arcs;  // 4 hub-square pieces, 3 + 3 X-/X+ square sides, 2 bottom edges
-  // paper-maps only: nodes 8-11 on B1, 12-15 on B2 (the set D), 8 more arcs (the legs' branch
-  // arcs, to = 8 + ...), and D's world directions per leg, for the record.
-  std::vector<SurfacePoint> leg_nodes;
-  std::array<std::vector<Vec3>, 2> leg_directions;
+  // paper-maps only: the set D, nodes 8-11 on B1, 12-15 on B2 and (smooth hub) 16-19 on the
+  // hub loop, the branch arcs to them (to = 8 + ...), and D's world directions per loop
+  // (B1, B2, hub; empty if not made here), for the record.
+  std::vector<SurfacePoint> branch_nodes;
+  std::array<std::vector<Vec3>, 3> branch_directions;
 };
 
 // Returns the central cuboid's corners and edges on `pant`, whose loops are `hub`, `b1`, `b2`

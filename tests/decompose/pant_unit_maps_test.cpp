@@ -87,11 +87,12 @@ TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLin
     ASSERT_TRUE(paper.ok()) << paper.error;
     auto lines = fourCuboid(m, loops[0], loops[1], loops[2], sharp);
     ASSERT_TRUE(lines.ok()) << lines.error;
-    // 12 cuboid edges and 8 branch arcs (Step 3 [B]) to the 8 points of D on the legs
-    ASSERT_EQ(paper.value.arcs.size(), 20u);
-    ASSERT_EQ(paper.value.leg_nodes.size(), 8u);
-    auto node = [&](int i) { return i < 8 ? paper.value.nodes[size_t(i)] : paper.value.leg_nodes[size_t(i - 8)]; };
-    std::vector<int> degree(16, 0);
+    // 12 cuboid edges and the branch arcs (Step 3 [B]) to the points of D on the legs (and a smooth hub's loop)
+    const size_t nd = sharp ? 8 : 12;
+    ASSERT_EQ(paper.value.arcs.size(), 12 + nd);
+    ASSERT_EQ(paper.value.branch_nodes.size(), nd);
+    auto node = [&](int i) { return i < 8 ? paper.value.nodes[size_t(i)] : paper.value.branch_nodes[size_t(i - 8)]; };
+    std::vector<int> degree(8 + nd, 0);
     for (auto& a : paper.value.arcs) {
       ++degree[size_t(a.from)], ++degree[size_t(a.to)];
       ASSERT_GE(a.curve.points.size(), 2u);
@@ -100,7 +101,7 @@ TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLin
       EXPECT_LT((position(m, a.curve.points.front()) - position(m, node(a.from))).norm(), 1e-9);
       EXPECT_LT((position(m, a.curve.points.back()) - position(m, node(a.to))).norm(), 1e-9);
     }
-    for (int i = 0; i < 16; ++i) EXPECT_EQ(degree[size_t(i)], i < 8 ? 4 : 1) << "node " << i;
+    for (int i = 0; i < int(8 + nd); ++i) EXPECT_EQ(degree[size_t(i)], i < 4 ? (sharp ? 4 : 5) : i < 8 ? 4 : 1) << "node " << i;
     for (int i = 0; i < 4; ++i)  // same feature points C ...
       EXPECT_LT((position(m, paper.value.nodes[size_t(i)]) - position(m, lines.value.nodes[size_t(i)])).norm(), 1e-12);
     double moved = 0;  // ... but other curves between them
@@ -252,7 +253,7 @@ TEST(PantUnitMaps, LegConstructionHoldsOverHubSquareLevelsAndRefusesALowOneByIts
       o.hub_square_level = level;
       auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
       ASSERT_TRUE(r.ok()) << "makePants(" << n << ") level " << level << ": " << r.error;
-      EXPECT_EQ(r.value.arcs.size(), 20u);
+      EXPECT_EQ(r.value.arcs.size(), 24u);
       for (auto& a : r.value.arcs) EXPECT_EQ(first_broken_segment(m, a.curve), -1);
     }
     // Near the hub, U_T1's seam crosses the hub square off its B1 quarter: refused by name.
@@ -335,7 +336,7 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
   fo.construction = "paper-maps";
   auto fc = fourCuboid(ref, loops[hub], loops[legs[0].second], loops[legs[1].second], false, fo);
   ASSERT_TRUE(fc.ok()) << fc.error;
-  for (auto& d : fc.value.leg_nodes) {
+  for (auto& d : fc.value.branch_nodes) {
     double nearest = 1e300;
     for (auto& n : f.layout.nodes) nearest = std::min(nearest, (n.position - position(ref, d)).norm());
     EXPECT_LT(nearest, 1e-6);
@@ -486,10 +487,11 @@ double distanceToLoop(const TriMesh& m, const std::vector<int>& loop, const Vec3
   return best;
 }
 
-// Step 3 [B]: each leg's 4 branch arcs run from the junction square's corners (X-: c0, n4, n5,
-// c3; X+: c1, n6, n7, c2) to the points of D on B1 / B2, and no two of the 20 arcs meet except
-// at a node they share; D placed again at its own recorded directions is the same D.
-TEST(PantUnitMaps, BranchArcsJoinTheirCornersToDOnTheLegLoopsWithoutCrossings) {
+// Step 3 [B]: each branch's 4 arcs run from its junction square's corners (X-: c0, n4, n5, c3;
+// X+: c1, n6, n7, c2; a smooth hub's square: c2, c3, c0, c1) to the points of D on its loop,
+// and no two of the arcs meet except at a node they share; D placed again at its own recorded
+// directions is the same D.
+TEST(PantUnitMaps, BranchArcsJoinTheirCornersToDOnTheirLoopsWithoutCrossings) {
   TriMesh m = test::makePants(8);
   auto loops = boundary_loops(m);
   FourCuboidOptions o;
@@ -499,17 +501,21 @@ TEST(PantUnitMaps, BranchArcsJoinTheirCornersToDOnTheLegLoopsWithoutCrossings) {
     auto r = fourCuboid(m, loops[0], loops[1], loops[2], sharp, o);
     ASSERT_TRUE(r.ok()) << hub << ": " << r.error;
     const FourCuboid& f = r.value;
-    ASSERT_EQ(f.leg_nodes.size(), 8u);
-    auto node = [&](int i) { return position(m, i < 8 ? f.nodes[size_t(i)] : f.leg_nodes[size_t(i - 8)]); };
-    for (int k = 0; k < 2; ++k) {
-      ASSERT_EQ(f.leg_directions[size_t(k)].size(), 4u) << hub;
+    const int branches = sharp ? 2 : 3;  // a sharp hub's branch is not the pant's
+    ASSERT_EQ(f.branch_nodes.size(), size_t(4 * branches));
+    EXPECT_EQ(f.branch_directions[2].empty(), sharp);
+    auto node = [&](int i) { return position(m, i < 8 ? f.nodes[size_t(i)] : f.branch_nodes[size_t(i - 8)]); };
+    for (int b = 0; b < branches; ++b) {
+      const std::vector<int>& own = loops[size_t(b < 2 ? 1 + b : 0)];
+      const std::vector<int>& other = loops[size_t(b < 2 ? 2 - b : 1)];
+      ASSERT_EQ(f.branch_directions[size_t(b)].size(), 4u) << hub;
       for (int i = 0; i < 4; ++i) {
-        const int d = 8 + 4 * k + i;
-        EXPECT_LT(distanceToLoop(m, loops[size_t(1 + k)], node(d)), 1e-9) << hub << ": D node " << d << " off B" << k + 1;
-        EXPECT_GT(distanceToLoop(m, loops[size_t(2 - k)], node(d)), 0.1) << hub << ": D node " << d;
+        const int d = 8 + 4 * b + i;
+        EXPECT_LT(distanceToLoop(m, own, node(d)), 1e-9) << hub << ": D node " << d << " off its loop";
+        EXPECT_GT(distanceToLoop(m, other, node(d)), 0.1) << hub << ": D node " << d;
         size_t found = 0;
-        for (auto& a : f.arcs) found += a.from == kLegCorners[size_t(k)][size_t(i)] && a.to == d;
-        EXPECT_EQ(found, 1u) << hub << ": the arc from node " << kLegCorners[size_t(k)][size_t(i)] << " to D node " << d;
+        for (auto& a : f.arcs) found += a.from == kBranchCorners[size_t(b)][size_t(i)] && a.to == d;
+        EXPECT_EQ(found, 1u) << hub << ": the arc from node " << kBranchCorners[size_t(b)][size_t(i)] << " to D node " << d;
       }
     }
     for (size_t a = 0; a < f.arcs.size(); ++a)
@@ -524,10 +530,12 @@ TEST(PantUnitMaps, BranchArcsJoinTheirCornersToDOnTheLegLoopsWithoutCrossings) {
       }
     // replay: D at the recorded directions is D again
     FourCuboidOptions again = o;
-    again.leg_directions = f.leg_directions;
+    again.branch_directions = f.branch_directions;
     auto r2 = fourCuboid(m, loops[0], loops[1], loops[2], sharp, again);
     ASSERT_TRUE(r2.ok()) << hub << ": " << r2.error;
-    for (size_t i = 0; i < 8; ++i) EXPECT_LT((position(m, r2.value.leg_nodes[i]) - node(int(8 + i))).norm(), 1e-9) << hub;
+    ASSERT_EQ(r2.value.branch_nodes.size(), f.branch_nodes.size());
+    for (size_t i = 0; i < f.branch_nodes.size(); ++i)
+      EXPECT_LT((position(m, r2.value.branch_nodes[i]) - node(int(8 + i))).norm(), 1e-9) << hub;
     if (!sharp)  // the smooth pant is mirror-symmetric (B1 <-> B2): so are the two legs' arcs
       for (size_t i = 0; i < 4; ++i) {
         double len[2] = {0, 0};
@@ -546,15 +554,20 @@ TEST(PantUnitMaps, BranchArcsRefuseRecordedDirectionsOutOfOrderOrMissing) {
   o.construction = "paper-maps";
   auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
   ASSERT_TRUE(r.ok()) << r.error;
-  FourCuboidOptions swapped = o;
-  swapped.leg_directions = r.value.leg_directions;
-  std::swap(swapped.leg_directions[0][1], swapped.leg_directions[0][2]);  // n4's and n5's D exchanged
-  auto s = fourCuboid(m, loops[0], loops[1], loops[2], false, swapped);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.error.find("B1: the points of D are not in the order of their corners"), std::string::npos) << s.error;
+  for (int b : {0, 2}) {  // a leg in U_3, the hub's branch in U_2
+    FourCuboidOptions swapped = o;
+    swapped.branch_directions = r.value.branch_directions;
+    std::swap(swapped.branch_directions[size_t(b)][1], swapped.branch_directions[size_t(b)][2]);  // two D exchanged
+    auto s = fourCuboid(m, loops[0], loops[1], loops[2], false, swapped);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error.find(std::string(b ? "the hub's branch" : "B1") + ": the points of D are not in the order of their corners along v in " +
+                           (b ? "U_2" : "U_3")),
+              std::string::npos)
+        << s.error;
+  }
   FourCuboidOptions three = o;
-  three.leg_directions = r.value.leg_directions;
-  three.leg_directions[1].pop_back();
+  three.branch_directions = r.value.branch_directions;
+  three.branch_directions[1].pop_back();
   auto t = fourCuboid(m, loops[0], loops[1], loops[2], true, three);
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error.find("B2: the layout records 3 directions for D"), std::string::npos) << t.error;
