@@ -37,8 +37,7 @@ namespace isoquad {
 // point. Nodes 4-7 split the free sides at strip_split of their 3D length (by uv length the
 // X+ pieces came out lopsided and quads folded); the bottom edges are straight in U_1 between
 // equal fractions (no line-line intersection; refused if U_1's seam runs between a bottom
-// edge's ends); U_2 is computed only by tests (Step 3 [B], the branch arcs from D in U_k, is
-// not done). With hub_square_level 0.4 on makePants(12) W_S1 is refused (a segment of its
+// edge's ends); U_2 and U_3 serve the branch arcs (Step 3 [B], pant_branch_arcs.h). With hub_square_level 0.4 on makePants(12) W_S1 is refused (a segment of its
 // free side outside the pant's faces at the seam crossing, which there is the apex of a fan
 // of zero-area ears; taking the next seam point avoided it but moved the crossing on the
 // stretched replay and halved its SJ min): not solved.

@@ -8,6 +8,8 @@
 // two straight segments merged where they cross the seam; merged with the hub pieces into
 // closed W_S1, W_S2. Nodes 4-7 at strip_split of the free sides' 3D length; bottom edges
 // straight in U_1 (Step 2: the pant cut along W_S1 without B1's branch, open map).
+// Step 3 [B] (the branch arcs from D, U_3 for the legs, U_2 for a smooth hub's branch):
+// pant_branch_arcs.h, called by fourCuboid after these.
 // Sharp hub (the T-shape: C on B3, where f1 = f2 = 1): paperMapsSharpHub. The same leg maps
 // on the pant with a flange glued to the hub (pant_unit_maps.h: the stand-in for the branch
 // our feature regions cut off, so C lies inside a pant as in the paper's T), every curve
@@ -16,9 +18,8 @@
 // Replaced / not done: a free side crosses the seam at the seam's first point beyond the
 // hole's rim (not a feature point: there is no feature point proposal in this build, and the
 // other leg's W_Tj, tried first, overlaps W_Tk in the crotch on every generated pant); bottom
-// edges join the nodes at equal length fractions, no line-line intersection; U_2 is computed
-// only by tests, and the sharp hub uses neither U_1 nor U_2; D (the branch arcs' landing
-// points) stays with the annulus template (Step 3 [B] not done) and O is empty; the flange is
+// edges join the nodes at equal length fractions, no line-line intersection; the sharp hub's
+// bottom edges use U_3, not U_1; O is empty (Step 3 [C]); the flange is
 // the hub loop scaled towards its centroid, not the real branch.
 #include <array>
 #include <vector>
