@@ -341,6 +341,15 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
     for (auto& n : f.layout.nodes) nearest = std::min(nearest, (n.position - position(ref, d)).norm());
     EXPECT_LT(nearest, 1e-6);
   }
+  // a layout whose record lacks D's directions on a leg cannot be replayed: refused by name
+  FamilyLayout stale = f;
+  stale.record.loop_directions[size_t(legs[0].first)].clear();
+  try {
+    meshInstance(other, stale, "pants_stale");
+    ADD_FAILURE() << "a layout without D's directions was replayed";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("records 0 directions of D on"), std::string::npos) << e.what();
+  }
   // layout.json records the construction, so a replay from the file uses it
   const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_paper_maps_layout.json";
   saveFamilyLayout(f, path);
