@@ -29,18 +29,22 @@ namespace isoquad {
 // piece between two y-neighbours; its free side closes the loop round that leg the other way:
 // from the second corner on in the same y direction to the seam, across it, on to the first
 // corner, crossing the seam where it leaves the hole: two straight segments of U_Tk merged
-// at the seam's first point beyond the hole's rim.
-// Replaced / not done: the crossing was first taken where the seam meets the other leg's
-// temporary curve W_Tj (f_j at W_Tj's level), but on every generated pant W_T1 and W_T2
-// overlap in the crotch (the seam leaves the hole with f_j already 0.55 below W_Tj's level
-// on makePants(8)), so the rule is the seam's exit from the hole, snapped to the next seam
-// point. Nodes 4-7 split the free sides at strip_split of their 3D length (by uv length the
-// X+ pieces came out lopsided and quads folded); the bottom edges are straight in U_1 between
-// equal fractions (no line-line intersection; refused if U_1's seam runs between a bottom
-// edge's ends); U_2 and U_3 serve the branch arcs (Step 3 [B], pant_branch_arcs.h). With hub_square_level 0.4 on makePants(12) W_S1 is refused (a segment of its
-// free side outside the pant's faces at the seam crossing, which there is the apex of a fan
-// of zero-area ears; taking the next seam point avoided it but moved the crossing on the
-// stretched replay and halved its SJ min): not solved.
+// at the seam point where the free side turns least in 3D (seamCrossing).
+// Replaced / not done: the paper's crossing is a feature point; this build has none there. The
+// crossing was first taken where the seam meets the other leg's temporary curve W_Tj (f_j at
+// W_Tj's level), but on every generated pant W_T1 and W_T2 overlap in the crotch (the seam
+// leaves the hole with f_j already 0.55 below W_Tj's level on makePants(8)); then the seam's
+// first point beyond the hole's rim (a 50-degree kink in W_S2 on tshape_017); now the seam
+// point of least turning (the same point as before on the generated pants). Tried: the seam
+// point giving the shortest two segments in uv picks the first point beyond the rim again.
+// Nodes 4-7 split the free sides at strip_split of their 3D length (by uv length the X+ pieces
+// came out lopsided and quads folded); the bottom edges are straight in U_1 between equal
+// fractions (no line-line intersection; refused if U_1's seam runs between a bottom edge's
+// ends); U_2 and U_3 serve the branch arcs (Step 3 [B], pant_branch_arcs.h). With
+// hub_square_level 0.4 on makePants(12) W_S1 was refused under the first-point rule (a segment
+// of its free side outside the pant's faces at the seam crossing, the apex of a fan of
+// zero-area ears; taking the next seam point avoided it but moved the crossing on the
+// stretched replay and halved its SJ min): not retried.
 namespace isoquad {
 
 namespace {
@@ -89,11 +93,32 @@ Result<Parts> acrossSeam(const TriMesh& pant, const BranchCylinderMap& T, const 
   return Result<Parts>::success(dir > 0 ? Parts{{a, hi}, {lo, b}} : Parts{{a, lo}, {hi, b}});
 }
 
-// The seam's first point beyond the hole's rim (its piece towards the other leg).
-Result<SurfacePoint> seamCrossing(const TriMesh& pant, const BranchCylinderMap& T) {
+// The point of the seam beyond the hole's rim (its piece towards the other leg, inner points)
+// where the free side a -> seam | seam -> b turns least in 3D. The map is not continuous across
+// its seam, so the two straight segments meet there at an angle; the seam's first point beyond
+// the rim (the rule before) left a 50-degree kink in W_S2 on the T-shape (tshape_017: SJ 0.495
+// beside it). The tangents are taken 1e-3 into the square from each copy.
+Result<SurfacePoint> seamCrossing(const TriMesh& pant, const BranchCylinderMap& T, const UvLocator& loc, const Eigen::Vector2d& a,
+                                  const Eigen::Vector2d& b, int dir) {
+  using RP = Result<SurfacePoint>;
   const auto& s = T.open.seam_out.points;
-  if (s.size() < 3) return Result<SurfacePoint>::failure("the seam beyond the hole has no inner point");
-  return Result<SurfacePoint>::success(canonical(pant, to_original(pant, T.pieces, T.piece, s[1])));
+  const TriMesh& U = T.open.cut.patches[0].mesh;
+  double best = 1e300;
+  SurfacePoint out;
+  for (size_t k = 1; k + 1 < s.size(); ++k) {
+    const SurfacePoint q = canonical(pant, to_original(pant, T.pieces, T.piece, s[k]));
+    auto ch = acrossSeam(pant, T, q, a, b, dir);
+    if (!ch) continue;
+    const Eigen::Vector2d x1 = ch.value[0].second, x2 = ch.value[1].first;
+    auto p1 = loc.locate(x1 + 1e-3 * (a - x1).normalized()), p2 = loc.locate(x2 + 1e-3 * (b - x2).normalized());
+    if (!p1 || !p2) continue;
+    const Vec3 xq = position(pant, q);
+    const Vec3 d1 = (xq - position(U, p1.value)).normalized(), d2 = (position(U, p2.value) - xq).normalized();
+    const double turn = std::acos(std::clamp(double(d1.dot(d2)), -1.0, 1.0));
+    if (turn < best) best = turn, out = q;
+  }
+  if (!(best < 1e300)) return RP::failure("the seam beyond the hole has no inner point with both copies on the square's sides");
+  return RP::success(out);
 }
 
 // c cut at the fractions fr of its 3D length into 3 curves (false if a cut point has no common face).
@@ -128,11 +153,11 @@ Result<std::array<SurfaceCurve, 3>> freeSide(const TriMesh& pant, const BranchCy
                                              const std::array<SurfacePoint, 8>& nodes, int from, int to, int dir, bool reverse,
                                              const std::array<double, 2>& strip_split, const std::string& w, const std::string& map) {
   using RS = Result<std::array<SurfaceCurve, 3>>;
-  auto x = seamCrossing(pant, T);
+  UvLocator loc(T.open.cut.patches[0].mesh, T.open.map.uv);
+  auto x = seamCrossing(pant, T, loc, im[size_t(from)], im[size_t(to)], dir);
   if (!x) return RS::failure("paper-maps: " + map + ": " + x.error);
   auto chain = acrossSeam(pant, T, x.value, im[size_t(from)], im[size_t(to)], dir);
   if (!chain) return RS::failure("paper-maps: " + w + "'s free side in " + map + ": " + chain.error);
-  UvLocator loc(T.open.cut.patches[0].mesh, T.open.map.uv);
   auto c = openSegments(pant, T, loc, chain.value, {x.value});
   if (!c) return RS::failure("paper-maps: " + w + "'s free side (" + map + "): " + c.error);
   if (reverse) std::reverse(c.value.points.begin(), c.value.points.end()), std::swap(from, to);

@@ -15,9 +15,9 @@
 // our feature regions cut off, so C lies inside a pant as in the paper's T), every curve
 // checked to stay on the pant; the bottom edges straight in U_3 (the pant with the hub hole
 // filled), whose seam runs above them (U_1's, on the T-shape, runs between their ends).
-// Replaced / not done: a free side crosses the seam at the seam's first point beyond the
-// hole's rim (not a feature point: there is no feature point proposal in this build, and the
-// other leg's W_Tj, tried first, overlaps W_Tk in the crotch on every generated pant); bottom
+// Replaced / not done: a free side crosses the seam at the seam point where it turns least
+// in 3D (not a feature point: there is no feature point proposal in this build; the other
+// leg's W_Tj, tried first, overlaps W_Tk in the crotch on every generated pant); bottom
 // edges join the nodes at equal length fractions, no line-line intersection; the sharp hub's
 // bottom edges use U_3, not U_1; O is empty (Step 3 [C]); the flange is
 // the hub loop scaled towards its centroid, not the real branch.
