@@ -1,4 +1,4 @@
-// Step 3 [B] for the legs in U_3 (pant_branch_arcs.h).
+// Step 3 [B]: the branch arcs in U_3 (legs) and U_2 (a smooth hub's branch), pant_branch_arcs.h.
 #include "decompose/pant_branch_arcs.h"
 
 #include <cmath>
@@ -13,8 +13,8 @@ namespace isoquad {
 
 namespace {
 
-// U_3 seen from the pant: the images of a pant point, and a straight segment pulled back onto the
-// pant (error if it leaves the square or enters the fill).
+// A map U_k seen from the pant: the images of a pant point, and a straight segment pulled back
+// onto the pant (error if it leaves the square or enters the fill).
 struct U3 {
   std::function<Result<std::vector<Eigen::Vector2d>>(const SurfacePoint&)> images;
   std::function<Result<SurfaceCurve>(const Eigen::Vector2d&, const Eigen::Vector2d&)> segment;
@@ -22,7 +22,7 @@ struct U3 {
 
 Result<SurfaceCurve> offFill(const HubCylinderMap& m, SurfaceCurve c) {
   for (auto& p : c.points)
-    if (!is_valid(m.cylinder, p) || !onCore(m, p)) return Result<SurfaceCurve>::failure("it enters the filled hub hole of U_3");
+    if (!is_valid(m.cylinder, p) || !onCore(m, p)) return Result<SurfaceCurve>::failure("it enters the map's filled hole");
   return Result<SurfaceCurve>::success(std::move(c));
 }
 
@@ -38,7 +38,7 @@ int yOrder(const std::array<Eigen::Vector2d, 4>& im) {
   return s;
 }
 
-// The first crossing of `arc` with `other` that is not at one of `allowed` (its own ends), or false.
+// True if `arc` meets `other` at a point other than those in `allowed` (its own corner).
 bool crosses(const TriMesh& pant, const SurfaceCurve& arc, const SurfaceCurve& other, const std::vector<SurfacePoint>& allowed) {
   for (const CurveCrossing& c : intersect_curves(pant, arc, other)) {
     bool ok = false;

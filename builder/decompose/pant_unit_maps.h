@@ -22,7 +22,8 @@
 // fill is still used to find the seam. Zero-area ears of the flattened rim are not counted as
 // folds. Used by the layout through pant_feature_curves.h (legFeatureCurves, paperMapsLegs,
 // paperMapsSharpHub). hubCylinderMap on the pant itself (P_3 = U_3, sharp hub) serves the
-// sharp hub's bottom edges. hubFlange gives a sharp hub a stand-in branch (a ring of
+// sharp hub's bottom edges and, like cylinderBeyond's fill-kept map, the branch arcs
+// (pant_branch_arcs.h). hubFlange gives a sharp hub a stand-in branch (a ring of
 // triangles from the hub loop to a copy scaled towards its centroid), so that the leg maps,
 // which need C inside the pant, apply to it.
 #include <Eigen/Core>
