@@ -8,22 +8,24 @@
 // two straight segments merged where they cross the seam; merged with the hub pieces into
 // closed W_S1, W_S2. Nodes 4-7 at strip_split of the free sides' 3D length; bottom edges
 // straight in U_1 (Step 2: the pant cut along W_S1 without B1's branch, open map).
+// Step 3 [B] (the branch arcs from D, U_3 for the legs, U_2 for a smooth hub's branch):
+// pant_branch_arcs.h, called by fourCuboid after these.
 // Sharp hub (the T-shape: C on B3, where f1 = f2 = 1): paperMapsSharpHub. The same leg maps
 // on the pant with a flange glued to the hub (pant_unit_maps.h: the stand-in for the branch
 // our feature regions cut off, so C lies inside a pant as in the paper's T), every curve
 // checked to stay on the pant; the bottom edges straight in U_3 (the pant with the hub hole
 // filled), whose seam runs above them (U_1's, on the T-shape, runs between their ends).
-// Replaced / not done: a free side crosses the seam at the seam's first point beyond the
-// hole's rim (not a feature point: there is no feature point proposal in this build, and the
-// other leg's W_Tj, tried first, overlaps W_Tk in the crotch on every generated pant); bottom
-// edges join the nodes at equal length fractions, no line-line intersection; U_2 is computed
-// only by tests, and the sharp hub uses neither U_1 nor U_2; D (the branch arcs' landing
-// points) stays with the annulus template (Step 3 [B] not done) and O is empty; the flange is
+// Replaced / not done: a free side crosses the seam at the seam point where it turns least
+// in 3D (not a feature point: there is no feature point proposal in this build; the other
+// leg's W_Tj, tried first, overlaps W_Tk in the crotch on every generated pant); bottom
+// edges join the nodes at equal length fractions, no line-line intersection; the sharp hub's
+// bottom edges use U_3, not U_1; O is empty (Step 3 [C]); the flange is
 // the hub loop scaled towards its centroid, not the real branch.
 #include <array>
 #include <vector>
 
 #include "decompose/pant_four_cuboid.h"
+#include "decompose/pant_unit_maps.h"
 #include "mesh/tri_mesh.h"
 #include "surface/result.h"
 #include "surface/surface_point.h"
@@ -45,12 +47,16 @@ Result<LegFeatureCurves> legFeatureCurves(const TriMesh& pant, const std::vector
                                           const std::array<double, 2>& strip_split);
 // Returns hub_part (nodes 0-3, the 4 hub-square pieces on `pant`) completed with nodes 4-7 and the 8 other edges:
 // the free sides from legFeatureCurves, the bottom edges straight in U_1 (Step 2); error naming the step that fails.
+// `curves`, if given, receives W_S1, W_S2 (for U_2 of pant_branch_arcs.h).
 Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
-                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
+                                 const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
+                                 LegFeatureCurves* curves = nullptr);
 
 // Returns paperMapsLegs for a sharp hub (hub_part's corners on the hub loop): run on the pant with a flange glued
 // to the hub (its stand-in branch), every node and edge checked to lie on `pant`; error naming the step or edge.
+// `u3`, if given, receives U_3 (the pant with the hub hole filled), for the branch arcs (pant_branch_arcs.h).
 Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
-                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split);
+                                     const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
+                                     HubCylinderMap* u3 = nullptr);
 
 }  // namespace isoquad

@@ -3,7 +3,9 @@
 // three branch cuboids at its faces X-, X+ (branches of the two non-hub loops B1, B2) and
 // Z+ (branch of the hub). Computed on the pant region's own mesh, this returns the central
 // cuboid's 8 corners and 12 edges; the branch cuboids' side arcs (junction square -> boundary
-// loop) are the annulus template's gradient arcs, made afterwards by decompose.cpp.
+// loop) are the annulus template's gradient arcs, made afterwards by decompose.cpp, except for
+// "paper-maps", which also returns the branch arcs and their nodes on B1, B2 and (smooth hub)
+// the hub loop (pant_branch_arcs.h; a sharp hub's branch stays with the annulus template).
 #include <array>
 #include <string>
 #include <vector>
@@ -33,6 +35,9 @@ struct FourCuboidOptions {
   // reference's fractions, so its corners land at corresponding places.
   std::array<double, 2> corner_fractions{0.25, 0.25};
   std::vector<Vec3> corner_points;
+  // paper-maps, replay: the reference's world directions of the D points on B1, B2 and (smooth
+  // hub) the hub loop, 4 each (loop_nodes.h); empty on the reference (pant_branch_arcs.h).
+  std::array<std::vector<Vec3>, 3> branch_directions;
 };
 
 struct FourCuboidArc {
@@ -47,6 +52,11 @@ struct FourCuboid {
   std::array<SurfacePoint, 8> nodes;
   std::vector<FourCuboidArc> arcs;  // 4 hub-square pieces, 3 + 3 X-/X+ square sides, 2 bottom edges
   std::array<double, 2> corner_fractions{0.25, 0.25};  // the fractions the corners were placed at
+  // paper-maps only: the set D, nodes 8-11 on B1, 12-15 on B2 and (smooth hub) 16-19 on the
+  // hub loop, the branch arcs to them (to = 8 + ...), and D's world directions per loop
+  // (B1, B2, hub; empty if not made here), for the record.
+  std::vector<SurfacePoint> branch_nodes;
+  std::array<std::vector<Vec3>, 3> branch_directions;
 };
 
 // Returns the central cuboid's corners and edges on `pant`, whose loops are `hub`, `b1`, `b2`

@@ -184,6 +184,18 @@ TEST(FourCuboid, FeaturePointsMoveTheHubCornersAndTheirFractionsReplayThem) {
       EXPECT_LT((p - picked.corner_points[size_t(i)]).norm(), (position(m, def.value.nodes[size_t(i)]) - picked.corner_points[size_t(i)]).norm())
           << "corner " << i << (on_loop ? " on the loop" : " on the iso-curve square");
     }
+    // The paper-maps construction (smooth hub: its leg maps U_T1, U_T2 on this pant; on the
+    // loop itself the flanged pant's U_T1 flips with these corners) takes the same corners C
+    // and keeps their fractions.
+    if (!on_loop) {
+      FourCuboidOptions paper = picked;
+      paper.construction = "paper-maps";
+      auto by_maps = fourCuboid(m, loops[0], loops[1], loops[2], on_loop, paper);
+      ASSERT_TRUE(by_maps.ok()) << by_maps.error;
+      EXPECT_EQ(by_maps.value.corner_fractions, got.value.corner_fractions);
+      for (int i = 0; i < 4; ++i)
+        EXPECT_LT((position(m, by_maps.value.nodes[size_t(i)]) - position(m, got.value.nodes[size_t(i)])).norm(), 1e-9) << i;
+    }
     FourCuboidOptions replay;
     replay.corner_fractions = got.value.corner_fractions;
     auto again = fourCuboid(m, loops[0], loops[1], loops[2], on_loop, replay);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
+#include "decompose/pant_branch_arcs.h"
 #include "decompose/pant_feature_curves.h"
 #include "decompose/pant_four_cuboid.h"
 #include "decompose/pant_unit_maps.h"
@@ -21,6 +22,7 @@
 #include "layout/layout_checks.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
+#include "surface/curve_intersection.h"
 #include "surface/harmonic.h"
 #include "surface/point_location.h"
 
@@ -85,17 +87,21 @@ TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLin
     ASSERT_TRUE(paper.ok()) << paper.error;
     auto lines = fourCuboid(m, loops[0], loops[1], loops[2], sharp);
     ASSERT_TRUE(lines.ok()) << lines.error;
-    ASSERT_EQ(paper.value.arcs.size(), 12u);
-    std::vector<int> degree(8, 0);
+    // 12 cuboid edges and the branch arcs (Step 3 [B]) to the points of D on the legs (and a smooth hub's loop)
+    const size_t nd = sharp ? 8 : 12;
+    ASSERT_EQ(paper.value.arcs.size(), 12 + nd);
+    ASSERT_EQ(paper.value.branch_nodes.size(), nd);
+    auto node = [&](int i) { return i < 8 ? paper.value.nodes[size_t(i)] : paper.value.branch_nodes[size_t(i - 8)]; };
+    std::vector<int> degree(8 + nd, 0);
     for (auto& a : paper.value.arcs) {
       ++degree[size_t(a.from)], ++degree[size_t(a.to)];
       ASSERT_GE(a.curve.points.size(), 2u);
       EXPECT_EQ(first_broken_segment(m, a.curve), -1);
       // every edge starts and ends at its nodes: the W_S pieces pass through the points of C
-      EXPECT_LT((position(m, a.curve.points.front()) - position(m, paper.value.nodes[size_t(a.from)])).norm(), 1e-9);
-      EXPECT_LT((position(m, a.curve.points.back()) - position(m, paper.value.nodes[size_t(a.to)])).norm(), 1e-9);
+      EXPECT_LT((position(m, a.curve.points.front()) - position(m, node(a.from))).norm(), 1e-9);
+      EXPECT_LT((position(m, a.curve.points.back()) - position(m, node(a.to))).norm(), 1e-9);
     }
-    for (int d : degree) EXPECT_EQ(d, 3);
+    for (int i = 0; i < int(8 + nd); ++i) EXPECT_EQ(degree[size_t(i)], i < 4 ? (sharp ? 4 : 5) : i < 8 ? 4 : 1) << "node " << i;
     for (int i = 0; i < 4; ++i)  // same feature points C ...
       EXPECT_LT((position(m, paper.value.nodes[size_t(i)]) - position(m, lines.value.nodes[size_t(i)])).norm(), 1e-12);
     double moved = 0;  // ... but other curves between them
@@ -247,7 +253,7 @@ TEST(PantUnitMaps, LegConstructionHoldsOverHubSquareLevelsAndRefusesALowOneByIts
       o.hub_square_level = level;
       auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
       ASSERT_TRUE(r.ok()) << "makePants(" << n << ") level " << level << ": " << r.error;
-      EXPECT_EQ(r.value.arcs.size(), 12u);
+      EXPECT_EQ(r.value.arcs.size(), 24u);
       for (auto& a : r.value.arcs) EXPECT_EQ(first_broken_segment(m, a.curve), -1);
     }
     // Near the hub, U_T1's seam crosses the hub square off its B1 quarter: refused by name.
@@ -306,6 +312,44 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
   EXPECT_EQ(a.flipped + b.flipped + a.quality.inverted + b.quality.inverted, 0u);
   EXPECT_GT(a.quality.sj_min, 0.0);
   EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"pants", "pants_stretched"}));
+  // the legs' nodes are the pant's own D (Step 3 [B]), not the annulus template's: each of the
+  // fourCuboid's D points on this mesh is a layout node
+  auto loops = boundary_loops(ref);
+  auto recordId = [&](const std::vector<int>& l) {  // the record's loop with this loop's centroid
+    Vec3 c(0, 0, 0);
+    for (int v : l) c += ref.point(OpenMesh::VertexHandle(v)) / double(l.size());
+    int best = 0;
+    for (size_t i = 1; i < f.record.loops.size(); ++i)
+      if ((f.record.loops[i].centroid - c).norm() < (f.record.loops[size_t(best)].centroid - c).norm()) best = int(i);
+    return best;
+  };
+  ASSERT_EQ(f.record.pant_hubs.size(), 1u);
+  std::vector<std::pair<int, size_t>> legs;
+  size_t hub = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    if (recordId(loops[i]) == f.record.pant_hubs[0]) hub = i;
+    else legs.emplace_back(recordId(loops[i]), i);
+  }
+  ASSERT_EQ(legs.size(), 2u);
+  std::sort(legs.begin(), legs.end());  // B1: the lower loop id
+  FourCuboidOptions fo;
+  fo.construction = "paper-maps";
+  auto fc = fourCuboid(ref, loops[hub], loops[legs[0].second], loops[legs[1].second], false, fo);
+  ASSERT_TRUE(fc.ok()) << fc.error;
+  for (auto& d : fc.value.branch_nodes) {
+    double nearest = 1e300;
+    for (auto& n : f.layout.nodes) nearest = std::min(nearest, (n.position - position(ref, d)).norm());
+    EXPECT_LT(nearest, 1e-6);
+  }
+  // a layout whose record lacks D's directions on a leg cannot be replayed: refused by name
+  FamilyLayout stale = f;
+  stale.record.loop_directions[size_t(legs[0].first)].clear();
+  try {
+    meshInstance(other, stale, "pants_stale");
+    ADD_FAILURE() << "a layout without D's directions was replayed";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("records 0 directions of D on"), std::string::npos) << e.what();
+  }
   // layout.json records the construction, so a replay from the file uses it
   const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_paper_maps_layout.json";
   saveFamilyLayout(f, path);
@@ -440,6 +484,102 @@ TEST(PantUnitMaps, SharpHubLayoutIsTheFourCuboidsAndReplaysWithIdenticalConnecti
   double moved = 0;
   for (size_t i = 0; i < f.layout.nodes.size(); ++i) moved = std::max(moved, (f.layout.nodes[i].position - g.layout.nodes[i].position).norm());
   EXPECT_GT(moved, 1e-3);
+}
+
+double distanceToLoop(const TriMesh& m, const std::vector<int>& loop, const Vec3& x) {
+  double best = 1e300;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 a = m.point(OpenMesh::VertexHandle(loop[i])), d = m.point(OpenMesh::VertexHandle(loop[(i + 1) % loop.size()])) - a;
+    const double t = d.sqrnorm() > 0 ? std::clamp((x - a).dot(d) / d.sqrnorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * d - x).norm());
+  }
+  return best;
+}
+
+// Step 3 [B]: each branch's 4 arcs run from its junction square's corners (X-: c0, n4, n5, c3;
+// X+: c1, n6, n7, c2; a smooth hub's square: c2, c3, c0, c1) to the points of D on its loop,
+// and no two of the arcs meet except at a node they share; D placed again at its own recorded
+// directions is the same D.
+TEST(PantUnitMaps, BranchArcsJoinTheirCornersToDOnTheirLoopsWithoutCrossings) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboidOptions o;
+  o.construction = "paper-maps";
+  for (bool sharp : {true, false}) {
+    const std::string hub = sharp ? "sharp hub" : "smooth hub";
+    auto r = fourCuboid(m, loops[0], loops[1], loops[2], sharp, o);
+    ASSERT_TRUE(r.ok()) << hub << ": " << r.error;
+    const FourCuboid& f = r.value;
+    const int branches = sharp ? 2 : 3;  // a sharp hub's branch is not the pant's
+    ASSERT_EQ(f.branch_nodes.size(), size_t(4 * branches));
+    EXPECT_EQ(f.branch_directions[2].empty(), sharp);
+    auto node = [&](int i) { return position(m, i < 8 ? f.nodes[size_t(i)] : f.branch_nodes[size_t(i - 8)]); };
+    for (int b = 0; b < branches; ++b) {
+      const std::vector<int>& own = loops[size_t(b < 2 ? 1 + b : 0)];
+      const std::vector<int>& other = loops[size_t(b < 2 ? 2 - b : 1)];
+      ASSERT_EQ(f.branch_directions[size_t(b)].size(), 4u) << hub;
+      for (int i = 0; i < 4; ++i) {
+        const int d = 8 + 4 * b + i;
+        EXPECT_LT(distanceToLoop(m, own, node(d)), 1e-9) << hub << ": D node " << d << " off its loop";
+        EXPECT_GT(distanceToLoop(m, other, node(d)), 0.1) << hub << ": D node " << d;
+        size_t found = 0;
+        for (auto& a : f.arcs) found += a.from == kBranchCorners[size_t(b)][size_t(i)] && a.to == d;
+        EXPECT_EQ(found, 1u) << hub << ": the arc from node " << kBranchCorners[size_t(b)][size_t(i)] << " to D node " << d;
+      }
+    }
+    for (size_t a = 0; a < f.arcs.size(); ++a)
+      for (size_t b = a + 1; b < f.arcs.size(); ++b) {
+        const FourCuboidArc &A = f.arcs[a], &B = f.arcs[b];
+        for (const CurveCrossing& c : intersect_curves(m, A.curve, B.curve)) {
+          bool shared = false;
+          for (int na : {A.from, A.to})
+            for (int nb : {B.from, B.to}) shared = shared || (na == nb && (position(m, c.point) - node(na)).norm() < 1e-9);
+          EXPECT_TRUE(shared) << hub << ": arcs " << A.from << "-" << A.to << " and " << B.from << "-" << B.to << " cross";
+        }
+      }
+    // replay: D at the recorded directions is D again
+    FourCuboidOptions again = o;
+    again.branch_directions = f.branch_directions;
+    auto r2 = fourCuboid(m, loops[0], loops[1], loops[2], sharp, again);
+    ASSERT_TRUE(r2.ok()) << hub << ": " << r2.error;
+    ASSERT_EQ(r2.value.branch_nodes.size(), f.branch_nodes.size());
+    for (size_t i = 0; i < f.branch_nodes.size(); ++i)
+      EXPECT_LT((position(m, r2.value.branch_nodes[i]) - node(int(8 + i))).norm(), 1e-9) << hub;
+    if (!sharp)  // the smooth pant is mirror-symmetric (B1 <-> B2): so are the two legs' arcs
+      for (size_t i = 0; i < 4; ++i) {
+        double len[2] = {0, 0};
+        for (auto& a : f.arcs)
+          for (int k = 0; k < 2; ++k)
+            if (a.to == int(8 + 4 * k + i)) len[k] = length(m, a.curve);
+        EXPECT_NEAR(len[0] / len[1], 1.0, 0.03) << "branch arc " << i;
+      }
+  }
+}
+
+TEST(PantUnitMaps, BranchArcsRefuseRecordedDirectionsOutOfOrderOrMissing) {
+  TriMesh m = test::makePants(8);
+  auto loops = boundary_loops(m);
+  FourCuboidOptions o;
+  o.construction = "paper-maps";
+  auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
+  ASSERT_TRUE(r.ok()) << r.error;
+  for (int b : {0, 2}) {  // a leg in U_3, the hub's branch in U_2
+    FourCuboidOptions swapped = o;
+    swapped.branch_directions = r.value.branch_directions;
+    std::swap(swapped.branch_directions[size_t(b)][1], swapped.branch_directions[size_t(b)][2]);  // two D exchanged
+    auto s = fourCuboid(m, loops[0], loops[1], loops[2], false, swapped);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error.find(std::string(b ? "the hub's branch" : "B1") + ": the points of D are not in the order of their corners along v in " +
+                           (b ? "U_2" : "U_3")),
+              std::string::npos)
+        << s.error;
+  }
+  FourCuboidOptions three = o;
+  three.branch_directions = r.value.branch_directions;
+  three.branch_directions[1].pop_back();
+  auto t = fourCuboid(m, loops[0], loops[1], loops[2], true, three);
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("B2: the layout records 3 directions for D"), std::string::npos) << t.error;
 }
 
 TEST(PantUnitMaps, TemplatesSelectTheConstructionAndRefuseUnknownOnes) {
