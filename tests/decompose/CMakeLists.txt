@@ -9,6 +9,38 @@ gtest_discover_tests(test_decompose DISCOVERY_TIMEOUT 30)
 
 # CLI: layout on a smooth pant, replay on a stretched one (same connectivity), refusal of a cylinder.
 set(out ${ISOQUAD_TEST_OUT}/decompose)
+
+# A coarse sample family laid out on one instance (FIXTURE sample_<SAMPLE> from tests/samples),
+# the layout replayed by `isoquad mesh` on each of INSTANCES (pure quads), and the two SAME
+# instances' quads compared face by face: tests decompose.cli.<prefix>_layout (its output
+# must match REGEX), _mesh_<i>, _same_faces.
+function(layout_replay_tests prefix)
+  cmake_parse_arguments(A "" "SAMPLE;STEM;REFERENCE;CONFIG;REGEX" "INSTANCES;SAME" ${ARGN})
+  set(dir ${ISOQUAD_TEST_OUT}/samples/${A_SAMPLE})
+  set(config)
+  if(A_CONFIG)
+    set(config --config ${CMAKE_CURRENT_SOURCE_DIR}/${A_CONFIG})
+  endif()
+  add_test(NAME decompose.cli.${prefix}_layout
+    COMMAND $<TARGET_FILE:isoquad> layout ${dir}/${A_STEM}_${A_REFERENCE}.stl ${config} -o ${out}/${prefix}_layout.json)
+  set_tests_properties(decompose.cli.${prefix}_layout PROPERTIES FIXTURES_REQUIRED sample_${A_SAMPLE}
+    FIXTURES_SETUP decompose_${prefix}_layout LABELS nosan PASS_REGULAR_EXPRESSION "${A_REGEX}")
+  foreach(i ${A_INSTANCES})
+    add_test(NAME decompose.cli.${prefix}_mesh_${i}
+      COMMAND $<TARGET_FILE:isoquad> mesh ${dir}/${A_STEM}_${i}.stl --layout ${out}/${prefix}_layout.json
+              -o ${out}/${prefix}_${i}.obj --no-distance --quiet)
+    set_tests_properties(decompose.cli.${prefix}_mesh_${i} PROPERTIES
+      FIXTURES_REQUIRED "sample_${A_SAMPLE};decompose_${prefix}_layout" FIXTURES_SETUP decompose_${prefix}_${i}
+      LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+  endforeach()
+  list(GET A_SAME 0 a)
+  list(GET A_SAME 1 b)
+  add_test(NAME decompose.cli.${prefix}_same_faces
+    COMMAND ${CMAKE_COMMAND} -DA=${out}/${prefix}_${a}.obj -DB=${out}/${prefix}_${b}.obj
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+  set_tests_properties(decompose.cli.${prefix}_same_faces PROPERTIES LABELS nosan
+    FIXTURES_REQUIRED "decompose_${prefix}_${a};decompose_${prefix}_${b}")
+endfunction()
 file(MAKE_DIRECTORY ${out})
 add_executable(decompose_write_shapes write_shapes.cpp)
 target_link_libraries(decompose_write_shapes PRIVATE isoquad_test_shapes)
@@ -42,48 +74,14 @@ target_sources(test_decompose PRIVATE four_cuboid_test.cpp)
 # tests/samples): 15 patches (3 under the central cuboid, 4 per branch), the 4 junction-curve
 # corners irregular; replayed on another instance: pure quads, same faces.
 set(tshape ${ISOQUAD_TEST_OUT}/samples/t_shape)
-add_test(NAME decompose.cli.four_cuboid_tshape_layout
-  COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/four_cuboid_config.json
-          -o ${out}/tshape_four_cuboid.json)
-set_tests_properties(decompose.cli.four_cuboid_tshape_layout PROPERTIES FIXTURES_REQUIRED sample_t_shape
-  FIXTURES_SETUP decompose_four_cuboid_tshape LABELS nosan
-  PASS_REGULAR_EXPRESSION "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
-foreach(i 000 017)
-  add_test(NAME decompose.cli.four_cuboid_tshape_mesh_${i}
-    COMMAND $<TARGET_FILE:isoquad> mesh ${tshape}/tshape_${i}.stl --layout ${out}/tshape_four_cuboid.json
-            -o ${out}/tshape_four_cuboid_${i}.obj --quiet)
-  set_tests_properties(decompose.cli.four_cuboid_tshape_mesh_${i} PROPERTIES
-    FIXTURES_REQUIRED "sample_t_shape;decompose_four_cuboid_tshape" FIXTURES_SETUP decompose_four_cuboid_tshape_${i}
-    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
-endforeach()
-add_test(NAME decompose.cli.four_cuboid_tshape_same_faces
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/tshape_four_cuboid_000.obj -DB=${out}/tshape_four_cuboid_017.obj
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.four_cuboid_tshape_same_faces PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_four_cuboid_tshape_000;decompose_four_cuboid_tshape_017")
+layout_replay_tests(four_cuboid_tshape SAMPLE t_shape STEM tshape REFERENCE 000 CONFIG four_cuboid_config.json
+  INSTANCES 000 017 SAME 000 017 REGEX "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
 # Feature points (config "feature_points", the paper's set C): 4 points on the coarse T-shape's
 # junction, 35 degrees off the main tube's axis, set the hub square's corners on the reference;
 # the recorded fractions replay on another instance (pure quads, same faces as the reference);
 # 3 points are refused by name.
-add_test(NAME decompose.cli.feature_points_tshape_layout
-  COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/feature_points_config.json
-          -o ${out}/tshape_feature_points.json)
-set_tests_properties(decompose.cli.feature_points_tshape_layout PROPERTIES FIXTURES_REQUIRED sample_t_shape
-  FIXTURES_SETUP decompose_feature_points_tshape LABELS nosan
-  PASS_REGULAR_EXPRESSION "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
-foreach(i 000 017)
-  add_test(NAME decompose.cli.feature_points_tshape_mesh_${i}
-    COMMAND $<TARGET_FILE:isoquad> mesh ${tshape}/tshape_${i}.stl --layout ${out}/tshape_feature_points.json
-            -o ${out}/tshape_feature_points_${i}.obj --quiet)
-  set_tests_properties(decompose.cli.feature_points_tshape_mesh_${i} PROPERTIES
-    FIXTURES_REQUIRED "sample_t_shape;decompose_feature_points_tshape" FIXTURES_SETUP decompose_feature_points_tshape_${i}
-    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
-endforeach()
-add_test(NAME decompose.cli.feature_points_tshape_same_faces
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/tshape_feature_points_000.obj -DB=${out}/tshape_feature_points_017.obj
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.feature_points_tshape_same_faces PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_feature_points_tshape_000;decompose_feature_points_tshape_017")
+layout_replay_tests(feature_points_tshape SAMPLE t_shape STEM tshape REFERENCE 000 CONFIG feature_points_config.json
+  INSTANCES 000 017 SAME 000 017 REGEX "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
 add_test(NAME decompose.cli.feature_points_three_refused
   COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/feature_points_three_config.json
           -o ${out}/tshape_feature_points_three.json)
@@ -169,25 +167,8 @@ set_tests_properties(decompose.cli.same_connectivity_genus2 PROPERTIES LABELS no
 target_sources(test_decompose PRIVATE pant_unit_maps_test.cpp)
 # The four-cuboid by the paper's unit-square maps ("construction": "paper-maps") on the coarse
 # T-shape: same layout counts, pure quads, same faces on another instance.
-add_test(NAME decompose.cli.paper_maps_tshape_layout
-  COMMAND $<TARGET_FILE:isoquad> layout ${tshape}/tshape_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/paper_maps_config.json
-          -o ${out}/tshape_paper_maps.json)
-set_tests_properties(decompose.cli.paper_maps_tshape_layout PROPERTIES FIXTURES_REQUIRED sample_t_shape
-  FIXTURES_SETUP decompose_paper_maps_tshape LABELS nosan
-  PASS_REGULAR_EXPRESSION "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
-foreach(i 000 017)
-  add_test(NAME decompose.cli.paper_maps_tshape_mesh_${i}
-    COMMAND $<TARGET_FILE:isoquad> mesh ${tshape}/tshape_${i}.stl --layout ${out}/tshape_paper_maps.json
-            -o ${out}/tshape_paper_maps_${i}.obj --quiet)
-  set_tests_properties(decompose.cli.paper_maps_tshape_mesh_${i} PROPERTIES
-    FIXTURES_REQUIRED "sample_t_shape;decompose_paper_maps_tshape" FIXTURES_SETUP decompose_paper_maps_tshape_${i}
-    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
-endforeach()
-add_test(NAME decompose.cli.paper_maps_tshape_same_faces
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/tshape_paper_maps_000.obj -DB=${out}/tshape_paper_maps_017.obj
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.paper_maps_tshape_same_faces PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_paper_maps_tshape_000;decompose_paper_maps_tshape_017")
+layout_replay_tests(paper_maps_tshape SAMPLE t_shape STEM tshape REFERENCE 000 CONFIG paper_maps_config.json
+  INSTANCES 000 017 SAME 000 017 REGEX "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
 
 # Corner loops (the plate: box faces, two holes): the coarse sample plate laid out on
 # plate_000 (top and bottom corner-grid pants: 13 rectangles and an O-grid block round each
@@ -195,43 +176,13 @@ set_tests_properties(decompose.cli.paper_maps_tshape_same_faces PROPERTIES LABEL
 # plate_017: pure quads, same faces; on plate_031 (r1 = 4, sep = 30), plate_035 (r1 = r2 = 4),
 # plate_037 (r1 = 9, r2 = 4), where the four-cuboid's lower corners once folded quads, and
 # plate_006 (sep = 40), where a grid node snapped after its lines were drawn lost a patch corner.
-set(plate ${ISOQUAD_TEST_OUT}/samples/plate)
-add_test(NAME decompose.cli.plate_layout
-  COMMAND $<TARGET_FILE:isoquad> layout ${plate}/plate_000.stl -o ${out}/plate_layout.json)
-set_tests_properties(decompose.cli.plate_layout PROPERTIES FIXTURES_REQUIRED sample_plate
-  FIXTURES_SETUP decompose_plate_layout LABELS nosan
-  PASS_REGULAR_EXPRESSION "pant .*corner loop 7: 4 corners.*layout: 64 nodes \\(24 irregular\\), 132 arcs, 66 patches")
-foreach(i 000 006 017 031 035 037)
-  add_test(NAME decompose.cli.plate_mesh_${i}
-    COMMAND $<TARGET_FILE:isoquad> mesh ${plate}/plate_${i}.stl --layout ${out}/plate_layout.json -o ${out}/plate_${i}.obj --no-distance --quiet)
-  set_tests_properties(decompose.cli.plate_mesh_${i} PROPERTIES
-    FIXTURES_REQUIRED "sample_plate;decompose_plate_layout" FIXTURES_SETUP decompose_plate_${i}
-    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
-endforeach()
-add_test(NAME decompose.cli.plate_same_faces
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/plate_000.obj -DB=${out}/plate_017.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.plate_same_faces PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_plate_000;decompose_plate_017")
+layout_replay_tests(plate SAMPLE plate STEM plate REFERENCE 000 INSTANCES 000 006 017 031 035 037 SAME 000 017
+  REGEX "pant .*corner loop 7: 4 corners.*layout: 64 nodes \\(24 irregular\\), 132 arcs, 66 patches")
 
 # The casting (genus 5, flange faces with 4 bolt holes: loops-6 regions, "sectors" template):
 # the coarse sample laid out on casting_000 (4 radials per flange face, an O-grid round each
 # hole, the annulus waves up the hub and down the bore and bolt walls), replayed on casting_010
 # and casting_032 (both failed as references under the pants route) and casting_049 (folded
 # a quad with gradient O-grid arcs): pure quads, same faces.
-set(casting ${ISOQUAD_TEST_OUT}/samples/casting)
-add_test(NAME decompose.cli.casting_layout
-  COMMAND $<TARGET_FILE:isoquad> layout ${casting}/casting_000.stl -o ${out}/casting_layout.json)
-set_tests_properties(decompose.cli.casting_layout PROPERTIES FIXTURES_REQUIRED sample_casting
-  FIXTURES_SETUP decompose_casting_layout LABELS nosan
-  PASS_REGULAR_EXPRESSION "loops-6.*loops-6.*layout: 56 nodes \\(16 irregular\\), 128 arcs, 64 patches")
-foreach(i 000 010 032 049)
-  add_test(NAME decompose.cli.casting_mesh_${i}
-    COMMAND $<TARGET_FILE:isoquad> mesh ${casting}/casting_${i}.stl --layout ${out}/casting_layout.json -o ${out}/casting_${i}.obj --no-distance --quiet)
-  set_tests_properties(decompose.cli.casting_mesh_${i} PROPERTIES
-    FIXTURES_REQUIRED "sample_casting;decompose_casting_layout" FIXTURES_SETUP decompose_casting_${i}
-    LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
-endforeach()
-add_test(NAME decompose.cli.casting_same_faces
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/casting_010.obj -DB=${out}/casting_032.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.casting_same_faces PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_casting_010;decompose_casting_032")
+layout_replay_tests(casting SAMPLE casting STEM casting REFERENCE 000 INSTANCES 000 010 032 049 SAME 010 032
+  REGEX "loops-6.*loops-6.*layout: 56 nodes \\(16 irregular\\), 128 arcs, 64 patches")
