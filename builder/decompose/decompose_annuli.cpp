@@ -1,5 +1,5 @@
 // The annuli of a decomposition, in waves: gradient arcs, loop-node rule, arcs between given
-// nodes (corner transfer; decompose_builder.h).
+// nodes (corner transfer; decompose_builder.h); faces split where a neighbour's lines end.
 #include "decompose/decompose_builder.h"
 
 #include <algorithm>
@@ -200,6 +200,8 @@ std::string Builder::arcsAcross(const CutMesh& cut, int patch, const std::vector
 // the nodes of both loops, equal counts or a named error). Within a wave an annulus that
 // shares a mesh loop with one processed earlier in the wave waits for the next (its view of
 // that loop's nodes is stale). Order: by the ids of the nodes on its loops, deterministic.
+// A face (disk region) whose rim carries more nodes than its 4 corners (a corner-grid face's
+// lines reach it) is split in the same waves (splitCornerPatch).
 std::string Builder::annuli() {
   for (;;) {
     std::vector<SurfaceCurve> curves = out_.closed_sharp;
