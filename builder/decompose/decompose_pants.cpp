@@ -170,6 +170,15 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
           return names[order[k].second] + ": the layout records " + std::to_string(fo.branch_directions[l].size()) +
                  " directions of D on " + loopName(branch_loop[l]) + ", paper-maps needs 4: rerun 'isoquad layout'";
       if (sh) fo.branch_directions[2].clear();  // a sharp hub's branch (another region) keeps the annulus template's
+      // paper-maps on a sharp hub: the leg maps on the pant with the real branch across the hub
+      // (the annulus region on the loop's other side), as the paper's pant has it.
+      if (sh && fo.construction == "paper-maps")
+        for (size_t j = 0; j < regions.regions.size(); ++j) {
+          const Region& o = regions.regions[j];
+          if (int(j) == order[k].second || o.kind != "annulus") continue;
+          for (const RegionLoop& l : o.loops)
+            if (l.mesh_loop == hub) fo.hub_branch = &regions.cut.patches[size_t(o.patch)].mesh, fo.hub_branch_loop = l.vertices;
+        }
       auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
       if (!fc) return names[order[k].second] + ": " + fc.error;
       out_.record.pant_corner_fractions.push_back(fc.value.corner_fractions);

@@ -267,24 +267,24 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
 
 // The sharp hub (C on B3, where f1 = f2 = 1): the paper's pant for the T-shape still has its
 // third arm beyond the junction, so C lies inside it and W_T1, W_T2 are ordinary iso-curves.
-// Our feature regions cut that arm off at the junction curve; the flange (pant_unit_maps.h)
-// stands in for it, so the leg construction above runs unchanged on the flanged pant and every
-// curve it returns must stay on the pant. Rejected: W_Tk = the level set f_k = 1 - eps (for
+// Our feature regions cut that arm off at the junction curve; the builder glues it back on
+// (hubArm, pant_unit_maps.h: the annulus region across the hub), or where there is no such
+// region a flange stands in for it, so the leg construction above runs unchanged on the
+// extended pant and every curve it returns must stay on the pant. Rejected: W_Tk = the level set f_k = 1 - eps (for
 // every eps below 1 - f_k's saddle value it has two pieces, one round B3 and one round the
 // other leg, so there is no P_Tk; just past the saddle it pinches between them); W_Tk = the hub
 // arc facing B_k closed by an iso-curve (P_Tk is then a cylinder whose hub end is W_Tk itself,
 // the seam leaves it at u = 0 and the other leg's free side would run along W_Tk).
-// Simplified: the flange is the hub loop scaled towards its centroid (not the real arm, which
-// is another feature region), at kHubFlangeScale.
+// The flange (the stand-in) is the hub loop scaled towards its centroid at kHubFlangeScale.
 
 Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
                                      const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
-                                     HubCylinderMap* u3) {
+                                     HubCylinderMap* u3, const HubFlange* branch) {
   using R = Result<FourCuboid>;
-  auto F = hubFlange(pant, hub, kHubFlangeScale);
+  auto F = branch ? Result<HubFlange>::success(*branch) : hubFlange(pant, hub, kHubFlangeScale);
   if (!F) return R::failure(F.error);
   auto L = legFeatureCurves(F.value.mesh, F.value.rim, b1, b2, hub_part, strip_split);
-  if (!L) return R::failure("sharp hub (flanged pant): " + L.error);
+  if (!L) return R::failure(std::string("sharp hub (") + (branch ? "pant with its branch" : "flanged pant") + "): " + L.error);
   for (const SurfaceCurve* w : {&L.value.w_s1, &L.value.w_s2}) {
     const std::string name = std::string("paper-maps, sharp hub: ") + (w == &L.value.w_s1 ? "W_S1" : "W_S2");
     for (auto& p : w->points)

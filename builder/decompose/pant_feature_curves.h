@@ -11,16 +11,17 @@
 // Step 3 [B] (the branch arcs from D, U_3 for the legs, U_2 for a smooth hub's branch):
 // pant_branch_arcs.h, called by fourCuboid after these.
 // Sharp hub (the T-shape: C on B3, where f1 = f2 = 1): paperMapsSharpHub. The same leg maps
-// on the pant with a flange glued to the hub (pant_unit_maps.h: the stand-in for the branch
-// our feature regions cut off, so C lies inside a pant as in the paper's T), every curve
+// on the pant with its branch glued back on across the hub (pant_unit_maps.h hubArm: the
+// branch our feature regions cut off, so C lies inside the pant as in the paper's T; a flange
+// stands in where the region across is not an annulus), every curve
 // checked to stay on the pant; the bottom edges straight in U_3 (the pant with the hub hole
 // filled), whose seam runs above them (U_1's, on the T-shape, runs between their ends).
 // Replaced / not done: a free side crosses the seam at the seam point where it turns least
-// in 3D (not a feature point: there is no feature point proposal in this build; the other
+// in 3D (not a feature point: the config's feature points are C, none is given for it; the other
 // leg's W_Tj, tried first, overlaps W_Tk in the crotch on every generated pant); bottom
 // edges join the nodes at equal length fractions, no line-line intersection; the sharp hub's
-// bottom edges use U_3, not U_1; O is empty (Step 3 [C]); the flange is
-// the hub loop scaled towards its centroid, not the real branch.
+// bottom edges use U_3, not U_1; O is empty (Step 3 [C]); the flange, where used, is the hub
+// loop scaled towards its centroid, not a real branch.
 #include <array>
 #include <vector>
 
@@ -52,11 +53,12 @@ Result<FourCuboid> paperMapsLegs(const TriMesh& pant, const std::vector<int>& hu
                                  const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
                                  LegFeatureCurves* curves = nullptr);
 
-// Returns paperMapsLegs for a sharp hub (hub_part's corners on the hub loop): run on the pant with a flange glued
-// to the hub (its stand-in branch), every node and edge checked to lie on `pant`; error naming the step or edge.
-// `u3`, if given, receives U_3 (the pant with the hub hole filled), for the branch arcs (pant_branch_arcs.h).
+// Returns paperMapsLegs for a sharp hub (hub_part's corners on the hub loop): run on the pant with its branch
+// glued to the hub — `branch` (hubArm: the real one) if given, else a flange (hubFlange, a stand-in) — every node
+// and edge checked to lie on `pant`; error naming the step or edge. `u3`, if given, receives U_3 (the pant with
+// the hub hole filled), for the branch arcs (pant_branch_arcs.h).
 Result<FourCuboid> paperMapsSharpHub(const TriMesh& pant, const std::vector<int>& hub, const std::vector<int>& b1,
                                      const std::vector<int>& b2, FourCuboid hub_part, const std::array<double, 2>& strip_split,
-                                     HubCylinderMap* u3 = nullptr);
+                                     HubCylinderMap* u3 = nullptr, const HubFlange* branch = nullptr);
 
 }  // namespace isoquad

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -24,6 +25,7 @@
 #include "decompose/loops.h"
 #include "decompose/pant_branch_arcs.h"
 #include "decompose/pant_feature_curves.h"
+#include "decompose/pant_unit_maps.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"
@@ -222,7 +224,13 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
   if (o.construction == "paper-maps") {  // sharp hub: the leg maps on the flanged pant, then Step 3 [B] in U_3
     appendHubPieces(M, h, at, out);
     HubCylinderMap u3;
-    auto cuboid = paperMapsSharpHub(M, h, b1, b2, std::move(out), o.strip_split, &u3);
+    std::optional<HubFlange> branch;
+    if (o.hub_branch) {
+      auto a = hubArm(M, h, *o.hub_branch, o.hub_branch_loop);
+      if (!a) return R::failure(a.error);
+      branch = std::move(a.value);
+    }
+    auto cuboid = paperMapsSharpHub(M, h, b1, b2, std::move(out), o.strip_split, &u3, branch ? &*branch : nullptr);
     if (!cuboid) return cuboid;
     auto legs = legBranchArcs(M, u3, b1, b2, cuboid.value, {o.branch_directions[0], o.branch_directions[1]});
     if (!legs) return R::failure(legs.error);

@@ -35,6 +35,11 @@ struct FourCuboidOptions {
   // reference's fractions, so its corners land at corresponding places.
   std::array<double, 2> corner_fractions{0.25, 0.25};
   std::vector<Vec3> corner_points;
+  // paper-maps, sharp hub: the feature region across the hub loop (an annulus, not owned) and
+  // its loop along the hub; the leg maps then run on the pant with this real branch glued on
+  // (hubArm) instead of a flange standing in for it.
+  const TriMesh* hub_branch = nullptr;
+  std::vector<int> hub_branch_loop;
   // paper-maps, replay: the reference's world directions of the D points on B1, B2 and (smooth
   // hub) the hub loop, 4 each (loop_nodes.h); empty on the reference (pant_branch_arcs.h).
   std::array<std::vector<Vec3>, 3> branch_directions;

@@ -54,6 +54,33 @@ Result<HubFlange> hubFlange(const TriMesh& pant, const std::vector<int>& hub, do
   return RF::success(std::move(out));
 }
 
+Result<HubFlange> hubArm(const TriMesh& pant, const std::vector<int>& hub, const TriMesh& arm, const std::vector<int>& arm_hub) {
+  using RF = Result<HubFlange>;
+  auto loops = boundary_loops(arm);
+  if (loops.size() != 2) return RF::failure("paper-maps: the branch across the hub has " + std::to_string(loops.size()) + " loops, not 2");
+  HubFlange out;
+  out.mesh = pant;
+  out.pant_vertices = pant.n_vertices(), out.pant_edges = pant.n_edges(), out.pant_faces = pant.n_faces();
+  const double tol = 1e-9 * (boundingBoxDiagonal(pant) + boundingBoxDiagonal(arm));
+  std::vector<int> to(arm.n_vertices(), -1);
+  for (int a : arm_hub) {  // the two sides of one loop of the input: the same points
+    const Vec3 x = arm.point(OpenMesh::VertexHandle(a));
+    for (int v : hub)
+      if ((pant.point(OpenMesh::VertexHandle(v)) - x).norm() <= tol) to[size_t(a)] = v;
+    if (to[size_t(a)] < 0) return RF::failure("paper-maps: the branch's loop along the hub does not lie on the hub loop");
+  }
+  for (auto v : arm.vertices())
+    if (to[size_t(v.idx())] < 0) to[size_t(v.idx())] = out.mesh.add_vertex(arm.point(v)).idx();
+  for (auto f : arm.faces()) {
+    std::vector<OpenMesh::VertexHandle> c;
+    for (auto v : arm.fv_range(f)) c.push_back(OpenMesh::VertexHandle(to[size_t(v.idx())]));
+    if (!out.mesh.add_face(c).is_valid()) return RF::failure("paper-maps: the branch across the hub could not be glued to the pant");
+  }
+  const std::vector<int>& far = loops[0].front() == arm_hub.front() || std::count(arm_hub.begin(), arm_hub.end(), loops[0].front()) ? loops[1] : loops[0];
+  for (int v : far) out.rim.push_back(to[size_t(v)]);
+  return RF::success(std::move(out));
+}
+
 bool onPant(const HubFlange& f, const SurfacePoint& p) {
   if (p.is_vertex()) return size_t(p.index) < f.pant_vertices;
   if (p.is_edge()) return size_t(p.index) < f.pant_edges;

@@ -23,9 +23,10 @@
 // folds. Used by the layout through pant_feature_curves.h (legFeatureCurves, paperMapsLegs,
 // paperMapsSharpHub). hubCylinderMap on the pant itself (P_3 = U_3, sharp hub) serves the
 // sharp hub's bottom edges and, like cylinderBeyond's fill-kept map, the branch arcs
-// (pant_branch_arcs.h). hubFlange gives a sharp hub a stand-in branch (a ring of
-// triangles from the hub loop to a copy scaled towards its centroid), so that the leg maps,
-// which need C inside the pant, apply to it.
+// (pant_branch_arcs.h). hubArm glues a sharp hub's real branch (the feature region across it)
+// back onto the pant, so that the leg maps, which need C inside the pant, apply to it as in
+// the paper; hubFlange gives a stand-in branch (a ring of triangles from the hub loop to a
+// copy scaled towards its centroid) where the region across is not an annulus.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -117,6 +118,12 @@ struct HubFlange {
 constexpr double kHubFlangeScale = 0.1;
 // Returns the pant with the flange on its hub loop `hub` (boundary order); error if hub is not a boundary loop.
 Result<HubFlange> hubFlange(const TriMesh& pant, const std::vector<int>& hub, double scale);
+// Returns the pant with the real branch across its sharp hub glued on instead (`arm`: the
+// feature region on the other side of the hub loop, an annulus; `arm_hub`: its loop along the
+// hub, matched to `hub` by position): the paper's pant, whose third arm our feature regions
+// cut off; `rim` is the arm's far loop. Same layout of elements as hubFlange (pant first).
+// Error if the arm is not an annulus or its loop does not lie on the hub loop.
+Result<HubFlange> hubArm(const TriMesh& pant, const std::vector<int>& hub, const TriMesh& arm, const std::vector<int>& arm_hub);
 // Returns true if p (a point of f.mesh) lies on the pant, i.e. not strictly inside the flange.
 bool onPant(const HubFlange& f, const SurfacePoint& p);
 // Returns true if p (a point of m.cylinder) lies on the core, i.e. not inside the fill.

@@ -486,6 +486,44 @@ TEST(PantUnitMaps, SharpHubLayoutIsTheFourCuboidsAndReplaysWithIdenticalConnecti
   EXPECT_GT(moved, 1e-3);
 }
 
+// The real branch glued across a sharp hub (hubArm, used by the builder instead of a flange when
+// the region across the hub is an annulus): a collar made as its own mesh on the pant's hub
+// loop. The glued mesh is the paper's pant (genus 0, 3 loops), the pant's elements keep their
+// indices, the rim is the collar's far loop; a collar off the hub loop is refused by name.
+TEST(PantUnitMaps, TheRealBranchGluesOnTheHubAndKeepsThePantsIndices) {
+  TriMesh pant = test::makePants(12);
+  auto loops = boundary_loops(pant);
+  const std::vector<int>& hub = loops[0];
+  TriMesh collar;
+  std::vector<int> foot, top;
+  for (int v : hub) foot.push_back(collar.add_vertex(pant.point(OpenMesh::VertexHandle(v))).idx());
+  for (int v : hub) top.push_back(collar.add_vertex(pant.point(OpenMesh::VertexHandle(v)) * 1.2).idx());
+  // Along the shared loop the collar's faces take the pant's face-less halfedges.
+  const auto h0 = pant.find_halfedge(OpenMesh::VertexHandle(hub[0]), OpenMesh::VertexHandle(hub[1]));
+  const bool along = h0.is_valid() && pant.is_boundary(h0);
+  for (size_t i = 0; i < hub.size(); ++i) {
+    const size_t j = (i + 1) % hub.size();
+    OpenMesh::VertexHandle a(foot[i]), b(foot[j]), a2(top[i]), b2(top[j]);
+    if (along) collar.add_face(a, b, b2), collar.add_face(a, b2, a2);  // the face-less halfedge a -> b
+    else collar.add_face(b, a, a2), collar.add_face(b, a2, b2);
+  }
+  auto glued = hubArm(pant, hub, collar, foot);
+  ASSERT_TRUE(glued.ok()) << glued.error;
+  const TriMesh& g = glued.value.mesh;
+  EXPECT_EQ(int(g.n_vertices()) - int(g.n_edges()) + int(g.n_faces()), -1);  // genus 0, 3 boundaries
+  EXPECT_EQ(boundary_loops(g).size(), 3u);
+  EXPECT_EQ(glued.value.pant_faces, pant.n_faces());
+  for (auto v : pant.vertices()) EXPECT_EQ((g.point(v) - pant.point(v)).norm(), 0.0);
+  ASSERT_EQ(glued.value.rim.size(), hub.size());
+  for (size_t i = 0; i < hub.size(); ++i)
+    EXPECT_LT((g.point(OpenMesh::VertexHandle(glued.value.rim[i])) - pant.point(OpenMesh::VertexHandle(hub[i])) * 1.2).norm(), 1e-12) << i;
+  TriMesh off = collar;
+  for (int v : foot) off.set_point(OpenMesh::VertexHandle(v), off.point(OpenMesh::VertexHandle(v)) + Vec3(0.01, 0, 0));
+  auto refused = hubArm(pant, hub, off, foot);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error.find("does not lie on the hub loop"), std::string::npos) << refused.error;
+}
+
 double distanceToLoop(const TriMesh& m, const std::vector<int>& loop, const Vec3& x) {
   double best = 1e300;
   for (size_t i = 0; i < loop.size(); ++i) {
