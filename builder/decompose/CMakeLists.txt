@@ -7,6 +7,7 @@ add_library(isoquad_decompose STATIC
   templates.cpp
   pant_ring.cpp
   pant_four_cuboid.cpp
+  curvature_level.cpp
   pant_corner_hub.cpp
   pant_unit_maps.cpp
   pant_feature_curves.cpp

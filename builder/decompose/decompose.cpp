@@ -274,9 +274,14 @@ int Builder::addNode(const SurfacePoint& p, bool sharp) {
 // The arc's own ends lie within tol_ of its nodes and are replaced by them. An arc traced in a
 // cut mesh from the loop vertex nearest a node may leave through a face the node's element
 // does not touch (node and vertex a hair apart, casting_003): then the own end stays between.
+// A node snapped onto an edge that the arc crosses right beside it would make the arc's first
+// segment run along that edge, over the next arc's (two arcs leaving a hub-square corner on
+// the filleted T, tshapefillet_007): such crossings of the node's own edge are dropped.
 void Builder::addArc(SurfaceCurve c, int from, int to, bool sharp) {
   auto attach = [&](const SurfacePoint& node, bool front) {
     auto& p = c.points;
+    auto onNodeEdge = [&](const SurfacePoint& q) { return node.is_edge() && q.is_edge() && q.index == node.index; };
+    while (p.size() > 2 && onNodeEdge(front ? p[1] : p[p.size() - 2])) p.erase(front ? p.begin() + 1 : p.end() - 2);
     if (p.size() < 2 || common_face(mesh_, node, front ? p[1] : p[p.size() - 2]).is_valid()) {
       (front ? p.front() : p.back()) = node;
     } else if (front) {

@@ -66,6 +66,9 @@ struct DecompositionRecord {
   // Per pant (as pant_hubs), the four-cuboid's corner fractions (FourCuboidOptions): 1/4, 1/4
   // unless feature points moved them (and for the other schemes). Older layouts: all 1/4.
   std::vector<std::array<double, 2>> pant_corner_fractions;
+  // Per pant (as pant_hubs): 1 if its smooth hub's junction square came from curvature
+  // (curvature_level.h), 0 for the fixed level, a sharp hub and other schemes. Older layouts: all 0.
+  std::vector<int> pant_square_curvature;
   // Per loop id, the world directions (loop_nodes.h) of the nodes the loop-node rule placed on
   // it, in node order; empty for loops whose nodes come from elsewhere.
   std::vector<std::vector<Vec3>> loop_directions;

@@ -142,7 +142,7 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       return names[order[k].second] + ": " + std::to_string(points.size()) + " feature points lie nearest its hub loop " +
              std::to_string(hub) + ", but its scheme " + scheme + (corner_hub ? " (a corner-loop hub)" : "") +
              " takes none: only a four-cuboid's hub square takes feature points";
-    if (scheme != "four-cuboid") out_.record.pant_corner_fractions.push_back({0.25, 0.25});
+    if (scheme != "four-cuboid") out_.record.pant_corner_fractions.push_back({0.25, 0.25}), out_.record.pant_square_curvature.push_back(0);
     if (corner_hub) {
       if (scheme != "four-cuboid" && scheme != "corner-grid")
         return names[order[k].second] + ": the " + scheme + " scheme has no corner-loop hub (corner-grid and four-cuboid have)";
@@ -153,10 +153,12 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
     if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
       FourCuboidOptions fo;
       fo.hub_square_level = opt_.templates.pant.hub_square_level;
+      fo.hub_square = opt_.templates.pant.hub_square;  // the level found on every instance anew
       fo.construction = opt_.templates.pant.construction;
       if (rec_) {
         if (k >= rec_->pant_corner_fractions.size()) return names[order[k].second] + ": the layout records no corner fractions for it";
         fo.corner_fractions = rec_->pant_corner_fractions[k];
+        fo.hub_square = k < rec_->pant_square_curvature.size() && rec_->pant_square_curvature[k] ? "curvature" : "level";
       } else {
         fo.corner_points = points;
       }
@@ -182,6 +184,7 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       auto fc = fourCuboid(P.mesh, hl->vertices, others[0]->vertices, others[1]->vertices, sh, fo);
       if (!fc) return names[order[k].second] + ": " + fc.error;
       out_.record.pant_corner_fractions.push_back(fc.value.corner_fractions);
+      out_.record.pant_square_curvature.push_back(fc.value.square_from_curvature);
       // nodes 0-7: the central cuboid; 8- (paper-maps): D, whose branch arcs finish the branches' annuli
       std::vector<int> ids(8 + fc.value.branch_nodes.size());
       for (int i = 0; i < 8; ++i) ids[size_t(i)] = addNode(to_original(mesh_, regions.cut, g.patch, fc.value.nodes[size_t(i)]), sh && i < 4);
@@ -371,6 +374,7 @@ std::string Builder::cyclePant(const FeatureRegions& regions, const Region& g, s
     out_.record.pant_hubs.push_back(best.hub);
     out_.record.pant_schemes.push_back("four-cuboid");
     out_.record.pant_corner_fractions.push_back(best.fc.corner_fractions);
+    out_.record.pant_square_curvature.push_back(0);  // a loops-n region's pants: recorded levels (pant_levels)
     std::array<int, 8> ids;
     for (int i = 0; i < 8; ++i) ids[i] = addNode(to_original(mesh_, regions.cut, g.patch, best.fc.nodes[size_t(i)]), sh && i < 4);
     for (auto& a : best.fc.arcs) addArc(to_original(mesh_, regions.cut, g.patch, a.curve), ids[a.from], ids[a.to], sh && a.on_hub);

@@ -31,6 +31,7 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   for (auto& s : r.region_sectors) out["region_sectors"].push_back({{"inner", s.inner}, {"outer", s.outer}, {"holes", s.holes}});
   out["pant_levels"] = r.pant_levels;
   out["pant_corner_fractions"] = r.pant_corner_fractions;
+  out["pant_square_curvature"] = r.pant_square_curvature;
   auto vec = [](const Vec3& v) { return nlohmann::json{v[0], v[1], v[2]}; };
   for (auto& h : r.region_handles) {
     nlohmann::json loops = nlohmann::json::array();
@@ -73,6 +74,8 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
     r.pant_schemes = j.value("pant_schemes", std::vector<std::string>(r.pant_hubs.size(), "hub-ring"));
     // Layout files from before feature points: every four-cuboid by the quarter-length rule.
     r.pant_corner_fractions = j.value("pant_corner_fractions", std::vector<std::array<double, 2>>(r.pant_hubs.size(), {0.25, 0.25}));
+    // Layout files from before the curvature rule: every smooth hub square at the fixed level.
+    r.pant_square_curvature = j.value("pant_square_curvature", std::vector<int>(r.pant_hubs.size(), 0));
     // Missing in layouts written before the loop-node rule: accepted, and a replay that needs
     // the directions stops naming the loop (rerun 'isoquad layout').
     if (j.contains("loop_node_directions")) {
@@ -192,6 +195,10 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
   if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
   if (r.pant_corner_fractions.size() != r.pant_hubs.size())
     return R::failure(source + ": pant_corner_fractions and pant_hubs differ in length");
+  if (r.pant_square_curvature.size() != r.pant_hubs.size())
+    return R::failure(source + ": pant_square_curvature and pant_hubs differ in length");
+  for (int c : r.pant_square_curvature)
+    if (c != 0 && c != 1) return R::failure(source + ": pant_square_curvature: each 0 or 1");
   for (auto& f : r.pant_corner_fractions)
     if (!(f[0] > 0 && f[1] > 0 && f[0] + f[1] < 1)) return R::failure(source + ": pant_corner_fractions: each in (0, 1), their sum below 1");
   for (int h : r.pant_hubs)

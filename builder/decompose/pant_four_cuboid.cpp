@@ -22,6 +22,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "decompose/curvature_level.h"
 #include "decompose/loops.h"
 #include "decompose/pant_branch_arcs.h"
 #include "decompose/pant_feature_curves.h"
@@ -284,13 +285,20 @@ Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, 
   rest.insert(rest.end(), b2.begin(), b2.end());
   auto f3 = harmonic_function(pant, hub, rest);
   if (!f3) return R::failure("four-cuboid harmonic function f3: " + f3.error);
-  auto curves = iso_curves(pant, f3.value, options.hub_square_level);
+  double level = options.hub_square_level;
+  bool from_curvature = false;
+  if (options.hub_square != "level") {
+    auto c = curvatureHubLevel(pant, f3.value);
+    if (c) level = c.value.level, from_curvature = true;
+    else if (options.hub_square == "curvature") return R::failure("four-cuboid hub square from curvature: " + c.error);
+  }
+  auto curves = iso_curves(pant, f3.value, level);
   if (!curves) return R::failure("four-cuboid hub square: " + curves.error);
   std::vector<SurfaceCurve> closed;
   for (auto& c : curves.value)
     if (c.closed) closed.push_back(std::move(c));
   if (closed.size() != 1)
-    return R::failure("four-cuboid: the hub square (iso-curve f3 = " + std::to_string(options.hub_square_level) + ") has " +
+    return R::failure("four-cuboid: the hub square (iso-curve f3 = " + std::to_string(level) + ") has " +
                       std::to_string(closed.size()) + " closed pieces, expected 1");
   auto cut = cut_along(pant, closed);
   if (!cut) return R::failure("four-cuboid: cutting along the hub square: " + cut.error);
@@ -310,6 +318,7 @@ Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, 
     const bool legs = options.construction == "paper-maps";
     auto core = onCore(P.mesh, *h, *l1, *l2, options, legs);
     if (!core) return core;
+    core.value.square_from_curvature = from_curvature;
     for (auto& p : core.value.nodes) p = to_original(pant, cut.value, int(pi), p);
     for (auto& a : core.value.arcs) a.curve = to_original(pant, cut.value, int(pi), a.curve);
     if (!legs) return core;

@@ -20,6 +20,10 @@ struct FourCuboidOptions {
   // Smooth hub only: the hub's junction square is the iso-curve f3 = hub_square_level of the
   // harmonic f3 (0 on the hub, 1 on the other two loops). A sharp hub is the square itself.
   double hub_square_level = 0.25;
+  // "level": that level; "curvature": the level where the pant's Gaussian curvature
+  // concentrates (decompose/curvature_level.h), an error if it does not; "auto": curvature
+  // where it concentrates, else the level (FourCuboid::square_from_curvature says which).
+  std::string hub_square = "level";
   // Where the two edges under the central cuboid (Y+/Z- and Y-/Z-) leave the X- square's
   // free side, as fractions of that side's arc length.
   std::array<double, 2> strip_split{1.0 / 3.0, 2.0 / 3.0};
@@ -57,6 +61,7 @@ struct FourCuboid {
   std::array<SurfacePoint, 8> nodes;
   std::vector<FourCuboidArc> arcs;  // 4 hub-square pieces, 3 + 3 X-/X+ square sides, 2 bottom edges
   std::array<double, 2> corner_fractions{0.25, 0.25};  // the fractions the corners were placed at
+  bool square_from_curvature = false;                   // smooth hub: its square's level from curvature
   // paper-maps only: the set D, nodes 8-11 on B1, 12-15 on B2 and (smooth hub) 16-19 on the
   // hub loop, the branch arcs to them (to = 8 + ...), and D's world directions per loop
   // (B1, B2, hub; empty if not made here), for the record.

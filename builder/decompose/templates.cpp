@@ -48,6 +48,9 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
       t.pant.hub_square_level = e.value("hub_square_level", 0.25);
       if (!(t.pant.hub_square_level > 0.02 && t.pant.hub_square_level < 0.6))
         return fail(where + ".hub_square_level must lie in (0.02, 0.6)");
+      t.pant.hub_square = e.value("hub_square", "auto");
+      if (t.pant.hub_square != "level" && t.pant.hub_square != "curvature" && t.pant.hub_square != "auto")
+        return fail(where + ".hub_square '" + t.pant.hub_square + "' is unknown (known: auto, curvature, level)");
       t.pant.construction = e.value("construction", "harmonic-lines");
       if (t.pant.construction != "harmonic-lines" && t.pant.construction != "paper-maps")
         return fail(where + ".construction '" + t.pant.construction + "' is unknown (known: harmonic-lines, paper-maps)");

@@ -16,11 +16,15 @@ namespace isoquad {
 // g = min + ring_level (max - min) of g over the hub (the ring) joins two hub points and splits
 // the pant into two annuli; the hub gets four nodes: g's max, the ring's ends, g's min.
 // "four-cuboid" (pant_four_cuboid.h): the paper's 4 cuboids per pant; a smooth hub's junction
-// square is the iso-curve f3 = hub_square_level (f3: 0 on the hub, 1 on the other loops).
+// square is the iso-curve f3 = hub_square_level (f3: 0 on the hub, 1 on the other loops), or,
+// with hub_square "curvature" (and "auto" where there is such a band, decided and recorded on
+// the reference), the level of f3 where the pant's negative Gaussian curvature concentrates
+// (decompose/curvature_level.h), found on every instance anew.
 struct PantTemplate {
   std::string scheme = "four-cuboid";  // templates/default.json decides; kept equal
   std::vector<std::string> hub_rule{"config", "sharp", "shortest"};  // tried in order
   double ring_level = 0.5;
+  std::string hub_square = "auto";  // "auto", "curvature" or "level" (FourCuboidOptions::hub_square)
   double hub_square_level = 0.25;
   // four-cuboid: "harmonic-lines" or "paper-maps" (FourCuboidOptions::construction).
   std::string construction = "harmonic-lines";

@@ -17,6 +17,7 @@ nlohmann::json templatesJson(const Templates& t) {
           {"version", 1},
           {"templates",
            {{{"region", "pant"}, {"scheme", t.pant.scheme}, {"hub", t.pant.hub_rule}, {"ring_level", t.pant.ring_level},
+             {"hub_square", t.pant.hub_square},
              {"hub_square_level", t.pant.hub_square_level}, {"construction", t.pant.construction}, {"corner_hub", t.pant.corner_hub}},
             {{"region", "annulus"}, {"scheme", "gradient-arcs"}, {"corners_from", t.annulus.corners_from}},
             {{"region", "disk"}, {"scheme", t.disk.scheme}, {"corners", t.disk.corners}},

@@ -18,6 +18,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 
 NAME = "tshape"
 R_MAIN, R_BRANCH, ARM, HANDLE = 20.0, 14.0, 100.0, 40.0
+STRAIGHT = 35.0  # filleted tee only: straight arm length at the junction
 # Nominal arm ends and the axis each arm leaves the junction along.
 NOMINAL = [((-ARM, 0, 0), (-1, 0, 0)), ((ARM, 0, 0), (1, 0, 0)), ((0, 0, ARM), (0, 0, 1))]
 RIM_ANGLES = (0, 90, 180, 270)
@@ -76,23 +77,85 @@ def _junction_points(gmsh, curves):
     return out
 
 
+def _fillet_rim(gmsh, fillet):
+    """The fillet's rim on the branch: the circle where the fillet meets the branch tube's
+    straight part (radius R_BRANCH round z, below the top of the fillet)."""
+    rim = []
+    for _, c in gmsh.model.getEntities(1):
+        xmin, ymin, zmin, xmax, ymax, zmax = gmsh.model.getBoundingBox(1, c)
+        if zmin < 0 or zmax > R_MAIN + fillet + 2:
+            continue
+        lo, hi = gmsh.model.getParametrizationBounds(1, c)
+        xyz = np.asarray(gmsh.model.getValue(1, c, np.linspace(lo[0], hi[0], 9))).reshape(-1, 3)
+        if np.abs(np.hypot(xyz[:, 0], xyz[:, 1]) - R_BRANCH).max() < 0.1:
+            rim.append(c)
+    return rim
+
+
+def _straight_junction_wires(occ, e1, e2, e3):
+    """The filleted tee's arm paths: straight for STRAIGHT mm from the junction, then a cubic
+    Bezier to the displaced end (leaving and arriving along the nominal axis). OpenCASCADE's
+    fillet failed or left slivers where the sharp tee's Bezier arcs, or their face seam at
+    x = 0, met the fillet."""
+    def bezier(a, b, d):
+        h = np.linalg.norm(b - a) / 3  # handles a third of the chord: no loop when an end moves inwards
+        return occ.addBezier([occ.addPoint(*map(float, c)) for c in (a, a + h * d, b - h * d, b)])
+
+    x, z = np.array([1.0, 0, 0]), np.array([0, 0, 1.0])
+    a, b, c = -STRAIGHT * x, STRAIGHT * x, STRAIGHT * z
+    pa, pb = occ.addPoint(*a), occ.addPoint(*b)
+    main = occ.addWire([bezier(np.asarray(e1, float), a, x), occ.addLine(pa, pb), bezier(b, np.asarray(e2, float), x)])
+    branch = occ.addWire([occ.addLine(occ.addPoint(0, 0, 0), occ.addPoint(*c)), bezier(c, np.asarray(e3, float), z)])
+    return main, branch
+
+
 def build(gmsh, p, coarse):
+    return build_tee(gmsh, p, coarse, fillet=0.0)
+
+
+def _junction_curves(gmsh):
+    """The curves between two different faces near the junction, on the main tube's upper half."""
+    out = []
+    for _, c in gmsh.model.getEntities(1):
+        up, _ = gmsh.model.getAdjacencies(1, c)
+        if len(set(up)) != 2:
+            continue
+        xmin, ymin, zmin, xmax, ymax, zmax = gmsh.model.getBoundingBox(1, c)
+        if max(abs(xmin), abs(xmax), abs(ymin), abs(ymax), abs(zmin), abs(zmax)) < R_MAIN + 5:
+            out.append(c)
+    return out
+
+
+def build_tee(gmsh, p, coarse, fillet):
+    """The tee of parameters p; fillet > 0 rounds the junction with a fillet of that radius
+    (t_shape_fillet.py): the junction is then a smooth band, no sharp curve."""
     occ = gmsh.model.occ
     e1, e2, e3 = arm_ends(p)
-    # Main run: E1 -> junction -> E2, tangent +x at the junction (one G1 wire, one pipe).
-    ctrl1 = [e1, e1 + (HANDLE, 0, 0), (-HANDLE, 0, 0), (0, 0, 0)]
-    ctrl2 = [(0, 0, 0), (HANDLE, 0, 0), e2 - (HANDLE, 0, 0), e2]
-    pts1 = [occ.addPoint(*map(float, c)) for c in ctrl1]
-    pts2 = [pts1[-1]] + [occ.addPoint(*map(float, c)) for c in ctrl2[1:]]
-    main_wire = occ.addWire([occ.addBezier(pts1), occ.addBezier(pts2)])
+    if fillet > 0:
+        main_wire, branch_wire = _straight_junction_wires(occ, e1, e2, e3)
+    else:
+        # Main run: E1 -> junction -> E2, tangent +x at the junction (one G1 wire, one pipe).
+        ctrl1 = [e1, e1 + (HANDLE, 0, 0), (-HANDLE, 0, 0), (0, 0, 0)]
+        ctrl2 = [(0, 0, 0), (HANDLE, 0, 0), e2 - (HANDLE, 0, 0), e2]
+        pts1 = [occ.addPoint(*map(float, c)) for c in ctrl1]
+        pts2 = [pts1[-1]] + [occ.addPoint(*map(float, c)) for c in ctrl2[1:]]
+        main_wire = occ.addWire([occ.addBezier(pts1), occ.addBezier(pts2)])
+        branch_wire = occ.addWire([_bezier_path(occ, np.zeros(3), (0, 0, 1), e3)])
     main = occ.addPipe([(2, _disk(occ, e1, (1, 0, 0), R_MAIN))], main_wire)
-    branch_wire = occ.addWire([_bezier_path(occ, np.zeros(3), (0, 0, 1), e3)])
-    branch = occ.addPipe([(2, _disk(occ, (0, 0, 0), (0, 0, 1), R_BRANCH))], branch_wire)
+    profile = _disk(occ, (0, 0, 0), (0, 0, 1), R_BRANCH)
+    if fillet > 0:  # the branch pipe's seam off the main axis plane: OCC's fillet piece there folded
+        occ.rotate([(2, profile)], 0, 0, 0, 0, 0, 1, math.pi / 4)
+    branch = occ.addPipe([(2, profile)], branch_wire)
     fused, _ = occ.fuse([t for t in main if t[0] == 3], [t for t in branch if t[0] == 3])
     occ.synchronize()
     vols = [t for t in fused if t[0] == 3]
     if len(vols) != 1:
         raise RuntimeError("T-shape: fusing the arms gave %d volumes, expected 1" % len(vols))
+    if fillet > 0:
+        vols = [t for t in occ.fillet([v[1] for v in vols], _junction_curves(gmsh), [fillet]) if t[0] == 3]
+        occ.synchronize()
+        if len(vols) != 1:
+            raise RuntimeError("T-shape: the fillet gave %d volumes, expected 1" % len(vols))
     faces = gmsh.model.getBoundary(vols, oriented=False)
     caps = []
     for _, f in faces:
@@ -107,15 +170,12 @@ def build(gmsh, p, coarse):
     occ.remove(gmsh.model.getEntities(3))
     occ.remove([(2, f) for _, f in gmsh.model.getEntities(2) if f not in keep])
     occ.synchronize()
-    # The junction curve: the curves between two different faces, all near the junction.
-    junction = []
-    for _, c in gmsh.model.getEntities(1):
-        up, _ = gmsh.model.getAdjacencies(1, c)
-        if len(set(up)) != 2:
-            continue
-        xmin, ymin, zmin, xmax, ymax, zmax = gmsh.model.getBoundingBox(1, c)
-        if max(abs(xmin), abs(xmax), abs(ymin), abs(ymax), abs(zmin), abs(zmax)) < R_MAIN + 5:
-            junction.append(c)
+    # The junction curve: the curves between two different faces, all near the junction; with a
+    # fillet, its rim on the branch (the fillet faces' boundary curves on the branch cylinder).
+    if fillet > 0:
+        junction = _fillet_rim(gmsh, fillet)
+    else:
+        junction = _junction_curves(gmsh)
     if not junction:
         raise RuntimeError("T-shape: no junction curve found")
     landmarks = _junction_points(gmsh, junction)

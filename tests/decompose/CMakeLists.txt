@@ -69,7 +69,7 @@ set_tests_properties(decompose.cli.replay_refuses_cylinder PROPERTIES
 add_test(NAME decompose.cli.mesh_needs_layout COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl -o x.obj)
 set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXPRESSION "missing --layout")
 
-target_sources(test_decompose PRIVATE four_cuboid_test.cpp)
+target_sources(test_decompose PRIVATE four_cuboid_test.cpp curvature_level_test.cpp)
 # The four-cuboid pant scheme: unit tests on smooth pants; CLI on coarse T-shape instances (fixture sample_t_shape from
 # tests/samples): 15 patches (3 under the central cuboid, 4 per branch), the 4 junction-curve
 # corners irregular; replayed on another instance: pure quads, same faces.
@@ -163,6 +163,30 @@ add_test(NAME decompose.cli.same_connectivity_genus2
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.same_connectivity_genus2 PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_genus2_quads;decompose_genus2_stretched_quads")
+
+# The smooth hub's junction square from curvature (templates "hub_square": "auto", the
+# default): on the coarse filleted T-shape (no sharp curve) the square lies in the fillet band
+# on the reference, replays on other instances (pure quads, same faces); with the fixed level
+# ("hub_square": "level") it sits up the branch arm and the same check fails.
+set(tfillet ${ISOQUAD_TEST_OUT}/samples/t_shape_fillet)
+layout_replay_tests(fillet_tshape SAMPLE t_shape_fillet STEM tshapefillet REFERENCE 000
+  INSTANCES 000 007 030 SAME 000 030 REGEX "layout: 20 nodes \\(4 irregular\\), [0-9]+ arcs, 15 patches")
+find_program(ISOQUAD_CHECK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME decompose.cli.fillet_square_in_band
+  COMMAND ${ISOQUAD_CHECK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_square_on_fillet.py ${out}/fillet_tshape_layout.json
+          ${tfillet}/landmarks.json tshapefillet_000.stl)
+set_tests_properties(decompose.cli.fillet_square_in_band PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "sample_t_shape_fillet;decompose_fillet_tshape_layout" PASS_REGULAR_EXPRESSION "hub square in the fillet band")
+add_test(NAME decompose.cli.fillet_level_layout
+  COMMAND $<TARGET_FILE:isoquad> layout ${tfillet}/tshapefillet_000.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/hub_square_level_config.json
+          -o ${out}/fillet_level_layout.json --quiet)
+set_tests_properties(decompose.cli.fillet_level_layout PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED sample_t_shape_fillet FIXTURES_SETUP decompose_fillet_level_layout)
+add_test(NAME decompose.cli.fillet_level_square_off_band
+  COMMAND ${ISOQUAD_CHECK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_square_on_fillet.py ${out}/fillet_level_layout.json
+          ${tfillet}/landmarks.json tshapefillet_000.stl)
+set_tests_properties(decompose.cli.fillet_level_square_off_band PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "sample_t_shape_fillet;decompose_fillet_level_layout" PASS_REGULAR_EXPRESSION "FAIL: the hub square is not in the fillet band")
 
 target_sources(test_decompose PRIVATE pant_unit_maps_test.cpp)
 # The four-cuboid by the paper's unit-square maps ("construction": "paper-maps") on the coarse

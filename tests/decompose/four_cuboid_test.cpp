@@ -222,6 +222,34 @@ TEST(FourCuboid, FeaturePointsThatCannotBeCornersAreRefusedWithTheReason) {
 }
 
 // Through the builder: the config's points near the hub loop move the corners, the record keeps
+// A sphere with holes has no band of negative curvature: "auto" keeps the fixed level (and
+// records 0, which old layout files also read as), "curvature" is a named error.
+TEST(FourCuboid, HubSquareFromCurvatureNeedsNegativeCurvature) {
+  TriMesh m = test::makePants(8);
+  FamilyLayout f = layoutReference(m, fourCuboidRequest(), "pants");
+  ASSERT_EQ(f.record.pant_square_curvature, std::vector<int>{0});
+  nlohmann::json j = recordToJson(f.record);
+  EXPECT_EQ(j.at("pant_square_curvature"), nlohmann::json::array({0}));
+  j.erase("pant_square_curvature");
+  auto back = recordFromJson(j, "old.json");
+  ASSERT_TRUE(back.ok()) << back.error;
+  EXPECT_EQ(back.value.pant_square_curvature, std::vector<int>{0});
+  j["pant_square_curvature"] = {0, 1};
+  back = recordFromJson(j, "bad.json");
+  ASSERT_FALSE(back.ok());
+  EXPECT_NE(back.error.find("bad.json: pant_square_curvature and pant_hubs differ in length"), std::string::npos) << back.error;
+  LayoutRequest r = fourCuboidRequest();
+  r.options.templates.pant.hub_square = "curvature";
+  std::string error;
+  try {
+    layoutReference(m, r, "pants_7.stl");
+  } catch (const LayoutError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("pants_7.stl"), std::string::npos) << error;
+  EXPECT_NE(error.find("no band of concentrated negative Gaussian curvature"), std::string::npos) << error;
+}
+
 // the fractions (layout.json round trip; old files: 1/4), a stretched instance replays them
 // with identical connectivity; a point that no hub takes is refused, not ignored.
 TEST(FourCuboid, ConfigFeaturePointsAreRecordedAndReplayed) {

@@ -40,6 +40,29 @@ TEST(Templates, CornerHubDefaultsToTheGridAndRefusesUnknownSchemes) {
   EXPECT_NE(t.error.find("mine.json: templates[0].corner_hub 'corner-split' is unknown (known: corner-grid, four-cuboid)"), std::string::npos) << t.error;
 }
 
+// The smooth hub's square: "auto" (curvature where it concentrates) unless the file says
+// otherwise, also when the field is missing; an unknown rule is named.
+TEST(Templates, HubSquareDefaultsToAutoAndRefusesUnknownRules) {
+  auto doc = nlohmann::json::parse(builtinTemplatesJson());
+  auto t = parseTemplates(doc, "built-in");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.value.pant.hub_square, "auto");
+  doc["templates"][0].erase("hub_square");
+  t = parseTemplates(doc, "mine.json");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.value.pant.hub_square, "auto");
+  for (const char* rule : {"level", "curvature"}) {
+    doc["templates"][0]["hub_square"] = rule;
+    t = parseTemplates(doc, "mine.json");
+    ASSERT_TRUE(t.ok()) << t.error;
+    EXPECT_EQ(t.value.pant.hub_square, rule);
+  }
+  doc["templates"][0]["hub_square"] = "gauss";
+  t = parseTemplates(doc, "mine.json");
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error.find("mine.json: templates[0].hub_square 'gauss' is unknown (known: auto, curvature, level)"), std::string::npos) << t.error;
+}
+
 TEST(Templates, RefusesUnknownSchemeAndRegion) {
   auto doc = nlohmann::json::parse(builtinTemplatesJson());
   doc["templates"][0]["scheme"] = "four-cuboids";

@@ -10,12 +10,13 @@ if(NOT ISOQUAD_DEBIAN_PYTHON)
 endif()
 
 set(samples ${CMAKE_SOURCE_DIR}/samples)
-# family script genus boundaries sharp-curves corners
+# family script (under samples/) genus boundaries sharp-curves corners
 set(families
-  "t_shape:t_shape:0:3:1:0"
-  "casting:casting:5:0:14:0"
-  "plate:plate:2:0:16:8"
-  "ventricle:ventricle:0:1:0:0")
+  "t_shape:t_shape/t_shape:0:3:1:0"
+  "t_shape_fillet:t_shape/t_shape_fillet:0:3:0:0"
+  "casting:casting/casting:5:0:14:0"
+  "plate:plate/plate:2:0:16:8"
+  "ventricle:ventricle/ventricle:0:1:0:0")
 foreach(row IN LISTS families)
   string(REPLACE ":" ";" entry "${row}")
   list(GET entry 0 fam)
@@ -26,7 +27,7 @@ foreach(row IN LISTS families)
   list(GET entry 5 corners)
   set(out ${ISOQUAD_TEST_OUT}/samples/${fam})
   add_test(NAME samples.${fam}.generate_coarse
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/${fam}/${script}.py --coarse --out ${out})
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/${script}.py --coarse --out ${out})
   set_tests_properties(samples.${fam}.generate_coarse PROPERTIES
     FIXTURES_SETUP sample_${fam} LABELS nosan TIMEOUT 300)
   add_test(NAME samples.${fam}.python_topology

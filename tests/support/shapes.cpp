@@ -141,6 +141,13 @@ TriMesh makeVoxelSolid(const std::set<Cell>& voxels, double cell) {
   return voxelSurface(voxels, [cell](const Cell& c) { return scaled(c, cell); });
 }
 
+TriMesh makeTube(int nu, int nv, double height, const std::function<double(double)>& radius) {
+  return parametricGrid(nu, nv, false, [&](double u, double t) {
+    const double r = radius(t);
+    return Vec3(r * std::cos(u), r * std::sin(u), height * t);
+  });
+}
+
 TriMesh makeCylinder(int nu, int nv) {
   return parametricGrid(nu, nv, false, [](double u, double t) {
     return Vec3(std::cos(u), std::sin(u), 2.0 * t);

@@ -3,6 +3,7 @@
 // tests reuse. `n` is a resolution (cells along an edge / around a loop); all shapes stay at
 // hundreds to a few thousand triangles for the resolutions tests use (n <= 16).
 #include <array>
+#include <functional>
 #include <set>
 #include <string>
 
@@ -28,6 +29,9 @@ TriMesh makeGenus2Plate(int n = 2);
 TriMesh makeVoxelSolid(const std::set<std::array<int, 3>>& voxels, double cell);
 // Open cylinder (radius 1, height 2) with nu segments around and nv rows: chi=0, b=2.
 TriMesh makeCylinder(int nu = 24, int nv = 8);
+// Open tube of revolution round z, radius(t) at height `height` t (t in [0,1]), nu segments
+// around and nv rows: chi=0, b=2; curved where radius(t) is (a neck: negative Gaussian curvature).
+TriMesh makeTube(int nu, int nv, double height, const std::function<double(double)>& radius);
 // Flat unit disk in z=0, `rings` rings of `nu` segments around a centre fan: chi=1, b=1.
 TriMesh makeDisk(int nu = 24, int rings = 6);
 
