@@ -315,7 +315,7 @@ int runInspect(int argc, char** argv) {
   args.flag("no-curvature", "skip the principal curvature fit");
   args.option("pants-out", "PLY", "with one FILE: pants decomposition (whole genus-0 surface with >= 3 boundaries, or\n"
               "each feature region with >= 3 loops) as a PLY with one face colour per pant");
-  args.option("pants-criterion", "NAME", "how cycles are chosen: length (shortest) or balance (even pant areas)", "length");
+  args.option("pants-criterion", "NAME", "how cycles are chosen: length (shortest), balance (even pant areas), curvature (least turning) or symmetry (mapped onto itself by the mirror planes)", "length");
   args.option("pants-reference", "MESH", "with --pants-out: make the choices on MESH and replay them on FILE");
   std::string error;
   if (int code = args.parseOrExit(argc, argv); code >= 0) return code;

@@ -128,7 +128,7 @@ std::string Builder::cutIntoPants(const FeatureRegions& regions) {
       scheme = opt_.templates.loops.fallback;
     }
     if (rec_ && pants_used >= rec_->region_pants.size()) return where + ": the layout records no pants decomposition for it";
-    auto pd = rec_ ? replayPants(rm, rec_->region_pants[pants_used++], where) : decomposePants(rm, PantsCriterion::Length);
+    auto pd = rec_ ? replayPants(rm, rec_->region_pants[pants_used++], where) : decomposePants(rm, opt_.pants_criterion);
     if (!pd) return where + ": pants decomposition: " + pd.error;
     auto relaxed = relaxPantsCycles(rm, pd.value);
     if (!relaxed) return where + ": pants cycles off the holes: " + relaxed.error;
@@ -211,7 +211,7 @@ std::string Builder::genusRegions(const FeatureRegions& regions) {
            (rec_->region_handles.empty() ? " (layout written before genus-g regions were cut along handle loops: rerun 'isoquad layout')" : "");
   for (size_t k = 0; k < order.size(); ++k) {
     const Region& g = regions.regions[size_t(order[k].second)];
-    auto r = cutGenusRegion(regions.cut.patches[size_t(g.patch)].mesh, g.loops, rec_ ? &rec_->region_handles[k] : nullptr);
+    auto r = cutGenusRegion(regions.cut.patches[size_t(g.patch)].mesh, g.loops, rec_ ? &rec_->region_handles[k] : nullptr, opt_.pants_criterion);
     if (!r) return out_.regions[size_t(order[k].second)] + ": " + r.error;
     for (auto& c : r.value.handles) addCycle(to_original(mesh_, regions.cut, g.patch, c), true);
     for (auto& c : r.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);

@@ -43,6 +43,9 @@ struct DecomposeOptions {
   // is takes 4 or none (FourCuboidOptions::corner_points). Reference only: the record keeps
   // the fractions they gave.
   std::vector<Vec3> feature_points;
+  // Config: how the reference's pants decompositions (loops-n regions, genus remainders) rank
+  // their cycles (pants_decomposition.h); recorded, so instances replay its choices.
+  PantsCriterion pants_criterion = PantsCriterion::Length;
 };
 
 // A loops-n region split into sectors (loops_sectors.h): its inner and outer loop (ids) and

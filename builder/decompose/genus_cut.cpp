@@ -37,7 +37,8 @@ std::vector<HandleLoop> inBox(const HandleRegionRecord& ref, const Vec3& lo, con
 
 }  // namespace
 
-Result<GenusCut> cutGenusRegion(const TriMesh& mesh, const std::vector<RegionLoop>& loops, const HandleRegionRecord* rr) {
+Result<GenusCut> cutGenusRegion(const TriMesh& mesh, const std::vector<RegionLoop>& loops, const HandleRegionRecord* rr,
+                                PantsCriterion criterion) {
   if (rr && rr->areas.size() != rr->loops.size()) return R::failure("the layout's handle record is inconsistent (loops vs areas)");
   GenusCut out;
   HandleRegionRecord& rec = out.record;
@@ -110,7 +111,7 @@ Result<GenusCut> cutGenusRegion(const TriMesh& mesh, const std::vector<RegionLoo
       ids.push_back(id);
     }
   // With 3 boundaries the decomposition makes no step: it checks the one pant and records its loops.
-  auto pd = rr ? replayPants(cm, rr->pants, "the surface cut along its handle loops", {}, ids) : decomposePants(cm, PantsCriterion::Length);
+  auto pd = rr ? replayPants(cm, rr->pants, "the surface cut along its handle loops", {}, ids) : decomposePants(cm, criterion);
   if (!pd) return R::failure((rr ? "" : "the surface cut along its handle loops: ") + std::string("pants decomposition: ") + pd.error);
   // The record's boundary ids follow the decomposition's (its input loops in id order).
   for (const auto& b : pd.value.boundaries) {

@@ -33,6 +33,7 @@ struct GenusCut {
 // Returns the region `mesh` (its boundary loops `loops`) cut along its handle loops and the
 // remainder into pants, choosing (`reference` null) or replaying `reference`; error saying
 // which step failed.
-Result<GenusCut> cutGenusRegion(const TriMesh& mesh, const std::vector<RegionLoop>& loops, const HandleRegionRecord* reference);
+Result<GenusCut> cutGenusRegion(const TriMesh& mesh, const std::vector<RegionLoop>& loops, const HandleRegionRecord* reference,
+                                PantsCriterion criterion = PantsCriterion::Length);
 
 }  // namespace isoquad

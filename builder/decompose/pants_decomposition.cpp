@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/loops.h"
+#include "decompose/pants_criteria.h"
 #include "mesh/topology.h"
 #include "surface/harmonic.h"
 #include "surface/point_location.h"
@@ -226,12 +227,49 @@ double sideArea(const TriMesh& d, const std::vector<char>& a_side, const std::ve
   return area;
 }
 
+// How candidates are scored: the criterion and what it needs (Balance: the target area;
+// Symmetry: the surface's mirror planes and the resampling step).
+struct Scoring {
+  PantsCriterion criterion = PantsCriterion::Length;
+  double target_area = 0;
+  const std::vector<MirrorPlane>* planes = nullptr;
+  double spacing = 0;  // resampling step of cycles measured as space curves (3 mean edge lengths)
+};
+
+double meanEdgeLength(const TriMesh& m) {
+  double sum = 0;
+  for (auto e : m.edges()) sum += m.calc_edge_length(e);
+  return m.n_edges() ? sum / double(m.n_edges()) : 0.0;
+}
+
+Scoring scoring(const TriMesh& m, PantsCriterion c, double target_area, const std::vector<MirrorPlane>* planes) {
+  return {c, target_area, planes, 3.0 * meanEdgeLength(m)};
+}
+
+// Smaller is better; length breaks ties.
+double score(const TriMesh& m, const Candidate& c, const Scoring& s) {
+  std::vector<Vec3> pts;
+  if (s.criterion == PantsCriterion::Curvature || s.criterion == PantsCriterion::Symmetry)
+    for (int v : c.cycle) pts.push_back(m.point(VertexHandle(v)));
+  switch (s.criterion) {
+    case PantsCriterion::Length: return c.length;
+    case PantsCriterion::Balance: return std::abs(c.area_a - s.target_area) + 1e-9 * c.length;
+    case PantsCriterion::Curvature: return totalTurning(pts, s.spacing) + 1e-9 * c.length;
+    case PantsCriterion::Symmetry: {
+      double a = 0;
+      for (const MirrorPlane& p : *s.planes) a += mirrorAsymmetry(pts, p, s.spacing);
+      return a + 1e-6 * c.length;
+    }
+  }
+  return c.length;
+}
+
 // Steps 9-10 of Algorithm 2: for each interior point p_k of gamma, the shortest interior path
-// from p_k to p̄_k in the disk; the best by the criterion (target_area: for Balance). With
+// from p_k to p̄_k in the disk; the best by the criterion (Scoring). With
 // `keep_away` the paths avoid vertices next to the disk's boundary (edges into them cost 4x), so
 // the cycle does not hug the boundaries and leaves room for the next steps' paths.
 Result<Candidate> bestCycle(const TriMesh& m, const std::vector<std::vector<int>>& loops, int i, int j,
-                            PantsCriterion criterion, double target_area, bool keep_away = false) {
+                            const Scoring& scoring, bool keep_away = false) {
   using R = Result<Candidate>;
   auto sliced = sliceToDisk(m, loops, i, j);
   if (!sliced) return R::failure(sliced.error);
@@ -255,7 +293,7 @@ Result<Candidate> bestCycle(const TriMesh& m, const std::vector<std::vector<int>
     for (size_t q = 0; q + 1 < p.size(); ++q) c.cycle.push_back(s.to_mesh[p[q]]);
     c.length = vertexPathLength(m, c.cycle, true);
     c.area_a = sideArea(d, s.a_side, p);
-    c.score = criterion == PantsCriterion::Length ? c.length : std::abs(c.area_a - target_area) + 1e-9 * c.length;
+    c.score = score(m, c, scoring);
     if (c.score < best.score) best = std::move(c);
   }
   if (best.cycle.empty())
@@ -307,6 +345,14 @@ class PantsRun {
       return R::failure(who_ + "pants decomposition needs one connected genus-0 surface with >= 3 boundaries, got " +
                         std::to_string(t.components) + " components, genus " + std::to_string(t.genus) + ", " +
                         std::to_string(t.boundaries.size()) + " boundaries");
+    // Symmetry: the mirror planes of this instance's surface (on replay too: an instance of a
+    // family that lost the reference's symmetry stops here rather than pick other cycles).
+    if (criterion_ == PantsCriterion::Symmetry) {
+      planes_ = mirrorPlanes(input_);
+      if (planes_.empty())
+        return R::failure(who_ + "pants decomposition by symmetry: the surface has no mirror plane (mirrored vertices "
+                                 "lie on average more than 5 % of an edge off the surface for every candidate plane)");
+    }
     // Edge paths need room: on a coarse CAD mesh (one triangle between two holes) a cycle may
     // find no interior vertex. Midpoint subdivision keeps the surface exactly and adds room.
     work_ = input_;
@@ -537,7 +583,7 @@ class PantsRun {
         cycle = std::move(c.value);
         cycle_length = length(cur.mesh, cycle);
       } else {
-        auto c = bestCycle(cur.mesh, loops, a, b, criterion_, target, keep_away_);
+        auto c = bestCycle(cur.mesh, loops, a, b, scoring(cur.mesh, criterion_, target, &planes_), keep_away_);
         if (!c) return R::failure("pair {" + std::to_string(fa) + "," + std::to_string(fb) + "}: " + c.error);
         cycle = curve_from_vertices(c.value.cycle, true);
         cycle_length = c.value.length;
@@ -548,7 +594,7 @@ class PantsRun {
       std::string errors;
       for (int a = 0; a < int(loops.size()); ++a)
         for (int b = a + 1; b < int(loops.size()); ++b) {
-          auto c = bestCycle(cur.mesh, loops, a, b, criterion_, target, keep_away_);
+          auto c = bestCycle(cur.mesh, loops, a, b, scoring(cur.mesh, criterion_, target, &planes_), keep_away_);
           if (!c) {
             errors += (errors.empty() ? "" : "; ") + std::string("pair {") + std::to_string(ids[a]) + "," +
                       std::to_string(ids[b]) + "}: " + c.error;
@@ -611,6 +657,7 @@ class PantsRun {
 
   const TriMesh& input_;
   PantsCriterion criterion_;
+  std::vector<MirrorPlane> planes_;  // Symmetry only
   const PantsRecord* replay_;
   std::string who_;
   bool keep_away_ = false;
@@ -644,7 +691,9 @@ Result<PantsDecomposition> replayPants(const TriMesh& mesh, const PantsRecord& r
 Result<SurfaceCurve> homotopicCycle(const TriMesh& mesh, int i, int j, PantsCriterion criterion) {
   auto loops = boundary_loops(mesh);
   if (loops.size() < 3) return Result<SurfaceCurve>::failure("a cycle around two boundaries needs >= 3 boundaries");
-  auto c = bestCycle(mesh, loops, i, j, criterion, meshArea(mesh) / double(loops.size() - 2));
+  const auto planes = criterion == PantsCriterion::Symmetry ? mirrorPlanes(mesh) : std::vector<MirrorPlane>{};
+  if (criterion == PantsCriterion::Symmetry && planes.empty()) return Result<SurfaceCurve>::failure("symmetry: the surface has no mirror plane");
+  auto c = bestCycle(mesh, loops, i, j, scoring(mesh, criterion, meshArea(mesh) / double(loops.size() - 2), &planes));
   if (!c) return Result<SurfaceCurve>::failure(c.error);
   return Result<SurfaceCurve>::success(curve_from_vertices(c.value.cycle, true));
 }
@@ -753,11 +802,21 @@ Result<PantsRecord> pantsRecordFromJson(const nlohmann::json& j, const std::stri
   return R::success(std::move(r));
 }
 
-std::string criterionName(PantsCriterion c) { return c == PantsCriterion::Length ? "length" : "balance"; }
+std::string criterionName(PantsCriterion c) {
+  switch (c) {
+    case PantsCriterion::Length: return "length";
+    case PantsCriterion::Balance: return "balance";
+    case PantsCriterion::Curvature: return "curvature";
+    case PantsCriterion::Symmetry: return "symmetry";
+  }
+  return "length";
+}
 
 bool parseCriterion(const std::string& name, PantsCriterion& out) {
   if (name == "length") out = PantsCriterion::Length;
   else if (name == "balance") out = PantsCriterion::Balance;
+  else if (name == "curvature") out = PantsCriterion::Curvature;
+  else if (name == "symmetry") out = PantsCriterion::Symmetry;
   else return false;
   return true;
 }

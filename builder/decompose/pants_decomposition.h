@@ -27,6 +27,12 @@ namespace isoquad {
 enum class PantsCriterion {
   Length,   // the shortest cycle
   Balance,  // the pant whose area is nearest to (area left) / (pants left): even-sized pants
+  // The least curved cycle as a space curve (total turning, pants_criteria.h): planar, convex
+  // sections win, whatever their length.
+  Curvature,
+  // The cycle the surface's mirror planes map closest onto itself (summed over the planes,
+  // pants_criteria.h); error when the surface has no mirror plane.
+  Symmetry,
 };
 
 struct PantsStep {
@@ -89,7 +95,7 @@ nlohmann::json pantsRecordToJson(const PantsRecord& r);
 // Returns the record read from JSON; error naming `source` on a missing field or inconsistent steps.
 Result<PantsRecord> pantsRecordFromJson(const nlohmann::json& j, const std::string& source);
 
-// Returns the name of a criterion ("length", "balance").
+// Returns the name of a criterion ("length", "balance", "curvature", "symmetry").
 std::string criterionName(PantsCriterion c);
 // Returns the criterion named `name`, or false if there is none.
 bool parseCriterion(const std::string& name, PantsCriterion& out);

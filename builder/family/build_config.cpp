@@ -27,7 +27,7 @@ LayoutRequest readBuildConfig(const std::string& path) {
   nlohmann::json j = readJson(path);
   LayoutRequest r;
   if (!j.is_object()) throw LayoutError(path + ": the config must be a JSON object");
-  static const char* known[] = {"sharp_angle_deg", "corner_turn_deg", "edge_length", "faces", "hub_near", "feature_points", "templates", "note"};
+  static const char* known[] = {"sharp_angle_deg", "corner_turn_deg", "edge_length", "faces", "hub_near", "feature_points", "pants_criterion", "templates", "note"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return it.key() == k; }) == std::end(known))
       throw LayoutError(path + ": unknown field \"" + it.key() + "\"");
@@ -40,6 +40,11 @@ LayoutRequest readBuildConfig(const std::string& path) {
   if (j.contains("corner_turn_deg")) r.options.features.corner_turn_deg = number("corner_turn_deg", 0);
   if (j.contains("edge_length")) r.edge_length = number("edge_length", 0);
   if (j.contains("faces")) r.faces = size_t(number("faces", 0));
+  if (j.contains("pants_criterion")) {
+    const auto& c = j["pants_criterion"];
+    if (!c.is_string() || !parseCriterion(c.get<std::string>(), r.options.pants_criterion))
+      throw LayoutError(path + ": \"pants_criterion\" must be \"length\", \"balance\", \"curvature\" or \"symmetry\"");
+  }
   if (j.contains("hub_near")) {
     const auto& h = j["hub_near"];
     if (!h.is_array() || h.size() != 3 || !h[0].is_number() || !h[1].is_number() || !h[2].is_number())

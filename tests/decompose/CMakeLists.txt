@@ -69,7 +69,7 @@ set_tests_properties(decompose.cli.replay_refuses_cylinder PROPERTIES
 add_test(NAME decompose.cli.mesh_needs_layout COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl -o x.obj)
 set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXPRESSION "missing --layout")
 
-target_sources(test_decompose PRIVATE four_cuboid_test.cpp curvature_level_test.cpp)
+target_sources(test_decompose PRIVATE four_cuboid_test.cpp curvature_level_test.cpp pants_criteria_test.cpp)
 # The four-cuboid pant scheme: unit tests on smooth pants; CLI on coarse T-shape instances (fixture sample_t_shape from
 # tests/samples): 15 patches (3 under the central cuboid, 4 per branch), the 4 junction-curve
 # corners irregular; replayed on another instance: pure quads, same faces.
@@ -163,6 +163,31 @@ add_test(NAME decompose.cli.same_connectivity_genus2
           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
 set_tests_properties(decompose.cli.same_connectivity_genus2 PROPERTIES LABELS nosan
   FIXTURES_REQUIRED "decompose_genus2_quads;decompose_genus2_stretched_quads")
+# The config's pants criterion ("pants_criterion", pants_criteria.h): the smooth genus 2 by
+# symmetry, replayed on its stretched copy (still mirror-symmetric) with the same faces; an
+# unknown criterion is refused by name.
+add_test(NAME decompose.cli.layout_genus2_symmetry
+  COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/pants_symmetry_config.json
+          -o ${out}/genus2_symmetry_layout.json --edge-length 0.12)
+set_tests_properties(decompose.cli.layout_genus2_symmetry PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  FIXTURES_SETUP decompose_genus2_symmetry_layout LABELS nosan PASS_REGULAR_EXPRESSION "16 nodes \\(8 irregular\\)")
+foreach(m genus2 genus2_stretched)
+  add_test(NAME decompose.cli.mesh_${m}_symmetry
+    COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/genus2_symmetry_layout.json -o ${out}/${m}_symmetry_quads.obj
+            --quiet --no-distance)
+  set_tests_properties(decompose.cli.mesh_${m}_symmetry PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_genus2_symmetry_layout"
+    FIXTURES_SETUP decompose_${m}_symmetry_quads LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+endforeach()
+add_test(NAME decompose.cli.same_connectivity_genus2_symmetry
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/genus2_symmetry_quads.obj -DB=${out}/genus2_stretched_symmetry_quads.obj
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.same_connectivity_genus2_symmetry PROPERTIES LABELS nosan
+  FIXTURES_REQUIRED "decompose_genus2_symmetry_quads;decompose_genus2_stretched_symmetry_quads")
+add_test(NAME decompose.cli.pants_criterion_refused
+  COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/pants_criterion_bad_config.json
+          -o ${out}/genus2_bad_criterion.json)
+set_tests_properties(decompose.cli.pants_criterion_refused PROPERTIES FIXTURES_REQUIRED decompose_shapes LABELS nosan
+  PASS_REGULAR_EXPRESSION "pants_criterion_bad_config.json: \"pants_criterion\" must be \"length\", \"balance\", \"curvature\" or \"symmetry\"")
 
 # The smooth hub's junction square from curvature (templates "hub_square": "auto", the
 # default): on the coarse filleted T-shape (no sharp curve) the square lies in the fillet band
