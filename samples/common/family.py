@@ -13,7 +13,7 @@ A family module gives:
 import argparse
 import csv
 import json
-import multiprocessing
+import concurrent.futures
 import os
 import sys
 import time
@@ -78,7 +78,19 @@ def _load(module_path):
 def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse):
     os.makedirs(out_dir, exist_ok=True)
     jobs = [(module_path, out_dir, "%s_%03d.stl" % (prefix, i), names, r, coarse) for i, r in enumerate(rows)]
-    results = pool.map(_mesh_instance, jobs, chunksize=1) if pool else list(map(_mesh_instance, jobs))
+    if pool:
+        # A worker that dies (gmsh/OpenCASCADE can terminate the process on a bad B-Rep) breaks
+        # the pool: name the instance instead of waiting for it forever.
+        futures = [pool.submit(_mesh_instance, j) for j in jobs]
+        results = []
+        for job, f in zip(jobs, futures):
+            try:
+                results.append(f.result())
+            except concurrent.futures.process.BrokenProcessPool:
+                raise SystemExit("%s: a gmsh worker died (a crash inside gmsh/OpenCASCADE) while meshing one of the "
+                                 "instances from %s on; rerun with --jobs 1 to see which" % (out_dir, job[2]))
+    else:
+        results = list(map(_mesh_instance, jobs))
     with open(os.path.join(out_dir, "params.csv"), "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["mesh"] + names)
@@ -108,15 +120,14 @@ def main(module_file, description):
         rows, vrows = rows[:args.only], vrows[:1]
     module = _load(os.path.abspath(module_file))
     t0 = time.time()
-    pool = multiprocessing.Pool(args.jobs) if args.jobs > 1 else None
+    pool = concurrent.futures.ProcessPoolExecutor(args.jobs) if args.jobs > 1 else None
     try:
         res = _write_set(pool, os.path.abspath(module_file), args.out, module.NAME, names, rows, args.coarse)
         vres = _write_set(pool, os.path.abspath(module_file), os.path.join(args.out, "validation"),
                           module.NAME + "_val", names, vrows, args.coarse)
     finally:
         if pool:
-            pool.close()
-            pool.join()
+            pool.shutdown()
     tri = [n for _, n, _, _ in res + vres]
     print("%s: %d instances + %d validation, triangles min %d mean %d max %d, %.1f s wall (%d jobs)"
           % (module.NAME, len(res), len(vres), min(tri), int(np.mean(tri)), max(tri),

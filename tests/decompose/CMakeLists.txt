@@ -146,43 +146,36 @@ add_executable(test_genus_layout genus_layout_test.cpp)
 target_link_libraries(test_genus_layout PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 target_compile_definitions(test_genus_layout PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
 gtest_discover_tests(test_genus_layout DISCOVERY_TIMEOUT 30 PROPERTIES LABELS nosan)
-# CLI: a smooth closed genus-2 surface (handle loops, then pants) laid out, meshed and replayed
-# on a stretched copy with the same connectivity (nosan: 20-40 s each under ASan).
-add_test(NAME decompose.cli.layout_genus2
-  COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl -o ${out}/genus2_layout.json --edge-length 0.12)
-set_tests_properties(decompose.cli.layout_genus2 PROPERTIES FIXTURES_REQUIRED decompose_shapes
-  FIXTURES_SETUP decompose_genus2_layout LABELS nosan PASS_REGULAR_EXPRESSION "region 0: genus-2-loops-0 .*16 nodes")
-foreach(m genus2 genus2_stretched)
-  add_test(NAME decompose.cli.mesh_${m}
-    COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/genus2_layout.json -o ${out}/${m}_quads.obj --quiet)
-  set_tests_properties(decompose.cli.mesh_${m} PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_genus2_layout"
-    FIXTURES_SETUP decompose_${m}_quads LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
-endforeach()
-add_test(NAME decompose.cli.same_connectivity_genus2
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/genus2_quads.obj -DB=${out}/genus2_stretched_quads.obj
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.same_connectivity_genus2 PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_genus2_quads;decompose_genus2_stretched_quads")
+# CLI: a smooth closed genus-2 surface (handle loops, then pants) laid out (test
+# decompose.cli.layout_genus2<SUFFIX>, with CONFIG if given; output must match REGEX), meshed
+# and replayed on a stretched copy with the same connectivity (nosan: 20-40 s each under ASan).
+function(genus2_replay_tests suffix)
+  cmake_parse_arguments(A "" "CONFIG;REGEX" "" ${ARGN})
+  set(config)
+  if(A_CONFIG)
+    set(config --config ${CMAKE_CURRENT_SOURCE_DIR}/${A_CONFIG})
+  endif()
+  add_test(NAME decompose.cli.layout_genus2${suffix}
+    COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl ${config} -o ${out}/genus2${suffix}_layout.json --edge-length 0.12)
+  set_tests_properties(decompose.cli.layout_genus2${suffix} PROPERTIES FIXTURES_REQUIRED decompose_shapes
+    FIXTURES_SETUP decompose_genus2${suffix}_layout LABELS nosan PASS_REGULAR_EXPRESSION "${A_REGEX}")
+  foreach(m genus2 genus2_stretched)
+    add_test(NAME decompose.cli.mesh_${m}${suffix}
+      COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/genus2${suffix}_layout.json -o ${out}/${m}${suffix}_quads.obj --quiet)
+    set_tests_properties(decompose.cli.mesh_${m}${suffix} PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_genus2${suffix}_layout"
+      FIXTURES_SETUP decompose_${m}${suffix}_quads LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
+  endforeach()
+  add_test(NAME decompose.cli.same_connectivity_genus2${suffix}
+    COMMAND ${CMAKE_COMMAND} -DA=${out}/genus2${suffix}_quads.obj -DB=${out}/genus2_stretched${suffix}_quads.obj
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+  set_tests_properties(decompose.cli.same_connectivity_genus2${suffix} PROPERTIES LABELS nosan
+    FIXTURES_REQUIRED "decompose_genus2${suffix}_quads;decompose_genus2_stretched${suffix}_quads")
+endfunction()
+genus2_replay_tests("" REGEX "region 0: genus-2-loops-0 .*16 nodes")
 # The config's pants criterion ("pants_criterion", pants_criteria.h): the smooth genus 2 by
 # symmetry, replayed on its stretched copy (still mirror-symmetric) with the same faces; an
 # unknown criterion is refused by name.
-add_test(NAME decompose.cli.layout_genus2_symmetry
-  COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/pants_symmetry_config.json
-          -o ${out}/genus2_symmetry_layout.json --edge-length 0.12)
-set_tests_properties(decompose.cli.layout_genus2_symmetry PROPERTIES FIXTURES_REQUIRED decompose_shapes
-  FIXTURES_SETUP decompose_genus2_symmetry_layout LABELS nosan PASS_REGULAR_EXPRESSION "16 nodes \\(8 irregular\\)")
-foreach(m genus2 genus2_stretched)
-  add_test(NAME decompose.cli.mesh_${m}_symmetry
-    COMMAND $<TARGET_FILE:isoquad> mesh ${out}/${m}.stl --layout ${out}/genus2_symmetry_layout.json -o ${out}/${m}_symmetry_quads.obj
-            --quiet --no-distance)
-  set_tests_properties(decompose.cli.mesh_${m}_symmetry PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_genus2_symmetry_layout"
-    FIXTURES_SETUP decompose_${m}_symmetry_quads LABELS nosan PASS_REGULAR_EXPRESSION " 1.000 ")
-endforeach()
-add_test(NAME decompose.cli.same_connectivity_genus2_symmetry
-  COMMAND ${CMAKE_COMMAND} -DA=${out}/genus2_symmetry_quads.obj -DB=${out}/genus2_stretched_symmetry_quads.obj
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
-set_tests_properties(decompose.cli.same_connectivity_genus2_symmetry PROPERTIES LABELS nosan
-  FIXTURES_REQUIRED "decompose_genus2_symmetry_quads;decompose_genus2_stretched_symmetry_quads")
+genus2_replay_tests(_symmetry CONFIG pants_symmetry_config.json REGEX "16 nodes \\(8 irregular\\)")
 add_test(NAME decompose.cli.pants_criterion_refused
   COMMAND $<TARGET_FILE:isoquad> layout ${out}/genus2.stl --config ${CMAKE_CURRENT_SOURCE_DIR}/pants_criterion_bad_config.json
           -o ${out}/genus2_bad_criterion.json)

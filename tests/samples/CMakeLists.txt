@@ -44,6 +44,14 @@ foreach(row IN LISTS families)
     FIXTURES_REQUIRED sample_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
 
+# A gmsh worker that dies (a crash inside OpenCASCADE) stops the family script with a message
+# naming where, instead of hanging the process pool (the timeout fails the test if it hangs).
+add_test(NAME samples.family_worker_death_is_named
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dying_family/dying_family.py --jobs 2
+          --out ${ISOQUAD_TEST_OUT}/samples/dying)
+set_tests_properties(samples.family_worker_death_is_named PROPERTIES LABELS nosan TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "a gmsh worker died \\(a crash inside gmsh/OpenCASCADE\\) while meshing one of the instances from dying_00[0-2].stl on")
+
 # Both checks must be able to fail: the plate checked against a wrong genus.
 set(plate_out ${ISOQUAD_TEST_OUT}/samples/plate)
 add_test(NAME samples.plate.python_topology_rejects_wrong_genus
