@@ -16,6 +16,7 @@ add_library(isoquad_decompose STATIC
   annulus_arcs.cpp
   loops_sectors.cpp
   pants_decomposition.cpp
+  pants_record.cpp
   pants_criteria.cpp
   pants_relax.cpp
   homology.cpp

@@ -45,13 +45,10 @@ Result<Trace> descendFrom(const TriMesh& m, const std::vector<double>& h, const 
   if (!corner && (!tr || tr.value.curve.points.size() > 1)) return tr;
   // Two edge lengths: of v's star, or of the whole patch where the star is a sliver's (a node
   // inserted a hair from a vertex: casting, a 0.26 mm run left the arc hugging one side).
-  double edge = 0, mean_edge = 0;
+  double edge = 0;
   for (double l : star) edge += l;
   edge /= double(std::max<size_t>(star.size(), 1));
-  if (corner) {
-    for (auto e : m.edges()) mean_edge += m.calc_edge_length(e);
-    mean_edge /= double(std::max<size_t>(m.n_edges(), 1));
-  }
+  const double mean_edge = corner ? meanEdgeLength(m) : 0.0;
   const double run = corner ? 2.0 * std::max(edge, mean_edge) : 0.0;
   // The loop's directions at v, each towards the first loop vertex at least `run` away (the
   // immediate neighbours can be a sliver's width away where a curve was inserted).

@@ -81,10 +81,8 @@ Result<LoopSideTest> LoopSideTest::build(const TriMesh& mesh) {
   const double out = volume > 0 ? 1.0 : -1.0;
 
   auto impl = std::make_shared<Impl>();
-  double edge_sum = 0;
-  for (auto e : mesh.edges()) edge_sum += mesh.calc_edge_length(e);
   // Far below the edge length: the pushed copies stay on their side of the surface.
-  impl->offset = 0.02 * edge_sum / double(std::max<size_t>(1, mesh.n_edges()));
+  impl->offset = 0.02 * meanEdgeLength(mesh);
   impl->normal.assign(mesh.n_vertices(), Vec3(0, 0, 0));
   for (auto f : mesh.faces()) {
     auto c = face_corners(mesh, f);

@@ -132,7 +132,7 @@ std::vector<MirrorPlane> mirrorPlanes(const TriMesh& mesh, double tolerance) {
   if (mesh.n_faces() == 0) return out;
   // Area centroid and second moment of the surface (face centroids weighted by area).
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  double area = 0, edges = 0;
+  double area = 0;
   for (auto f : mesh.faces()) {
     const double a = mesh.calc_face_area(f);
     c += a * toE(mesh.calc_face_centroid(f));
@@ -145,8 +145,7 @@ std::vector<MirrorPlane> mirrorPlanes(const TriMesh& mesh, double tolerance) {
     const Eigen::Vector3d d = toE(mesh.calc_face_centroid(f)) - c;
     S += mesh.calc_face_area(f) * d * d.transpose();
   }
-  for (auto e : mesh.edges()) edges += mesh.calc_edge_length(e);
-  const double h = edges / double(std::max<size_t>(1, mesh.n_edges()));
+  const double h = meanEdgeLength(mesh);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S);
   std::vector<Eigen::Vector3d> normals{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
   for (int k = 0; k < 3; ++k) normals.push_back(eig.eigenvectors().col(k).normalized());

@@ -8,8 +8,6 @@
 #include <queue>
 #include <set>
 
-#include <nlohmann/json.hpp>
-
 #include "decompose/loops.h"
 #include "decompose/pants_criteria.h"
 #include "mesh/topology.h"
@@ -235,12 +233,6 @@ struct Scoring {
   const std::vector<MirrorPlane>* planes = nullptr;
   double spacing = 0;  // resampling step of cycles measured as space curves (3 mean edge lengths)
 };
-
-double meanEdgeLength(const TriMesh& m) {
-  double sum = 0;
-  for (auto e : m.edges()) sum += m.calc_edge_length(e);
-  return m.n_edges() ? sum / double(m.n_edges()) : 0.0;
-}
 
 Scoring scoring(const TriMesh& m, PantsCriterion c, double target_area, const std::vector<MirrorPlane>* planes) {
   return {c, target_area, planes, 3.0 * meanEdgeLength(m)};
@@ -553,6 +545,7 @@ class PantsRun {
     for (const auto& l : loops) ids.push_back(cur.id[l[0]]);
     auto position_of = [&](int id) { return int(std::find(ids.begin(), ids.end(), id) - ids.begin()); };
     const double target = meshArea(cur.mesh) / double(loops.size() - 2);
+    const Scoring sc = scoring(cur.mesh, criterion_, target, &planes_);  // one step: every pair scored alike
     const int new_id = int(out_.boundaries.size()) + step;
     int bi = -1, bj = -1;
     SurfaceCurve cycle;
@@ -583,7 +576,7 @@ class PantsRun {
         cycle = std::move(c.value);
         cycle_length = length(cur.mesh, cycle);
       } else {
-        auto c = bestCycle(cur.mesh, loops, a, b, scoring(cur.mesh, criterion_, target, &planes_), keep_away_);
+        auto c = bestCycle(cur.mesh, loops, a, b, sc, keep_away_);
         if (!c) return R::failure("pair {" + std::to_string(fa) + "," + std::to_string(fb) + "}: " + c.error);
         cycle = curve_from_vertices(c.value.cycle, true);
         cycle_length = c.value.length;
@@ -594,7 +587,7 @@ class PantsRun {
       std::string errors;
       for (int a = 0; a < int(loops.size()); ++a)
         for (int b = a + 1; b < int(loops.size()); ++b) {
-          auto c = bestCycle(cur.mesh, loops, a, b, scoring(cur.mesh, criterion_, target, &planes_), keep_away_);
+          auto c = bestCycle(cur.mesh, loops, a, b, sc, keep_away_);
           if (!c) {
             errors += (errors.empty() ? "" : "; ") + std::string("pair {") + std::to_string(ids[a]) + "," +
                       std::to_string(ids[b]) + "}: " + c.error;
@@ -755,70 +748,6 @@ Result<SurfaceCurve> featureCycle(const TriMesh& mesh, int i, int j, const std::
   c.points.pop_back();
   c.closed = true;
   return R::success(std::move(c));
-}
-
-nlohmann::json pantsRecordToJson(const PantsRecord& r) {
-  nlohmann::json j{{"criterion", criterionName(r.criterion)}, {"boundaries", nlohmann::json::array()},
-                   {"steps", nlohmann::json::array()}};
-  for (size_t k = 0; k < r.centroids.size(); ++k)
-    j["boundaries"].push_back({{"centroid", {r.centroids[k][0], r.centroids[k][1], r.centroids[k][2]}},
-                               {"length", r.lengths[k]}});
-  for (const PantsStep& s : r.steps) j["steps"].push_back({s.a, s.b, s.cycle, s.forced ? 1 : 0});
-  return j;
-}
-
-Result<PantsRecord> pantsRecordFromJson(const nlohmann::json& j, const std::string& source) {
-  using R = Result<PantsRecord>;
-  PantsRecord r;
-  try {
-    if (!parseCriterion(j.at("criterion").get<std::string>(), r.criterion))
-      return R::failure(source + ": unknown pants criterion " + j.at("criterion").dump());
-    for (const auto& b : j.at("boundaries")) {
-      const auto& c = b.at("centroid");
-      r.centroids.push_back(Vec3(c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()));
-      r.lengths.push_back(b.at("length").get<double>());
-    }
-    for (const auto& s : j.at("steps"))
-      r.steps.push_back({s.at(0).get<int>(), s.at(1).get<int>(), s.at(2).get<int>(), s.size() > 3 && s.at(3).get<int>() != 0});
-  } catch (const std::exception& e) {
-    return R::failure(source + ": bad pants record: " + e.what());
-  }
-  // Each step pairs two boundaries alive at that point and creates the next id.
-  const int n = int(r.centroids.size());
-  if (n < 3 || r.steps.size() != size_t(n - 3))
-    return R::failure(source + ": pants record has " + std::to_string(r.steps.size()) + " steps for " +
-                      std::to_string(n) + " boundaries (needs n - 3)");
-  std::set<int> alive;
-  for (int k = 0; k < n; ++k) alive.insert(k);
-  for (size_t k = 0; k < r.steps.size(); ++k) {
-    const PantsStep& s = r.steps[k];
-    if (s.a == s.b || !alive.count(s.a) || !alive.count(s.b) || s.cycle != n + int(k))
-      return R::failure(source + ": pants record step " + std::to_string(k + 1) + " {" + std::to_string(s.a) + "," +
-                        std::to_string(s.b) + "}->" + std::to_string(s.cycle) + " does not follow the earlier steps");
-    alive.erase(s.a);
-    alive.erase(s.b);
-    alive.insert(s.cycle);
-  }
-  return R::success(std::move(r));
-}
-
-std::string criterionName(PantsCriterion c) {
-  switch (c) {
-    case PantsCriterion::Length: return "length";
-    case PantsCriterion::Balance: return "balance";
-    case PantsCriterion::Curvature: return "curvature";
-    case PantsCriterion::Symmetry: return "symmetry";
-  }
-  return "length";
-}
-
-bool parseCriterion(const std::string& name, PantsCriterion& out) {
-  if (name == "length") out = PantsCriterion::Length;
-  else if (name == "balance") out = PantsCriterion::Balance;
-  else if (name == "curvature") out = PantsCriterion::Curvature;
-  else if (name == "symmetry") out = PantsCriterion::Symmetry;
-  else return false;
-  return true;
 }
 
 }  // namespace isoquad

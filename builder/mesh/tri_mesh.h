@@ -30,4 +30,11 @@ inline double boundingBoxDiagonal(const TriMesh& mesh) {
   return (hi - lo).norm();
 }
 
+// Returns the mean edge length (0 without edges): the scale of "a few edges" in tolerances.
+inline double meanEdgeLength(const TriMesh& mesh) {
+  double sum = 0;
+  for (auto e : mesh.edges()) sum += mesh.calc_edge_length(e);
+  return mesh.n_edges() ? sum / double(mesh.n_edges()) : 0.0;
+}
+
 }  // namespace isoquad

@@ -148,11 +148,7 @@ TriMesh makeTube(int nu, int nv, double height, const std::function<double(doubl
   });
 }
 
-TriMesh makeCylinder(int nu, int nv) {
-  return parametricGrid(nu, nv, false, [](double u, double t) {
-    return Vec3(std::cos(u), std::sin(u), 2.0 * t);
-  });
-}
+TriMesh makeCylinder(int nu, int nv) { return makeTube(nu, nv, 2.0, [](double) { return 1.0; }); }
 
 TriMesh makeDisk(int nu, int rings) {
   LatticeMesh lm([&](const Cell& c) {
