@@ -8,6 +8,9 @@ if(TARGET isoquad_test_shapes)
 endif()
 add_executable(family_drift family_drift.cpp)
 target_link_libraries(family_drift PRIVATE isoquad_family)
+# Vertex analogy on an exact-analogy family (samples/affine): drift against A_i A_ref^-1 q_ref.
+add_executable(affine_drift affine_drift.cpp)
+target_link_libraries(affine_drift PRIVATE isoquad_family)
 add_executable(quad_distance quad_distance.cpp)
 target_link_libraries(quad_distance PRIVATE isoquad_family)
 # Timed handle loops on real files (builder/decompose/README.md): reference + replays.

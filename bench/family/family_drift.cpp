@@ -2,22 +2,17 @@
 // landmarks across its quad meshes (quads/family_checks.h: same-index vertex vs the
 // instance's own landmark, in mean edge lengths). Quads are QUADS_DIR/<mesh stem>.obj.
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "family/build_family.h"
+#include "family_quads.h"
 #include "quads/family_checks.h"
-#include "quads/quad_mesh_io.h"
 
 int main(int argc, char** argv) {
   using namespace isoquad;
   if (argc < 3) return std::fprintf(stderr, "usage: family_drift LANDMARKS.json QUADS_DIR [REFERENCE_STEM]\n"), 2;
   try {
-    std::ifstream in(argv[1]);
-    nlohmann::json doc = nlohmann::json::parse(in);
+    nlohmann::json doc = bench::readJsonFile(argv[1]);
     std::vector<QuadMesh> meshes;
     std::vector<std::vector<std::array<double, 3>>> marks;
     std::vector<std::string> names, landmark_names;
@@ -25,7 +20,7 @@ int main(int argc, char** argv) {
     for (const auto& inst : doc.at("instances")) {
       const std::string stem = meshStem(inst.at("mesh").get<std::string>());
       if (argc > 3 && stem == argv[3]) reference = meshes.size();
-      meshes.push_back(readQuadMesh(std::string(argv[2]) + "/" + stem + ".obj"));
+      meshes.push_back(bench::readInstanceQuads(argv[2], stem));
       names.push_back(stem);
       std::vector<std::array<double, 3>> pts;
       landmark_names.clear();

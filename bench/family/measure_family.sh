@@ -5,14 +5,17 @@
 # layout (same connectivity), then the ROM evaluated at its parameters against its own
 # triangulation (the error a user sees on an unseen design).
 # Usage: bench/family/measure_family.sh FAMILY_DIR OUT_DIR [BUILD_DIR] [-- extra build flags]
-#   FAMILY_DIR: a generated sample (params.csv, landmarks.json, validation/params.csv)
+#   FAMILY_DIR: a generated sample (params.csv, landmarks.json, validation/params.csv); with an
+#   affine.json (samples/affine: instance = A x base part) the quad vertices' affine drift too
 set -euo pipefail
 fam=$1 out=$2 bld=${3:-build}
 shift $(( $# >= 3 ? 3 : $# ))
 [ "${1:-}" = "--" ] && shift
 iq=$bld/builder/cli/isoquad
-for tool in "$iq" "$bld/bench/family/family_drift" "$bld/bench/family/quad_distance"; do
-  [ -x "$tool" ] || { echo "measure_family: $tool is not built (cmake --build $bld --target isoquad family_drift quad_distance)" >&2; exit 2; }
+tools=("$iq" "$bld/bench/family/family_drift" "$bld/bench/family/quad_distance")
+[ -f "$fam/affine.json" ] && tools+=("$bld/bench/family/affine_drift")
+for tool in "${tools[@]}"; do
+  [ -x "$tool" ] || { echo "measure_family: $tool is not built (cmake --build $bld --target isoquad family_drift quad_distance affine_drift)" >&2; exit 2; }
 done
 mkdir -p "$out"
 echo "== build ($(date -u +%FT%TZ), $(nproc) cores)"
@@ -21,6 +24,11 @@ echo "== build ($(date -u +%FT%TZ), $(nproc) cores)"
 grep -E "Elapsed|Maximum resident" "$out/build.time"
 echo "== landmark drift (design instances)"
 "$bld/bench/family/family_drift" "$fam/landmarks.json" "$out/quads" | tee "$out/drift.txt" | tail -8
+if [ -f "$fam/affine.json" ]; then
+  echo "== affine drift (every quad vertex against A_i A_ref^-1 q_ref, design instances)"
+  "$bld/bench/family/affine_drift" "$fam/affine.json" "$out/quads" | tee "$out/affine_drift.txt" | sed -n '1p;$p'
+  "$bld/bench/family/affine_drift" "$fam/affine.json" "$out/quads" --json > "$out/affine_drift.json"
+fi
 val=$fam/validation
 [ -f "$val/params.csv" ] || exit 0
 echo "== validation instances: own quads vs input, ROM vs input"
@@ -47,3 +55,15 @@ json.dump(val, open(dst, "w"))
 PY
 cp "$out/quads/$ref.obj" "$out/validation/$ref.obj"
 "$bld/bench/family/family_drift" "$out/validation/landmarks.json" "$out/validation" "$ref" | tail -5
+if [ -f "$fam/affine.json" ] && [ -f "$val/affine.json" ]; then
+  echo "== validation affine drift (each validation instance against the reference)"
+  /usr/bin/python3 - "$fam/affine.json" "$val/affine.json" "$ref" "$out/validation/affine.json" <<'PY'
+import json, os, sys
+design, val, ref, dst = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3], sys.argv[4]
+mats = {m: a for m, a in design["matrices"].items() if os.path.splitext(os.path.basename(m))[0] == ref}
+mats.update(val["matrices"])
+val["matrices"] = mats
+json.dump(val, open(dst, "w"), indent=1)
+PY
+  "$bld/bench/family/affine_drift" "$out/validation/affine.json" "$out/validation" "$ref" | tee "$out/validation/affine_drift.txt" | tail -1
+fi

@@ -35,6 +35,9 @@ int runBuild(int argc, char** argv) {
   a.option("edge-length", "H", "target quad edge length (default: 1% of the reference's bounding-box diagonal)");
   a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
   a.flag("no-distance", "skip the two-sided distance in the quality table");
+  a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
+           "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
+           "docs/layout.md, \"Transport\")", std::string("replay"));
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
@@ -46,6 +49,8 @@ int runBuild(int argc, char** argv) {
   else if (!a.getInt("threads", threads, error) || threads < 0) error = error.empty() ? "--threads must be >= 0" : error;
   else if (a.has("edge-length") && (!a.getDouble("edge-length", h, error) || !(h > 0)))
     error = error.empty() ? "--edge-length must be > 0" : error;
+  if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
+    error = "--transfer must be transport or replay";
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad build: %s (see 'isoquad build --help')\n", error.c_str());
     return 2;
@@ -56,6 +61,7 @@ int runBuild(int argc, char** argv) {
     BuildOptions o;
     if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
     if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
+    o.layout.transfer = a.get("transfer");
     o.threads = int(threads);
     o.quads_out = a.get("quads-out");
     o.distance = !a.has("no-distance");
@@ -66,6 +72,8 @@ int runBuild(int argc, char** argv) {
       std::printf("isoquad build: %s, reference %s (design centre)\n", csv.c_str(),
                   b.table.instances[b.reference].mesh_cell.c_str());
       for (auto& r : b.regions) std::printf("  %s\n", r.c_str());
+      std::printf("instances get the layout by %s%s%s\n", b.layout.transfer.c_str(), b.layout.transfer_note.empty() ? "" : " (transport: ",
+                  b.layout.transfer_note.empty() ? "" : (b.layout.transfer_note + ")").c_str());
       std::printf("layout: %zu nodes, %zu arcs, %zu patches, edge length %.6g\n\n%s\n", b.layout.layout.nodes.size(),
                   b.layout.layout.arcs.size(), b.layout.layout.patches.size(), b.layout.edge_length,
                   qualityTableHeader().c_str());
@@ -112,6 +120,8 @@ int runBuild(int argc, char** argv) {
                           {"quads_out", o.quads_out},
                           {"reference", b.table.instances[b.reference].mesh_cell},
                           {"regions", b.regions},
+                          {"transfer", b.layout.transfer},
+                          {"transfer_note", b.layout.transfer_note},
                           {"instances", report},
                           {"modes", model.modeCount()},
                           {"loo_rms_rel", model.errors.loo_rms_length / diag},

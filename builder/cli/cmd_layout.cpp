@@ -27,6 +27,9 @@ int runLayout(int argc, char** argv) {
   a.option("edge-length", "H", "target quad edge length (default: 1% of the bounding-box diagonal)");
   a.option("faces", "N", "target quad count instead of an edge length");
   a.option("lines-out", "FILE", "also write the layout as lines: .obj, .gltf or .glb");
+  a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
+           "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
+           "docs/layout.md, \"Transport\")", std::string("replay"));
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
@@ -39,6 +42,8 @@ int runLayout(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.has("faces") && (!a.getInt("faces", faces, error) || faces < 1))
     error = error.empty() ? "--faces must be >= 1" : error;
+  if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
+    error = "--transfer must be transport or replay";
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad layout: %s (see 'isoquad layout --help')\n", error.c_str());
     return 2;
@@ -49,6 +54,7 @@ int runLayout(int argc, char** argv) {
     LayoutRequest request = a.has("config") ? readBuildConfig(a.get("config")) : LayoutRequest{};
     if (a.has("edge-length")) request.edge_length = h, request.faces.reset();
     if (a.has("faces")) request.faces = size_t(faces), request.edge_length.reset();
+    request.transfer = a.get("transfer");
     progress.report("read", 0, 0, ref);
     TriMesh mesh = readInstanceMesh(ref);
     progress.report("layout", 0, 0, ref);
@@ -73,11 +79,13 @@ int runLayout(int argc, char** argv) {
                           {"irregular_nodes", irregular}, {"arcs", f.layout.arcs.size()},
                           {"patches", f.layout.patches.size()}, {"chords", chords},
                           {"edge_length", f.edge_length}, {"quads", quads},
+                          {"transfer", f.transfer}, {"transfer_note", f.transfer_note},
                           {"seconds", progress.elapsedSeconds()}};
       std::printf("%s\n", j.dump().c_str());
     } else {
       std::printf("isoquad layout: %s -> %s (%.2f s)\n", ref.c_str(), out.c_str(), progress.elapsedSeconds());
       for (auto& r : regions) std::printf("  %s\n", r.c_str());
+      std::printf("  instances get the layout by %s%s%s\n", f.transfer.c_str(), f.transfer_note.empty() ? "" : ": ", f.transfer_note.c_str());
       std::printf("layout: %zu nodes (%zu irregular), %zu arcs, %zu patches, %zu chords\n", f.layout.nodes.size(),
                   irregular, f.layout.arcs.size(), f.layout.patches.size(), chords);
       std::printf("counts for edge length %.6g: %zu quads\n", f.edge_length, quads);

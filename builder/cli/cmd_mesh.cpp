@@ -9,6 +9,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "family/build_instance.h"
+#include "layout/layout_export.h"
 #include "family/build_report.h"
 #include "quads/quad_mesh_io.h"
 #include "util/progress.h"
@@ -23,6 +24,8 @@ int runMesh(int argc, char** argv) {
   a.positional("MESH", "the instance (STL, OBJ, PLY, OFF, glTF)");
   a.option("layout", "FILE", "the family's layout.json (from 'isoquad layout' or 'isoquad build')");
   a.option("o", "FILE", "output quad mesh (.obj or .ply)");
+  a.option("lines-out", "FILE", "also write this instance's layout as lines: .obj, .gltf or .glb (written also when\n"
+           "meshing fails after the layout is embedded, e.g. on folded quads)");
   a.flag("report-json", "print the quality report as JSON on stdout");
   a.flag("no-distance", "skip the two-sided distance to the input");
   a.flag("json", "progress as JSON lines on stderr");
@@ -42,7 +45,21 @@ int runMesh(int argc, char** argv) {
     progress.report("read", 0, 0, path);
     TriMesh mesh = readInstanceMesh(path);
     progress.report("mesh", 0, 0, path);
-    InstanceQuads q = meshInstance(mesh, family, path, !a.has("no-distance"));
+    QuadLayout embedded;
+    auto writeLines = [&] {
+      const std::string lines = a.get("lines-out");
+      if (lines.empty() || embedded.nodes.empty()) return;
+      if (lines.size() > 4 && lines.substr(lines.size() - 4) == ".obj") writeLayoutObj(embedded, lines);
+      else writeLayoutGltf(embedded, lines);
+    };
+    InstanceQuads q;
+    try {
+      q = meshInstance(mesh, family, path, !a.has("no-distance"), &embedded);
+    } catch (const LayoutError&) {
+      writeLines();
+      throw;
+    }
+    writeLines();
     writeQuadMesh(out, q.quads);
     progress.done("mesh", out);
     if (a.has("report-json")) {

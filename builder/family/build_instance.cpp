@@ -50,6 +50,9 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   f.record = curves.value.record;
   f.options = request.options;
   f.reference = name;
+  if (request.transfer != "transport" && request.transfer != "replay")
+    throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
+  f.transfer = request.transfer;
   if (request.faces) {
     setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
     f.edge_length = 0;
@@ -59,17 +62,28 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   }
   requireValidLayout(f.layout, name, checks(mesh));
   if (e->flipped) throw LayoutError(name + ": " + std::to_string(e->flipped) + " triangles flip in the patch maps");
+  if (f.transfer == "transport") prepareFamilyTransport(f, mesh, curves.value);
   return f;
 }
 
-InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance) {
+InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
+                           QuadLayout* embedded) {
   auto t0 = std::chrono::steady_clock::now();
   InstanceQuads out;
   out.name = name;
   out.input_triangles = mesh.n_faces();
-  auto curves = decomposeReplay(mesh, family.options, family.record);
-  if (!curves) throw LayoutError(name + ": layout replay failed: " + curves.error);
+  Result<LayoutCurves> curves;
+  if (family.transport) {
+    out.transfer = "transport";
+    curves = transportLayout(*family.transport, mesh, &out.transport);
+    if (!curves) throw LayoutError(name + ": layout transport failed: " + curves.error);
+  } else {
+    out.transfer = "replay";
+    curves = decomposeReplay(mesh, family.options, family.record);
+    if (!curves) throw LayoutError(name + ": layout replay failed: " + curves.error);
+  }
   auto e = embed(mesh, curves.value, name);
+  if (embedded) *embedded = e->layout;
   applyReferenceCounts(family.layout, e->layout, name);
   requireValidLayout(e->layout, name, checks(mesh));
   out.flipped = e->flipped;
@@ -80,9 +94,23 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.quality = elementQuality(out.quads);
   // A folded quad is a wrong mesh, whatever the rest of the report says: refuse it by name.
-  if (out.quality.inverted)
+  if (out.quality.inverted) {
+    // Say where: the patch and position of the first folded quad, to look at with --lines-out.
+    std::string where;
+    for (size_t q = 0; q < out.quads.quads.size() && where.empty(); ++q) {
+      std::array<Vec3, 4> c;
+      for (int k = 0; k < 4; ++k) {
+        const auto& p = out.quads.positions[out.quads.quads[q][size_t(k)]];
+        c[size_t(k)] = Vec3(p[0], p[1], p[2]);
+      }
+      if (quadScaledJacobian(c) > 0) continue;
+      const Vec3 m = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+      where = ", the first in patch " + (out.quads.quad_patch.empty() ? std::string("?") : std::to_string(out.quads.quad_patch[q])) +
+              " at (" + std::to_string(m[0]) + ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")";
+    }
     throw LayoutError(name + ": " + std::to_string(out.quality.inverted) +
-                      " quads are inverted (scaled Jacobian <= 0): the layout folds on this instance");
+                      " quads are inverted (scaled Jacobian <= 0): the layout folds on this instance" + where);
+  }
   out.irregular = irregularVertices(out.quads, layoutBoundaryCorners(out.layout));
   for (const LayoutNode& n : out.layout.nodes) out.irregular_nodes += n.irregular;
   if (distance) out.distance = twoSidedDistance(out.quads, mesh);

@@ -18,6 +18,7 @@ struct LayoutRequest {
   DecomposeOptions options;
   std::optional<double> edge_length;  // absolute; default: 1% of the bounding-box diagonal
   std::optional<size_t> faces;        // target quad count instead of an edge length
+  std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
 };
 
 struct InstanceQuads {
@@ -28,6 +29,8 @@ struct InstanceQuads {
   IrregularVertices irregular;
   SurfaceDistance distance;
   size_t input_triangles = 0, flipped = 0, irregular_nodes = 0;
+  std::string transfer;               // "transport" or "replay": how this instance got the layout
+  TransportReport transport;          // the maps, when transported
   double seconds = 0;                 // decomposition to quads, without reading the file
 };
 
@@ -37,9 +40,13 @@ TriMesh readInstanceMesh(const std::string& path);
 // Returns the family layout chosen on the reference mesh; throws LayoutError prefixed by `name`.
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions = nullptr);
-// Returns the quads of one instance replaying `family`; throws LayoutError naming `name` when
-// its layout graph differs from the reference's or any step fails. `distance` off skips the
+// Returns the quads of one instance given the family's layout (transported or replayed, as
+// family.transfer says); throws LayoutError naming `name` when its layout graph differs from
+// the reference's or any step fails. `distance` off skips the
 // (costly) two-sided distance.
-InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance = true);
+// `embedded`, when given, receives the instance's layout as soon as it is embedded (also when a
+// later step fails: the layout of a folding instance can be looked at).
+InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance = true,
+                           QuadLayout* embedded = nullptr);
 
 }  // namespace isoquad

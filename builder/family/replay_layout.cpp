@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "layout/layout_json.h"
+#include "transport/transport_json.h"
 
 namespace isoquad {
 
@@ -27,6 +28,27 @@ nlohmann::json templatesJson(const Templates& t) {
 
 }  // namespace
 
+void prepareFamilyTransport(FamilyLayout& f, const TriMesh& mesh, const LayoutCurves& curves) {
+  // The transport is built from the mesh and curves as layout.json keeps them, so that a build
+  // and a later `isoquad mesh` from the file take the very same path.
+  auto m = meshFromJson(meshToJson(mesh), "reference mesh");
+  auto c = m ? curvesFromJson(m.value, curvesToJson(mesh, curves), "reference curves") : Result<LayoutCurves>::failure(m.error);
+  if (!c) throw LayoutError(f.reference + ": " + c.error);
+  c.value.record = curves.record;
+  c.value.regions = curves.regions;
+  auto ref = std::make_shared<TriMesh>(std::move(m.value));
+  auto src = prepareTransport(*ref, c.value, f.options);
+  if (!src) {
+    f.transfer = "replay";
+    f.transfer_note = src.error;
+    return;
+  }
+  f.transfer = "transport";
+  f.reference_mesh = ref;
+  f.reference_curves = std::make_shared<LayoutCurves>(std::move(c.value));
+  f.transport = src.value;
+}
+
 void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
   nlohmann::json doc = layoutToJson(f.layout);
   nlohmann::json fam = {{"reference", f.reference},
@@ -35,6 +57,11 @@ void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
                         {"corner_turn_deg", f.options.features.corner_turn_deg},
                         {"templates", templatesJson(f.options.templates)},
                         {"decomposition", recordToJson(f.record)}};
+  fam["transfer"] = f.transfer;
+  if (!f.transfer_note.empty()) fam["transfer_note"] = f.transfer_note;
+  if (f.transport)
+    fam["transport"] = {{"version", 1}, {"mesh", meshToJson(*f.reference_mesh)},
+                        {"curves", curvesToJson(*f.reference_mesh, *f.reference_curves)}};
   if (f.options.hub_near) fam["hub_near"] = {(*f.options.hub_near)[0], (*f.options.hub_near)[1], (*f.options.hub_near)[2]};
   doc["family"] = fam;
   std::ofstream out(path);
@@ -74,6 +101,29 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
   auto r = recordFromJson(fam.value("decomposition", nlohmann::json()), path);
   if (!r) throw LayoutError(r.error);
   f.record = std::move(r.value);
+  // Transfer: a file without it was written before the transport and is replayed as made.
+  f.transfer = fam.value("transfer", std::string("replay"));
+  f.transfer_note = fam.value("transfer_note", std::string());
+  if (f.transfer != "transport" && f.transfer != "replay")
+    throw LayoutError(path + ": family.transfer is \"" + f.transfer + "\" (known: transport, replay)");
+  if (f.transfer == "transport") {
+    if (!fam.contains("transport") || !fam["transport"].is_object())
+      throw LayoutError(path + ": family.transfer is transport but there is no family.transport object");
+    const auto& t = fam["transport"];
+    if (t.value("version", 0) != 1)
+      throw LayoutError(path + ": family.transport has version " + std::to_string(t.value("version", 0)) + " (this build reads 1)");
+    auto m = meshFromJson(t.value("mesh", nlohmann::json()), path + ": family.transport.mesh");
+    if (!m) throw LayoutError(m.error);
+    auto ref = std::make_shared<TriMesh>(std::move(m.value));
+    auto c = curvesFromJson(*ref, t.value("curves", nlohmann::json()), path + ": family.transport.curves");
+    if (!c) throw LayoutError(c.error);
+    c.value.record = f.record;
+    auto src = prepareTransport(*ref, c.value, f.options);
+    if (!src) throw LayoutError(path + ": the reference kept for the transport cannot be mapped: " + src.error);
+    f.reference_mesh = ref;
+    f.reference_curves = std::make_shared<LayoutCurves>(std::move(c.value));
+    f.transport = src.value;
+  }
   return f;
 }
 

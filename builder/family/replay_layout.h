@@ -1,11 +1,20 @@
 #pragma once
 // A family's layout file (layout.json): the reference's quad layout with its arc counts
-// (layout_json.h format) plus a "family" object holding what replaying it on another
-// instance needs: the decomposition record, feature and template options, the edge length.
+// (layout_json.h format) plus a "family" object holding what another instance needs: the
+// decomposition record, feature and template options, the edge length, and (the default
+// way, design brief decision 8) the reference mesh and its layout curves for the transport.
+//
+// How an instance gets the layout ("transfer"): "transport" carries the reference's curves
+// through region-wise maps (transport/transport.h); "replay" re-runs the layout rules on the
+// instance with the reference's recorded choices (the earlier way, kept as a baseline and for
+// the regions the transport does not map yet: genus >= 1, spheres without loops). A layout
+// file written before the transport has no "transport" object and is replayed, as it was made.
+#include <memory>
 #include <string>
 
 #include "decompose/decompose.h"
 #include "layout/quad_layout.h"
+#include "transport/transport.h"
 
 namespace isoquad {
 
@@ -15,7 +24,19 @@ struct FamilyLayout {
   DecomposeOptions options;    // sharp angle, templates, config hub
   double edge_length = 0;      // the target the counts were chosen for
   std::string reference;       // the reference mesh as given
+  std::string transfer = "replay";     // "transport" or "replay" (see above)
+  std::string transfer_note;           // why a requested transport fell back to replay
+  // Transport only: the reference mesh and curves (written to layout.json) and the prepared
+  // reference side built from them.
+  std::shared_ptr<const TriMesh> reference_mesh;
+  std::shared_ptr<const LayoutCurves> reference_curves;
+  std::shared_ptr<const TransportSource> transport;
 };
+
+// Sets family.transport (and the mesh and curves it is made from) for the reference `mesh`
+// with layout curves `curves`; when the transport cannot map the reference, falls back to
+// "replay" and says why in transfer_note.
+void prepareFamilyTransport(FamilyLayout& family, const TriMesh& mesh, const LayoutCurves& curves);
 
 // Writes layout.json; throws LayoutError when the file cannot be written.
 void saveFamilyLayout(const FamilyLayout& family, const std::string& path);

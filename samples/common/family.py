@@ -9,6 +9,8 @@ A family module gives:
                   sets the mesh sizes, and returns its named landmark points and whether the
                   surface is closed
   deform(points, p) -> points   optional: a smooth map applied to the mesh and landmarks
+  sidecar(instances) -> (file name, JSON document or its text)   optional: per-instance data
+                  written next to params.csv (instances: list of (mesh name, p)), e.g. affine.json
 """
 import argparse
 import csv
@@ -75,9 +77,11 @@ def _load(module_path):
     return mod
 
 
-def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse):
+def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse, module=None, numbers=None):
+    """numbers: the design row number of each row (its mesh name), default 0, 1, ..."""
     os.makedirs(out_dir, exist_ok=True)
-    jobs = [(module_path, out_dir, "%s_%03d.stl" % (prefix, i), names, r, coarse) for i, r in enumerate(rows)]
+    numbers = range(len(rows)) if numbers is None else numbers
+    jobs = [(module_path, out_dir, "%s_%03d.stl" % (prefix, i), names, r, coarse) for i, r in zip(numbers, rows)]
     if pool:
         # A worker that dies (gmsh/OpenCASCADE can terminate the process on a bad B-Rep) breaks
         # the pool: name the instance instead of waiting for it forever.
@@ -100,31 +104,51 @@ def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse):
         json.dump({"units": "mm",
                    "note": "named points computed from each instance's parameters; same name = analogous point",
                    "instances": [{"mesh": m, "points": lm} for m, _, _, lm in results]}, f, indent=1)
+    if module is not None and hasattr(module, "sidecar"):
+        file_name, doc = module.sidecar([(m, {n: float(v) for n, v in zip(names, r)})
+                                         for (m, *_), r in zip(results, rows)])
+        with open(os.path.join(out_dir, file_name), "w") as f:
+            if isinstance(doc, str):  # already formatted by the module
+                f.write(doc)
+            else:
+                json.dump(doc, f, indent=1)
     return results
 
 
 def main(module_file, description):
-    """Command line of a family script: --out DIR, --coarse, --jobs N, --only K."""
+    """Command line of a family script: --out DIR, --coarse, --jobs N, --only K, --rows I,J,..."""
     here = os.path.dirname(os.path.abspath(module_file))
     ap = argparse.ArgumentParser(description=description)
     ap.add_argument("--out", required=True, help="directory the family is written to")
     ap.add_argument("--coarse", action="store_true", help="tiny meshes for tests")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel gmsh processes")
     ap.add_argument("--only", type=int, default=0, help="first K design points only (0: all)")
+    ap.add_argument("--rows", default="", help="these design points only (0-based row numbers, comma "
+                    "separated; meshes keep their row number), and the first validation point")
     args = ap.parse_args()
     names, rows = read_design(os.path.join(here, "design.csv"))
     vnames, vrows = read_design(os.path.join(here, "validation_design.csv"))
     if vnames != names:
         raise SystemExit("validation_design.csv and design.csv name different parameters")
+    numbers = None
+    if args.rows:
+        try:
+            numbers = sorted({int(k) for k in args.rows.split(",")})
+        except ValueError:
+            raise SystemExit("--rows: '%s' is not a comma-separated list of row numbers" % args.rows)
+        if args.only > 0 or numbers[0] < 0 or numbers[-1] >= len(rows):
+            raise SystemExit("--rows: row numbers must lie in [0, %d] (and not with --only)" % (len(rows) - 1))
+        rows, vrows = [rows[k] for k in numbers], vrows[:1]
     if args.only > 0:
         rows, vrows = rows[:args.only], vrows[:1]
     module = _load(os.path.abspath(module_file))
     t0 = time.time()
     pool = concurrent.futures.ProcessPoolExecutor(args.jobs) if args.jobs > 1 else None
     try:
-        res = _write_set(pool, os.path.abspath(module_file), args.out, module.NAME, names, rows, args.coarse)
+        res = _write_set(pool, os.path.abspath(module_file), args.out, module.NAME, names, rows, args.coarse,
+                         module, numbers)
         vres = _write_set(pool, os.path.abspath(module_file), os.path.join(args.out, "validation"),
-                          module.NAME + "_val", names, vrows, args.coarse)
+                          module.NAME + "_val", names, vrows, args.coarse, module)
     finally:
         if pool:
             pool.shutdown()

@@ -22,6 +22,9 @@ STRAIGHT = 35.0  # filleted tee only: straight arm length at the junction
 # Nominal arm ends and the axis each arm leaves the junction along.
 NOMINAL = [((-ARM, 0, 0), (-1, 0, 0)), ((ARM, 0, 0), (1, 0, 0)), ((0, 0, ARM), (0, 0, 1))]
 RIM_ANGLES = (0, 90, 180, 270)
+# Landmarks of the junction region whose position no parameter changes: the main tube's circle
+# in the plane x = 0 (angle from +y towards +z), on its lower half, away from the branch.
+HUB_ANGLES = (0, 180, 225, 270, 315)
 
 
 def arm_ends(p):
@@ -74,6 +77,22 @@ def _junction_points(gmsh, curves):
     for a in RIM_ANGLES:
         k = int(np.argmin(np.abs((ang - a + 180) % 360 - 180)))
         out["junction_%03d" % a] = pts[k].tolist()
+    return out
+
+
+def _hub_points():
+    """Fixed points of the junction region: the main tube's section at the junction, the circle
+    x = 0, y^2 + z^2 = R_MAIN^2, at angles z <= 0 (from +y towards +z). Both main-run paths pass
+    through the origin along +x (tangent there on every instance: the sharp tee's two Bezier
+    pieces meet at the origin with their handles on the x axis, the filleted tee is straight for
+    STRAIGHT mm), so the pipe's section there is this same circle whatever the parameters. On the
+    sharp tee the path bends as soon as it leaves the origin, by an amount set by the arm ends,
+    so no other point of the main tube is fixed; z <= 0 keeps the points clear of the branch
+    (whose path also bends with its end) and of the fillet."""
+    out = {}
+    for a in HUB_ANGLES:
+        c, s = math.cos(math.radians(a)), math.sin(math.radians(a))
+        out["hub_%03d" % a] = [0.0, round(R_MAIN * c, 9) + 0.0, round(R_MAIN * s, 9) + 0.0]  # no -0.0
     return out
 
 
@@ -179,6 +198,7 @@ def build_tee(gmsh, p, coarse, fillet):
     if not junction:
         raise RuntimeError("T-shape: no junction curve found")
     landmarks = _junction_points(gmsh, junction)
+    landmarks.update(_hub_points())
     for i, e in enumerate((e1, e2, e3)):
         landmarks.update(_rim_points("end%d" % (i + 1), e, NOMINAL[i][1], R_BRANCH if i == 2 else R_MAIN))
     # Size from curvature keeps the tubes round; coarse meshes still need ~14 segments

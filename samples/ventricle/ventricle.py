@@ -57,7 +57,13 @@ def landmarks(p):
 def deform(points, p):
     """The y squeeze to the elliptic section, seeded smooth noise along the ellipsoid
     normal, then the twist (base fixed)."""
-    a, b, c, twist = shape(p)
+    return deform_twisted(points, p, 0.0, shape(p)[3])
+
+
+def deform_twisted(points, p, base_deg, apex_deg):
+    """deform() with the sections turned about the long axis by base_deg at the valve plane
+    and apex_deg at the apex, linearly in z in between (ventricle_twist.py turns the base too)."""
+    a, b, c, _ = shape(p)
     rng = np.random.default_rng(int(round(p["phase"] * 1000)) + 1)
     k = rng.normal(size=(NOISE_WAVES, 3))
     k *= (2 * math.pi / rng.uniform(8, 30, size=NOISE_WAVES) / np.linalg.norm(k, axis=1))[:, None]
@@ -67,9 +73,10 @@ def deform(points, p):
     n = x / np.array([a * a, b * b, c * c])
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
     x = x + (amp * np.sin(x @ k.T + phi).sum(axis=1))[:, None] * n
-    # Rotation about the long axis growing from 0 at the valve plane to `twist` at the apex.
+    # Rotation about the long axis from base_deg at the valve plane to apex_deg at the apex.
     z_valve, z_apex = Z_VALVE * c, -c
-    th = np.radians(twist) * np.clip((z_valve - x[:, 2]) / (z_valve - z_apex), 0, 1)
+    base = np.radians(base_deg)
+    th = base + (np.radians(apex_deg) - base) * np.clip((z_valve - x[:, 2]) / (z_valve - z_apex), 0, 1)
     co, si = np.cos(th), np.sin(th)
     return np.stack([co * x[:, 0] - si * x[:, 1], si * x[:, 0] + co * x[:, 1], x[:, 2]], axis=1)
 

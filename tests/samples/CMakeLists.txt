@@ -16,7 +16,9 @@ set(families
   "t_shape_fillet:t_shape/t_shape_fillet:0:3:0:0"
   "casting:casting/casting:5:0:14:0"
   "plate:plate/plate:2:0:16:8"
-  "ventricle:ventricle/ventricle:0:1:0:0")
+  "ventricle:ventricle/ventricle:0:1:0:0"
+  "ventricle_twist:ventricle/ventricle_twist:0:1:0:0"
+  "affine:affine/affine:2:0:16:8")
 foreach(row IN LISTS families)
   string(REPLACE ":" ";" entry "${row}")
   list(GET entry 0 fam)
@@ -65,3 +67,25 @@ add_test(NAME samples.plate.inspect_rejects_wrong_genus
 set_tests_properties(samples.plate.inspect_rejects_wrong_genus PROPERTIES
   FIXTURES_REQUIRED sample_plate LABELS nosan SKIP_RETURN_CODE 77
   PASS_REGULAR_EXPRESSION "components/genus/boundaries \\(1, 2, 0\\), expected \\(1, 1, 0\\)")
+
+# The affine family (exact vertex analogy): every A stored and equal to its parameters' matrix,
+# each mesh A times the base plate, and every instance triangulated on its own. On the coarse
+# family, on a 13-instance one (the centre, each parameter alone at both ends, four pairs: what
+# samples/affine/check_drift.sh builds), and the check must be able to fail.
+set(affine_small ${ISOQUAD_TEST_OUT}/samples/affine_small)
+add_test(NAME samples.affine.check_files
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/affine/check_affine.py ${ISOQUAD_TEST_OUT}/samples/affine --instances 41)
+set_tests_properties(samples.affine.check_files PROPERTIES
+  FIXTURES_REQUIRED sample_affine LABELS nosan PASS_REGULAR_EXPRESSION "affine family ok" FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME samples.affine.check_rejects_wrong_count
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/affine/check_affine.py ${ISOQUAD_TEST_OUT}/samples/affine --instances 40)
+set_tests_properties(samples.affine.check_rejects_wrong_count PROPERTIES
+  FIXTURES_REQUIRED sample_affine LABELS nosan PASS_REGULAR_EXPRESSION "FAIL: .*: 41 instances, expected 40")
+add_test(NAME samples.affine.generate_small
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/affine/affine.py --coarse --rows 0,1,2,5,6,9,13,14,16,25,26,29,36 --out ${affine_small})
+set_tests_properties(samples.affine.generate_small PROPERTIES
+  FIXTURES_SETUP sample_affine_small LABELS nosan TIMEOUT 120)
+add_test(NAME samples.affine.check_small
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/affine/check_affine.py ${affine_small} --instances 13)
+set_tests_properties(samples.affine.check_small PROPERTIES
+  FIXTURES_REQUIRED sample_affine_small LABELS nosan PASS_REGULAR_EXPRESSION "affine family ok" FAIL_REGULAR_EXPRESSION "FAIL")

@@ -1,0 +1,425 @@
+// The reference's layout curves carried onto an instance through region-wise disk maps.
+#include "transport/transport.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "transport/loop_map.h"
+#include "transport/map_energy.h"
+#include "transport/region_chart.h"
+#include "transport/region_set.h"
+
+namespace isoquad {
+
+using transport::CutPath;
+using transport::LoopMap;
+using transport::RegionChart;
+using transport::RegionSet;
+
+struct TransportSource {
+  DecomposeOptions options;
+  DecompositionRecord record;
+  std::vector<std::string> region_names;
+  RegionSet regions;
+  std::vector<std::vector<CutPath>> paths;  // per region
+  std::vector<RegionChart> charts;          // per region
+  std::vector<transport::LoopAnchors> anchors;  // per loop: corners and cut ends on the reference
+  std::vector<std::vector<Vec3>> loop_samples;  // per loop, for the initial rotation
+  struct Node {
+    int loop = -1;  // on a loop: its arc length there
+    double s = 0;
+    int region = -1;  // else: the region and its uv
+    Eigen::Vector2d uv{0, 0};
+    transport::BoundaryPlace place;  // on the region's cut (its disk's boundary), where
+  };
+  struct Segment {
+    int region = -1;
+    Eigen::Vector2d a, b;
+    transport::BoundaryPlace pa, pb;  // where a and b lie on the disk's boundary (cut side, loop), if they do
+  };
+  struct Arc {
+    int from = -1, to = -1;
+    bool sharp = false;
+    int loop = -1, dir = 0;  // along a loop: which, and which way
+    double s_from = 0, s_to = 0;  // along a loop: its ends' arc lengths on that loop
+    std::vector<Segment> segments;
+  };
+  std::vector<Node> nodes;
+  std::vector<char> node_sharp;
+  std::vector<Arc> arcs;
+  std::vector<int> closed_sharp;  // loop ids
+};
+
+namespace {
+
+// The rotation search round the shape alignment: +-1/16 turn (the alignment is near when the
+// loop's shape tells its rotation; where it does not, a circle, the energy decides within this
+// window), golden-section steps (each maps the loop's regions once).
+constexpr double kRotationSearch = 1.0 / 16;
+constexpr int kRotationSteps = 8;
+
+// The loop (and, via `pos`, the positions) that every point of c lies along, consecutive
+// points one loop edge apart at most; -1 when c leaves every loop.
+int loopOfCurve(const TriMesh& mesh, const RegionSet& s, const SurfaceCurve& c) {
+  for (size_t k = 0; k < s.params.size(); ++k) {
+    const auto& P = s.params[k];
+    const double n = double(P.vertices.size());
+    bool along = c.points.size() >= 2;
+    double last = -1;
+    for (size_t i = 0; i < c.points.size() && along; ++i) {
+      const double pos = loopPosition(mesh, P.at, P.vertices.size(), c.points[i]);
+      if (pos < 0) along = false;
+      else if (i) {
+        double d = std::fmod(pos - last + 1.5 * n, n) - 0.5 * n;
+        if (std::abs(d) > 1 + 1e-9) along = false;
+      }
+      last = pos;
+    }
+    if (along) return int(k);
+  }
+  return -1;
+}
+
+// Returns the loop a node lies on (and its arc length), -1 when it is inside a region.
+int loopOfPoint(const TriMesh& mesh, const RegionSet& s, const SurfacePoint& p, double& at) {
+  for (size_t k = 0; k < s.params.size(); ++k)
+    if (double a = transport::arcLength(mesh, s.params[k], p); a >= 0) return at = a, int(k);
+  return -1;
+}
+
+// A face of the region set holding p (any, for a point on an edge or vertex).
+int faceOf(const TriMesh& mesh, const SurfacePoint& p) {
+  auto f = incident_faces(mesh, p);
+  return f.empty() ? -1 : f.front().idx();
+}
+
+}  // namespace
+
+Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
+                                                                const DecomposeOptions& options) {
+  using R = Result<std::shared_ptr<const TransportSource>>;
+  auto src = std::make_shared<TransportSource>();
+  src->options = options;
+  src->record = curves.record;
+  auto rs = transport::regionSet(reference, options.features, nullptr);
+  if (!rs) return R::failure("transport: " + rs.error);
+  src->regions = std::move(rs.value);
+  RegionSet& S = src->regions;
+  for (size_t r = 0; r < S.regions.size(); ++r) {
+    const std::string& kind = S.split.regions[r].kind;
+    if (kind == "sphere" || kind.rfind("genus-", 0) == 0)
+      return R::failure("transport: " + S.regions[r].name + ": regions of kind " + kind + " are not mapped yet (genus-0 regions with loops only)");
+    for (int k : S.regions[r].loops)
+      if (k < 0) return R::failure("transport: " + S.regions[r].name + ": a loop follows no boundary or sharp curve");
+    auto p = transport::referenceCutPaths(reference, S, int(r));
+    if (!p) return R::failure("transport: " + p.error);
+    src->paths.push_back(std::move(p.value));
+  }
+  src->anchors = transport::referenceAnchors(reference, S, src->paths);
+  for (size_t r = 0; r < S.regions.size(); ++r) {
+    auto c = transport::cutRegion(reference, S, int(r), src->paths[r]);
+    if (!c) return R::failure("transport: " + c.error);
+    transport::tauByLength(c.value);
+    if (auto m = transport::mapToCircle(c.value); !m) return R::failure("transport: " + S.regions[r].name + ": " + m.error);
+    if (!c.value.flipped.empty())
+      return R::failure("transport: " + S.regions[r].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in the reference's disk map");
+    src->charts.push_back(std::move(c.value));
+  }
+  for (const auto& P : S.params) src->loop_samples.push_back(transport::loopSamples(reference, P));
+  // The layout, in the reference's loops and disk coordinates.
+  for (size_t n = 0; n < curves.nodes.size(); ++n) {
+    TransportSource::Node node;
+    node.loop = loopOfPoint(reference, S, curves.nodes[n], node.s);
+    if (node.loop < 0) {
+      const int f = faceOf(reference, curves.nodes[n]);
+      node.region = f < 0 ? -1 : S.face_region[size_t(f)];
+      if (node.region < 0) return R::failure("transport: layout node " + std::to_string(n) + " lies in no region");
+      node.uv = transport::chartUv(reference, src->charts[size_t(node.region)], curves.nodes[n], f);
+      node.place = transport::placeAt(src->charts[size_t(node.region)], node.uv);
+    }
+    src->nodes.push_back(node);
+  }
+  src->node_sharp = curves.node_sharp;
+  for (size_t a = 0; a < curves.arcs.size(); ++a) {
+    const CurveArc& ca = curves.arcs[a];
+    TransportSource::Arc arc;
+    arc.from = ca.from, arc.to = ca.to, arc.sharp = ca.sharp;
+    arc.loop = loopOfCurve(reference, S, ca.curve);
+    if (arc.loop >= 0) {
+      const auto& P = S.params[size_t(arc.loop)];
+      const double s0 = transport::arcLength(reference, P, ca.curve.points[0]);
+      const double s1 = transport::arcLength(reference, P, ca.curve.points[1]);
+      arc.dir = std::fmod(s1 - s0 + 1.5 * P.length, P.length) - 0.5 * P.length > 0 ? 1 : -1;
+      arc.s_from = transport::arcLength(reference, P, curves.nodes[size_t(ca.from)]);
+      arc.s_to = transport::arcLength(reference, P, curves.nodes[size_t(ca.to)]);
+      if (arc.s_from < 0 || arc.s_to < 0) return R::failure("transport: layout arc " + std::to_string(a) + " runs along a loop its nodes are not on");
+    } else {
+      const auto& pts = ca.curve.points;
+      for (size_t i = 0; i + 1 < pts.size(); ++i) {
+        const auto f = common_face(reference, pts[i], pts[i + 1]);
+        if (!f.is_valid())
+          return R::failure("transport: layout arc " + std::to_string(a) + ": points " + std::to_string(i) + " and " + std::to_string(i + 1) + " share no face");
+        TransportSource::Segment g;
+        g.region = S.face_region[size_t(f.idx())];
+        g.a = transport::chartUv(reference, src->charts[size_t(g.region)], pts[i], f.idx());
+        g.b = transport::chartUv(reference, src->charts[size_t(g.region)], pts[i + 1], f.idx());
+        g.pa = transport::placeAt(src->charts[size_t(g.region)], g.a);
+        g.pb = transport::placeAt(src->charts[size_t(g.region)], g.b);
+        arc.segments.push_back(g);
+      }
+    }
+    src->arcs.push_back(std::move(arc));
+  }
+  for (const SurfaceCurve& c : curves.closed_sharp) {
+    const int k = loopOfCurve(reference, S, c);
+    if (k < 0) return R::failure("transport: a closed sharp curve of the layout follows no loop");
+    src->closed_sharp.push_back(k);
+  }
+  for (size_t r = 0; r < S.regions.size(); ++r) src->region_names.push_back(S.regions[r].name);
+  return R::success(src);
+}
+
+namespace {
+
+// The curve's end replaced by (or, when they share no face, joined to) the node.
+void attachEnd(const TriMesh& mesh, SurfaceCurve& c, const SurfacePoint& node, bool front) {
+  auto& p = c.points;
+  if (p.empty()) return p.push_back(node);
+  if (p.size() >= 2 && common_face(mesh, node, front ? p[1] : p[p.size() - 2]).is_valid()) {
+    (front ? p.front() : p.back()) = node;
+  } else if (same_point(mesh, node, front ? p.front() : p.back(), 1e-6)) {
+    (front ? p.front() : p.back()) = node;
+  } else if (front) {
+    p.insert(p.begin(), node);
+  } else {
+    p.push_back(node);
+  }
+}
+
+// Appends q to the curve unless it is the last point again.
+bool append(const TriMesh& mesh, SurfaceCurve& c, SurfacePoint q) {
+  // Crossings a hair from a vertex (the two sides of a cut at a path vertex) become the vertex,
+  // or two edge points beside it would share no face.
+  q = canonical(mesh, q, 1e-6);
+  if (!c.points.empty() && same_point(mesh, c.points.back(), q, 1e-7)) {
+    // The same point twice (a piece's end, the next piece's start; a crossing a hair from a
+    // face point): keep the one on the lower element, which touches more faces.
+    if (int(q.kind) < int(c.points.back().kind)) c.points.back() = q;
+    return true;
+  }
+  if (!c.points.empty() && !common_face(mesh, c.points.back(), q).is_valid()) {
+    // Two crossings at one vertex, a hair off it on two of its edges: the vertex stands for both.
+    const SurfacePoint p = c.points.back();
+    const Vec3 xp = position(mesh, p), xq = position(mesh, q);
+    for (auto f : incident_faces(mesh, p))
+      for (auto v : mesh.fv_range(f)) {
+        const double tiny = 1e-4 * mesh.calc_edge_length(mesh.halfedge_handle(f));
+        if ((mesh.point(v) - xp).norm() > tiny || (mesh.point(v) - xq).norm() > tiny) continue;
+        c.points.back() = SurfacePoint::at_vertex(v);
+        if (!same_point(mesh, c.points.back(), q, 1e-7) && common_face(mesh, c.points.back(), q).is_valid()) c.points.push_back(q);
+        return true;
+      }
+    return false;
+  }
+  c.points.push_back(q);
+  return true;
+}
+
+// Reference region r's chart replayed on instance region ir: the cut paths between the
+// loops' matched ends, the boundary parameter through the loop correspondences, the MVC map.
+Result<RegionChart> instanceChart(const TransportSource& src, const TriMesh& instance, const RegionSet& I, int r, int ir,
+                                  const std::vector<LoopMap>& loops) {
+  using R = Result<RegionChart>;
+  std::vector<CutPath> paths;
+  for (const CutPath& p : src.paths[size_t(r)]) {
+    const int a = loops[size_t(p.from)].instanceVertex(p.vertices.front());
+    const int b = loops[size_t(p.to)].instanceVertex(p.vertices.back());
+    if (a < 0 || b < 0) return R::failure(I.regions[size_t(ir)].name + ": a cut end has no instance vertex");
+    auto v = transport::pathBetween(instance, I, ir, a, b, paths);
+    if (!v) return R::failure(v.error);
+    paths.push_back({p.from, p.to, std::move(v.value)});
+  }
+  auto c = transport::cutRegion(instance, I, ir, paths);
+  if (!c) return R::failure(c.error);
+  RegionChart& C = c.value;
+  C.tau.resize(C.boundary.size());
+  for (size_t i = 0; i < C.boundary.size(); ++i) {
+    transport::BoundaryPlace q = C.place[i];
+    if (q.path < 0) q.s = loops[size_t(q.loop)].toReference(q.s);
+    C.tau[i] = transport::tauAt(src.charts[size_t(r)], q);
+    if (C.tau[i] < 0)
+      return R::failure(I.regions[size_t(ir)].name + ": boundary vertex " + std::to_string(C.boundary[i]) + " has no place on the reference's boundary");
+  }
+  if (auto m = transport::mapToCircle(C); !m) return R::failure(I.regions[size_t(ir)].name + ": " + m.error);
+  return c;
+}
+
+}  // namespace
+
+Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report) {
+  using R = Result<LayoutCurves>;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto irs = transport::regionSet(instance, src.options.features, &src.regions);
+  if (!irs) return R::failure(irs.error);
+  const RegionSet& S = src.regions;
+  RegionSet& I = irs.value;
+  // Regions pair by their loops and sides.
+  if (I.regions.size() != S.regions.size())
+    return R::failure(std::to_string(I.regions.size()) + " feature regions, the reference has " + std::to_string(S.regions.size()));
+  std::map<std::vector<std::pair<int, int>>, int> by_key;
+  for (size_t r = 0; r < I.regions.size(); ++r) by_key[I.regions[r].key] = int(r);
+  std::vector<int> pair(S.regions.size(), -1);
+  for (size_t r = 0; r < S.regions.size(); ++r) {
+    auto it = by_key.find(S.regions[r].key);
+    if (it == by_key.end()) return R::failure(S.regions[r].name + " of the reference has no counterpart bounded by the same loops");
+    if (I.split.regions[size_t(it->second)].kind != S.split.regions[r].kind)
+      return R::failure(I.regions[size_t(it->second)].name + " is of another kind than the reference's " + S.regions[r].name);
+    pair[r] = it->second;
+  }
+  // Loops: anchors, rotations, the correspondence of each loop.
+  std::vector<LoopMap> loops;
+  TransportReport rep;
+  for (size_t k = 0; k < S.params.size(); ++k) {
+    auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k]);
+    if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
+    rep.loop_rotation.push_back(m.value.rotation);
+    loops.push_back(std::move(m.value));
+  }
+  // Rotations of the loops without corners: from the shape alignment, then the one of
+  // lowest map energy near it.
+  for (size_t k = 0; k < S.params.size(); ++k) {
+    if (!S.params[k].corners.empty()) continue;
+    std::vector<int> adjacent;
+    for (size_t r = 0; r < S.regions.size(); ++r)
+      if (std::find(S.regions[r].loops.begin(), S.regions[r].loops.end(), int(k)) != S.regions[r].loops.end()) adjacent.push_back(int(r));
+    // A loop with cut ends snaps them to instance vertices: rotations that snap alike give the
+    // same maps, computed once.
+    std::map<std::vector<double>, double> seen;
+    auto energyAt = [&](double rotation) {
+      auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], &rotation);
+      if (!m) return std::numeric_limits<double>::infinity();
+      const bool snapped = !src.anchors[k].empty();
+      if (snapped)
+        if (auto it = seen.find(m.value.inst_s); it != seen.end()) return it->second;
+      const std::vector<double> key = m.value.inst_s;
+      LoopMap keep = std::move(loops[k]);
+      loops[k] = std::move(m.value);
+      double e = 0, area = 0;
+      for (int r : adjacent) {
+        auto c = instanceChart(src, instance, I, r, pair[size_t(r)], loops);
+        double a = 0;
+        const double er = c ? transport::regionEnergy(src.charts[size_t(r)], c.value, &a) : std::numeric_limits<double>::infinity();
+        e += er * a, area += a;
+      }
+      loops[k] = std::move(keep);
+      const double energy = area > 0 ? e / area : std::numeric_limits<double>::infinity();
+      if (snapped) seen[key] = energy;
+      return energy;
+    };
+    const double start = loops[k].rotation;
+    double best = transport::goldenSection(energyAt, start - kRotationSearch, start + kRotationSearch, kRotationSteps);
+    if (!(energyAt(best) < energyAt(start))) best = start;  // a flat energy (a symmetric shape) keeps the alignment
+    auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], &best);
+    if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
+    loops[k] = std::move(m.value);
+    rep.loop_rotation[k] = loops[k].rotation;
+  }
+  // Per region: the reference's cut replayed between the matched ends, the disk map.
+  std::vector<RegionChart> charts(S.regions.size());
+  for (size_t r = 0; r < S.regions.size(); ++r) {
+    auto c = instanceChart(src, instance, I, int(r), pair[r], loops);
+    if (!c) return R::failure(c.error);
+    if (!c.value.flipped.empty())
+      return R::failure(I.regions[size_t(pair[r])].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in its disk map");
+    rep.flipped += c.value.flipped.size();
+    charts[r] = std::move(c.value);
+  }
+  rep.energy = transport::mapEnergy(src.charts, charts);
+  // The layout through the maps.
+  LayoutCurves out;
+  out.record = src.record;
+  out.node_sharp = src.node_sharp;
+  for (size_t n = 0; n < src.nodes.size(); ++n) {
+    const auto& node = src.nodes[n];
+    if (node.loop >= 0) {
+      // Snapped within 1e-4 (barycentric) as the layout rules snap their nodes: a node a hair off
+      // a vertex would otherwise share no face with an arc's point beside that vertex.
+      out.nodes.push_back(canonical(instance, transport::pointAt(instance, I.params[size_t(node.loop)], loops[size_t(node.loop)].toInstance(node.s)), 1e-4));
+      continue;
+    }
+    // A node on a cut goes to the same place of the instance's cut (as the arcs through it do).
+    const RegionChart& NC = charts[size_t(node.region)];
+    const Eigen::Vector2d at = node.place.path >= 0 ? transport::uvAt(NC, node.place) : node.uv;
+    auto p = transport::chartPoint(instance, NC, at.allFinite() ? at : node.uv);
+    if (!p) return R::failure("layout node " + std::to_string(n) + " in " + I.regions[size_t(pair[size_t(node.region)])].name + ": " + p.error);
+    out.nodes.push_back(canonical(instance, p.value, 1e-4));
+  }
+  for (size_t a = 0; a < src.arcs.size(); ++a) {
+    const auto& arc = src.arcs[a];
+    CurveArc ca;
+    ca.from = arc.from, ca.to = arc.to, ca.sharp = arc.sharp;
+    if (arc.loop >= 0) {
+      const auto& P = I.params[size_t(arc.loop)];
+      const double s0 = loops[size_t(arc.loop)].toInstance(arc.s_from);
+      const double s1 = loops[size_t(arc.loop)].toInstance(arc.s_to);
+      const double L = P.length;
+      double span = std::fmod(arc.dir * (s1 - s0) + 2 * L, L);
+      if (arc.from == arc.to || span < 1e-12 * L) span = L;
+      ca.curve.points.push_back(out.nodes[size_t(arc.from)]);
+      const size_t n = P.vertices.size();
+      for (size_t i = 0; i < n; ++i) {  // loop vertices strictly inside the span, in walking order
+        const size_t j = arc.dir > 0 ? i : (n - i) % n;
+        const double d = std::fmod(arc.dir * (P.s[j] - s0) + 2 * L, L);
+        if (d > 1e-12 * L && d < span - 1e-12 * L) ca.curve.points.push_back(SurfacePoint::at_vertex(OpenMesh::VertexHandle(P.vertices[j])));
+      }
+      // Sort by walking distance (the index walk starts at vertex 0, not at the node).
+      std::stable_sort(ca.curve.points.begin() + 1, ca.curve.points.end(), [&](const SurfacePoint& x, const SurfacePoint& y) {
+        auto dist = [&](const SurfacePoint& p) { return std::fmod(arc.dir * (P.s[size_t(P.at.at(p.index))] - s0) + 2 * L, L); };
+        return dist(x) < dist(y);
+      });
+      ca.curve.points.push_back(out.nodes[size_t(arc.to)]);
+    } else {
+      for (size_t g = 0; g < arc.segments.size(); ++g) {
+        const auto& seg = arc.segments[g];
+        const RegionChart& C = charts[size_t(seg.region)];
+        // An end on the disk's boundary goes to the same place of the instance's boundary (a cut
+        // side at the same fraction, a loop through its correspondence): both sides of a cut
+        // then meet in one instance point.
+        auto end = [&](const Eigen::Vector2d& uv, transport::BoundaryPlace place) {
+          if (place.path < 0 && place.loop < 0) return transport::intoDisk(C, uv);
+          if (place.path < 0) place.s = loops[size_t(place.loop)].toInstance(place.s);
+          const Eigen::Vector2d q = transport::uvAt(C, place);
+          return q.allFinite() ? q : transport::intoDisk(C, uv);
+        };
+        auto piece = C.locator->inverse_segment(end(seg.a, seg.pa), end(seg.b, seg.pb));
+
+        if (!piece)
+          return R::failure("layout arc " + std::to_string(a) + " in " + I.regions[size_t(pair[size_t(seg.region)])].name + ": " + piece.error);
+        for (const SurfacePoint& q : piece.value.points)
+          if (!append(instance, ca.curve, transport::toOriginal(instance, C, q)))
+            return R::failure("layout arc " + std::to_string(a) + ": piece " + std::to_string(g) + " of " + std::to_string(arc.segments.size()) +
+                              " does not meet the one before on the instance (uv " + std::to_string(seg.a.x()) + ", " + std::to_string(seg.a.y()) +
+                              " region " + std::to_string(seg.region) + (g ? ", before: region " + std::to_string(arc.segments[g - 1].region) + " uv " +
+                              std::to_string(arc.segments[g - 1].b.x()) + ", " + std::to_string(arc.segments[g - 1].b.y()) : std::string()) + ")");
+      }
+      attachEnd(instance, ca.curve, out.nodes[size_t(arc.from)], true);
+      attachEnd(instance, ca.curve, out.nodes[size_t(arc.to)], false);
+    }
+    if (const int broken = first_broken_segment(instance, ca.curve); broken >= 0)
+      return R::failure("layout arc " + std::to_string(a) + (arc.loop >= 0 ? " (along loop " + std::to_string(arc.loop) + ")" : std::string()) +
+                        ": points " + std::to_string(broken) + " and " + std::to_string(broken + 1) + " of " +
+                        std::to_string(ca.curve.points.size()) + " share no face on the instance");
+    out.arcs.push_back(std::move(ca));
+  }
+  for (int k : src.closed_sharp) out.closed_sharp.push_back(loopCurve(I.loops[size_t(k)]));
+  for (size_t r = 0; r < I.regions.size(); ++r) out.regions.push_back(I.regions[r].name);
+  rep.regions = S.regions.size();
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (report) *report = std::move(rep);
+  return R::success(std::move(out));
+}
+
+}  // namespace isoquad

@@ -1,0 +1,54 @@
+#pragma once
+// One layout for the family (design brief, decision 8): the layout curves chosen on the
+// reference are carried to an instance by a region-wise cross-parameterization instead of
+// re-running the layout rules there.
+//
+// Per feature region (the surface cut along its sharp curves, regions paired by the loops
+// that bound them and the side they lie on), the reference and the instance region are cut
+// the same way into a disk: the reference's cut paths (shortest edge paths joining its loops
+// into a tree) are replayed between matched end points on the instance. Both disks are mapped
+// onto the unit circle by mean value coordinates with corresponding boundary points: loops
+// correspond by normalised arc length between anchors (corners, cut end points), a loop
+// without corners by a rotation; cut sides by normalised arc length. The composition
+// reference -> circle -> instance is bijective (Floater: convex boundary, positive weights).
+// Nodes and arcs are pushed through it: an arc's straight pieces in each reference face are
+// pulled back exactly across the instance's triangles (UvLocator::inverse_segment), an arc
+// along a loop becomes the instance's loop between the transported nodes.
+//
+// Scope and simplifications (said where they are made): regions of genus 0 with at least one
+// loop; the interior of the map is the MVC harmonic map (no distortion energy is minimised
+// over the interior yet); a loop without corners takes its rotation from the symmetric
+// Dirichlet energy of the maps of the regions it bounds, searched around the rotation that
+// best aligns its shape with the reference loop's.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "decompose/decompose.h"
+#include "mesh/tri_mesh.h"
+#include "surface/result.h"
+
+namespace isoquad {
+
+struct TransportSource;  // the reference side: its regions, cut paths and disk maps
+
+// Per instance: what the map did, for the build report.
+struct TransportReport {
+  size_t regions = 0;
+  size_t flipped = 0;                 // flipped triangles over all region maps (0 when bijective)
+  std::vector<double> loop_rotation;  // per loop: the rotation chosen (turns), 0 for loops with corners
+  double energy = 0;                  // area-weighted mean symmetric Dirichlet energy of the maps (4 = isometry)
+  double seconds = 0;
+};
+
+// Returns the reference side of the transport for `curves` (the reference's layout curves on
+// `reference`, as decomposeReference returned them); error naming the region when a region
+// cannot be mapped (its kind is not handled, or it cannot be cut into a disk).
+Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
+                                                                const DecomposeOptions& options);
+// Returns the reference's layout curves carried onto `instance`; error naming the region or
+// loop and the reason when the instance's feature regions differ from the reference's or a map
+// is not bijective.
+Result<LayoutCurves> transportLayout(const TransportSource& source, TriMesh& instance, TransportReport* report = nullptr);
+
+}  // namespace isoquad
