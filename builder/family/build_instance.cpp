@@ -82,7 +82,23 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
     curves = decomposeReplay(mesh, family.options, family.record);
     if (!curves) throw LayoutError(name + ": layout replay failed: " + curves.error);
   }
-  auto e = embed(mesh, curves.value, name);
+  std::shared_ptr<EmbeddedLayout> e;
+  try {
+    e = embed(mesh, curves.value, name);
+  } catch (const LayoutError&) {
+    // Not a layout yet: the curves themselves (nodes, arcs as polylines) to look at.
+    if (embedded) {
+      *embedded = QuadLayout{};
+      for (const SurfacePoint& n : curves.value.nodes) embedded->nodes.push_back({position(mesh, n)});
+      for (const CurveArc& a : curves.value.arcs) {
+        LayoutArc arc;
+        arc.polyline = positions(mesh, a.curve);
+        arc.from = a.from, arc.to = a.to, arc.sharp = a.sharp;
+        embedded->arcs.push_back(std::move(arc));
+      }
+    }
+    throw;
+  }
   if (embedded) *embedded = e->layout;
   applyReferenceCounts(family.layout, e->layout, name);
   requireValidLayout(e->layout, name, checks(mesh));

@@ -45,7 +45,8 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
 // the reference's or any step fails. `distance` off skips the
 // (costly) two-sided distance.
 // `embedded`, when given, receives the instance's layout as soon as it is embedded (also when a
-// later step fails: the layout of a folding instance can be looked at).
+// later step fails: the layout of a folding instance can be looked at), or its bare curves
+// (nodes and arc polylines, no patches) when the embedding itself fails.
 InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance = true,
                            QuadLayout* embedded = nullptr);
 

@@ -8,7 +8,7 @@
 namespace isoquad {
 
 nlohmann::json qualityJson(const InstanceQuads& q) {
-  return {{"mesh", q.name},
+  nlohmann::json j = {{"mesh", q.name},
           {"input_triangles", q.input_triangles},
           {"vertices", q.quads.positions.size()},
           {"quads", q.quality.quads},
@@ -25,7 +25,16 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
           {"distance_mean_rel", q.distance.mean},
           {"bbox_diagonal", q.distance.diagonal},
           {"flipped_map_triangles", q.flipped},
-          {"seconds", q.seconds}};
+          {"seconds", q.seconds},
+          {"transfer", q.transfer}};
+  if (q.transfer == "transport")
+    j["transport"] = {{"regions", q.transport.regions},
+                      {"flipped", q.transport.flipped},
+                      {"loop_rotation_turns", q.transport.loop_rotation},
+                      {"map_energy", q.transport.energy},
+                      {"relax_iterations", q.transport.relax_iterations},
+                      {"seconds", q.transport.seconds}};
+  return j;
 }
 
 std::string qualityTableHeader() {

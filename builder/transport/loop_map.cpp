@@ -50,7 +50,7 @@ std::vector<LoopAnchors> referenceAnchors(const TriMesh& mesh, const RegionSet& 
   }
   for (const auto& region : paths)
     for (const CutPath& p : region)
-      for (auto [k, v] : {std::pair{p.from, p.vertices.front()}, std::pair{p.to, p.vertices.back()}}) {
+      for (auto [k, v] : {std::pair{p.from, p.start}, std::pair{p.to, p.end}}) {
         const LoopParam& P = s.params[size_t(k)];
         auto& A = out[size_t(k)];
         if (std::none_of(A.begin(), A.end(), [&](const LoopAnchor& x) { return x.vertex == v; }))

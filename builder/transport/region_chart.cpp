@@ -7,9 +7,12 @@
 #include <queue>
 #include <unordered_set>
 
+#include <Eigen/Dense>
+
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/square_map.h"
+#include "transport/geodesic_path.h"
 
 namespace isoquad::transport {
 
@@ -53,11 +56,28 @@ std::vector<int> dijkstra(const TriMesh& P, const std::vector<int>& sources, con
   return {};
 }
 
-std::unordered_set<int> takenVertices(const RegionInfo& r, const std::vector<CutPath>& paths) {
+// Patch vertices that earlier cut curves pass through or beside (both ends of a crossed edge).
+std::unordered_set<int> takenVertices(const TriMesh& P, const std::vector<CutPath>& paths) {
   std::unordered_set<int> out;
   for (const CutPath& p : paths)
-    for (int v : p.vertices) out.insert(r.patch_vertex.at(v));
+    for (const SurfacePoint& q : p.curve.points) {
+      if (q.is_vertex()) out.insert(q.index);
+      else if (q.is_edge())
+        for (int k = 0; k < 2; ++k) out.insert(P.to_vertex_handle(P.halfedge_handle(OpenMesh::EdgeHandle(q.index), k)).idx());
+    }
   return out;
+}
+
+// Whether c runs through the patch's interior: no point after the first and before the last on
+// the boundary (a loop).
+bool throughInterior(const TriMesh& P, const SurfaceCurve& c) {
+  if (c.points.size() < 2) return false;
+  for (size_t i = 1; i + 1 < c.points.size(); ++i) {
+    const SurfacePoint& q = c.points[i];
+    if (q.is_vertex() && P.is_boundary(OpenMesh::VertexHandle(q.index))) return false;
+    if (q.is_edge() && P.is_boundary(OpenMesh::EdgeHandle(q.index))) return false;
+  }
+  return true;
 }
 
 const TriMesh& patchMesh(const RegionSet& s, int region) {
@@ -80,8 +100,8 @@ Result<std::vector<CutPath>> referenceCutPaths(const TriMesh& mesh, const Region
   const TriMesh& P = patchMesh(s, region);
   std::vector<CutPath> paths;
   if (r.loops.size() < 2) return R::success(paths);
-  // The root is the longest loop (an outer rim); each further loop joins by the shortest path
-  // from the loops already joined.
+  // The root is the longest loop (an outer rim); each further loop joins at the end of the
+  // shortest edge path from the loops already joined.
   size_t root = 0;
   for (size_t i = 1; i < r.loops.size(); ++i)
     if (s.params[size_t(r.loops[i])].length > s.params[size_t(r.loops[root])].length) root = i;
@@ -93,34 +113,66 @@ Result<std::vector<CutPath>> referenceCutPaths(const TriMesh& mesh, const Region
     for (size_t i = 0; i < r.loops.size(); ++i)
       for (int v : s.params[size_t(r.loops[i])].vertices)
         (joined[i] ? sources.push_back(r.patch_vertex.at(v)) : void(targets.insert(r.patch_vertex.at(v))));
-    auto path = dijkstra(P, sources, targets, takenVertices(r, paths));
+    auto path = dijkstra(P, sources, targets, takenVertices(P, paths));
     if (path.size() < 2) return R::failure(r.name + ": no cut path joins its loops through the region's interior");
     CutPath c;
-    for (int v : path) c.vertices.push_back(vertexOriginal(s, region, v));
+    c.start = vertexOriginal(s, region, path.front()), c.end = vertexOriginal(s, region, path.back());
+    c.curve = curve_from_vertices(path, false);
     for (size_t i = 0; i < r.loops.size(); ++i) {
       const auto& at = s.params[size_t(r.loops[i])].at;
-      if (joined[i] && at.count(c.vertices.front())) c.from = r.loops[i];
-      if (!joined[i] && at.count(c.vertices.back())) c.to = r.loops[i], joined[i] = 1;
+      if (joined[i] && at.count(c.start)) c.from = r.loops[i];
+      if (!joined[i] && at.count(c.end)) c.to = r.loops[i], joined[i] = 1;
     }
     paths.push_back(std::move(c));
   }
-  return R::success(paths);
+  return cutPathsBetween(s, region, std::move(paths));
 }
 
-Result<std::vector<int>> pathBetween(const TriMesh& mesh, const RegionSet& s, int region, int a, int b,
-                                     const std::vector<CutPath>& taken) {
-  using R = Result<std::vector<int>>;
-  (void)mesh;
+Result<std::vector<CutPath>> cutPathsBetween(const RegionSet& s, int region, std::vector<CutPath> ends, GeodesicCache* cache) {
+  using R = Result<std::vector<CutPath>>;
   const RegionInfo& r = s.regions[size_t(region)];
-  auto ia = r.patch_vertex.find(a), ib = r.patch_vertex.find(b);
-  if (ia == r.patch_vertex.end() || ib == r.patch_vertex.end()) return R::failure(r.name + ": a cut path's end is not in the region");
-  auto path = dijkstra(patchMesh(s, region), {ia->second}, {ib->second}, takenVertices(r, taken));
-  if (path.size() < 2)
-    return R::failure(r.name + ": no cut path from vertex " + std::to_string(a) + " to vertex " + std::to_string(b) +
-                      " through the region's interior (the region is too coarse for the reference's cut)");
-  std::vector<int> out;
-  for (int v : path) out.push_back(vertexOriginal(s, region, v));
-  return R::success(out);
+  const TriMesh& P = patchMesh(s, region);
+  auto patchVertex = [&](int v) {
+    auto it = r.patch_vertex.find(v);
+    return it == r.patch_vertex.end() ? -1 : it->second;
+  };
+  auto opensToDisk = [&](const std::vector<CutPath>& paths) {
+    std::vector<SurfaceCurve> curves;
+    for (const CutPath& p : paths) curves.push_back(p.curve);
+    auto cut = cut_along(P, curves);
+    if (!cut || cut.value.patches.size() != 1) return false;
+    const TriMesh& D = cut.value.patches[0].mesh;
+    return boundary_loops(D).size() == 1 && long(D.n_vertices()) - long(D.n_edges()) + long(D.n_faces()) == 1;
+  };
+  // Geodesics first: they do not zig-zag along the triangulation.
+  std::vector<CutPath> geodesic = ends;
+  bool ok = true;
+  for (CutPath& p : geodesic) {
+    if (!ok) break;
+    const int a = patchVertex(p.start), b = patchVertex(p.end);
+    if (a < 0 || b < 0) return R::failure(r.name + ": a cut path's end is not in the region");
+    const std::array<int, 3> key{region, a, b};
+    if (auto it = cache ? cache->find(key) : GeodesicCache::iterator(); cache && it != cache->end()) {
+      p.curve = it->second;
+    } else {
+      p.curve = geodesicPath(P, a, b);
+      if (cache) (*cache)[key] = p.curve;
+    }
+    if (!throughInterior(P, p.curve)) ok = false;
+  }
+  if (ok && opensToDisk(geodesic)) return R::success(std::move(geodesic));
+  // Shortest edge paths, each avoiding the earlier ones.
+  std::vector<CutPath> edges;
+  for (CutPath p : ends) {
+    const int a = patchVertex(p.start), b = patchVertex(p.end);
+    auto path = dijkstra(P, {a}, {b}, takenVertices(P, edges));
+    if (path.size() < 2)
+      return R::failure(r.name + ": no cut path from vertex " + std::to_string(p.start) + " to vertex " + std::to_string(p.end) +
+                        " through the region's interior (the region is too coarse for the reference's cut)");
+    p.curve = curve_from_vertices(path, false);
+    edges.push_back(std::move(p));
+  }
+  return R::success(std::move(edges));
 }
 
 Result<RegionChart> cutRegion(const TriMesh& mesh, const RegionSet& s, int region, const std::vector<CutPath>& paths) {
@@ -128,50 +180,61 @@ Result<RegionChart> cutRegion(const TriMesh& mesh, const RegionSet& s, int regio
   const RegionInfo& r = s.regions[size_t(region)];
   const TriMesh& P = patchMesh(s, region);
   std::vector<SurfaceCurve> curves;
-  for (const CutPath& p : paths) {
-    std::vector<int> pv;
-    for (int v : p.vertices) pv.push_back(r.patch_vertex.at(v));
-    curves.push_back(curve_from_vertices(pv, false));
-  }
+  for (const CutPath& p : paths) curves.push_back(p.curve);
   auto cut = cut_along(P, curves);
   if (!cut) return R::failure(r.name + ": cutting along its paths: " + cut.error);
-  if (cut.value.patches.size() != 1 || cut.value.refined.mesh.n_faces() != P.n_faces())
-    return R::failure(r.name + ": the cut paths do not open it into one disk");
+  if (cut.value.patches.size() != 1) return R::failure(r.name + ": the cut paths do not open it into one disk");
   const Patch& D = cut.value.patches[0];
+  const RefinedMesh& refined = cut.value.refined;
   RegionChart c;
   c.disk = std::make_unique<TriMesh>(D.mesh);
-  for (size_t v = 0; v < D.mesh.n_vertices(); ++v) {
-    const SurfacePoint& o = cut.value.refined.vertex_origin[size_t(D.vertex_refined[v])];
-    if (!o.is_vertex()) return R::failure(r.name + ": a cut vertex is not a mesh vertex");
-    c.vertex_original.push_back(vertexOriginal(s, region, o.index));
-  }
-  c.disk_face.assign(mesh.n_faces(), -1);
+  // A point of the patch as a point of the original mesh.
+  auto original = [&](const SurfacePoint& q) -> SurfacePoint {
+    if (q.is_vertex()) return SurfacePoint::at_vertex(OpenMesh::VertexHandle(vertexOriginal(s, region, q.index)));
+    if (q.is_edge()) {
+      const auto h = P.halfedge_handle(OpenMesh::EdgeHandle(q.index), 0);
+      const auto oh = mesh.find_halfedge(OpenMesh::VertexHandle(vertexOriginal(s, region, P.from_vertex_handle(h).idx())),
+                                         OpenMesh::VertexHandle(vertexOriginal(s, region, P.to_vertex_handle(h).idx())));
+      const auto e = mesh.edge_handle(oh);
+      return SurfacePoint::on_edge(e, mesh.halfedge_handle(e, 0) == oh ? q.t : 1 - q.t);
+    }
+    const int of = faceOriginal(s, region, q.index);
+    std::array<double, 3> b{0, 0, 0};
+    const auto pc = face_corners(P, FaceHandle(q.index));
+    const auto oc = face_corners(mesh, FaceHandle(of));
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        if (oc[size_t(j)].idx() == vertexOriginal(s, region, pc[size_t(k)].idx())) b[size_t(j)] = q.bary[size_t(k)];
+    return SurfacePoint::in_face(FaceHandle(of), b);
+  };
+  for (size_t v = 0; v < D.mesh.n_vertices(); ++v) c.vertex_original.push_back(original(refined.vertex_origin[size_t(D.vertex_refined[v])]));
+  c.disk_faces.assign(mesh.n_faces(), {});
   for (size_t f = 0; f < D.mesh.n_faces(); ++f) {
-    const int of = faceOriginal(s, region, cut.value.refined.face_origin[size_t(D.face_refined[f])]);
+    const int of = faceOriginal(s, region, refined.face_origin[size_t(D.face_refined[f])]);
     c.face_original.push_back(of);
-    c.disk_face[size_t(of)] = int(f);
-    // The disk's face and the original face it came from have the same corners.
-    auto dc = face_corners(*c.disk, FaceHandle(int(f)));
-    auto oc = face_corners(mesh, FaceHandle(of));
-    std::array<int, 3> a{c.vertex_original[size_t(dc[0].idx())], c.vertex_original[size_t(dc[1].idx())], c.vertex_original[size_t(dc[2].idx())]};
-    std::array<int, 3> b{oc[0].idx(), oc[1].idx(), oc[2].idx()};
-    std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
-    if (a != b) return R::failure(r.name + ": face " + std::to_string(of) + " lost its corners in the cut");
+    c.disk_faces[size_t(of)].push_back(int(f));
+    // Each corner of a disk face lies on the original face it came from.
+    std::array<std::array<double, 3>, 3> cb;
+    const auto dc = face_corners(*c.disk, FaceHandle(int(f)));
+    for (int k = 0; k < 3; ++k)
+      if (!barycentric_in_face(mesh, c.vertex_original[size_t(dc[size_t(k)].idx())], FaceHandle(of), cb[size_t(k)]))
+        return R::failure(r.name + ": a piece of face " + std::to_string(of) + " lost its place in the cut");
+    c.corner_bary.push_back(cb);
   }
   auto loops = boundary_loops(*c.disk);
   const long chi = long(c.disk->n_vertices()) - long(c.disk->n_edges()) + long(c.disk->n_faces());
   if (loops.size() != 1 || chi != 1) return R::failure(r.name + ": cut along its paths it is not a disk (genus > 0 is not handled)");
   c.boundary.assign(loops[0].rbegin(), loops[0].rend());  // boundary halfedges run clockwise
-  // Path edges and loop edges of the boundary, by the original vertices.
+  // Path points by refined vertex (curve_vertices), with their fraction of the path's length.
   std::vector<std::unordered_map<int, int>> path_at(paths.size());
   std::vector<std::vector<double>> path_f(paths.size());
   for (size_t m = 0; m < paths.size(); ++m) {
+    const auto& ids = refined.curve_vertices[m];
     double len = 0;
-    path_f[m].push_back(0);
-    for (size_t j = 0; j < paths[m].vertices.size(); ++j) {
-      path_at[m][paths[m].vertices[j]] = int(j);
-      if (j) len += (mesh.point(VertexHandle(paths[m].vertices[j])) - mesh.point(VertexHandle(paths[m].vertices[j - 1]))).norm(),
-             path_f[m].push_back(len);
+    for (size_t j = 0; j < ids.size(); ++j) {
+      path_at[m][ids[j]] = int(j);
+      if (j) len += (refined.mesh.point(VertexHandle(ids[j])) - refined.mesh.point(VertexHandle(ids[j - 1]))).norm();
+      path_f[m].push_back(len);
     }
     for (double& f : path_f[m]) f = len > 0 ? f / len : 0;
   }
@@ -186,20 +249,20 @@ Result<RegionChart> cutRegion(const TriMesh& mesh, const RegionSet& s, int regio
   };
   const size_t n = c.boundary.size();
   c.place.resize(n);
+  auto refinedOf = [&](size_t i) { return D.vertex_refined[size_t(c.boundary[i % n])]; };
   for (size_t i = 0; i < n; ++i) {
-    const int o = c.vertex_original[size_t(c.boundary[i])];
-    const int next = c.vertex_original[size_t(c.boundary[(i + 1) % n])];
-    const int prev = c.vertex_original[size_t(c.boundary[(i + n - 1) % n])];
+    const int o = refinedOf(i), next = refinedOf(i + 1), prev = refinedOf(i + n - 1);
     BoundaryPlace& p = c.place[i];
     int m = -1, dir = 0;
     if (pathEdge(o, next, m, dir) || pathEdge(prev, o, m, dir)) p.path = m, p.dir = dir, p.f = path_f[size_t(m)][size_t(path_at[size_t(m)][o])];
-    for (int k : r.loops)
-      if (s.params[size_t(k)].at.count(o)) {
-        p.loop = k;
-        p.s = s.params[size_t(k)].s[size_t(s.params[size_t(k)].at.at(o))];
-        p.length = s.params[size_t(k)].length;
+    const SurfacePoint& op = c.vertex_original[size_t(c.boundary[i])];
+    for (int k = 0; k < int(r.loops.size()) && op.is_vertex(); ++k) {
+      const LoopParam& L = s.params[size_t(r.loops[size_t(k)])];
+      if (auto it = L.at.find(op.index); it != L.at.end()) {
+        p.loop = r.loops[size_t(k)], p.s = L.s[size_t(it->second)], p.length = L.length;
         break;
       }
+    }
     if (p.path < 0 && p.loop < 0) return R::failure(r.name + ": a boundary vertex of its disk lies on no loop and no cut path");
   }
   return R::success(std::move(c));
@@ -316,30 +379,89 @@ Result<bool> mapToCircle(RegionChart& c) {
 
 Eigen::Vector2d chartUv(const TriMesh& mesh, const RegionChart& c, const SurfacePoint& p, int face) {
   const Eigen::Vector2d nan(NAN, NAN);
-  if (face < 0 || size_t(face) >= c.disk_face.size() || c.disk_face[size_t(face)] < 0) return nan;
+  if (face < 0 || size_t(face) >= c.disk_faces.size() || c.disk_faces[size_t(face)].empty()) return nan;
   std::array<double, 3> b;
   if (!barycentric_in_face(mesh, p, FaceHandle(face), b)) return nan;
-  const auto oc = face_corners(mesh, FaceHandle(face));
-  const auto dc = face_corners(*c.disk, FaceHandle(c.disk_face[size_t(face)]));
-  Eigen::Vector2d uv = Eigen::Vector2d::Zero();
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 3; ++j)
-      if (c.vertex_original[size_t(dc[size_t(j)].idx())] == oc[size_t(k)].idx()) uv += b[size_t(k)] * c.uv[size_t(dc[size_t(j)].idx())];
+  // The piece of the face holding p (the cut may have split the face), by p's barycentrics.
+  double best = -INFINITY;
+  Eigen::Vector2d uv = nan;
+  for (int df : c.disk_faces[size_t(face)]) {
+    const auto& cb = c.corner_bary[size_t(df)];
+    Eigen::Matrix2d A;
+    A << cb[1][0] - cb[0][0], cb[2][0] - cb[0][0], cb[1][1] - cb[0][1], cb[2][1] - cb[0][1];
+    if (!(std::abs(A.determinant()) > 0)) continue;
+    const Eigen::Vector2d w12 = A.inverse() * Eigen::Vector2d(b[0] - cb[0][0], b[1] - cb[0][1]);
+    const std::array<double, 3> w{1 - w12.x() - w12.y(), w12.x(), w12.y()};
+    const double lowest = std::min({w[0], w[1], w[2]});
+    if (lowest <= best) continue;
+    best = lowest;
+    const auto dc = face_corners(*c.disk, FaceHandle(df));
+    uv = w[0] * c.uv[size_t(dc[0].idx())] + w[1] * c.uv[size_t(dc[1].idx())] + w[2] * c.uv[size_t(dc[2].idx())];
+  }
   return uv;
+}
+
+std::vector<std::array<Eigen::Vector2d, 2>> chartSegments(const TriMesh& mesh, const RegionChart& c, const SurfacePoint& p,
+                                                         const SurfacePoint& q, int face) {
+  std::vector<std::array<Eigen::Vector2d, 2>> out;
+  if (face < 0 || size_t(face) >= c.disk_faces.size()) return out;
+  std::array<double, 3> bp, bq;
+  if (!barycentric_in_face(mesh, p, FaceHandle(face), bp) || !barycentric_in_face(mesh, q, FaceHandle(face), bq)) return out;
+  const Eigen::Vector2d a(bp[0], bp[1]), d = Eigen::Vector2d(bq[0], bq[1]) - a;
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  struct Piece {
+    double s0, s1;
+    int df;
+  };
+  std::vector<Piece> pieces;
+  for (int df : c.disk_faces[size_t(face)]) {
+    const auto& cb = c.corner_bary[size_t(df)];
+    std::array<Eigen::Vector2d, 3> t;
+    for (int k = 0; k < 3; ++k) t[size_t(k)] = Eigen::Vector2d(cb[size_t(k)][0], cb[size_t(k)][1]);
+    const double area = cross(t[1] - t[0], t[2] - t[0]);
+    if (!(std::abs(area) > 0)) continue;
+    // Clip the segment a + s d, s in [0, 1], to the triangle's three half-planes.
+    double s0 = 0, s1 = 1;
+    const double eps = 1e-12;
+    for (int k = 0; k < 3 && s0 <= s1; ++k) {
+      const Eigen::Vector2d e0 = t[size_t(k)], e1 = t[size_t((k + 1) % 3)];
+      const double f0 = cross(e1 - e0, a - e0) / area, fd = cross(e1 - e0, d) / area;  // inside: f >= 0
+      if (std::abs(fd) < 1e-300) {
+        if (f0 < -eps) s1 = -1;
+        continue;
+      }
+      const double s = -f0 / fd;
+      if (fd > 0) s0 = std::max(s0, s);
+      else s1 = std::min(s1, s);
+    }
+    if (s1 - s0 > 1e-12) pieces.push_back({s0, s1, df});
+  }
+  std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.s0 < y.s0; });
+  for (const Piece& piece : pieces) {
+    const auto& cb = c.corner_bary[size_t(piece.df)];
+    const auto dc = face_corners(*c.disk, FaceHandle(piece.df));
+    auto uvAtS = [&](double sp) {
+      const Eigen::Vector2d x = a + sp * d;
+      Eigen::Matrix2d A;
+      A << cb[1][0] - cb[0][0], cb[2][0] - cb[0][0], cb[1][1] - cb[0][1], cb[2][1] - cb[0][1];
+      const Eigen::Vector2d w = A.inverse() * Eigen::Vector2d(x.x() - cb[0][0], x.y() - cb[0][1]);
+      return Eigen::Vector2d((1 - w.x() - w.y()) * c.uv[size_t(dc[0].idx())] + w.x() * c.uv[size_t(dc[1].idx())] +
+                             w.y() * c.uv[size_t(dc[2].idx())]);
+    };
+    out.push_back({uvAtS(piece.s0), uvAtS(piece.s1)});
+  }
+  return out;
 }
 
 SurfacePoint toOriginal(const TriMesh& mesh, const RegionChart& c, const SurfacePoint& p) {
   const FaceHandle df = incident_faces(*c.disk, p).front();
   std::array<double, 3> b{1, 0, 0};
   barycentric_in_face(*c.disk, p, df, b);
-  const int of = c.face_original[size_t(df.idx())];
-  const auto oc = face_corners(mesh, FaceHandle(of));
-  const auto dc = face_corners(*c.disk, df);
+  const auto& cb = c.corner_bary[size_t(df.idx())];
   std::array<double, 3> ob{0, 0, 0};
   for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 3; ++j)
-      if (oc[size_t(j)].idx() == c.vertex_original[size_t(dc[size_t(k)].idx())]) ob[size_t(j)] = b[size_t(k)];
-  return from_barycentric(mesh, FaceHandle(of), ob, 1e-9);
+    for (int j = 0; j < 3; ++j) ob[size_t(j)] += b[size_t(k)] * cb[size_t(k)][size_t(j)];
+  return from_barycentric(mesh, FaceHandle(c.face_original[size_t(df.idx())]), ob, 1e-9);
 }
 
 Eigen::Vector2d intoDisk(const RegionChart& c, const Eigen::Vector2d& q) {

@@ -2,6 +2,8 @@
 // Internal to the transport: one feature region cut into a disk along paths that join its
 // loops, and that disk mapped onto the unit circle (MVC, design decision 2) with a boundary
 // parameter tau in [0, 1) that the reference fixes and the instance reproduces.
+#include <array>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -12,19 +14,25 @@
 
 namespace isoquad::transport {
 
-// A cut path: original vertices from a vertex of loop `from` to a vertex of loop `to`.
+// A cut path from original vertex `start` on loop `from` to original vertex `end` on loop
+// `to`, as a curve on the region's patch mesh: the exact geodesic between them, or (where that
+// touches a loop or another path) the shortest edge path through the region's interior.
 struct CutPath {
   int from = -1, to = -1;
-  std::vector<int> vertices;
+  int start = -1, end = -1;
+  SurfaceCurve curve;
 };
 
-// Returns the cut paths of region r on the reference: loops joined into a tree, each new loop by
-// the shortest edge path through the region's interior from the loops already joined.
+// Returns the cut paths of region r on the reference: loops joined into a tree, each new loop at
+// the end of the shortest edge path from the loops already joined; error when there is none.
 Result<std::vector<CutPath>> referenceCutPaths(const TriMesh& mesh, const RegionSet& s, int region);
-// Returns the shortest edge path through region r's interior from original vertex a to b,
-// avoiding the vertices of `taken` (earlier paths); error when there is none.
-Result<std::vector<int>> pathBetween(const TriMesh& mesh, const RegionSet& s, int region, int a, int b,
-                                     const std::vector<CutPath>& taken);
+// Returns the cut paths between the given ends (start, end per path, in order) in region r: the
+// geodesics when they open the region into one disk, else shortest edge paths; error when
+// neither does.
+// Geodesics already found on a mesh, by (region, start, end): trial maps share most of their cuts.
+using GeodesicCache = std::map<std::array<int, 3>, SurfaceCurve>;
+Result<std::vector<CutPath>> cutPathsBetween(const RegionSet& s, int region, std::vector<CutPath> ends,
+                                             GeodesicCache* cache = nullptr);
 
 // Where a boundary vertex of the disk lies: on a cut path (a side of it) or on a loop.
 struct BoundaryPlace {
@@ -38,15 +46,16 @@ struct BoundaryPlace {
 
 struct RegionChart {
   std::unique_ptr<TriMesh> disk;       // the region cut open along its paths (held apart: the locator points at it)
-  std::vector<int> vertex_original;    // disk vertex -> original vertex
-  std::vector<int> face_original;      // disk face -> original face
+  std::vector<SurfacePoint> vertex_original;  // disk vertex -> point of the original mesh
+  std::vector<int> face_original;      // disk face -> original face (a cut through faces splits them)
+  std::vector<std::array<std::array<double, 3>, 3>> corner_bary;  // per disk face, its corners in the original face's barycentrics
   std::vector<int> boundary;           // disk boundary vertices, counter-clockwise with the faces
   std::vector<BoundaryPlace> place;    // per boundary vertex
   std::vector<double> tau;             // per boundary vertex
   std::vector<Eigen::Vector2d> uv;     // per disk vertex
   std::vector<int> flipped;            // disk faces whose image is not positively oriented
   std::unique_ptr<UvLocator> locator;
-  std::vector<int> disk_face;          // original face -> disk face (-1 outside the region)
+  std::vector<std::vector<int>> disk_faces;  // original face -> the disk faces it was split into (none outside the region)
 };
 
 // Returns region r of `mesh` cut along `paths` into a disk with its boundary places; error
@@ -68,6 +77,11 @@ Result<bool> mapToCircle(RegionChart& c);
 // Returns the uv of p, a point of the original mesh in the closure of original face `face`
 // (a face of the region), or NaN when the face is not the chart's.
 Eigen::Vector2d chartUv(const TriMesh& mesh, const RegionChart& c, const SurfacePoint& p, int face);
+// Returns the images of the straight segment p-q of original face `face` (a face of the region):
+// one uv segment per disk triangle it passes through, in order from p (a cut through the face
+// gives the two sides' pieces separate images; their places tell they meet).
+std::vector<std::array<Eigen::Vector2d, 2>> chartSegments(const TriMesh& mesh, const RegionChart& c, const SurfacePoint& p,
+                                                         const SurfacePoint& q, int face);
 // Returns the point of the original mesh whose image is q; error when q is outside the disk.
 Result<SurfacePoint> chartPoint(const TriMesh& mesh, const RegionChart& c, const Eigen::Vector2d& q);
 // Returns q, or the nearest point of the disk's boundary polygon when q lies outside it (a

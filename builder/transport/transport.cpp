@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "transport/chart_relax.h"
 #include "transport/loop_map.h"
 #include "transport/map_energy.h"
 #include "transport/region_chart.h"
@@ -55,11 +56,8 @@ struct TransportSource {
 
 namespace {
 
-// The rotation search round the shape alignment: +-1/16 turn (the alignment is near when the
-// loop's shape tells its rotation; where it does not, a circle, the energy decides within this
-// window), golden-section steps (each maps the loop's regions once).
-constexpr double kRotationSearch = 1.0 / 16;
-constexpr int kRotationSteps = 8;
+// ARAP local/global iterations on each instance chart (chart_relax.h).
+constexpr int kRelaxIterations = 8;
 
 // The loop (and, via `pos`, the positions) that every point of c lies along, consecutive
 // points one loop edge apart at most; -1 when c leaves every loop.
@@ -162,13 +160,19 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
         const auto f = common_face(reference, pts[i], pts[i + 1]);
         if (!f.is_valid())
           return R::failure("transport: layout arc " + std::to_string(a) + ": points " + std::to_string(i) + " and " + std::to_string(i + 1) + " share no face");
-        TransportSource::Segment g;
-        g.region = S.face_region[size_t(f.idx())];
-        g.a = transport::chartUv(reference, src->charts[size_t(g.region)], pts[i], f.idx());
-        g.b = transport::chartUv(reference, src->charts[size_t(g.region)], pts[i + 1], f.idx());
-        g.pa = transport::placeAt(src->charts[size_t(g.region)], g.a);
-        g.pb = transport::placeAt(src->charts[size_t(g.region)], g.b);
-        arc.segments.push_back(g);
+        const int region = S.face_region[size_t(f.idx())];
+        const RegionChart& C = src->charts[size_t(region)];
+        const auto pieces = transport::chartSegments(reference, C, pts[i], pts[i + 1], f.idx());
+        if (pieces.empty())
+          return R::failure("transport: layout arc " + std::to_string(a) + ": points " + std::to_string(i) + " and " + std::to_string(i + 1) + " have no image in their region's disk");
+        for (const auto& piece : pieces) {
+          TransportSource::Segment g;
+          g.region = region;
+          g.a = piece[0], g.b = piece[1];
+          g.pa = transport::placeAt(C, g.a);
+          g.pb = transport::placeAt(C, g.b);
+          arc.segments.push_back(g);
+        }
       }
     }
     src->arcs.push_back(std::move(arc));
@@ -229,20 +233,23 @@ bool append(const TriMesh& mesh, SurfaceCurve& c, SurfacePoint q) {
 }
 
 // Reference region r's chart replayed on instance region ir: the cut paths between the
-// loops' matched ends, the boundary parameter through the loop correspondences, the MVC map.
+// loops' matched ends (geodesics, kept in `cache` for the next trial map), the boundary
+// parameter through the loop correspondences, the MVC map.
 Result<RegionChart> instanceChart(const TransportSource& src, const TriMesh& instance, const RegionSet& I, int r, int ir,
-                                  const std::vector<LoopMap>& loops) {
+                                  const std::vector<LoopMap>& loops, transport::GeodesicCache& cache) {
   using R = Result<RegionChart>;
-  std::vector<CutPath> paths;
+  std::vector<CutPath> ends;
   for (const CutPath& p : src.paths[size_t(r)]) {
-    const int a = loops[size_t(p.from)].instanceVertex(p.vertices.front());
-    const int b = loops[size_t(p.to)].instanceVertex(p.vertices.back());
-    if (a < 0 || b < 0) return R::failure(I.regions[size_t(ir)].name + ": a cut end has no instance vertex");
-    auto v = transport::pathBetween(instance, I, ir, a, b, paths);
-    if (!v) return R::failure(v.error);
-    paths.push_back({p.from, p.to, std::move(v.value)});
+    CutPath e;
+    e.from = p.from, e.to = p.to;
+    e.start = loops[size_t(p.from)].instanceVertex(p.start);
+    e.end = loops[size_t(p.to)].instanceVertex(p.end);
+    if (e.start < 0 || e.end < 0) return R::failure(I.regions[size_t(ir)].name + ": a cut end has no instance vertex");
+    ends.push_back(e);
   }
-  auto c = transport::cutRegion(instance, I, ir, paths);
+  auto paths = transport::cutPathsBetween(I, ir, std::move(ends), &cache);
+  if (!paths) return R::failure(paths.error);
+  auto c = transport::cutRegion(instance, I, ir, paths.value);
   if (!c) return R::failure(c.error);
   RegionChart& C = c.value;
   C.tau.resize(C.boundary.size());
@@ -288,52 +295,18 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
     rep.loop_rotation.push_back(m.value.rotation);
     loops.push_back(std::move(m.value));
   }
-  // Rotations of the loops without corners: from the shape alignment, then the one of
-  // lowest map energy near it.
-  for (size_t k = 0; k < S.params.size(); ++k) {
-    if (!S.params[k].corners.empty()) continue;
-    std::vector<int> adjacent;
-    for (size_t r = 0; r < S.regions.size(); ++r)
-      if (std::find(S.regions[r].loops.begin(), S.regions[r].loops.end(), int(k)) != S.regions[r].loops.end()) adjacent.push_back(int(r));
-    // A loop with cut ends snaps them to instance vertices: rotations that snap alike give the
-    // same maps, computed once.
-    std::map<std::vector<double>, double> seen;
-    auto energyAt = [&](double rotation) {
-      auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], &rotation);
-      if (!m) return std::numeric_limits<double>::infinity();
-      const bool snapped = !src.anchors[k].empty();
-      if (snapped)
-        if (auto it = seen.find(m.value.inst_s); it != seen.end()) return it->second;
-      const std::vector<double> key = m.value.inst_s;
-      LoopMap keep = std::move(loops[k]);
-      loops[k] = std::move(m.value);
-      double e = 0, area = 0;
-      for (int r : adjacent) {
-        auto c = instanceChart(src, instance, I, r, pair[size_t(r)], loops);
-        double a = 0;
-        const double er = c ? transport::regionEnergy(src.charts[size_t(r)], c.value, &a) : std::numeric_limits<double>::infinity();
-        e += er * a, area += a;
-      }
-      loops[k] = std::move(keep);
-      const double energy = area > 0 ? e / area : std::numeric_limits<double>::infinity();
-      if (snapped) seen[key] = energy;
-      return energy;
-    };
-    const double start = loops[k].rotation;
-    double best = transport::goldenSection(energyAt, start - kRotationSearch, start + kRotationSearch, kRotationSteps);
-    if (!(energyAt(best) < energyAt(start))) best = start;  // a flat energy (a symmetric shape) keeps the alignment
-    auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], &best);
-    if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
-    loops[k] = std::move(m.value);
-    rep.loop_rotation[k] = loops[k].rotation;
-  }
+  transport::GeodesicCache geodesics;
   // Per region: the reference's cut replayed between the matched ends, the disk map.
   std::vector<RegionChart> charts(S.regions.size());
   for (size_t r = 0; r < S.regions.size(); ++r) {
-    auto c = instanceChart(src, instance, I, int(r), pair[r], loops);
+    auto c = instanceChart(src, instance, I, int(r), pair[r], loops, geodesics);
     if (!c) return R::failure(c.error);
     if (!c.value.flipped.empty())
       return R::failure(I.regions[size_t(pair[r])].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in its disk map");
+    // The interior made as rigid as possible against the reference (the MVC map is the start).
+    auto relaxed = transport::relaxChart(src.charts[r], c.value, kRelaxIterations);
+    if (!relaxed) return R::failure(I.regions[size_t(pair[r])].name + ": " + relaxed.error);
+    rep.relax_iterations += relaxed.value.iterations;
     rep.flipped += c.value.flipped.size();
     charts[r] = std::move(c.value);
   }

@@ -9,17 +9,23 @@
 // into a tree) are replayed between matched end points on the instance. Both disks are mapped
 // onto the unit circle by mean value coordinates with corresponding boundary points: loops
 // correspond by normalised arc length between anchors (corners, cut end points), a loop
-// without corners by a rotation; cut sides by normalised arc length. The composition
+// without corners by a rotation (the cyclic shift that best aligns its shape with the
+// reference loop's); cut sides by normalised arc length. Cut paths are exact geodesics where
+// they open the region into a disk (shortest edge paths otherwise). The composition
 // reference -> circle -> instance is bijective (Floater: convex boundary, positive weights).
 // Nodes and arcs are pushed through it: an arc's straight pieces in each reference face are
 // pulled back exactly across the instance's triangles (UvLocator::inverse_segment), an arc
 // along a loop becomes the instance's loop between the transported nodes.
 //
+// The instance's disk map is then made as rigid as possible against the reference's (ARAP
+// local/global, boundary kept; a step that would flip a triangle is not taken).
+//
 // Scope and simplifications (said where they are made): regions of genus 0 with at least one
-// loop; the interior of the map is the MVC harmonic map (no distortion energy is minimised
-// over the interior yet); a loop without corners takes its rotation from the symmetric
-// Dirichlet energy of the maps of the regions it bounds, searched around the rotation that
-// best aligns its shape with the reference loop's.
+// loop; the boundary correspondence (loops and cut sides) is fixed, only the interior is
+// relaxed: the cut does not move, so a twisting region does not carry its interior along; a
+// loop without corners takes its rotation from its shape alone, not from the map's energy (a
+// search of the symmetric Dirichlet energy round it was tried: it followed a twisting cup
+// better but made non-twisting families worse, docs/layout.md).
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,7 +43,8 @@ struct TransportReport {
   size_t regions = 0;
   size_t flipped = 0;                 // flipped triangles over all region maps (0 when bijective)
   std::vector<double> loop_rotation;  // per loop: the rotation chosen (turns), 0 for loops with corners
-  double energy = 0;                  // area-weighted mean symmetric Dirichlet energy of the maps (4 = isometry)
+  double energy = 0;                  // area-weighted mean symmetric Dirichlet energy of the final maps (4 = isometry)
+  int relax_iterations = 0;           // ARAP iterations taken, over all regions
   double seconds = 0;
 };
 

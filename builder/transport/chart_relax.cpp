@@ -1,0 +1,147 @@
+// ARAP local/global relaxation of an instance chart against the reference chart.
+#include "transport/chart_relax.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+
+#include "surface/square_map.h"
+
+namespace isoquad::transport {
+
+using OpenMesh::FaceHandle;
+using OpenMesh::VertexHandle;
+
+namespace {
+
+// A triangle's corners in an orthonormal frame of its own plane: x0 = 0, x1 on the first axis.
+bool localFrame(const Vec3& a, const Vec3& b, const Vec3& c, Eigen::Vector2d& p1, Eigen::Vector2d& p2) {
+  const Vec3 e1 = b - a, e2 = c - a;
+  const double l = e1.norm();
+  const Vec3 n = OpenMesh::cross(e1, e2);
+  if (!(l > 0) || !(n.norm() > 0)) return false;
+  const Vec3 x = e1 / l, y = OpenMesh::cross(n / n.norm(), x);
+  p1 = Eigen::Vector2d(l, 0);
+  p2 = Eigen::Vector2d(OpenMesh::dot(e2, x), OpenMesh::dot(e2, y));
+  return true;
+}
+
+// The rotation nearest to m (2x2, det +1).
+Eigen::Matrix2d nearestRotation(const Eigen::Matrix2d& m) {
+  const double a = m(0, 0) + m(1, 1), b = m(1, 0) - m(0, 1);
+  const double r = std::hypot(a, b);
+  if (!(r > 0)) return Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d R;
+  R << a / r, -b / r, b / r, a / r;
+  return R;
+}
+
+}  // namespace
+
+Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int iterations) {
+  using R = Result<RelaxReport>;
+  RelaxReport rep;
+  const TriMesh& D = *inst.disk;
+  const size_t nv = D.n_vertices(), nf = D.n_faces();
+  // Reference faces: the map uv -> reference surface (its face's own frame), M = Y W^-1.
+  std::vector<Eigen::Matrix2d> ref_m(ref.disk->n_faces(), Eigen::Matrix2d::Identity());
+  for (FaceHandle f : ref.disk->faces()) {
+    const auto c = face_corners(*ref.disk, f);
+    Eigen::Vector2d y1, y2;
+    if (!localFrame(ref.disk->point(c[0]), ref.disk->point(c[1]), ref.disk->point(c[2]), y1, y2)) continue;
+    Eigen::Matrix2d Y, W;
+    Y << y1, y2;
+    W << ref.uv[size_t(c[1].idx())] - ref.uv[size_t(c[0].idx())], ref.uv[size_t(c[2].idx())] - ref.uv[size_t(c[0].idx())];
+    if (std::abs(W.determinant()) > 0) ref_m[size_t(f.idx())] = Y * W.inverse();
+  }
+  // Instance faces: gradient basis g_k (grad of the hat function of corner k, in the face's
+  // frame) and area.
+  std::vector<std::array<Eigen::Vector2d, 3>> grad(nf);
+  std::vector<double> area(nf, 0.0);
+  std::vector<std::array<int, 3>> corner(nf);
+  for (FaceHandle f : D.faces()) {
+    const auto c = face_corners(D, f);
+    for (int k = 0; k < 3; ++k) corner[size_t(f.idx())][size_t(k)] = c[size_t(k)].idx();
+    Eigen::Vector2d p1, p2;
+    if (!localFrame(D.point(c[0]), D.point(c[1]), D.point(c[2]), p1, p2)) continue;
+    const std::array<Eigen::Vector2d, 3> p{Eigen::Vector2d::Zero(), p1, p2};
+    const double a2 = p1.x() * p2.y() - p1.y() * p2.x();
+    area[size_t(f.idx())] = 0.5 * std::abs(a2);
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d e = p[size_t((k + 2) % 3)] - p[size_t((k + 1) % 3)];  // the edge opposite corner k
+      grad[size_t(f.idx())][size_t(k)] = Eigen::Vector2d(-e.y(), e.x()) / a2;
+    }
+  }
+  // The system over the interior vertices (the boundary stays): K = sum_t A_t g_i . g_j.
+  std::vector<int> unknown(nv, -1);
+  std::vector<char> fixed(nv, 0);
+  for (int b : inst.boundary) fixed[size_t(b)] = 1;
+  int n = 0;
+  for (size_t v = 0; v < nv; ++v)
+    if (!fixed[v]) unknown[v] = n++;
+  if (n == 0) return R::success(rep);
+  std::vector<Eigen::Triplet<double>> trip;
+  for (size_t t = 0; t < nf; ++t)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int a = unknown[size_t(corner[t][size_t(i)])], b = unknown[size_t(corner[t][size_t(j)])];
+        if (a >= 0 && b >= 0) trip.emplace_back(a, b, area[t] * grad[t][size_t(i)].dot(grad[t][size_t(j)]));
+      }
+  Eigen::SparseMatrix<double> K(n, n);
+  K.setFromTriplets(trip.begin(), trip.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
+  if (solver.info() != Eigen::Success) return R::failure("the ARAP system cannot be factorised");
+  auto jacobian = [&](size_t t, const std::vector<Eigen::Vector2d>& uv) {
+    Eigen::Matrix2d G = Eigen::Matrix2d::Zero();
+    for (int k = 0; k < 3; ++k) G += uv[size_t(corner[t][size_t(k)])] * grad[t][size_t(k)].transpose();
+    return G;  // rows u, v; columns the face's frame axes
+  };
+  // Targets L_t = M^-1 R (M at the face's place in the reference's disk) and the energy.
+  auto targets = [&](const std::vector<Eigen::Vector2d>& uv, std::vector<Eigen::Matrix2d>& L) {
+    double e = 0, total = 0;
+    for (size_t t = 0; t < nf; ++t) {
+      const Eigen::Vector2d centre = (uv[size_t(corner[t][0])] + uv[size_t(corner[t][1])] + uv[size_t(corner[t][2])]) / 3.0;
+      auto p = ref.locator->locate(intoDisk(ref, centre), 1e-9);
+      Eigen::Matrix2d M = Eigen::Matrix2d::Identity();
+      if (p) M = ref_m[size_t(incident_faces(*ref.disk, p.value).front().idx())];
+      const Eigen::Matrix2d C = M * jacobian(t, uv);
+      const Eigen::Matrix2d Rt = nearestRotation(C);
+      e += area[t] * (C - Rt).squaredNorm(), total += area[t];
+      L[t] = std::abs(M.determinant()) > 0 ? Eigen::Matrix2d(M.inverse() * Rt) : jacobian(t, uv);
+    }
+    return total > 0 ? e / total : 0.0;
+  };
+  std::vector<Eigen::Matrix2d> L(nf);
+  rep.energy_before = rep.energy_after = targets(inst.uv, L);
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
+    for (size_t t = 0; t < nf; ++t)
+      for (int i = 0; i < 3; ++i) {
+        const int a = unknown[size_t(corner[t][size_t(i)])];
+        if (a < 0) continue;
+        for (int c = 0; c < 2; ++c) {
+          double r = area[t] * grad[t][size_t(i)].dot(L[t].row(c).transpose());
+          for (int j = 0; j < 3; ++j)  // the fixed boundary's share moves to the right-hand side
+            if (const int v = corner[t][size_t(j)]; fixed[size_t(v)]) r -= area[t] * grad[t][size_t(i)].dot(grad[t][size_t(j)]) * inst.uv[size_t(v)][c];
+          rhs(a, c) += r;
+        }
+      }
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    if (solver.info() != Eigen::Success || !x.allFinite()) return R::failure("the ARAP solve failed");
+    std::vector<Eigen::Vector2d> uv = inst.uv;
+    for (size_t v = 0; v < nv; ++v)
+      if (unknown[v] >= 0) uv[v] = x.row(unknown[v]).transpose();
+    if (!flipped_faces(D, uv, false).empty()) {
+      rep.stopped_by_flip = true;
+      break;
+    }
+    inst.uv = std::move(uv);
+    rep.iterations = it + 1;
+    rep.energy_after = targets(inst.uv, L);
+  }
+  inst.locator = std::make_unique<UvLocator>(*inst.disk, inst.uv);
+  return R::success(rep);
+}
+
+}  // namespace isoquad::transport
