@@ -338,6 +338,26 @@ Eigen::Vector2d uvAt(const RegionChart& c, const BoundaryPlace& where) {
   return (1 - t) * c.uv[size_t(c.boundary[i])] + t * c.uv[size_t(c.boundary[(i + 1) % c.boundary.size()])];
 }
 
+std::vector<SurfacePoint> alongCut(const RegionChart& c, int path, int dir, double fa, double fb) {
+  std::vector<SurfacePoint> out;
+  auto at = [&](double f) {
+    BoundaryPlace p;
+    p.path = path, p.dir = dir, p.f = f;
+    auto q = c.locator->locate(uvAt(c, p), 1e-9);
+    if (q) out.push_back(q.value);
+  };
+  at(fa);
+  std::vector<std::pair<double, int>> run;
+  for (size_t i = 0; i < c.boundary.size(); ++i)
+    if (c.place[i].path == path && c.place[i].dir == dir && (c.place[i].f - fa) * (c.place[i].f - fb) < 0)
+      run.emplace_back(c.place[i].f, c.boundary[i]);
+  std::sort(run.begin(), run.end());
+  if (fb < fa) std::reverse(run.begin(), run.end());
+  for (auto [f, v] : run) out.push_back(SurfacePoint::at_vertex(OpenMesh::VertexHandle(v)));
+  at(fb);
+  return out;
+}
+
 BoundaryPlace placeAt(const RegionChart& c, const Eigen::Vector2d& q) {
   BoundaryPlace out;
   size_t i;

@@ -68,6 +68,9 @@ void tauByLength(RegionChart& c);
 double tauAt(const RegionChart& ref, const BoundaryPlace& where);
 // Returns the uv of a place on chart c's own boundary (NaN when it has none there).
 Eigen::Vector2d uvAt(const RegionChart& c, const BoundaryPlace& where);
+// Returns the disk's points along side `dir` of cut path `path` from fraction fa to fb (ends
+// included): where a reference arc runs along its cut, the instance's arc runs along the cut.
+std::vector<SurfacePoint> alongCut(const RegionChart& c, int path, int dir, double fa, double fb);
 // Returns the boundary place of uv q when q lies on the boundary polygon (path and loop -1 otherwise).
 BoundaryPlace placeAt(const RegionChart& c, const Eigen::Vector2d& q);
 // Solves the MVC map with the boundary at (cos 2 pi tau, sin 2 pi tau); error when tau does not

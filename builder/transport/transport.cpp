@@ -367,7 +367,15 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
           const Eigen::Vector2d q = transport::uvAt(C, place);
           return q.allFinite() ? q : transport::intoDisk(C, uv);
         };
-        auto piece = C.locator->inverse_segment(end(seg.a, seg.pa), end(seg.b, seg.pb));
+        Result<SurfaceCurve> piece;
+        if (seg.pa.path >= 0 && seg.pb.path == seg.pa.path && seg.pb.dir == seg.pa.dir) {
+          // The reference arc runs along its cut here (a straight arc beside a straight cut on a
+          // flat face): the instance's runs along the instance's cut, the same points either side.
+          piece.value.points = transport::alongCut(C, seg.pa.path, seg.pa.dir, seg.pa.f, seg.pb.f);
+          if (piece.value.points.size() < 2) piece.error = "its piece along a cut has no image";
+        } else {
+          piece = C.locator->inverse_segment(end(seg.a, seg.pa), end(seg.b, seg.pb));
+        }
 
         if (!piece)
           return R::failure("layout arc " + std::to_string(a) + " in " + I.regions[size_t(pair[size_t(seg.region)])].name + ": " + piece.error);
