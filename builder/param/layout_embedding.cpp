@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -28,8 +29,15 @@ struct RawPatch {
   std::array<int, 4> side_arcs{-1, -1, -1, -1};  // the decomposition's arc under each side (-1: none found)
 };
 
+// Names a piece of the cut, with its centroid so that it can be found on the surface.
 std::string patchName(const CutMesh& cut, int p) {
-  return "layout patch (cut piece " + std::to_string(p) + ", " + std::to_string(cut.patches[p].mesh.n_faces()) + " faces)";
+  const TriMesh& m = cut.patches[p].mesh;
+  Vec3 c(0, 0, 0);
+  for (auto v : m.vertices()) c += m.point(v);
+  if (m.n_vertices()) c /= double(m.n_vertices());
+  char at[96];
+  std::snprintf(at, sizeof at, " round (%.4g, %.4g, %.4g)", c[0], c[1], c[2]);
+  return "layout patch (cut piece " + std::to_string(p) + ", " + std::to_string(m.n_faces()) + " faces" + at + ")";
 }
 
 }  // namespace

@@ -359,17 +359,31 @@ std::vector<SurfacePoint> alongCut(const RegionChart& c, int path, int dir, doub
 }
 
 BoundaryPlace placeAt(const RegionChart& c, const Eigen::Vector2d& q) {
+  // Only points on the boundary polygon's edges (uv units on the unit disk) have a place. A
+  // point at a cut's end lies on a loop edge and a path edge: the path edge is taken, since it
+  // tells on which side of the cut the point was seen (the end has a copy on each side).
   BoundaryPlace out;
-  size_t i;
-  double t;
-  // Only points on the boundary polygon's edges (uv units on the unit disk) have a place.
-  if (nearestOnBoundary(c, q, i, t) > 1e-9) return out;
-  const BoundaryPlace &pa = c.place[i], &pb = c.place[(i + 1) % c.boundary.size()];
-  if (pa.path >= 0 && pa.path == pb.path && pa.dir == pb.dir) {
-    out.path = pa.path, out.dir = pa.dir, out.f = (1 - t) * pa.f + t * pb.f;
-  } else if (pa.loop >= 0 && pa.loop == pb.loop) {
-    out.loop = pa.loop, out.length = pa.length;
-    out.s = std::fmod(pa.s + t * wrap(pb.s - pa.s, pa.length) + 2 * pa.length, pa.length);
+  const size_t n = c.boundary.size();
+  double best = 1e-9;
+  bool best_path = false;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = c.uv[size_t(c.boundary[i])], b = c.uv[size_t(c.boundary[(i + 1) % n])];
+    const double t = std::clamp((q - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+    const double d = (a + t * (b - a) - q).norm();
+    const BoundaryPlace &pa = c.place[i], &pb = c.place[(i + 1) % n];
+    const bool path = pa.path >= 0 && pa.path == pb.path && pa.dir == pb.dir;
+    if (d > 1e-9 || (d > best && !(path && !best_path)) || (best_path && !path)) continue;
+    if (path) {
+      out = BoundaryPlace{};
+      out.path = pa.path, out.dir = pa.dir, out.f = (1 - t) * pa.f + t * pb.f;
+    } else if (pa.loop >= 0 && pa.loop == pb.loop) {
+      out = BoundaryPlace{};
+      out.loop = pa.loop, out.length = pa.length;
+      out.s = std::fmod(pa.s + t * wrap(pb.s - pa.s, pa.length) + 2 * pa.length, pa.length);
+    } else {
+      continue;
+    }
+    best = d, best_path = path;
   }
   return out;
 }
