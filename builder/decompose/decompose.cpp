@@ -265,7 +265,7 @@ int Builder::addNode(const SurfacePoint& p, bool sharp) {
   // through two cuts (pants, then the region), otherwise shares no face with the next point
   // of an arc that leaves it on the other side of that edge; and a node a hair off a vertex
   // becomes a loop vertex of its own beside it (a sliver the next wave's arcs, pulled back
-  // from a square map, cross without a point in it: casting_009).
+  // from a square map, cross without a point in it; met on a CAD face with holes).
   out_.nodes.push_back(canonical(mesh_, p, 1e-4));
   out_.node_sharp.push_back(sharp);
   return int(out_.nodes.size()) - 1;
@@ -273,10 +273,10 @@ int Builder::addNode(const SurfacePoint& p, bool sharp) {
 
 // The arc's own ends lie within tol_ of its nodes and are replaced by them. An arc traced in a
 // cut mesh from the loop vertex nearest a node may leave through a face the node's element
-// does not touch (node and vertex a hair apart, casting_003): then the own end stays between.
+// does not touch (node and vertex a hair apart): then the own end stays between.
 // A node snapped onto an edge that the arc crosses right beside it would make the arc's first
 // segment run along that edge, over the next arc's (two arcs leaving a hub-square corner on
-// the filleted T, tshapefillet_007): such crossings of the node's own edge are dropped.
+// a smooth hub): such crossings of the node's own edge are dropped.
 void Builder::addArc(SurfaceCurve c, int from, int to, bool sharp) {
   auto attach = [&](const SurfacePoint& node, bool front) {
     auto& p = c.points;

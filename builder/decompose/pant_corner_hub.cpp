@@ -138,7 +138,7 @@ Result<CornerGrid> cornerHubGrid(const TriMesh& pant, const std::array<int, 4>& 
           return S::failure("corner grid: node (" + std::to_string(i) + ", " + std::to_string(j) + ") is not on the pant");
         // Snapped as Builder::addNode snaps nodes (1e-4), and the pieces aimed at the snapped
         // point: a node moved after them lies beside their last segments, on an edge one of
-        // them runs along (coarse plate_006: a patch without its corner).
+        // them runs along (on coarse meshes: a patch without its corner).
         const SurfacePoint n = canonical(pant, p.value, 1e-4);
         out.nodes.push_back(n);
         out.corner.push_back(-1);

@@ -34,7 +34,7 @@ namespace isoquad {
 // crossing was first taken where the seam meets the other leg's temporary curve W_Tj (f_j at
 // W_Tj's level), but on every generated pant W_T1 and W_T2 overlap in the crotch (the seam
 // leaves the hole with f_j already 0.55 below W_Tj's level on makePants(8)); then the seam's
-// first point beyond the hole's rim (a 50-degree kink in W_S2 on tshape_017); now the seam
+// first point beyond the hole's rim (a 50-degree kink in W_S2 where the seam bends there); now the seam
 // point of least turning (the same point as before on the generated pants). Tried: the seam
 // point giving the shortest two segments in uv picks the first point beyond the rim again.
 // Nodes 4-7 split the free sides at strip_split of their 3D length (by uv length the X+ pieces
@@ -96,7 +96,7 @@ Result<Parts> acrossSeam(const TriMesh& pant, const BranchCylinderMap& T, const 
 // The point of the seam beyond the hole's rim (its piece towards the other leg, inner points)
 // where the free side a -> seam | seam -> b turns least in 3D. The map is not continuous across
 // its seam, so the two straight segments meet there at an angle; the seam's first point beyond
-// the rim (the rule before) left a 50-degree kink in W_S2 on the T-shape (tshape_017: SJ 0.495
+// the rim (the rule before) left a 50-degree kink in W_S2 on a T-shape instance (SJ 0.495
 // beside it). The tangents are taken 1e-3 into the square from each copy.
 Result<SurfacePoint> seamCrossing(const TriMesh& pant, const BranchCylinderMap& T, const UvLocator& loc, const Eigen::Vector2d& a,
                                   const Eigen::Vector2d& b, int dir) {
