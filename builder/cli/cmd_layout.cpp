@@ -61,11 +61,7 @@ int runLayout(int argc, char** argv) {
     std::vector<std::string> regions;
     FamilyLayout f = layoutReference(mesh, request, ref, &regions);
     saveFamilyLayout(f, out);
-    if (a.has("lines-out")) {
-      const std::string lines = a.get("lines-out");
-      if (lines.size() > 4 && lines.substr(lines.size() - 4) == ".obj") writeLayoutObj(f.layout, lines);
-      else writeLayoutGltf(f.layout, lines);
-    }
+    if (a.has("lines-out")) writeLayoutLines(f.layout, a.get("lines-out"));
     progress.done("layout", out);
     std::vector<int> counts;
     for (auto& arc : f.layout.arcs) counts.push_back(arc.count);

@@ -9,8 +9,8 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "family/build_instance.h"
-#include "layout/layout_export.h"
 #include "family/build_report.h"
+#include "layout/layout_export.h"
 #include "quads/quad_mesh_io.h"
 #include "util/progress.h"
 
@@ -47,10 +47,7 @@ int runMesh(int argc, char** argv) {
     progress.report("mesh", 0, 0, path);
     QuadLayout embedded;
     auto writeLines = [&] {
-      const std::string lines = a.get("lines-out");
-      if (lines.empty() || embedded.nodes.empty()) return;
-      if (lines.size() > 4 && lines.substr(lines.size() - 4) == ".obj") writeLayoutObj(embedded, lines);
-      else writeLayoutGltf(embedded, lines);
+      if (a.has("lines-out") && !embedded.nodes.empty()) writeLayoutLines(embedded, a.get("lines-out"));
     };
     InstanceQuads q;
     try {

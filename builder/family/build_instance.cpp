@@ -21,6 +21,36 @@ std::shared_ptr<EmbeddedLayout> embed(TriMesh& mesh, const LayoutCurves& curves,
   return e.value;
 }
 
+// The curves themselves (nodes, arcs as polylines; no patches), to look at when they could not
+// be embedded.
+QuadLayout bareCurves(const TriMesh& mesh, const LayoutCurves& curves) {
+  QuadLayout l;
+  for (const SurfacePoint& n : curves.nodes) l.nodes.push_back({position(mesh, n)});
+  for (const CurveArc& a : curves.arcs) {
+    LayoutArc arc;
+    arc.polyline = positions(mesh, a.curve);
+    arc.from = a.from, arc.to = a.to, arc.sharp = a.sharp;
+    l.arcs.push_back(std::move(arc));
+  }
+  return l;
+}
+
+// Where the first folded quad is (its patch and centre), for the error message.
+std::string firstFold(const QuadMesh& quads) {
+  for (size_t q = 0; q < quads.quads.size(); ++q) {
+    std::array<Vec3, 4> c;
+    for (int k = 0; k < 4; ++k) {
+      const auto& p = quads.positions[quads.quads[q][size_t(k)]];
+      c[size_t(k)] = Vec3(p[0], p[1], p[2]);
+    }
+    if (quadScaledJacobian(c) > 0) continue;
+    const Vec3 m = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+    return ", the first in patch " + (quads.quad_patch.empty() ? std::string("?") : std::to_string(quads.quad_patch[q])) + " at (" +
+           std::to_string(m[0]) + ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")";
+  }
+  return "";
+}
+
 LayoutCheckOptions checks(const TriMesh& mesh) {
   LayoutCheckOptions o;
   o.expected_euler = int(computeTopology(mesh).euler);
@@ -86,17 +116,7 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   try {
     e = embed(mesh, curves.value, name);
   } catch (const LayoutError&) {
-    // Not a layout yet: the curves themselves (nodes, arcs as polylines) to look at.
-    if (embedded) {
-      *embedded = QuadLayout{};
-      for (const SurfacePoint& n : curves.value.nodes) embedded->nodes.push_back({position(mesh, n)});
-      for (const CurveArc& a : curves.value.arcs) {
-        LayoutArc arc;
-        arc.polyline = positions(mesh, a.curve);
-        arc.from = a.from, arc.to = a.to, arc.sharp = a.sharp;
-        embedded->arcs.push_back(std::move(arc));
-      }
-    }
+    if (embedded) *embedded = bareCurves(mesh, curves.value);
     throw;
   }
   if (embedded) *embedded = e->layout;
@@ -110,23 +130,9 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.quality = elementQuality(out.quads);
   // A folded quad is a wrong mesh, whatever the rest of the report says: refuse it by name.
-  if (out.quality.inverted) {
-    // Say where: the patch and position of the first folded quad, to look at with --lines-out.
-    std::string where;
-    for (size_t q = 0; q < out.quads.quads.size() && where.empty(); ++q) {
-      std::array<Vec3, 4> c;
-      for (int k = 0; k < 4; ++k) {
-        const auto& p = out.quads.positions[out.quads.quads[q][size_t(k)]];
-        c[size_t(k)] = Vec3(p[0], p[1], p[2]);
-      }
-      if (quadScaledJacobian(c) > 0) continue;
-      const Vec3 m = 0.25 * (c[0] + c[1] + c[2] + c[3]);
-      where = ", the first in patch " + (out.quads.quad_patch.empty() ? std::string("?") : std::to_string(out.quads.quad_patch[q])) +
-              " at (" + std::to_string(m[0]) + ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")";
-    }
+  if (out.quality.inverted)
     throw LayoutError(name + ": " + std::to_string(out.quality.inverted) +
-                      " quads are inverted (scaled Jacobian <= 0): the layout folds on this instance" + where);
-  }
+                      " quads are inverted (scaled Jacobian <= 0): the layout folds on this instance" + firstFold(out.quads));
   out.irregular = irregularVertices(out.quads, layoutBoundaryCorners(out.layout));
   for (const LayoutNode& n : out.layout.nodes) out.irregular_nodes += n.irregular;
   if (distance) out.distance = twoSidedDistance(out.quads, mesh);

@@ -148,4 +148,9 @@ void writeLayoutGltf(const QuadLayout& layout, const std::string& path) {
     throw LayoutError(path + ": cannot write the glTF file");
 }
 
+void writeLayoutLines(const QuadLayout& layout, const std::string& path) {
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".obj") == 0) writeLayoutObj(layout, path);
+  else writeLayoutGltf(layout, path);
+}
+
 }  // namespace isoquad

@@ -17,4 +17,7 @@ void writeLayoutObj(const QuadLayout& layout, const std::string& path);
 // in ".glb", else .gltf with an embedded buffer. Throws LayoutError on a write failure.
 void writeLayoutGltf(const QuadLayout& layout, const std::string& path);
 
+// Writes the layout as OBJ when the path ends in ".obj", else as glTF (.gltf or .glb).
+void writeLayoutLines(const QuadLayout& layout, const std::string& path);
+
 }  // namespace isoquad

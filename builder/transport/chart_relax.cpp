@@ -97,23 +97,20 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int it
     for (int k = 0; k < 3; ++k) G += uv[size_t(corner[t][size_t(k)])] * grad[t][size_t(k)].transpose();
     return G;  // rows u, v; columns the face's frame axes
   };
-  // Targets L_t = M^-1 R (M at the face's place in the reference's disk) and the energy.
+  // Targets L_t = M^-1 R: M at the face's place in the reference's disk, R the rotation nearest
+  // to the composite Jacobian M G.
   auto targets = [&](const std::vector<Eigen::Vector2d>& uv, std::vector<Eigen::Matrix2d>& L) {
-    double e = 0, total = 0;
     for (size_t t = 0; t < nf; ++t) {
       const Eigen::Vector2d centre = (uv[size_t(corner[t][0])] + uv[size_t(corner[t][1])] + uv[size_t(corner[t][2])]) / 3.0;
       auto p = ref.locator->locate(intoDisk(ref, centre), 1e-9);
       Eigen::Matrix2d M = Eigen::Matrix2d::Identity();
       if (p) M = ref_m[size_t(incident_faces(*ref.disk, p.value).front().idx())];
-      const Eigen::Matrix2d C = M * jacobian(t, uv);
-      const Eigen::Matrix2d Rt = nearestRotation(C);
-      e += area[t] * (C - Rt).squaredNorm(), total += area[t];
-      L[t] = std::abs(M.determinant()) > 0 ? Eigen::Matrix2d(M.inverse() * Rt) : jacobian(t, uv);
+      const Eigen::Matrix2d G = jacobian(t, uv);
+      L[t] = std::abs(M.determinant()) > 0 ? Eigen::Matrix2d(M.inverse() * nearestRotation(M * G)) : G;
     }
-    return total > 0 ? e / total : 0.0;
   };
   std::vector<Eigen::Matrix2d> L(nf);
-  rep.energy_before = rep.energy_after = targets(inst.uv, L);
+  targets(inst.uv, L);
   for (int it = 0; it < iterations; ++it) {
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
     for (size_t t = 0; t < nf; ++t)
@@ -138,7 +135,7 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int it
     }
     inst.uv = std::move(uv);
     rep.iterations = it + 1;
-    rep.energy_after = targets(inst.uv, L);
+    targets(inst.uv, L);
   }
   inst.locator = std::make_unique<UvLocator>(*inst.disk, inst.uv);
   return R::success(rep);

@@ -12,7 +12,6 @@ namespace isoquad::transport {
 struct RelaxReport {
   int iterations = 0;        // iterations taken
   bool stopped_by_flip = false;
-  double energy_before = 0, energy_after = 0;  // mean ARAP energy per unit area
 };
 
 // Improves inst's interior uv against `ref` (the paired reference chart) in `iterations`

@@ -40,8 +40,7 @@ double through(const std::vector<double>& a, const std::vector<double>& b, doubl
 
 }  // namespace
 
-std::vector<LoopAnchors> referenceAnchors(const TriMesh& mesh, const RegionSet& s, const std::vector<std::vector<CutPath>>& paths) {
-  (void)mesh;
+std::vector<LoopAnchors> referenceAnchors(const RegionSet& s, const std::vector<std::vector<CutPath>>& paths) {
   std::vector<LoopAnchors> out(s.params.size());
   for (size_t k = 0; k < s.params.size(); ++k) {
     const LoopParam& P = s.params[k];
@@ -83,19 +82,25 @@ double alignLoop(const TriMesh& instance, const LoopParam& inst, const std::vect
 }
 
 double LoopMap::toInstance(double s) const { return through(ref_s, inst_s, ref_length, inst_length, s); }
-double LoopMap::toReference(double s) const {
-  // The inverse: the same construction with the roles swapped (anchors sorted by instance arc length).
-  std::vector<size_t> order(inst_s.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return inst_s[a] < inst_s[b]; });
-  std::vector<double> a, b;
-  for (size_t i : order) a.push_back(inst_s[i]), b.push_back(ref_s[i]);
-  return through(a, b, inst_length, ref_length, s);
-}
+double LoopMap::toReference(double s) const { return through(back_from, back_to, inst_length, ref_length, s); }
 int LoopMap::instanceVertex(int reference_vertex) const {
   auto it = vertex.find(reference_vertex);
   return it == vertex.end() ? -1 : it->second;
 }
+
+namespace {
+
+// The inverse's anchors: the same construction with the roles swapped, sorted by instance arc length.
+LoopMap withInverse(LoopMap m) {
+  std::vector<size_t> order(m.inst_s.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return m.inst_s[a] < m.inst_s[b]; });
+  m.back_from.clear(), m.back_to.clear();
+  for (size_t i : order) m.back_from.push_back(m.inst_s[i]), m.back_to.push_back(m.ref_s[i]);
+  return m;
+}
+
+}  // namespace
 
 Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const LoopParam& inst, const LoopAnchors& anchors,
                         const std::vector<Vec3>& ref_samples, const double* rotation) {
@@ -116,7 +121,7 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
   }
   if (anchors.empty()) {
     first.rotation = m.rotation;
-    return R::success(first);
+    return R::success(withInverse(std::move(first)));
   }
   // Anchors: corners exactly, cut ends at the instance vertex nearest their first image.
   for (const LoopAnchor& a : anchors) {
@@ -142,7 +147,7 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
   }
   if (n > 1 && std::abs(turn - inst.length) > 1e-9 * inst.length)
     return R::failure("its anchors (corners, cut ends) lie in another order on the instance");
-  return R::success(m);
+  return R::success(withInverse(std::move(m)));
 }
 
 }  // namespace isoquad::transport

@@ -21,12 +21,13 @@ using LoopAnchors = std::vector<LoopAnchor>;
 
 // Returns per loop its anchors on the reference, ordered by arc length: corners and the ends of
 // every region's cut paths.
-std::vector<LoopAnchors> referenceAnchors(const TriMesh& mesh, const RegionSet& s, const std::vector<std::vector<CutPath>>& paths);
+std::vector<LoopAnchors> referenceAnchors(const RegionSet& s, const std::vector<std::vector<CutPath>>& paths);
 // Returns the loop's shape: points at equal arc-length steps, centred on their mean.
 std::vector<Vec3> loopSamples(const TriMesh& mesh, const LoopParam& loop);
 
 struct LoopMap {
   std::vector<double> ref_s, inst_s;  // anchors: reference arc length -> instance arc length
+  std::vector<double> back_from, back_to;  // the same anchors ordered by instance arc length (for toReference)
   double ref_length = 0, inst_length = 0;
   double rotation = 0;                // turns, loops without corners
   std::unordered_map<int, int> vertex;  // reference anchor vertex -> instance vertex

@@ -93,9 +93,8 @@ double wrap(double x, double period) {
 
 }  // namespace
 
-Result<std::vector<CutPath>> referenceCutPaths(const TriMesh& mesh, const RegionSet& s, int region) {
+Result<std::vector<CutPath>> referenceCutEnds(const RegionSet& s, int region) {
   using R = Result<std::vector<CutPath>>;
-  (void)mesh;
   const RegionInfo& r = s.regions[size_t(region)];
   const TriMesh& P = patchMesh(s, region);
   std::vector<CutPath> paths;
@@ -125,56 +124,13 @@ Result<std::vector<CutPath>> referenceCutPaths(const TriMesh& mesh, const Region
     }
     paths.push_back(std::move(c));
   }
-  return cutPathsBetween(s, region, std::move(paths));
+  return R::success(std::move(paths));
 }
 
-Result<std::vector<CutPath>> cutPathsBetween(const RegionSet& s, int region, std::vector<CutPath> ends, GeodesicCache* cache) {
-  using R = Result<std::vector<CutPath>>;
-  const RegionInfo& r = s.regions[size_t(region)];
-  const TriMesh& P = patchMesh(s, region);
-  auto patchVertex = [&](int v) {
-    auto it = r.patch_vertex.find(v);
-    return it == r.patch_vertex.end() ? -1 : it->second;
-  };
-  auto opensToDisk = [&](const std::vector<CutPath>& paths) {
-    std::vector<SurfaceCurve> curves;
-    for (const CutPath& p : paths) curves.push_back(p.curve);
-    auto cut = cut_along(P, curves);
-    if (!cut || cut.value.patches.size() != 1) return false;
-    const TriMesh& D = cut.value.patches[0].mesh;
-    return boundary_loops(D).size() == 1 && long(D.n_vertices()) - long(D.n_edges()) + long(D.n_faces()) == 1;
-  };
-  // Geodesics first: they do not zig-zag along the triangulation.
-  std::vector<CutPath> geodesic = ends;
-  bool ok = true;
-  for (CutPath& p : geodesic) {
-    if (!ok) break;
-    const int a = patchVertex(p.start), b = patchVertex(p.end);
-    if (a < 0 || b < 0) return R::failure(r.name + ": a cut path's end is not in the region");
-    const std::array<int, 3> key{region, a, b};
-    if (auto it = cache ? cache->find(key) : GeodesicCache::iterator(); cache && it != cache->end()) {
-      p.curve = it->second;
-    } else {
-      p.curve = geodesicPath(P, a, b);
-      if (cache) (*cache)[key] = p.curve;
-    }
-    if (!throughInterior(P, p.curve)) ok = false;
-  }
-  if (ok && opensToDisk(geodesic)) return R::success(std::move(geodesic));
-  // Shortest edge paths, each avoiding the earlier ones.
-  std::vector<CutPath> edges;
-  for (CutPath p : ends) {
-    const int a = patchVertex(p.start), b = patchVertex(p.end);
-    auto path = dijkstra(P, {a}, {b}, takenVertices(P, edges));
-    if (path.size() < 2)
-      return R::failure(r.name + ": no cut path from vertex " + std::to_string(p.start) + " to vertex " + std::to_string(p.end) +
-                        " through the region's interior (the region is too coarse for the reference's cut)");
-    p.curve = curve_from_vertices(path, false);
-    edges.push_back(std::move(p));
-  }
-  return R::success(std::move(edges));
-}
+namespace {
 
+// Region r cut along `paths` into a disk, with its boundary places; error when the cut does
+// not give one disk.
 Result<RegionChart> cutRegion(const TriMesh& mesh, const RegionSet& s, int region, const std::vector<CutPath>& paths) {
   using R = Result<RegionChart>;
   const RegionInfo& r = s.regions[size_t(region)];
@@ -266,6 +222,40 @@ Result<RegionChart> cutRegion(const TriMesh& mesh, const RegionSet& s, int regio
     if (p.path < 0 && p.loop < 0) return R::failure(r.name + ": a boundary vertex of its disk lies on no loop and no cut path");
   }
   return R::success(std::move(c));
+}
+
+}  // namespace
+
+Result<RegionChart> chartBetween(const TriMesh& mesh, const RegionSet& s, int region, const std::vector<CutPath>& ends) {
+  using R = Result<RegionChart>;
+  const RegionInfo& r = s.regions[size_t(region)];
+  const TriMesh& P = patchMesh(s, region);
+  auto patchVertex = [&](int v) {
+    auto it = r.patch_vertex.find(v);
+    return it == r.patch_vertex.end() ? -1 : it->second;
+  };
+  for (const CutPath& p : ends)
+    if (patchVertex(p.start) < 0 || patchVertex(p.end) < 0) return R::failure(r.name + ": a cut path's end is not in the region");
+  // Geodesics first: they do not zig-zag along the triangulation.
+  std::vector<CutPath> paths = ends;
+  bool interior = true;
+  for (CutPath& p : paths) {
+    p.curve = geodesicPath(P, patchVertex(p.start), patchVertex(p.end));
+    if (!(interior = throughInterior(P, p.curve))) break;
+  }
+  if (interior)
+    if (auto c = cutRegion(mesh, s, region, paths)) return c;
+  // Shortest edge paths, each avoiding the earlier ones.
+  paths.clear();
+  for (CutPath p : ends) {
+    auto path = dijkstra(P, {patchVertex(p.start)}, {patchVertex(p.end)}, takenVertices(P, paths));
+    if (path.size() < 2)
+      return R::failure(r.name + ": no cut path from vertex " + std::to_string(p.start) + " to vertex " + std::to_string(p.end) +
+                        " through the region's interior (the region is too coarse for the reference's cut)");
+    p.curve = curve_from_vertices(path, false);
+    paths.push_back(std::move(p));
+  }
+  return cutRegion(mesh, s, region, paths);
 }
 
 void tauByLength(RegionChart& c) {
@@ -411,6 +401,27 @@ Result<bool> mapToCircle(RegionChart& c) {
   return R::success(true);
 }
 
+namespace {
+
+// The weights of disk triangle df's corners at the point with barycentrics x (first two) in its
+// original face; false when the triangle is degenerate there.
+bool pieceWeights(const RegionChart& c, int df, const Eigen::Vector2d& x, std::array<double, 3>& w) {
+  const auto& cb = c.corner_bary[size_t(df)];
+  Eigen::Matrix2d A;
+  A << cb[1][0] - cb[0][0], cb[2][0] - cb[0][0], cb[1][1] - cb[0][1], cb[2][1] - cb[0][1];
+  if (!(std::abs(A.determinant()) > 0)) return false;
+  const Eigen::Vector2d w12 = A.inverse() * Eigen::Vector2d(x.x() - cb[0][0], x.y() - cb[0][1]);
+  w = {1 - w12.x() - w12.y(), w12.x(), w12.y()};
+  return true;
+}
+
+Eigen::Vector2d pieceUv(const RegionChart& c, int df, const std::array<double, 3>& w) {
+  const auto dc = face_corners(*c.disk, FaceHandle(df));
+  return w[0] * c.uv[size_t(dc[0].idx())] + w[1] * c.uv[size_t(dc[1].idx())] + w[2] * c.uv[size_t(dc[2].idx())];
+}
+
+}  // namespace
+
 Eigen::Vector2d chartUv(const TriMesh& mesh, const RegionChart& c, const SurfacePoint& p, int face) {
   const Eigen::Vector2d nan(NAN, NAN);
   if (face < 0 || size_t(face) >= c.disk_faces.size() || c.disk_faces[size_t(face)].empty()) return nan;
@@ -420,17 +431,12 @@ Eigen::Vector2d chartUv(const TriMesh& mesh, const RegionChart& c, const Surface
   double best = -INFINITY;
   Eigen::Vector2d uv = nan;
   for (int df : c.disk_faces[size_t(face)]) {
-    const auto& cb = c.corner_bary[size_t(df)];
-    Eigen::Matrix2d A;
-    A << cb[1][0] - cb[0][0], cb[2][0] - cb[0][0], cb[1][1] - cb[0][1], cb[2][1] - cb[0][1];
-    if (!(std::abs(A.determinant()) > 0)) continue;
-    const Eigen::Vector2d w12 = A.inverse() * Eigen::Vector2d(b[0] - cb[0][0], b[1] - cb[0][1]);
-    const std::array<double, 3> w{1 - w12.x() - w12.y(), w12.x(), w12.y()};
+    std::array<double, 3> w;
+    if (!pieceWeights(c, df, Eigen::Vector2d(b[0], b[1]), w)) continue;
     const double lowest = std::min({w[0], w[1], w[2]});
     if (lowest <= best) continue;
     best = lowest;
-    const auto dc = face_corners(*c.disk, FaceHandle(df));
-    uv = w[0] * c.uv[size_t(dc[0].idx())] + w[1] * c.uv[size_t(dc[1].idx())] + w[2] * c.uv[size_t(dc[2].idx())];
+    uv = pieceUv(c, df, w);
   }
   return uv;
 }
@@ -472,15 +478,10 @@ std::vector<std::array<Eigen::Vector2d, 2>> chartSegments(const TriMesh& mesh, c
   }
   std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.s0 < y.s0; });
   for (const Piece& piece : pieces) {
-    const auto& cb = c.corner_bary[size_t(piece.df)];
-    const auto dc = face_corners(*c.disk, FaceHandle(piece.df));
     auto uvAtS = [&](double sp) {
-      const Eigen::Vector2d x = a + sp * d;
-      Eigen::Matrix2d A;
-      A << cb[1][0] - cb[0][0], cb[2][0] - cb[0][0], cb[1][1] - cb[0][1], cb[2][1] - cb[0][1];
-      const Eigen::Vector2d w = A.inverse() * Eigen::Vector2d(x.x() - cb[0][0], x.y() - cb[0][1]);
-      return Eigen::Vector2d((1 - w.x() - w.y()) * c.uv[size_t(dc[0].idx())] + w.x() * c.uv[size_t(dc[1].idx())] +
-                             w.y() * c.uv[size_t(dc[2].idx())]);
+      std::array<double, 3> w;
+      pieceWeights(c, piece.df, a + sp * d, w);  // the piece was found non-degenerate above
+      return pieceUv(c, piece.df, w);
     };
     out.push_back({uvAtS(piece.s0), uvAtS(piece.s1)});
   }

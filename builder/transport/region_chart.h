@@ -3,7 +3,6 @@
 // loops, and that disk mapped onto the unit circle (MVC, design decision 2) with a boundary
 // parameter tau in [0, 1) that the reference fixes and the instance reproduces.
 #include <array>
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -23,16 +22,10 @@ struct CutPath {
   SurfaceCurve curve;
 };
 
-// Returns the cut paths of region r on the reference: loops joined into a tree, each new loop at
-// the end of the shortest edge path from the loops already joined; error when there is none.
-Result<std::vector<CutPath>> referenceCutPaths(const TriMesh& mesh, const RegionSet& s, int region);
-// Returns the cut paths between the given ends (start, end per path, in order) in region r: the
-// geodesics when they open the region into one disk, else shortest edge paths; error when
-// neither does.
-// Geodesics already found on a mesh, by (region, start, end): trial maps share most of their cuts.
-using GeodesicCache = std::map<std::array<int, 3>, SurfaceCurve>;
-Result<std::vector<CutPath>> cutPathsBetween(const RegionSet& s, int region, std::vector<CutPath> ends,
-                                             GeodesicCache* cache = nullptr);
+// Returns the ends of region r's cut paths on the reference: loops joined into a tree, each
+// new loop at the ends of the shortest edge path from the loops already joined; error when there
+// is none. (Each path's curve is that edge path.)
+Result<std::vector<CutPath>> referenceCutEnds(const RegionSet& s, int region);
 
 // Where a boundary vertex of the disk lies: on a cut path (a side of it) or on a loop.
 struct BoundaryPlace {
@@ -58,9 +51,10 @@ struct RegionChart {
   std::vector<std::vector<int>> disk_faces;  // original face -> the disk faces it was split into (none outside the region)
 };
 
-// Returns region r of `mesh` cut along `paths` into a disk with its boundary places; error
-// when the cut does not give one disk.
-Result<RegionChart> cutRegion(const TriMesh& mesh, const RegionSet& s, int region, const std::vector<CutPath>& paths);
+// Returns region r of `mesh` cut into a disk between the given ends (start, end per path, in
+// order) with its boundary places: along the geodesics when they run through the interior and
+// open the region into one disk, else along shortest edge paths; error when neither does.
+Result<RegionChart> chartBetween(const TriMesh& mesh, const RegionSet& s, int region, const std::vector<CutPath>& ends);
 // Sets tau by arc length round the boundary (the reference's choice).
 void tauByLength(RegionChart& c);
 // Returns tau of a point on the reference chart's boundary: on side `dir` of path `path` at

@@ -23,7 +23,6 @@ using transport::RegionSet;
 struct TransportSource {
   DecomposeOptions options;
   DecompositionRecord record;
-  std::vector<std::string> region_names;
   RegionSet regions;
   std::vector<std::vector<CutPath>> paths;  // per region
   std::vector<RegionChart> charts;          // per region
@@ -59,8 +58,8 @@ namespace {
 // ARAP local/global iterations on each instance chart (chart_relax.h).
 constexpr int kRelaxIterations = 8;
 
-// The loop (and, via `pos`, the positions) that every point of c lies along, consecutive
-// points one loop edge apart at most; -1 when c leaves every loop.
+// The loop that every point of c lies along, consecutive points one loop edge apart at most;
+// -1 when c leaves every loop.
 int loopOfCurve(const TriMesh& mesh, const RegionSet& s, const SurfaceCurve& c) {
   for (size_t k = 0; k < s.params.size(); ++k) {
     const auto& P = s.params[k];
@@ -112,13 +111,13 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
       return R::failure("transport: " + S.regions[r].name + ": regions of kind " + kind + " are not mapped yet (genus-0 regions with loops only)");
     for (int k : S.regions[r].loops)
       if (k < 0) return R::failure("transport: " + S.regions[r].name + ": a loop follows no boundary or sharp curve");
-    auto p = transport::referenceCutPaths(reference, S, int(r));
+    auto p = transport::referenceCutEnds(S, int(r));
     if (!p) return R::failure("transport: " + p.error);
     src->paths.push_back(std::move(p.value));
   }
-  src->anchors = transport::referenceAnchors(reference, S, src->paths);
+  src->anchors = transport::referenceAnchors(S, src->paths);
   for (size_t r = 0; r < S.regions.size(); ++r) {
-    auto c = transport::cutRegion(reference, S, int(r), src->paths[r]);
+    auto c = transport::chartBetween(reference, S, int(r), src->paths[r]);
     if (!c) return R::failure("transport: " + c.error);
     transport::tauByLength(c.value);
     if (auto m = transport::mapToCircle(c.value); !m) return R::failure("transport: " + S.regions[r].name + ": " + m.error);
@@ -182,7 +181,6 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
     if (k < 0) return R::failure("transport: a closed sharp curve of the layout follows no loop");
     src->closed_sharp.push_back(k);
   }
-  for (size_t r = 0; r < S.regions.size(); ++r) src->region_names.push_back(S.regions[r].name);
   return R::success(src);
 }
 
@@ -233,10 +231,9 @@ bool append(const TriMesh& mesh, SurfaceCurve& c, SurfacePoint q) {
 }
 
 // Reference region r's chart replayed on instance region ir: the cut paths between the
-// loops' matched ends (geodesics, kept in `cache` for the next trial map), the boundary
-// parameter through the loop correspondences, the MVC map.
+// loops' matched ends, the boundary parameter through the loop correspondences, the MVC map.
 Result<RegionChart> instanceChart(const TransportSource& src, const TriMesh& instance, const RegionSet& I, int r, int ir,
-                                  const std::vector<LoopMap>& loops, transport::GeodesicCache& cache) {
+                                  const std::vector<LoopMap>& loops) {
   using R = Result<RegionChart>;
   std::vector<CutPath> ends;
   for (const CutPath& p : src.paths[size_t(r)]) {
@@ -247,9 +244,7 @@ Result<RegionChart> instanceChart(const TransportSource& src, const TriMesh& ins
     if (e.start < 0 || e.end < 0) return R::failure(I.regions[size_t(ir)].name + ": a cut end has no instance vertex");
     ends.push_back(e);
   }
-  auto paths = transport::cutPathsBetween(I, ir, std::move(ends), &cache);
-  if (!paths) return R::failure(paths.error);
-  auto c = transport::cutRegion(instance, I, ir, paths.value);
+  auto c = transport::chartBetween(instance, I, ir, ends);
   if (!c) return R::failure(c.error);
   RegionChart& C = c.value;
   C.tau.resize(C.boundary.size());
@@ -295,11 +290,10 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
     rep.loop_rotation.push_back(m.value.rotation);
     loops.push_back(std::move(m.value));
   }
-  transport::GeodesicCache geodesics;
   // Per region: the reference's cut replayed between the matched ends, the disk map.
   std::vector<RegionChart> charts(S.regions.size());
   for (size_t r = 0; r < S.regions.size(); ++r) {
-    auto c = instanceChart(src, instance, I, int(r), pair[r], loops, geodesics);
+    auto c = instanceChart(src, instance, I, int(r), pair[r], loops);
     if (!c) return R::failure(c.error);
     if (!c.value.flipped.empty())
       return R::failure(I.regions[size_t(pair[r])].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in its disk map");
