@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
+
+#include <Eigen/Dense>
 
 namespace isoquad::transport {
 
@@ -47,15 +50,44 @@ std::vector<LoopAnchors> referenceAnchors(const RegionSet& s, const std::vector<
     for (size_t c = 0; c < P.corners.size(); ++c)
       out[k].push_back({P.s[size_t(P.corners[c])], P.vertices[size_t(P.corners[c])], int(c)});
   }
+  // A cut end anchors every loop through its vertex, not only the loop its path ends on: loops
+  // that share a sharp curve (a face's outline and a side face's) then place every point of that
+  // curve alike, and a layout node on it is where the arcs of both regions reach it.
   for (const auto& region : paths)
     for (const CutPath& p : region)
-      for (auto [k, v] : {std::pair{p.from, p.start}, std::pair{p.to, p.end}}) {
-        const LoopParam& P = s.params[size_t(k)];
-        auto& A = out[size_t(k)];
-        if (std::none_of(A.begin(), A.end(), [&](const LoopAnchor& x) { return x.vertex == v; }))
-          A.push_back({P.s[size_t(P.at.at(v))], v, -1});
-      }
+      for (int v : {p.start, p.end})
+        for (size_t k = 0; k < s.params.size(); ++k) {
+          const LoopParam& P = s.params[k];
+          const auto at = P.at.find(v);
+          if (at == P.at.end()) continue;
+          auto& A = out[k];
+          if (std::none_of(A.begin(), A.end(), [&](const LoopAnchor& x) { return x.vertex == v; })) A.push_back({P.s[size_t(at->second)], v, -1});
+        }
   for (auto& A : out) std::sort(A.begin(), A.end(), [](const LoopAnchor& x, const LoopAnchor& y) { return x.s < y.s; });
+  return out;
+}
+
+Vec3 loopCentre(const TriMesh& mesh, const LoopParam& loop) {
+  Vec3 mean(0, 0, 0);
+  for (int i = 0; i < kSamples; ++i) mean += positionAt(mesh, loop, loop.length * i / kSamples);
+  return mean / double(kSamples);
+}
+
+std::optional<PartAffine> partAffine(const std::vector<std::pair<Vec3, Vec3>>& corners) {
+  const size_t n = corners.size();
+  if (n < 4) return std::nullopt;
+  Eigen::MatrixXd X(n, 4), Y(n, 3);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& [x, y] = corners[i];
+    X.row(Eigen::Index(i)) << x[0], x[1], x[2], 1.0;
+    Y.row(Eigen::Index(i)) << y[0], y[1], y[2];
+  }
+  // The corners must span space (not all in one plane): else the map is not determined.
+  Eigen::MatrixXd C = X.leftCols(3).rowwise() - X.leftCols(3).colwise().mean();
+  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::MatrixXd>(C).singularValues();
+  if (!(sv[2] > 1e-3 * sv[0])) return std::nullopt;
+  PartAffine out;
+  out.map = X.colPivHouseholderQr().solve(Y);
   return out;
 }
 
@@ -81,6 +113,55 @@ double alignLoop(const TriMesh& instance, const LoopParam& inst, const std::vect
   return mod((k + off) / kSamples, 1.0);
 }
 
+namespace {
+
+// The point of the instance loop nearest x, searched within `window` arc length of `near`
+// (so the correspondence cannot jump across the loop); returns its arc length.
+double nearestOnLoop(const TriMesh& mesh, const LoopParam& loop, const Vec3& x, double near, double window) {
+  const size_t n = loop.vertices.size();
+  size_t i = size_t(std::upper_bound(loop.s.begin(), loop.s.end(), mod(near - window, loop.length)) - loop.s.begin()) - 1;
+  double best = near, best_d = std::numeric_limits<double>::infinity();
+  for (double walked = 0; walked <= 2 * window + loop.length / double(n) && walked < loop.length; i = (i + 1) % n) {
+    const Vec3 a = mesh.point(VertexHandle(loop.vertices[i])), b = mesh.point(VertexHandle(loop.vertices[(i + 1) % n]));
+    const double len = (b - a).norm();
+    const double t = len > 0 ? std::clamp(OpenMesh::dot(x - a, b - a) / (len * len), 0.0, 1.0) : 0.0;
+    const double d = (a + (b - a) * t - x).sqrnorm();
+    if (d < best_d) best_d = d, best = mod(loop.s[i] + t * len, loop.length);
+    walked += len;
+  }
+  return best;
+}
+
+// Whether the instance arc lengths s run once round the loop, in order.
+bool runsRoundInOrder(const std::vector<double>& s, double length) {
+  double total = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double d = mod(s[(i + 1) % s.size()] - s[i], length);
+    if (!(d > 0) || d > 0.5 * length) return false;
+    total += d;
+  }
+  return std::abs(total - length) <= 1e-9 * length;
+}
+
+// A corner-free loop's correspondence at its reference samples (equal arc-length steps from
+// s = 0): each sample's image under the part's affine map (fitted to the corners), on the
+// nearest point of the instance loop. Under an affine change of the part (a circle becoming an
+// ellipse) this is the exact correspondence, where a rotation and arc length are not; the
+// loop's own shape cannot tell it (a circle's image is the same ellipse however the circle
+// turned). Empty without that map or when those points do not run round the loop in order.
+std::vector<double> correspondenceFromPart(const TriMesh& instance, const LoopParam& inst, const std::vector<Vec3>& ref_samples,
+                                  const Vec3& centre, const PartAffine* part) {
+  if (!part) return {};
+  std::vector<double> s;
+  for (const Vec3& x : ref_samples) {
+    const Eigen::RowVector3d b = Eigen::RowVector4d(x[0] + centre[0], x[1] + centre[1], x[2] + centre[2], 1.0) * part->map;
+    s.push_back(nearestOnLoop(instance, inst, Vec3(b[0], b[1], b[2]), 0.0, inst.length));
+  }
+  return runsRoundInOrder(s, inst.length) ? s : std::vector<double>{};
+}
+
+}  // namespace
+
 double LoopMap::toInstance(double s) const { return through(ref_s, inst_s, ref_length, inst_length, s); }
 double LoopMap::toReference(double s) const { return through(back_from, back_to, inst_length, ref_length, s); }
 int LoopMap::instanceVertex(int reference_vertex) const {
@@ -103,7 +184,7 @@ LoopMap withInverse(LoopMap m) {
 }  // namespace
 
 Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const LoopParam& inst, const LoopAnchors& anchors,
-                        const std::vector<Vec3>& ref_samples, const double* rotation) {
+                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part, const double* rotation) {
   using R = Result<LoopMap>;
   LoopMap m;
   m.ref_length = ref.length, m.inst_length = inst.length;
@@ -118,6 +199,14 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     m.rotation = rotation ? *rotation : alignLoop(instance, inst, ref_samples);
     first.ref_s = {0.0};
     first.inst_s = {m.rotation * inst.length};
+    if (!rotation) {
+      const auto fitted = correspondenceFromPart(instance, inst, ref_samples, ref_centre, part);
+      if (!fitted.empty()) {
+        first.ref_s.clear(), first.inst_s = fitted;
+        for (size_t i = 0; i < fitted.size(); ++i) first.ref_s.push_back(ref.length * double(i) / double(fitted.size()));
+        m.rotation = fitted.front() / inst.length;
+      }
+    }
   }
   if (anchors.empty()) {
     first.rotation = m.rotation;
@@ -137,6 +226,30 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     m.ref_s.push_back(a.s);
     m.inst_s.push_back(inst.s[size_t(iv)]);
     m.vertex[a.vertex] = inst.vertices[size_t(iv)];
+  }
+  // A corner-free loop keeps its fitted correspondence between the cut ends: every sample whose
+  // instance point lies, in order, between the anchors round it joins them.
+  if (ref.corners.empty() && first.ref_s.size() > 1 && !m.ref_s.empty()) {
+    const size_t na = m.ref_s.size();
+    std::vector<size_t> order(na);
+    for (size_t i = 0; i < na; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return m.ref_s[a] < m.ref_s[b]; });
+    std::vector<std::pair<double, double>> all;
+    for (size_t i : order) all.push_back({m.ref_s[i], m.inst_s[i]});
+    const double gap = 1e-6 * inst.length;
+    for (size_t i = 0; i < first.ref_s.size(); ++i) {
+      const double x = first.ref_s[i], y = first.inst_s[i];
+      // the anchors before and after x (cyclically, by reference arc length)
+      size_t k = size_t(std::upper_bound(order.begin(), order.end(), x, [&](double v, size_t a) { return v < m.ref_s[a]; }) - order.begin());
+      const size_t prev = order[(k + na - 1) % na], next = order[k % na];
+      if (std::abs(mod(x - m.ref_s[prev] + 0.5 * ref.length, ref.length) - 0.5 * ref.length) < 1e-9 * ref.length) continue;
+      const double span = na == 1 ? inst.length : mod(m.inst_s[next] - m.inst_s[prev], inst.length);
+      const double at = mod(y - m.inst_s[prev], inst.length);
+      if (at > gap && at < span - gap) all.push_back({x, y});
+    }
+    std::sort(all.begin(), all.end());
+    m.ref_s.clear(), m.inst_s.clear();
+    for (auto [a, b] : all) m.ref_s.push_back(a), m.inst_s.push_back(b);
   }
   double turn = 0;
   const size_t n = m.inst_s.size();

@@ -4,8 +4,11 @@
 // between anchors, normalised arc length. A loop without corners turns by a rotation first:
 // the one that best aligns the loop's shape with the reference loop's (centred, sampled by arc
 // length), so a twisting loop carries its anchors along.
+#include <optional>
 #include <unordered_map>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "transport/region_chart.h"
 #include "transport/region_set.h"
@@ -24,6 +27,17 @@ using LoopAnchors = std::vector<LoopAnchor>;
 std::vector<LoopAnchors> referenceAnchors(const RegionSet& s, const std::vector<std::vector<CutPath>>& paths);
 // Returns the loop's shape: points at equal arc-length steps, centred on their mean.
 std::vector<Vec3> loopSamples(const TriMesh& mesh, const LoopParam& loop);
+// Returns the mean of those points.
+Vec3 loopCentre(const TriMesh& mesh, const LoopParam& loop);
+
+// The affine map x -> [x 1] map that best carries the part's corners (reference position,
+// instance position; each once) onto the instance's: where a corner-free loop starts its correspondence (a
+// circle's own image does not tell how it turned; the part round it does).
+struct PartAffine {
+  Eigen::Matrix<double, 4, 3> map;
+};
+// Empty with fewer than four corners or corners in one plane.
+std::optional<PartAffine> partAffine(const std::vector<std::pair<Vec3, Vec3>>& corners);
 
 struct LoopMap {
   std::vector<double> ref_s, inst_s;  // anchors: reference arc length -> instance arc length
@@ -38,10 +52,13 @@ struct LoopMap {
 };
 
 // Returns the correspondence of reference loop `ref` with instance loop `inst`; error when two
-// anchors land on one instance vertex or their order differs. `rotation`, when given, replaces
-// the shape alignment (turns) for a loop without corners.
+// anchors land on one instance vertex or their order differs. A loop without corners follows
+// the part's affine map when given (each point where that map sends it, on the instance loop),
+// else the rotation that aligns its shape, then arc length; `rotation`, when given, replaces
+// both (turns).
 Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const LoopParam& inst, const LoopAnchors& anchors,
-                        const std::vector<Vec3>& ref_samples, const double* rotation = nullptr);
+                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part = nullptr,
+                        const double* rotation = nullptr);
 // Returns the rotation (turns) that best aligns the instance loop's shape with the reference's.
 double alignLoop(const TriMesh& instance, const LoopParam& inst, const std::vector<Vec3>& ref_samples);
 

@@ -28,6 +28,8 @@ struct TransportSource {
   std::vector<RegionChart> charts;          // per region
   std::vector<transport::LoopAnchors> anchors;  // per loop: corners and cut ends on the reference
   std::vector<std::vector<Vec3>> loop_samples;  // per loop, for the initial rotation
+  std::vector<Vec3> loop_centres;               // per loop, the samples' mean
+  std::vector<std::vector<Vec3>> loop_corners;  // per loop, its corners' positions
   struct Node {
     int loop = -1;  // on a loop: its arc length there
     double s = 0;
@@ -125,7 +127,12 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
       return R::failure("transport: " + S.regions[r].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in the reference's disk map");
     src->charts.push_back(std::move(c.value));
   }
-  for (const auto& P : S.params) src->loop_samples.push_back(transport::loopSamples(reference, P));
+  for (const auto& P : S.params) {
+    src->loop_samples.push_back(transport::loopSamples(reference, P));
+    src->loop_centres.push_back(transport::loopCentre(reference, P));
+    src->loop_corners.emplace_back();
+    for (int c : P.corners) src->loop_corners.back().push_back(reference.point(OpenMesh::VertexHandle(P.vertices[size_t(c)])));
+  }
   // The layout, in the reference's loops and disk coordinates.
   for (size_t n = 0; n < curves.nodes.size(); ++n) {
     TransportSource::Node node;
@@ -186,19 +193,24 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
 
 namespace {
 
-// The curve's end replaced by (or, when they share no face, joined to) the node.
+// The curve's end replaced by (or, when they share no face, joined to) the node. Of the last few
+// points, the earliest that shares a face with the node is joined to it straight (inside that
+// face): a piece read back off a disk can reach a loop a hair beside its node and would then
+// run along the loop to it, a curve on the loop that the cut reads as a junction there.
 void attachEnd(const TriMesh& mesh, SurfaceCurve& c, const SurfacePoint& node, bool front) {
   auto& p = c.points;
   if (p.empty()) return p.push_back(node);
-  if (p.size() >= 2 && common_face(mesh, node, front ? p[1] : p[p.size() - 2]).is_valid()) {
-    (front ? p.front() : p.back()) = node;
-  } else if (same_point(mesh, node, front ? p.front() : p.back(), 1e-6)) {
-    (front ? p.front() : p.back()) = node;
-  } else if (front) {
-    p.insert(p.begin(), node);
-  } else {
-    p.push_back(node);
+  if (front) std::reverse(p.begin(), p.end());
+  constexpr size_t kWindow = 4;  // points near the end that may be such a detour
+  size_t keep = p.size();        // p[0, keep) stays, then the node
+  for (size_t j = std::max<size_t>(1, p.size() > kWindow ? p.size() - kWindow : 0); j < p.size(); ++j) {
+    if (same_point(mesh, node, p[j], 1e-6)) { keep = j; break; }
+    if (j + 1 < p.size() && common_face(mesh, node, p[j]).is_valid()) { keep = j + 1; break; }
   }
+  p.resize(keep);
+  if (p.empty() || !same_point(mesh, node, p.back(), 1e-6)) p.push_back(node);
+  else p.back() = node;
+  if (front) std::reverse(p.begin(), p.end());
 }
 
 // Appends q to the curve unless it is the last point again.
@@ -284,8 +296,17 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
   // Loops: anchors, rotations, the correspondence of each loop.
   std::vector<LoopMap> loops;
   TransportReport rep;
+  // The part's corners (each once) fix how corner-free loops start their correspondence.
+  std::vector<std::pair<Vec3, Vec3>> corners;
+  for (size_t k = 0; k < S.params.size(); ++k)
+    for (size_t c = 0; c < src.loop_corners[k].size() && c < I.params[k].corners.size(); ++c) {
+      const Vec3& x = src.loop_corners[k][c];
+      if (std::none_of(corners.begin(), corners.end(), [&](const auto& p) { return p.first == x; }))
+        corners.push_back({x, instance.point(OpenMesh::VertexHandle(I.params[k].vertices[size_t(I.params[k].corners[c])]))});
+    }
+  const auto part = transport::partAffine(corners);
   for (size_t k = 0; k < S.params.size(); ++k) {
-    auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k]);
+    auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], src.loop_centres[k], part ? &*part : nullptr);
     if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
     rep.loop_rotation.push_back(m.value.rotation);
     loops.push_back(std::move(m.value));
@@ -350,7 +371,12 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
       ca.curve.points.push_back(out.nodes[size_t(arc.to)]);
     } else {
       for (size_t g = 0; g < arc.segments.size(); ++g) {
-        const auto& seg = arc.segments[g];
+        auto seg = arc.segments[g];
+        // The arc's own ends on a loop take their node's arc length there: the piece's end, read
+        // back off the disk, can sit a hair beside the node, on the loop's next edge, and the
+        // arc would then run along the loop to its node (a patch loses a corner in the cut).
+        for (auto [place, node] : {std::pair{&seg.pa, g == 0 ? arc.from : -1}, std::pair{&seg.pb, g + 1 == arc.segments.size() ? arc.to : -1}})
+          if (node >= 0 && place->path < 0 && place->loop >= 0 && place->loop == src.nodes[size_t(node)].loop) place->s = src.nodes[size_t(node)].s;
         const RegionChart& C = charts[size_t(seg.region)];
         // An end on the disk's boundary goes to the same place of the instance's boundary (a cut
         // side at the same fraction, a loop through its correspondence): both sides of a cut
