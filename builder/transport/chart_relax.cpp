@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 
 #include "surface/square_map.h"
@@ -37,6 +38,72 @@ Eigen::Matrix2d nearestRotation(const Eigen::Matrix2d& m) {
   return R;
 }
 
+using Affine = Eigen::Matrix<double, 4, 3>;  // x -> [x 1] B
+
+Vec3 apply(const Affine& B, const Vec3& x) {
+  const Eigen::RowVector3d y = Eigen::RowVector4d(x[0], x[1], x[2], 1.0) * B;
+  return Vec3(y[0], y[1], y[2]);
+}
+
+// The affine map that best carries the reference region's boundary onto the instance's, point
+// by point through the boundary correspondence (least squares). A flat boundary (one planar
+// loop) of a flat region does not tell the scale across its plane: the plane's normal then goes
+// to the instance's, scaled by the mean of the in-plane scales. Identity when the boundary spans
+// no plane, when a flat boundary holds a curved region, and when the change is not affine.
+Affine boundaryAffine(const RegionChart& ref, const RegionChart& inst) {
+  Affine B = Affine::Zero();
+  B.topRows<3>().setIdentity();
+  std::vector<Eigen::Vector3d> xs, ys;
+  for (size_t i = 0; i < inst.boundary.size(); ++i) {
+    const Eigen::Vector2d uv(std::cos(2 * M_PI * inst.tau[i]), std::sin(2 * M_PI * inst.tau[i]));
+    auto p = ref.locator->locate(intoDisk(ref, uv), 1e-9);
+    if (!p) continue;
+    const Vec3 x = position(*ref.disk, p.value), y = inst.disk->point(VertexHandle(inst.boundary[i]));
+    xs.emplace_back(x[0], x[1], x[2]), ys.emplace_back(y[0], y[1], y[2]);
+  }
+  const Eigen::Index n = Eigen::Index(xs.size());
+  if (n < 4) return B;
+  Eigen::MatrixXd X(n, 3), Y(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) X.row(i) = xs[size_t(i)].transpose(), Y.row(i) = ys[size_t(i)].transpose();
+  const Eigen::RowVector3d cx = X.colwise().mean(), cy = Y.colwise().mean();
+  X.rowwise() -= cx, Y.rowwise() -= cy;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(X, Eigen::ComputeThinV);
+  const Eigen::Vector3d sv = svd.singularValues();
+  constexpr double kSpan = 1e-2;  // a boundary thinner than 1 % of its extent in a direction spans no more than the rest
+  Eigen::Matrix3d L;                // column-vector form: y - cy = L (x - cx)
+  if (sv[2] > kSpan * sv[0]) {
+    L = X.colPivHouseholderQr().solve(Y).transpose();
+  } else if (sv[1] > kSpan * sv[0]) {
+    const Eigen::Matrix3d V = svd.matrixV();
+    // A curved region inside a flat boundary (a cup) does not show its change across the plane.
+    for (auto v : ref.disk->vertices()) {
+      const Vec3 p = ref.disk->point(v);
+      if (std::abs((Eigen::RowVector3d(p[0], p[1], p[2]) - cx).dot(V.col(2))) > kSpan * sv[0] / std::sqrt(double(n))) return B;
+    }
+    const Eigen::MatrixXd P = X * V.leftCols<2>();                  // in-plane coordinates
+    const Eigen::Matrix<double, 3, 2> l = P.colPivHouseholderQr().solve(Y).transpose();
+    const Eigen::Vector3d nrm = l.col(0).cross(l.col(1));
+    if (!(nrm.norm() > 0)) return B;
+    Eigen::Matrix3d image;
+    image << l.col(0), l.col(1), nrm / std::sqrt(nrm.norm());  // |l0 x l1| = product of in-plane scales
+    L = image * V.transpose();
+  } else {
+    return B;
+  }
+  Affine fit = B;
+  fit.topRows<3>() = L.transpose();
+  fit.row(3) = cy - cx * L.transpose();
+  // Only an affine change that the boundary shows: the fit leaves less than the boundary's own
+  // discretisation (its mean edge) unexplained. Parts whose pieces move apart (arms that
+  // lengthen) are not carried by one affine map; ARAP against the reference itself serves them.
+  double r2 = 0, edge = 0;
+  for (Eigen::Index i = 0; i < n; ++i) r2 += (X.row(i) * L.transpose() - Y.row(i)).squaredNorm();
+  for (size_t i = 0; i < inst.boundary.size(); ++i)
+    edge += (inst.disk->point(VertexHandle(inst.boundary[i])) - inst.disk->point(VertexHandle(inst.boundary[(i + 1) % inst.boundary.size()]))).norm();
+  edge /= double(inst.boundary.size());
+  return std::sqrt(r2 / double(n)) <= edge ? fit : B;
+}
+
 }  // namespace
 
 Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int iterations) {
@@ -44,12 +111,16 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int it
   RelaxReport rep;
   const TriMesh& D = *inst.disk;
   const size_t nv = D.n_vertices(), nf = D.n_faces();
-  // Reference faces: the map uv -> reference surface (its face's own frame), M = Y W^-1.
+  // Reference faces, carried by the region's affine change (boundaryAffine): the map uv ->
+  // that image of the reference surface (its face's own frame), M = Y W^-1. Rigid against the
+  // affinely carried reference, an affine change of a flat region is mapped exactly, which
+  // ARAP against the reference itself does not do (it spreads a shear unevenly).
+  const Affine B = boundaryAffine(ref, inst);
   std::vector<Eigen::Matrix2d> ref_m(ref.disk->n_faces(), Eigen::Matrix2d::Identity());
   for (FaceHandle f : ref.disk->faces()) {
     const auto c = face_corners(*ref.disk, f);
     Eigen::Vector2d y1, y2;
-    if (!localFrame(ref.disk->point(c[0]), ref.disk->point(c[1]), ref.disk->point(c[2]), y1, y2)) continue;
+    if (!localFrame(apply(B, ref.disk->point(c[0])), apply(B, ref.disk->point(c[1])), apply(B, ref.disk->point(c[2])), y1, y2)) continue;
     Eigen::Matrix2d Y, W;
     Y << y1, y2;
     W << ref.uv[size_t(c[1].idx())] - ref.uv[size_t(c[0].idx())], ref.uv[size_t(c[2].idx())] - ref.uv[size_t(c[0].idx())];

@@ -191,6 +191,7 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
   if (ref.corners.size() != inst.corners.size())
     return R::failure(std::to_string(inst.corners.size()) + " corners, the reference's loop has " + std::to_string(ref.corners.size()));
   // The first correspondence: through the corners, or a rotation.
+  m.exact_images = !ref.corners.empty();
   LoopMap first = m;
   if (!ref.corners.empty()) {
     for (size_t c = 0; c < ref.corners.size(); ++c)
@@ -205,6 +206,7 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
         first.ref_s.clear(), first.inst_s = fitted;
         for (size_t i = 0; i < fitted.size(); ++i) first.ref_s.push_back(ref.length * double(i) / double(fitted.size()));
         m.rotation = fitted.front() / inst.length;
+        m.exact_images = true;
       }
     }
   }
@@ -219,6 +221,7 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
       iv = int(inst.corners[size_t(a.corner)]);
     } else {
       const double s = first.toInstance(a.s);
+      m.cut_end_image.push_back(s);
       size_t j = size_t(std::upper_bound(inst.s.begin(), inst.s.end(), s) - inst.s.begin()) - 1;
       const double next = j + 1 < inst.s.size() ? inst.s[j + 1] : inst.length;
       iv = int(s - inst.s[j] <= next - s ? j : (j + 1) % inst.s.size());

@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 
 #include "transport/region_chart.h"
 #include "transport/region_set.h"
@@ -36,7 +36,8 @@ Vec3 loopCentre(const TriMesh& mesh, const LoopParam& loop);
 struct PartAffine {
   Eigen::Matrix<double, 4, 3> map;
 };
-// Empty with fewer than four corners or corners in one plane.
+// Fitted to pairs of points (the corners, or loop points): empty with fewer than four pairs or
+// all in one plane.
 std::optional<PartAffine> partAffine(const std::vector<std::pair<Vec3, Vec3>>& corners);
 
 struct LoopMap {
@@ -45,6 +46,8 @@ struct LoopMap {
   double ref_length = 0, inst_length = 0;
   double rotation = 0;                // turns, loops without corners
   std::unordered_map<int, int> vertex;  // reference anchor vertex -> instance vertex
+  std::vector<double> cut_end_image;    // per cut-end anchor, its image's arc length before it took the nearest vertex
+  bool exact_images = false;            // those images follow from the part's corners (not from a shape alignment)
 
   double toInstance(double s) const;
   double toReference(double s) const;

@@ -273,30 +273,13 @@ Result<RegionChart> instanceChart(const TransportSource& src, const TriMesh& ins
 
 }  // namespace
 
-Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report) {
-  using R = Result<LayoutCurves>;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto irs = transport::regionSet(instance, src.options.features, &src.regions);
-  if (!irs) return R::failure(irs.error);
+namespace {
+
+// The loops' correspondences on the instance: anchors, rotations (reported), the map of each loop.
+Result<std::vector<LoopMap>> mapLoops(const TransportSource& src, const TriMesh& instance, const RegionSet& I, TransportReport& rep) {
+  using R = Result<std::vector<LoopMap>>;
   const RegionSet& S = src.regions;
-  RegionSet& I = irs.value;
-  // Regions pair by their loops and sides.
-  if (I.regions.size() != S.regions.size())
-    return R::failure(std::to_string(I.regions.size()) + " feature regions, the reference has " + std::to_string(S.regions.size()));
-  std::map<std::vector<std::pair<int, int>>, int> by_key;
-  for (size_t r = 0; r < I.regions.size(); ++r) by_key[I.regions[r].key] = int(r);
-  std::vector<int> pair(S.regions.size(), -1);
-  for (size_t r = 0; r < S.regions.size(); ++r) {
-    auto it = by_key.find(S.regions[r].key);
-    if (it == by_key.end()) return R::failure(S.regions[r].name + " of the reference has no counterpart bounded by the same loops");
-    if (I.split.regions[size_t(it->second)].kind != S.split.regions[r].kind)
-      return R::failure(I.regions[size_t(it->second)].name + " is of another kind than the reference's " + S.regions[r].name);
-    pair[r] = it->second;
-  }
-  // Loops: anchors, rotations, the correspondence of each loop.
-  std::vector<LoopMap> loops;
-  TransportReport rep;
-  // The part's corners (each once) fix how corner-free loops start their correspondence.
+  // The part's corners (each once) fix how corner-free loops correspond.
   std::vector<std::pair<Vec3, Vec3>> corners;
   for (size_t k = 0; k < S.params.size(); ++k)
     for (size_t c = 0; c < src.loop_corners[k].size() && c < I.params[k].corners.size(); ++c) {
@@ -305,12 +288,88 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
         corners.push_back({x, instance.point(OpenMesh::VertexHandle(I.params[k].vertices[size_t(I.params[k].corners[c])]))});
     }
   const auto part = transport::partAffine(corners);
-  for (size_t k = 0; k < S.params.size(); ++k) {
-    auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], src.loop_centres[k], part ? &*part : nullptr);
-    if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
-    rep.loop_rotation.push_back(m.value.rotation);
-    loops.push_back(std::move(m.value));
+  auto mapAll = [&]() -> R {
+    std::vector<LoopMap> loops;
+    for (size_t k = 0; k < S.params.size(); ++k) {
+      auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], src.loop_centres[k],
+                                  part ? &*part : nullptr);
+      if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
+      loops.push_back(std::move(m.value));
+    }
+    return R::success(std::move(loops));
+  };
+  auto loops = mapAll();
+  if (!loops) return loops;
+  rep.loop_rotation.clear();
+  for (const LoopMap& m : loops.value) rep.loop_rotation.push_back(m.rotation);
+  return loops;
+}
+
+// Splits the instance's loop edges where the cut ends' images fall, unless an end vertex is
+// within kSnap of the edge's length: cut paths start at vertices, and the nearest vertex of an
+// input triangulation can be half an input edge (several quad edges) from the image. Only
+// images that the part's corners fix (LoopMap::exact_images): one from a loop's shape alignment
+// is no nearer the truth than the nearest vertex. Returns how many edges were split.
+size_t splitAtCutEnds(TriMesh& instance, const RegionSet& I, const std::vector<LoopMap>& loops) {
+  constexpr double kSnap = 0.1;  // nearer than a tenth of the edge: take the vertex (a split would leave a sliver)
+  std::vector<std::pair<OpenMesh::EdgeHandle, Vec3>> splits;
+  for (size_t k = 0; k < loops.size(); ++k)
+    for (double s : loops[k].exact_images ? loops[k].cut_end_image : std::vector<double>{}) {
+      const SurfacePoint p = transport::pointAt(instance, I.params[k], s);
+      if (!p.is_edge() || std::min(p.t, 1 - p.t) < kSnap) continue;
+      const Vec3 x = position(instance, p);
+      if (std::none_of(splits.begin(), splits.end(), [&](const auto& e) { return e.first.idx() == p.index; }))
+        splits.push_back({OpenMesh::EdgeHandle(p.index), x});
+    }
+  for (const auto& [e, x] : splits) instance.split(e, x);
+  if (!splits.empty() && instance.has_face_normals()) instance.update_normals();
+  return splits.size();
+}
+
+}  // namespace
+
+Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report) {
+  using R = Result<LayoutCurves>;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto irs = transport::regionSet(instance, src.options.features, &src.regions);
+  if (!irs) return R::failure(irs.error);
+  const RegionSet& S = src.regions;
+  // Regions pair by their loops and sides.
+  auto pairRegions = [&](const RegionSet& I) -> Result<std::vector<int>> {
+    using P = Result<std::vector<int>>;
+    if (I.regions.size() != S.regions.size())
+      return P::failure(std::to_string(I.regions.size()) + " feature regions, the reference has " + std::to_string(S.regions.size()));
+    std::map<std::vector<std::pair<int, int>>, int> by_key;
+    for (size_t r = 0; r < I.regions.size(); ++r) by_key[I.regions[r].key] = int(r);
+    std::vector<int> pair(S.regions.size(), -1);
+    for (size_t r = 0; r < S.regions.size(); ++r) {
+      auto it = by_key.find(S.regions[r].key);
+      if (it == by_key.end()) return P::failure(S.regions[r].name + " of the reference has no counterpart bounded by the same loops");
+      if (I.split.regions[size_t(it->second)].kind != S.split.regions[r].kind)
+        return P::failure(I.regions[size_t(it->second)].name + " is of another kind than the reference's " + S.regions[r].name);
+      pair[r] = it->second;
+    }
+    return P::success(std::move(pair));
+  };
+  auto paired = pairRegions(irs.value);
+  if (!paired) return R::failure(paired.error);
+  // Loops: anchors, rotations, the correspondence of each loop; where a cut end's image falls
+  // inside a loop edge, the edge is split there and the loops mapped again (the image is then
+  // a vertex, and the ends of both cuts correspond exactly).
+  TransportReport rep;
+  auto lm = mapLoops(src, instance, irs.value, rep);
+  if (!lm) return R::failure(lm.error);
+  if (splitAtCutEnds(instance, irs.value, lm.value) > 0) {
+    irs = transport::regionSet(instance, src.options.features, &src.regions);
+    if (!irs) return R::failure(irs.error);
+    paired = pairRegions(irs.value);
+    if (!paired) return R::failure(paired.error);
+    lm = mapLoops(src, instance, irs.value, rep);
+    if (!lm) return R::failure(lm.error);
   }
+  RegionSet& I = irs.value;
+  const std::vector<int>& pair = paired.value;
+  const std::vector<LoopMap>& loops = lm.value;
   // Per region: the reference's cut replayed between the matched ends, the disk map.
   std::vector<RegionChart> charts(S.regions.size());
   for (size_t r = 0; r < S.regions.size(); ++r) {
