@@ -1,6 +1,8 @@
 #include "cli/args.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +10,37 @@
 #include <sstream>
 
 namespace isoquad::cli {
+namespace {
+
+// Optimal string alignment distance (Levenshtein plus transposition of adjacent letters).
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string nearestName(const std::string& given, const std::vector<std::string>& names) {
+  std::string best;
+  size_t best_distance = SIZE_MAX;
+  for (const std::string& n : names) {
+    const bool prefix = given.size() >= 2 && n.compare(0, given.size(), given) == 0;
+    const size_t distance = prefix ? 1 : editDistance(given, n);
+    if (distance < best_distance) best = n, best_distance = distance;
+  }
+  // One letter is one edit from every other one-letter option: no suggestion there.
+  const size_t allowed = given.size() <= 2 ? 0 : given.size() <= 4 ? 1 : 2;
+  return best_distance <= allowed ? best : "";
+}
 
 Args::Args(std::string command, std::string synopsis, std::string description)
     : command_(std::move(command)), synopsis_(std::move(synopsis)),
@@ -54,7 +87,7 @@ bool Args::parse(int argc, char** argv, std::string& error) {
       }
       auto it = specs_.find(name);
       if (it == specs_.end()) {
-        error = "unknown option --" + name + " (see 'isoquad " + command_ + " --help')";
+        error = "unknown option --" + name + suggestion(name) + " (see 'isoquad " + command_ + " --help')";
         return false;
       }
       if (!it->second.takes_value) {
@@ -81,7 +114,8 @@ bool Args::parse(int argc, char** argv, std::string& error) {
       continue;
     }
     if (!only_positionals && a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])) && a[1] != '.') {
-      error = "unknown option " + a + " (see 'isoquad " + command_ + " --help')";
+      error = "unknown option " + a + suggestion(a.substr(a.compare(0, 2, "--") == 0 ? 2 : 1)) +
+              " (see 'isoquad " + command_ + " --help')";
       return false;
     }
     positional_values_.push_back(a);
@@ -105,6 +139,14 @@ bool Args::parse(int argc, char** argv, std::string& error) {
     return false;
   }
   return true;
+}
+
+std::string Args::suggestion(const std::string& name) const {
+  std::vector<std::string> names = order_;
+  names.push_back("help");
+  const std::string near = nearestName(name, names);
+  if (near.empty()) return "";
+  return "; did you mean " + std::string(near.size() == 1 ? "-" : "--") + near + "?";
 }
 
 int Args::parseOrExit(int argc, char** argv) {

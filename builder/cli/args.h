@@ -8,6 +8,11 @@
 
 namespace isoquad::cli {
 
+// Returns the name in `names` nearest to `given` by edit distance (insertions, deletions,
+// substitutions and swaps of neighbours), or "" when none is close enough to be a typo: no
+// edit for up to 2 letters, 1 for up to 4, 2 for longer, or `given` a prefix of the name.
+std::string nearestName(const std::string& given, const std::vector<std::string>& names);
+
 class Args {
  public:
   Args(std::string command, std::string synopsis, std::string description);
@@ -47,6 +52,8 @@ class Args {
     std::string metavar, help;
     int min_count, max_count;
   };
+  // "; did you mean --NAME?" for the declared option nearest to an unknown `name`, or "".
+  std::string suggestion(const std::string& name) const;
   std::string command_, synopsis_, description_;
   std::vector<std::string> order_;
   std::map<std::string, Spec> specs_;

@@ -2,7 +2,10 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <string>
+#include <vector>
 
+#include "cli/args.h"
 #include "cli/commands.h"
 
 namespace {
@@ -60,7 +63,11 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::fprintf(stderr, "isoquad: unknown command '%s'\n\n", name);
+  std::vector<std::string> names = {"--help", "--version"};
+  for (const auto& c : kCommands) names.push_back(c.name);
+  const std::string near = isoquad::cli::nearestName(name, names);
+  std::fprintf(stderr, "isoquad: unknown command '%s'%s\n\n", name,
+               near.empty() ? "" : ("; did you mean '" + near + "'?").c_str());
   usage(stderr);
   return 2;
 }
