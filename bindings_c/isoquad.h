@@ -28,7 +28,7 @@ extern "C" {
 #endif
 
 /* API version: major*1000 + minor*10 + patch. */
-#define IQ_VERSION 100
+#define IQ_VERSION 110
 /* The ROM format major version this runtime reads. */
 #define IQ_FORMAT_MAJOR 1
 /* Most parameters a model may have (eval keeps per-parameter data on the stack). */
@@ -48,7 +48,14 @@ typedef enum iq_status {
   IQ_ERR_VERSION = 8,        /* the file's format_major is not IQ_FORMAT_MAJOR */
   IQ_ERR_INVALID = 9,        /* the buffer is well-formed but breaks an invariant */
   IQ_ERR_NO_MEMORY = 10,     /* the allocator failed */
-  IQ_ERR_NO_VARIANCE = 11    /* the model stores no kriging variance data */
+  IQ_ERR_NO_VARIANCE = 11,   /* the model stores no kriging variance data */
+  IQ_ERR_NONFINITE = 12,     /* (1.1) the result would not be finite: a mode coefficient is NaN
+                                or infinite, or so large that float positions overflow (far
+                                extrapolation); no geometry is written (iq_eval_coefficients
+                                still writes the coefficients). iq_explain_eval names the
+                                parameter(s) at fault */
+  IQ_ERR_CHECKSUM = 13       /* (1.1) the file's integrity trailer is missing (truncated, or
+                                written before 1.1) or its CRC-32C does not match the bytes */
 } iq_status;
 
 /* Returns a static, human-readable description of a status code. */
@@ -75,6 +82,11 @@ typedef struct iq_open_options {
   /* iq_open_memory only: non-zero = use the caller's bytes in place (they must stay alive and
      unchanged until iq_close and be 16-byte aligned); zero = copy them. */
   int borrow_memory;
+  /* (1.1) non-zero = do not compute the CRC-32C of the bytes (the caller verified them, e.g.
+     it mapped a file it checked itself); the trailer must still be present. Zero (default):
+     every byte is checked, see formats/README.md "Integrity trailer". A caller compiled
+     against the 1.0 header passes a shorter struct: rebuild it against this header. */
+  int skip_checksum;
 } iq_open_options;
 
 typedef struct iq_model iq_model;
@@ -128,7 +140,8 @@ IQ_API iq_status iq_get_quads(const iq_model* model, uint32_t* indices, size_t c
 /* Copies the 3*triangle_count leftover triangle indices into `indices`. */
 IQ_API iq_status iq_get_triangles(const iq_model* model, uint32_t* indices, size_t count);
 
-/* Returns the verified FlatBuffers bytes of the model (for tools reading extra fields). */
+/* Returns the verified FlatBuffers bytes of the model (for tools reading extra fields);
+   `size` excludes the integrity trailer. */
 IQ_API const void* iq_model_bytes(const iq_model* model, size_t* size);
 
 /* ---- evaluation ---- */
@@ -160,6 +173,14 @@ IQ_API iq_status iq_eval(const iq_model* model, const double* params, size_t par
                          const iq_eval_options* options, float* positions,
                          size_t position_count, float* normals, size_t normal_count,
                          unsigned* flags);
+
+/* Returns the status iq_eval would return at `params` (IQ_OK, IQ_ERR_SIZE, IQ_ERR_PARAM_NAN,
+   IQ_ERR_OUT_OF_RANGE, IQ_ERR_NONFINITE, ...) and, in *err, a message naming the thing at fault:
+   the parameter, its value and its range; for IQ_ERR_NONFINITE the parameter(s) outside their
+   range whose values make the result non-finite. Allocates nothing; costs one coefficient
+   evaluation, plus one per parameter outside its range when the result is not finite. */
+IQ_API iq_status iq_explain_eval(const iq_model* model, const double* params, size_t param_count,
+                                 const iq_eval_options* options, iq_error* err);
 
 /* Evaluates the geometry from K mode coefficients directly: mean + sum_k c_k mode_k. */
 IQ_API iq_status iq_eval_from_coefficients(const iq_model* model, const double* coefficients,
@@ -226,6 +247,20 @@ IQ_API iq_status iq_write_morph_glb_file(const iq_model* model, const double* pa
 IQ_API iq_status iq_write_obj_file(const iq_model* model, const double* params,
                                    size_t param_count, const iq_export_options* options,
                                    const char* path);
+
+/* ---- file integrity (formats/README.md, "Integrity trailer") ---- */
+
+/* Size of the trailer every ROM file ends with: "IQCK" then the little-endian CRC-32C of all
+   bytes before the CRC (the FlatBuffer and "IQCK"). */
+#define IQ_TRAILER_SIZE 8
+
+/* Returns the CRC-32C (Castagnoli) of `size` bytes continuing from `crc` (0 to start). */
+IQ_API uint32_t iq_crc32c(uint32_t crc, const void* data, size_t size);
+/* Writes the trailer a ROM writer appends after the `size` FlatBuffer bytes at `body`. */
+IQ_API void iq_make_trailer(const void* body, size_t size, unsigned char trailer[IQ_TRAILER_SIZE]);
+/* Returns IQ_OK when the `size` bytes at `data` end with a trailer matching them, else
+   IQ_ERR_CHECKSUM with a message saying whether it is missing or does not match. */
+IQ_API iq_status iq_check_trailer(const void* data, size_t size, iq_error* err);
 
 #ifdef __cplusplus
 }

@@ -20,6 +20,7 @@ target_link_options(iq_fuzz_load PRIVATE -fsanitize=fuzzer,address,undefined)
 add_executable(iq_fuzz_seeds ${CMAKE_SOURCE_DIR}/tests/runtime/make_test_roms.cpp
   ${CMAKE_SOURCE_DIR}/tests/runtime/support/rom_parts.cpp
   ${CMAKE_SOURCE_DIR}/tests/runtime/support/rom_fit.cpp
-  ${CMAKE_SOURCE_DIR}/tests/runtime/support/families.cpp)
+  ${CMAKE_SOURCE_DIR}/tests/runtime/support/families.cpp
+  ${CMAKE_SOURCE_DIR}/runtime/checksum.cpp ${CMAKE_SOURCE_DIR}/runtime/error.cpp)
 target_include_directories(iq_fuzz_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/runtime)
 target_link_libraries(iq_fuzz_seeds PRIVATE isoquad_format isoquad_c_api Eigen3::Eigen)

@@ -1,5 +1,5 @@
 // libFuzzer target over the ROM loader: any byte string must open cleanly or fail with an
-// error; an opened model is exercised through every read path (eval, normals, uncertainty,
+// error (with and without the checksum); an opened model is exercised through every read path (eval, normals, uncertainty,
 // exports) so a check the loader forgot shows up as an ASan/UBSan report.
 #include <stddef.h>
 #include <stdint.h>
@@ -15,7 +15,15 @@ int null_sink(void*, const void*, size_t) { return 1; }
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iq_model* m = nullptr;
   iq_error err;
-  if (iq_open_memory(data, size, nullptr, &m, &err) != IQ_OK) return 0;
+  // A mutated file fails its checksum, so the default open exercises only that path; the
+  // second open skips the CRC (as a caller who verified the bytes would) to reach the
+  // Verifier and the semantic checks behind it.
+  if (iq_open_memory(data, size, nullptr, &m, &err) == IQ_OK) iq_close(m);
+  iq_open_options skip;
+  memset(&skip, 0, sizeof skip);
+  skip.skip_checksum = 1;
+  m = nullptr;
+  if (iq_open_memory(data, size, &skip, &m, &err) != IQ_OK) return 0;
   const size_t D = iq_parameter_count(m), N = iq_vertex_count(m);
   double params[IQ_MAX_PARAMETERS];
   iq_default_parameters(m, params, D);

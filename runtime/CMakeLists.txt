@@ -2,8 +2,8 @@
 # C++ without exceptions, RTTI, thread-safe statics or the C++ library, linked as C: the
 # shared library needs only libc and libm (tests/runtime checks `ldd`).
 set(ISOQUAD_RUNTIME_SOURCES
-  allocator.cpp error.cpp open.cpp check_model.cpp interpolate.cpp geometry.cpp api.cpp
-  text.cpp coefficient_range.cpp glb_export.cpp obj_export.cpp file_export.cpp status.c)
+  allocator.cpp error.cpp open.cpp checksum.cpp check_model.cpp interpolate.cpp geometry.cpp api.cpp
+  explain.cpp text.cpp coefficient_range.cpp glb_export.cpp obj_export.cpp file_export.cpp status.c)
 
 add_library(isoquad_runtime_objects OBJECT ${ISOQUAD_RUNTIME_SOURCES})
 target_link_libraries(isoquad_runtime_objects PUBLIC isoquad_c_api isoquad_format)

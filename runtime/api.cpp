@@ -78,7 +78,7 @@ IQ_API iq_status iq_eval_coefficients(const iq_model* m, const double* params, s
   iq_status s = iq_normalise(m, params, param_count, iq_policy(options ? &options->range_policy : nullptr), x, flags);
   if (s != IQ_OK) return s;
   iq_predict(m, x, coefficients);
-  return IQ_OK;
+  return iq_check_coefficients(m, coefficients);
 }
 
 IQ_API iq_status iq_eval_from_coefficients(const iq_model* m, const double* coefficients,
@@ -90,6 +90,7 @@ IQ_API iq_status iq_eval_from_coefficients(const iq_model* m, const double* coef
   if (normals && normal_count < 3 * m->N) return IQ_ERR_SIZE;
   for (size_t k = 0; k < m->K; ++k)
     if (!isfinite(coefficients[k])) return IQ_ERR_PARAM_NAN;
+  if (iq_check_coefficients(m, coefficients) != IQ_OK) return IQ_ERR_NONFINITE;
   iq_accumulate(m, coefficients, positions);
   if (normals) iq_normals(m, positions, normals);
   return IQ_OK;
@@ -106,6 +107,7 @@ IQ_API iq_status iq_eval(const iq_model* m, const double* params, size_t param_c
   iq_status s = iq_normalise(m, params, param_count, iq_policy(options ? &options->range_policy : nullptr), x, flags);
   if (s != IQ_OK) return s;
   iq_predict(m, x, c);
+  if ((s = iq_check_coefficients(m, c)) != IQ_OK) return s;
   iq_accumulate(m, c, positions);
   if (normals) iq_normals(m, positions, normals);
   return IQ_OK;
@@ -136,6 +138,7 @@ IQ_API iq_status iq_eval_uncertainty(const iq_model* m, const double* params, si
   }
   double sum = iq_variance_sum(m, x, r);
   if (r != stack) iq_free(&m->allocator, r);
+  if (!isfinite(sum)) return IQ_ERR_NONFINITE;
   out->kriging_rms = sqrt(sum / (double)m->N);
   out->truncation_rms = m->truncation_rms;
   out->total_rms = sqrt(out->kriging_rms * out->kriging_rms + m->truncation_rms * m->truncation_rms);

@@ -24,10 +24,16 @@ bool all_finite(const flatbuffers::Vector<double>* v) {
   return true;
 }
 
-bool all_finite(const flatbuffers::Vector<float>* v) {
+// Returns whether every value is finite, and their largest magnitude in *peak.
+bool all_finite(const flatbuffers::Vector<float>* v, double* peak) {
   const float* p = v ? v->data() : nullptr;
-  for (size_t i = 0, e = len(v); i < e; ++i)
+  float top = 0;
+  for (size_t i = 0, e = len(v); i < e; ++i) {
     if (!isfinite(p[i])) return false;
+    const float a = fabsf(p[i]);
+    top = a > top ? a : top;
+  }
+  *peak = top;
   return true;
 }
 
@@ -117,7 +123,8 @@ iq_status check_modes(const fb::Model* model, iq_model* m, iq_error* err) {
   if (len(model->mean()) != n3)
     return iq_fail(err, IQ_ERR_INVALID, "mean: %zu values, expected 3*vertex_count = %zu",
                    len(model->mean()), n3);
-  if (!all_finite(model->mean())) return iq_fail(err, IQ_ERR_INVALID, "mean: non-finite value");
+  if (!all_finite(model->mean(), &m->mean_peak))
+    return iq_fail(err, IQ_ERR_INVALID, "mean: non-finite value");
   m->mean = model->mean()->data();
   const fb::QuantizedModes* q = model->quantized_modes();
   if (len(model->modes()) && q)
@@ -127,17 +134,21 @@ iq_status check_modes(const fb::Model* model, iq_model* m, iq_error* err) {
       return iq_fail(err, IQ_ERR_INVALID,
                      "quantized_modes: %zu values and %zu scales, expected %zu and %zu",
                      len(q->values()), len(q->scale()), kn3, m->K);
-    for (size_t k = 0; k < m->K; ++k)
-      if (!isfinite(q->scale()->Get(k)) || !(q->scale()->Get(k) > 0))
+    m->mode_peak = 0;
+    for (size_t k = 0; k < m->K; ++k) {
+      const double s = q->scale()->Get(k);
+      if (!isfinite(s) || !(s > 0))
         return iq_fail(err, IQ_ERR_INVALID, "quantized_modes.scale[%zu]: must be finite and > 0",
                        k);
+      if (32768 * s > m->mode_peak) m->mode_peak = 32768 * s;
+    }
     m->qvalues = q->values()->data();
     m->qscale = q->scale()->data();
   } else {
     if (len(model->modes()) != kn3)
       return iq_fail(err, IQ_ERR_INVALID, "modes: %zu values, expected K*3N = %zu*%zu = %zu",
                      len(model->modes()), m->K, n3, kn3);
-    if (!all_finite(model->modes()))
+    if (!all_finite(model->modes(), &m->mode_peak))
       return iq_fail(err, IQ_ERR_INVALID, "modes: non-finite value");
     m->modes = m->K ? model->modes()->data() : nullptr;
   }

@@ -68,6 +68,17 @@ inline void cross(const float* a, const float* b, float* out) {
 
 }  // namespace
 
+iq_status iq_check_coefficients(const iq_model* m, const double* c) {
+  // Half of FLT_MAX leaves room for the rounding of the float sums in iq_accumulate.
+  const double kLimit = 1.7e38;
+  double sum = 0;
+  for (size_t k = 0; k < m->K; ++k) {
+    if (!isfinite(c[k])) return IQ_ERR_NONFINITE;
+    sum += fabs(c[k]);
+  }
+  return m->mean_peak + m->mode_peak * sum <= kLimit ? IQ_OK : IQ_ERR_NONFINITE;
+}
+
 void iq_accumulate(const iq_model* m, const double* c, float* out) {
   const size_t n3 = 3 * m->N;
   for (size_t b = 0; b < n3; b += kBlock) {

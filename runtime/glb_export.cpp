@@ -247,6 +247,11 @@ iq_status export_glb(const iq_model* m, const double* params, size_t param_count
   unsigned flags = 0;
   iq_status s = iq_normalise(m, params, param_count, iq_policy(o ? &o->range_policy : nullptr), x, &flags);
   if (s != IQ_OK) return s;
+  {
+    double c[IQ_MAX_MODES];  // the point itself must evaluate finitely (before any allocation)
+    iq_predict(m, x, c);
+    if ((s = iq_check_coefficients(m, c)) != IQ_OK) return s;
+  }
   long animate = -1;
   if (morph && o && o->animate) {
     if (o->animate_parameter >= m->D) return IQ_ERR_ARGUMENT;

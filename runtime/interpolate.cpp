@@ -74,6 +74,14 @@ int iq_policy(const iq_range_policy* field) {
   return v;
 }
 
+double iq_wrap(const iq_model* m, size_t d, double v) {
+  if (m->period[d] > 0) {  // cyclic: wrap into [min, min + period)
+    v = m->pmin[d] + fmod(v - m->pmin[d], m->period[d]);
+    if (v < m->pmin[d]) v += m->period[d];
+  }
+  return v;
+}
+
 iq_status iq_normalise(const iq_model* m, const double* params, size_t count, int policy,
                        double* x, unsigned* flags) {
   if (!params) return IQ_ERR_NULL;
@@ -84,10 +92,7 @@ iq_status iq_normalise(const iq_model* m, const double* params, size_t count, in
   for (size_t d = 0; d < m->D; ++d) {
     double v = params[d];
     if (!isfinite(v)) return IQ_ERR_PARAM_NAN;
-    if (m->period[d] > 0) {  // cyclic: wrap into [min, min + period)
-      v = m->pmin[d] + fmod(v - m->pmin[d], m->period[d]);
-      if (v < m->pmin[d]) v += m->period[d];
-    }
+    v = iq_wrap(m, d, v);
     if (v < m->pmin[d] || v > m->pmax[d]) {
       if (policy == IQ_RANGE_ERROR) return IQ_ERR_OUT_OF_RANGE;
       if (policy == IQ_RANGE_CLAMP) {

@@ -6,6 +6,9 @@
 // caller may store any int in the enum, which C++ must not load as the enum type.
 int iq_policy(const iq_range_policy* field);
 
+// Returns finite value v of parameter d wrapped into [min, min + period) when d is cyclic.
+double iq_wrap(const iq_model* m, size_t d, double v);
+
 // Returns IQ_OK after mapping user parameter values to normalised x (D values) under the
 // range policy; sets IQ_EVAL_* bits in *flags.
 iq_status iq_normalise(const iq_model* m, const double* params, size_t count,

@@ -42,6 +42,10 @@ struct iq_model {
   const float* modes;          // K*3N or NULL when quantized
   const int16_t* qvalues;      // K*3N or NULL
   const float* qscale;         // K or NULL
+  // Bounds measured at load for the cheap output check (iq_check_coefficients):
+  // |positions[i]| <= mean_peak + mode_peak * sum_k |c_k|.
+  double mean_peak;            // max_i |mean[i]|
+  double mode_peak;            // max over k, i of |mode_k[i]| (quantized: 32768 * max scale)
 
   int kriging;                 // 1 kriging, 0 RBF
   int has_variance;

@@ -28,9 +28,10 @@ extern "C" IQ_API iq_status iq_write_obj(const iq_model* m, const double* params
   double c[IQ_MAX_MODES];
   iq_status s = iq_normalise(m, params, param_count, iq_policy(o ? &o->range_policy : nullptr), x, nullptr);
   if (s != IQ_OK) return s;
+  iq_predict(m, x, c);
+  if ((s = iq_check_coefficients(m, c)) != IQ_OK) return s;
   float* pos = (float*)iq_alloc(&m->allocator, 3 * m->N * sizeof(float));
   if (!pos) return IQ_ERR_NO_MEMORY;
-  iq_predict(m, x, c);
   iq_accumulate(m, c, pos);
   iq_text t = {&m->allocator, nullptr, 0, 0, 0};
   bool ok = true;

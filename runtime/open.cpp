@@ -1,5 +1,6 @@
 // Opening a ROM: get the bytes into 16-byte-aligned memory (mmap, a copy, or the caller's),
-// run the FlatBuffers Verifier, then the semantic checks. Nothing is evaluated before both.
+// check the integrity trailer (checksum.cpp), run the FlatBuffers Verifier on the bytes before
+// it, then the semantic checks. Nothing is evaluated before all three.
 #include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
@@ -8,6 +9,7 @@
 #include <unistd.h>
 
 #include "check_model.h"
+#include "checksum.h"
 #include "error.h"
 #include "isoquad_rom_generated.h"
 #include "model.h"
@@ -28,12 +30,20 @@ iq_model* new_model(const iq_open_options* options) {
   return m;
 }
 
-iq_status verify_and_check(iq_model* m, iq_error* err) {
-  if (m->size < 8 || m->size >= FLATBUFFERS_MAX_BUFFER_SIZE)
+iq_status verify_and_check(iq_model* m, bool skip_checksum, iq_error* err) {
+  if (m->size < 8 + IQ_TRAILER_SIZE || m->size >= FLATBUFFERS_MAX_BUFFER_SIZE)
     return iq_fail(err, IQ_ERR_FORMAT, "%zu bytes: not a ROM (too small or >= 2 GiB)", m->size);
+  // The identifier first: "not an isoquad ROM" says more than a checksum failure would.
   if (!isoquad::fb::ModelBufferHasIdentifier(m->bytes))
     return iq_fail(err, IQ_ERR_FORMAT, "file identifier is not \"%s\": not an isoquad ROM",
                    isoquad::fb::ModelIdentifier());
+  if (skip_checksum) {
+    // The trailer still delimits the FlatBuffer, so it must be there.
+    if (!iq_has_trailer(m->bytes, m->size)) return iq_fail_no_trailer(err);
+  } else if (iq_status s = iq_check_trailer(m->bytes, m->size, err); s != IQ_OK) {
+    return s;
+  }
+  m->size -= IQ_TRAILER_SIZE;
   // Depth: the schema nests 4 tables deep; the table limit bounds verification time.
   flatbuffers::Verifier verifier(m->bytes, m->size, 16, 10000000);
   if (!isoquad::fb::VerifyModelBuffer(verifier))
@@ -43,8 +53,8 @@ iq_status verify_and_check(iq_model* m, iq_error* err) {
   return iq_check_model(m, err);
 }
 
-iq_status finish(iq_model* m, iq_model** out, iq_error* err) {
-  iq_status s = verify_and_check(m, err);
+iq_status finish(iq_model* m, const iq_open_options* options, iq_model** out, iq_error* err) {
+  iq_status s = verify_and_check(m, options && options->skip_checksum, err);
   if (s != IQ_OK) {
     iq_close(m);
     return s;
@@ -85,7 +95,7 @@ IQ_API iq_status iq_open_memory(const void* data, size_t size, const iq_open_opt
     m->bytes = (const uint8_t*)m->owned;
   }
   m->size = size;
-  return finish(m, out, err);
+  return finish(m, options, out, err);
 }
 
 IQ_API iq_status iq_open_file(const char* path, const iq_open_options* options, iq_model** out,
@@ -120,7 +130,7 @@ IQ_API iq_status iq_open_file(const char* path, const iq_open_options* options, 
   m->mapped_size = (size_t)st.st_size;
   m->bytes = (const uint8_t*)p;
   m->size = (size_t)st.st_size;
-  iq_status s = finish(m, out, err);
+  iq_status s = finish(m, options, out, err);
   if (s != IQ_OK && err) {
     // Prefix the file name so the user knows which file is at fault.
     char msg[sizeof err->message];

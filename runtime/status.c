@@ -16,6 +16,9 @@ IQ_API const char* iq_status_message(iq_status status) {
     case IQ_ERR_INVALID: return "the ROM breaks an invariant of the format";
     case IQ_ERR_NO_MEMORY: return "out of memory";
     case IQ_ERR_NO_VARIANCE: return "the model has no kriging variance data";
+    case IQ_ERR_NONFINITE:
+      return "the result is not finite (a parameter far outside its range?): nothing written";
+    case IQ_ERR_CHECKSUM: return "integrity trailer missing or checksum mismatch: corrupt ROM";
     default: return "unknown status";
   }
 }

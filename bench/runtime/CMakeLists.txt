@@ -2,7 +2,7 @@
 # the time to stream the same bytes (the memory-bandwidth floor). Results: docs/runtime-benchmark.md.
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
-add_executable(bench_runtime bench_eval.cpp synthetic_rom.cpp quantization_cost.cpp
+add_executable(bench_runtime bench_eval.cpp synthetic_rom.cpp quantization_cost.cpp open_cost.cpp
   ${CMAKE_SOURCE_DIR}/tests/runtime/support/rom_parts.cpp
   ${CMAKE_SOURCE_DIR}/tests/runtime/support/rom_fit.cpp
   ${CMAKE_SOURCE_DIR}/tests/runtime/support/families.cpp)

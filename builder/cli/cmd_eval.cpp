@@ -18,6 +18,32 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Returns the model's parameter names, comma-separated.
+std::string parameterNames(const iq_model* m) {
+  std::string names;
+  for (size_t d = 0; d < iq_parameter_count(m); ++d) {
+    iq_parameter_info info;
+    iq_get_parameter(m, d, &info);
+    names += (d ? ", " : "") + std::string(info.name);
+  }
+  return names;
+}
+
+// Returns "NAME = VALUE (range [MIN, MAX])" for every non-cyclic parameter outside its range.
+std::string outsideRange(const iq_model* m, const std::vector<double>& params) {
+  std::string out;
+  for (size_t d = 0; d < params.size(); ++d) {
+    iq_parameter_info info;
+    if (iq_get_parameter(m, d, &info) != IQ_OK || info.period > 0) continue;
+    if (params[d] >= info.min && params[d] <= info.max) continue;
+    char line[256];
+    std::snprintf(line, sizeof line, "%s%s = %g (range [%g, %g])", out.empty() ? "" : ", ", info.name, params[d],
+                  info.min, info.max);
+    out += line;
+  }
+  return out;
+}
+
 // Applies NAME=VALUE settings onto the defaults; returns false with a message on a bad one.
 bool applySettings(const iq_model* m, const std::vector<std::string>& settings, std::vector<double>& params,
                    std::string& error) {
@@ -30,7 +56,7 @@ bool applySettings(const iq_model* m, const std::vector<std::string>& settings, 
     const std::string name = s.substr(0, eq), value = s.substr(eq + 1);
     const long d = iq_find_parameter(m, name.c_str());
     if (d < 0) {
-      error = "--set: the model has no parameter '" + name + "' (see 'isoquad info')";
+      error = "--set: the model has no parameter '" + name + "'; its parameters are " + parameterNames(m);
       return false;
     }
     char* end = nullptr;
@@ -100,21 +126,26 @@ int runEval(int argc, char** argv) {
   if (!applySettings(raw, args.getAll("set"), params, error)) return usage(error);
   if (args.has("animate")) {
     const long d = iq_find_parameter(raw, args.get("animate").c_str());
-    if (d < 0) return usage("--animate: the model has no parameter '" + args.get("animate") + "'");
+    if (d < 0)
+      return usage("--animate: the model has no parameter '" + args.get("animate") + "'; its parameters are " +
+                   parameterNames(raw));
     options.animate = 1;
     options.animate_parameter = size_t(d);
   }
-  // Report what the range policy did, and the predicted uncertainty at the point.
+  // Refuse a point outside the range (--range error) or one whose result is not finite, naming
+  // the parameter; then report what the range policy did and the predicted uncertainty.
   iq_eval_options eo = {options.range_policy};
+  if (iq_explain_eval(raw, params.data(), params.size(), &eo, &err) != IQ_OK) {
+    std::fprintf(stderr, "isoquad eval: error: %s\n", err.message);
+    return 1;
+  }
   unsigned flags = 0;
   std::vector<double> c(iq_mode_count(raw));
   iq_status s = iq_eval_coefficients(raw, params.data(), params.size(), &eo, c.data(), c.size(), &flags);
-  if (s == IQ_ERR_OUT_OF_RANGE) {
-    std::fprintf(stderr, "isoquad eval: error: a parameter is outside its range (--range error)\n");
-    return 1;
-  }
-  if (flags & IQ_EVAL_CLAMPED) std::fprintf(stderr, "isoquad eval: warning: parameters clamped into their range\n");
-  if (flags & IQ_EVAL_EXTRAPOLATED) std::fprintf(stderr, "isoquad eval: warning: extrapolating outside the box\n");
+  if (flags & IQ_EVAL_CLAMPED)
+    std::fprintf(stderr, "isoquad eval: warning: clamped into the range: %s\n", outsideRange(raw, params).c_str());
+  if (flags & IQ_EVAL_EXTRAPOLATED)
+    std::fprintf(stderr, "isoquad eval: warning: extrapolating outside the box: %s\n", outsideRange(raw, params).c_str());
   iq_uncertainty u;
   const std::string unit = *iq_length_unit(raw) ? iq_length_unit(raw) : "length units";
   if (iq_eval_uncertainty(raw, params.data(), params.size(), &eo, &u, nullptr) == IQ_OK)

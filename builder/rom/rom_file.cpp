@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "isoquad.h"
 #include "isoquad_rom_generated.h"
 
 namespace isoquad::rom {
@@ -142,9 +143,13 @@ void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions&
                                       rom.length_unit.c_str());
   fbs::FinishModelBuffer(b, model);
 
+  unsigned char trailer[IQ_TRAILER_SIZE];  // CRC-32C of every byte (formats/README.md)
+  iq_make_trailer(b.GetBufferPointer(), b.GetSize(), trailer);
+
   FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  const bool ok = std::fwrite(b.GetBufferPointer(), 1, b.GetSize(), f) == b.GetSize();
+  const bool ok = std::fwrite(b.GetBufferPointer(), 1, b.GetSize(), f) == b.GetSize() &&
+                  std::fwrite(trailer, 1, sizeof trailer, f) == sizeof trailer;
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) throw std::runtime_error(path + ": write failed");
 }
@@ -154,7 +159,10 @@ Rom readRomFile(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  const std::string buf = ss.str();
+  std::string buf = ss.str();
+  iq_error err;
+  if (iq_check_trailer(buf.data(), buf.size(), &err) != IQ_OK) throw std::runtime_error(path + ": " + err.message);
+  buf.resize(buf.size() - IQ_TRAILER_SIZE);
   flatbuffers::Verifier verifier(reinterpret_cast<const uint8_t*>(buf.data()), buf.size());
   if (!fbs::ModelBufferHasIdentifier(buf.data()) || !fbs::VerifyModelBuffer(verifier))
     throw std::runtime_error(path + ": not a valid isoquad ROM file");

@@ -14,11 +14,12 @@ struct RomFileOptions {
 };
 
 // Writes `rom` to `path` (mean and modes as float, or modes quantized; everything else as
-// stored in memory); throws std::runtime_error when the file cannot be written.
+// stored in memory) followed by the CRC-32C integrity trailer; throws std::runtime_error when
+// the file cannot be written.
 void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions& options = {});
 
 // Returns the ROM stored in `path`; throws std::runtime_error naming the file when it is
-// missing, fails the FlatBuffers verifier, or is not an isoquad ROM.
+// missing, fails its integrity trailer or the FlatBuffers verifier, or is not an isoquad ROM.
 Rom readRomFile(const std::string& path);
 
 }  // namespace isoquad::rom

@@ -2,6 +2,9 @@
 // builder's own predictor: the two sides of the formats/isoquad_rom.fbs contract.
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -120,4 +123,37 @@ TEST(RuntimeMatch, QuantizedModesStayWithinTheirRoundingBound) {
   iq_close(model);
   std::ifstream a(f32, std::ios::binary | std::ios::ate), b(q16, std::ios::binary | std::ios::ate);
   EXPECT_LT(double(b.tellg()), 0.9 * double(a.tellg()));
+}
+
+// The builder's writer ends the file with the runtime's integrity trailer: every changed byte
+// of a written ROM is refused by the runtime, and the builder's reader refuses a file without
+// the trailer (as written before 1.1) saying how to rebuild it.
+TEST(RuntimeMatch, EveryChangedByteOfAWrittenRomIsRefused) {
+  RomOptions o;
+  o.truncation.modes = 2;
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/rom_runtime_integrity.iqrom";
+  writeRomFile(bumpRom(o, 8), path);
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), size_t(IQ_TRAILER_SIZE));
+  EXPECT_EQ(iq_check_trailer(bytes.data(), bytes.size(), nullptr), IQ_OK);
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    auto bad = bytes;
+    bad[i] ^= 0x20;
+    iq_model* m = nullptr;
+    const iq_status s = iq_open_memory(bad.data(), bad.size(), nullptr, &m, nullptr);
+    ASSERT_NE(s, IQ_OK) << "byte " << i << " of " << bytes.size();
+    ASSERT_EQ(m, nullptr);
+  }
+  const std::string old = std::string(ISOQUAD_TEST_OUT) + "/rom_runtime_no_trailer.iqrom";
+  std::ofstream(old, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                             std::streamsize(bytes.size() - IQ_TRAILER_SIZE));
+  try {
+    readRomFile(old);
+    ADD_FAILURE() << "a ROM without trailer was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("older than 1.1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("isoquad rom"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readRomFile(path).modeCount(), 2);
 }

@@ -7,12 +7,14 @@ find_package(Threads REQUIRED)
 add_library(isoquad_runtime_test_support STATIC
   support/rom_parts.cpp support/rom_fit.cpp support/families.cpp)
 target_include_directories(isoquad_runtime_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isoquad_runtime_test_support PUBLIC isoquad_format isoquad_c_api Eigen3::Eigen)
+target_link_libraries(isoquad_runtime_test_support PUBLIC isoquad_format isoquad_c_api Eigen3::Eigen
+  isoquad_runtime_static)
 
 set(RT_OUT ${ISOQUAD_TEST_OUT}/runtime)
 file(MAKE_DIRECTORY ${RT_OUT})
 
-add_executable(runtime_tests test_eval.cpp test_uncertainty.cpp test_hostile.cpp test_export.cpp)
+add_executable(runtime_tests test_eval.cpp test_uncertainty.cpp test_hostile.cpp test_export.cpp
+  test_integrity.cpp test_messages.cpp)
 target_link_libraries(runtime_tests PRIVATE isoquad_runtime_test_support isoquad_runtime_static
   TinyGLTF::TinyGLTF GTest::gtest_main Threads::Threads)
 target_compile_definitions(runtime_tests PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
@@ -49,8 +51,30 @@ if(TARGET isoquad)
   runtime_cli_test(eval_obj eval ${RT_OUT}/cylinder.iqrom --set height=2.5 -o ${RT_OUT}/cli_cylinder.obj)
   runtime_cli_test(eval_morph eval ${RT_OUT}/twist.iqrom --morph-targets --animate twist -o ${RT_OUT}/cli_morph.glb)
   runtime_cli_test(eval_morph_q16 eval ${RT_OUT}/twist_q16.iqrom --morph-targets -o ${RT_OUT}/cli_morph_q16.glb)
-  runtime_cli_test(eval_unknown_param eval ${RT_OUT}/twist.iqrom --set nope=1 -o ${RT_OUT}/x.glb)
-  set_tests_properties(runtime.cli.eval_unknown_param PROPERTIES PASS_REGULAR_EXPRESSION "no parameter 'nope'")
+  # Exit code and message together (tests/cli/expect.sh CODE REGEX COMMAND...).
+  function(runtime_cli_expect name code regex)
+    add_test(NAME runtime.cli.${name} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh ${code} ${regex}
+             $<TARGET_FILE:isoquad> ${ARGN})
+    set_tests_properties(runtime.cli.${name} PROPERTIES FIXTURES_REQUIRED runtime_roms)
+  endfunction()
+  runtime_cli_expect(eval_unknown_param 2 "no parameter 'nope'. its parameters are radius, twist"
+    eval ${RT_OUT}/twist.iqrom --set nope=1 -o ${RT_OUT}/x.glb)
+  runtime_cli_expect(eval_far_extrapolation 1
+    "error: the result is not finite .*'radius' = 1e\\+40 \\(range \\[1, 2\\]\\) is too far outside"
+    eval ${RT_OUT}/twist.iqrom --set radius=1e40 --range extrapolate -o ${RT_OUT}/cli_far.obj)
+  add_test(NAME runtime.cli.eval_far_writes_nothing COMMAND sh -c "! test -e ${RT_OUT}/cli_far.obj")
+  set_tests_properties(runtime.cli.eval_far_writes_nothing PROPERTIES DEPENDS runtime.cli.eval_far_extrapolation)
+  runtime_cli_expect(eval_range_error 1
+    "error: parameter 'height' = 5 is outside its range \\[1, 3\\] \\(range policy: error\\)"
+    eval ${RT_OUT}/cylinder.iqrom --set height=5 --range error -o ${RT_OUT}/x.obj)
+  runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: height = 5 \\(range \\[1, 3\\]\\)"
+    eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
+  runtime_cli_expect(eval_flag_typo 2 "unknown option --rnage. did you mean --range\\?"
+    eval ${RT_OUT}/twist.iqrom --rnage error -o ${RT_OUT}/x.obj)
+  runtime_cli_expect(info_corrupt 1 "twist_corrupt.iqrom: checksum mismatch \\(CRC-32C stored [0-9a-f]{8}, computed [0-9a-f]{8}\\)"
+    info ${RT_OUT}/twist_corrupt.iqrom)
+  runtime_cli_expect(eval_old_rom 1 "twist_old.iqrom: no integrity trailer.*older than 1.1.*rebuild it with `isoquad rom`"
+    eval ${RT_OUT}/twist_old.iqrom -o ${RT_OUT}/x.obj)
   runtime_cli_test(eval_bad_value eval ${RT_OUT}/twist.iqrom --set radius=abc -o ${RT_OUT}/x.glb)
   set_tests_properties(runtime.cli.eval_bad_value PROPERTIES WILL_FAIL TRUE)
   runtime_cli_test(eval_no_output eval ${RT_OUT}/twist.iqrom)

@@ -1,10 +1,13 @@
 // Writes the ROM fixtures the CLI, host-example, validator and fuzz tests read:
 //   cylinder.iqrom (exact 2-mode family), twist.iqrom (kriging, nonlinear), twist_q16.iqrom
-//   (16-bit quantized modes), twist_rbf.iqrom (thin-plate RBF).
+//   (16-bit quantized modes), twist_rbf.iqrom (thin-plate RBF), and two the runtime must refuse:
+//   twist_corrupt.iqrom (one byte changed) and twist_old.iqrom (no integrity trailer, as
+//   written before 1.1).
 // Usage: make_test_roms OUTDIR
 #include <cstdio>
 #include <string>
 
+#include "isoquad.h"
 #include "support/families.h"
 
 using namespace isoquad::test;
@@ -21,7 +24,11 @@ int main(int argc, char** argv) {
   FitOptions rbf;
   rbf.kind = isoquad::fb::InterpolationKind::Rbf;
   rbf.kernel = isoquad::fb::KernelKind::ThinPlateSpline;
+  std::vector<uint8_t> corrupt = serializeRom(twist), old = corrupt;
+  corrupt[corrupt.size() / 2] ^= 0x04;
+  old.resize(old.size() - IQ_TRAILER_SIZE);
   bool ok = writeFile(dir + "/cylinder.iqrom", serializeRom(cylinderRom())) &&
+            writeFile(dir + "/twist_corrupt.iqrom", corrupt) && writeFile(dir + "/twist_old.iqrom", old) &&
             writeFile(dir + "/twist.iqrom", serializeRom(twist)) &&
             writeFile(dir + "/twist_q16.iqrom", serializeRom(q16)) &&
             writeFile(dir + "/twist_rbf.iqrom", serializeRom(twistRom(rbf)));

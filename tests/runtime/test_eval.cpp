@@ -249,7 +249,8 @@ TEST(RuntimeEval, EvalAllocatesNothingAndTheAllocatorIsUsedForTheModel) {
   auto bytes = serializeRom(twistRom());
   Counting count;
   iq_allocator a = {countingAlloc, countingFree, &count};
-  iq_open_options o = {&a, 0};
+  iq_open_options o = {};
+  o.allocator = &a;
   iq_model* m = nullptr;
   ASSERT_EQ(iq_open_memory(bytes.data(), bytes.size(), &o, &m, nullptr), IQ_OK);
   const size_t after_open = count.allocs;
@@ -261,6 +262,12 @@ TEST(RuntimeEval, EvalAllocatesNothingAndTheAllocatorIsUsedForTheModel) {
     ASSERT_EQ(iq_eval(m, p, 2, nullptr, pos.data(), pos.size(), nrm.data(), nrm.size(), nullptr), IQ_OK);
     ASSERT_EQ(iq_eval_uncertainty(m, p, 2, nullptr, &u, nullptr), IQ_OK);
   }
+  // The finiteness check and its explanation allocate nothing either.
+  const double far[2] = {1e40, 0.3};
+  iq_eval_options extra = {IQ_RANGE_EXTRAPOLATE};
+  iq_error err;
+  ASSERT_EQ(iq_eval(m, far, 2, &extra, pos.data(), pos.size(), nrm.data(), nrm.size(), nullptr), IQ_ERR_NONFINITE);
+  ASSERT_EQ(iq_explain_eval(m, far, 2, &extra, &err), IQ_ERR_NONFINITE);
   EXPECT_EQ(count.allocs, after_open);
   iq_close(m);
   EXPECT_EQ(count.frees, count.allocs);

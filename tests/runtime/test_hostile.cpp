@@ -40,29 +40,30 @@ void exercise(const iq_model* m) {
 
 }  // namespace
 
-TEST(RuntimeHostile, EveryTruncationIsRejectedUnlessOnlyPaddingWasCut) {
+TEST(RuntimeHostile, EveryTruncationIsRejected) {
+  // The integrity trailer ends the file, so no prefix can pass for a whole ROM, whether the
+  // checksum is computed or skipped.
   auto bytes = serializeRom(cylinderRom());
-  auto full = openBytes(bytes);
-  const auto reference = evalAt(full.get(), {1.5, 2});
+  iq_open_options skip = {};
+  skip.skip_checksum = 1;
   for (size_t len = 0; len < bytes.size(); ++len) {
     std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + (long)len);
-    iq_model* m = nullptr;
-    iq_error err;
-    iq_status s = iq_open_memory(cut.empty() ? bytes.data() : cut.data(), len, nullptr, &m, &err);
-    if (s == IQ_OK) {
-      // The builder pads the end of the buffer; a prefix that still holds every referenced
-      // byte is a complete model and must evaluate exactly like the full file.
-      ASSERT_GE(len, bytes.size() - 8) << "prefix of " << len << " bytes opened";
-      EXPECT_EQ(evalAt(m, {1.5, 2}), reference);
-      iq_close(m);
-      continue;
+    for (const iq_open_options* o : {(const iq_open_options*)nullptr, (const iq_open_options*)&skip}) {
+      iq_model* m = nullptr;
+      iq_error err;
+      iq_status s = iq_open_memory(cut.empty() ? bytes.data() : cut.data(), len, o, &m, &err);
+      ASSERT_NE(s, IQ_OK) << "prefix of " << len << " bytes opened";
+      ASSERT_EQ(m, nullptr);
     }
-    ASSERT_EQ(m, nullptr);
   }
 }
 
 TEST(RuntimeHostile, BitFlipsFailCleanlyOrStillEvaluateSafely) {
+  // skip_checksum: the CRC would refuse every flip (test_integrity.cpp); without it the
+  // Verifier and the semantic checks must still stop whatever could crash.
   auto bytes = serializeRom(cylinderRom());
+  iq_open_options skip = {};
+  skip.skip_checksum = 1;
   std::mt19937 rng(1234);
   int opened = 0;
   for (int trial = 0; trial < 3000; ++trial) {
@@ -71,7 +72,7 @@ TEST(RuntimeHostile, BitFlipsFailCleanlyOrStillEvaluateSafely) {
     for (int f = 0; f < flips; ++f) bad[rng() % bad.size()] ^= (uint8_t)(1u << (rng() % 8));
     iq_model* m = nullptr;
     iq_error err;
-    iq_status s = iq_open_memory(bad.data(), bad.size(), nullptr, &m, &err);
+    iq_status s = iq_open_memory(bad.data(), bad.size(), &skip, &m, &err);
     if (s == IQ_OK) {
       ++opened;
       exercise(m);
@@ -229,7 +230,8 @@ TEST(RuntimeHostile, BorrowedMemoryMustBeAligned) {
   std::vector<uint8_t> shifted(bytes.size() + 32);
   uint8_t* base = shifted.data() + (16 - (uintptr_t)shifted.data() % 16) % 16;
   std::memcpy(base + 1, bytes.data(), bytes.size());
-  iq_open_options o = {nullptr, 1};
+  iq_open_options o = {};
+  o.borrow_memory = 1;
   iq_model* m = nullptr;
   EXPECT_EQ(iq_open_memory(base + 1, bytes.size(), &o, &m, nullptr), IQ_ERR_ARGUMENT);
   std::memcpy(base, bytes.data(), bytes.size());

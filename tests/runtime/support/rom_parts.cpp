@@ -1,5 +1,7 @@
 #include "rom_parts.h"
 
+#include "isoquad.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -81,7 +83,10 @@ std::vector<uint8_t> serializeRom(const RomParts& p) {
   mb.add_provenance(prov);
   mb.add_length_unit(unit);
   b.Finish(mb.Finish(), fb::ModelIdentifier());
-  return std::vector<uint8_t>(b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize());
+  std::vector<uint8_t> bytes(b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize());
+  bytes.resize(bytes.size() + IQ_TRAILER_SIZE);
+  iq_make_trailer(bytes.data(), b.GetSize(), bytes.data() + b.GetSize());
+  return bytes;
 }
 
 bool writeFile(const std::string& path, const std::vector<uint8_t>& bytes) {

@@ -44,7 +44,8 @@ struct RomParts {
   std::string family = "test", length_unit = "mm";
 };
 
-// Returns the ROM file bytes of `parts` (QuantizedModes computed here when parts.quantize).
+// Returns the ROM file bytes of `parts` (QuantizedModes computed here when parts.quantize),
+// ending with the integrity trailer (iq_make_trailer).
 std::vector<uint8_t> serializeRom(const RomParts& parts);
 
 // Writes bytes to path; returns false on failure.

@@ -1,0 +1,83 @@
+// iq_explain_eval: the message behind an eval status, naming the parameter at fault. Kept
+// apart from the eval path so that iq_eval stays a status-only, allocation-free loop; this
+// repeats the cheap parameter checks and, only when the result is not finite, a few predicts.
+#include <math.h>
+#include <stdio.h>
+
+#include "error.h"
+#include "geometry.h"
+#include "interpolate.h"
+#include "model.h"
+
+namespace {
+
+bool outside(const iq_model* m, size_t d, double v) {
+  v = iq_wrap(m, d, v);
+  return v < m->pmin[d] || v > m->pmax[d];
+}
+
+// Appends "NAME = VALUE (range [MIN, MAX])" to the message at `at`; returns the new end.
+size_t describe(const iq_model* m, size_t d, double v, char* msg, size_t at, size_t cap) {
+  if (at >= cap) return at;
+  int w = snprintf(msg + at, cap - at, "%s'%s' = %g (range [%g, %g])", at ? ", " : "", m->names[d],
+                   v, m->pmin[d], m->pmax[d]);
+  return w < 0 ? at : at + (size_t)w;
+}
+
+}  // namespace
+
+extern "C" IQ_API iq_status iq_explain_eval(const iq_model* m, const double* params,
+                                            size_t count, const iq_eval_options* options,
+                                            iq_error* err) {
+  if (!m || !params) return iq_fail(err, IQ_ERR_NULL, "iq_explain_eval: `model` or `params` is NULL");
+  if (count != m->D)
+    return iq_fail(err, IQ_ERR_SIZE, "%zu parameter values given, the model has %zu", count, m->D);
+  const int policy = iq_policy(options ? &options->range_policy : nullptr);
+  if (policy != IQ_RANGE_CLAMP && policy != IQ_RANGE_EXTRAPOLATE && policy != IQ_RANGE_ERROR)
+    return iq_fail(err, IQ_ERR_ARGUMENT, "range policy %d is not clamp (0), extrapolate (1) or error (2)",
+                   policy);
+  for (size_t d = 0; d < m->D; ++d) {
+    if (!isfinite(params[d]))
+      return iq_fail(err, IQ_ERR_PARAM_NAN, "parameter '%s' is %g: not a finite number", m->names[d],
+                     params[d]);
+    if (policy == IQ_RANGE_ERROR && outside(m, d, params[d]))
+      return iq_fail(err, IQ_ERR_OUT_OF_RANGE,
+                     "parameter '%s' = %g is outside its range [%g, %g] (range policy: error)",
+                     m->names[d], params[d], m->pmin[d], m->pmax[d]);
+  }
+  double x[IQ_MAX_PARAMETERS], c[IQ_MAX_MODES];
+  iq_status s = iq_normalise(m, params, count, policy, x, nullptr);
+  if (s != IQ_OK) return iq_fail(err, s, "%s", iq_status_message(s));
+  iq_predict(m, x, c);
+  if (iq_check_coefficients(m, c) == IQ_OK) {
+    if (err) err->status = IQ_OK, err->message[0] = 0;
+    return IQ_OK;
+  }
+  // Which parameters cause it: each one outside its range, alone at its value with the others
+  // clamped into the box. If none does alone, they do together: name them all.
+  char names[sizeof err->message];
+  size_t at = 0, named = 0;
+  int pass = 0;
+  for (; pass < 2 && !named; ++pass) {
+    for (size_t d = 0; d < m->D; ++d) {
+      if (!outside(m, d, params[d])) continue;
+      if (pass == 0) {
+        double y[IQ_MAX_PARAMETERS];
+        for (size_t e = 0; e < m->D; ++e) y[e] = x[e] < 0 ? 0 : x[e] > 1 ? 1 : x[e];
+        y[d] = x[d];
+        iq_predict(m, y, c);
+        if (iq_check_coefficients(m, c) == IQ_OK) continue;
+      }
+      at = describe(m, d, params[d], names, at, sizeof names);
+      ++named;
+    }
+  }
+  if (!named)
+    return iq_fail(err, IQ_ERR_NONFINITE,
+                   "the result is not finite although every parameter is inside its range: the "
+                   "model's coefficients overflow (a corrupt or degenerate ROM)");
+  return iq_fail(err, IQ_ERR_NONFINITE,
+                 "the result is not finite (a mode coefficient is NaN, infinite or overflows "
+                 "float): %s %s too far outside the training box to extrapolate",
+                 names, named == 1 ? "is" : pass == 2 ? "are together" : "are each");
+}
