@@ -76,6 +76,10 @@ uint32_t get_le32(const unsigned char* in) {
 
 }  // namespace
 
+uint32_t iq_crc32c_portable(uint32_t crc, const void* data, size_t size) {
+  return data ? ~crc_portable(~crc, (const uint8_t*)data, size) : crc;
+}
+
 bool iq_has_trailer(const uint8_t* data, size_t size) {
   return size >= IQ_TRAILER_SIZE && memcmp(data + size - IQ_TRAILER_SIZE, kMagic, 4) == 0;
 }
@@ -94,7 +98,7 @@ IQ_API uint32_t iq_crc32c(uint32_t crc, const void* data, size_t size) {
 #ifdef IQ_HAVE_CRC_INSTRUCTION
   if (__builtin_cpu_supports("sse4.2")) return ~crc_sse42(~crc, p, size);
 #endif
-  return ~crc_portable(~crc, p, size);
+  return iq_crc32c_portable(crc, p, size);
 }
 
 IQ_API void iq_make_trailer(const void* body, size_t size, unsigned char trailer[IQ_TRAILER_SIZE]) {

@@ -1,5 +1,5 @@
-// What verifying a ROM costs on open: a large model (150,000 vertices, 100 float32 modes,
-// 180 MB) opened in place (borrowed memory, so no copy is timed) with the CRC-32C of the whole
+// What verifying a ROM costs on open: a large model (150,000 vertices, 100 float32 modes, 120
+// training points, ~192 MB) opened in place (borrowed memory, so no copy is timed) with the CRC-32C of the whole
 // file, with skip_checksum, and from a file (mmap, page cache warm); and the CRC alone, whose
 // bytes/s is the check's speed. Results: formats/README.md, "Integrity check: measured cost".
 #include <benchmark/benchmark.h>
@@ -16,7 +16,7 @@
 namespace {
 
 struct BigRom {
-  std::vector<uint8_t> bytes = syntheticRom(150000, 100, 65, 6, false);
+  std::vector<uint8_t> bytes = syntheticRom(150000, 100, 120, 6, false);
   // 16-byte aligned copy for borrow_memory (vector storage is only 8/16-aligned by chance).
   std::vector<uint8_t> storage = std::vector<uint8_t>(bytes.size() + 16);
   uint8_t* aligned = storage.data() + (16 - (uintptr_t)storage.data() % 16) % 16;

@@ -18,6 +18,7 @@ add_executable(runtime_tests test_eval.cpp test_uncertainty.cpp test_hostile.cpp
 target_link_libraries(runtime_tests PRIVATE isoquad_runtime_test_support isoquad_runtime_static
   TinyGLTF::TinyGLTF GTest::gtest_main Threads::Threads)
 target_compile_definitions(runtime_tests PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
+target_include_directories(runtime_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime)  # checksum.h
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 30 PROPERTIES FIXTURES_SETUP runtime_api_glbs)
 
 add_test(NAME runtime.shared_library_needs_only_libc

@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "checksum.h"  // runtime/: the portable CRC, used where the CPU has no CRC instruction
 #include "support/families.h"
 #include "support/open_rom.h"
 
@@ -41,11 +42,19 @@ TEST(RuntimeIntegrity, Crc32cMatchesTheDefinitionAtEveryLengthAndAlignment) {
   for (size_t offset = 0; offset < 9; ++offset)
     for (size_t n = 0; n + offset <= data.size(); n += 7) {
       ASSERT_EQ(iq_crc32c(0, data.data() + offset, n), crc32cBitwise(data.data() + offset, n));
+      ASSERT_EQ(iq_crc32c_portable(0, data.data() + offset, n), crc32cBitwise(data.data() + offset, n));
       // Continuing from a partial CRC gives the CRC of the whole.
       const size_t cut = n / 3;
       ASSERT_EQ(iq_crc32c(iq_crc32c(0, data.data() + offset, cut), data.data() + offset + cut, n - cut),
                 crc32cBitwise(data.data() + offset, n));
     }
+}
+
+TEST(RuntimeIntegrity, HardwareAndTableCrcAgreeOnAMegabyte) {
+  std::vector<uint8_t> data(1 << 20);
+  std::mt19937 rng(11);
+  for (auto& b : data) b = uint8_t(rng());
+  EXPECT_EQ(iq_crc32c(0, data.data(), data.size()), iq_crc32c_portable(0, data.data(), data.size()));
 }
 
 TEST(RuntimeIntegrity, EveryChangedByteOfARomIsRefused) {
