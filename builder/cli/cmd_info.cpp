@@ -21,7 +21,8 @@ nlohmann::json describe(const iq_model* m, const std::string& path) {
   const fb::Model* f = fb::GetModel(iq_model_bytes(m, &size));
   nlohmann::json j;
   j["file"] = path;
-  j["bytes"] = size;
+  j["bytes"] = size + IQ_TRAILER_SIZE;  // the file: FlatBuffer + integrity trailer
+  j["integrity"] = "CRC-32C verified";
   j["format"] = {{"major", f->format_major()}, {"minor", f->format_minor()}};
   j["length_unit"] = iq_length_unit(m);
   j["parameters"] = nlohmann::json::array();
@@ -69,8 +70,9 @@ nlohmann::json describe(const iq_model* m, const std::string& path) {
 
 void printTable(const nlohmann::json& j) {
   const std::string unit = j["length_unit"].get<std::string>();
-  std::printf("%s: isoquad ROM format %d.%d, %zu bytes\n", j["file"].get<std::string>().c_str(),
-              j["format"]["major"].get<int>(), j["format"]["minor"].get<int>(), j["bytes"].get<size_t>());
+  std::printf("%s: isoquad ROM format %d.%d, %zu bytes, %s\n", j["file"].get<std::string>().c_str(),
+              j["format"]["major"].get<int>(), j["format"]["minor"].get<int>(), j["bytes"].get<size_t>(),
+              j["integrity"].get<std::string>().c_str());
   std::printf("parameters: %zu\n", j["parameters"].size());
   for (const auto& p : j["parameters"]) {
     std::printf("  %-16s [%s]  min %g  max %g  default %g", p["name"].get<std::string>().c_str(),

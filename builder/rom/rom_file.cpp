@@ -137,7 +137,7 @@ void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions&
     mode_values.assign(rom.modes.data(), rom.modes.data() + rom.modes.size());
   }
   auto sv = toStd(rom.singular_values);
-  auto model = fbs::CreateModelDirect(b, 1, 0, &params, uint32_t(rom.vertexCount()), connectivity, &mean,
+  auto model = fbs::CreateModelDirect(b, 1, 1 /* minor 1: integrity trailer */, &params, uint32_t(rom.vertexCount()), connectivity, &mean,
                                       uint32_t(rom.modeCount()), options.quantize_modes ? nullptr : &mode_values,
                                       quantized, &sv, uint32_t(n), interpolation, errors, provenance,
                                       rom.length_unit.c_str());

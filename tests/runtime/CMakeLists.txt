@@ -72,6 +72,8 @@ if(TARGET isoquad)
     eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
   runtime_cli_expect(eval_flag_typo 2 "unknown option --rnage. did you mean --range\\?"
     eval ${RT_OUT}/twist.iqrom --rnage error -o ${RT_OUT}/x.obj)
+  runtime_cli_expect(info_integrity 0 "twist.iqrom: isoquad ROM format 1.0, [0-9]+ bytes, CRC-32C verified"
+    info ${RT_OUT}/twist.iqrom)
   runtime_cli_expect(info_corrupt 1 "twist_corrupt.iqrom: checksum mismatch \\(CRC-32C stored [0-9a-f]{8}, computed [0-9a-f]{8}\\)"
     info ${RT_OUT}/twist_corrupt.iqrom)
   runtime_cli_expect(eval_old_rom 1 "twist_old.iqrom: no integrity trailer.*older than 1.1.*rebuild it with `isoquad rom`"
