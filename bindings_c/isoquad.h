@@ -84,8 +84,10 @@ typedef struct iq_open_options {
   int borrow_memory;
   /* (1.1) non-zero = do not compute the CRC-32C of the bytes (the caller verified them, e.g.
      it mapped a file it checked itself); the trailer must still be present. Zero (default):
-     every byte is checked, see formats/README.md "Integrity trailer". A caller compiled
-     against the 1.0 header passes a shorter struct: rebuild it against this header. */
+     every byte is checked, see formats/README.md "Integrity trailer". On LP64 this field
+     takes what was padding in 1.0, so the struct size is unchanged; a 1.0 caller that did not
+     zero the whole struct may skip the CRC by accident (never worse: the Verifier and the
+     semantic checks still run). Rebuild callers against this header. */
   int skip_checksum;
 } iq_open_options;
 
