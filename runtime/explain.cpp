@@ -3,6 +3,7 @@
 // repeats the cheap parameter checks and, only when the result is not finite, a few predicts.
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "error.h"
 #include "geometry.h"
@@ -10,6 +11,18 @@
 #include "model.h"
 
 namespace {
+
+// The shortest %g spelling of v that reads back as v: a value just past max must not print
+// as max itself ("2 is outside [1, 2]").
+struct Number {
+  char text[32];
+  explicit Number(double v) {
+    for (int digits = 6; digits <= 17; ++digits) {
+      snprintf(text, sizeof text, "%.*g", digits, v);
+      if (strtod(text, nullptr) == v) return;
+    }
+  }
+};
 
 bool outside(const iq_model* m, size_t d, double v) {
   v = iq_wrap(m, d, v);
@@ -19,8 +32,8 @@ bool outside(const iq_model* m, size_t d, double v) {
 // Appends "NAME = VALUE (range [MIN, MAX])" to the message at `at`; returns the new end.
 size_t describe(const iq_model* m, size_t d, double v, char* msg, size_t at, size_t cap) {
   if (at >= cap) return at;
-  int w = snprintf(msg + at, cap - at, "%s'%s' = %g (range [%g, %g])", at ? ", " : "", m->names[d],
-                   v, m->pmin[d], m->pmax[d]);
+  int w = snprintf(msg + at, cap - at, "%s'%s' = %s (range [%s, %s])", at ? ", " : "", m->names[d],
+                   Number(v).text, Number(m->pmin[d]).text, Number(m->pmax[d]).text);
   return w < 0 ? at : at + (size_t)w;
 }
 
@@ -42,8 +55,9 @@ extern "C" IQ_API iq_status iq_explain_eval(const iq_model* m, const double* par
                      params[d]);
     if (policy == IQ_RANGE_ERROR && outside(m, d, params[d]))
       return iq_fail(err, IQ_ERR_OUT_OF_RANGE,
-                     "parameter '%s' = %g is outside its range [%g, %g] (range policy: error)",
-                     m->names[d], params[d], m->pmin[d], m->pmax[d]);
+                     "parameter '%s' = %s is outside its range [%s, %s] (range policy: error)",
+                     m->names[d], Number(params[d]).text, Number(m->pmin[d]).text,
+                     Number(m->pmax[d]).text);
   }
   double x[IQ_MAX_PARAMETERS], c[IQ_MAX_MODES];
   iq_status s = iq_normalise(m, params, count, policy, x, nullptr);
@@ -53,14 +67,14 @@ extern "C" IQ_API iq_status iq_explain_eval(const iq_model* m, const double* par
     if (err) err->status = IQ_OK, err->message[0] = 0;
     return IQ_OK;
   }
-  // Which parameters cause it: each one outside its range, alone at its value with the others
-  // clamped into the box. If none does alone, they do together: name them all.
+  // Which parameters cause it: each one extrapolated outside its range, alone at its value with
+  // the others clamped into the box. If none does alone, they do together: name them all.
   char names[sizeof err->message];
   size_t at = 0, named = 0;
   int pass = 0;
   for (; pass < 2 && !named; ++pass) {
     for (size_t d = 0; d < m->D; ++d) {
-      if (!outside(m, d, params[d])) continue;
+      if (policy != IQ_RANGE_EXTRAPOLATE || !outside(m, d, params[d])) continue;
       if (pass == 0) {
         double y[IQ_MAX_PARAMETERS];
         for (size_t e = 0; e < m->D; ++e) y[e] = x[e] < 0 ? 0 : x[e] > 1 ? 1 : x[e];

@@ -78,6 +78,9 @@ TEST(RuntimeMessages, RangeErrorsNameTheParameterItsValueAndItsRange) {
   iq_model* m = model.get();
   std::string msg = explain(m, {1.5, 3.5}, IQ_RANGE_ERROR, IQ_ERR_OUT_OF_RANGE);
   EXPECT_EQ(msg, "parameter 'height' = 3.5 is outside its range [1, 3] (range policy: error)");
+  // Just past the end prints as itself, not rounded onto the bound.
+  msg = explain(m, {1.5, 3.0000001}, IQ_RANGE_ERROR, IQ_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(msg, "parameter 'height' = 3.0000001 is outside its range [1, 3] (range policy: error)");
   msg = explain(m, {NAN, 2}, IQ_RANGE_CLAMP, IQ_ERR_PARAM_NAN);
   EXPECT_NE(msg.find("parameter 'radius' is nan"), std::string::npos) << msg;
   msg = explain(m, {1.5}, IQ_RANGE_CLAMP, IQ_ERR_SIZE);
