@@ -179,7 +179,8 @@ IQ_API iq_status iq_eval(const iq_model* model, const double* params, size_t par
 /* Returns the status iq_eval would return at `params` (IQ_OK, IQ_ERR_SIZE, IQ_ERR_PARAM_NAN,
    IQ_ERR_OUT_OF_RANGE, IQ_ERR_NONFINITE, ...) and, in *err, a message naming the thing at fault:
    the parameter, its value and its range; for IQ_ERR_NONFINITE the parameter(s) outside their
-   range whose values make the result non-finite. Allocates nothing; costs one coefficient
+   range whose values make the result non-finite. On IQ_OK the message lists the parameters the
+   range policy clamped or extrapolated ("" when none), for a warning. Allocates nothing; costs one coefficient
    evaluation, plus one per parameter outside its range when the result is not finite. */
 IQ_API iq_status iq_explain_eval(const iq_model* model, const double* params, size_t param_count,
                                  const iq_eval_options* options, iq_error* err);

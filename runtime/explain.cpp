@@ -64,8 +64,15 @@ extern "C" IQ_API iq_status iq_explain_eval(const iq_model* m, const double* par
   if (s != IQ_OK) return iq_fail(err, s, "%s", iq_status_message(s));
   iq_predict(m, x, c);
   if (iq_check_coefficients(m, c) == IQ_OK) {
-    if (err) err->status = IQ_OK, err->message[0] = 0;
-    return IQ_OK;
+    // What the range policy did, for a warning.
+    if (!err) return IQ_OK;
+    char names[sizeof err->message];
+    size_t at = 0;
+    for (size_t d = 0; d < m->D; ++d)
+      if (outside(m, d, params[d])) at = describe(m, d, params[d], names, at, sizeof names);
+    if (!at) return iq_fail(err, IQ_OK, "%s", "");
+    return iq_fail(err, IQ_OK, "%s %s", policy == IQ_RANGE_CLAMP ? "clamped into the range:" : "extrapolated:",
+                   names);
   }
   // Which parameters cause it: each one extrapolated outside its range, alone at its value with
   // the others clamped into the box. If none does alone, they do together: name them all.

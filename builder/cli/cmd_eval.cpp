@@ -29,21 +29,6 @@ std::string parameterNames(const iq_model* m) {
   return names;
 }
 
-// Returns "NAME = VALUE (range [MIN, MAX])" for every non-cyclic parameter outside its range.
-std::string outsideRange(const iq_model* m, const std::vector<double>& params) {
-  std::string out;
-  for (size_t d = 0; d < params.size(); ++d) {
-    iq_parameter_info info;
-    if (iq_get_parameter(m, d, &info) != IQ_OK || info.period > 0) continue;
-    if (params[d] >= info.min && params[d] <= info.max) continue;
-    char line[256];
-    std::snprintf(line, sizeof line, "%s%s = %g (range [%g, %g])", out.empty() ? "" : ", ", info.name, params[d],
-                  info.min, info.max);
-    out += line;
-  }
-  return out;
-}
-
 // Applies NAME=VALUE settings onto the defaults; returns false with a message on a bad one.
 bool applySettings(const iq_model* m, const std::vector<std::string>& settings, std::vector<double>& params,
                    std::string& error) {
@@ -139,20 +124,14 @@ int runEval(int argc, char** argv) {
     std::fprintf(stderr, "isoquad eval: error: %s\n", err.message);
     return 1;
   }
-  unsigned flags = 0;
-  std::vector<double> c(iq_mode_count(raw));
-  iq_status s = iq_eval_coefficients(raw, params.data(), params.size(), &eo, c.data(), c.size(), &flags);
-  if (flags & IQ_EVAL_CLAMPED)
-    std::fprintf(stderr, "isoquad eval: warning: clamped into the range: %s\n", outsideRange(raw, params).c_str());
-  if (flags & IQ_EVAL_EXTRAPOLATED)
-    std::fprintf(stderr, "isoquad eval: warning: extrapolating outside the box: %s\n", outsideRange(raw, params).c_str());
+  if (*err.message) std::fprintf(stderr, "isoquad eval: warning: %s\n", err.message);
   iq_uncertainty u;
   const std::string unit = *iq_length_unit(raw) ? iq_length_unit(raw) : "length units";
   if (iq_eval_uncertainty(raw, params.data(), params.size(), &eo, &u, nullptr) == IQ_OK)
     std::printf("predicted uncertainty: %g %s RMS (kriging %g, truncation %g)\n", u.total_rms,
                 unit.c_str(), u.kriging_rms, u.truncation_rms);
 
-  s = morph ? iq_write_morph_glb_file(raw, params.data(), params.size(), &options, out.c_str())
+  const iq_status s = morph ? iq_write_morph_glb_file(raw, params.data(), params.size(), &options, out.c_str())
       : obj ? iq_write_obj_file(raw, params.data(), params.size(), &options, out.c_str())
             : iq_write_glb_file(raw, params.data(), params.size(), &options, out.c_str());
   if (s != IQ_OK) {

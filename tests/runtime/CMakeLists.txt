@@ -68,7 +68,7 @@ if(TARGET isoquad)
   runtime_cli_expect(eval_range_error 1
     "error: parameter 'height' = 5 is outside its range \\[1, 3\\] \\(range policy: error\\)"
     eval ${RT_OUT}/cylinder.iqrom --set height=5 --range error -o ${RT_OUT}/x.obj)
-  runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: height = 5 \\(range \\[1, 3\\]\\)"
+  runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: 'height' = 5 \\(range \\[1, 3\\]\\)"
     eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
   runtime_cli_expect(eval_flag_typo 2 "unknown option --rnage. did you mean --range\\?"
     eval ${RT_OUT}/twist.iqrom --rnage error -o ${RT_OUT}/x.obj)

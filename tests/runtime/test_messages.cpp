@@ -87,7 +87,11 @@ TEST(RuntimeMessages, RangeErrorsNameTheParameterItsValueAndItsRange) {
   EXPECT_EQ(msg, "1 parameter values given, the model has 2");
   msg = explain(m, {1.5, 2}, (iq_range_policy)7, IQ_ERR_ARGUMENT);
   EXPECT_NE(msg.find("range policy 7"), std::string::npos) << msg;
-  EXPECT_EQ(explain(m, {1.5, 3.5}, IQ_RANGE_CLAMP, IQ_OK), "");
+  // On success the message says what the range policy did ("" inside the box).
+  EXPECT_EQ(explain(m, {1.5, 3.5}, IQ_RANGE_CLAMP, IQ_OK), "clamped into the range: 'height' = 3.5 (range [1, 3])");
+  EXPECT_EQ(explain(m, {0.5, 3.5}, IQ_RANGE_EXTRAPOLATE, IQ_OK),
+            "extrapolated: 'radius' = 0.5 (range [1, 2]), 'height' = 3.5 (range [1, 3])");
+  EXPECT_EQ(explain(m, {1.5, 2}, IQ_RANGE_ERROR, IQ_OK), "");
   // The status agrees with iq_eval's.
   std::vector<float> pos(3 * iq_vertex_count(m));
   const double out[2] = {1.5, 3.5};
