@@ -34,6 +34,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     params[0] += 1e3;  // outside the box: extrapolation path
     iq_eval_options ex = {IQ_RANGE_EXTRAPOLATE};
     iq_eval(m, params, D, &ex, pos, 3 * N, nullptr, 0, nullptr);
+    iq_explain_eval(m, params, D, &ex, &err);
+    params[0] = 1e300;  // far enough that a linear trend overflows: the non-finite path
+    iq_explain_eval(m, params, D, &ex, &err);
+    iq_eval(m, params, D, &ex, pos, 3 * N, nrm, 3 * N, nullptr);
     iq_default_parameters(m, params, D);
   }
   iq_uncertainty u;
