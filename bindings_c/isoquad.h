@@ -216,7 +216,9 @@ IQ_API iq_status iq_write_morph_glb(const iq_model* model, const double* params,
 IQ_API iq_status iq_write_obj(const iq_model* model, const double* params, size_t param_count,
                               const iq_export_options* options, iq_write_fn write, void* user);
 
-/* Convenience: iq_write_glb / iq_write_morph_glb / iq_write_obj into a file at `path`. */
+/* Convenience: iq_write_glb / iq_write_morph_glb / iq_write_obj into a file at `path`. The file
+ * is written under a temporary name in the same folder and renamed over `path` when complete:
+ * `path` holds either its old contents or the whole new export, never a partial one. */
 IQ_API iq_status iq_write_glb_file(const iq_model* model, const double* params,
                                    size_t param_count, const iq_export_options* options,
                                    const char* path);

@@ -13,6 +13,7 @@
 #include "design/parameter_spec.h"
 #include "design/smolyak_grid.h"
 #include "design/star_design.h"
+#include "util/atomic_file.h"
 
 namespace isoquad::cli {
 namespace {
@@ -104,10 +105,15 @@ int runDesign(int argc, char** argv) {
     design::writeDesignCsv(std::cout, d, params);
     std::cout.flush();
   } else {
-    std::ofstream out(out_path);
-    if (out) design::writeDesignCsv(out, d, params);
-    if (!out) {
-      std::fprintf(stderr, "isoquad design: cannot write %s\n", out_path.c_str());
+    try {
+      AtomicFile file(out_path);
+      std::ofstream out(file.temp());
+      if (out) design::writeDesignCsv(out, d, params);
+      out.close();
+      if (!out) throw std::runtime_error(out_path + ": write failed");
+      file.commit();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "isoquad design: cannot write %s (%s)\n", out_path.c_str(), e.what());
       return 1;
     }
   }

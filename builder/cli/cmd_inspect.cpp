@@ -17,6 +17,7 @@
 #include "mesh/inspect_mesh.h"
 #include "mesh/mesh_error.h"
 #include "mesh/topology.h"
+#include "util/atomic_file.h"
 #include "util/progress.h"
 
 namespace isoquad::cli {
@@ -130,8 +131,9 @@ std::array<int, 3> pantColour(int k) {
 }
 
 // ASCII PLY with per-face colours (no existing writer colours faces); pant[f] < 0: grey.
-bool writePantsPly(const TriMesh& mesh, const std::vector<int>& pant, const std::string& path) {
-  std::ofstream out(path);
+bool writePantsPly(const TriMesh& mesh, const std::vector<int>& pant, const std::string& path) try {
+  AtomicFile file(path);
+  std::ofstream out(file.temp());
   if (!out) return false;
   out << "ply\nformat ascii 1.0\nelement vertex " << mesh.n_vertices()
       << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << mesh.n_faces()
@@ -148,7 +150,12 @@ bool writePantsPly(const TriMesh& mesh, const std::vector<int>& pant, const std:
     std::array<int, 3> c = pant[f.idx()] < 0 ? std::array<int, 3>{160, 160, 160} : pantColour(pant[f.idx()]);
     out << " " << c[0] << " " << c[1] << " " << c[2] << "\n";
   }
-  return bool(out);
+  out.close();
+  if (!out) return false;
+  file.commit();
+  return true;
+} catch (const std::exception&) {
+  return false;
 }
 
 // One surface to decompose: the whole mesh or a feature region, keyed across instances by the

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "util/interrupt.h"
 
 namespace {
 
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
     std::printf("isoquad %s\n", ISOQUAD_VERSION_STRING);
     return 0;
   }
+  // A signal removes the temporaries of files being written (util/atomic_file.h); `build`
+  // turns it into a clean stop between instances.
+  isoquad::installInterruptHandler();
   for (const auto& c : kCommands) {
     if (std::strcmp(name, c.name)) continue;
     try {

@@ -7,6 +7,7 @@
 
 #include "layout/layout_json.h"
 #include "transport/transport_json.h"
+#include "util/atomic_file.h"
 
 namespace isoquad {
 
@@ -64,9 +65,8 @@ void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
                         {"curves", curvesToJson(*f.reference_mesh, *f.reference_curves)}};
   if (f.options.hub_near) fam["hub_near"] = {(*f.options.hub_near)[0], (*f.options.hub_near)[1], (*f.options.hub_near)[2]};
   doc["family"] = fam;
-  std::ofstream out(path);
-  out << doc.dump(1) << "\n";
-  if (!out) throw LayoutError(path + ": cannot write the layout file");
+  const std::string text = doc.dump(1) + "\n";
+  writeFileAtomically(path, text.data(), text.size());
 }
 
 FamilyLayout loadFamilyLayout(const std::string& path) {

@@ -7,5 +7,5 @@ add_library(isoquad_layout STATIC
   layout_json.cpp
   layout_export.cpp)
 target_include_directories(isoquad_layout PUBLIC ${CMAKE_SOURCE_DIR}/builder)
-target_link_libraries(isoquad_layout PUBLIC OpenMeshCore nlohmann_json::nlohmann_json
+target_link_libraries(isoquad_layout PUBLIC OpenMeshCore nlohmann_json::nlohmann_json isoquad_util
                       PRIVATE TinyGLTF::TinyGLTF)

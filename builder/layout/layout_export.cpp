@@ -7,10 +7,13 @@
 #include <fstream>
 #include <limits>
 
+#include "util/atomic_file.h"
+
 namespace isoquad {
 
 void writeLayoutObj(const QuadLayout& layout, const std::string& path) {
-  std::ofstream out(path);
+  AtomicFile file(path);
+  std::ofstream out(file.temp());
   if (!out) throw LayoutError(path + ": cannot open for writing");
   out.precision(17);
   out << "# isoquad quad layout: " << layout.nodes.size() << " nodes, " << layout.arcs.size()
@@ -30,7 +33,9 @@ void writeLayoutObj(const QuadLayout& layout, const std::string& path) {
   }
   out << "o nodes\ng nodes\n";
   for (size_t v = 0; v < layout.nodes.size(); ++v) out << "p " << v + 1 << '\n';
-  if (!out.flush()) throw LayoutError(path + ": write failed");
+  out.close();
+  if (!out) throw LayoutError(path + ": write failed");
+  file.commit();
 }
 
 namespace {
@@ -144,8 +149,10 @@ void writeLayoutGltf(const QuadLayout& layout, const std::string& path) {
 
   const bool glb = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&m, path, true, true, !glb, glb))
+  AtomicFile file(path);
+  if (!writer.WriteGltfSceneToFile(&m, file.temp(), true, true, !glb, glb))
     throw LayoutError(path + ": cannot write the glTF file");
+  file.commit();
 }
 
 void writeLayoutLines(const QuadLayout& layout, const std::string& path) {

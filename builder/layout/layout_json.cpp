@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "util/atomic_file.h"
+
 namespace isoquad {
 namespace {
 
@@ -154,10 +156,8 @@ QuadLayout layoutFromJson(const json& doc, const std::string& source) {
 }
 
 void saveLayoutJson(const QuadLayout& layout, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw LayoutError(path + ": cannot open for writing");
-  out << layoutToJson(layout).dump(1) << '\n';
-  if (!out.flush()) throw LayoutError(path + ": write failed");
+  const std::string text = layoutToJson(layout).dump(1) + '\n';
+  writeFileAtomically(path, text.data(), text.size());
 }
 
 QuadLayout loadLayoutJson(const std::string& path) {

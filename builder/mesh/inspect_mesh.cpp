@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "mesh/mesh_error.h"
+#include "util/atomic_file.h"
 
 namespace isoquad {
 
@@ -25,7 +26,15 @@ MeshSummary inspectMesh(const std::string& path, const InspectOptions& options) 
     if (!options.repaired_out.empty()) {
       OpenMesh::IO::Options opt;
       if (fileExtension(options.repaired_out) == "stl") opt += OpenMesh::IO::Options::Binary;
-      if (!OpenMesh::IO::write_mesh(mesh, options.repaired_out, opt, 17))
+      bool written = false;
+      try {
+        AtomicFile file(options.repaired_out);  // the temporary keeps the extension OpenMesh picks the writer by
+        written = OpenMesh::IO::write_mesh(mesh, file.temp(), opt, 17);
+        if (written) file.commit();
+      } catch (const std::runtime_error&) {
+        written = false;
+      }
+      if (!written)
         throw MeshError(options.repaired_out, "cannot write the repaired mesh (unknown extension or unwritable)");
     }
   } else if (!options.repaired_out.empty()) {

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "util/atomic_file.h"
+
 namespace isoquad {
 namespace {
 
@@ -276,7 +278,8 @@ QuadMesh readQuadMesh(const std::string& path) {
 void writeQuadMesh(const std::string& path, const QuadMesh& mesh) {
   const std::string ext = lowerExtension(path);
   if (ext != "obj" && ext != "ply") fail(path, "unknown mesh format (expected .obj or .ply)");
-  FILE* f = std::fopen(path.c_str(), "wb");
+  AtomicFile file(path);
+  FILE* f = std::fopen(file.temp().c_str(), "wb");
   if (!f) fail(path, std::string("cannot write: ") + std::strerror(errno));
   if (ext == "ply") {
     std::fprintf(f, "ply\nformat ascii 1.0\nelement vertex %zu\nproperty double x\nproperty double y\n"
@@ -291,8 +294,8 @@ void writeQuadMesh(const std::string& path, const QuadMesh& mesh) {
     for (const auto& t : mesh.triangles) std::fprintf(f, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
   }
   const bool ok = std::fflush(f) == 0 && !std::ferror(f);
-  std::fclose(f);
-  if (!ok) fail(path, "write failed");
+  if ((std::fclose(f) != 0) | !ok) fail(path, "write failed");
+  file.commit();
 }
 
 }  // namespace isoquad

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "isoquad_rom_generated.h"
+#include "util/atomic_file.h"
 
 namespace isoquad::rom {
 namespace fbs = isoquad::fb;
@@ -142,11 +143,8 @@ void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions&
                                       rom.length_unit.c_str());
   fbs::FinishModelBuffer(b, model);
 
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  const bool ok = std::fwrite(b.GetBufferPointer(), 1, b.GetSize(), f) == b.GetSize();
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) throw std::runtime_error(path + ": write failed");
+  // Through a temporary and a rename: a host that has the old file mapped keeps reading it.
+  writeFileAtomically(path, b.GetBufferPointer(), b.GetSize());
 }
 
 Rom readRomFile(const std::string& path) {

@@ -1,3 +1,4 @@
-# Bottom of the builder: small services every stage may use (progress reporting, params.csv, input errors).
-add_library(isoquad_util STATIC progress.cpp params_csv.cpp)
+# Bottom of the builder: small services every stage may use (progress reporting, params.csv,
+# input errors, atomic file writes and the interrupt handler).
+add_library(isoquad_util STATIC progress.cpp params_csv.cpp atomic_file.cpp interrupt.cpp)
 target_include_directories(isoquad_util PUBLIC ${CMAKE_SOURCE_DIR}/builder)
