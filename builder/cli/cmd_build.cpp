@@ -17,6 +17,7 @@
 #include "rom/rom_build.h"
 #include "rom/rom_file.h"
 #include "rom/snapshots.h"
+#include "util/interrupt.h"
 
 namespace isoquad::cli {
 
@@ -24,9 +25,11 @@ int runBuild(int argc, char** argv) {
   Args a("build", "params.csv -o model.iqrom --quads-out DIR [--threads T]",
          "Builds a family end to end: the quad layout on the design centre (the row nearest the\n"
          "centre of the parameter box), isotopological quads for every instance (parallel threads;\n"
-         "DIR gets <mesh stem>.obj per instance, the family's layout.json and a params.csv of the\n"
-         "quad files for 'isoquad rom'), a quality table,\n"
-         "then the ROM (POD + kriging, default options of 'isoquad rom').");
+         "DIR gets <mesh stem>.obj per instance, the family's layout.json, a params.csv of the\n"
+         "quad files for 'isoquad rom' and manifest.json; DIR is replaced as a whole when the\n"
+         "meshing ends, so it must be new, empty or an earlier build's), a quality table,\n"
+         "then the ROM (POD + kriging, default options of 'isoquad rom'). The table and every mesh\n"
+         "are checked first (all problems listed, nothing meshed); SIGINT/SIGTERM stop it cleanly.");
   a.positional("params.csv", "the family table (header mesh,<p1>,...; paths relative to the CSV)");
   a.option("o", "FILE", "output ROM file (.iqrom)");
   a.option("quads-out", "DIR", "folder for the quad meshes and layout.json");
@@ -57,6 +60,7 @@ int runBuild(int argc, char** argv) {
   }
   const std::string csv = a.positionals().at(0), out = a.get("o");
   Progress progress = Progress::fromFlags(a.has("quiet"), a.has("json"));
+  CooperativeInterrupts cooperative;  // SIGINT/SIGTERM: stop between instances, clean up, say what is left
   try {
     BuildOptions o;
     if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
@@ -94,7 +98,9 @@ int runBuild(int argc, char** argv) {
       return 1;
     }
     if (failed) {
-      std::fprintf(stderr, "isoquad build: %zu of %zu instances failed; no ROM written\n", failed, b.instances.size());
+      std::fprintf(stderr, "isoquad build: %zu of %zu instances failed; no ROM written (%s/manifest.json names them; "
+                   "'isoquad rom' refuses %s/params.csv without --allow-failed)\n",
+                   failed, b.instances.size(), o.quads_out.c_str(), o.quads_out.c_str());
       return 1;
     }
     // The ROM from the quads in memory, with params.csv's parameter values.
@@ -112,7 +118,15 @@ int runBuild(int argc, char** argv) {
     ro.length_unit = a.get("unit");
     rom::Rom model = rom::buildRom(std::move(snaps), table.names, table.values, ro, progress);
     model.provenance = std::move(provenance);
-    rom::writeRomFile(model, out);
+    const std::string rom_note = "the quads folder " + o.quads_out + " is complete (this build), " + out +
+                                 " was not written (an earlier file there is unchanged)";
+    if (interruptRequested())
+      throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") while fitting the ROM; " + rom_note);
+    try {
+      rom::writeRomFile(model, out);
+    } catch (const Interrupted&) {
+      throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") while writing the ROM; " + rom_note);
+    }
     progress.done("build", out);
     const double diag = model.errors.bbox_diagonal > 0 ? model.errors.bbox_diagonal : 1;
     if (json) {
@@ -132,6 +146,9 @@ int runBuild(int argc, char** argv) {
                   b.instances.size(), model.modeCount(), 100 * model.errors.loo_rms_length / diag, out.c_str(),
                   progress.elapsedSeconds());
     }
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "isoquad build: %s\n", e.what());
+    return 128 + interruptSignal();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isoquad build: error: %s\n", e.what());
     return 1;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "rom/rom_build.h"
 #include "rom/rom_file.h"
 #include "rom/validation.h"
+#include "family/family_check.h"
+#include "family/quads_folder.h"
 
 namespace isoquad::cli {
 namespace {
@@ -205,6 +208,25 @@ void printJson(const Rom& rom, const std::string& out, double seconds, const Val
   std::printf("%s}\n", s.c_str());
 }
 
+// The first pass before any snapshot is read: the table's parameters and files (every problem
+// listed), and, for a build's quads folder, that the table and meshes are exactly that build's.
+void checkInputs(const std::string& csv, bool allow_failed, Progress& progress) {
+  const FamilyTable t = readParamsCsv(csv);
+  InputCheckOptions checks;
+  checks.output_stems = false;  // nothing is written per mesh
+  checks.read_meshes = false;   // the snapshots are read (and compared) next anyway
+  std::vector<std::string> problems = checkFamilyInputs(t, checks, progress);
+  if (auto manifest = readQuadsManifest(std::filesystem::path(csv).parent_path().string());
+      manifest && manifest->table == std::filesystem::path(csv).filename().string()) {
+    auto more = checkQuadsTable(t, *manifest, allow_failed);
+    if (allow_failed && !manifest->failed.empty())
+      std::fprintf(stderr, "isoquad rom: warning: %zu instances failed in the build and are left out (--allow-failed)\n",
+                   manifest->failed.size());
+    problems.insert(problems.end(), more.begin(), more.end());
+  }
+  throwInputProblems(csv, problems);
+}
+
 }  // namespace
 
 int runRom(int argc, char** argv) {
@@ -230,6 +252,7 @@ int runRom(int argc, char** argv) {
   a.option("threads", "N", "mode fits in parallel (0: all cores)", std::string("0"));
   a.option("unit", "NAME", "length unit stored in the file, e.g. mm", std::string(""));
   a.option("validate", "CSV", "evaluate at the held-out instances of this table and report vertex errors");
+  a.flag("allow-failed", "fit a build's quads folder even though some of its instances failed (they are missing)");
   a.flag("quantize16", "store the modes as 16-bit integers with a scale per mode (half the mode bytes; see formats/README.md)");
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
@@ -246,6 +269,7 @@ int runRom(int argc, char** argv) {
   Progress progress = Progress::fromFlags(a.has("quiet"), a.has("json"));
   try {
     ParamTable table = readParamTable(csv);
+    checkInputs(csv, a.has("allow-failed"), progress);
     std::string command = "isoquad rom";
     for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
     std::vector<std::string> inputs{csv};

@@ -10,8 +10,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "family/family_check.h"
+#include "family/quads_folder.h"
 #include "quads/family_checks.h"
 #include "quads/quad_mesh_io.h"
+#include "util/atomic_file.h"
+#include "util/interrupt.h"
 
 namespace isoquad {
 
@@ -43,10 +47,12 @@ size_t designCentre(const FamilyTable& t) {
 }
 
 // DIR/params.csv: the meshed instances' quad files with their parameters, so that
-// `isoquad rom DIR/params.csv` can refit the ROM with other options without remeshing.
+// `isoquad rom DIR/params.csv` can refit the ROM with other options without remeshing. Failed
+// instances are not rows of it; manifest.json names them and `isoquad rom` refuses the table.
 static void writeQuadsTable(const FamilyBuild& b, const std::string& dir) {
   const std::string path = (std::filesystem::path(dir) / "params.csv").string();
-  std::ofstream out(path);
+  AtomicFile file(path);
+  std::ofstream out(file.temp());
   out << "mesh";
   for (const auto& name : b.table.parameter_names) out << ',' << name;
   out << '\n';
@@ -60,36 +66,57 @@ static void writeQuadsTable(const FamilyBuild& b, const std::string& dir) {
     }
     out << '\n';
   }
+  out.close();
   if (!out) throw std::runtime_error(path + ": cannot write");
+  file.commit();
+}
+
+static std::string leftNote(const std::string& dir, bool existed) {
+  return dir + (existed ? " is left as it was (the earlier build's folder)" : " was not created") +
+         ", the unfinished new folder was removed";
 }
 
 FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress) {
   FamilyBuild b;
   b.table = readParamsCsv(params_csv);
+  int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = int(std::min<size_t>(size_t(threads), b.table.instances.size()));
+  InputCheckOptions checks;
+  checks.threads = threads;
+  requireFamilyInputs(b.table, checks, progress);  // every table and file problem, before any meshing
+  if (interruptRequested())
+    throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") during the input checks; nothing written");
   b.reference = designCentre(b.table);
-  std::filesystem::create_directories(options.quads_out);
+  const bool existed = std::filesystem::exists(options.quads_out);
+  QuadsFolderWriter folder(options.quads_out);
+  const std::filesystem::path stage(folder.staging());
   const FamilyInstance& ref = b.table.instances[b.reference];
   progress.report("layout", 0, 0, ref.mesh_cell + " (design centre)");
   {
     TriMesh mesh = readInstanceMesh(ref.mesh);
     b.layout = layoutReference(mesh, options.layout, ref.mesh_cell, &b.regions);
   }
-  saveFamilyLayout(b.layout, (std::filesystem::path(options.quads_out) / "layout.json").string());
+  saveFamilyLayout(b.layout, (stage / "layout.json").string());
   progress.done("layout", std::to_string(b.layout.layout.patches.size()) + " patches");
+  if (interruptRequested())
+    throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") after the layout; " +
+                      leftNote(options.quads_out, existed));
 
   const size_t n = b.table.instances.size();
   b.instances.resize(n);
   std::atomic<size_t> next{0}, finished{0};
   auto work = [&]() {
-    for (size_t i; (i = next++) < n;) {
+    for (size_t i; !interruptRequested() && (i = next++) < n;) {
       const FamilyInstance& in = b.table.instances[i];
       InstanceOutcome& o = b.instances[i];
       o.mesh = in.mesh_cell;
       try {
         TriMesh mesh = readInstanceMesh(in.mesh);
         o.quads = meshInstance(mesh, b.layout, in.mesh_cell, options.distance);
-        o.obj = (std::filesystem::path(options.quads_out) / (meshStem(in.mesh) + ".obj")).string();
+        o.obj = (stage / (meshStem(in.mesh) + ".obj")).string();
         writeQuadMesh(o.obj, o.quads.quads);
+      } catch (const Interrupted&) {
+        o.error = "interrupted";
       } catch (const std::exception& e) {
         o.error = e.what();
         o.obj.clear();
@@ -97,20 +124,32 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
       progress.report("mesh", ++finished, n, in.mesh_cell);
     }
   };
-  int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = int(std::min<size_t>(size_t(threads), n));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  if (interruptRequested())
+    throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") while meshing, " +
+                      std::to_string(finished.load()) + " of " + std::to_string(n) + " instances done; " +
+                      leftNote(options.quads_out, existed));
   progress.done("mesh", std::to_string(n) + " instances");
-  writeQuadsTable(b, options.quads_out);
+  writeQuadsTable(b, stage.string());
 
   std::vector<const QuadMesh*> meshes;
   std::vector<std::string> names;
   for (auto& o : b.instances)
     if (o.error.empty()) meshes.push_back(&o.quads.quads), names.push_back(o.mesh);
   if (meshes.size() > 1) b.connectivity = firstConnectivityDifference(meshes, names);
+
+  QuadsManifest manifest;
+  manifest.source = params_csv;
+  manifest.connectivity = b.connectivity;
+  for (size_t i = 0; i < n; ++i)
+    if (!b.instances[i].error.empty())
+      manifest.failed.push_back({b.table.instances[i].row, b.table.instances[i].mesh_cell, b.instances[i].error});
+  folder.commit(std::move(manifest));
+  for (auto& o : b.instances)
+    if (!o.obj.empty()) o.obj = (std::filesystem::path(folder.dir()) / std::filesystem::path(o.obj).filename()).string();
   return b;
 }
 

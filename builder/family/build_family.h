@@ -1,7 +1,9 @@
 #pragma once
-// A whole family to quads: the layout chosen once on the design centre (the params.csv row
-// nearest the centre of the parameter box), then every instance meshed in parallel threads
-// replaying it, each written as <mesh stem>.obj next to the family's layout.json.
+// A whole family to quads: the table and every mesh checked first (family_check.h), the layout
+// chosen once on the design centre (the params.csv row nearest the centre of the parameter
+// box), then every instance meshed in parallel threads replaying it, each written as
+// <mesh stem>.obj next to the family's layout.json, params.csv and manifest.json; the folder
+// is replaced as a unit (quads_folder.h).
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,8 +41,10 @@ struct FamilyBuild {
 
 // Returns the index of the row nearest the centre of the parameter box (ranges normalised).
 size_t designCentre(const FamilyTable& table);
-// Returns the family meshed; throws MeshError / LayoutError when the reference itself fails
-// (per-instance failures are recorded in the outcome and named).
+// Returns the family meshed; throws InputError listing every problem of the first pass,
+// MeshError / LayoutError when the reference itself fails, Interrupted (util/interrupt.h) when
+// SIGINT/SIGTERM stopped it (the quads folder is then as before). Per-instance failures are
+// recorded in the outcome and in manifest.json, named.
 FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress);
 // Returns the file stem of a path ("a/b/tshape_003.stl" -> "tshape_003").
 std::string meshStem(const std::string& path);

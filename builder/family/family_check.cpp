@@ -1,6 +1,16 @@
 #include "family/family_check.h"
 
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "family/build_family.h"
 #include "mesh/mesh_error.h"
+#include "mesh/read_mesh.h"
+#include "mesh/soup_topology.h"
+#include "util/input_error.h"
 
 namespace isoquad {
 
@@ -98,6 +108,143 @@ nlohmann::json toJson(const FamilyReport& r) {
   }
   j["instances"] = list;
   return j;
+}
+
+namespace {
+
+std::string where(const FamilyInstance& in) { return "line " + std::to_string(in.row) + " (" + in.mesh_cell + ")"; }
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+void checkParameters(const FamilyTable& t, std::vector<std::string>& out) {
+  const size_t n = t.instances.size(), d = t.parameter_names.size();
+  for (size_t k = 0; k < d && n >= 2; ++k) {
+    bool constant = true;
+    for (const auto& in : t.instances) constant = constant && in.params[k] == t.instances[0].params[k];
+    if (constant)
+      out.push_back("column " + std::to_string(k + 2) + " (" + t.parameter_names[k] + "): every row has " +
+                    number(t.instances[0].params[k]) + ": a constant parameter cannot be interpolated (drop the column)");
+  }
+  std::map<std::vector<double>, const FamilyInstance*> seen;
+  for (const auto& in : t.instances) {
+    auto [it, fresh] = seen.emplace(in.params, &in);
+    if (fresh || d == 0) continue;
+    std::string point;
+    for (size_t k = 0; k < d; ++k) point += (k ? ", " : "") + t.parameter_names[k] + "=" + number(in.params[k]);
+    out.push_back(where(in) + ": the same parameter point as " + where(*it->second) + " (" + point + ")");
+  }
+}
+
+void checkNames(const FamilyTable& t, bool stems, std::vector<std::string>& out) {
+  std::map<std::string, const FamilyInstance*> files, outputs;
+  for (const auto& in : t.instances) {
+    std::error_code ec;
+    const std::string file = std::filesystem::weakly_canonical(in.mesh, ec).string();
+    auto [f, fresh] = files.emplace(ec ? in.mesh : file, &in);
+    if (!fresh) {
+      out.push_back(where(in) + ": the same mesh file as " + where(*f->second));
+      continue;
+    }
+    if (!stems) continue;
+    const std::string obj = meshStem(in.mesh) + ".obj";
+    auto [o, free] = outputs.emplace(obj, &in);
+    if (!free) out.push_back(where(in) + ": writes " + obj + ", as does " + where(*o->second) + " (rename one of the files)");
+  }
+}
+
+// What the first pass learns of one mesh (or why it could not).
+struct MeshHeader {
+  std::string error;
+  SoupTopology topology;
+};
+
+MeshHeader readHeader(const FamilyInstance& in, bool read) {
+  MeshHeader h;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(in.mesh, ec)) {
+    h.error = std::filesystem::exists(in.mesh, ec) ? in.mesh + ": not a regular file" : in.mesh + ": no such file";
+    return h;
+  }
+  if (!read) {
+    if (!std::ifstream(in.mesh)) h.error = in.mesh + ": cannot open the file (unreadable)";
+    return h;
+  }
+  try {
+    ReadReport report;
+    h.topology = soupTopology(readMesh(in.mesh, ReadOptions{}, report));
+  } catch (const std::exception& e) {
+    h.error = e.what();
+  }
+  return h;
+}
+
+void compareTopology(const FamilyInstance& in, const SoupTopology& t, const FamilyInstance* ref,
+                     const SoupTopology* r, std::vector<std::string>& out) {
+  if (t.faces == 0) return out.push_back(where(in) + ": no faces");
+  if (t.invalid_faces)
+    out.push_back(where(in) + ": " + std::to_string(t.invalid_faces) + " faces use vertex indices outside the file's vertices");
+  if (t.nonmanifold_edges)
+    out.push_back(where(in) + ": " + std::to_string(t.nonmanifold_edges) + " non-manifold edges (shared by 3+ faces)");
+  if (!r) return;
+  auto cmp = [&](const char* what, long a, long b) {
+    if (a != b)
+      out.push_back(where(in) + ": " + what + " " + std::to_string(b) + ", " + where(*ref) + " has " + std::to_string(a));
+  };
+  cmp("components", r->components, t.components);
+  cmp("euler characteristic", r->euler, t.euler);
+  cmp("boundary loops", long(r->boundary_loops), long(t.boundary_loops));
+}
+
+}  // namespace
+
+std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputCheckOptions& options, Progress& progress) {
+  std::vector<std::string> out;
+  if (options.parameters) checkParameters(t, out);
+  checkNames(t, options.output_stems, out);
+  const size_t n = t.instances.size();
+  std::vector<MeshHeader> headers(n);
+  std::atomic<size_t> next{0}, finished{0};
+  auto work = [&] {
+    for (size_t i; (i = next++) < n;) {
+      headers[i] = readHeader(t.instances[i], options.read_meshes);
+      if (options.read_meshes) progress.report("check", ++finished, n, t.instances[i].mesh_cell);
+    }
+  };
+  const size_t threads = std::min<size_t>(size_t(std::max(1, options.threads)), n);
+  std::vector<std::thread> pool;
+  for (size_t k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (options.read_meshes) progress.done("check", std::to_string(n) + " meshes read");
+  const FamilyInstance* ref = nullptr;
+  const SoupTopology* ref_topology = nullptr;
+  for (size_t i = 0; i < n; ++i) {
+    const FamilyInstance& in = t.instances[i];
+    if (!headers[i].error.empty()) {
+      out.push_back(where(in) + ": " + headers[i].error);
+      continue;
+    }
+    if (!options.read_meshes) continue;
+    compareTopology(in, headers[i].topology, ref, ref_topology, out);
+    if (!ref && headers[i].topology.faces) ref = &in, ref_topology = &headers[i].topology;
+  }
+  return out;
+}
+
+void requireFamilyInputs(const FamilyTable& t, const InputCheckOptions& options, Progress& progress) {
+  throwInputProblems(t.csv_path, checkFamilyInputs(t, options, progress));
+}
+
+void throwInputProblems(const std::string& csv, const std::vector<std::string>& problems) {
+  if (problems.empty()) return;
+  std::string text = std::to_string(problems.size()) + (problems.size() == 1 ? " problem" : " problems") +
+                     " found in the first pass (nothing was meshed or fitted):";
+  for (const auto& p : problems) text += "\n  " + p;
+  throw InputError(csv, text);
 }
 
 }  // namespace isoquad

@@ -2,6 +2,8 @@
 // Loading a family: every instance is inspected (one at a time: only summaries are kept) and
 // compared with the first readable instance (the reference) on topology and on the structure
 // of the sharp-feature graph. Each instance that differs is named with what differs.
+// checkFamilyInputs is the cheap first pass a build runs before meshing: the table itself
+// (parameters, names) and every mesh's polygon counts and topology, all problems at once.
 #include <string>
 #include <vector>
 
@@ -46,5 +48,22 @@ std::vector<std::string> signatureDifferences(const FamilySignature& ref, const 
 FamilyReport checkFamily(const std::string& csv_path, const InspectOptions& options, Progress& progress);
 // Returns the report as the JSON object documented in docs/inspect.md.
 nlohmann::json toJson(const FamilyReport& r);
+
+// The first pass over a family table, before any layout or meshing (`isoquad build`, `rom`).
+struct InputCheckOptions {
+  bool parameters = true;    // constant parameter columns, repeated parameter points
+  bool output_stems = true;  // two meshes that would write the same <stem>.obj
+  bool read_meshes = true;   // read every mesh's polygons: unreadable files, counts, topology vs the first
+  int threads = 1;           // meshes read in parallel
+};
+
+// Returns every problem of the table, one line each, naming the row and what is wrong
+// ("line 5 (b/part.stl): writes part.obj, as does line 3 (a/part.stl)"); empty when none.
+// Same mesh file twice, and missing files, are always checked.
+std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputCheckOptions& options, Progress& progress);
+// Throws InputError naming the table with every problem of checkFamilyInputs, if any.
+void requireFamilyInputs(const FamilyTable& t, const InputCheckOptions& options, Progress& progress);
+// Throws InputError naming `csv` with one line per problem, if any.
+void throwInputProblems(const std::string& csv, const std::vector<std::string>& problems);
 
 }  // namespace isoquad

@@ -1,6 +1,7 @@
 #pragma once
 // Edge adjacency of a polygon soup: which faces use each undirected edge, and in which
-// direction. The checks and the orientation repair both need it before any mesh exists.
+// direction. The checks and the orientation repair both need it before any mesh exists; the
+// family's first pass (family/family_check.h) takes the soup's counts and topology from it.
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -28,5 +29,21 @@ class SoupEdges {
   std::unordered_map<uint64_t, std::vector<int>> map_;
   std::vector<int> empty_;
 };
+
+// Counts and topology of a soup as read, without checks or a half-edge mesh: cheap enough to run
+// on every instance of a family before any meshing.
+struct SoupTopology {
+  size_t vertices = 0;            // used by some face
+  size_t faces = 0, edges = 0;
+  size_t invalid_faces = 0;       // with a vertex index outside the points (left out of the rest)
+  size_t boundary_edges = 0;      // used by one face
+  size_t nonmanifold_edges = 0;   // used by three or more faces
+  int components = 0;             // vertex-connected
+  size_t boundary_loops = 0;      // connected pieces of the boundary edges
+  long euler = 0;                 // V - E + F
+};
+
+// Returns the counts and topology of `soup`.
+SoupTopology soupTopology(const PolygonSoup& soup);
 
 }  // namespace isoquad
