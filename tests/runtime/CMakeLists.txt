@@ -75,6 +75,21 @@ if(TARGET iq_host_c)
   list(APPEND RT_GLBS ${RT_OUT}/host_sweep_0.glb ${RT_OUT}/host_sweep_4.glb ${RT_OUT}/host_morph.glb)
 endif()
 
+# A host holding a ROM open (memory-mapped) while `isoquad rom -o` rewrites that very file: the
+# host keeps evaluating the old model, bit for bit, and a fresh open sees the new one.
+add_executable(host_holds_rom host_holds_rom.c)
+target_link_libraries(host_holds_rom PRIVATE isoquad_runtime)
+set_target_properties(host_holds_rom PROPERTIES LINKER_LANGUAGE C C_STANDARD 99)
+if(TARGET isoquad)
+  set(live_csv ${ISOQUAD_TEST_OUT}/rom_cli/train.csv)
+  add_test(NAME runtime.live_rom_first COMMAND $<TARGET_FILE:isoquad> rom ${live_csv} -o ${RT_OUT}/live.iqrom --modes 2 --quiet)
+  set_tests_properties(runtime.live_rom_first PROPERTIES FIXTURES_REQUIRED rom_cli FIXTURES_SETUP runtime_live_rom)
+  add_test(NAME runtime.host_keeps_rom_while_rewritten
+    COMMAND host_holds_rom ${RT_OUT}/live.iqrom $<TARGET_FILE:isoquad> rom ${live_csv} -o ${RT_OUT}/live.iqrom --modes 6 --quiet)
+  set_tests_properties(runtime.host_keeps_rom_while_rewritten PROPERTIES FIXTURES_REQUIRED "rom_cli;runtime_live_rom"
+    PASS_REGULAR_EXPRESSION "host kept its model \\(2 modes")
+endif()
+
 # Khronos glTF-Validator: 0 errors on every GLB kind the runtime writes.
 find_program(NODE node)
 if(NODE AND EXISTS ${CMAKE_SOURCE_DIR}/tools/node_modules/gltf-validator)
