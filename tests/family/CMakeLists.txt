@@ -42,3 +42,9 @@ if(ISOQUAD_PYTHON3)
   set_tests_properties(family.build.killed_leaves_no_partial_file PROPERTIES FIXTURES_REQUIRED family_inputs
     LABELS nosan TIMEOUT 300 PASS_REGULAR_EXPRESSION "kill test ok")
 endif()
+# The quads folder as a unit: failed instances named and refused by rom, edits and foreign
+# folders refused, no stale file after a rebuild (quads_folder.cmake says each step).
+add_test(NAME family.build.quads_folder_is_one_build
+  COMMAND ${CMAKE_COMMAND} -DISOQUAD=$<TARGET_FILE:isoquad> -DIN=${inputs} -DOUT=${ISOQUAD_TEST_OUT}/family_quads_folder
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/quads_folder.cmake)
+set_tests_properties(family.build.quads_folder_is_one_build PROPERTIES FIXTURES_REQUIRED family_inputs LABELS nosan TIMEOUT 300)

@@ -4,6 +4,8 @@
 //                          a constant column, a repeated parameter point, the same mesh twice, two
 //                          meshes with the same file name in different folders, a missing file,
 //                          another topology (a torus) and a truncated STL
+//   DIR/failing.csv        five disks and one with a zero-area face: passes the first pass (same
+//                          counts and topology), fails when meshed
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +23,21 @@ TriMesh bentDisk(double a, double b) {
     auto p = disk.point(v);
     disk.set_point(v, Vec3((1 + 0.3 * b) * p[0], p[1], a * (p[0] * p[0] + p[1] * p[1])));
   }
+  return disk;
+}
+
+// A disk whose triangle (centre, p0, p1) has zero area: p0 moved onto the segment centre-p1.
+TriMesh degenerateDisk() {
+  TriMesh disk = bentDisk(0, 0);
+  TriMesh::VertexHandle p0, p1;
+  for (auto v : disk.vertices()) {
+    const Vec3 p = disk.point(v);
+    if (std::abs(p.norm() - 1.0 / 8) > 1e-9) continue;
+    const double angle = std::atan2(p[1], p[0]);
+    if (std::abs(angle) < 1e-9) p0 = v;
+    if (std::abs(angle - 2 * M_PI / 32) < 1e-9) p1 = v;
+  }
+  disk.set_point(p0, 0.5 * disk.point(p1));
   return disk;
 }
 
@@ -60,5 +77,14 @@ int main(int argc, char** argv) {
                               "missing.stl,0.3,0.3,1\n"
                               "torus.stl,0.4,0.1,1\n"
                               "truncated.stl,0.6,0.6,1\n");
+  ok = ok && test::writeMesh(degenerateDisk(), dir + "/degenerate.obj");
+  ok = ok && test::writeBytes(dir + "/failing.csv",
+                              "mesh,a,b\n"
+                              "disks/disk_00.stl,0,0\n"
+                              "disks/disk_01.stl,0.5,0.2\n"
+                              "degenerate.obj,0.05,0.05\n"
+                              "disks/disk_04.stl,0.25,0.5\n"
+                              "disks/disk_02.stl,0.1,0.9\n"
+                              "disks/disk_03.stl,0.4,1\n");
   return ok ? 0 : 1;
 }
