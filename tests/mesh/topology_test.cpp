@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "mesh/soup_topology.h"
 #include "mesh/topology.h"
 #include "support/shapes.h"
 
@@ -62,4 +63,46 @@ TEST(Topology, TwoComponentsAreCounted) {
   EXPECT_EQ(t.components, 2);
   EXPECT_EQ(t.euler, 2);
   EXPECT_EQ(t.genus, 1);  // 0 + 1 summed over the components
+}
+
+// The soup-level counts the family's first pass uses agree with the half-edge topology.
+namespace {
+PolygonSoup soupOf(const TriMesh& m) {
+  PolygonSoup s;
+  for (auto v : m.vertices()) s.points.push_back(m.point(v));
+  for (auto f : m.faces()) {
+    std::vector<int> fv;
+    for (auto v : m.fv_range(f)) fv.push_back(v.idx());
+    s.faces.push_back(fv);
+  }
+  return s;
+}
+}  // namespace
+
+TEST(SoupTopology, MatchesTheMeshTopology) {
+  for (const TriMesh& m : {test::makeCube(4), test::makeTorus(24, 12), test::makePants(8), test::makeDisk(24, 6),
+                           test::makeCylinder(24, 8)}) {
+    const Topology t = computeTopology(m);
+    const SoupTopology s = soupTopology(soupOf(m));
+    EXPECT_EQ(s.vertices, t.vertices);
+    EXPECT_EQ(s.edges, t.edges);
+    EXPECT_EQ(s.faces, t.faces);
+    EXPECT_EQ(s.euler, t.euler);
+    EXPECT_EQ(s.components, t.components);
+    EXPECT_EQ(s.boundary_loops, t.boundaries.size());
+    EXPECT_EQ(s.nonmanifold_edges, 0u);
+  }
+}
+
+TEST(SoupTopology, CountsDefectsInsteadOfFailing) {
+  PolygonSoup s = soupOf(test::makeDisk(8, 2));
+  const size_t n = s.points.size();
+  s.faces.push_back({0, 1, int(n) + 5});          // an index outside the points
+  s.faces.push_back(s.faces[0]);                  // a third face on the first face's edges
+  s.faces.push_back(s.faces[0]);
+  s.points.push_back(Vec3(5, 5, 5));              // unused
+  const SoupTopology t = soupTopology(s);
+  EXPECT_EQ(t.invalid_faces, 1u);
+  EXPECT_GE(t.nonmanifold_edges, 3u);
+  EXPECT_EQ(t.vertices, n);
 }
