@@ -89,6 +89,10 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   b.reference = designCentre(b.table);
   const bool existed = std::filesystem::exists(options.quads_out);
   QuadsFolderWriter folder(options.quads_out);
+  auto stopped = [&](const std::string& when) {
+    return Interrupted("interrupted (" + signalName(interruptSignal()) + ") " + when + "; " +
+                       leftNote(options.quads_out, existed));
+  };
   const std::filesystem::path stage(folder.staging());
   const FamilyInstance& ref = b.table.instances[b.reference];
   progress.report("layout", 0, 0, ref.mesh_cell + " (design centre)");
@@ -96,11 +100,13 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
     TriMesh mesh = readInstanceMesh(ref.mesh);
     b.layout = layoutReference(mesh, options.layout, ref.mesh_cell, &b.regions);
   }
-  saveFamilyLayout(b.layout, (stage / "layout.json").string());
+  try {
+    saveFamilyLayout(b.layout, (stage / "layout.json").string());
+  } catch (const Interrupted&) {
+    throw stopped("after the layout");
+  }
   progress.done("layout", std::to_string(b.layout.layout.patches.size()) + " patches");
-  if (interruptRequested())
-    throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") after the layout; " +
-                      leftNote(options.quads_out, existed));
+  if (interruptRequested()) throw stopped("after the layout");
 
   const size_t n = b.table.instances.size();
   b.instances.resize(n);
@@ -129,11 +135,8 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   work();
   for (auto& t : pool) t.join();
   if (interruptRequested())
-    throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") while meshing, " +
-                      std::to_string(finished.load()) + " of " + std::to_string(n) + " instances done; " +
-                      leftNote(options.quads_out, existed));
+    throw stopped("while meshing, " + std::to_string(finished.load()) + " of " + std::to_string(n) + " instances done");
   progress.done("mesh", std::to_string(n) + " instances");
-  writeQuadsTable(b, stage.string());
 
   std::vector<const QuadMesh*> meshes;
   std::vector<std::string> names;
@@ -147,7 +150,12 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   for (size_t i = 0; i < n; ++i)
     if (!b.instances[i].error.empty())
       manifest.failed.push_back({b.table.instances[i].row, b.table.instances[i].mesh_cell, b.instances[i].error});
-  folder.commit(std::move(manifest));
+  try {
+    writeQuadsTable(b, stage.string());
+    folder.commit(std::move(manifest));
+  } catch (const Interrupted&) {
+    throw stopped("while writing the folder's table and manifest");
+  }
   for (auto& o : b.instances)
     if (!o.obj.empty()) o.obj = (std::filesystem::path(folder.dir()) / std::filesystem::path(o.obj).filename()).string();
   return b;
