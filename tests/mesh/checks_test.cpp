@@ -11,17 +11,6 @@ using namespace isoquad;
 
 namespace {
 
-PolygonSoup soupOf(const TriMesh& m) {
-  PolygonSoup s;
-  for (auto v : m.vertices()) s.points.push_back(m.point(v));
-  for (auto f : m.faces()) {
-    std::vector<int> fv;
-    for (auto v : m.fv_range(f)) fv.push_back(v.idx());
-    s.faces.push_back(fv);
-  }
-  return s;
-}
-
 const CheckIssue& expectIssue(const CheckReport& r, const std::string& code, size_t count) {
   const CheckIssue* i = r.find(code);
   EXPECT_NE(i, nullptr) << code;
@@ -35,14 +24,14 @@ const CheckIssue& expectIssue(const CheckReport& r, const std::string& code, siz
 }  // namespace
 
 TEST(Checks, CleanCubePasses) {
-  CheckReport r = checkSoup(soupOf(test::makeCube(3)), true);
+  CheckReport r = checkSoup(test::soupOf(test::makeCube(3)), true);
   EXPECT_TRUE(r.ok());
   EXPECT_TRUE(r.issues.empty());
   EXPECT_TRUE(r.orientable);
 }
 
 TEST(Checks, NonFiniteCoordinates) {
-  PolygonSoup s = soupOf(test::makeCube(2));
+  PolygonSoup s = test::soupOf(test::makeCube(2));
   s.points[3][1] = std::numeric_limits<double>::quiet_NaN();
   s.points[5][0] = std::numeric_limits<double>::infinity();
   CheckReport r = checkSoup(s, true);
@@ -60,7 +49,7 @@ TEST(Checks, ZeroAreaAndDegenerateFaces) {
 }
 
 TEST(Checks, DuplicateFacesAndVertices) {
-  PolygonSoup s = soupOf(test::makeCube(2));
+  PolygonSoup s = test::soupOf(test::makeCube(2));
   s.faces.push_back(s.faces[4]);
   std::reverse(s.faces.back().begin(), s.faces.back().end());
   // One face uses a copy of vertex 0 instead of vertex 0 itself.
@@ -90,7 +79,7 @@ TEST(Checks, NonManifoldEdge) {
 
 TEST(Checks, NonManifoldVertex) {
   // Two cubes touching at one corner.
-  PolygonSoup a = soupOf(test::makeCube(1)), b = a;
+  PolygonSoup a = test::soupOf(test::makeCube(1)), b = a;
   const int offset = int(a.points.size());
   int shared = -1;
   for (size_t i = 0; i < a.points.size(); ++i)
@@ -108,7 +97,7 @@ TEST(Checks, NonManifoldVertex) {
 }
 
 TEST(Checks, FlippedFaceIsFoundAndRepaired) {
-  PolygonSoup s = soupOf(test::makeCube(2));
+  PolygonSoup s = test::soupOf(test::makeCube(2));
   std::reverse(s.faces[7].begin(), s.faces[7].end());
   CheckReport r = checkSoup(s, true);
   expectIssue(r, "inconsistent_orientation", 3);
@@ -119,7 +108,7 @@ TEST(Checks, FlippedFaceIsFoundAndRepaired) {
 }
 
 TEST(Checks, InsideOutClosedMeshIsTurnedOutward) {
-  PolygonSoup s = soupOf(test::makeCube(2));
+  PolygonSoup s = test::soupOf(test::makeCube(2));
   for (auto& f : s.faces) std::reverse(f.begin(), f.end());
   bool orientable = false;
   EXPECT_EQ(orientConsistently(s, orientable), s.faces.size());

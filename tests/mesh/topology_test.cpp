@@ -66,24 +66,11 @@ TEST(Topology, TwoComponentsAreCounted) {
 }
 
 // The soup-level counts the family's first pass uses agree with the half-edge topology.
-namespace {
-PolygonSoup soupOf(const TriMesh& m) {
-  PolygonSoup s;
-  for (auto v : m.vertices()) s.points.push_back(m.point(v));
-  for (auto f : m.faces()) {
-    std::vector<int> fv;
-    for (auto v : m.fv_range(f)) fv.push_back(v.idx());
-    s.faces.push_back(fv);
-  }
-  return s;
-}
-}  // namespace
-
 TEST(SoupTopology, MatchesTheMeshTopology) {
   for (const TriMesh& m : {test::makeCube(4), test::makeTorus(24, 12), test::makePants(8), test::makeDisk(24, 6),
                            test::makeCylinder(24, 8)}) {
     const Topology t = computeTopology(m);
-    const SoupTopology s = soupTopology(soupOf(m));
+    const SoupTopology s = soupTopology(test::soupOf(m));
     EXPECT_EQ(s.vertices, t.vertices);
     EXPECT_EQ(s.edges, t.edges);
     EXPECT_EQ(s.faces, t.faces);
@@ -95,7 +82,7 @@ TEST(SoupTopology, MatchesTheMeshTopology) {
 }
 
 TEST(SoupTopology, CountsDefectsInsteadOfFailing) {
-  PolygonSoup s = soupOf(test::makeDisk(8, 2));
+  PolygonSoup s = test::soupOf(test::makeDisk(8, 2));
   const size_t n = s.points.size();
   s.faces.push_back({0, 1, int(n) + 5});          // an index outside the points
   s.faces.push_back(s.faces[0]);                  // a third face on the first face's edges

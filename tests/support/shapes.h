@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "mesh/polygon_soup.h"
 #include "mesh/tri_mesh.h"
 
 namespace isoquad::test {
@@ -40,5 +41,7 @@ TriMesh makeDisk(int nu = 24, int rings = 6);
 bool writeMesh(const TriMesh& mesh, const std::string& path, bool binary = true);
 // Writes `bytes` to `path` verbatim (for corrupted-file tests). Returns false on an I/O error.
 bool writeBytes(const std::string& path, const std::string& bytes);
+// Returns `mesh` as a polygon soup (its points and faces, same indices), as the readers give it.
+PolygonSoup soupOf(const TriMesh& mesh);
 
 }  // namespace isoquad::test

@@ -140,4 +140,15 @@ bool writeBytes(const std::string& path, const std::string& bytes) {
   return bool(out);
 }
 
+PolygonSoup soupOf(const TriMesh& m) {
+  PolygonSoup s;
+  for (auto v : m.vertices()) s.points.push_back(m.point(v));
+  for (auto f : m.faces()) {
+    std::vector<int> fv;
+    for (auto v : m.fv_range(f)) fv.push_back(v.idx());
+    s.faces.push_back(fv);
+  }
+  return s;
+}
+
 }  // namespace isoquad::test
