@@ -28,11 +28,12 @@ os.makedirs(work, exist_ok=True)
 quads, rom = os.path.join(work, "q"), os.path.join(work, "m.iqrom")
 EDGES = ["0.06", "0.08"]
 failures = []
+expected = False  # during the self-check, where failures are wanted
 
 
 def fail(msg):
     failures.append(msg)
-    print("FAIL: " + msg)
+    print(("(expected) " if expected else "FAIL: ") + msg)
 
 
 def run(edge, sig=None, after=None):
@@ -51,16 +52,21 @@ def run(edge, sig=None, after=None):
 
 
 def obj_counts(path):
+    """(vertices, faces) of an OBJ; (-1, -1) when a line does not parse (a truncated file)."""
     v = f = 0
     with open(path) as fh:
         for line in fh:
-            if line.startswith("v "):
-                v += 1
-                if len(line.split()) != 4:
-                    raise ValueError("bad vertex line")
-            elif line.startswith("f "):
-                f += 1
-    return v, f
+            parts = line.split()
+            try:
+                if parts[:1] == ["v"]:
+                    [float(x) for x in parts[1:]]
+                    v += 1 if len(parts) == 4 else -10**9
+                elif parts[:1] == ["f"]:
+                    [int(x) for x in parts[1:]]
+                    f += 1 if len(parts) in (4, 5) else -10**9
+            except ValueError:
+                return -1, -1
+    return (v, f) if v >= 0 and f >= 0 else (-1, -1)
 
 
 def hidden_leftovers():
@@ -167,5 +173,27 @@ if check_state("final build", vertices_of_pid) != pid:
 for path, owner in hidden_leftovers():
     if os.path.isdir(path):
         fail(f"final build: stale staging folder {path} not removed")
+# The checks themselves must be able to fail: a truncated OBJ, a file the manifest does not list
+# and a foreign run's folder are each caught (then the failures they add are dropped).
+if not failures:
+    obj = os.path.join(quads, "disk_00.obj")
+    for label, spoil in [
+        ("truncated OBJ", lambda: os.truncate(obj, os.path.getsize(obj) // 2)),
+        ("unlisted file", lambda: open(os.path.join(quads, "extra.obj"), "w").write("v 0 0 0\n")),
+        ("unknown run", lambda: vertices_of_pid.pop(pid)),
+    ]:
+        run(EDGES[0])  # a fresh complete folder for each spoiling
+        pid = int(json.load(open(os.path.join(quads, "manifest.json")))["build"].split("-")[-2])
+        vertices_of_pid[pid] = vertices_of_edge[EDGES[0]]
+        spoil()
+        before, expected = len(failures), True
+        check_state("self-check " + label, vertices_of_pid)
+        expected = False
+        caught = len(failures) > before
+        del failures[before:]
+        if not caught:
+            fail(f"the state check does not catch a {label}")
+        else:
+            print(f"self-check: a {label} is caught")
 print("FAILED" if failures else "kill test ok")
 sys.exit(1 if failures else 0)
