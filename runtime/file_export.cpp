@@ -1,5 +1,5 @@
 // The *_file convenience exports: the stream exports into a file that appears complete or not at
-// all. The export goes to a temporary name in the target's folder (".<name>.iqtmp-<pid>-<k><.ext>",
+// all. The export goes to a temporary name in the target's folder (".<name>.iqtmp-<host>-<pid>-<k><.ext>",
 // created with O_EXCL), is synced to disk and renamed over `path`. This is the builder's
 // util/atomic_file recipe redone in plain libc/POSIX: the runtime links neither the C++ library
 // nor the builder, and has no signal handler, so no registration of the temporary either.
@@ -27,8 +27,12 @@ FILE* open_temporary(const char* path, char* temp, size_t cap) {
   const int dir_len = (int)(name - path);
   const char* dot = strrchr(name, '.');
   const char* ext = dot && dot != name ? dot : "";
+  char host[64] = {0};
+  if (gethostname(host, sizeof host - 1) != 0 || !host[0]) strcpy(host, "host");
+  for (char* c = host; *c; ++c)
+    if (*c == '/' || *c == '-') *c = '_';  // as the builder names them (util/atomic_file.h)
   for (int k = 0; k < 1000; ++k) {
-    int n = snprintf(temp, cap, "%.*s.%s.iqtmp-%ld-%d%s", dir_len, path, name, (long)getpid(), k, ext);
+    int n = snprintf(temp, cap, "%.*s.%s.iqtmp-%s-%ld-%d%s", dir_len, path, name, host, (long)getpid(), k, ext);
     if (n < 0 || (size_t)n >= cap) return nullptr;
     int fd = open(temp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {

@@ -2,7 +2,6 @@
 #include "family/quads_folder.h"
 
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -26,21 +25,11 @@ namespace {
 const char kManifest[] = "manifest.json";
 const char kStagingMarker[] = ".iqbuild-";
 
-std::string hostName() {
-  char b[256] = {};
-  if (::gethostname(b, sizeof b - 1) != 0 || !b[0]) return "host";
-  for (char* c = b; *c; ++c)
-    if (*c == '/' || *c == '-') *c = '_';  // '-' separates the host from the pid in folder names
-  return b;
-}
-
 // "a/b/q/" -> "a/b/q"; "q" stays.
 std::string withoutTrailingSlash(std::string p) {
   while (p.size() > 1 && p.back() == '/') p.pop_back();
   return p;
 }
-
-bool processAlive(long pid) { return pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM); }
 
 // Removes ".<name>.iqbuild-<host>-<pid>" siblings of `dir` whose process on this host is gone.
 void removeStaleStaging(const fs::path& parent, const std::string& name, const std::string& host) {
@@ -98,7 +87,7 @@ QuadsFolderWriter::QuadsFolderWriter(std::string dir) : dir_(withoutTrailingSlas
       throw InputError(dir_, "exists and is not a quads folder of an earlier build (no manifest.json); the build "
                              "replaces the whole folder, so give a new or empty one");
   }
-  const std::string host = hostName();
+  const std::string host = hostTag();
   removeStaleStaging(d.parent_path(), name, host);
   staging_ = (d.parent_path() / ("." + name + kStagingMarker + host + "-" + std::to_string(::getpid()))).string();
   fs::remove_all(staging_, ec);
@@ -124,7 +113,7 @@ void QuadsFolderWriter::commit(QuadsManifest m) {
   for (const auto& [n, b] : sizes) m.files.push_back({n, b});
   char build[64];
   std::snprintf(build, sizeof build, "-%ld-%lld", long(::getpid()), (long long)std::time(nullptr));
-  m.build = hostName() + build;
+  m.build = hostTag() + build;
   const std::string text = toJson(m).dump(1) + "\n";
   writeFileAtomically((fs::path(staging_) / kManifest).string(), text.data(), text.size());
   syncFolder(staging_);

@@ -3,10 +3,13 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include "util/interrupt.h"
@@ -25,6 +28,23 @@ std::string errorText(const std::string& path, const std::string& what) {
   return path + ": " + what + ": " + std::strerror(errno);
 }
 
+// Unlinks "<prefix><pid>-<k><ext>" entries of `dir` whose process is gone (a SIGKILL mid-write).
+void removeStaleTemporaries(const std::string& dir, const std::string& prefix, const std::string& ext) {
+  DIR* d = ::opendir(dir.empty() ? "." : dir.c_str());
+  if (!d) return;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n.size() <= prefix.size() + ext.size() || n.compare(0, prefix.size(), prefix) != 0 ||
+        n.compare(n.size() - ext.size(), ext.size(), ext) != 0)
+      continue;
+    char* end = nullptr;
+    const long pid = std::strtol(n.c_str() + prefix.size(), &end, 10);
+    if (*end != '-' || processAlive(pid)) continue;
+    ::unlink((dir + n).c_str());
+  }
+  ::closedir(d);
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
@@ -34,8 +54,10 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (name.empty()) throw std::runtime_error(path_ + ": not a file name");
   const auto dot = name.find_last_of('.');
   const std::string ext = dot == std::string::npos || dot == 0 ? "" : name.substr(dot);
+  const std::string prefix = "." + name + kMarker + hostTag() + "-";
+  removeStaleTemporaries(dir, prefix, ext);
   for (int k = 0; k < 1000; ++k) {
-    temp_ = dir + "." + name + kMarker + std::to_string(::getpid()) + "-" + std::to_string(k) + ext;
+    temp_ = dir + prefix + std::to_string(::getpid()) + "-" + std::to_string(k) + ext;
     slot_ = registerTemporary(temp_);  // before it exists: a signal now finds nothing to unlink
     const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
@@ -85,6 +107,16 @@ void writeFileAtomically(const std::string& path, const void* data, size_t size)
 bool isAtomicTemporaryName(const std::string& filename) {
   return filename.size() > 1 && filename[0] == '.' && filename.find(kMarker) != std::string::npos;
 }
+
+std::string hostTag() {
+  char b[256] = {};
+  if (::gethostname(b, sizeof b - 1) != 0 || !b[0]) return "host";
+  for (char* c = b; *c; ++c)
+    if (*c == '/' || *c == '-') *c = '_';  // '-' separates the host from the pid in names
+  return b;
+}
+
+bool processAlive(long pid) { return pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM); }
 
 void syncFolder(const std::string& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

@@ -12,9 +12,10 @@ namespace isoquad {
 
 class AtomicFile {
  public:
-  // Picks a free temporary name for `path` and creates it empty: ".<name>.iqtmp-<pid>-<k><.ext>"
+  // Picks a free temporary name for `path` and creates it empty: ".<name>.iqtmp-<host>-<pid>-<k><.ext>"
   // in the folder of `path`, keeping the extension for writers that choose the format by it.
-  // Throws std::runtime_error naming `path` when the folder is not writable.
+  // Temporaries of `path` that a killed process of this host left are removed first. Throws
+  // std::runtime_error naming `path` when the folder is not writable.
   explicit AtomicFile(std::string path);
   // Removes the temporary unless commit() succeeded.
   ~AtomicFile();
@@ -40,6 +41,10 @@ class AtomicFile {
 void writeFileAtomically(const std::string& path, const void* data, size_t size);
 // Returns true when `filename` (no folder) is a temporary name made by AtomicFile.
 bool isAtomicTemporaryName(const std::string& filename);
+// This host's name as temporary and staging names carry it ('-' and '/' replaced by '_').
+std::string hostTag();
+// True when process `pid` of this host is alive.
+bool processAlive(long pid);
 // Flushes a folder's entries to disk (after renames in it); errors are ignored (best effort:
 // some file systems cannot sync a folder).
 void syncFolder(const std::string& folder);

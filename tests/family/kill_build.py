@@ -70,13 +70,13 @@ def obj_counts(path):
 
 
 def hidden_leftovers():
-    """Temporaries (.NAME.iqtmp-PID-K.EXT) and staging folders (.q.iqbuild-HOST-PID) under work."""
+    """Temporaries (.NAME.iqtmp-HOST-PID-K.EXT) and staging folders (.q.iqbuild-HOST-PID) under work."""
     found = []
     for root, dirs, files in os.walk(work):
         for name in dirs + files:
-            m = re.match(r"^\..*\.iq(tmp|build)-(?:.*-)?(\d+)(-\d+)?", name)
+            m = re.match(r"^\..*\.iq(?:tmp|build)-[^-]+-(\d+)", name)
             if m:
-                found.append((os.path.join(root, name), int(m.group(2))))
+                found.append((os.path.join(root, name), int(m.group(1))))
     return found
 
 
@@ -170,9 +170,8 @@ if rc != 0:
     fail(f"final build: rc {rc}\n{err}")
 if check_state("final build", vertices_of_pid) != pid:
     fail("final build: the folder is not the final build's")
-for path, owner in hidden_leftovers():
-    if os.path.isdir(path):
-        fail(f"final build: stale staging folder {path} not removed")
+for path, owner in hidden_leftovers():  # the final build rewrote every file: no stale temporary either
+    fail(f"final build: {path} of killed run {owner} not removed")
 # The checks themselves must be able to fail: a truncated OBJ, a file the manifest does not list
 # and a foreign run's folder are each caught (then the failures they add are dropped).
 if not failures:

@@ -88,6 +88,29 @@ TEST(AtomicFile, TemporaryIsHiddenInTheSameFolderWithTheExtension) {
   EXPECT_NE(g.temp(), f.temp());
 }
 
+TEST(AtomicFile, RemovesTemporariesOfDeadProcessesOfThisHostOnly) {
+  const fs::path dir = scratch("stale");
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string me = std::to_string(::getpid()), gone = std::to_string(dead);
+  const std::string stale = ".x.obj.iqtmp-" + hostTag() + "-" + gone + "-0.obj",
+                    live = ".x.obj.iqtmp-" + hostTag() + "-" + me + "-7.obj",
+                    other_host = ".x.obj.iqtmp-elsewhere-" + gone + "-0.obj",
+                    other_file = ".y.obj.iqtmp-" + hostTag() + "-" + gone + "-0.obj";
+  for (const auto& n : {stale, live, other_host, other_file}) put(dir / n, "partial");
+  {
+    AtomicFile f((dir / "x.obj").string());
+    put(f.temp(), "v 0 0 0\n");
+    f.commit();
+  }
+  EXPECT_FALSE(fs::exists(dir / stale));
+  EXPECT_TRUE(fs::exists(dir / live));
+  EXPECT_TRUE(fs::exists(dir / other_host));
+  EXPECT_TRUE(fs::exists(dir / other_file));
+}
+
 TEST(AtomicFile, UnwritableFolderNamesTheFile) {
   try {
     AtomicFile f("/nonexistent_isoquad_dir/out.obj");
