@@ -77,6 +77,8 @@ int runFamily(const Args& args, const InspectOptions& options, bool json, bool q
   Progress progress = Progress::fromFlags(quiet, json);
   FamilyReport r = checkFamily(args.get("family"), options, progress);
   int bad = 0;
+  for (const auto& p : r.table_problems)
+    std::fprintf(stderr, "isoquad inspect: error: %s: %s\n", r.table.csv_path.c_str(), p.c_str());
   for (size_t k = 0; k < r.instances.size(); ++k) {
     const auto& i = r.instances[k];
     std::string who = "instance " + std::to_string(k + 1) + " (row " + std::to_string(i.instance.row) + ", " + i.instance.mesh_cell + "): ";
@@ -112,13 +114,16 @@ int runFamily(const Args& args, const InspectOptions& options, bool json, bool q
         std::printf("%4zu  %-28s %7s %7s %4s %3s %3s %7s %6s  %s\n", i.instance.row, i.instance.mesh_cell.c_str(), "-",
                     "-", "-", "-", "-", "-", "-", status.c_str());
     }
-    if (bad == 0)
+    if (bad == 0 && r.table_problems.empty())
       std::printf("consistent: every instance matches the reference %s\n",
                   r.table.instances[r.reference].mesh_cell.c_str());
+    else if (bad == 0)
+      std::printf("NOT consistent: the instances match the reference, the table has %zu problems (above)\n",
+                  r.table_problems.size());
     else
       std::printf("NOT consistent: %d of %zu instances fail or differ from the reference\n", bad, r.instances.size());
   }
-  return bad ? 1 : 0;
+  return bad || !r.table_problems.empty() ? 1 : 0;
 }
 
 

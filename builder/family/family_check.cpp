@@ -17,7 +17,7 @@ namespace isoquad {
 bool FamilyReport::consistent() const {
   for (const auto& i : instances)
     if (!i.ok()) return false;
-  return !instances.empty();
+  return !instances.empty() && table_problems.empty();
 }
 
 FamilySignature signatureOf(const MeshSummary& s) {
@@ -59,6 +59,9 @@ std::vector<std::string> signatureDifferences(const FamilySignature& ref, const 
 FamilyReport checkFamily(const std::string& csv_path, const InspectOptions& options, Progress& progress) {
   FamilyReport r;
   r.table = readParamsCsv(csv_path);
+  InputCheckOptions table_only;
+  table_only.files = table_only.read_meshes = false;  // every mesh is inspected below
+  r.table_problems = checkFamilyInputs(r.table, table_only, progress);
   FamilySignature ref;
   const size_t n = r.table.instances.size();
   for (size_t i = 0; i < n; ++i) {
@@ -92,6 +95,7 @@ nlohmann::json toJson(const FamilyReport& r) {
   j["parameters"] = r.table.parameter_names;
   j["reference"] = r.reference < 0 ? json(nullptr) : json(r.table.instances[r.reference].mesh_cell);
   j["consistent"] = r.consistent();
+  j["table_problems"] = r.table_problems;
   json list = json::array();
   for (const auto& i : r.instances) {
     json e;
@@ -206,6 +210,7 @@ std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputChec
   if (options.parameters) checkParameters(t, out);
   checkNames(t, options.output_stems, out);
   const size_t n = t.instances.size();
+  if (!options.files) return out;
   std::vector<MeshHeader> headers(n);
   std::atomic<size_t> next{0}, finished{0};
   auto work = [&] {

@@ -36,7 +36,8 @@ struct FamilyReport {
   FamilyTable table;
   int reference = -1;  // index of the reference instance (first analysed one)
   std::vector<InstanceReport> instances;
-  // True when every instance is ok().
+  std::vector<std::string> table_problems;  // the table's own (checkFamilyInputs without files)
+  // True when every instance is ok() and the table has no problem.
   bool consistent() const;
 };
 
@@ -53,13 +54,14 @@ nlohmann::json toJson(const FamilyReport& r);
 struct InputCheckOptions {
   bool parameters = true;    // constant parameter columns, repeated parameter points
   bool output_stems = true;  // two meshes that would write the same <stem>.obj
-  bool read_meshes = true;   // read every mesh's polygons: unreadable files, counts, topology vs the first
+  bool files = true;         // every mesh file exists and can be opened
+  bool read_meshes = true;   // with files: read every mesh's polygons (readers' errors, counts, topology vs the first)
   int threads = 1;           // meshes read in parallel
 };
 
 // Returns every problem of the table, one line each, naming the row and what is wrong
 // ("line 5 (b/part.stl): writes part.obj, as does line 3 (a/part.stl)"); empty when none.
-// Same mesh file twice, and missing files, are always checked.
+// The same mesh file twice is always checked.
 std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputCheckOptions& options, Progress& progress);
 // Throws InputError naming the table with every problem of checkFamilyInputs, if any.
 void requireFamilyInputs(const FamilyTable& t, const InputCheckOptions& options, Progress& progress);

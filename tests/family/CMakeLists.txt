@@ -32,6 +32,12 @@ add_test(NAME family.inputs.rom_lists_every_problem
           -DCODE=1 "-DLINES=4 problems found in the first pass;column 4 \\(c\\): every row has 1;line 8 \\(missing.stl\\)"
           -DABSENT=${inputs}/bad.iqrom -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_lines.cmake)
 set_tests_properties(family.inputs.rom_lists_every_problem PROPERTIES FIXTURES_REQUIRED family_inputs)
+# `isoquad inspect --family` lists the table's own problems too (and is then not consistent).
+add_test(NAME family.inputs.inspect_lists_table_problems
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:isoquad>;inspect;--family;${inputs}/bad.csv"
+          -DCODE=1 "-DLINES=bad.csv: column 4 \\(c\\): every row has 1;bad.csv: line 7 \\(b/part.stl\\): writes part.obj;NOT consistent"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_lines.cmake)
+set_tests_properties(family.inputs.inspect_lists_table_problems PROPERTIES FIXTURES_REQUIRED family_inputs)
 # Builds of the disk family killed (SIGTERM, SIGINT, SIGKILL) at 12 moments spread over every
 # stage: every file under a final name complete and from one run (kill_build.py says how).
 find_program(ISOQUAD_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
