@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "support/families.h"
@@ -139,6 +141,31 @@ TEST(RuntimeExport, ExportErrors) {
   auto failing = [](void*, const void*, size_t) { return 0; };
   EXPECT_EQ(iq_write_glb(model.get(), p, 2, nullptr, failing, nullptr), IQ_ERR_IO);
   EXPECT_EQ(iq_write_glb_file(model.get(), p, 2, nullptr, "/nonexistent-dir/x.glb"), IQ_ERR_IO);
+}
+
+// The *_file exports replace the file whole: a failed export (a NaN parameter) leaves the
+// earlier file as it was, a good one replaces it, and no temporary stays in the folder.
+TEST(RuntimeExport, FileExportsReplaceWholeOrNotAtAll) {
+  auto model = openParts(cylinderRom());
+  const double p[2] = {1.5, 2}, nan[2] = {NAN, 2};
+  const std::string dir = outDir() + "/file_export";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/shape.obj";
+  std::ofstream(path) << "earlier";
+  EXPECT_EQ(iq_write_obj_file(model.get(), nan, 2, nullptr, path.c_str()), IQ_ERR_PARAM_NAN);
+  std::stringstream earlier;
+  earlier << std::ifstream(path).rdbuf();
+  EXPECT_EQ(earlier.str(), "earlier");
+  ASSERT_EQ(iq_write_obj_file(model.get(), p, 2, nullptr, path.c_str()), IQ_OK);
+  std::vector<uint8_t> obj;
+  ASSERT_EQ(iq_write_obj(model.get(), p, 2, nullptr, appendSink, &obj), IQ_OK);
+  std::stringstream now;
+  now << std::ifstream(path, std::ios::binary).rdbuf();
+  EXPECT_EQ(now.str(), std::string(obj.begin(), obj.end()));
+  size_t entries = 0;
+  for (auto it = std::filesystem::directory_iterator(dir); it != std::filesystem::directory_iterator(); ++it) ++entries;
+  EXPECT_EQ(entries, 1u);
 }
 
 TEST(RuntimeExport, ObjKeepsQuadsAndVertexOrder) {
