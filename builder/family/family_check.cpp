@@ -1,6 +1,8 @@
 #include "family/family_check.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -224,7 +226,13 @@ std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputChec
   for (size_t k = 1; k < threads; ++k) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
-  if (options.read_meshes) progress.done("check", std::to_string(n) + " meshes read");
+  if (options.read_meshes) {
+    size_t lo = SIZE_MAX, hi = 0, read = 0;
+    for (const auto& h : headers)
+      if (h.error.empty()) ++read, lo = std::min(lo, h.topology.faces), hi = std::max(hi, h.topology.faces);
+    progress.done("check", std::to_string(read) + " of " + std::to_string(n) + " meshes read" +
+                               (read ? ", " + std::to_string(lo) + "-" + std::to_string(hi) + " faces" : ""));
+  }
   const FamilyInstance* ref = nullptr;
   const SoupTopology* ref_topology = nullptr;
   for (size_t i = 0; i < n; ++i) {
