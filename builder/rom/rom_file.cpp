@@ -11,6 +11,7 @@
 
 #include "isoquad.h"
 #include "isoquad_rom_generated.h"
+#include "util/atomic_file.h"
 
 namespace isoquad::rom {
 namespace fbs = isoquad::fb;
@@ -145,13 +146,15 @@ void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions&
 
   unsigned char trailer[IQ_TRAILER_SIZE];  // CRC-32C of every byte (formats/README.md)
   iq_make_trailer(b.GetBufferPointer(), b.GetSize(), trailer);
-
-  FILE* f = std::fopen(path.c_str(), "wb");
+  // Through a temporary and a rename: a host that has the old file mapped keeps reading it.
+  AtomicFile out(path);
+  FILE* f = std::fopen(out.temp().c_str(), "wb");
   if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   const bool ok = std::fwrite(b.GetBufferPointer(), 1, b.GetSize(), f) == b.GetSize() &&
                   std::fwrite(trailer, 1, sizeof trailer, f) == sizeof trailer;
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) throw std::runtime_error(path + ": write failed");
+  out.commit();
 }
 
 Rom readRomFile(const std::string& path) {
