@@ -1,0 +1,18 @@
+#!/usr/bin/python3
+"""Rounded-corner plate with 3 holes of different sizes: plate_holes.py with N = 3 (genus 3)."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plate_holes  # noqa: E402
+
+NAME = "plateholes3"
+
+
+def build(gmsh, p, coarse):
+    return plate_holes.build_plate(gmsh, p, coarse, 3)
+
+
+if __name__ == "__main__":
+    import family
+    family.main(__file__, __doc__.splitlines()[0])

@@ -1,0 +1,18 @@
+#!/usr/bin/python3
+"""Slotted cheese-head screw: screw.py with a straight slot across the head."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import screw  # noqa: E402
+
+NAME = "slottedscrew"
+
+
+def build(gmsh, p, coarse):
+    return screw.build_screw(gmsh, p, coarse, "slot")
+
+
+if __name__ == "__main__":
+    import family
+    family.main(__file__, __doc__.splitlines()[0])
