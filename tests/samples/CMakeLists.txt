@@ -46,6 +46,40 @@ foreach(row IN LISTS families)
     FIXTURES_REQUIRED sample_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
 
+# The corpus of part families (samples/corpus/families.txt: name, script, genus, boundaries,
+# sharp curves, corners): each generated coarse with its first 2 design points and first
+# validation point only (a few seconds each), checked by the python topology check and by
+# `isoquad inspect --family`. Whether they build is measured by samples/corpus/build_corpus.py
+# (docs/corpus.md), not tested: most do not yet.
+file(STRINGS ${samples}/corpus/families.txt corpus_rows REGEX "^[a-z]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${samples}/corpus/families.txt)
+foreach(row IN LISTS corpus_rows)
+  string(REGEX REPLACE " +" ";" entry "${row}")
+  list(GET entry 0 fam)
+  list(GET entry 1 script)
+  list(GET entry 2 genus)
+  list(GET entry 3 bounds)
+  list(GET entry 4 curves)
+  list(GET entry 5 corners)
+  set(out ${ISOQUAD_TEST_OUT}/samples/corpus/${fam})
+  add_test(NAME samples.corpus.${fam}.generate_coarse
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/corpus/${script} --coarse --only 2 --jobs 1 --out ${out})
+  set_tests_properties(samples.corpus.${fam}.generate_coarse PROPERTIES
+    FIXTURES_SETUP corpus_${fam} LABELS nosan TIMEOUT 120)
+  add_test(NAME samples.corpus.${fam}.python_topology
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
+            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners})
+  set_tests_properties(samples.corpus.${fam}.python_topology PROPERTIES
+    FIXTURES_REQUIRED corpus_${fam} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
+    FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME samples.corpus.${fam}.inspect_family
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
+            $<TARGET_FILE:isoquad> ${out}/params.csv
+            --genus ${genus} --boundaries ${bounds} --curves ${curves} --corners ${corners})
+  set_tests_properties(samples.corpus.${fam}.inspect_family PROPERTIES
+    FIXTURES_REQUIRED corpus_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 120)
+endforeach()
+
 # A gmsh worker that dies (a crash inside OpenCASCADE) stops the family script with a message
 # naming where, instead of hanging the process pool (the timeout fails the test if it hangs).
 add_test(NAME samples.family_worker_death_is_named
