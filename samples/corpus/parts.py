@@ -37,6 +37,14 @@ def mesh_sizes(gmsh, coarse, size_full, size_coarse, size_min=0.3):
     gmsh.option.setNumber("Mesh.Algorithm", 6)
 
 
+def finish(gmsh, tags, what, coarse, size_full, size_coarse, size_min=0.3):
+    """The end of every closed part's build: the model synchronised, the boolean's result
+    checked to be one solid, the mesh sizes set."""
+    gmsh.model.occ.synchronize()
+    one_solid(tags, what)
+    mesh_sizes(gmsh, coarse, size_full, size_coarse, size_min)
+
+
 def curves_near(gmsh, test):
     """Tags of the model's curves whose 9 sample points all satisfy test(xyz array 9x3)."""
     out = []

@@ -47,9 +47,7 @@ def build(gmsh, p, coarse):
     boss = occ.addCylinder(bx, 0, H, 0, 0, hb, rb)
     rib = occ.addBox(bx, -tr / 2, H, xe - bx, tr, hr)
     part, _ = occ.fuse([(3, block)], [(3, boss), (3, rib)])
-    occ.synchronize()
-    parts.one_solid(part, "boss_rib")
-    parts.mesh_sizes(gmsh, coarse, 2.0, 12.0)
+    parts.finish(gmsh, part, "boss_rib", coarse, 2.0, 12.0)
     return landmarks(p), True
 
 

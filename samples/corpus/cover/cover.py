@@ -61,9 +61,7 @@ def build(gmsh, p, coarse):
     if not rim:
         raise RuntimeError("cover: the outer top rim was not found")
     part = occ.fillet([body[0][1]], rim, [FILLET])
-    occ.synchronize()
-    parts.one_solid(part, "cover")
-    parts.mesh_sizes(gmsh, coarse, 1.5, 8.0)
+    parts.finish(gmsh, part, "cover", coarse, 2.0, 8.0)
     return landmarks(p), True
 
 

@@ -59,7 +59,5 @@ def build_flange(gmsh, p, coarse, holes, fillet):
         x, y, _ = parts.ring(L, 360.0 * i / holes, 0)
         tools.append((3, occ.addCylinder(x, y, -1, 0, 0, Hb + 2, rb)))
     part, _ = occ.cut(body, tools)
-    occ.synchronize()
-    parts.one_solid(part, "flange")
-    parts.mesh_sizes(gmsh, coarse, 4.0, 25.0)
+    parts.finish(gmsh, part, "flange", coarse, 4.0, 25.0)
     return landmarks(p, holes, fillet), True

@@ -61,9 +61,7 @@ def build(gmsh, p, coarse):
     occ.remove([(2, face)], recursive=True)  # the profile would stay as a stray face
     nut, _ = occ.intersect(prism, body)
     part, _ = occ.cut(nut, [(3, occ.addCylinder(0, 0, -1, 0, 0, m + 2, d / 2))])
-    occ.synchronize()
-    parts.one_solid(part, "hex_nut")
-    parts.mesh_sizes(gmsh, coarse, 0.6, 3.0, 0.1)
+    parts.finish(gmsh, part, "hex_nut", coarse, 0.6, 3.0, 0.1)
     return landmarks(p), True
 
 

@@ -79,9 +79,7 @@ def build(gmsh, p, coarse):
         else:
             tools.append((3, occ.addCylinder(-1, y, s, t + 2, 0, 0, rh)))
     part, _ = occ.cut(body, tools)
-    occ.synchronize()
-    parts.one_solid(part, "l_bracket")
-    parts.mesh_sizes(gmsh, coarse, 1.8, 9.0)
+    parts.finish(gmsh, part, "l_bracket", coarse, 1.8, 9.0)
     return landmarks(p), True
 
 

@@ -39,9 +39,7 @@ def build(gmsh, p, coarse):
     body = parts.prism(occ, parts.hull_of_circles(occ, (0, 0), R1, (C, 0), R2, 0.0), t)
     tools = [(3, occ.addCylinder(0, 0, -1, 0, 0, t + 2, r1)), (3, occ.addCylinder(C, 0, -1, 0, 0, t + 2, r2))]
     part, _ = occ.cut(body, tools)
-    occ.synchronize()
-    parts.one_solid(part, "link_rod")
-    parts.mesh_sizes(gmsh, coarse, 1.6, 10.0)
+    parts.finish(gmsh, part, "link_rod", coarse, 1.6, 10.0)
     return landmarks(p), True
 
 

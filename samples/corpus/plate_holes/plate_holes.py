@@ -55,7 +55,5 @@ def build_plate(gmsh, p, coarse, n):
     slab = parts.prism(occ, occ.addRectangle(-L / 2, -W / 2, 0, L, W, roundedRadius=rc), t)
     tools = [(3, occ.addCylinder(x, y, -1, 0, 0, t + 2, r)) for x, y, r in hs]
     part, _ = occ.cut(slab, tools)
-    occ.synchronize()
-    parts.one_solid(part, "plate_holes")
-    parts.mesh_sizes(gmsh, coarse, 2.5, 12.0)
+    parts.finish(gmsh, part, "plate_holes", coarse, 2.5, 12.0)
     return landmarks(p, n), True

@@ -57,7 +57,5 @@ def build_screw(gmsh, p, coarse, recess):
         tools = [(3, occ.addBox(-a, -w / 2, k - dp, 2 * a, w, dp + 1)),
                  (3, occ.addBox(-w / 2, -a, k - dp, w, 2 * a, dp + 1))]
     part, _ = occ.cut(body, tools)
-    occ.synchronize()
-    parts.one_solid(part, "screw")
-    parts.mesh_sizes(gmsh, coarse, 0.35, 1.6, 0.08)
+    parts.finish(gmsh, part, "screw", coarse, 0.42, 1.6, 0.08)
     return landmarks(p, recess), True

@@ -41,9 +41,7 @@ def build(gmsh, p, coarse):
     slab = occ.addBox(-L / 2, -W / 2, 0, L, W, t)
     slot = parts.prism(occ, parts.hull_of_circles(occ, (x0, 0), r, (x0 + ls, 0), r, -1.0), t + 2)
     part, _ = occ.cut([(3, slab)], slot)
-    occ.synchronize()
-    parts.one_solid(part, "slot_plate")
-    parts.mesh_sizes(gmsh, coarse, 2.2, 12.0)
+    parts.finish(gmsh, part, "slot_plate", coarse, 2.2, 12.0)
     return landmarks(p), True
 
 
