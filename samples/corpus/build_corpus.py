@@ -14,15 +14,14 @@ usage: build_corpus.py --build-dir BUILD [--out DIR] [--full] [--families a,b] [
                        [--transfers replay,transport] [--doc docs/corpus.md]
 """
 import argparse
+import csv
 import datetime
 import json
 import os
-import platform
 import re
 import shlex
 import subprocess
 import sys
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -44,12 +43,11 @@ def read_families(path=os.path.join(HERE, "families.txt")):
 
 
 def run(cmd, log):
-    """Runs cmd, appends its command line and output to the open file log; (rc, output, seconds)."""
-    t0 = time.time()
+    """Runs cmd, appends its command line and output to the open file log; (rc, output)."""
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     log.write("$ %s\n%s\n" % (" ".join(shlex.quote(c) for c in cmd), r.stdout))
     log.flush()
-    return r.returncode, r.stdout, time.time() - t0
+    return r.returncode, r.stdout
 
 
 def first_error(text):
@@ -63,7 +61,8 @@ def first_error(text):
 
 
 def topology_of(report):
-    """'genus g, b boundaries, c sharp curves, k corners' of the inspect report's first instance."""
+    """(genus, boundary loops, sharp non-boundary curves, corners) of the inspect report's first
+    instance, or None."""
     for inst in report.get("instances") or []:
         ins = inst.get("inspect") or {}
         t, f = ins.get("topology") or {}, ins.get("features") or {}
@@ -73,8 +72,21 @@ def topology_of(report):
     return None
 
 
-def parse_measure(out_dir, text, instances):
-    """Figures of one measure_family.sh run: built, SJ, distance, drift, seconds, reason."""
+def quality(reports):
+    """((SJ min over the instances, mean of their SJ means), (distance max, mean of the means)
+    or None when a report has no distance) of per-instance quality reports (`isoquad build
+    --json` instances, `isoquad mesh --report-json`)."""
+    n = len(reports)
+    sj = (min(i["scaled_jacobian_min"] for i in reports), sum(i["scaled_jacobian_mean"] for i in reports) / n)
+    if not all("distance_max_rel" in i for i in reports):
+        return sj, None
+    return sj, (max(i["distance_max_rel"] for i in reports), sum(i["distance_mean_rel"] for i in reports) / n)
+
+
+def parse_measure(out_dir, text, meshes):
+    """Figures of one measure_family.sh run (its stdout `text`, its files in out_dir) on the
+    design instances `meshes`: built, SJ, distance, drift, wall seconds, reason."""
+    instances = len(meshes)
     res = {"built": None, "total": instances, "sj": None, "dist": None, "drift": None, "vdrift": None,
            "vdist": None, "wall": None, "reason": "", "transfer": set()}
     timing = ""
@@ -95,23 +107,18 @@ def parse_measure(out_dir, text, instances):
     if summary and summary.get("instances"):
         inst = summary["instances"]
         res["built"] = res["total"] = len(inst)
-        res["sj"] = (min(i["scaled_jacobian_min"] for i in inst),
-                     sum(i["scaled_jacobian_mean"] for i in inst) / len(inst))
-        if all("distance_max_rel" in i for i in inst):
-            res["dist"] = (max(i["distance_max_rel"] for i in inst),
-                           sum(i["distance_mean_rel"] for i in inst) / len(inst))
+        res["sj"], res["dist"] = quality(inst)
         res["transfer"] = {i.get("transfer", "?") for i in inst}
-    errors = [l for l in timing.splitlines() if l.startswith("isoquad build: error:")]
-    m = re.search(r"isoquad build: (\d+) of (\d+) instances failed", timing)
-    if m:
-        res["total"], res["built"] = int(m.group(2)), int(m.group(2)) - int(m.group(1))
-        res["reason"] = "%s of %s failed; first: %s" % (m.group(1), m.group(2), first_error(errors[0]) if errors
-                                                       else "?")
-    elif errors:
-        res["built"] = 0
-        res["reason"] = first_error(errors[0])
-    elif summary is None:
-        res["reason"] = first_error(timing) if timing else "no build output"
+    if not (summary and summary.get("instances")):
+        # a failed build: the instances it did mesh are the quad files it wrote
+        quads = os.path.join(out_dir, "quads")
+        written = set(os.listdir(quads)) if os.path.isdir(quads) else set()
+        res["built"] = sum(1 for m in meshes if os.path.splitext(m)[0] + ".obj" in written)
+        errors = [l for l in timing.splitlines() if l.startswith("isoquad build: error:")]
+        failed = re.search(r"isoquad build: (\d+) of (\d+) instances failed", timing)
+        reason = first_error(errors[0] if errors else timing) if timing else "no build output"
+        res["reason"] = ("%s of %s failed; first: %s" % (failed.group(1), failed.group(2), reason) if failed
+                         else reason)
     drifts = re.findall(r"^drift max ([\d.naif]+) mean ([\d.naif]+) edge lengths(?: \(worst: (\S+))?", text, re.M)
     if drifts:
         res["drift"], res["drift_worst"] = (float(drifts[0][0]), float(drifts[0][1])), drifts[0][2]
@@ -138,8 +145,8 @@ def fmt_pair(p, f="%.3f"):
 
 def table(rows, transfers):
     head = ("| family | topology: genus, boundaries, sharp curves, corners | python check | transfer | built | "
-            "SJ min / mean | distance max / mean (of diag) | drift max / mean (edge lengths; design (worst landmark) · validation) | "
-            "validation distance max / mean | s / instance (wall) | reason when not built |")
+            "SJ min / mean | distance max / mean (of diag) | drift max / mean (edge lengths; design (worst "
+            "landmark) · validation) | validation distance max / mean | s / instance (wall) | reason when not built |")
     lines = [head, "|" + "---|" * head.count(" | ") + "---|"]
     for r in rows:
         for k, t in enumerate(transfers):
@@ -147,17 +154,18 @@ def table(rows, transfers):
             built = "—" if m.get("built") is None else "%d/%d" % (m["built"], m["total"] or 0)
             if m.get("transfer") and t not in m["transfer"]:
                 built += " (as %s)" % ",".join(sorted(m["transfer"]))
-            drift = "—"
-            if m.get("drift"):
-                drift = fmt_pair(m["drift"], "%.2f") + (" (%s)" % m["drift_worst"] if m.get("drift_worst") else "") + (
-                    " · " + fmt_pair(m["vdrift"], "%.2f") if m.get("vdrift") else "")
+            drift = fmt_pair(m.get("drift"), "%.2f")
+            if m.get("drift_worst"):
+                drift += " (%s)" % m["drift_worst"]
+            if m.get("vdrift"):
+                drift += " · " + fmt_pair(m["vdrift"], "%.2f")
             per = "—" if not m.get("wall") or not m.get("total") else "%.2f" % (m["wall"] / m["total"])
             topo = r["topology"] if k == 0 else ""
             dagger = " †" if m.get("quality_of") else ""
-            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["name"] if k == 0 else "", topo, r["check"] if k == 0 else "", t, built,
-                fmt_pair(m.get("sj")) + dagger, fmt_pair(m.get("dist"), "%.1e") + dagger, drift, fmt_pair(m.get("vdist"), "%.1e"), per,
-                (m.get("reason") or "").replace("|", "\\|")))
+            cells = [r["name"] if k == 0 else "", topo, r["check"] if k == 0 else "", t, built,
+                     fmt_pair(m.get("sj")) + dagger, fmt_pair(m.get("dist"), "%.1e") + dagger, drift,
+                     fmt_pair(m.get("vdist"), "%.1e"), per, (m.get("reason") or "").replace("|", "\\|")]
+            lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -181,8 +189,7 @@ def built_quality(iq, fam, mdir, m):
         except ValueError:
             pass
     if reps:
-        m["sj"] = (min(i["scaled_jacobian_min"] for i in reps), sum(i["scaled_jacobian_mean"] for i in reps) / len(reps))
-        m["dist"] = (max(i["distance_max_rel"] for i in reps), sum(i["distance_mean_rel"] for i in reps) / len(reps))
+        m["sj"], m["dist"] = quality(reps)
         m["quality_of"] = len(reps)
 
 
@@ -193,14 +200,14 @@ def measure_family(a, iq, log, entry, transfers):
     row = {"name": name, "measure": {}, "topology": "", "check": "",
            "measured_at": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M")}
     subprocess.run(["rm", "-rf", fam])
-    rc, out, secs = run([PYTHON, os.path.join(HERE, script), "--out", fam, "--jobs", str(a.jobs)]
+    rc, out = run([PYTHON, os.path.join(HERE, script), "--out", fam, "--jobs", str(a.jobs)]
                         + ([] if a.full else ["--coarse"]), log)
     if rc != 0:
         row["check"] = "generation failed: " + first_error(out)
         return row
     tri = re.search(r"triangles min (\d+) mean (\d+) max (\d+)", out)
-    rc, out, _ = run([PYTHON, os.path.join(ROOT, "samples", "common", "check_family.py"), fam, "--genus", str(g),
-                      "--boundaries", str(b), "--feature-curves", str(c), "--feature-corners", str(k)], log)
+    rc, out = run([PYTHON, os.path.join(ROOT, "samples", "common", "check_family.py"), fam, "--genus", str(g),
+                   "--boundaries", str(b), "--feature-curves", str(c), "--feature-corners", str(k)], log)
     row["check"] = "ok" if rc == 0 else "FAIL: " + first_error(out)
     r = subprocess.run([iq, "inspect", "--family", os.path.join(fam, "params.csv"), "--json"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -215,16 +222,16 @@ def measure_family(a, iq, log, entry, transfers):
         row["topology"] = "inspect failed: " + first_error(r.stderr)
     if tri:
         row["topology"] += "; %s–%s tri" % (tri.group(1), tri.group(3))
-    with open(os.path.join(fam, "params.csv")) as f:
-        n = sum(1 for line in f if line.strip()) - 1
+    with open(os.path.join(fam, "params.csv"), newline="") as f:
+        meshes = [r["mesh"] for r in csv.DictReader(f)]
     for t in transfers:
         mdir = os.path.join(a.out, "measure", name, t)
         subprocess.run(["rm", "-rf", mdir])
-        rc, out, secs = run(["bash", os.path.join(ROOT, "bench", "family", "measure_family.sh"), fam, mdir,
-                             a.build_dir, "--", "--json", "--transfer", t], log)
+        _, out = run(["bash", os.path.join(ROOT, "bench", "family", "measure_family.sh"), fam, mdir,
+                      a.build_dir, "--", "--json", "--transfer", t], log)
         with open(os.path.join(mdir, "measure.txt"), "w") as f:
             f.write(out)
-        m = parse_measure(mdir, out, n)
+        m = parse_measure(mdir, out, meshes)
         built_quality(iq, fam, mdir, m)
         m["transfer"] = sorted(m["transfer"])
         row["measure"][t] = m
@@ -278,7 +285,8 @@ def main():
 
 
 def command_line():
-    return " ".join(shlex.quote(x) for x in [PYTHON, os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:])
+    argv = [PYTHON, os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]
+    return " ".join(shlex.quote(x) for x in argv)
 
 
 def write_doc(a, rows, transfers, text):
