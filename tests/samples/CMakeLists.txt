@@ -80,6 +80,12 @@ foreach(row IN LISTS corpus_rows)
     FIXTURES_REQUIRED corpus_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
 
+# How build_corpus.py reads a measure_family.sh run into the docs/corpus.md table (canned files).
+add_test(NAME samples.corpus.table_parse
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_parse_test.py)
+set_tests_properties(samples.corpus.table_parse PROPERTIES LABELS nosan
+  PASS_REGULAR_EXPRESSION "corpus parse ok" FAIL_REGULAR_EXPRESSION "FAIL")
+
 # A gmsh worker that dies (a crash inside OpenCASCADE) stops the family script with a message
 # naming where, instead of hanging the process pool (the timeout fails the test if it hangs).
 add_test(NAME samples.family_worker_death_is_named
