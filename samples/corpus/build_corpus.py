@@ -229,6 +229,7 @@ def measure_family(a, iq, log, entry, transfers):
         subprocess.run(["rm", "-rf", mdir])
         _, out = run(["bash", os.path.join(ROOT, "bench", "family", "measure_family.sh"), fam, mdir,
                       a.build_dir, "--", "--json", "--transfer", t], log)
+        os.makedirs(mdir, exist_ok=True)  # measure_family.sh stops before making it when a tool is missing
         with open(os.path.join(mdir, "measure.txt"), "w") as f:
             f.write(out)
         m = parse_measure(mdir, out, meshes)
@@ -269,6 +270,7 @@ def main():
                 continue
             row = measure_family(a, iq, log, entry, transfers)
             row["mode"], row["command"] = "full" if a.full else "coarse", command_line()
+            row["isoquad"] = isoquad_identity(a.build_dir, iq)
             with open(os.path.join(results, entry[0] + ".json"), "w") as f:
                 json.dump(row, f, indent=1)
     rows = []
@@ -282,6 +284,21 @@ def main():
     print(text)
     if a.doc:
         write_doc(a, rows, transfers, text)
+
+
+def isoquad_identity(build_dir, iq):
+    """'source commit C, binary of <time> UTC' of the isoquad used (its build dir's CMake source)."""
+    commit = "?"
+    try:
+        with open(os.path.join(build_dir, "CMakeCache.txt")) as f:
+            src = next((l.split("=", 1)[1].strip() for l in f if l.startswith("CMAKE_HOME_DIRECTORY")), None)
+        if src:
+            commit = subprocess.run(["git", "-C", src, "rev-parse", "--short", "HEAD"], stdout=subprocess.PIPE,
+                                    stderr=subprocess.DEVNULL, text=True).stdout.strip() or "?"
+    except OSError:
+        pass
+    built = datetime.datetime.fromtimestamp(os.path.getmtime(iq), datetime.timezone.utc)
+    return "source at commit %s, binary of %s UTC" % (commit, built.strftime("%Y-%m-%d %H:%M"))
 
 
 def command_line():
@@ -304,13 +321,15 @@ def write_doc(a, rows, transfers, text):
         head = "# Corpus of part families\n\n"
     when = sorted(r["measured_at"] for r in rows)
     commands = sorted({"%s  # %s meshes" % (r["command"], r["mode"]) for r in rows})
+    binaries = sorted({r.get("isoquad", "?") for r in rows})
     full = [r["name"] for r in rows if any(full_build(r["measure"].get(t)) for t in transfers)]
     with open(a.doc, "w") as f:
         f.write(head + marker)
         f.write("\n## Measured\n\n%s to %s UTC (family start times), %s, %d cores shared with other "
-                "engineers' builds (seconds vary with their load), isoquad from `%s` (Release). Commands, run "
-                "from the repository root:\n\n```sh\n%s\n```\n\n"
-                % (when[0], when[-1], cpu, os.cpu_count(), os.path.abspath(a.build_dir), "\n".join(commands)))
+                "engineers' builds (seconds vary with their load), isoquad from `%s` (Release; %s). Commands, "
+                "run from the repository root:\n\n```sh\n%s\n```\n\n"
+                % (when[0], when[-1], cpu, os.cpu_count(), os.path.abspath(a.build_dir), "; ".join(binaries),
+                   "\n".join(commands)))
         f.write("**%d of %d families build every instance** with at least one transfer%s.\n\n"
                 % (len(full), len(rows), (": " + ", ".join(full)) if full else ""))
         f.write("*built* counts design instances; *SJ* and *distance* of a build that failed on some instances "
