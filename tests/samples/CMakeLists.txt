@@ -48,9 +48,9 @@ endforeach()
 
 # The corpus of part families (samples/corpus/families.txt: name, script, genus, boundaries,
 # sharp curves, corners): each generated coarse with its first 2 design points and first
-# validation point only (a few seconds each), checked by the python topology check and by
-# `isoquad inspect --family`. Whether they build is measured by samples/corpus/build_corpus.py
-# (docs/corpus.md), not tested: most do not yet.
+# validation point only (a few seconds each), checked by the python topology check (with every
+# landmark within half an edge of its mesh) and by `isoquad inspect --family`. Whether they
+# build is measured by samples/corpus/build_corpus.py (docs/corpus.md), not tested: most do not.
 file(STRINGS ${samples}/corpus/families.txt corpus_rows REGEX "^[a-z]")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${samples}/corpus/families.txt)
 foreach(row IN LISTS corpus_rows)
@@ -68,7 +68,8 @@ foreach(row IN LISTS corpus_rows)
     FIXTURES_SETUP corpus_${fam} LABELS nosan TIMEOUT 120)
   add_test(NAME samples.corpus.${fam}.python_topology
     COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
-            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners})
+            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners}
+            --landmark-tolerance 0.5)
   set_tests_properties(samples.corpus.${fam}.python_topology PROPERTIES
     FIXTURES_REQUIRED corpus_${fam} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
     FAIL_REGULAR_EXPRESSION "FAIL")
@@ -79,6 +80,13 @@ foreach(row IN LISTS corpus_rows)
   set_tests_properties(samples.corpus.${fam}.inspect_family PROPERTIES
     FIXTURES_REQUIRED corpus_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+
+# The landmark check must be able to fail: no landmark lies exactly (0 edge lengths) on the nut's facets.
+add_test(NAME samples.corpus.landmark_check_rejects
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${ISOQUAD_TEST_OUT}/samples/corpus/hex_nut
+          --genus 1 --boundaries 0 --feature-curves 20 --feature-corners 12 --landmark-tolerance 0)
+set_tests_properties(samples.corpus.landmark_check_rejects PROPERTIES
+  FIXTURES_REQUIRED corpus_hex_nut LABELS nosan PASS_REGULAR_EXPRESSION "FAIL .*: landmark [a-z0-9_]+ lies ")
 
 # How build_corpus.py reads a measure_family.sh run into the docs/corpus.md table (canned files).
 add_test(NAME samples.corpus.table_parse
