@@ -5,6 +5,7 @@ bolt holes (radius rb) on a bolt circle of radius L, the first at angle 0; optio
 foot rounded by a fillet of radius FILLET (then smooth: no sharp circle where hub meets base).
 Closed solid, genus N + 1. Run one of flange_3.py ... flange_8_fillet.py (each a family).
 """
+import math
 import os
 import sys
 
@@ -39,7 +40,6 @@ def landmarks(p, holes, fillet):
 
 
 def build_flange(gmsh, p, coarse, holes, fillet):
-    import math
     occ = gmsh.model.occ
     L, Rb, Rh, Ri, Hb, Hh, rb = (p[k] for k in ("L", "Rb", "Rh", "Ri", "Hb", "Hh", "rb"))
     parts.need(Ri + MARGIN < Rh and Rh + fillet + MARGIN < L - rb and L + rb + MARGIN < Rb and Hb + fillet < Hh

@@ -63,8 +63,10 @@ def build(gmsh, p, coarse):
     body, _ = occ.fuse([(3, hleg)], [(3, vleg)])
     occ.synchronize()
     body = parts.one_solid(body, "l_bracket")
-    along_y = lambda x, z: lambda q: (abs(q[:, 0] - x).max() < 1e-6 and abs(q[:, 2] - z).max() < 1e-6
-                                      and q[:, 1].max() - q[:, 1].min() > W / 2)
+    def along_y(x, z):  # the straight edge across the width at (x, z)
+        return lambda q: (abs(q[:, 0] - x).max() < 1e-6 and abs(q[:, 2] - z).max() < 1e-6
+                          and q[:, 1].max() - q[:, 1].min() > W / 2)
+
     inner, outer = parts.curves_near(gmsh, along_y(t, t)), parts.curves_near(gmsh, along_y(0, 0))
     if len(inner) != 1 or len(outer) != 1:
         raise RuntimeError("l_bracket: bend edges not found (%d inner, %d outer)" % (len(inner), len(outer)))
