@@ -10,6 +10,37 @@ if(NOT ISOQUAD_DEBIAN_PYTHON)
 endif()
 
 set(samples ${CMAKE_SOURCE_DIR}/samples)
+
+# The three tests of one family: generate (fixture FIXTURE), python check, inspect check.
+# TOPOLOGY: genus boundaries sharp-curves corners; TIMEOUTS: of the generation and the inspect
+# check; GENERATE_ARGS / CHECK_ARGS: extra arguments of the family script and check_family.py.
+function(add_family_tests name script out fixture)
+  cmake_parse_arguments(arg "" "" "TOPOLOGY;TIMEOUTS;GENERATE_ARGS;CHECK_ARGS" ${ARGN})
+  list(GET arg_TIMEOUTS 0 generate_timeout)
+  list(GET arg_TIMEOUTS 1 inspect_timeout)
+  list(GET arg_TOPOLOGY 0 genus)
+  list(GET arg_TOPOLOGY 1 bounds)
+  list(GET arg_TOPOLOGY 2 curves)
+  list(GET arg_TOPOLOGY 3 corners)
+  add_test(NAME ${name}.generate_coarse
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${script} --coarse ${arg_GENERATE_ARGS} --out ${out})
+  set_tests_properties(${name}.generate_coarse PROPERTIES
+    FIXTURES_SETUP ${fixture} LABELS nosan TIMEOUT ${generate_timeout})
+  add_test(NAME ${name}.python_topology
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
+            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners}
+            ${arg_CHECK_ARGS})
+  set_tests_properties(${name}.python_topology PROPERTIES
+    FIXTURES_REQUIRED ${fixture} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
+    FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME ${name}.inspect_family
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
+            $<TARGET_FILE:isoquad> ${out}/params.csv
+            --genus ${genus} --boundaries ${bounds} --curves ${curves} --corners ${corners})
+  set_tests_properties(${name}.inspect_family PROPERTIES
+    FIXTURES_REQUIRED ${fixture} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT ${inspect_timeout})
+endfunction()
+
 # family script (under samples/) genus boundaries sharp-curves corners
 set(families
   "t_shape:t_shape/t_shape:0:3:1:0"
@@ -21,29 +52,9 @@ set(families
   "affine:affine/affine:2:0:16:8")
 foreach(row IN LISTS families)
   string(REPLACE ":" ";" entry "${row}")
-  list(GET entry 0 fam)
-  list(GET entry 1 script)
-  list(GET entry 2 genus)
-  list(GET entry 3 bounds)
-  list(GET entry 4 curves)
-  list(GET entry 5 corners)
-  set(out ${ISOQUAD_TEST_OUT}/samples/${fam})
-  add_test(NAME samples.${fam}.generate_coarse
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/${script}.py --coarse --out ${out})
-  set_tests_properties(samples.${fam}.generate_coarse PROPERTIES
-    FIXTURES_SETUP sample_${fam} LABELS nosan TIMEOUT 300)
-  add_test(NAME samples.${fam}.python_topology
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
-            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners})
-  set_tests_properties(samples.${fam}.python_topology PROPERTIES
-    FIXTURES_REQUIRED sample_${fam} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
-    FAIL_REGULAR_EXPRESSION "FAIL")
-  add_test(NAME samples.${fam}.inspect_family
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
-            $<TARGET_FILE:isoquad> ${out}/params.csv
-            --genus ${genus} --boundaries ${bounds} --curves ${curves} --corners ${corners})
-  set_tests_properties(samples.${fam}.inspect_family PROPERTIES
-    FIXTURES_REQUIRED sample_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 600)
+  list(POP_FRONT entry fam script)
+  add_family_tests(samples.${fam} ${samples}/${script}.py ${ISOQUAD_TEST_OUT}/samples/${fam} sample_${fam}
+    TOPOLOGY ${entry} TIMEOUTS 300 600)
 endforeach()
 
 # The corpus of part families (samples/corpus/families.txt: name, script, genus, boundaries,
@@ -55,30 +66,10 @@ file(STRINGS ${samples}/corpus/families.txt corpus_rows REGEX "^[a-z]")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${samples}/corpus/families.txt)
 foreach(row IN LISTS corpus_rows)
   string(REGEX REPLACE " +" ";" entry "${row}")
-  list(GET entry 0 fam)
-  list(GET entry 1 script)
-  list(GET entry 2 genus)
-  list(GET entry 3 bounds)
-  list(GET entry 4 curves)
-  list(GET entry 5 corners)
-  set(out ${ISOQUAD_TEST_OUT}/samples/corpus/${fam})
-  add_test(NAME samples.corpus.${fam}.generate_coarse
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/corpus/${script} --coarse --only 2 --jobs 1 --out ${out})
-  set_tests_properties(samples.corpus.${fam}.generate_coarse PROPERTIES
-    FIXTURES_SETUP corpus_${fam} LABELS nosan TIMEOUT 120)
-  add_test(NAME samples.corpus.${fam}.python_topology
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
-            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners}
-            --landmark-tolerance 0.5)
-  set_tests_properties(samples.corpus.${fam}.python_topology PROPERTIES
-    FIXTURES_REQUIRED corpus_${fam} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
-    FAIL_REGULAR_EXPRESSION "FAIL")
-  add_test(NAME samples.corpus.${fam}.inspect_family
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
-            $<TARGET_FILE:isoquad> ${out}/params.csv
-            --genus ${genus} --boundaries ${bounds} --curves ${curves} --corners ${corners})
-  set_tests_properties(samples.corpus.${fam}.inspect_family PROPERTIES
-    FIXTURES_REQUIRED corpus_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 120)
+  list(POP_FRONT entry fam script)
+  add_family_tests(samples.corpus.${fam} ${samples}/corpus/${script} ${ISOQUAD_TEST_OUT}/samples/corpus/${fam}
+    corpus_${fam} TOPOLOGY ${entry} TIMEOUTS 120 120 GENERATE_ARGS --only 2 --jobs 1
+    CHECK_ARGS --landmark-tolerance 0.5)
 endforeach()
 
 # The landmark check must be able to fail: no landmark lies exactly (0 edge lengths) on the nut's facets.
