@@ -10,6 +10,37 @@ if(NOT ISOQUAD_DEBIAN_PYTHON)
 endif()
 
 set(samples ${CMAKE_SOURCE_DIR}/samples)
+
+# The three tests of one family: generate (fixture FIXTURE), python check, inspect check.
+# TOPOLOGY: genus boundaries sharp-curves corners; TIMEOUTS: of the generation and the inspect
+# check; GENERATE_ARGS / CHECK_ARGS: extra arguments of the family script and check_family.py.
+function(add_family_tests name script out fixture)
+  cmake_parse_arguments(arg "" "" "TOPOLOGY;TIMEOUTS;GENERATE_ARGS;CHECK_ARGS" ${ARGN})
+  list(GET arg_TIMEOUTS 0 generate_timeout)
+  list(GET arg_TIMEOUTS 1 inspect_timeout)
+  list(GET arg_TOPOLOGY 0 genus)
+  list(GET arg_TOPOLOGY 1 bounds)
+  list(GET arg_TOPOLOGY 2 curves)
+  list(GET arg_TOPOLOGY 3 corners)
+  add_test(NAME ${name}.generate_coarse
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${script} --coarse ${arg_GENERATE_ARGS} --out ${out})
+  set_tests_properties(${name}.generate_coarse PROPERTIES
+    FIXTURES_SETUP ${fixture} LABELS nosan TIMEOUT ${generate_timeout})
+  add_test(NAME ${name}.python_topology
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
+            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners}
+            ${arg_CHECK_ARGS})
+  set_tests_properties(${name}.python_topology PROPERTIES
+    FIXTURES_REQUIRED ${fixture} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
+    FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME ${name}.inspect_family
+    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
+            $<TARGET_FILE:isoquad> ${out}/params.csv
+            --genus ${genus} --boundaries ${bounds} --curves ${curves} --corners ${corners})
+  set_tests_properties(${name}.inspect_family PROPERTIES
+    FIXTURES_REQUIRED ${fixture} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT ${inspect_timeout})
+endfunction()
+
 # family script (under samples/) genus boundaries sharp-curves corners
 set(families
   "t_shape:t_shape/t_shape:0:3:1:0"
@@ -21,30 +52,38 @@ set(families
   "affine:affine/affine:2:0:16:8")
 foreach(row IN LISTS families)
   string(REPLACE ":" ";" entry "${row}")
-  list(GET entry 0 fam)
-  list(GET entry 1 script)
-  list(GET entry 2 genus)
-  list(GET entry 3 bounds)
-  list(GET entry 4 curves)
-  list(GET entry 5 corners)
-  set(out ${ISOQUAD_TEST_OUT}/samples/${fam})
-  add_test(NAME samples.${fam}.generate_coarse
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/${script}.py --coarse --out ${out})
-  set_tests_properties(samples.${fam}.generate_coarse PROPERTIES
-    FIXTURES_SETUP sample_${fam} LABELS nosan TIMEOUT 300)
-  add_test(NAME samples.${fam}.python_topology
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${out}
-            --genus ${genus} --boundaries ${bounds} --feature-curves ${curves} --feature-corners ${corners})
-  set_tests_properties(samples.${fam}.python_topology PROPERTIES
-    FIXTURES_REQUIRED sample_${fam} LABELS nosan PASS_REGULAR_EXPRESSION "all consistent"
-    FAIL_REGULAR_EXPRESSION "FAIL")
-  add_test(NAME samples.${fam}.inspect_family
-    COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_inspect.py
-            $<TARGET_FILE:isoquad> ${out}/params.csv
-            --genus ${genus} --boundaries ${bounds} --curves ${curves} --corners ${corners})
-  set_tests_properties(samples.${fam}.inspect_family PROPERTIES
-    FIXTURES_REQUIRED sample_${fam} LABELS nosan SKIP_RETURN_CODE 77 TIMEOUT 600)
+  list(POP_FRONT entry fam script)
+  add_family_tests(samples.${fam} ${samples}/${script}.py ${ISOQUAD_TEST_OUT}/samples/${fam} sample_${fam}
+    TOPOLOGY ${entry} TIMEOUTS 300 600)
 endforeach()
+
+# The corpus of part families (samples/corpus/families.txt: name, script, genus, boundaries,
+# sharp curves, corners): each generated coarse with its first 2 design points and first
+# validation point only (a few seconds each), checked by the python topology check (with every
+# landmark within half an edge of its mesh) and by `isoquad inspect --family`. Whether they
+# build is measured by samples/corpus/build_corpus.py (docs/corpus.md), not tested: most do not.
+file(STRINGS ${samples}/corpus/families.txt corpus_rows REGEX "^[a-z]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${samples}/corpus/families.txt)
+foreach(row IN LISTS corpus_rows)
+  string(REGEX REPLACE " +" ";" entry "${row}")
+  list(POP_FRONT entry fam script)
+  add_family_tests(samples.corpus.${fam} ${samples}/corpus/${script} ${ISOQUAD_TEST_OUT}/samples/corpus/${fam}
+    corpus_${fam} TOPOLOGY ${entry} TIMEOUTS 120 120 GENERATE_ARGS --only 2 --jobs 1
+    CHECK_ARGS --landmark-tolerance 0.5)
+endforeach()
+
+# The landmark check must be able to fail: no landmark lies exactly (0 edge lengths) on the nut's facets.
+add_test(NAME samples.corpus.landmark_check_rejects
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/common/check_family.py ${ISOQUAD_TEST_OUT}/samples/corpus/hex_nut
+          --genus 1 --boundaries 0 --feature-curves 20 --feature-corners 12 --landmark-tolerance 0)
+set_tests_properties(samples.corpus.landmark_check_rejects PROPERTIES
+  FIXTURES_REQUIRED corpus_hex_nut LABELS nosan PASS_REGULAR_EXPRESSION "FAIL .*: landmark [a-z0-9_]+ lies ")
+
+# How build_corpus.py reads a measure_family.sh run into the docs/corpus.md table (canned files).
+add_test(NAME samples.corpus.table_parse
+  COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_parse_test.py)
+set_tests_properties(samples.corpus.table_parse PROPERTIES LABELS nosan
+  PASS_REGULAR_EXPRESSION "corpus parse ok" FAIL_REGULAR_EXPRESSION "FAIL")
 
 # A gmsh worker that dies (a crash inside OpenCASCADE) stops the family script with a message
 # naming where, instead of hanging the process pool (the timeout fails the test if it hangs).
