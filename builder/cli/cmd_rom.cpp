@@ -118,6 +118,11 @@ bool romOptions(const Args& a, RomOptions& o, std::string& error) {
   if (threads < 0) return error = "--threads must be >= 0", false;
   o.kriging.starts = int(starts);
   o.threads = int(threads);
+  const std::string sharing = a.get("hyperparameters");
+  if (sharing == "auto") o.sharing = HyperparameterSharing::Auto;
+  else if (sharing == "shared") o.sharing = HyperparameterSharing::Shared;
+  else if (sharing == "per-mode") o.sharing = HyperparameterSharing::PerMode;
+  else return error = "--hyperparameters must be auto, shared or per-mode (got '" + sharing + "')", false;
   const std::string pod = a.get("pod");
   if (pod == "gram") o.pod = PodMethod::Gram;
   else if (pod == "svd") o.pod = PodMethod::Svd;
@@ -226,6 +231,9 @@ int runRom(int argc, char** argv) {
   a.option("likelihood", "KIND", "kriging hyperparameters by reml (restricted) or ml (plain) likelihood",
            std::string("reml"));
   a.option("starts", "N", "multi-start L-BFGS runs per mode", std::string("6"));
+  a.option("hyperparameters", "HOW",
+           "kriging: per-mode (each mode its own likelihood), shared (one joint likelihood, one\n"
+           "factorisation for all modes) or auto (shared above 100 instances; docs/rom.md)", std::string("auto"));
   a.option("pod", "METHOD", "gram (method of snapshots) | svd (BDCSVD)", std::string("gram"));
   a.option("threads", "N", "mode fits in parallel (0: all cores)", std::string("0"));
   a.option("unit", "NAME", "length unit stored in the file, e.g. mm", std::string(""));

@@ -56,6 +56,7 @@ QuadMesh readObj(const std::string& path) {
   const std::string text = readWholeFile(path);
   QuadMesh m;
   std::vector<long> face;
+  long patch = -1;  // from the last "g patch_<id>" line (writeQuadMesh's patch groups)
   size_t line_no = 0, pos = 0;
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
@@ -93,9 +94,16 @@ QuadMesh readObj(const std::string& path) {
         while (q < e && *q != ' ' && *q != '\t' && *q != '\r') ++q;  // skip /vt/vn
       }
       addFace(m, face, path, where);
+      if (face.size() == 4 && patch >= 0) m.quad_patch.push_back(uint32_t(patch));
+    } else if (p[0] == 'g' && (p[1] == ' ' || p[1] == '\t')) {
+      const std::string name(p + 2, e);
+      char* next = nullptr;
+      const long id = name.rfind("patch_", 0) == 0 ? std::strtol(name.c_str() + 6, &next, 10) : -1;
+      patch = next && next != name.c_str() + 6 && id >= 0 ? id : -1;
     }
   }
   if (m.positions.empty()) fail(path, "no vertices");
+  if (m.quad_patch.size() != m.quads.size()) m.quad_patch.clear();  // patches only when every quad has one
   return m;
 }
 
@@ -287,7 +295,16 @@ void writeQuadMesh(const std::string& path, const QuadMesh& mesh) {
     for (const auto& t : mesh.triangles) std::fprintf(f, "3 %u %u %u\n", t[0], t[1], t[2]);
   } else {
     for (const auto& p : mesh.positions) std::fprintf(f, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
-    for (const auto& q : mesh.quads) std::fprintf(f, "f %u %u %u %u\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+    // The layout patch of each quad as OBJ groups, so a ROM fitted from the files gets the
+    // same Connectivity.quad_patch as one built from the meshes in memory.
+    const bool patches = mesh.quad_patch.size() == mesh.quads.size();
+    for (size_t i = 0; i < mesh.quads.size(); ++i) {
+      if (patches && (i == 0 || mesh.quad_patch[i] != mesh.quad_patch[i - 1]))
+        std::fprintf(f, "g patch_%u\n", mesh.quad_patch[i]);
+      const auto& q = mesh.quads[i];
+      std::fprintf(f, "f %u %u %u %u\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+    }
+    if (patches && !mesh.triangles.empty()) std::fprintf(f, "g leftovers\n");
     for (const auto& t : mesh.triangles) std::fprintf(f, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
   }
   const bool ok = std::fflush(f) == 0 && !std::ferror(f);

@@ -11,7 +11,8 @@ namespace isoquad {
 // naming the file, and the line or element, when the file is missing or malformed.
 QuadMesh readQuadMesh(const std::string& path);
 
-// Writes `mesh` to `path` (.obj, or ascii .ply) with round-trip exact coordinates; throws
+// Writes `mesh` to `path` (.obj, or ascii .ply) with round-trip exact coordinates (an OBJ
+// also keeps quad_patch, as groups "g patch_<id>" that readQuadMesh reads back); throws
 // std::runtime_error when the file cannot be written.
 void writeQuadMesh(const std::string& path, const QuadMesh& mesh);
 

@@ -14,6 +14,10 @@ namespace isoquad::rom {
 
 namespace {
 
+bool sameHyperparameters(const Interpolant& a, const Interpolant& b) {
+  return a.kernel == b.kernel && a.trend == b.trend && a.nugget == b.nugget && a.length_scales == b.length_scales;
+}
+
 // Fills column i of U: the weights of the ROM rebuilt without snapshot i.
 void leaveOut(Eigen::Index i, const Eigen::MatrixXd& gram, const TrainingSet& training,
               const std::vector<Interpolant>& models, Eigen::MatrixXd& U) {
@@ -47,15 +51,27 @@ void leaveOut(Eigen::Index i, const Eigen::MatrixXd& gram, const TrainingSet& tr
     TrainingSet ts{XS, training.periods};
     const Eigen::VectorXd xi = training.points.row(i).transpose();
     Eigen::VectorXd w = Eigen::VectorXd::Zero(m);  // weights on the centred other snapshots
+    // A kriging prediction is linear in the values: wk^T y, wk from the hyperparameters alone,
+    // so modes sharing them (the shared fit) share one factorisation of the m x m matrix.
+    Eigen::VectorXd wk;
+    const Interpolant* wk_of = nullptr;
     for (int k = 0; k < Ki; ++k) {
       const Eigen::VectorXd v = es.eigenvectors().col(m - 1 - k);
       const double sigma = std::sqrt(es.eigenvalues()(m - 1 - k));
       const Eigen::VectorXd y = sigma * v;  // training coefficients of rebuilt mode k
       const Interpolant& full = models[size_t(k)];
-      const Interpolant mi = full.kind == InterpolationKind::Kriging
-                                 ? fitKrigingFixed(ts, y, full.kernel, full.trend, full.length_scales, full.nugget)
-                                 : fitRbfFixed(ts, y, full.kernel, full.trend, full.length_scales);
-      w += v * (predict(mi, ts, xi) / sigma);  // mode k = Y_S J v / sigma, and J v = v
+      double c_hat;
+      if (full.kind == InterpolationKind::Kriging) {
+        if (!wk_of || !sameHyperparameters(*wk_of, full)) {
+          wk = krigingPredictionWeights(ts, full.kernel, full.trend, full.length_scales, full.nugget, xi);
+          wk_of = &full;
+        }
+        c_hat = wk.dot(y);
+      } else {
+        const Interpolant mi = fitRbfFixed(ts, y, full.kernel, full.trend, full.length_scales);
+        c_hat = predict(mi, ts, xi);
+      }
+      w += v * (c_hat / sigma);  // mode k = Y_S J v / sigma, and J v = v
     }
     // prediction = mean_S + Y_S w: weights 1/m + w_a on the other snapshots.
     for (Eigen::Index a = 0; a < m; ++a) U(keep[size_t(a)], i) = 1.0 / double(m) + w(a);

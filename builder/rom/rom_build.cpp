@@ -1,5 +1,6 @@
 #include "rom/rom_build.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -41,10 +42,25 @@ std::vector<ParameterSpec> parameterSpecs(const std::vector<std::string>& names,
   return specs;
 }
 
-// Fits the K interpolants, modes in parallel (each fit is independent and deterministic).
+int threadCount(const RomOptions& o) {
+  return o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+bool sharedFit(const RomOptions& o, Eigen::Index n) {
+  if (o.interpolation != InterpolationKind::Kriging) return false;
+  return o.sharing == HyperparameterSharing::Shared ||
+         (o.sharing == HyperparameterSharing::Auto && n > Eigen::Index(o.shared_above));
+}
+
+// Fits the K interpolants: one shared likelihood (its starts in parallel), or each mode its
+// own, modes in parallel (each fit is independent and deterministic).
 std::vector<Interpolant> fitModes(const TrainingSet& t, const Eigen::MatrixXd& C, const RomOptions& o,
                                   Progress& progress) {
   const int K = int(C.cols());
+  if (sharedFit(o, C.rows())) {
+    progress.report("interpolation", 0, 0, "one likelihood shared by " + std::to_string(K) + " modes");
+    return fitKrigingShared(t, C, o.kriging, o.shared_criterion, o.shared_fit_modes, threadCount(o));
+  }
   std::vector<Interpolant> out(static_cast<size_t>(K));
   std::atomic<int> next{0}, finished{0};
   std::exception_ptr error;
@@ -67,8 +83,7 @@ std::vector<Interpolant> fitModes(const TrainingSet& t, const Eigen::MatrixXd& C
       }
     }
   };
-  int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, K);
+  const int threads = std::min(threadCount(o), K);
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(work);
   work();
@@ -120,26 +135,33 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
   gram.setZero();
   gram.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
   gram = gram.selfadjointView<Eigen::Lower>();
-  const int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  const Eigen::MatrixXd U = leaveOneOutWeights(gram, rom.training, rom.interpolants, threads);
+  const Eigen::MatrixXd U = leaveOneOutWeights(gram, rom.training, rom.interpolants, threadCount(o));
   RomErrors& err = rom.errors;
   err.loo_rms_per_instance.resize(n);
   err.loo_max_per_instance.resize(n);
   double sum2 = 0, truncation2 = 0;
-  Eigen::VectorXd r(X.rows());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    r = X.col(i) - pod.modes * pod.coefficients.row(i).transpose();
-    truncation2 += r.squaredNorm();
-    r.noalias() = X.col(i) - X * U.col(i);
-    double s = 0, mx = 0;
-    for (Eigen::Index v = 0; v < N; ++v) {
-      const double d2 = r.segment<3>(3 * v).squaredNorm();
-      s += d2;
-      mx = std::max(mx, d2);
+  // Residuals a block of snapshots at a time: matrix products instead of n passes over the
+  // 3N x n snapshots (at 500 x 30k vertices each pass reads 360 MB).
+  const Eigen::Index block = 64;
+  Eigen::MatrixXd R;
+  for (Eigen::Index i0 = 0; i0 < n; i0 += block) {
+    const Eigen::Index b = std::min(block, n - i0);
+    R = X.middleCols(i0, b);
+    R.noalias() -= pod.modes * pod.coefficients.middleRows(i0, b).transpose();
+    truncation2 += R.squaredNorm();
+    R = X.middleCols(i0, b);
+    R.noalias() -= X * U.middleCols(i0, b);
+    for (Eigen::Index j = 0; j < b; ++j) {
+      double s = 0, mx = 0;
+      for (Eigen::Index v = 0; v < N; ++v) {
+        const double d2 = R.col(j).segment<3>(3 * v).squaredNorm();
+        s += d2;
+        mx = std::max(mx, d2);
+      }
+      sum2 += s;
+      err.loo_rms_per_instance(i0 + j) = std::sqrt(s / double(N));
+      err.loo_max_per_instance(i0 + j) = std::sqrt(mx);
     }
-    sum2 += s;
-    err.loo_rms_per_instance(i) = std::sqrt(s / double(N));
-    err.loo_max_per_instance(i) = std::sqrt(mx);
   }
   progress.done("leave-one-out");
   err.loo_rms_length = std::sqrt(sum2 / double(N * n));

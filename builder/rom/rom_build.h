@@ -14,6 +14,13 @@
 
 namespace isoquad::rom {
 
+// How the kriging hyperparameters of the K modes are chosen (docs/rom.md, "Large families").
+enum class HyperparameterSharing {
+  PerMode,  // each mode its own likelihood fit: K fits of O(n^3) per evaluation
+  Shared,   // one set for all modes (shared_criterion); one factorisation serves all K
+  Auto,     // Shared above RomOptions::shared_above instances, else PerMode
+};
+
 struct RomOptions {
   Truncation truncation;
   PodMethod pod = PodMethod::Gram;
@@ -23,6 +30,10 @@ struct RomOptions {
   std::map<std::string, double> periods;  // parameter name -> period (parameter units)
   std::string length_unit;
   int threads = 0;                        // mode fits in parallel; 0: hardware threads
+  HyperparameterSharing sharing = HyperparameterSharing::Auto;
+  int shared_above = 100;                 // Auto: shared when the instance count exceeds this
+  SharedCriterion shared_criterion = SharedCriterion::LeaveOneOut;  // what the shared fit optimises
+  int shared_fit_modes = 0;               // Shared: modes the criterion sees (0: all K)
 };
 
 // Returns the ROM of `snapshots` (consumed: its matrix is centred in place and dropped) at

@@ -42,6 +42,20 @@ TEST(QuadMeshIo, ObjAndPlyRoundTripExactly) {
   }
 }
 
+// `isoquad rom` on a quads folder must see what `isoquad build` had in memory, patches too.
+TEST(QuadMeshIo, ObjKeepsTheLayoutPatchOfEveryQuad) {
+  QuadMesh m = rom::fam::cylinder(1.5, 2.0);
+  for (size_t q = 0; q < m.quads.size(); ++q) m.quad_patch.push_back(uint32_t(q / 7 % 3));
+  m.triangles.push_back({0, 1, 13});
+  writeQuadMesh(out("patches.obj"), m);
+  const QuadMesh r = readQuadMesh(out("patches.obj"));
+  expectSame(m, r);
+  EXPECT_EQ(r.quad_patch, m.quad_patch);
+  writeText(out("some_patches.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+                                     "f 1 2 3 4\ng patch_4\nf 2 5 6 3\n");
+  EXPECT_TRUE(readQuadMesh(out("some_patches.obj")).quad_patch.empty());  // not every quad has one
+}
+
 TEST(QuadMeshIo, ReadsBinaryPlyAndObjWithTextureIndices) {
   const std::string p = out("bin.ply");
   {
