@@ -12,5 +12,6 @@ int runEval(int argc, char** argv);     // evaluate a ROM to GLB / OBJ
 int runLayout(int argc, char** argv);   // quad layout on a reference mesh
 int runMesh(int argc, char** argv);     // one instance's quads from a layout
 int runBuild(int argc, char** argv);    // the whole family: layout, meshes, ROM
+int runPlan(int argc, char** argv);     // Slurm job files for a family build
 
 }  // namespace isoquad::cli

@@ -20,6 +20,7 @@ const Command kCommands[] = {
     {"mesh", isoquad::cli::runMesh, "mesh one instance with a layout into isotopological quads"},
     {"rom", isoquad::cli::runRom, "build a reduced order model from isotopological quad meshes"},
     {"build", isoquad::cli::runBuild, "the whole family: layout, quads for every instance, ROM"},
+    {"plan", isoquad::cli::runPlan, "Slurm job files: layout, a mesh job array, the ROM (as build)"},
     {"info", isoquad::cli::runInfo, "describe a ROM file"},
     {"eval", isoquad::cli::runEval, "evaluate a ROM at parameter values to GLB or OBJ"},
 };

@@ -42,19 +42,21 @@ size_t designCentre(const FamilyTable& t) {
   return best;
 }
 
-// DIR/params.csv: the meshed instances' quad files with their parameters, so that
-// `isoquad rom DIR/params.csv` can refit the ROM with other options without remeshing.
-static void writeQuadsTable(const FamilyBuild& b, const std::string& dir) {
+std::string quadsPath(const std::string& dir, const FamilyInstance& in) {
+  return (std::filesystem::path(dir) / (meshStem(in.mesh) + ".obj")).string();
+}
+
+void writeQuadsTable(const FamilyTable& table, const std::vector<std::string>& objs, const std::string& dir) {
   const std::string path = (std::filesystem::path(dir) / "params.csv").string();
   std::ofstream out(path);
   out << "mesh";
-  for (const auto& name : b.table.parameter_names) out << ',' << name;
+  for (const auto& name : table.parameter_names) out << ',' << name;
   out << '\n';
   char number[32];
-  for (size_t i = 0; i < b.instances.size(); ++i) {
-    if (!b.instances[i].error.empty()) continue;
-    out << std::filesystem::path(b.instances[i].obj).filename().string();
-    for (double v : b.table.instances[i].params) {
+  for (size_t i = 0; i < table.instances.size(); ++i) {
+    if (objs[i].empty()) continue;
+    out << std::filesystem::path(objs[i]).filename().string();
+    for (double v : table.instances[i].params) {
       std::snprintf(number, sizeof number, "%.17g", v);
       out << ',' << number;
     }
@@ -88,7 +90,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
       try {
         TriMesh mesh = readInstanceMesh(in.mesh);
         o.quads = meshInstance(mesh, b.layout, in.mesh_cell, options.distance);
-        o.obj = (std::filesystem::path(options.quads_out) / (meshStem(in.mesh) + ".obj")).string();
+        o.obj = quadsPath(options.quads_out, in);
         writeQuadMesh(o.obj, o.quads.quads);
       } catch (const std::exception& e) {
         o.error = e.what();
@@ -104,7 +106,9 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   work();
   for (auto& t : pool) t.join();
   progress.done("mesh", std::to_string(n) + " instances");
-  writeQuadsTable(b, options.quads_out);
+  std::vector<std::string> objs;
+  for (const auto& o : b.instances) objs.push_back(o.error.empty() ? o.obj : "");
+  writeQuadsTable(b.table, objs, options.quads_out);
 
   std::vector<const QuadMesh*> meshes;
   std::vector<std::string> names;

@@ -42,6 +42,11 @@ size_t designCentre(const FamilyTable& table);
 // Returns the family meshed; throws MeshError / LayoutError when the reference itself fails
 // (per-instance failures are recorded in the outcome and named).
 FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress);
+// Returns DIR/<mesh stem>.obj: where `isoquad build` and `isoquad plan` put an instance's quads.
+std::string quadsPath(const std::string& dir, const FamilyInstance& instance);
+// Writes DIR/params.csv, the table `isoquad rom` reads: the file name of objs[i] (rows with
+// an empty entry skipped) and row i's parameter values, round-trip exact (%.17g).
+void writeQuadsTable(const FamilyTable& table, const std::vector<std::string>& objs, const std::string& dir);
 // Returns the file stem of a path ("a/b/tshape_003.stl" -> "tshape_003").
 std::string meshStem(const std::string& path);
 
