@@ -3,6 +3,7 @@
 // Snapshots are an analytic smooth family generated in memory (no file I/O in the timing).
 #include <sys/resource.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -70,14 +71,14 @@ BENCHMARK(BM_BuildRom)
     ->Args({65, 0, 2})->Args({65, 0, 1})->Args({37, 0, 2})->Args({37, 0, 1})->Args({65, 1, 2})->Args({37, 1, 2})
     ->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Large families (docs/rom.md, "Large families"): n snapshots x (g+1)^2 vertices, 6 parameters,
-// K modes, kriging with shared or per-mode hyperparameters on 2 threads. One iteration: the
+// Large families (docs/rom.md, "Large families"): n snapshots x (g+1)^2 vertices, D parameters
+// (10: enough non-linearity for 100+ numerically non-zero modes), K modes, kriging with shared or per-mode hyperparameters on 2 threads. One iteration: the
 // 500 x 100 x 30k case takes minutes. Peak RSS of the whole process is reported (MB).
 void BM_LargeFamily(benchmark::State& state) {
-  const int n = int(state.range(0)), K = int(state.range(1)), g = int(state.range(2)), D = 6;
-  static std::map<std::pair<int, int>, Family> cache;
-  auto it = cache.find({n, g});
-  if (it == cache.end()) it = cache.emplace(std::make_pair(n, g), makeFamily(n, D, g)).first;
+  const int n = int(state.range(0)), K = int(state.range(1)), g = int(state.range(2)), D = int(state.range(4));
+  static std::map<std::array<int, 3>, Family> cache;
+  auto it = cache.find({n, g, D});
+  if (it == cache.end()) it = cache.emplace(std::array<int, 3>{n, g, D}, makeFamily(n, D, g)).first;
   const Family& f = it->second;
   std::vector<std::string> names;
   for (int d = 0; d < D; ++d) names.push_back("p" + std::to_string(d));
@@ -102,11 +103,12 @@ void BM_LargeFamily(benchmark::State& state) {
   state.counters["loo_rel"] = loo;
   state.counters["modes"] = modes;
   state.counters["peak_rss_mb"] = double(ru.ru_maxrss) / 1024;
-  state.SetLabel(std::to_string(n) + " x " + std::to_string((g + 1) * (g + 1)) + " vertices, " +
+  state.SetLabel(std::to_string(n) + " x " + std::to_string((g + 1) * (g + 1)) + " vertices, " + std::to_string(D) +
+                 " params, " +
                  (state.range(3) ? "shared" : "per-mode"));
 }
 BENCHMARK(BM_LargeFamily)
-    ->Args({500, 100, 172, 1})->Args({200, 30, 60, 1})->Args({200, 30, 60, 0})
+    ->Args({500, 100, 172, 1, 10})->Args({200, 30, 60, 1, 10})->Args({200, 30, 60, 0, 10})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace

@@ -22,17 +22,23 @@ struct Case {
 struct Variant {
   const char* name;
   HyperparameterSharing sharing;
+  SharedCriterion criterion;
   int fit_modes;
+  int refine_modes;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const int threads = argc > 1 ? std::atoi(argv[1]) : 2;
-  const Case cases[] = {{65, 6, 40, 15}, {150, 6, 40, 30}, {300, 6, 40, 50}};
-  const Variant variants[] = {{"per-mode", HyperparameterSharing::PerMode, 0},
-                              {"shared (all modes)", HyperparameterSharing::Shared, 0},
-                              {"shared (first 3 modes)", HyperparameterSharing::Shared, 3}};
+  const Case cases[] = {{65, 6, 40, 15}, {150, 10, 40, 30}, {200, 10, 30, 30}};
+  const Variant variants[] = {
+      {"per-mode", HyperparameterSharing::PerMode, SharedCriterion::LeaveOneOut, 0, 0},
+      {"shared, LOO of all modes, 10 leading refitted (default)", HyperparameterSharing::Shared,
+       SharedCriterion::LeaveOneOut, 0, 10},
+      {"shared, LOO of all modes, none refitted", HyperparameterSharing::Shared, SharedCriterion::LeaveOneOut, 0, 0},
+      {"shared, LOO of the first 3 modes, none refitted", HyperparameterSharing::Shared, SharedCriterion::LeaveOneOut, 3, 0},
+      {"shared, joint likelihood, none refitted", HyperparameterSharing::Shared, SharedCriterion::Likelihood, 0, 0}};
   std::printf("| n x vertices, D, K | hyperparameters | seconds | LOO RMS %% diag | held-out RMS %% diag |\n");
   std::printf("|---|---|---|---|---|\n");
   for (const Case& c : cases) {
@@ -44,6 +50,8 @@ int main(int argc, char** argv) {
       o.truncation.modes = c.K;
       o.sharing = v.sharing;
       o.shared_fit_modes = v.fit_modes;
+      o.shared_criterion = v.criterion;
+      o.shared_refine_modes = v.refine_modes;
       o.threads = threads;
       Progress quiet;
       Snapshots s = train.snapshots;

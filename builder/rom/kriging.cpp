@@ -258,9 +258,10 @@ Eigen::VectorXd optimise(const Objective& objective, const KrigingOptions& o, in
   std::mt19937 rng(o.seed);
   for (int start = 0; start < starts; ++start) {
     for (int d = 0; d < D; ++d) {
-      // First start l = 0.5 everywhere; the others log-uniform in [0.1, 3].
+      // First start l = 0.5 everywhere (or the given warm start); the others log-uniform in [0.1, 3].
       const double u = double(rng()) / 4294967296.0;
-      x0[size_t(start)][size_t(d)] = start == 0 ? std::log(0.5) : std::log(0.1) + u * (std::log(3.0) - std::log(0.1));
+      const double first = o.start_length_scales.size() == D ? o.start_length_scales(d) : 0.5;
+      x0[size_t(start)][size_t(d)] = start == 0 ? std::log(first) : std::log(0.1) + u * (std::log(3.0) - std::log(0.1));
     }
     if (o.estimate_nugget) x0[size_t(start)].back() = std::log(std::max(o.nugget, 1e-10));
   }

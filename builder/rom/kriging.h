@@ -19,6 +19,7 @@ struct KrigingOptions {
   bool reml = true;              // restricted likelihood (beta integrated out); false: plain ML
   double min_length = 0.01, max_length = 100;  // bounds of the length scales (normalised units)
   unsigned seed = 1;             // of the deterministic random start points
+  Eigen::VectorXd start_length_scales;  // D values: the first start (a warm start); empty: 0.5
 };
 
 // Returns the kriging model with the given hyperparameters (GLS beta, sigma2, Rinv, ...,

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -46,6 +47,28 @@ int threadCount(const RomOptions& o) {
   return o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+// Runs job(0..count-1) on `threads` threads; rethrows the first exception.
+void parallelFor(int count, int threads, const std::function<void(int)>& job) {
+  std::atomic<int> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (int k; (k = next++) < count;) {
+      try {
+        job(k);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < std::min(threads, count); ++i) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
 bool sharedFit(const RomOptions& o, Eigen::Index n) {
   if (o.interpolation != InterpolationKind::Kriging) return false;
   return o.sharing == HyperparameterSharing::Shared ||
@@ -58,37 +81,35 @@ std::vector<Interpolant> fitModes(const TrainingSet& t, const Eigen::MatrixXd& C
                                   Progress& progress) {
   const int K = int(C.cols());
   if (sharedFit(o, C.rows())) {
-    progress.report("interpolation", 0, 0, "one likelihood shared by " + std::to_string(K) + " modes");
-    return fitKrigingShared(t, C, o.kriging, o.shared_criterion, o.shared_fit_modes, threadCount(o));
+    progress.report("interpolation", 0, 0, "hyperparameters shared by " + std::to_string(K) + " modes");
+    std::vector<Interpolant> shared = fitKrigingShared(t, C, o.kriging, o.shared_criterion, o.shared_fit_modes,
+                                                       threadCount(o));
+    const int refine = std::min(K, std::max(0, o.shared_refine_modes));
+    std::vector<Interpolant> refits(static_cast<size_t>(refine));
+    std::atomic<int> finished{0};
+    parallelFor(refine, threadCount(o), [&](int k) {
+      KrigingOptions ko = o.kriging;
+      ko.starts = 1;
+      ko.start_length_scales = shared[size_t(k)].length_scales;
+      refits[size_t(k)] = fitKriging(t, C.col(k), ko);
+      progress.report("interpolation", size_t(++finished), size_t(refine), "leading modes refitted");
+    });
+    for (int k = 0; k < refine; ++k)
+      if (refits[size_t(k)].loo_rms < shared[size_t(k)].loo_rms) shared[size_t(k)] = std::move(refits[size_t(k)]);
+    return shared;
   }
   std::vector<Interpolant> out(static_cast<size_t>(K));
-  std::atomic<int> next{0}, finished{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (int k; (k = next++) < K;) {
-      try {
-        const Eigen::VectorXd y = C.col(k);
-        if (o.interpolation == InterpolationKind::Kriging) {
-          KrigingOptions ko = o.kriging;
-          ko.seed = o.kriging.seed + unsigned(k);
-          out[size_t(k)] = fitKriging(t, y, ko);
-        } else {
-          out[size_t(k)] = fitRbf(t, y, o.rbf);
-        }
-        progress.report("interpolation", size_t(++finished), size_t(K), "mode fits");
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
+  std::atomic<int> finished{0};
+  parallelFor(K, threadCount(o), [&](int k) {
+    if (o.interpolation == InterpolationKind::Kriging) {
+      KrigingOptions ko = o.kriging;
+      ko.seed = o.kriging.seed + unsigned(k);
+      out[size_t(k)] = fitKriging(t, C.col(k), ko);
+    } else {
+      out[size_t(k)] = fitRbf(t, C.col(k), o.rbf);
     }
-  };
-  const int threads = std::min(threadCount(o), K);
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+    progress.report("interpolation", size_t(++finished), size_t(K), "mode fits");
+  });
   return out;
 }
 

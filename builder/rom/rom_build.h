@@ -34,6 +34,9 @@ struct RomOptions {
   int shared_above = 100;                 // Auto: shared when the instance count exceeds this
   SharedCriterion shared_criterion = SharedCriterion::LeaveOneOut;  // what the shared fit optimises
   int shared_fit_modes = 0;               // Shared: modes the criterion sees (0: all K)
+  // Shared: the leading modes refitted each by its own likelihood, warm-started from the
+  // shared length scales (one start); a refit is kept only when its LOO RMS is lower.
+  int shared_refine_modes = 10;
 };
 
 // Returns the ROM of `snapshots` (consumed: its matrix is centred in place and dropped) at

@@ -153,10 +153,12 @@ TEST(SharedKriging, PredictionWeightsGiveTheRefitPrediction) {
 }
 
 // The whole ROM with shared hyperparameters on the bump-sheet family: its leave-one-out
-// error within 1.5x of the per-mode ROM's.
+// error within 1.5x of the per-mode ROM's; refitting the leading modes never raises a mode's
+// LOO RMS and does not raise the ROM's LOO error beyond 5% (the LOO rebuild redoes the POD,
+// so the mode-wise guarantee carries over only approximately).
 TEST(SharedKriging, RomLeaveOneOutCloseToPerMode) {
   const Eigen::MatrixXd P = fam::randomPoints(30, Eigen::Vector3d(0.1, 0.3, 0), Eigen::Vector3d(0.4, 0.7, 1), 21);
-  auto build = [&](HyperparameterSharing sharing) {
+  auto build = [&](HyperparameterSharing sharing, int refine) {
     Progress quiet;
     Snapshots s = collectSnapshots(
         size_t(P.rows()), [&](size_t i) { return fam::bumpSheet(P.row(Eigen::Index(i)).transpose()); },
@@ -165,12 +167,19 @@ TEST(SharedKriging, RomLeaveOneOutCloseToPerMode) {
     o.truncation.modes = 6;
     o.kriging.starts = 3;
     o.sharing = sharing;
+    o.shared_refine_modes = refine;
     o.threads = 2;
     return buildRom(std::move(s), {"a", "b", "c"}, P, o, quiet);
   };
-  const Rom shared = build(HyperparameterSharing::Shared), own = build(HyperparameterSharing::PerMode);
-  EXPECT_EQ(shared.interpolants[0].length_scales, shared.interpolants[5].length_scales);
+  const Rom shared = build(HyperparameterSharing::Shared, 0), refined = build(HyperparameterSharing::Shared, 3),
+            own = build(HyperparameterSharing::PerMode, 0);
+  for (int k = 1; k < 6; ++k) EXPECT_EQ(shared.interpolants[0].length_scales, shared.interpolants[size_t(k)].length_scales);
   EXPECT_NE(own.interpolants[0].length_scales, own.interpolants[5].length_scales);
   EXPECT_GT(shared.errors.loo_rms_length, 0);
   EXPECT_LT(shared.errors.loo_rms_length, 1.5 * own.errors.loo_rms_length);
+  for (int k = 0; k < 6; ++k) EXPECT_LE(refined.interpolants[size_t(k)].loo_rms, shared.interpolants[size_t(k)].loo_rms);
+  for (int k = 3; k < 6; ++k) EXPECT_EQ(refined.interpolants[size_t(k)].alpha, shared.interpolants[size_t(k)].alpha);
+  std::printf("ROM LOO RMS: shared %.4g, 3 refitted %.4g, per-mode %.4g\n", shared.errors.loo_rms_length,
+              refined.errors.loo_rms_length, own.errors.loo_rms_length);
+  EXPECT_LE(refined.errors.loo_rms_length, 1.05 * shared.errors.loo_rms_length);
 }
