@@ -80,6 +80,10 @@ SlurmPlan writeSlurmPlan(const std::string& params_csv, const SlurmPlanOptions& 
   std::vector<std::string> objs;
   for (const FamilyInstance& in : table.instances) {
     const std::string mesh = absolute(in.mesh), obj = quadsPath(dir, in);
+    // Found now, not hours later on a node.
+    if (!fs::is_regular_file(mesh))
+      throw std::runtime_error(params_csv + " line " + std::to_string(in.row) + ": mesh '" + in.mesh_cell +
+                               "' not found (" + mesh + ")");
     checkJobPath(mesh);
     checkJobPath(obj);
     tsv += mesh + "\t" + obj + "\n";

@@ -29,8 +29,8 @@ struct SlurmPlan {
 
 // Writes the job files under <quads_out>/slurm, the log folder, and <quads_out>/params.csv
 // (the quads table `isoquad rom` reads); all paths in them are absolute. Throws
-// std::runtime_error (InputError for the CSV) naming the file on a bad table or a path a job
-// line cannot carry (tab or newline).
+// std::runtime_error (InputError for the CSV) naming the file on a bad table, a mesh that is
+// not there (with its CSV line), or a path a job line cannot carry.
 SlurmPlan writeSlurmPlan(const std::string& params_csv, const SlurmPlanOptions& options);
 
 }  // namespace isoquad

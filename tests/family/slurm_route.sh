@@ -17,6 +17,9 @@ rm -rf "$work"
 mkdir -p "$work"/{munge,state,spool,log}
 chmod 755 "$work" "$work/munge"
 pids=()
+# Every daemon runs under `timeout`: should this script be killed hard (SIGKILL, no trap),
+# they still end by themselves. timeout passes the TERM of the cleanup on to them.
+life=1500
 cleanup() {
   local rc=$?
   trap - EXIT INT TERM
@@ -36,7 +39,7 @@ trap 'exit 143' TERM
 # munge: a fresh key and socket of our own.
 dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$work/munge/munge.key"
-munged -F --force --key-file="$work/munge/munge.key" --socket="$work/munge/munge.socket" \
+timeout "$life" munged -F --force --key-file="$work/munge/munge.key" --socket="$work/munge/munge.socket" \
   --pid-file="$work/munge/munged.pid" --log-file="$work/log/munged.log" --seed-file="$work/munge/seed" \
   >"$work/log/munged.out" 2>&1 &
 pids+=($!)
@@ -80,9 +83,9 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=1000 State=UNKNOWN
 PartitionName=isoquad Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$work/slurm.conf
-slurmctld -D -i >"$work/log/slurmctld.out" 2>&1 &
+timeout "$life" slurmctld -D -i >"$work/log/slurmctld.out" 2>&1 &
 pids+=($!)
-slurmd -D >"$work/log/slurmd.out" 2>&1 &
+timeout "$life" slurmd -D >"$work/log/slurmd.out" 2>&1 &
 pids+=($!)
 for _ in $(seq 100); do
   sinfo -h -o %t 2>/dev/null | grep -qx idle && break

@@ -50,6 +50,10 @@ rom_cli_test(linear_periodic 2 "linear is not periodic"
 rom_cli_test(unknown_periodic 1 "periodic parameter 'phase' is not a column"
   ${ROM_FIX}/train.csv -o ${ROM_FIX}/x.iqrom --periodic phase=100 --quiet)
 rom_cli_test(help 0 "--validate CSV" --help)
+rom_cli_test(shared_hyperparameters 0 "leave-one-out vertex error: RMS"
+  ${ROM_FIX}/train.csv -o ${ROM_FIX}/shared.iqrom --hyperparameters shared --modes 8 --quiet)
+rom_cli_test(bad_hyperparameters 2 "--hyperparameters must be auto, shared or per-mode"
+  ${ROM_FIX}/train.csv -o x.iqrom --hyperparameters joint)
 
 # Held-out error of our kriging vs POD + scikit-learn GaussianProcessRegressor (anisotropic
 # RBF) on the same snapshots and modes (Debian's sklearn needs /usr/bin/python3).
