@@ -2,14 +2,14 @@
 
 #include <cmath>
 #include <limits>
-#include <atomic>
 #include <functional>
 #include <random>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include <nlopt.hpp>
+
+#include "util/parallel_for.h"
 
 namespace isoquad::rom {
 namespace {
@@ -282,14 +282,7 @@ Eigen::VectorXd optimise(const Objective& objective, const KrigingOptions& o, in
       // Round-off limited or a failed line search: the best point seen so far is kept.
     }
   };
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int s; (s = next++) < starts;) run(s);
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < std::min(threads, starts); ++i) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
+  parallelFor(starts, threads, run);
   const OptimData* best = &data[0];
   for (const OptimData& d : data)
     if (d.best < best->best) best = &d;

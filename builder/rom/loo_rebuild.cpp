@@ -1,14 +1,11 @@
 #include "rom/loo_rebuild.h"
 
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <stdexcept>
 
 #include "rom/kriging.h"
 #include "rom/rbf.h"
+#include "util/parallel_for.h"
 
 namespace isoquad::rom {
 
@@ -84,24 +81,7 @@ Eigen::MatrixXd leaveOneOutWeights(const Eigen::MatrixXd& gram, const TrainingSe
                                    const std::vector<Interpolant>& models, int threads) {
   const Eigen::Index n = gram.rows();
   Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, n);
-  std::atomic<Eigen::Index> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (Eigen::Index i; (i = next++) < n;) {
-      try {
-        leaveOut(i, gram, training, models, U);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<Eigen::Index>(threads, n); ++t) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  parallelFor(int(n), threads, [&](int i) { leaveOut(i, gram, training, models, U); });
   return U;
 }
 

@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <exception>
-#include <functional>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "rom/loo_rebuild.h"
+#include "util/parallel_for.h"
 
 namespace isoquad::rom {
 namespace {
@@ -43,32 +40,6 @@ std::vector<ParameterSpec> parameterSpecs(const std::vector<std::string>& names,
   return specs;
 }
 
-int threadCount(const RomOptions& o) {
-  return o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-// Runs job(0..count-1) on `threads` threads; rethrows the first exception.
-void parallelFor(int count, int threads, const std::function<void(int)>& job) {
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (int k; (k = next++) < count;) {
-      try {
-        job(k);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < std::min(threads, count); ++i) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
-}
-
 bool sharedFit(const RomOptions& o, Eigen::Index n) {
   if (o.interpolation != InterpolationKind::Kriging) return false;
   return o.sharing == HyperparameterSharing::Shared ||
@@ -83,11 +54,11 @@ std::vector<Interpolant> fitModes(const TrainingSet& t, const Eigen::MatrixXd& C
   if (sharedFit(o, C.rows())) {
     progress.report("interpolation", 0, 0, "hyperparameters shared by " + std::to_string(K) + " modes");
     std::vector<Interpolant> shared = fitKrigingShared(t, C, o.kriging, o.shared_criterion, o.shared_fit_modes,
-                                                       threadCount(o));
+                                                       o.threads);
     const int refine = std::min(K, std::max(0, o.shared_refine_modes));
     std::vector<Interpolant> refits(static_cast<size_t>(refine));
     std::atomic<int> finished{0};
-    parallelFor(refine, threadCount(o), [&](int k) {
+    parallelFor(refine, o.threads, [&](int k) {
       KrigingOptions ko = o.kriging;
       ko.starts = 1;
       ko.start_length_scales = shared[size_t(k)].length_scales;
@@ -100,7 +71,7 @@ std::vector<Interpolant> fitModes(const TrainingSet& t, const Eigen::MatrixXd& C
   }
   std::vector<Interpolant> out(static_cast<size_t>(K));
   std::atomic<int> finished{0};
-  parallelFor(K, threadCount(o), [&](int k) {
+  parallelFor(K, o.threads, [&](int k) {
     if (o.interpolation == InterpolationKind::Kriging) {
       KrigingOptions ko = o.kriging;
       ko.seed = o.kriging.seed + unsigned(k);
@@ -156,7 +127,7 @@ Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const
   gram.setZero();
   gram.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
   gram = gram.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd U = leaveOneOutWeights(gram, rom.training, rom.interpolants, threadCount(o));
+  const Eigen::MatrixXd U = leaveOneOutWeights(gram, rom.training, rom.interpolants, o.threads);
   RomErrors& err = rom.errors;
   err.loo_rms_per_instance.resize(n);
   err.loo_max_per_instance.resize(n);

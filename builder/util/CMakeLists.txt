@@ -1,3 +1,6 @@
-# Bottom of the builder: small services every stage may use (progress reporting, params.csv, input errors).
-add_library(isoquad_util STATIC progress.cpp params_csv.cpp)
+# Bottom of the builder: small services every stage may use (progress reporting, params.csv,
+# input errors, a parallel loop).
+find_package(Threads REQUIRED)
+add_library(isoquad_util STATIC progress.cpp params_csv.cpp parallel_for.cpp)
 target_include_directories(isoquad_util PUBLIC ${CMAKE_SOURCE_DIR}/builder)
+target_link_libraries(isoquad_util PUBLIC Threads::Threads)
