@@ -156,8 +156,8 @@ size_t trend_terms(fb::TrendKind t, size_t D) {
   return t == fb::TrendKind::None ? 0 : t == fb::TrendKind::Constant ? 1 : 1 + D;
 }
 
-iq_status check_interpolant(const fb::Interpolant* in, size_t k, iq_model* m, double* inv_len,
-                            iq_error* err) {
+iq_status check_interpolant(const fb::Interpolant* in, const fb::Interpolation* ip, size_t k, iq_model* m,
+                            double* inv_len, iq_error* err) {
   const size_t D = m->D, n = m->n;
   iq_interpolant& out = m->interp[k];
   if (!in) return iq_fail(err, IQ_ERR_INVALID, "interpolation.modes[%zu]: missing", k);
@@ -203,7 +203,20 @@ iq_status check_interpolant(const fb::Interpolant* in, size_t k, iq_model* m, do
     return iq_fail(err, IQ_ERR_INVALID,
                    "interpolation.modes[%zu]: sigma2 and nugget must be finite and >= 0", k);
   const size_t lr = len(in->r_inverse()), lh = len(in->r_inverse_h()), lg = len(in->g());
-  if (lr + lh + lg == 0) return IQ_OK;  // no variance data: evaluates, no uncertainty
+  if (lr + lh + lg == 0) {
+    // The shared variance data of modes with shared hyperparameters (checked finite once by
+    // check_interpolation), else none: evaluates, no uncertainty.
+    const size_t sr = len(ip->shared_r_inverse()), sh = len(ip->shared_r_inverse_h()), sg = len(ip->shared_g());
+    if (sr + sh + sg == 0) return IQ_OK;
+    if (sr != n * n || sh != n * p || sg != p * p)
+      return iq_fail(err, IQ_ERR_INVALID,
+                     "interpolation.shared_r_inverse/_h/g have %zu/%zu/%zu values, mode %zu expects %zu/%zu/%zu",
+                     sr, sh, sg, k, n * n, n * p, p * p);
+    out.r_inverse = ip->shared_r_inverse()->data();
+    out.r_inverse_h = sh ? ip->shared_r_inverse_h()->data() : nullptr;
+    out.g = sg ? ip->shared_g()->data() : nullptr;
+    return IQ_OK;
+  }
   if (lr != n * n || lh != n * p || lg != p * p)
     return iq_fail(err, IQ_ERR_INVALID,
                    "interpolation.modes[%zu]: r_inverse/r_inverse_h/g have %zu/%zu/%zu values, "
@@ -237,6 +250,8 @@ iq_status check_interpolation(const fb::Model* model, iq_model* m, iq_error* err
   if (len(in->modes()) != m->K)
     return iq_fail(err, IQ_ERR_INVALID, "interpolation.modes: %zu interpolants for K = %zu modes",
                    len(in->modes()), m->K);
+  if (!all_finite(in->shared_r_inverse()) || !all_finite(in->shared_r_inverse_h()) || !all_finite(in->shared_g()))
+    return iq_fail(err, IQ_ERR_INVALID, "interpolation.shared_r_inverse/_h/g: non-finite value");
   m->training = in->training_points()->data();
   // One block: K interpolants followed by K*D inverse length scales.
   size_t bytes = m->K * (sizeof(iq_interpolant) + m->D * sizeof(double));
@@ -245,7 +260,7 @@ iq_status check_interpolation(const fb::Model* model, iq_model* m, iq_error* err
   double* inv = (double*)(m->interp + m->K);
   int variance = m->kriging;
   for (size_t k = 0; k < m->K; ++k) {
-    iq_status s = check_interpolant(in->modes()->Get(k), k, m, inv + k * m->D, err);
+    iq_status s = check_interpolant(in->modes()->Get(k), in, k, m, inv + k * m->D, err);
     if (s != IQ_OK) return s;
     if (!m->interp[k].r_inverse) variance = 0;
   }

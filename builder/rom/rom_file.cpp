@@ -76,6 +76,14 @@ Eigen::MatrixXd mat(const flatbuffers::Vector<double>* v, Eigen::Index rows, Eig
   return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v->data(), rows, cols);
 }
 
+// Two kriging modes with the same variance data (R's inverse and what derives from it).
+bool sharesVarianceData(const Interpolant& a, const Interpolant& b) {
+  return a.kind == InterpolationKind::Kriging && b.kind == InterpolationKind::Kriging &&
+         a.r_inverse.size() == b.r_inverse.size() && a.r_inverse == b.r_inverse &&
+         a.r_inverse_h.size() == b.r_inverse_h.size() && a.r_inverse_h == b.r_inverse_h &&
+         a.g.size() == b.g.size() && a.g == b.g;
+}
+
 }  // namespace
 
 void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions& options) {
@@ -94,19 +102,35 @@ void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions&
   auto connectivity = fbs::CreateConnectivityDirect(b, &quads, &triangles, &rom.topology.quad_patch, &flags, &sharp);
 
   const Eigen::Index n = rom.training.points.rows();
+  // Kriging modes with the last mode's variance data (the shared fit's modes, all but the
+  // refitted leading ones) store it once, in Interpolation.shared_*.
+  const Interpolant* shared = nullptr;
+  if (rom.kind == InterpolationKind::Kriging && rom.interpolants.size() > 1) {
+    const Interpolant& last = rom.interpolants.back();
+    int same = 0;
+    for (const Interpolant& m : rom.interpolants) same += sharesVarianceData(m, last);
+    if (same > 1 && last.r_inverse.size()) shared = &last;
+  }
   std::vector<flatbuffers::Offset<fbs::Interpolant>> modes;
   for (const Interpolant& m : rom.interpolants) {
     auto ls = toStd(m.length_scales), beta = toStd(m.beta), alpha = toStd(m.alpha);
-    auto rinv = flatRowMajor(m.r_inverse), rinvh = flatRowMajor(m.r_inverse_h), g = flatRowMajor(m.g);
+    const bool own = !shared || !sharesVarianceData(m, *shared);
+    std::vector<double> rinv, rinvh, g;
+    if (own) rinv = flatRowMajor(m.r_inverse), rinvh = flatRowMajor(m.r_inverse_h), g = flatRowMajor(m.g);
     const bool kriging = m.kind == InterpolationKind::Kriging;
     modes.push_back(fbs::CreateInterpolantDirect(b, kernelKind(m.kernel), trendKind(m.trend), &ls, &beta, &alpha,
                                                  kriging ? m.sigma2 : 0, kriging ? m.nugget : 0, &rinv, &rinvh, &g,
                                                  m.loo_rms));
   }
   auto points = flatRowMajor(rom.training.points), coeffs = flatRowMajor(rom.coefficients);
+  std::vector<double> shared_rinv, shared_rinvh, shared_g;
+  if (shared)
+    shared_rinv = flatRowMajor(shared->r_inverse), shared_rinvh = flatRowMajor(shared->r_inverse_h),
+    shared_g = flatRowMajor(shared->g);
   auto interpolation = fbs::CreateInterpolationDirect(
       b, rom.kind == InterpolationKind::Kriging ? fbs::InterpolationKind::Kriging : fbs::InterpolationKind::Rbf,
-      &points, &coeffs, &modes);
+      &points, &coeffs, &modes, shared ? &shared_rinv : nullptr, shared ? &shared_rinvh : nullptr,
+      shared ? &shared_g : nullptr);
 
   auto proj = toStd(rom.errors.projection_rms);
   auto errors = fbs::CreateErrorEstimatesDirect(b, rom.errors.loo_rms_length, rom.errors.loo_max_length,
@@ -136,7 +160,7 @@ void writeRomFile(const Rom& rom, const std::string& path, const RomFileOptions&
     mode_values.assign(rom.modes.data(), rom.modes.data() + rom.modes.size());
   }
   auto sv = toStd(rom.singular_values);
-  auto model = fbs::CreateModelDirect(b, 1, 0, &params, uint32_t(rom.vertexCount()), connectivity, &mean,
+  auto model = fbs::CreateModelDirect(b, 1, shared ? 1 : 0, &params, uint32_t(rom.vertexCount()), connectivity, &mean,
                                       uint32_t(rom.modeCount()), options.quantize_modes ? nullptr : &mode_values,
                                       quantized, &sv, uint32_t(n), interpolation, errors, provenance,
                                       rom.length_unit.c_str());
@@ -219,9 +243,12 @@ Rom readRomFile(const std::string& path) {
     if (t.length_scales.size() != D || t.alpha.size() != n || p != trendSize(t.trend, int(D)))
       throw std::runtime_error(path + ": an interpolant has inconsistent sizes");
     if (rom.kind == InterpolationKind::Kriging) {
-      t.r_inverse = mat(f->r_inverse(), n, n, "r_inverse", path);
-      t.r_inverse_h = mat(f->r_inverse_h(), n, p, "r_inverse_h", path);
-      t.g = mat(f->g(), p, p, "g", path);
+      // No variance data of its own: the shared one (format_minor 1), if any.
+      auto size = [](const flatbuffers::Vector<double>* v) { return v ? size_t(v->size()) : size_t(0); };
+      const bool own = size(f->r_inverse()) + size(f->r_inverse_h()) + size(f->g()) > 0;
+      t.r_inverse = mat(own ? f->r_inverse() : ip->shared_r_inverse(), n, n, "r_inverse", path);
+      t.r_inverse_h = mat(own ? f->r_inverse_h() : ip->shared_r_inverse_h(), n, p, "r_inverse_h", path);
+      t.g = mat(own ? f->g() : ip->shared_g(), p, p, "g", path);
     }
     rom.interpolants.push_back(std::move(t));
   }

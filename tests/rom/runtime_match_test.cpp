@@ -85,6 +85,35 @@ TEST(RuntimeMatch, KrigingSeMaternAndRbfFilesEvaluateLikeThePredictor) {
   checkAgainstRuntime(bumpRom(mq, 6), "mq");
 }
 
+// Shared hyperparameters (2 leading modes refitted): the modes that share R store its variance
+// data once (Interpolation.shared_*); the runtime evaluates coefficients and variance like the
+// predictor, and the builder reads every mode's Rinv back.
+TEST(RuntimeMatch, SharedHyperparametersStoreTheVarianceDataOnce) {
+  RomOptions shared;
+  shared.truncation.modes = 6;
+  shared.sharing = HyperparameterSharing::Shared;
+  shared.shared_refine_modes = 2;
+  const Rom rom = bumpRom(shared, 3);
+  checkAgainstRuntime(rom, "shared");
+  RomOptions own = shared;
+  own.sharing = HyperparameterSharing::PerMode;
+  checkAgainstRuntime(bumpRom(own, 3), "per_mode");
+  const std::string dir = std::string(ISOQUAD_TEST_OUT) + "/rom_runtime_";
+  const auto bytes = [](const std::string& p) { return std::ifstream(p, std::ios::binary | std::ios::ate).tellg(); };
+  const long n = long(rom.training.points.rows());
+  int sharing_modes = 0;
+  for (int k = 0; k < 6; ++k)
+    sharing_modes += rom.interpolants[size_t(k)].r_inverse == rom.interpolants[5].r_inverse;
+  ASSERT_GE(sharing_modes, 4);  // modes 2..5 at least
+  // n x n doubles stored once instead of per sharing mode.
+  EXPECT_LE(bytes(dir + "shared.iqrom"), bytes(dir + "per_mode.iqrom") - (sharing_modes - 1) * n * n * 8 + 4096);
+  const Rom back = readRomFile(dir + "shared.iqrom");
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(back.interpolants[size_t(k)].r_inverse, rom.interpolants[size_t(k)].r_inverse) << "mode " << k;
+    EXPECT_EQ(back.interpolants[size_t(k)].g, rom.interpolants[size_t(k)].g) << "mode " << k;
+  }
+}
+
 // 16-bit modes: the runtime evaluates the quantized file within the documented bound of the
 // float predictor, the file is smaller, and the builder reads the same modes back.
 TEST(RuntimeMatch, QuantizedModesStayWithinTheirRoundingBound) {
