@@ -46,21 +46,24 @@ size_t designCentre(const FamilyTable& t) {
   return best;
 }
 
-// DIR/params.csv: the meshed instances' quad files with their parameters, so that
-// `isoquad rom DIR/params.csv` can refit the ROM with other options without remeshing. Failed
-// instances are not rows of it; manifest.json names them and `isoquad rom` refuses the table.
-static void writeQuadsTable(const FamilyBuild& b, const std::string& dir) {
+std::string quadsPath(const std::string& dir, const FamilyInstance& in) {
+  return (std::filesystem::path(dir) / (meshStem(in.mesh) + ".obj")).string();
+}
+
+// Failed instances are not rows of the table; manifest.json names them and `isoquad rom`
+// refuses the table.
+void writeQuadsTable(const FamilyTable& table, const std::vector<std::string>& objs, const std::string& dir) {
   const std::string path = (std::filesystem::path(dir) / "params.csv").string();
   AtomicFile file(path);
   std::ofstream out(file.temp());
   out << "mesh";
-  for (const auto& name : b.table.parameter_names) out << ',' << name;
+  for (const auto& name : table.parameter_names) out << ',' << name;
   out << '\n';
   char number[32];
-  for (size_t i = 0; i < b.instances.size(); ++i) {
-    if (!b.instances[i].error.empty()) continue;
-    out << std::filesystem::path(b.instances[i].obj).filename().string();
-    for (double v : b.table.instances[i].params) {
+  for (size_t i = 0; i < table.instances.size(); ++i) {
+    if (objs[i].empty()) continue;
+    out << std::filesystem::path(objs[i]).filename().string();
+    for (double v : table.instances[i].params) {
       std::snprintf(number, sizeof number, "%.17g", v);
       out << ',' << number;
     }
@@ -119,7 +122,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
       try {
         TriMesh mesh = readInstanceMesh(in.mesh);
         o.quads = meshInstance(mesh, b.layout, in.mesh_cell, options.distance);
-        o.obj = (stage / (meshStem(in.mesh) + ".obj")).string();
+        o.obj = quadsPath(stage.string(), in);
         writeQuadMesh(o.obj, o.quads.quads);
       } catch (const Interrupted&) {
         o.error = "interrupted";
@@ -151,7 +154,9 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
     if (!b.instances[i].error.empty())
       manifest.failed.push_back({b.table.instances[i].row, b.table.instances[i].mesh_cell, b.instances[i].error});
   try {
-    writeQuadsTable(b, stage.string());
+    std::vector<std::string> objs;
+    for (const auto& o : b.instances) objs.push_back(o.error.empty() ? o.obj : "");
+    writeQuadsTable(b.table, objs, stage.string());
     folder.commit(std::move(manifest));
   } catch (const Interrupted&) {
     throw stopped("while writing the folder's table and manifest");
