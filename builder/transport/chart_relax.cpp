@@ -1,6 +1,7 @@
 // ARAP local/global relaxation of an instance chart against the reference chart.
 #include "transport/chart_relax.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -101,7 +102,10 @@ Affine boundaryAffine(const RegionChart& ref, const RegionChart& inst) {
   for (size_t i = 0; i < inst.boundary.size(); ++i)
     edge += (inst.disk->point(VertexHandle(inst.boundary[i])) - inst.disk->point(VertexHandle(inst.boundary[(i + 1) % inst.boundary.size()]))).norm();
   edge /= double(inst.boundary.size());
-  return std::sqrt(r2 / double(n)) <= edge ? fit : B;
+  // Trusted fully to half an edge, not at all from one edge, in proportion between: the map
+  // then changes continuously over a family whose boundaries drift across that band.
+  const double w = std::clamp(2.0 - 2.0 * std::sqrt(r2 / double(n)) / edge, 0.0, 1.0);
+  return (1 - w) * B + w * fit;
 }
 
 }  // namespace

@@ -230,29 +230,36 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     m.inst_s.push_back(inst.s[size_t(iv)]);
     m.vertex[a.vertex] = inst.vertices[size_t(iv)];
   }
-  // A corner-free loop keeps its fitted correspondence between the cut ends: every sample whose
-  // instance point lies, in order, between the anchors round it joins them.
+  // A corner-free loop keeps its fitted correspondence between the cut ends: walking round from
+  // an anchor by reference arc length, a sample joins when its instance point comes after the
+  // last point kept and before the next anchor's (the anchors took their nearest vertices).
   if (ref.corners.empty() && first.ref_s.size() > 1 && !m.ref_s.empty()) {
-    const size_t na = m.ref_s.size();
-    std::vector<size_t> order(na);
-    for (size_t i = 0; i < na; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return m.ref_s[a] < m.ref_s[b]; });
-    std::vector<std::pair<double, double>> all;
-    for (size_t i : order) all.push_back({m.ref_s[i], m.inst_s[i]});
-    const double gap = 1e-6 * inst.length;
-    for (size_t i = 0; i < first.ref_s.size(); ++i) {
-      const double x = first.ref_s[i], y = first.inst_s[i];
-      // the anchors before and after x (cyclically, by reference arc length)
-      size_t k = size_t(std::upper_bound(order.begin(), order.end(), x, [&](double v, size_t a) { return v < m.ref_s[a]; }) - order.begin());
-      const size_t prev = order[(k + na - 1) % na], next = order[k % na];
-      if (std::abs(mod(x - m.ref_s[prev] + 0.5 * ref.length, ref.length) - 0.5 * ref.length) < 1e-9 * ref.length) continue;
-      const double span = na == 1 ? inst.length : mod(m.inst_s[next] - m.inst_s[prev], inst.length);
-      const double at = mod(y - m.inst_s[prev], inst.length);
-      if (at > gap && at < span - gap) all.push_back({x, y});
+    struct Pair { double ref, inst; bool anchor; };
+    std::vector<Pair> all;
+    for (size_t i = 0; i < m.ref_s.size(); ++i) all.push_back({m.ref_s[i], m.inst_s[i], true});
+    for (size_t i = 0; i < first.ref_s.size(); ++i) all.push_back({first.ref_s[i], first.inst_s[i], false});
+    std::sort(all.begin(), all.end(), [](const Pair& a, const Pair& b) { return a.ref < b.ref || (a.ref == b.ref && a.anchor > b.anchor); });
+    const auto start = std::find_if(all.begin(), all.end(), [](const Pair& p) { return p.anchor; });
+    std::rotate(all.begin(), start, all.end());
+    const double gap = 1e-6 * inst.length, origin = all.front().inst;
+    auto offset = [&](double y) { return mod(y - origin, inst.length); };
+    // the offset of the next anchor after each entry (the first anchor again, a turn on, at the end)
+    std::vector<double> next_anchor(all.size(), inst.length);
+    for (size_t i = all.size() - 1; i > 0; --i) next_anchor[i - 1] = all[i].anchor ? offset(all[i].inst) : next_anchor[i];
+    std::vector<Pair> kept;
+    double last = -1;
+    for (size_t i = 0; i < all.size(); ++i) {
+      const double o = i == 0 ? 0.0 : offset(all[i].inst);
+      if (!all[i].anchor && (o <= last + gap || o >= next_anchor[i] - gap)) continue;
+      if (all[i].anchor && i > 0 && std::abs(mod(all[i].ref - kept.back().ref + 0.5 * ref.length, ref.length) - 0.5 * ref.length) < 1e-12 * ref.length &&
+          !kept.back().anchor)
+        kept.pop_back();  // a sample at an anchor's own place gives way to the anchor
+      kept.push_back(all[i]);
+      last = o;
     }
-    std::sort(all.begin(), all.end());
+    std::sort(kept.begin(), kept.end(), [](const Pair& a, const Pair& b) { return a.ref < b.ref; });
     m.ref_s.clear(), m.inst_s.clear();
-    for (auto [a, b] : all) m.ref_s.push_back(a), m.inst_s.push_back(b);
+    for (const Pair& p : kept) m.ref_s.push_back(p.ref), m.inst_s.push_back(p.inst);
   }
   double turn = 0;
   const size_t n = m.inst_s.size();
