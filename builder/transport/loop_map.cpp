@@ -149,15 +149,37 @@ bool runsRoundInOrder(const std::vector<double>& s, double length) {
 // ellipse) this is the exact correspondence, where a rotation and arc length are not; the
 // loop's own shape cannot tell it (a circle's image is the same ellipse however the circle
 // turned). Empty without that map or when those points do not run round the loop in order.
-std::vector<double> correspondenceFromPart(const TriMesh& instance, const LoopParam& inst, const std::vector<Vec3>& ref_samples,
-                                  const Vec3& centre, const PartAffine* part) {
-  if (!part) return {};
+// A corner-free loop's correspondence at its reference samples from the part's affine map: each
+// sample's image under it, on the nearest point of the instance loop, blended with `start` (the
+// rotation's arc-length correspondence) by how well the map explains the loop: fully while its
+// images lie within 1 % of the loop's size of the loop (RMS, against the RMS radius), not at all
+// from 2 %, in proportion between (so the correspondence changes continuously over a family). Under an affine
+// change of the part (a circle becoming an ellipse) this is exact, where a rotation and arc
+// length are not, and the loop's own shape cannot tell it (a circle's image is the same ellipse
+// however the circle turned); a hole that moves on its own is not explained and keeps `start`.
+// Returns the samples' instance arc lengths (empty when not in order) and the weight.
+std::pair<std::vector<double>, double> correspondenceFromPart(const TriMesh& instance, const LoopParam& inst, const std::vector<Vec3>& ref_samples,
+                                                              const Vec3& centre, const PartAffine* part, const std::vector<double>& start) {
+  if (!part) return {{}, 0.0};
   std::vector<double> s;
+  double off = 0;
   for (const Vec3& x : ref_samples) {
     const Eigen::RowVector3d b = Eigen::RowVector4d(x[0] + centre[0], x[1] + centre[1], x[2] + centre[2], 1.0) * part->map;
-    s.push_back(nearestOnLoop(instance, inst, Vec3(b[0], b[1], b[2]), 0.0, inst.length));
+    const Vec3 y(b[0], b[1], b[2]);
+    s.push_back(nearestOnLoop(instance, inst, y, 0.0, inst.length));
+    off += (positionAt(instance, inst, s.back()) - y).sqrnorm();
   }
-  return runsRoundInOrder(s, inst.length) ? s : std::vector<double>{};
+  double size = 0;
+  for (const Vec3& x : ref_samples) size += x.sqrnorm();
+  constexpr double kExplained = 0.01;  // the map puts the loop within 1 % of its size (RMS): trusted fully; from 2 %: not at all
+  const double w = size > 0 ? std::clamp(2.0 - std::sqrt(off / size) / kExplained, 0.0, 1.0) : 0.0;
+  if (!(w > 0) || !runsRoundInOrder(s, inst.length)) return {{}, 0.0};
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double d = mod(s[i] - start[i] + 0.5 * inst.length, inst.length) - 0.5 * inst.length;
+    s[i] = mod(start[i] + w * d, inst.length);
+  }
+  if (!runsRoundInOrder(s, inst.length)) return {{}, 0.0};
+  return {s, w};
 }
 
 }  // namespace
@@ -201,12 +223,14 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     first.ref_s = {0.0};
     first.inst_s = {m.rotation * inst.length};
     if (!rotation) {
-      const auto fitted = correspondenceFromPart(instance, inst, ref_samples, ref_centre, part);
+      std::vector<double> start;
+      for (size_t i = 0; i < ref_samples.size(); ++i) start.push_back(mod((m.rotation + double(i) / double(ref_samples.size())) * inst.length, inst.length));
+      const auto [fitted, weight] = correspondenceFromPart(instance, inst, ref_samples, ref_centre, part, start);
       if (!fitted.empty()) {
         first.ref_s.clear(), first.inst_s = fitted;
         for (size_t i = 0; i < fitted.size(); ++i) first.ref_s.push_back(ref.length * double(i) / double(fitted.size()));
         m.rotation = fitted.front() / inst.length;
-        m.exact_images = true;
+        m.exact_images = weight >= 1;
       }
     }
   }
@@ -237,7 +261,9 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     struct Pair { double ref, inst; bool anchor; };
     std::vector<Pair> all;
     for (size_t i = 0; i < m.ref_s.size(); ++i) all.push_back({m.ref_s[i], m.inst_s[i], true});
-    for (size_t i = 0; i < first.ref_s.size(); ++i) all.push_back({first.ref_s[i], first.inst_s[i], false});
+    for (size_t i = 0; i < first.ref_s.size(); ++i)  // not at an anchor's own place: the anchor is what holds there
+      if (std::none_of(m.ref_s.begin(), m.ref_s.end(), [&](double a) { return std::abs(mod(first.ref_s[i] - a + 0.5 * ref.length, ref.length) - 0.5 * ref.length) < 1e-9 * ref.length; }))
+        all.push_back({first.ref_s[i], first.inst_s[i], false});
     std::sort(all.begin(), all.end(), [](const Pair& a, const Pair& b) { return a.ref < b.ref || (a.ref == b.ref && a.anchor > b.anchor); });
     const auto start = std::find_if(all.begin(), all.end(), [](const Pair& p) { return p.anchor; });
     std::rotate(all.begin(), start, all.end());
@@ -251,9 +277,6 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     for (size_t i = 0; i < all.size(); ++i) {
       const double o = i == 0 ? 0.0 : offset(all[i].inst);
       if (!all[i].anchor && (o <= last + gap || o >= next_anchor[i] - gap)) continue;
-      if (all[i].anchor && i > 0 && std::abs(mod(all[i].ref - kept.back().ref + 0.5 * ref.length, ref.length) - 0.5 * ref.length) < 1e-12 * ref.length &&
-          !kept.back().anchor)
-        kept.pop_back();  // a sample at an anchor's own place gives way to the anchor
       kept.push_back(all[i]);
       last = o;
     }
