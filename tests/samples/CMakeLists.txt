@@ -128,3 +128,14 @@ add_test(NAME samples.affine.check_small
   COMMAND ${ISOQUAD_DEBIAN_PYTHON} ${samples}/affine/check_affine.py ${affine_small} --instances 13)
 set_tests_properties(samples.affine.check_small PROPERTIES
   FIXTURES_REQUIRED sample_affine_small LABELS nosan PASS_REGULAR_EXPRESSION "affine family ok" FAIL_REGULAR_EXPRESSION "FAIL")
+
+# Vertex analogy through the transport on the 13-instance coarse affine family, end to end
+# (check_drift.sh: generate, build with --transfer transport, affine_drift). A regression bound:
+# measured 2.76 edge lengths max (mean 0.18) on 2026-12-22 at coarse size, where one input edge
+# spans several quad edges; the issue's 1.0 holds on the full family (0.97, docs/layout.md).
+if(ISOQUAD_BUILD_BENCH)  # affine_drift is a bench program
+  add_test(NAME samples.affine.transport_drift
+    COMMAND bash ${samples}/affine/check_drift.sh ${CMAKE_BINARY_DIR} 3.0 ${ISOQUAD_TEST_OUT}/samples/affine_drift_transport
+            -- --transfer transport)
+  set_tests_properties(samples.affine.transport_drift PROPERTIES LABELS nosan TIMEOUT 300 PASS_REGULAR_EXPRESSION "affine drift max")
+endif()
