@@ -213,6 +213,24 @@ void attachEnd(const TriMesh& mesh, SurfaceCurve& c, const SurfacePoint& node, b
   if (front) std::reverse(p.begin(), p.end());
 }
 
+// Removes reversals along an edge: a point on an edge between two others on it that lies not
+// between them (an arc running along a cut or an edge, read back piece by piece, can step a hair
+// past a point and come back). The cut would walk that spur on one side of the arc only, and
+// the two sides of the arc would differ.
+void dropEdgeReversals(SurfaceCurve& c) {
+  auto& p = c.points;
+  for (size_t i = 1; i + 1 < p.size();) {
+    const SurfacePoint &a = p[i - 1], &b = p[i], &d = p[i + 1];
+    const bool one_edge = a.is_edge() && b.is_edge() && d.is_edge() && a.index == b.index && b.index == d.index;
+    if (one_edge && (b.t - a.t) * (d.t - b.t) < 0) {
+      p.erase(p.begin() + long(i));
+      i = std::max<size_t>(1, i - 1);
+    } else {
+      ++i;
+    }
+  }
+}
+
 // Appends q to the curve unless it is the last point again.
 bool append(const TriMesh& mesh, SurfaceCurve& c, SurfacePoint q) {
   // Crossings a hair from a vertex (the two sides of a cut at a path vertex) become the vertex,
@@ -465,6 +483,7 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
                               " region " + std::to_string(seg.region) + (g ? ", before: region " + std::to_string(arc.segments[g - 1].region) + " uv " +
                               std::to_string(arc.segments[g - 1].b.x()) + ", " + std::to_string(arc.segments[g - 1].b.y()) : std::string()) + ")");
       }
+      dropEdgeReversals(ca.curve);
       attachEnd(instance, ca.curve, out.nodes[size_t(arc.from)], true);
       attachEnd(instance, ca.curve, out.nodes[size_t(arc.to)], false);
     }
