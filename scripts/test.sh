@@ -17,7 +17,9 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 bash fuzz/run.sh 60
 
 if [ "${1:-}" != "--no-sanitize" ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DISOQUAD_SANITIZE=ON -DISOQUAD_BUILD_BENCH=OFF
+  # -g1: line tables only (sanitizer reports keep file:line), a cheaper compile and link than -g.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DISOQUAD_SANITIZE=ON -DISOQUAD_BUILD_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DCMAKE_C_FLAGS_DEBUG=-g1
   cmake --build build-asan -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE nosan
