@@ -78,7 +78,9 @@ struct Likelihood {
     s.Rinv = llt.solve(Eigen::MatrixXd::Identity(n, n));
     // Solves with the factor, not products with the inverse: at the condition numbers of
     // long length scales (1e10 and more) Rinv * y loses ~6 more digits of alpha.
-    s.RinvH = llt.solve(H);
+    // (An empty H, no trend, is not handed to the solver: Eigen's triangular solve touches the
+    // first coefficient of an empty right-hand side, which UBSan rightly reports.)
+    s.RinvH = H.cols() > 0 ? Eigen::MatrixXd(llt.solve(H)) : Eigen::MatrixXd(n, 0);
     Eigen::MatrixXd res = Y;
     double logdet_m = 0;
     if (H.cols() > 0) {
