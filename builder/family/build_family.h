@@ -51,7 +51,7 @@ std::string quadsPath(const std::string& dir, const FamilyInstance& instance);
 // Writes DIR/params.csv, the table `isoquad rom` reads: the file name of objs[i] (rows with
 // an empty entry skipped) and row i's parameter values, round-trip exact (%.17g).
 void writeQuadsTable(const FamilyTable& table, const std::vector<std::string>& objs, const std::string& dir);
-// Returns the file stem of a path ("a/b/tshape_003.stl" -> "tshape_003").
+// Returns the file stem of a path ("a/b/part_003.stl" -> "part_003").
 std::string meshStem(const std::string& path);
 
 }  // namespace isoquad

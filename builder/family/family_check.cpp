@@ -156,7 +156,7 @@ void checkNames(const FamilyTable& t, bool stems, std::vector<std::string>& out)
       continue;
     }
     if (!stems) continue;
-    const std::string obj = meshStem(in.mesh) + ".obj";
+    const std::string obj = quadsPath("", in);  // the name the build writes it under
     auto [o, free] = outputs.emplace(obj, &in);
     if (!free) out.push_back(where(in) + ": writes " + obj + ", as does " + where(*o->second) + " (rename one of the files)");
   }

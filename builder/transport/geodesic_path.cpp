@@ -1,9 +1,6 @@
 // Exact geodesics by CGAL (the transport's one CGAL translation unit).
 #include "transport/geodesic_path.h"
 
-#include <functional>
-#include <limits>
-#include <queue>
 #include <vector>
 
 #include <CGAL/Simple_cartesian.h>
@@ -41,35 +38,18 @@ struct Collect {
 };
 
 
-// The faces within kCorridor rings of the shortest edge path from a to b: where the geodesic is
-// sought. The exact propagation over a whole region (every path's tree covers it all) was most
-// of the transport's time; a geodesic strays from the edge path by about an edge, and where it
+// The faces within kCorridor rings of `path` (vertices): where the geodesic is sought. The exact
+// propagation over a whole region (every path's tree covers it all) was most of the
+// transport's time; a geodesic strays from the shortest edge path by about an edge, and where it
 // would leave the band, the shortest path inside the band is taken (the same rule on every
-// instance).
+// instance). An empty path: the whole mesh.
 constexpr int kCorridor = 4;
 
-std::vector<char> corridor(const TriMesh& mesh, int a, int b) {
-  std::vector<char> in(mesh.n_faces(), 0);
-  // Dijkstra by edge length from a, stopped at b.
-  std::vector<double> dist(mesh.n_vertices(), std::numeric_limits<double>::infinity());
-  std::vector<int> prev(mesh.n_vertices(), -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
-  dist[size_t(a)] = 0, q.push({0.0, a});
-  while (!q.empty()) {
-    auto [d, v] = q.top();
-    q.pop();
-    if (d > dist[size_t(v)]) continue;
-    if (v == b) break;
-    for (auto w : mesh.vv_range(OpenMesh::VertexHandle(v))) {
-      const double nd = d + (mesh.point(w) - mesh.point(OpenMesh::VertexHandle(v))).norm();
-      if (nd < dist[size_t(w.idx())]) dist[size_t(w.idx())] = nd, prev[size_t(w.idx())] = v, q.push({nd, w.idx()});
-    }
-  }
-  if (prev[size_t(b)] < 0) return std::vector<char>(mesh.n_faces(), 1);  // no edge path: the whole mesh
-  std::vector<char> near(mesh.n_vertices(), 0);
-  std::vector<int> ring;
-  for (int v = b; v >= 0; v = prev[size_t(v)]) near[size_t(v)] = 1, ring.push_back(v);
+std::vector<char> corridor(const TriMesh& mesh, const std::vector<int>& path) {
+  if (path.empty()) return std::vector<char>(mesh.n_faces(), 1);
+  std::vector<char> near(mesh.n_vertices(), 0), in(mesh.n_faces(), 0);
+  std::vector<int> ring = path;
+  for (int v : path) near[size_t(v)] = 1;
   for (int k = 0; k < kCorridor; ++k) {
     std::vector<int> next;
     for (int v : ring)
@@ -85,10 +65,10 @@ std::vector<char> corridor(const TriMesh& mesh, int a, int b) {
 
 }  // namespace
 
-SurfaceCurve geodesicPath(const TriMesh& mesh, int a, int b) {
+SurfaceCurve geodesicPath(const TriMesh& mesh, int a, int b, const std::vector<int>& near_path) {
   SurfaceCurve c;
   if (a == b) return c;
-  const std::vector<char> in = corridor(mesh, a, b);
+  const std::vector<char> in = corridor(mesh, near_path);
   Mesh sm;
   std::vector<int> local(mesh.n_vertices(), -1), original;
   auto vertexOf = [&](OpenMesh::VertexHandle v) {

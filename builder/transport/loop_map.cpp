@@ -67,12 +67,6 @@ std::vector<LoopAnchors> referenceAnchors(const RegionSet& s, const std::vector<
   return out;
 }
 
-Vec3 loopCentre(const TriMesh& mesh, const LoopParam& loop) {
-  Vec3 mean(0, 0, 0);
-  for (int i = 0; i < kSamples; ++i) mean += positionAt(mesh, loop, loop.length * i / kSamples);
-  return mean / double(kSamples);
-}
-
 std::optional<PartAffine> partAffine(const std::vector<std::pair<Vec3, Vec3>>& corners) {
   const size_t n = corners.size();
   if (n < 4) return std::nullopt;
@@ -91,11 +85,12 @@ std::optional<PartAffine> partAffine(const std::vector<std::pair<Vec3, Vec3>>& c
   return out;
 }
 
-std::vector<Vec3> loopSamples(const TriMesh& mesh, const LoopParam& loop) {
+std::vector<Vec3> loopSamples(const TriMesh& mesh, const LoopParam& loop, Vec3* centre) {
   std::vector<Vec3> out;
   Vec3 mean(0, 0, 0);
   for (int i = 0; i < kSamples; ++i) out.push_back(positionAt(mesh, loop, loop.length * i / kSamples)), mean += out.back();
   mean /= double(kSamples);
+  if (centre) *centre = mean;
   for (Vec3& p : out) p -= mean;
   return out;
 }
@@ -115,19 +110,16 @@ double alignLoop(const TriMesh& instance, const LoopParam& inst, const std::vect
 
 namespace {
 
-// The point of the instance loop nearest x, searched within `window` arc length of `near`
-// (so the correspondence cannot jump across the loop); returns its arc length.
-double nearestOnLoop(const TriMesh& mesh, const LoopParam& loop, const Vec3& x, double near, double window) {
+// The point of the instance loop nearest x; returns its arc length.
+double nearestOnLoop(const TriMesh& mesh, const LoopParam& loop, const Vec3& x) {
   const size_t n = loop.vertices.size();
-  size_t i = size_t(std::upper_bound(loop.s.begin(), loop.s.end(), mod(near - window, loop.length)) - loop.s.begin()) - 1;
-  double best = near, best_d = std::numeric_limits<double>::infinity();
-  for (double walked = 0; walked <= 2 * window + loop.length / double(n) && walked < loop.length; i = (i + 1) % n) {
+  double best = 0, best_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
     const Vec3 a = mesh.point(VertexHandle(loop.vertices[i])), b = mesh.point(VertexHandle(loop.vertices[(i + 1) % n]));
     const double len = (b - a).norm();
     const double t = len > 0 ? std::clamp(OpenMesh::dot(x - a, b - a) / (len * len), 0.0, 1.0) : 0.0;
     const double d = (a + (b - a) * t - x).sqrnorm();
     if (d < best_d) best_d = d, best = mod(loop.s[i] + t * len, loop.length);
-    walked += len;
   }
   return best;
 }
@@ -143,18 +135,12 @@ bool runsRoundInOrder(const std::vector<double>& s, double length) {
   return std::abs(total - length) <= 1e-9 * length;
 }
 
-// A corner-free loop's correspondence at its reference samples (equal arc-length steps from
-// s = 0): each sample's image under the part's affine map (fitted to the corners), on the
-// nearest point of the instance loop. Under an affine change of the part (a circle becoming an
-// ellipse) this is the exact correspondence, where a rotation and arc length are not; the
-// loop's own shape cannot tell it (a circle's image is the same ellipse however the circle
-// turned). Empty without that map or when those points do not run round the loop in order.
 // A corner-free loop's correspondence at its reference samples from the part's affine map: each
 // sample's image under it, on the nearest point of the instance loop, blended with `start` (the
 // rotation's arc-length correspondence) by how well the map explains the loop: fully while its
 // images lie within 1 % of the loop's size of the loop (RMS, against the RMS radius), not at all
-// from 2 %, in proportion between (so the correspondence changes continuously over a family). Under an affine
-// change of the part (a circle becoming an ellipse) this is exact, where a rotation and arc
+// from 2 %, in proportion between (so the correspondence changes continuously over a family).
+// Under an affine change of the part (a circle becoming an ellipse) this is exact, where a rotation and arc
 // length are not, and the loop's own shape cannot tell it (a circle's image is the same ellipse
 // however the circle turned); a hole that moves on its own is not explained and keeps `start`.
 // Returns the samples' instance arc lengths (empty when not in order) and the weight.
@@ -166,7 +152,7 @@ std::pair<std::vector<double>, double> correspondenceFromPart(const TriMesh& ins
   for (const Vec3& x : ref_samples) {
     const Eigen::RowVector3d b = Eigen::RowVector4d(x[0] + centre[0], x[1] + centre[1], x[2] + centre[2], 1.0) * part->map;
     const Vec3 y(b[0], b[1], b[2]);
-    s.push_back(nearestOnLoop(instance, inst, y, 0.0, inst.length));
+    s.push_back(nearestOnLoop(instance, inst, y));
     off += (positionAt(instance, inst, s.back()) - y).sqrnorm();
   }
   double size = 0;
@@ -206,7 +192,7 @@ LoopMap withInverse(LoopMap m) {
 }  // namespace
 
 Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const LoopParam& inst, const LoopAnchors& anchors,
-                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part, const double* rotation) {
+                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part) {
   using R = Result<LoopMap>;
   LoopMap m;
   m.ref_length = ref.length, m.inst_length = inst.length;
@@ -219,10 +205,10 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     for (size_t c = 0; c < ref.corners.size(); ++c)
       first.ref_s.push_back(ref.s[size_t(ref.corners[c])]), first.inst_s.push_back(inst.s[size_t(inst.corners[c])]);
   } else {
-    m.rotation = rotation ? *rotation : alignLoop(instance, inst, ref_samples);
+    m.rotation = alignLoop(instance, inst, ref_samples);
     first.ref_s = {0.0};
     first.inst_s = {m.rotation * inst.length};
-    if (!rotation) {
+    {
       std::vector<double> start;
       for (size_t i = 0; i < ref_samples.size(); ++i) start.push_back(mod((m.rotation + double(i) / double(ref_samples.size())) * inst.length, inst.length));
       const auto [fitted, weight] = correspondenceFromPart(instance, inst, ref_samples, ref_centre, part, start);
@@ -264,7 +250,7 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     for (size_t i = 0; i < first.ref_s.size(); ++i)  // not at an anchor's own place: the anchor is what holds there
       if (std::none_of(m.ref_s.begin(), m.ref_s.end(), [&](double a) { return std::abs(mod(first.ref_s[i] - a + 0.5 * ref.length, ref.length) - 0.5 * ref.length) < 1e-9 * ref.length; }))
         all.push_back({first.ref_s[i], first.inst_s[i], false});
-    std::sort(all.begin(), all.end(), [](const Pair& a, const Pair& b) { return a.ref < b.ref || (a.ref == b.ref && a.anchor > b.anchor); });
+    std::sort(all.begin(), all.end(), [](const Pair& a, const Pair& b) { return a.ref < b.ref; });
     const auto start = std::find_if(all.begin(), all.end(), [](const Pair& p) { return p.anchor; });
     std::rotate(all.begin(), start, all.end());
     const double gap = 1e-6 * inst.length, origin = all.front().inst;

@@ -25,10 +25,9 @@ using LoopAnchors = std::vector<LoopAnchor>;
 // Returns per loop its anchors on the reference, ordered by arc length: corners and the ends of
 // every region's cut paths.
 std::vector<LoopAnchors> referenceAnchors(const RegionSet& s, const std::vector<std::vector<CutPath>>& paths);
-// Returns the loop's shape: points at equal arc-length steps, centred on their mean.
-std::vector<Vec3> loopSamples(const TriMesh& mesh, const LoopParam& loop);
-// Returns the mean of those points.
-Vec3 loopCentre(const TriMesh& mesh, const LoopParam& loop);
+// Returns the loop's shape: points at equal arc-length steps, centred on their mean (`centre`,
+// when given, receives it).
+std::vector<Vec3> loopSamples(const TriMesh& mesh, const LoopParam& loop, Vec3* centre = nullptr);
 
 // The affine map x -> [x 1] map that best carries the part's corners (reference position,
 // instance position; each once) onto the instance's: where a corner-free loop starts its correspondence (a
@@ -56,12 +55,11 @@ struct LoopMap {
 
 // Returns the correspondence of reference loop `ref` with instance loop `inst`; error when two
 // anchors land on one instance vertex or their order differs. A loop without corners follows
-// the part's affine map when given (each point where that map sends it, on the instance loop),
-// else the rotation that aligns its shape, then arc length; `rotation`, when given, replaces
-// both (turns).
+// the part's affine map when given (each point where that map sends it, on the instance loop,
+// in proportion to how well the map explains the loop), else the rotation that aligns its
+// shape, then arc length.
 Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const LoopParam& inst, const LoopAnchors& anchors,
-                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part = nullptr,
-                        const double* rotation = nullptr);
+                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part = nullptr);
 // Returns the rotation (turns) that best aligns the instance loop's shape with the reference's.
 double alignLoop(const TriMesh& instance, const LoopParam& inst, const std::vector<Vec3>& ref_samples);
 

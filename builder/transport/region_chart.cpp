@@ -240,7 +240,8 @@ Result<RegionChart> chartBetween(const TriMesh& mesh, const RegionSet& s, int re
   std::vector<CutPath> paths = ends;
   bool interior = true;
   for (CutPath& p : paths) {
-    p.curve = geodesicPath(P, patchVertex(p.start), patchVertex(p.end));
+    const int a = patchVertex(p.start), b = patchVertex(p.end);
+    p.curve = geodesicPath(P, a, b, dijkstra(P, {a}, {b}, {}));
     if (!(interior = throughInterior(P, p.curve))) break;
   }
   if (interior)

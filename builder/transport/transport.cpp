@@ -128,8 +128,8 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
     src->charts.push_back(std::move(c.value));
   }
   for (const auto& P : S.params) {
-    src->loop_samples.push_back(transport::loopSamples(reference, P));
-    src->loop_centres.push_back(transport::loopCentre(reference, P));
+    src->loop_centres.emplace_back();
+    src->loop_samples.push_back(transport::loopSamples(reference, P, &src->loop_centres.back()));
     src->loop_corners.emplace_back();
     for (int c : P.corners) src->loop_corners.back().push_back(reference.point(OpenMesh::VertexHandle(P.vertices[size_t(c)])));
   }
@@ -306,21 +306,16 @@ Result<std::vector<LoopMap>> mapLoops(const TransportSource& src, const TriMesh&
         corners.push_back({x, instance.point(OpenMesh::VertexHandle(I.params[k].vertices[size_t(I.params[k].corners[c])]))});
     }
   const auto part = transport::partAffine(corners);
-  auto mapAll = [&]() -> R {
-    std::vector<LoopMap> loops;
-    for (size_t k = 0; k < S.params.size(); ++k) {
-      auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], src.loop_centres[k],
-                                  part ? &*part : nullptr);
-      if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
-      loops.push_back(std::move(m.value));
-    }
-    return R::success(std::move(loops));
-  };
-  auto loops = mapAll();
-  if (!loops) return loops;
+  std::vector<LoopMap> loops;
+  for (size_t k = 0; k < S.params.size(); ++k) {
+    auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], src.loop_centres[k],
+                                part ? &*part : nullptr);
+    if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
+    loops.push_back(std::move(m.value));
+  }
   rep.loop_rotation.clear();
-  for (const LoopMap& m : loops.value) rep.loop_rotation.push_back(m.rotation);
-  return loops;
+  for (const LoopMap& m : loops) rep.loop_rotation.push_back(m.rotation);
+  return R::success(std::move(loops));
 }
 
 // Splits the instance's loop edges where the cut ends' images fall, unless an end vertex is
