@@ -16,3 +16,6 @@ target_link_libraries(quad_distance PRIVATE isoquad_family)
 # Timed handle loops on real files (builder/decompose/README.md): reference + replays.
 add_executable(handle_loops_measure handle_loops_measure.cpp)
 target_link_libraries(handle_loops_measure PRIVATE isoquad_decompose)
+# Grid-line kinks of every quad mesh of a --quads-out folder (builder/quads/grid_kink.h).
+add_executable(grid_kinks grid_kinks.cpp)
+target_link_libraries(grid_kinks PRIVATE isoquad_quads)

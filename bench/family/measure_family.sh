@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Measures a sample family end to end, the way docs/layout.md reports it: `isoquad build`
 # (quality table per instance, wall time and peak memory of the whole build), landmark drift
-# over the design instances, and for every validation instance: meshed with the family's
+# over the design instances, grid-line kinks, and for every validation instance: meshed with the family's
 # layout (same connectivity), then the ROM evaluated at its parameters against its own
 # triangulation (the error a user sees on an unseen design).
 # Usage: bench/family/measure_family.sh FAMILY_DIR OUT_DIR [BUILD_DIR] [-- extra build flags]
@@ -12,16 +12,18 @@ fam=$1 out=$2 bld=${3:-build}
 shift $(( $# >= 3 ? 3 : $# ))
 [ "${1:-}" = "--" ] && shift
 iq=$bld/builder/cli/isoquad
-tools=("$iq" "$bld/bench/family/family_drift" "$bld/bench/family/quad_distance")
+tools=("$iq" "$bld/bench/family/family_drift" "$bld/bench/family/quad_distance" "$bld/bench/family/grid_kinks")
 [ -f "$fam/affine.json" ] && tools+=("$bld/bench/family/affine_drift")
 for tool in "${tools[@]}"; do
-  [ -x "$tool" ] || { echo "measure_family: $tool is not built (cmake --build $bld --target isoquad family_drift quad_distance affine_drift)" >&2; exit 2; }
+  [ -x "$tool" ] || { echo "measure_family: $tool is not built (cmake --build $bld --target isoquad family_drift quad_distance grid_kinks affine_drift)" >&2; exit 2; }
 done
 mkdir -p "$out"
 echo "== build ($(date -u +%FT%TZ), $(nproc) cores)"
 /usr/bin/time -v "$iq" build "$fam/params.csv" -o "$out/model.iqrom" --quads-out "$out/quads" --threads 2 "$@" \
   2> "$out/build.time" | tee "$out/build.txt"
 grep -E "Elapsed|Maximum resident" "$out/build.time"
+echo "== grid-line kinks (design instances; builder/quads/grid_kink.h)"
+"$bld/bench/family/grid_kinks" "$out/quads" > "$out/kinks.txt" && tail -1 "$out/kinks.txt"
 echo "== landmark drift (design instances)"
 "$bld/bench/family/family_drift" "$fam/landmarks.json" "$out/quads" | tee "$out/drift.txt" | tail -8
 if [ -f "$fam/affine.json" ]; then
