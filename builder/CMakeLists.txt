@@ -1,5 +1,5 @@
 # The offline builder. Data flows one way, and so do the library dependencies:
-#   mesh -> surface -> decompose -> layout -> transport -> param -> quads -> rom -> family -> cli
+#   mesh -> surface -> decompose -> layout -> transport -> field -> param -> quads -> rom -> family -> cli
 # Each folder is one static library; a module links only modules upstream of it.
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(OpenMesh REQUIRED CONFIG)
@@ -16,6 +16,7 @@ add_subdirectory(surface)
 add_subdirectory(decompose)
 add_subdirectory(layout)
 add_subdirectory(transport)
+add_subdirectory(field)
 add_subdirectory(param)
 add_subdirectory(quads)
 add_subdirectory(rom)
