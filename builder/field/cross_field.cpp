@@ -19,9 +19,37 @@ using namespace field;
 // Quarter turns removed from each sector's nearest count so a prescribed feature vertex gets
 // its index: each turn goes to the sector it costs the least angle in (sectors of one face
 // cannot turn).
-Result<std::vector<int>> sectorShifts(const FeatureStructure& fs, const std::vector<int>& corner4,
-                                      const std::vector<PrescribedSingularity>& prescribed) {
+Result<std::vector<int>> sectorShifts(const TriMesh& mesh, const FeatureStructure& fs, const std::vector<int>& corner4,
+                                      const std::vector<PrescribedSingularity>& prescribed,
+                                      const std::vector<PrescribedCorner>& corners) {
+  using R = Result<std::vector<int>>;
   std::vector<int> shift(fs.sectors.size(), 0);
+  std::vector<int> named(fs.sectors.size(), 0);
+  std::vector<char> is_named(fs.sectors.size(), 0);
+  for (const PrescribedCorner& pc : corners) {
+    if (pc.vertex < 0 || size_t(pc.vertex) >= mesh.n_vertices() || !fs.feature_vertex[size_t(pc.vertex)])
+      return R::failure("cross field: prescribed corner at vertex " + std::to_string(pc.vertex) +
+                        ", which is not a vertex on a feature or the boundary");
+    int found = -1;
+    for (int si : fs.vertex_sectors[size_t(pc.vertex)]) {
+      const Sector& sec = fs.sectors[size_t(si)];
+      bool in = sec.first_face == pc.face;
+      for (auto h : sec.crossed) in |= mesh.face_handle(h).idx() == pc.face;
+      if (in) found = si;
+    }
+    if (found < 0)
+      return R::failure("cross field: prescribed corner at vertex " + std::to_string(pc.vertex) + ": face " +
+                        std::to_string(pc.face) + " is not one of its faces");
+    named[size_t(found)] += pc.quarters, is_named[size_t(found)] = 1;
+  }
+  for (size_t si = 0; si < fs.sectors.size(); ++si) {
+    if (!is_named[si]) continue;
+    const Sector& sec = fs.sectors[si];
+    shift[si] = named[si] - cornerQuarters(sec.angle);
+    if (shift[si] != 0 && sec.crossed.empty())
+      return R::failure("cross field: vertex " + std::to_string(sec.vertex) + " cannot take " + std::to_string(named[si]) +
+                        " quarter turns in a corner that is a single triangle");
+  }
   for (const PrescribedSingularity& p : prescribed) {
     if (!fs.feature_vertex[size_t(p.vertex)]) continue;
     int need = corner4[size_t(p.vertex)] - p.index4;  // quarter turns to add to the sectors
@@ -37,13 +65,13 @@ Result<std::vector<int>> sectorShifts(const FeatureStructure& fs, const std::vec
         if (c < cost) cost = c, best = s;
       }
       if (best < 0)
-        return Result<std::vector<int>>::failure("cross field: vertex " + std::to_string(p.vertex) + " cannot take index " +
+        return R::failure("cross field: vertex " + std::to_string(p.vertex) + " cannot take index " +
                                                  std::to_string(p.index4) + "/4: its corners are single triangles");
       shift[size_t(best)] += step;
       need -= step;
     }
   }
-  return Result<std::vector<int>>::success(std::move(shift));
+  return R::success(std::move(shift));
 }
 
 // Rotates each region that no feature orients to the reliable principal curvature directions;
@@ -125,9 +153,19 @@ Result<CrossField> computeCrossField(const TriMesh& mesh, const CrossFieldInput&
   const Connection c = levelCivitaConnection(mesh);
   const FeatureStructure fs = featureStructure(mesh, input.feature_edge);
   expected4 = cornerIndices(mesh, fs);
-  auto shift = sectorShifts(fs, expected4, input.singularities);
+  for (const PrescribedCorner& pc : input.corners)
+    if (pc.vertex >= 0 && size_t(pc.vertex) < mesh.n_vertices() && prescribed[size_t(pc.vertex)])
+      return R::failure("cross field: vertex " + std::to_string(pc.vertex) + " has both a singularity and corners prescribed");
+  auto shift = sectorShifts(mesh, fs, expected4, input.singularities, input.corners);
   if (!shift) return R::failure(shift.error);
   for (const PrescribedSingularity& p : input.singularities) expected4[size_t(p.vertex)] = p.index4;
+  for (const PrescribedCorner& pc : input.corners) {  // the vertex's index with its sectors' counts
+    int quarters = 0;
+    for (int si : fs.vertex_sectors[size_t(pc.vertex)])
+      quarters += cornerQuarters(fs.sectors[size_t(si)].angle) + shift.value[size_t(si)];
+    expected4[size_t(pc.vertex)] = (mesh.is_boundary(TriMesh::VertexHandle(pc.vertex)) ? 2 : 4) - quarters;
+    prescribed[size_t(pc.vertex)] = 1;
+  }
 
   auto tc = solveTrivialConnection(mesh, c, fs, index4, shift.value, options.max_rounds);
   if (!tc) return R::failure(tc.error);

@@ -42,9 +42,23 @@ inline int singularityIndexOfValence(int valence, bool on_boundary) {
   return (on_boundary ? 3 : 4) - valence;
 }
 
+// The quarter turns the field makes through one sector of a feature or boundary vertex (the
+// fan of faces between two consecutive feature edges): the number of quads meant to meet
+// there. Entries naming the same sector add up (one per quad corner, say); sectors not named
+// take their angle's nearest count (90deg per quarter).
+struct PrescribedCorner {
+  int vertex = -1;
+  int face = -1;      // any face of the sector, incident to `vertex`
+  int quarters = 0;
+};
+
 struct CrossFieldInput {
   std::vector<char> feature_edge;  // per edge, 1 = sharp feature; empty = none (boundary edges always count)
-  std::vector<PrescribedSingularity> singularities;  // at most one per vertex
+  // At most one per vertex. On a feature vertex the index is reached by changing its sectors'
+  // counts, each quarter where it costs the least angle (for a node on a straight feature the
+  // side is then arbitrary: name it with `corners` instead).
+  std::vector<PrescribedSingularity> singularities;
+  std::vector<PrescribedCorner> corners;  // not on a vertex that also has a singularity
 };
 
 struct CrossFieldOptions {

@@ -177,6 +177,22 @@ TEST(CrossField, PentagonBoundaryNodePrescribed) {
   EXPECT_NEAR(f.value.report.max_rotation, kPi / 4, 1e-6);
 }
 
+TEST(CrossField, PentagonBoundaryNodeByItsCorner) {
+  // The same node given as three quad corners in its (only) sector, one entry per quad.
+  TriMesh m = makePentagon(6);
+  const int mid = 1 + 5 + 10 + 15 + 20 + 25 + 3;
+  const int face = m.vf_begin(TriMesh::VertexHandle(mid))->idx();
+  auto f = computeCrossField(m, {{}, {}, {{mid, face, 1}, {mid, face, 1}, {mid, face, 1}}});
+  ASSERT_TRUE(f) << f.error;
+  EXPECT_EQ(count(f.value, SingularityKind::Prescribed, -1), 1);
+  EXPECT_EQ(f.value.report.singularities.size(), 6u);
+  EXPECT_EQ(f.value.report.unexpected, 0u);
+  // A corner off the features, or a face not at the vertex, is refused.
+  EXPECT_NE(computeCrossField(m, {{}, {}, {{0, 0, 1}}}).error.find("not a vertex on a feature"), std::string::npos);
+  EXPECT_NE(computeCrossField(m, {{}, {}, {{mid, 0, 1}}}).error.find("is not one of its faces"), std::string::npos);
+  EXPECT_NE(computeCrossField(m, {{}, {{mid, -1}}, {{mid, face, 3}}}).error.find("both"), std::string::npos);
+}
+
 TEST(CrossField, PentagonWithoutConeIsRefused) {
   TriMesh m = makePentagon(4);
   auto f = computeCrossField(m, {});
