@@ -26,7 +26,7 @@ void BM_Torus20k(benchmark::State& state) {
 }
 void BM_Torus20kTwoCones(benchmark::State& state) {
   static const TriMesh m = test::makeTorus(100, 100);
-  run(state, m, {{}, {{0, 1}, {5050, -1}}});
+  run(state, m, {{}, {{0, 1}, {5050, -1}}, {}});
 }
 void BM_BoxFeatures20k(benchmark::State& state) {
   static TriMesh m = [] {
@@ -34,18 +34,13 @@ void BM_BoxFeatures20k(benchmark::State& state) {
     detectSharpFeatures(c);
     return c;
   }();
-  run(state, m, {sharpFeatureEdges(m), {}});
+  run(state, m, {sharpFeatureEdges(m), {}, {}});
 }
 void BM_BoxCones20k(benchmark::State& state) {
   static const TriMesh m = test::makeCube(41);
   std::vector<PrescribedSingularity> corners;
-  for (auto v : m.vertices()) {
-    const Vec3 q = m.point(v);
-    bool corner = true;
-    for (int k = 0; k < 3; ++k) corner &= std::abs(q[k]) < 1e-12 || std::abs(q[k] - 1) < 1e-12;
-    if (corner) corners.push_back({v.idx(), 1});
-  }
-  run(state, m, {{}, corners});
+  for (int v : test::cubeCorners(m)) corners.push_back({v, 1});
+  run(state, m, {{}, corners, {}});
 }
 
 BENCHMARK(BM_Torus20k)->Unit(benchmark::kMillisecond);

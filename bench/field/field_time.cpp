@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   try {
     TriMesh mesh = readInstanceMesh(mesh_path);
     detectSharpFeatures(mesh);
-    CrossFieldInput in{sharpFeatureEdges(mesh), {}};
+    CrossFieldInput in{sharpFeatureEdges(mesh), {}, {}};
     if (!quads_path.empty()) {
       // Layout nodes are quad vertices 0 .. nodes-1 (layout.json beside the quads).
       const QuadMesh q = readQuadMesh(quads_path);
@@ -147,6 +147,16 @@ int main(int argc, char** argv) {
                 "(%zu edges turn >= 45 deg); max rotation %.1f deg; alignment max %.2g deg (constraint edges %.2g); energy %.4g\n",
                 prescribed, corners, r.unexpected, r.seen_elsewhere.size(), r.ambiguous_edges, r.max_rotation * 180 / 3.14159265358979,
                 r.alignment_max * 180 / 3.14159265358979, r.constraint_alignment_max * 180 / 3.14159265358979, r.energy);
+    if (std::getenv("FIELD_TIME_VERBOSE")) {  // the edges that turn 45 degrees or more
+      for (auto e : mesh.edges()) {
+        const double rot = std::abs(f.value.rotation[size_t(e.idx())]) * 180 / 3.14159265358979;
+        if (rot < 45) continue;
+        const auto h = mesh.halfedge_handle(e, 0);
+        const Vec3 p = mesh.point(mesh.from_vertex_handle(h));
+        std::fprintf(stderr, "edge %d (v%d-v%d) turns %.1f deg at %.2f %.2f %.2f\n", e.idx(), mesh.from_vertex_handle(h).idx(),
+                     mesh.to_vertex_handle(h).idx(), rot, p[0], p[1], p[2]);
+      }
+    }
     std::printf("time: %.3f s wall, %.3f s CPU (best of %d)\n", best_s, best_cpu, repeat);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "field_time: %s\n", e.what());

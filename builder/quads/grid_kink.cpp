@@ -1,5 +1,6 @@
 #include "quads/grid_kink.h"
 
+#include "quads/family_checks.h"
 #include "quads/quad_topology.h"
 #include "quads/quality.h"
 
@@ -23,18 +24,6 @@ Vec3 quadNormal(const QuadMesh& m, const std::array<uint32_t, 4>& q) {
   Vec3 n = OpenMesh::cross(at(m, q[2]) - at(m, q[0]), at(m, q[3]) - at(m, q[1]));
   double len = n.norm();
   return len > 0 ? n / len : Vec3(0, 0, 0);
-}
-
-double meanQuadEdgeLength(const QuadMesh& m) {
-  std::vector<std::pair<uint32_t, uint32_t>> edges;
-  edges.reserve(4 * m.quads.size());
-  for (const auto& q : m.quads)
-    for (int k = 0; k < 4; ++k) edges.emplace_back(std::minmax(q[k], q[(k + 1) % 4]));
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  double sum = 0;
-  for (const auto& [a, b] : edges) sum += (at(m, a) - at(m, b)).norm();
-  return edges.empty() ? 0.0 : sum / double(edges.size());
 }
 
 // Angle between the tangential parts of a and b (normal n, unit), in degrees.
@@ -69,7 +58,7 @@ GridKinks gridKinks(const QuadMesh& mesh, const GridKinkOptions& options) {
   std::vector<Vec3> irregular;
   for (uint32_t v : irr.interior) irregular.push_back(at(mesh, v));
   for (uint32_t v : irr.boundary) irregular.push_back(at(mesh, v));
-  const double radius = options.irregular_radius * meanQuadEdgeLength(mesh);
+  const double radius = options.irregular_radius * meanEdgeLength(mesh);
   const double crease_cos = std::cos(options.crease_deg * kPi / 180.0);
 
   GridKinks r;

@@ -58,19 +58,14 @@ int count(const CrossField& f, SingularityKind kind, int index4) {
 
 std::vector<PrescribedSingularity> cubeCorners(const TriMesh& m) {
   std::vector<PrescribedSingularity> p;
-  for (auto v : m.vertices()) {
-    const Vec3 q = m.point(v);
-    bool corner = true;
-    for (int k = 0; k < 3; ++k) corner &= std::abs(q[k]) < 1e-12 || std::abs(q[k] - 1) < 1e-12;
-    if (corner) p.push_back({v.idx(), 1});
-  }
+  for (int v : test::cubeCorners(m)) p.push_back({v, 1});
   return p;
 }
 
 TEST(CrossField, BoxWithFeatureEdgesIsRegularOnItsFaces) {
   TriMesh m = test::makeCube(4);
   detectSharpFeatures(m);
-  auto f = computeCrossField(m, {sharpFeatureEdges(m), {}});
+  auto f = computeCrossField(m, {sharpFeatureEdges(m), {}, {}});
   ASSERT_TRUE(f) << f.error;
   EXPECT_EQ(f.value.report.regions, 6u);
   EXPECT_EQ(f.value.report.singularities.size(), 8u);
@@ -85,7 +80,7 @@ TEST(CrossField, BoxWithoutFeaturesHasItsPrescribedCornerCones) {
   TriMesh m = test::makeCube(4);
   const auto corners = cubeCorners(m);
   ASSERT_EQ(corners.size(), 8u);
-  auto f = computeCrossField(m, {{}, corners});
+  auto f = computeCrossField(m, {{}, corners, {}});
   ASSERT_TRUE(f) << f.error;
   EXPECT_EQ(f.value.report.free_regions, 1u);
   EXPECT_EQ(count(f.value, SingularityKind::Prescribed, 1), 8);
@@ -101,7 +96,7 @@ TEST(CrossField, BoxWithoutFeaturesRefusesTooFewCones) {
   TriMesh m = test::makeCube(3);
   auto corners = cubeCorners(m);
   corners.pop_back();
-  auto f = computeCrossField(m, {{}, corners});
+  auto f = computeCrossField(m, {{}, corners, {}});
   ASSERT_FALSE(f);
   EXPECT_NE(f.error.find("Euler characteristic 2"), std::string::npos) << f.error;
   EXPECT_NE(f.error.find("sum to 7/4"), std::string::npos) << f.error;
@@ -141,7 +136,7 @@ TEST(CrossField, TorusFollowsItsPrincipalDirections) {
 
 TEST(CrossField, PentagonNeedsOneNegativeCone) {
   TriMesh m = makePentagon(6);
-  auto f = computeCrossField(m, {{}, {{0, -1}}});
+  auto f = computeCrossField(m, {{}, {{0, -1}}, {}});
   ASSERT_TRUE(f) << f.error;
   EXPECT_EQ(count(f.value, SingularityKind::FeatureCorner, 1), 5);
   EXPECT_EQ(count(f.value, SingularityKind::Prescribed, -1), 1);
@@ -154,12 +149,14 @@ TEST(CrossField, PentagonNeedsOneNegativeCone) {
 TEST(CrossField, PentagonConeWhereverPrescribed) {
   TriMesh m = makePentagon(6);
   const int v = 1 + 5 + 10 + 2;  // a vertex of ring 3, off the centre
-  auto f = computeCrossField(m, {{}, {{v, -1}}});
+  auto f = computeCrossField(m, {{}, {{v, -1}}, {}});
   ASSERT_TRUE(f) << f.error;
   EXPECT_EQ(f.value.report.unexpected, 0u);
   ASSERT_EQ(count(f.value, SingularityKind::Prescribed, -1), 1);
   for (const Singularity& s : f.value.report.singularities)
-    if (s.kind == SingularityKind::Prescribed) EXPECT_EQ(s.vertex, v);
+    if (s.kind == SingularityKind::Prescribed) {
+      EXPECT_EQ(s.vertex, v);
+    }
 }
 
 TEST(CrossField, PentagonBoundaryNodePrescribed) {
@@ -167,7 +164,7 @@ TEST(CrossField, PentagonBoundaryNodePrescribed) {
   TriMesh m = makePentagon(6);
   const int mid = 1 + 5 + 10 + 15 + 20 + 25 + 3;  // ring 6, side 0, between its corners
   ASSERT_TRUE(m.is_boundary(TriMesh::VertexHandle(mid)));
-  auto f = computeCrossField(m, {{}, {{mid, -1}}});
+  auto f = computeCrossField(m, {{}, {{mid, -1}}, {}});
   ASSERT_TRUE(f) << f.error;
   EXPECT_EQ(f.value.report.unexpected, 0u);
   EXPECT_EQ(count(f.value, SingularityKind::Prescribed, -1), 1);
@@ -207,7 +204,7 @@ TEST(CrossField, SingularitiesTheFieldCannotShowAreReported) {
   // round them. The matchings still carry exactly the prescribed cones, but read by nearest
   // quarter turns the field shows other singularities, and the report names them.
   TriMesh m = test::makeTorus(24, 12);
-  auto f = computeCrossField(m, {{}, {{0, 4}, {150, -4}}});
+  auto f = computeCrossField(m, {{}, {{0, 4}, {150, -4}}, {}});
   ASSERT_TRUE(f) << f.error;
   EXPECT_EQ(f.value.report.unexpected, 0u);
   EXPECT_EQ(count(f.value, SingularityKind::Prescribed, 4), 1);
@@ -216,7 +213,7 @@ TEST(CrossField, SingularitiesTheFieldCannotShowAreReported) {
   EXPECT_GT(f.value.report.ambiguous_edges, 0u);
   EXPECT_FALSE(f.value.report.seen_elsewhere.empty());
   // The quarter cones of a quad layout are resolved: no such report.
-  auto g = computeCrossField(m, {{}, {{0, 1}, {150, -1}}});
+  auto g = computeCrossField(m, {{}, {{0, 1}, {150, -1}}, {}});
   ASSERT_TRUE(g) << g.error;
   EXPECT_EQ(g.value.report.ambiguous_edges, 0u);
   EXPECT_TRUE(g.value.report.seen_elsewhere.empty());
@@ -225,9 +222,9 @@ TEST(CrossField, SingularitiesTheFieldCannotShowAreReported) {
 
 TEST(CrossField, BadInputIsRefused) {
   TriMesh m = test::makeCube(2);
-  EXPECT_NE(computeCrossField(m, {{}, {{-1, 1}}}).error.find("vertex -1"), std::string::npos);
-  EXPECT_NE(computeCrossField(m, {{}, {{0, 1}, {0, 1}}}).error.find("prescribed twice"), std::string::npos);
-  EXPECT_NE(computeCrossField(m, {{1, 0}, {}}).error.find("feature_edge has 2 entries"), std::string::npos);
+  EXPECT_NE(computeCrossField(m, {{}, {{-1, 1}}, {}}).error.find("vertex -1"), std::string::npos);
+  EXPECT_NE(computeCrossField(m, {{}, {{0, 1}, {0, 1}}, {}}).error.find("prescribed twice"), std::string::npos);
+  EXPECT_NE(computeCrossField(m, {{1, 0}, {}, {}}).error.find("feature_edge has 2 entries"), std::string::npos);
 }
 
 }  // namespace

@@ -87,6 +87,16 @@ TriMesh parametricGrid(int nu, int nv, bool closed_v, std::function<Vec3(double,
 
 }  // namespace
 
+std::vector<int> cubeCorners(const TriMesh& cube) {
+  std::vector<int> out;
+  for (auto v : cube.vertices()) {
+    bool corner = true;
+    for (int k = 0; k < 3; ++k) corner &= std::abs(cube.point(v)[k]) < 1e-12 || std::abs(cube.point(v)[k] - 1) < 1e-12;
+    if (corner) out.push_back(v.idx());
+  }
+  return out;
+}
+
 TriMesh makeCube(int n) {
   std::set<Cell> voxels;
   for (int i = 0; i < n; ++i)

@@ -6,6 +6,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "mesh/polygon_soup.h"
 #include "mesh/tri_mesh.h"
@@ -14,6 +15,8 @@ namespace isoquad::test {
 
 // Closed axis-aligned cube [0,1]^3, n x n grid per side: chi=2, g=0, 12 sharp edges, 8 corners.
 TriMesh makeCube(int n = 4);
+// The 8 corner vertices of makeCube's mesh (coordinates all 0 or 1), in vertex order.
+std::vector<int> cubeCorners(const TriMesh& cube);
 // Closed torus (major radius 1, minor 0.35), nu x nv quads split in two: chi=0, g=1, smooth.
 TriMesh makeTorus(int nu = 24, int nv = 12);
 // Open "pair of pants": unit sphere (projected cube grid, 6 n^2 cells) with three holes
