@@ -44,6 +44,25 @@ TriMesh makePentagon(int rings) {
   return m;
 }
 
+// Flat 60/120-degree rhombus, n x n cells each split along the diagonal that leaves both
+// 60-degree corners to a single triangle.
+TriMesh makeRhombus(int n) {
+  TriMesh m;
+  std::vector<TriMesh::VertexHandle> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double u = double(i) / n, w = double(j) / n;
+      v.push_back(m.add_vertex(Vec3(u + 0.5 * w, std::sqrt(0.75) * w, 0)));
+    }
+  auto at = [&](int i, int j) { return v[size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+      m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
 int indexSum(const CrossField& f) {
   int s = 0;
   for (const Singularity& x : f.report.singularities) s += x.index4;
@@ -108,6 +127,7 @@ TEST(CrossField, TorusHasNoSingularity) {
   auto f = computeCrossField(m, {});
   ASSERT_TRUE(f) << f.error;
   EXPECT_TRUE(f.value.report.singularities.empty());
+  EXPECT_TRUE(f.value.report.seen_elsewhere.empty());
   EXPECT_LE(f.value.report.global_rows, 2u);  // at most the two generators' holonomies
   EXPECT_LT(f.value.report.max_rotation, kPi / 8);
   EXPECT_GT(f.value.report.curvature_faces, m.n_faces() / 2);  // the torus' principal directions are reliable
@@ -144,6 +164,8 @@ TEST(CrossField, PentagonNeedsOneNegativeCone) {
   EXPECT_EQ(f.value.report.unexpected, 0u);
   EXPECT_EQ(indexSum(f.value), 4);
   EXPECT_LT(f.value.report.alignment_max, 1e-9);  // boundary-aligned
+  EXPECT_TRUE(f.value.report.seen_elsewhere.empty());  // every turn below 45 deg: the field shows its cones
+  EXPECT_LT(f.value.report.max_rotation, kPi / 4);
 }
 
 TEST(CrossField, PentagonConeWhereverPrescribed) {
@@ -188,6 +210,20 @@ TEST(CrossField, PentagonBoundaryNodeByItsCorner) {
   EXPECT_NE(computeCrossField(m, {{}, {}, {{0, 0, 1}}}).error.find("not a vertex on a feature"), std::string::npos);
   EXPECT_NE(computeCrossField(m, {{}, {}, {{mid, 0, 1}}}).error.find("is not one of its faces"), std::string::npos);
   EXPECT_NE(computeCrossField(m, {{}, {{mid, -1}}, {{mid, face, 3}}}).error.find("both"), std::string::npos);
+}
+
+TEST(CrossField, OneTriangleCornerItCannotFollowIsReported) {
+  // A 60-degree corner covered by one triangle: the cross follows one of its two boundary edges
+  // (the constraint edge) and misses the other by 30 degrees; the report says so.
+  TriMesh m = makeRhombus(6);
+  auto f = computeCrossField(m, {});
+  ASSERT_TRUE(f) << f.error;
+  EXPECT_LT(f.value.report.constraint_alignment_max, 1e-9);
+  EXPECT_NEAR(f.value.report.alignment_max, kPi / 6, 1e-9);
+  EXPECT_EQ(indexSum(f.value), 4);
+  // The four corners (60 and 120 degrees) still take one quad corner each.
+  EXPECT_EQ(count(f.value, SingularityKind::FeatureCorner, 1), 4);
+  EXPECT_EQ(f.value.report.unexpected, 0u);
 }
 
 TEST(CrossField, PentagonWithoutConeIsRefused) {
