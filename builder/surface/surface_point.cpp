@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace isoquad {
 
@@ -183,6 +184,57 @@ bool barycentric_in_face(const TriMesh& mesh, const SurfacePoint& p, FaceHandle 
       return true;
   }
   return false;
+}
+
+namespace {
+
+// Barycentrics of the point of triangle abc nearest to x (Ericson, Real-Time Collision
+// Detection 5.1.5: the Voronoi region of x among the triangle's vertices, edges and face).
+std::array<double, 3> nearestBarycentrics(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = x - a;
+  const double d1 = OpenMesh::dot(ab, ap), d2 = OpenMesh::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vec3 bp = x - b;
+  const double d3 = OpenMesh::dot(ab, bp), d4 = OpenMesh::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Vec3 cp = x - c;
+  const double d5 = OpenMesh::dot(ab, cp), d6 = OpenMesh::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = va + vb + vc;
+  if (!(std::abs(denom) > 0)) return {1, 0, 0};  // a degenerate triangle: its first corner
+  const double v = vb / denom, w = vc / denom;
+  return {1 - v - w, v, w};
+}
+
+}  // namespace
+
+SurfacePoint nearest_in_faces(const TriMesh& mesh, const Vec3& x, const std::vector<FaceHandle>& faces) {
+  SurfacePoint best;
+  best.index = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (FaceHandle f : faces) {
+    const auto v = face_corners(mesh, f);
+    const auto b = nearestBarycentrics(x, mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]));
+    const Vec3 y = b[0] * mesh.point(v[0]) + b[1] * mesh.point(v[1]) + b[2] * mesh.point(v[2]);
+    const double d = (y - x).sqrnorm();
+    if (d < best_d) best_d = d, best = from_barycentric(mesh, f, b);
+  }
+  return best;
 }
 
 FaceHandle common_face(const TriMesh& mesh, const SurfacePoint& a, const SurfacePoint& b) {

@@ -54,6 +54,8 @@ bool barycentric_in_face(const TriMesh& mesh, const SurfacePoint& p, OpenMesh::F
 // Returns the point with barycentrics b in face f, reduced to an edge or vertex point when it lies there.
 SurfacePoint from_barycentric(const TriMesh& mesh, OpenMesh::FaceHandle f, std::array<double, 3> b,
                               double eps = 1e-9);
+// Returns the point of the given faces nearest to x (invalid when `faces` is empty).
+SurfacePoint nearest_in_faces(const TriMesh& mesh, const Vec3& x, const std::vector<OpenMesh::FaceHandle>& faces);
 // Returns a face whose closure holds both a and b, or an invalid handle if there is none.
 OpenMesh::FaceHandle common_face(const TriMesh& mesh, const SurfacePoint& a, const SurfacePoint& b);
 // Returns true if a and b denote the same point (same element after canonical(), close parameters).

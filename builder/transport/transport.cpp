@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "transport/arc_fairing.h"
 #include "transport/chart_relax.h"
 #include "transport/loop_map.h"
 #include "transport/map_energy.h"
@@ -53,12 +54,18 @@ struct TransportSource {
   std::vector<char> node_sharp;
   std::vector<Arc> arcs;
   std::vector<int> closed_sharp;  // loop ids
+  std::vector<double> fair_width;  // per region: the reference disk's mean edge length (arc_fairing.h)
 };
 
 namespace {
 
 // ARAP local/global iterations on each instance chart (chart_relax.h).
 constexpr int kRelaxIterations = 8;
+// Width (sigma) of the arc fairing in mean edge lengths of the coarser of the two meshes
+// (arc_fairing.h): the map's kinks sit at the edges of either mesh, a few edges apart; a
+// Gaussian of two edge lengths leaves under 1 % of a wiggle four edges long and 82 % of one
+// twenty edges long.
+constexpr double kFairWidth = 2.0;
 
 // The loop that every point of c lies along, consecutive points one loop edge apart at most;
 // -1 when c leaves every loop.
@@ -125,6 +132,7 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
     if (auto m = transport::mapToCircle(c.value); !m) return R::failure("transport: " + S.regions[r].name + ": " + m.error);
     if (!c.value.flipped.empty())
       return R::failure("transport: " + S.regions[r].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in the reference's disk map");
+    src->fair_width.push_back(transport::meanEdgeLength(c.value));
     src->charts.push_back(std::move(c.value));
   }
   for (const auto& P : S.params) {
@@ -417,6 +425,8 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
     if (!p) return R::failure("layout node " + std::to_string(n) + " in " + I.regions[size_t(pair[size_t(node.region)])].name + ": " + p.error);
     out.nodes.push_back(canonical(instance, p.value, 1e-4));
   }
+  // Per arc, the curve as transported where the arc was faired (empty otherwise).
+  std::vector<SurfaceCurve> as_transported(src.arcs.size());
   for (size_t a = 0; a < src.arcs.size(); ++a) {
     const auto& arc = src.arcs[a];
     CurveArc ca;
@@ -442,6 +452,15 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
       });
       ca.curve.points.push_back(out.nodes[size_t(arc.to)]);
     } else {
+      // The arc's pieces on the instance's disks, grouped in runs: consecutive pieces in one
+      // region that meet inside it are faired together (arc_fairing.h); a piece along a cut
+      // stays on the cut.
+      struct Run {
+        int region = -1;
+        bool fair = false;
+        std::vector<SurfacePoint> points;  // on the region's disk
+      };
+      std::vector<Run> runs;
       for (size_t g = 0; g < arc.segments.size(); ++g) {
         auto seg = arc.segments[g];
         // The arc's own ends on a loop take their node's arc length there: the piece's end, read
@@ -460,7 +479,8 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
           return q.allFinite() ? q : transport::intoDisk(C, uv);
         };
         Result<SurfaceCurve> piece;
-        if (seg.pa.path >= 0 && seg.pb.path == seg.pa.path && seg.pb.dir == seg.pa.dir) {
+        const bool along_cut = seg.pa.path >= 0 && seg.pb.path == seg.pa.path && seg.pb.dir == seg.pa.dir;
+        if (along_cut) {
           // The reference arc runs along its cut here (a straight arc beside a straight cut on a
           // flat face): the instance's runs along the instance's cut, the same points either side.
           piece.value.points = transport::alongCut(C, seg.pa.path, seg.pa.dir, seg.pa.f, seg.pb.f);
@@ -468,19 +488,61 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
         } else {
           piece = C.locator->inverse_segment(end(seg.a, seg.pa), end(seg.b, seg.pb));
         }
-
         if (!piece)
           return R::failure("layout arc " + std::to_string(a) + " in " + I.regions[size_t(pair[size_t(seg.region)])].name + ": " + piece.error);
+        const bool joins = !runs.empty() && runs.back().fair && !along_cut && runs.back().region == seg.region &&
+                           arc.segments[g - 1].pb.path < 0 && arc.segments[g - 1].pb.loop < 0;
+        if (!joins) runs.push_back(Run{seg.region, !along_cut, {}});
+        auto& pts = runs.back().points;
         for (const SurfacePoint& q : piece.value.points)
-          if (!append(instance, ca.curve, transport::toOriginal(instance, C, q)))
-            return R::failure("layout arc " + std::to_string(a) + ": piece " + std::to_string(g) + " of " + std::to_string(arc.segments.size()) +
-                              " does not meet the one before on the instance (uv " + std::to_string(seg.a.x()) + ", " + std::to_string(seg.a.y()) +
-                              " region " + std::to_string(seg.region) + (g ? ", before: region " + std::to_string(arc.segments[g - 1].region) + " uv " +
-                              std::to_string(arc.segments[g - 1].b.x()) + ", " + std::to_string(arc.segments[g - 1].b.y()) : std::string()) + ")");
+          if (pts.empty() || !same_point(*C.disk, pts.back(), q, 1e-9)) pts.push_back(q);
       }
-      dropEdgeReversals(ca.curve);
-      attachEnd(instance, ca.curve, out.nodes[size_t(arc.from)], true);
-      attachEnd(instance, ca.curve, out.nodes[size_t(arc.to)], false);
+      // The arc read off the runs, faired or as transported.
+      auto assemble = [&](bool fair) -> Result<SurfaceCurve> {
+        SurfaceCurve curve;
+        for (size_t k = 0; k < runs.size(); ++k) {
+          const Run& run = runs[k];
+          const RegionChart& C = charts[size_t(run.region)];
+          std::vector<SurfacePoint> pts = run.points;
+          if (fair && run.fair) {
+            const double sigma = kFairWidth * std::max(src.fair_width[size_t(run.region)], transport::meanEdgeLength(C));
+            const auto uv = transport::fairedRun(C, src.charts[size_t(run.region)], run.points, sigma);
+            std::vector<SurfacePoint> traced;
+            bool ok = true;
+            for (size_t i = 0; ok && i + 1 < uv.size(); ++i) {
+              if ((uv[i + 1] - uv[i]).norm() < 1e-12) continue;
+              auto seg = C.locator->inverse_segment(uv[i], uv[i + 1]);
+              if (!seg) ok = false;
+              else
+                for (const SurfacePoint& q : seg.value.points)
+                  if (traced.empty() || !same_point(*C.disk, traced.back(), q, 1e-9)) traced.push_back(q);
+            }
+            // Every faired point was put back on a disk face, so the trace stays in the disk;
+            // should it not, the run stays as transported.
+            if (ok && traced.size() >= 2) {
+              traced.front() = pts.front(), traced.back() = pts.back();
+              pts = std::move(traced);
+            }
+          }
+          for (const SurfacePoint& q : pts)
+            if (!append(instance, curve, transport::toOriginal(instance, C, q)))
+              return Result<SurfaceCurve>::failure("layout arc " + std::to_string(a) + ": its run " + std::to_string(k) + " of " +
+                                                   std::to_string(runs.size()) + " (region " + std::to_string(run.region) +
+                                                   ") does not meet the one before on the instance");
+        }
+        dropEdgeReversals(curve);
+        attachEnd(instance, curve, out.nodes[size_t(arc.from)], true);
+        attachEnd(instance, curve, out.nodes[size_t(arc.to)], false);
+        return Result<SurfaceCurve>::success(std::move(curve));
+      };
+      auto plain = assemble(false);
+      if (!plain) return R::failure(plain.error);
+      ca.curve = std::move(plain.value);
+      // The faired arc where it holds together (it is put back below if it crosses another).
+      if (auto faired = assemble(true); faired && first_broken_segment(instance, faired.value) < 0) {
+        as_transported[a] = std::move(ca.curve);
+        ca.curve = std::move(faired.value);
+      }
     }
     if (const int broken = first_broken_segment(instance, ca.curve); broken >= 0)
       return R::failure("layout arc " + std::to_string(a) + (arc.loop >= 0 ? " (along loop " + std::to_string(arc.loop) + ")" : std::string()) +
@@ -488,6 +550,8 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
                         std::to_string(ca.curve.points.size()) + " share no face on the instance");
     out.arcs.push_back(std::move(ca));
   }
+  rep.unfaired = transport::keepApart(instance, out.arcs, as_transported);
+
   for (int k : src.closed_sharp) out.closed_sharp.push_back(loopCurve(I.loops[size_t(k)]));
   for (size_t r = 0; r < I.regions.size(); ++r) out.regions.push_back(I.regions[r].name);
   rep.regions = S.regions.size();

@@ -45,6 +45,7 @@ struct TransportReport {
   std::vector<double> loop_rotation;  // per loop: the rotation chosen (turns), 0 for loops with corners
   double energy = 0;                  // area-weighted mean symmetric Dirichlet energy of the final maps (4 = isometry)
   int relax_iterations = 0;           // ARAP iterations taken, over all regions
+  size_t unfaired = 0;                // faired arcs put back as transported: they crossed another arc
   double seconds = 0;
 };
 
