@@ -197,8 +197,9 @@ bool chordStart(const TriMesh& cyl, SurfaceCurve& arc, double fraction) {
   for (size_t k = 1; k < r.size(); ++k) {
     if (onRim(r[k])) return false;
     if (!common_face(cyl, r[k], pts[q]).is_valid()) continue;
-    // The ray's last point dropped where it is the arc's point itself (no zero-length piece).
-    const bool same = (position(cyl, r[k]) - position(cyl, pts[q])).norm() < 1e-12 * (1 + cum.back()) && k > 1 &&
+    // The ray's last point dropped where it is the arc's point itself (no zero-length piece):
+    // the same point up to round-off, 1e-12 of the arc's length.
+    const bool same = (position(cyl, r[k]) - position(cyl, pts[q])).norm() <= 1e-12 * cum.back() && k > 1 &&
                       common_face(cyl, r[k - 1], pts[q]).is_valid();
     std::vector<SurfacePoint> out(r.begin(), r.begin() + long(same ? k : k + 1));
     out.insert(out.end(), pts.begin() + long(q), pts.end());

@@ -30,12 +30,17 @@ Vec3 loopCentroid(const TriMesh& m, const std::vector<int>& loop) {
 }
 
 // Unit normal of the loop's plane: its area vector (so it follows the loop's direction); zero
-// when the loop spans no area.
+// when the loop spans no area: the area vector below 1e-12 of the sum of its terms' largest
+// possible sizes (|a - c| |b - c| per edge), i.e. round-off at the loop's own size.
 Vec3 loopNormal(const TriMesh& m, const std::vector<int>& loop, const Vec3& c) {
   Vec3 n(0, 0, 0);
-  for (size_t i = 0; i < loop.size(); ++i)
-    n += (m.point(VertexHandle(loop[i])) - c) % (m.point(VertexHandle(loop[(i + 1) % loop.size()])) - c);
-  return n.norm() <= 1e-12 * std::max(1.0, c.sqrnorm()) ? Vec3(0, 0, 0) : Vec3(n.normalized());
+  double bound = 0;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 a = m.point(VertexHandle(loop[i])) - c, b = m.point(VertexHandle(loop[(i + 1) % loop.size()])) - c;
+    n += a % b;
+    bound += a.norm() * b.norm();
+  }
+  return n.norm() <= 1e-12 * bound ? Vec3(0, 0, 0) : Vec3(n.normalized());
 }
 
 // The vertex farthest from the loop's plane, and that distance over the loop's mean radius.

@@ -125,7 +125,7 @@ Candidate tighten(const TriMesh& mesh, const std::vector<uint64_t>& edge_class, 
       if (best.empty()) continue;
       Candidate t = realize(mesh, best.begin()->second.second, c.cls);
       double bar = best_t.loop.empty() ? c.length : best_t.length;
-      if (t.length >= bar - 1e-12 * std::max(1.0, bar)) continue;
+      if (t.length >= bar - 1e-12 * bar) continue;  // not shorter beyond round-off (1e-12 of the length)
       if (kindOf(c, ctx) == LoopKind::Handle && kindOf(t, ctx) != LoopKind::Handle) continue;
       best_t = std::move(t);
     }

@@ -40,9 +40,10 @@ int yOrder(const std::array<Eigen::Vector2d, 4>& im) {
 
 // True if `arc` meets `other` at a point other than those in `allowed` (its own corner).
 bool crosses(const TriMesh& pant, const SurfaceCurve& arc, const SurfaceCurve& other, const std::vector<SurfacePoint>& allowed) {
+  const double same = 1e-9 * boundingBoxDiagonal(pant);  // one point up to round-off: 1e-9 of the pant's size
   for (const CurveCrossing& c : intersect_curves(pant, arc, other)) {
     bool ok = false;
-    for (auto& a : allowed) ok = ok || (position(pant, c.point) - position(pant, a)).norm() <= 1e-9 * (1 + position(pant, a).norm());
+    for (auto& a : allowed) ok = ok || (position(pant, c.point) - position(pant, a)).norm() <= same;
     if (!ok) return true;
   }
   return false;

@@ -265,7 +265,8 @@ void pinEnd(const TriMesh& pant, SurfaceCurve& c, const SurfacePoint& p, bool fr
   // point itself then precedes that end (both lie on the ear's face of the pant).
   SurfacePoint& end = front ? c.points.front() : c.points.back();
   const Vec3 x = position(pant, p);
-  if ((position(pant, end) - x).norm() <= 1e-9 * (1 + x.norm())) end = p;
+  // The same point up to the round-off of locating it: 1e-9 of the pant's size.
+  if ((position(pant, end) - x).norm() <= 1e-9 * boundingBoxDiagonal(pant)) end = p;
   else if (front) c.points.insert(c.points.begin(), p);
   else c.points.push_back(p);
 }

@@ -87,7 +87,7 @@ std::vector<Vec3> resampleClosed(const std::vector<Vec3>& closed, double spacing
   for (size_t i = 0; i < n; ++i) at[i + 1] = at[i] + (closed[(i + 1) % n] - closed[i]).norm();
   const double L = at[n];
   if (!(L > 0)) return closed;
-  const size_t k = std::max<size_t>(8, size_t(std::lround(L / std::max(spacing, 1e-12))));
+  const size_t k = std::max<size_t>(8, spacing > 0 ? size_t(std::lround(L / spacing)) : 0);
   std::vector<Vec3> out;
   size_t seg = 0;
   for (size_t j = 0; j < k; ++j) {

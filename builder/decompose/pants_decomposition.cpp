@@ -238,15 +238,17 @@ Scoring scoring(const TriMesh& m, PantsCriterion c, double target_area, const st
   return {c, target_area, planes, 3.0 * meanEdgeLength(m)};
 }
 
-// Smaller is better; length breaks ties.
+// Smaller is better; length breaks ties. The tie-break is in the criterion's own unit, so a
+// scaled mesh ranks alike: the length in spacings beside the (dimensionless) turning, times a
+// spacing beside the balance's area; the asymmetry is a length like the tie-break.
 double score(const TriMesh& m, const Candidate& c, const Scoring& s) {
   std::vector<Vec3> pts;
   if (s.criterion == PantsCriterion::Curvature || s.criterion == PantsCriterion::Symmetry)
     for (int v : c.cycle) pts.push_back(m.point(VertexHandle(v)));
   switch (s.criterion) {
     case PantsCriterion::Length: return c.length;
-    case PantsCriterion::Balance: return std::abs(c.area_a - s.target_area) + 1e-9 * c.length;
-    case PantsCriterion::Curvature: return totalTurning(pts, s.spacing) + 1e-9 * c.length;
+    case PantsCriterion::Balance: return std::abs(c.area_a - s.target_area) + 1e-9 * c.length * s.spacing;
+    case PantsCriterion::Curvature: return totalTurning(pts, s.spacing) + 1e-9 * c.length / s.spacing;
     case PantsCriterion::Symmetry: {
       double a = 0;
       for (const MirrorPlane& p : *s.planes) a += mirrorAsymmetry(pts, p, s.spacing);

@@ -285,9 +285,12 @@ Eigen::VectorXd optimise(const Objective& objective, const KrigingOptions& o, in
     }
   };
   parallelFor(starts, threads, run);
+  // The earliest start wins unless a later one is lower beyond the optimiser's own resolution
+  // (ftol_rel): starts that end in different optima of one value (a flat likelihood) must not be
+  // chosen between by round-off, e.g. that of the values in another length unit.
   const OptimData* best = &data[0];
   for (const OptimData& d : data)
-    if (d.best < best->best) best = &d;
+    if (d.best < best->best - 1e-10 * std::abs(best->best)) best = &d;
   if (best->best_x.empty() || !std::isfinite(best->best) || best->best >= 1e99)
     throw std::runtime_error("kriging: no hyperparameters with a positive definite correlation matrix");
   return Eigen::Map<const Eigen::VectorXd>(best->best_x.data(), dim);
@@ -333,7 +336,12 @@ std::vector<Interpolant> fitKrigingShared(const TrainingSet& t, const Eigen::Mat
   const Eigen::MatrixXd H = trendMatrix(o.trend, t.points);
   const std::vector<Eigen::MatrixXd> B = squaredDifferences(t);
   const Eigen::Index m = fit_columns > 0 ? std::min<Eigen::Index>(fit_columns, Y.cols()) : Y.cols();
-  const Eigen::MatrixXd Yfit = Y.leftCols(m);
+  // The hyperparameters are sought for the values divided by their RMS: scaling Y adds a
+  // constant (n log c) to the negative log likelihood and to log F, which would move the
+  // optimiser's relative stopping test (ftol_rel) and so the answer with the length unit of
+  // the geometry. The final models are formed from Y itself (every formula is homogeneous in Y).
+  const double rms = Y.leftCols(m).size() ? std::sqrt(Y.leftCols(m).squaredNorm() / double(Y.leftCols(m).size())) : 0.0;
+  const Eigen::MatrixXd Yfit = Y.leftCols(m) / (rms > 0 && std::isfinite(rms) ? rms : 1.0);
   const Likelihood fit{Yfit, o.kernel, H, B, o.estimate_nugget, o.nugget, o.reml};
   const LooCriterion loo{fit};
   const Objective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g) {

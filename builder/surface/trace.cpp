@@ -1,6 +1,7 @@
 #include "surface/trace.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -169,7 +170,10 @@ struct Tracer {
       if (!(det > 0.0)) continue;
       double alpha = (da * bb - dbb * ab) / det, beta = (dbb * aa - da * ab) / det;
       double rate = d.norm();
-      if (alpha > 1e-12 && beta > 1e-12 && rate > best_rate) best_rate = rate, best = fh;
+      // Strictly inside: each edge's share of d longer than 1e-12 of |d| (alpha, beta carry
+      // 1/length^2, so they are measured against d's own length, not against a fixed number).
+      const double inside = 1e-12 * rate;
+      if (alpha * std::sqrt(aa) > inside && beta * std::sqrt(bb) > inside && rate > best_rate) best_rate = rate, best = fh;
     }
     HalfedgeHandle best_edge;
     double best_edge_rate = 0.0;

@@ -70,18 +70,23 @@ std::vector<LoopAnchors> referenceAnchors(const RegionSet& s, const std::vector<
 std::optional<PartAffine> partAffine(const std::vector<std::pair<Vec3, Vec3>>& corners) {
   const size_t n = corners.size();
   if (n < 4) return std::nullopt;
-  Eigen::MatrixXd X(n, 4), Y(n, 3);
+  Eigen::MatrixXd X(n, 3), Y(n, 3);
   for (size_t i = 0; i < n; ++i) {
     const auto& [x, y] = corners[i];
-    X.row(Eigen::Index(i)) << x[0], x[1], x[2], 1.0;
+    X.row(Eigen::Index(i)) << x[0], x[1], x[2];
     Y.row(Eigen::Index(i)) << y[0], y[1], y[2];
   }
+  // Fitted about the centroids: columns of one unit (lengths), so the solver's pivoting and the
+  // result do not depend on the length unit (a column of ones beside them would).
+  const Eigen::RowVector3d cx = X.colwise().mean(), cy = Y.colwise().mean();
+  X.rowwise() -= cx, Y.rowwise() -= cy;
   // The corners must span space (not all in one plane): else the map is not determined.
-  Eigen::MatrixXd C = X.leftCols(3).rowwise() - X.leftCols(3).colwise().mean();
-  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::MatrixXd>(C).singularValues();
+  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues();
   if (!(sv[2] > 1e-3 * sv[0])) return std::nullopt;
   PartAffine out;
-  out.map = X.colPivHouseholderQr().solve(Y);
+  const Eigen::Matrix3d L = X.colPivHouseholderQr().solve(Y);  // row form: y - cy = (x - cx) L
+  out.map.topRows<3>() = L;
+  out.map.row(3) = cy - cx * L;
   return out;
 }
 

@@ -4,6 +4,12 @@ target_link_libraries(test_family PRIVATE isoquad_family isoquad_test_shapes GTe
 gtest_discover_tests(test_family DISCOVERY_TIMEOUT 30)
 include(${CMAKE_CURRENT_SOURCE_DIR}/build_tshape.cmake)  # isoquad build/mesh on the coarse T-shape (decompose developer)
 
+# Layouts and quads of generated shapes at scales 2^-40 and 2^40, bit for bit (docs/tolerances.md).
+# nosan: 22 layouts and 44 meshings (8 s in Release); the code paths run under the sanitizers elsewhere.
+add_executable(test_scale_equivariance scale_equivariance_test.cpp)
+target_link_libraries(test_scale_equivariance PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
+gtest_discover_tests(test_scale_equivariance DISCOVERY_TIMEOUT 30 PROPERTIES LABELS nosan)
+
 # The first pass over a family table (every problem named before any meshing) and a build that is
 # killed at many moments: generated disks (make_family_inputs), the CLI.
 add_executable(family_make_inputs make_family_inputs.cpp)
@@ -95,3 +101,31 @@ add_test(NAME family.plan.missing_mesh
   COMMAND ${EXPECT} 1 "missing.csv line 3: mesh 'nope.stl' not found"
           $<TARGET_FILE:isoquad> plan ${plan_fam}/missing.csv -o ${plan_fam}/m.iqrom --quads-out ${plan_fam}/q2)
 add_test(NAME family.plan.missing_out COMMAND ${EXPECT} 2 "missing -o" $<TARGET_FILE:isoquad> plan ${plan_fam}/params.csv)
+
+# Scale invariance (issue 17 item 3, docs/tolerances.md): the coarse T-shape family written as
+# OFF at scales 1e-6, 1 and 1e6
+# (scale_family write) and built by replay and by transport: the same layout graph, the same
+# faces and the same positions up to the scale (1e-9 of the diagonal), the same ROM mode count
+# with its figures as scale_family.cpp states (compare). nosan: 6 builds of 37 meshes, ~6 s each.
+add_executable(scale_family scale_family.cpp)
+target_link_libraries(scale_family PRIVATE isoquad_mesh isoquad_layout isoquad_quads isoquad_rom isoquad_util)
+set(scale_out ${ISOQUAD_TEST_OUT}/family_scale)
+foreach(s 1e-6 1 1e6)
+  add_test(NAME family.scale.write_${s} COMMAND scale_family write ${tshape}/params.csv ${s} ${scale_out}/in_${s})
+  set_tests_properties(family.scale.write_${s} PROPERTIES FIXTURES_REQUIRED sample_t_shape FIXTURES_SETUP family_scale_in_${s} LABELS nosan)
+  foreach(t replay transport)
+    add_test(NAME family.scale.build_${t}_${s}
+      COMMAND $<TARGET_FILE:isoquad> build ${scale_out}/in_${s}/params.csv -o ${scale_out}/${t}_${s}.iqrom
+              --quads-out ${scale_out}/${t}_${s} --transfer ${t} --threads 2 --no-distance --quiet)
+    set_tests_properties(family.scale.build_${t}_${s} PROPERTIES FIXTURES_REQUIRED family_scale_in_${s}
+      FIXTURES_SETUP family_scale_${t}_${s} LABELS nosan TIMEOUT 300)
+  endforeach()
+endforeach()
+foreach(t replay transport)
+  foreach(s 1e-6 1e6)
+    add_test(NAME family.scale.same_${t}_${s}
+      COMMAND scale_family compare ${scale_out}/${t}_1 1 ${scale_out}/${t}_${s} ${s} ${scale_out}/${t}_1.iqrom ${scale_out}/${t}_${s}.iqrom)
+    set_tests_properties(family.scale.same_${t}_${s} PROPERTIES FIXTURES_REQUIRED "family_scale_${t}_1;family_scale_${t}_${s}"
+      LABELS nosan PASS_REGULAR_EXPRESSION "same up to the scale")
+  endforeach()
+endforeach()

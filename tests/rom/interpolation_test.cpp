@@ -124,6 +124,43 @@ TEST(Kriging, PeriodicDimensionIsPeriodic) {
   EXPECT_NEAR(predict(m, t, a), predict(m, t, b), 1e-9);
 }
 
+// Mode coefficients carry the geometry's length unit: the hyperparameters must not depend on
+// it. Scaling the values by a power of two is exact, so the fit must scale exactly (sigma2 by
+// s^2, the LOO RMS by s, the length scales unchanged); before the values were normalised for
+// the search, the optimiser's relative stopping test saw the log likelihood shifted by n log s.
+TEST(Kriging, HyperparametersDoNotDependOnTheValuesUnit) {
+  TrainingSet t = trainingSet(20, 3, 5);
+  const Eigen::VectorXd y = smooth(t);
+  Eigen::MatrixXd Y(y.size(), 3);
+  Y << y, y.array().square(), (2 * y).array().sin();
+  KrigingOptions o;
+  o.estimate_nugget = true;
+  const Interpolant one = fitKriging(t, y, o);
+  const std::vector<Interpolant> shared = fitKrigingShared(t, Y, o);
+  for (double s : {std::ldexp(1.0, -40), std::ldexp(1.0, 40)}) {
+    const Interpolant m = fitKriging(t, s * y, o);
+    for (Eigen::Index d = 0; d < 3; ++d) EXPECT_EQ(m.length_scales(d), one.length_scales(d)) << s;
+    EXPECT_EQ(m.nugget, one.nugget) << s;
+    EXPECT_EQ(m.sigma2, s * s * one.sigma2) << s;
+    EXPECT_EQ(m.loo_rms, s * one.loo_rms) << s;
+    const std::vector<Interpolant> ms = fitKrigingShared(t, s * Y, o);
+    ASSERT_EQ(ms.size(), shared.size());
+    for (size_t k = 0; k < ms.size(); ++k) {
+      for (Eigen::Index d = 0; d < 3; ++d) EXPECT_EQ(ms[k].length_scales(d), shared[k].length_scales(d)) << s;
+      EXPECT_EQ(ms[k].loo_rms, s * shared[k].loo_rms) << s;
+    }
+  }
+  // Any other scale rounds the values (1e-16), and the optimiser's stopping point moves within
+  // its resolution of the flat likelihood (~1e-5 in the length scales: ftol_rel 1e-10): the
+  // length scales and the LOO RMS agree to 1e-4, the predictions, flat there too, far closer.
+  const Interpolant m = fitKriging(t, 1e6 * y, o);
+  for (Eigen::Index d = 0; d < 3; ++d) EXPECT_NEAR(m.length_scales(d), one.length_scales(d), 1e-4 * one.length_scales(d));
+  EXPECT_NEAR(m.loo_rms, 1e6 * one.loo_rms, 1e-4 * 1e6 * one.loo_rms);
+  const double rms = std::sqrt(y.squaredNorm() / double(y.size()));
+  for (const Eigen::Vector3d x : {Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(0.1, 0.8, 0.3), Eigen::Vector3d(0.9, 0.2, 0.6)})
+    EXPECT_NEAR(predict(m, t, x) / 1e6, predict(one, t, x), 1e-7 * rms);
+}
+
 TEST(Kriging, TooFewPointsForTheTrendIsAnError) {
   TrainingSet t = trainingSet(3, 3, 1);
   EXPECT_THROW(fitKrigingFixed(t, smooth(t), Kernel::SquaredExponential, Trend::Linear, Eigen::Vector3d::Ones(), 1e-8),
