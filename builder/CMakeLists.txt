@@ -1,5 +1,5 @@
 # The offline builder. Data flows one way, and so do the library dependencies:
-#   mesh -> surface -> decompose -> layout -> transport -> param -> quads -> rom -> family -> cli
+#   mesh -> surface -> decompose -> layout -> transport -> param -> quads -> rom -> family -> report -> cli
 # Each folder is one static library; a module links only modules upstream of it.
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(OpenMesh REQUIRED CONFIG)
@@ -20,4 +20,5 @@ add_subdirectory(param)
 add_subdirectory(quads)
 add_subdirectory(rom)
 add_subdirectory(family)
+add_subdirectory(report)
 add_subdirectory(cli)

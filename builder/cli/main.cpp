@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"rom", isoquad::cli::runRom, "build a reduced order model from isotopological quad meshes"},
     {"build", isoquad::cli::runBuild, "the whole family: layout, quads for every instance, ROM"},
     {"plan", isoquad::cli::runPlan, "Slurm job files: layout, a mesh job array, the ROM (as build)"},
+    {"report", isoquad::cli::runReport, "an HTML page with pictures of a build: layout, quality, ROM errors"},
     {"info", isoquad::cli::runInfo, "describe a ROM file"},
     {"eval", isoquad::cli::runEval, "evaluate a ROM at parameter values to GLB or OBJ"},
 };

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "family/build_report.h"
 #include "family/family_check.h"
 #include "family/quads_folder.h"
 #include "quads/family_checks.h"
@@ -81,14 +83,22 @@ static std::string leftNote(const std::string& dir, bool existed) {
 
 FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress) {
   FamilyBuild b;
+  auto clock = std::chrono::steady_clock::now();
+  auto stageDone = [&](const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    b.stages.push_back({stage, std::chrono::duration<double>(now - clock).count()});
+    clock = now;
+  };
   b.table = readParamsCsv(params_csv);
   int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = int(std::min<size_t>(size_t(threads), b.table.instances.size()));
+  b.threads = threads;
   InputCheckOptions checks;
   checks.threads = threads;
   requireFamilyInputs(b.table, checks, progress);  // every table and file problem, before any meshing
   if (interruptRequested())
     throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") during the input checks; nothing written");
+  stageDone("inputs");
   b.reference = designCentre(b.table);
   const bool existed = std::filesystem::exists(options.quads_out);
   QuadsFolderWriter folder(options.quads_out);
@@ -109,6 +119,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
     throw stopped("after the layout");
   }
   progress.done("layout", std::to_string(b.layout.layout.patches.size()) + " patches");
+  stageDone("layout");
   if (interruptRequested()) throw stopped("after the layout");
 
   const size_t n = b.table.instances.size();
@@ -140,6 +151,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   if (interruptRequested())
     throw stopped("while meshing, " + std::to_string(finished.load()) + " of " + std::to_string(n) + " instances done");
   progress.done("mesh", std::to_string(n) + " instances");
+  stageDone("mesh");
 
   std::vector<const QuadMesh*> meshes;
   std::vector<std::string> names;
@@ -157,6 +169,8 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
     std::vector<std::string> objs;
     for (const auto& o : b.instances) objs.push_back(o.error.empty() ? o.obj : "");
     writeQuadsTable(b.table, objs, stage.string());
+    const std::string report = buildReportJson(b, params_csv).dump(1);
+    writeFileAtomically((stage / kBuildReportFile).string(), report.data(), report.size());
     folder.commit(std::move(manifest));
   } catch (const Interrupted&) {
     throw stopped("while writing the folder's table and manifest");

@@ -28,6 +28,12 @@ struct InstanceOutcome {
   InstanceQuads quads;     // valid when error is empty
 };
 
+// How long a stage of the build took (wall clock), for the build report.
+struct StageTime {
+  std::string stage;  // "inputs", "layout", "mesh", ...
+  double seconds = 0;
+};
+
 struct FamilyBuild {
   FamilyTable table;
   size_t reference = 0;               // row index of the design centre
@@ -35,6 +41,8 @@ struct FamilyBuild {
   std::vector<std::string> regions;   // the reference's feature regions
   std::vector<InstanceOutcome> instances;
   std::optional<std::string> connectivity;  // first connectivity difference, if any
+  std::vector<StageTime> stages;      // in order
+  int threads = 1;                    // instances meshed in parallel
   // Returns true when every instance was meshed and the connectivity is identical.
   bool ok() const;
 };
@@ -44,7 +52,8 @@ size_t designCentre(const FamilyTable& table);
 // Returns the family meshed; throws InputError listing every problem of the first pass,
 // MeshError / LayoutError when the reference itself fails, Interrupted (util/interrupt.h) when
 // SIGINT/SIGTERM stopped it (the quads folder is then as before). Per-instance failures are
-// recorded in the outcome and in manifest.json, named.
+// recorded in the outcome and in manifest.json, named. The folder also gets build_report.json
+// (family/build_report.h): every instance's quality report, the stage times and peak memory.
 FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress);
 // Returns DIR/<mesh stem>.obj: where `isoquad build` and `isoquad plan` put an instance's quads.
 std::string quadsPath(const std::string& dir, const FamilyInstance& instance);

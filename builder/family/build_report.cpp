@@ -1,6 +1,9 @@
 // Quality report formatting.
 #include "family/build_report.h"
 
+#include "family/build_family.h"
+#include "util/resource_usage.h"
+
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -49,6 +52,30 @@ std::string qualityTableRow(const InstanceQuads& q) {
                 q.quality.sj_mean, q.quality.angle_dev_max, q.quality.angle_dev_mean, 100 * q.distance.max,
                 100 * q.distance.mean, q.seconds);
   return b;
+}
+
+nlohmann::json buildReportJson(const FamilyBuild& b, const std::string& source) {
+  nlohmann::json instances = nlohmann::json::array();
+  for (const auto& in : b.instances)
+    instances.push_back(in.error.empty() ? qualityJson(in.quads) : nlohmann::json{{"mesh", in.mesh}, {"error", in.error}});
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : b.stages) stages.push_back({{"stage", s.stage}, {"seconds", s.seconds}});
+  return {{"format", "isoquad-build-report"},
+          {"version", 1},
+          {"source", source},
+          {"reference", b.table.instances.empty() ? "" : b.table.instances[b.reference].mesh_cell},
+          {"regions", b.regions},
+          {"transfer", b.layout.transfer},
+          {"transfer_note", b.layout.transfer_note},
+          {"edge_length", b.layout.edge_length},
+          {"threads", b.threads},
+          {"layout",
+           {{"nodes", b.layout.layout.nodes.size()},
+            {"arcs", b.layout.layout.arcs.size()},
+            {"patches", b.layout.layout.patches.size()}}},
+          {"instances", instances},
+          {"stages", stages},
+          {"peak_memory_bytes", peakResidentBytes()}};
 }
 
 }  // namespace isoquad

@@ -42,7 +42,7 @@ step(0 "identical connectivity across 12 instances" build ${IN}/disks/params.csv
 file(GLOB left RELATIVE ${q} ${q}/*)
 list(SORT left)
 list(JOIN left " " left)
-set(want "disk_00.obj disk_01.obj disk_02.obj disk_03.obj disk_04.obj disk_05.obj disk_06.obj disk_07.obj disk_08.obj disk_09.obj disk_10.obj disk_11.obj layout.json manifest.json params.csv")
+set(want "build_report.json disk_00.obj disk_01.obj disk_02.obj disk_03.obj disk_04.obj disk_05.obj disk_06.obj disk_07.obj disk_08.obj disk_09.obj disk_10.obj disk_11.obj layout.json manifest.json params.csv")
 if(NOT left STREQUAL want)
   message(FATAL_ERROR "after the rebuild the folder holds: ${left}\nexpected: ${want}")
 endif()
