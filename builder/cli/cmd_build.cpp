@@ -12,12 +12,15 @@
 #include "family/build_config.h"
 #include "family/build_family.h"
 #include "family/build_report.h"
+#include "report/report_data.h"
+#include "report/report_page.h"
 #include "rom/param_table.h"
 #include "rom/provenance.h"
 #include "rom/rom_build.h"
 #include "rom/rom_file.h"
 #include "rom/snapshots.h"
 #include "util/interrupt.h"
+#include "util/resource_usage.h"
 
 namespace isoquad::cli {
 
@@ -41,6 +44,8 @@ int runBuild(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  a.option("report", "DIR", "also write DIR/report.html with pictures of the build (as 'isoquad report', plus the\n"
+           "ROM fit's time and every instance's leave-one-out error)");
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
@@ -104,6 +109,7 @@ int runBuild(int argc, char** argv) {
       return 1;
     }
     // The ROM from the quads in memory, with params.csv's parameter values.
+    const double rom_start = progress.elapsedSeconds();
     rom::ParamTable table = rom::readParamTable(csv);
     rom::Snapshots snaps = rom::collectSnapshots(
         b.instances.size(), [&](size_t i) { return b.instances[i].quads.quads; },
@@ -128,6 +134,22 @@ int runBuild(int argc, char** argv) {
       throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") while writing the ROM; " + rom_note);
     }
     progress.done("build", out);
+    if (a.has("report")) {
+      report::ReportInputs ri;
+      ri.quads_dir = o.quads_out;
+      ri.rom = out;
+      ri.loo_rms.assign(model.errors.loo_rms_per_instance.data(),
+                        model.errors.loo_rms_per_instance.data() + model.errors.loo_rms_per_instance.size());
+      ri.loo_max.assign(model.errors.loo_max_per_instance.data(),
+                        model.errors.loo_max_per_instance.data() + model.errors.loo_max_per_instance.size());
+      report::PageExtras extras;
+      extras.stages.push_back({"rom", progress.elapsedSeconds() - rom_start});
+      extras.total_seconds = progress.elapsedSeconds();
+      extras.peak_memory_bytes = peakResidentBytes();
+      extras.command = command;
+      report::writeReportPage(report::gatherReportData(ri), a.get("report"), extras);
+      progress.done("report", a.get("report") + "/report.html");
+    }
     const double diag = model.errors.bbox_diagonal > 0 ? model.errors.bbox_diagonal : 1;
     if (json) {
       nlohmann::json j = {{"output", out},

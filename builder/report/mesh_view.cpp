@@ -37,20 +37,58 @@ Camera frameMesh(const QuadMesh& mesh, int width, int height, const ViewAngles& 
   return framePoints(points, view, width, height);
 }
 
-Image drawQuadMesh(const QuadMesh& mesh, const std::vector<Rgb>& colours, const Camera& camera, Rgb edge) {
+Camera frameCloseUp(const QuadMesh& mesh, size_t q, double radius, int width, int height, const ViewAngles& view) {
+  const auto& f = mesh.quads.at(q);
+  P3 c[4];
+  for (int k = 0; k < 4; ++k) c[k] = toP3(mesh.positions[f[k]]);
+  const P3 centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+  P3 normal = (c[2] - c[0]).cross(c[3] - c[1]);
+  normal = normal.norm() > 0 ? P3(normal.normalized()) : P3::Unit(view.up_axis);
+  // Tilted a little toward the overview's viewer, so the close-up keeps its sense of up.
+  const P3 overview = -framePoints({centre}, view, width, height).forward;
+  P3 to_eye = (normal + 0.35 * overview).normalized();
+  if (to_eye.dot(normal) <= 0) to_eye = normal;
+  Camera cam;
+  cam.width = width, cam.height = height;
+  cam.forward = -to_eye;
+  P3 up = P3::Unit(view.up_axis);
+  if (std::abs(up.dot(cam.forward)) > 0.95) up = P3::Unit((view.up_axis + 1) % 3);
+  cam.right = cam.forward.cross(up).normalized();
+  cam.up = cam.right.cross(cam.forward);
+  cam.centre = centre;
+  cam.scale = 0.5 * std::min(width, height) / radius;
+  return cam;
+}
+
+std::vector<size_t> quadsNear(const QuadMesh& mesh, size_t q, double radius) {
+  const auto& f = mesh.quads.at(q);
+  P3 centre = P3::Zero();
+  for (int k = 0; k < 4; ++k) centre += 0.25 * toP3(mesh.positions[f[k]]);
+  std::vector<size_t> out;
+  for (size_t i = 0; i < mesh.quads.size(); ++i)
+    for (uint32_t v : mesh.quads[i])
+      if ((toP3(mesh.positions[v]) - centre).norm() <= radius) {
+        out.push_back(i);
+        break;
+      }
+  return out;
+}
+
+double medianEdgeLength(const QuadMesh& mesh) {
+  std::vector<double> lengths;
+  for (const auto& f : mesh.quads)
+    for (int k = 0; k < 4; ++k) lengths.push_back((toP3(mesh.positions[f[k]]) - toP3(mesh.positions[f[(k + 1) % 4]])).norm());
+  if (lengths.empty()) return 0;
+  std::nth_element(lengths.begin(), lengths.begin() + long(lengths.size() / 2), lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
+Image drawQuadMesh(const QuadMesh& mesh, const std::vector<Rgb>& colours, const Camera& camera, long highlight, Rgb edge) {
   Raster r(camera);
   shadeMesh(r, mesh, colours);
   // Edge width from the quads' median size on screen: lines stay a fraction of the quads, so
   // a fine mesh is not painted over by its own edges.
-  std::vector<double> lengths;
-  for (const auto& f : mesh.quads)
-    for (int k = 0; k < 4; ++k) {
-      const P3 d = toP3(mesh.positions[f[k]]) - toP3(mesh.positions[f[(k + 1) % 4]]);
-      lengths.push_back(d.norm() * camera.scale);
-    }
-  if (lengths.empty()) return r.image();
-  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  const double median_px = lengths[lengths.size() / 2];
+  const double median_px = medianEdgeLength(mesh) * camera.scale;
   if (median_px < 2) return r.image();
   const double width = std::clamp(median_px / 9, 0.3, 1.0);
   // Lifted by a small fraction of the part: enough to clear its own faces at grazing angles,
@@ -65,6 +103,11 @@ Image drawQuadMesh(const QuadMesh& mesh, const std::vector<Rgb>& colours, const 
     for (int k = 0; k < 4; ++k) edgeLine(f[k], f[(k + 1) % 4]);
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) edgeLine(t[k], t[(k + 1) % 3]);
+  if (highlight >= 0 && size_t(highlight) < mesh.quads.size()) {
+    const auto& f = mesh.quads[size_t(highlight)];
+    for (int k = 0; k < 4; ++k)
+      r.line(toP3(mesh.positions[f[k]]), toP3(mesh.positions[f[(k + 1) % 4]]), {0, 0, 0}, std::max(2.0, 3 * width), lift);
+  }
   return r.image();
 }
 

@@ -12,11 +12,21 @@ namespace isoquad::report {
 // Returns the camera that frames the mesh's vertices (and `extra` points) in width x height.
 Camera frameMesh(const QuadMesh& mesh, int width, int height, const ViewAngles& view = {});
 
+// Returns the camera that looks straight at quad `q` from its outer side (the side its
+// counter-clockwise normal points to), a little tilted toward the overview's viewer, framing
+// a disc of `radius` around its centre.
+Camera frameCloseUp(const QuadMesh& mesh, size_t q, double radius, int width, int height, const ViewAngles& view = {});
+// Returns the quads with a corner within `radius` of quad q's centre (q among them).
+std::vector<size_t> quadsNear(const QuadMesh& mesh, size_t q, double radius);
+
+// The median edge length of the mesh's quads (0 without quads).
+double medianEdgeLength(const QuadMesh& mesh);
+
 // Returns the mesh shaded, quad q in quad_colours[q] (grey when the list is short), triangles
 // grey, and its edges drawn in `edge_colour` (thinner when quads are small on screen, none
-// when they are under two pixels wide).
+// when they are under two pixels wide); quad `highlight` (if >= 0) outlined in black.
 Image drawQuadMesh(const QuadMesh& mesh, const std::vector<Rgb>& quad_colours, const Camera& camera,
-                   Rgb edge_colour = {70, 75, 90});
+                   long highlight = -1, Rgb edge_colour = {70, 75, 90});
 
 // Returns `layout` over `surface` (a light grey shaded mesh without edges): arc a as a
 // polyline in arc_colours[a] with a dark outline, nodes as dots (irregular ones larger).

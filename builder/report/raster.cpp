@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
 
 namespace isoquad::report {
 

@@ -122,7 +122,6 @@ ReportData gatherReportData(const ReportInputs& in) {
                                    std::to_string(model.topology.quads.size()) + " quads, the meshes of " + in.quads_dir +
                                    " have " + std::to_string(ref.positions.size()) + " and " +
                                    std::to_string(ref.quads.size()) + ": not the ROM of this build");
-    if (!model.provenance.family.empty()) d.family = model.provenance.family;
     if (!in.validate.empty()) {
       d.validation_path = in.validate;
       Progress quiet;

@@ -122,11 +122,18 @@ std::vector<PagePicture> writeReportPage(const ReportData& d, const std::string&
 
   // --- 3D pictures: one camera for the reference and the worst instance, so they compare.
   const ViewAngles view;
-  int lo_count = 1 << 30, hi_count = 0;
-  for (const auto& a : d.layout.arcs) lo_count = std::min(lo_count, a.count), hi_count = std::max(hi_count, a.count);
+  // Arcs coloured by the rank of their count among the distinct counts, so that every count
+  // gets a colour of its own even when most are close together.
+  std::vector<int> counts;
+  for (const auto& a : d.layout.arcs) counts.push_back(a.count);
+  std::sort(counts.begin(), counts.end());
+  counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+  auto countColour = [&](int count) {
+    const size_t rank = size_t(std::lower_bound(counts.begin(), counts.end(), count) - counts.begin());
+    return colourAt(ColourMap::Viridis, counts.size() > 1 ? double(rank) / double(counts.size() - 1) : 0.5);
+  };
   std::vector<Rgb> arc_colours;
-  for (const auto& a : d.layout.arcs)
-    arc_colours.push_back(colourAt(ColourMap::Viridis, hi_count > lo_count ? double(a.count - lo_count) / (hi_count - lo_count) : 0.5));
+  for (const auto& a : d.layout.arcs) arc_colours.push_back(countColour(a.count));
   pics.add("layout.png", drawLayout(d.reference_mesh, d.layout, arc_colours, frameMesh(d.reference_mesh, 900, 620, view)));
   QuadMesh both = d.reference_mesh;
   both.positions.insert(both.positions.end(), d.worst_mesh.positions.begin(), d.worst_mesh.positions.end());
@@ -140,6 +147,22 @@ std::vector<PagePicture> writeReportPage(const ReportData& d, const std::string&
   for (double sj : d.worst_sj) worst_colours.push_back(sjColour(sj));
   pics.add("reference.png", drawQuadMesh(d.reference_mesh, ref_colours, pair));
   pics.add("worst.png", drawQuadMesh(d.worst_mesh, worst_colours, pair));
+  // The worst quad close up: ten typical quad edges around it.
+  const size_t worst_quad = size_t(std::min_element(d.worst_sj.begin(), d.worst_sj.end()) - d.worst_sj.begin());
+  if (!d.worst_sj.empty()) {
+    // Only the quads near it, so no other part of the surface stands in front.
+    const double radius = 10 * std::max(medianEdgeLength(d.worst_mesh), 1e-12);
+    QuadMesh near = d.worst_mesh;
+    near.quads.clear(), near.triangles.clear();
+    std::vector<Rgb> near_colours;
+    long highlight = -1;
+    for (size_t q : quadsNear(d.worst_mesh, worst_quad, radius)) {
+      if (q == worst_quad) highlight = long(near.quads.size());
+      near.quads.push_back(d.worst_mesh.quads[q]), near_colours.push_back(worst_colours[q]);
+    }
+    pics.add("worst_close_up.png",
+             drawQuadMesh(near, near_colours, frameCloseUp(d.worst_mesh, worst_quad, 1.1 * radius, 460, 460, view), highlight));
+  }
 
   // --- Quality distributions, pooled over the family; the worst instance as a line.
   {
@@ -364,8 +387,11 @@ std::vector<PagePicture> writeReportPage(const ReportData& d, const std::string&
   }
 
   h << "<h2>Layout on the reference</h2>\n"
-    << legend(ColourMap::Viridis, std::to_string(lo_count), std::to_string(hi_count),
-              "quad edges along an arc, the same on every instance")
+    << [&] {
+         std::string l = "<div class=\"legend\">quad edges along an arc (the same on every instance):";
+         for (int c : counts) l += key(countColour(c), std::to_string(c));
+         return l + "</div>\n";
+       }()
     << figure("layout.png", pic("layout.png"),
               "The family's quad layout on the reference (" + esc(ref.obj) +
                   "): each arc coloured by its subdivision count; black dots are nodes, white-centred dots irregular nodes "
@@ -378,6 +404,10 @@ std::vector<PagePicture> writeReportPage(const ReportData& d, const std::string&
     << figure("worst.png", pic("worst.png"),
               "Worst instance " + std::to_string(d.worst + 1) + " (" + esc(worst.obj) + ", the lowest minimum scaled Jacobian): min " +
                   fmt(worst.quality.sj_min, "%.3f") + ", mean " + fmt(worst.quality.sj_mean, "%.3f") + ". Same camera as the reference.");
+  if (!d.worst_sj.empty())
+    h << figure("worst_close_up.png", pic("worst_close_up.png"),
+                "Its worst quad (outlined; scaled Jacobian " + fmt(d.worst_sj[worst_quad], "%.3f") +
+                    ") seen straight on, with the quads within ten typical edge lengths of it.");
 
   h << "<h2>Element quality</h2>\n"
     << figure("scaled_jacobian.png", pic("scaled_jacobian.png"),
