@@ -29,7 +29,7 @@ int runBuild(int argc, char** argv) {
          "Builds a family end to end: the quad layout on the design centre (the row nearest the\n"
          "centre of the parameter box), isotopological quads for every instance (parallel threads;\n"
          "DIR gets <mesh stem>.obj per instance, the family's layout.json, a params.csv of the\n"
-         "quad files for 'isoquad rom' and manifest.json; DIR is replaced as a whole when the\n"
+         "quad files for 'isoquad rom', build_report.json and manifest.json; DIR is replaced as a whole when the\n"
          "meshing ends, so it must be new, empty or an earlier build's), a quality table,\n"
          "then the ROM (POD + kriging, default options of 'isoquad rom'). The table and every mesh\n"
          "are checked first (all problems listed, nothing meshed); SIGINT/SIGTERM stop it cleanly.");

@@ -107,7 +107,7 @@ ReportData gatherReportData(const ReportInputs& in) {
       r.seconds = number(j, "seconds");
     }
     if (r.quality.sj_min < worst_sj) worst_sj = r.quality.sj_min, d.worst = i, d.worst_mesh = mesh, d.worst_sj = sj;
-    if (i == d.reference) d.reference_mesh = std::move(mesh);
+    if (i == d.reference) d.reference_mesh = std::move(mesh), d.reference_sj = std::move(sj);
     d.rows.push_back(std::move(r));
   }
   if (in.loo_rms.size() == d.rows.size() && in.loo_max.size() == d.rows.size())

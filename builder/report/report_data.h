@@ -38,7 +38,7 @@ struct ReportData {
   size_t reference = 0, worst = 0; // rows: the design centre; the lowest minimum scaled Jacobian
   QuadMesh reference_mesh, worst_mesh;
   std::vector<double> sj, angle_dev;  // every quad of every instance; every quad corner
-  std::vector<double> worst_sj;       // the worst instance's quads
+  std::vector<double> reference_sj, worst_sj;  // per quad of the reference, of the worst instance
   std::optional<rom::Rom> rom;
   std::string rom_path;
   std::optional<rom::ValidationResult> validation;

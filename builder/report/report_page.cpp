@@ -139,11 +139,7 @@ std::vector<PagePicture> writeReportPage(const ReportData& d, const std::string&
   both.positions.insert(both.positions.end(), d.worst_mesh.positions.begin(), d.worst_mesh.positions.end());
   const Camera pair = frameMesh(both, 600, 460, view);
   std::vector<Rgb> ref_colours, worst_colours;
-  for (const auto& q : d.reference_mesh.quads) {
-    std::array<Vec3, 4> c;
-    for (int k = 0; k < 4; ++k) c[k] = Vec3(d.reference_mesh.positions[q[k]][0], d.reference_mesh.positions[q[k]][1], d.reference_mesh.positions[q[k]][2]);
-    ref_colours.push_back(sjColour(quadScaledJacobian(c)));
-  }
+  for (double sj : d.reference_sj) ref_colours.push_back(sjColour(sj));
   for (double sj : d.worst_sj) worst_colours.push_back(sjColour(sj));
   pics.add("reference.png", drawQuadMesh(d.reference_mesh, ref_colours, pair));
   pics.add("worst.png", drawQuadMesh(d.worst_mesh, worst_colours, pair));

@@ -75,7 +75,9 @@ TEST(Chart, LogAxisAndLines) {
 TEST(Chart, HistogramAndTicks) {
   EXPECT_EQ(histogram({0.05, 0.15, 0.16, 0.95, 1.0, 2.0, -1.0, NAN}, 0, 1, 10),
             (std::vector<double>{2, 2, 0, 0, 0, 0, 0, 0, 0, 3}));
-  EXPECT_EQ(niceTicks(0, 1, 5), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1}));
+  const auto unit = niceTicks(0, 1, 5);
+  ASSERT_EQ(unit.size(), 6u);
+  for (size_t i = 0; i < unit.size(); ++i) EXPECT_NEAR(unit[i], 0.2 * double(i), 1e-12);
   const auto t = niceTicks(3, 97, 5);
   EXPECT_EQ(t.front(), 20);
   EXPECT_EQ(t.back(), 80);

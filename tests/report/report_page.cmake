@@ -1,0 +1,28 @@
+# Runs `isoquad report` on a build's quads folder and checks the page (check_report_page).
+# -DISOQUAD -DCHECK -DQUADS -DROM -DOUT -DMIN_PICTURES -DTEXTS (;-list); optional -DVAL_SOURCE
+# (a params.csv of held-out meshes), -DVAL_MESH (its row to use, by file name) and -DVAL_OBJ
+# (that instance's quads): a one-row validation table is written and passed with --validate.
+set(args report ${QUADS} --rom ${ROM} -o ${OUT})
+if(VAL_SOURCE)
+  file(STRINGS ${VAL_SOURCE} lines)
+  list(GET lines 0 header)
+  foreach(l IN LISTS lines)
+    if(l MATCHES "^${VAL_MESH},(.*)$")
+      file(WRITE ${OUT}_validation.csv "${header}\n${VAL_OBJ},${CMAKE_MATCH_1}\n")
+    endif()
+  endforeach()
+  if(NOT EXISTS ${OUT}_validation.csv)
+    message(FATAL_ERROR "${VAL_MESH} is not a row of ${VAL_SOURCE}")
+  endif()
+  list(APPEND args --validate ${OUT}_validation.csv)
+endif()
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${ISOQUAD} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "isoquad report failed (${rc})")
+endif()
+execute_process(COMMAND ${CHECK} ${OUT}/report.html ${MIN_PICTURES} ${TEXTS} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the report page fails its checks")
+endif()
