@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
-project(isoquad VERSION 0.1.0 LANGUAGES C CXX)
+# The version is also in bindings_c/isoquad.h (IQ_VERSION_*); bindings_c/ checks they agree.
+project(isoquad VERSION 1.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 # Release unless told otherwise: CGAL assertions at -O0 make the geometry 20-30x slower.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -14,6 +16,15 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ISOQUAD_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# The runtime alone (libisoquad_runtime.so/.a, isoquad.h and the C host sample): needs only a
+# C/C++ compiler and FlatBuffers (flatc and headers, for the generated reader compiled into it).
+option(ISOQUAD_RUNTIME_ONLY "Build only the runtime: no builder, CLI, tests or benchmarks" OFF)
+if(ISOQUAD_RUNTIME_ONLY)
+  # Normal variables take precedence over the option() calls below (policy CMP0077).
+  set(ISOQUAD_BUILD_BUILDER OFF)
+  set(ISOQUAD_BUILD_TESTS OFF)
+  set(ISOQUAD_BUILD_BENCH OFF)
+endif()
 option(ISOQUAD_BUILD_BUILDER "Build the builder (needs Eigen, OpenMesh, CGAL, tinygltf)" ON)
 option(ISOQUAD_BUILD_TESTS "Build the tests" ON)
 option(ISOQUAD_BUILD_BENCH "Build the benchmarks" ON)
@@ -47,3 +58,6 @@ endif()
 if(ISOQUAD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# cmake --install: runtime, header, CLI, CMake package and pkg-config file (docs/packaging.md).
+include(cmake/install.cmake)

@@ -27,8 +27,15 @@ extern "C" {
 #define IQ_API __attribute__((visibility("default")))
 #endif
 
-/* API version: major*1000 + minor*10 + patch. */
-#define IQ_VERSION 110
+/* Version of the runtime and of this API. The three parts are the project's version
+   (project(isoquad VERSION ...) in CMakeLists.txt, which refuses to configure when they differ)
+   and the shared library's SONAME is libisoquad_runtime.so.<major>. */
+#define IQ_VERSION_MAJOR 1
+#define IQ_VERSION_MINOR 1
+#define IQ_VERSION_PATCH 0
+/* One number for comparisons: major*1000 + minor*10 + patch (minor < 100, patch < 10), so
+   1.1.0 is 1010. */
+#define IQ_VERSION (IQ_VERSION_MAJOR * 1000 + IQ_VERSION_MINOR * 10 + IQ_VERSION_PATCH)
 /* The ROM format major version this runtime reads. */
 #define IQ_FORMAT_MAJOR 1
 /* Most parameters a model may have (eval keeps per-parameter data on the stack). */
