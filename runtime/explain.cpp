@@ -29,11 +29,20 @@ bool outside(const iq_model* m, size_t d, double v) {
   return v < m->pmin[d] || v > m->pmax[d];
 }
 
-// Appends "NAME = VALUE (range [MIN, MAX])" to the message at `at`; returns the new end.
+// " UNIT" to follow a value of parameter d; "" when it has none.
+struct Unit {
+  char text[40];  // a longer unit is cut: the message has 256 characters in all
+  Unit(const iq_model* m, size_t d) {
+    snprintf(text, sizeof text, "%s%s", *m->units[d] ? " " : "", m->units[d]);
+  }
+};
+
+// Appends "NAME = VALUE UNIT (range [MIN, MAX] UNIT)" to the message at `at`; returns the new end.
 size_t describe(const iq_model* m, size_t d, double v, char* msg, size_t at, size_t cap) {
   if (at >= cap) return at;
-  int w = snprintf(msg + at, cap - at, "%s'%s' = %s (range [%s, %s])", at ? ", " : "", m->names[d],
-                   Number(v).text, Number(m->pmin[d]).text, Number(m->pmax[d]).text);
+  const Unit u(m, d);
+  int w = snprintf(msg + at, cap - at, "%s'%s' = %s%s (range [%s, %s]%s)", at ? ", " : "", m->names[d],
+                   Number(v).text, u.text, Number(m->pmin[d]).text, Number(m->pmax[d]).text, u.text);
   return w < 0 ? at : at + (size_t)w;
 }
 
@@ -53,11 +62,13 @@ extern "C" IQ_API iq_status iq_explain_eval(const iq_model* m, const double* par
     if (!isfinite(params[d]))
       return iq_fail(err, IQ_ERR_PARAM_NAN, "parameter '%s' is %g: not a finite number", m->names[d],
                      params[d]);
-    if (policy == IQ_RANGE_ERROR && outside(m, d, params[d]))
+    if (policy == IQ_RANGE_ERROR && outside(m, d, params[d])) {
+      const Unit u(m, d);
       return iq_fail(err, IQ_ERR_OUT_OF_RANGE,
-                     "parameter '%s' = %s is outside its range [%s, %s] (range policy: error)",
-                     m->names[d], Number(params[d]).text, Number(m->pmin[d]).text,
-                     Number(m->pmax[d]).text);
+                     "parameter '%s' = %s%s is outside its range [%s, %s]%s (range policy: error)",
+                     m->names[d], Number(params[d]).text, u.text, Number(m->pmin[d]).text,
+                     Number(m->pmax[d]).text, u.text);
+    }
   }
   double x[IQ_MAX_PARAMETERS], c[IQ_MAX_MODES];
   iq_status s = iq_normalise(m, params, count, policy, x, nullptr);

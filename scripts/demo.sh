@@ -31,6 +31,7 @@ mesh=${first%%,*}
 header=$(sed -n 1p "$val/params.csv")
 IFS=, read -r -a names <<<"$header"
 IFS=, read -r -a values <<<"$first"
+names=("${names[@]%%\[*}")  # header cells are name[unit]
 sets=()
 for i in $(seq 1 $((${#names[@]} - 1))); do sets+=(--set "${names[$i]}=${values[$i]}"); done
 "$iq" eval out/t_shape.iqrom "${sets[@]}" -o out/t_shape_validation.glb

@@ -116,6 +116,7 @@ int runBuild(int argc, char** argv) {
     rom::Provenance provenance = rom::makeProvenance(command, meshStem(csv), inputs);
     rom::RomOptions ro;
     ro.length_unit = a.get("unit");
+    ro.units = rom::parameterUnits(table);
     rom::Rom model = rom::buildRom(std::move(snaps), table.names, table.values, ro, progress);
     model.provenance = std::move(provenance);
     const std::string rom_note = "the quads folder " + o.quads_out + " is complete (this build), " + out +

@@ -18,15 +18,30 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Returns the model's parameter names, comma-separated.
+// Returns "NAME [UNIT] in [MIN, MAX]" for each parameter (no brackets without a unit), comma-separated.
 std::string parameterNames(const iq_model* m) {
   std::string names;
+  char range[80];
   for (size_t d = 0; d < iq_parameter_count(m); ++d) {
     iq_parameter_info info;
     iq_get_parameter(m, d, &info);
-    names += (d ? ", " : "") + std::string(info.name);
+    std::snprintf(range, sizeof range, " in [%g, %g]", info.min, info.max);
+    names += (d ? ", " : "") + std::string(info.name) + (*info.unit ? " [" + std::string(info.unit) + "]" : "") + range;
   }
   return names;
+}
+
+// Returns "NAME = VALUE UNIT, ..." of the point evaluated.
+std::string parameterPoint(const iq_model* m, const std::vector<double>& params) {
+  std::string point;
+  char value[40];
+  for (size_t d = 0; d < params.size(); ++d) {
+    iq_parameter_info info;
+    iq_get_parameter(m, d, &info);
+    std::snprintf(value, sizeof value, " = %g", params[d]);
+    point += (d ? ", " : "") + std::string(info.name) + value + (*info.unit ? " " + std::string(info.unit) : "");
+  }
+  return point;
 }
 
 // Applies NAME=VALUE settings onto the defaults; returns false with a message on a bad one.
@@ -125,6 +140,7 @@ int runEval(int argc, char** argv) {
     return 1;
   }
   if (*err.message) std::fprintf(stderr, "isoquad eval: warning: %s\n", err.message);
+  std::printf("at %s\n", parameterPoint(raw, params).c_str());
   iq_uncertainty u;
   const std::string unit = *iq_length_unit(raw) ? iq_length_unit(raw) : "length units";
   if (iq_eval_uncertainty(raw, params.data(), params.size(), &eo, &u, nullptr) == IQ_OK)

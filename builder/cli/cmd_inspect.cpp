@@ -18,6 +18,7 @@
 #include "mesh/mesh_error.h"
 #include "mesh/topology.h"
 #include "util/atomic_file.h"
+#include "util/parameter_header.h"
 #include "util/progress.h"
 
 namespace isoquad::cli {
@@ -96,7 +97,8 @@ int runFamily(const Args& args, const InspectOptions& options, bool json, bool q
     std::cout << toJson(r).dump(2) << "\n";
   } else if (!quiet) {
     std::printf("family %s: %zu instances, parameters:", r.table.csv_path.c_str(), r.instances.size());
-    for (const auto& p : r.table.parameter_names) std::printf(" %s", p.c_str());
+    for (size_t k = 0; k < r.table.parameter_names.size(); ++k)
+      std::printf(" %s", parameterHeader(r.table.parameter_names[k], r.table.parameter_units[k]).c_str());
     std::printf("\n%4s  %-28s %7s %7s %4s %3s %3s %7s %6s  %s\n", "row", "mesh", "V", "F", "chi", "g", "b", "corners",
                 "curves", "status");
     for (const auto& i : r.instances) {

@@ -285,6 +285,7 @@ int runRom(int argc, char** argv) {
     Snapshots snapshots = readSnapshots(table.meshes, progress);
     progress.report("provenance", 0, 0, "sha256 of " + std::to_string(inputs.size()) + " files");
     Provenance provenance = makeProvenance(command, baseName(csv), inputs);
+    options.units = parameterUnits(table);
     Rom rom = buildRom(std::move(snapshots), table.names, table.values, options, progress);
     rom.provenance = std::move(provenance);
     if (options.truncation.modes > rom.modeCount())

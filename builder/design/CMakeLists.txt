@@ -4,3 +4,4 @@ add_library(isoquad_design STATIC
   parameter_spec.cpp star_design.cpp smolyak_grid.cpp latin_hypercube.cpp
   design_metrics.cpp design_csv.cpp)
 target_include_directories(isoquad_design PUBLIC ${CMAKE_SOURCE_DIR}/builder)
+target_link_libraries(isoquad_design PUBLIC isoquad_util)

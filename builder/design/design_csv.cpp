@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "util/parameter_header.h"
+
 namespace isoquad::design {
 
 Point scaleToRanges(const Point& unit_point, const std::vector<Parameter>& params) {
@@ -15,7 +17,7 @@ Point scaleToRanges(const Point& unit_point, const std::vector<Parameter>& param
 }
 
 void writeDesignCsv(std::ostream& out, const Design& design, const std::vector<Parameter>& params) {
-  for (size_t a = 0; a < params.size(); ++a) out << (a ? "," : "") << params[a].name;
+  for (size_t a = 0; a < params.size(); ++a) out << (a ? "," : "") << parameterHeader(params[a].name, params[a].unit);
   out << "\n";
   char buf[64];
   for (const auto& u : design) {

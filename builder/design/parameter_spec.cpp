@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/parameter_header.h"
+
 namespace isoquad::design {
 namespace {
 
@@ -64,15 +66,28 @@ std::vector<Parameter> readParameterSpec(const std::string& path) {
     if (cells.size() != expected && !(has_unit && cells.size() == 3))
       throw std::runtime_error(where + ": expected " + std::to_string(expected) + " columns, got " + std::to_string(cells.size()));
     Parameter p;
-    p.name = cells[0];
-    if (p.name.empty()) throw std::runtime_error(where + ": empty parameter name");
+    if (cells[0].empty()) throw std::runtime_error(where + ": empty parameter name");
+    try {
+      ParameterHeader h = parseParameterHeader(cells[0]);
+      p.name = h.name;
+      p.unit = h.unit;
+      // The unit column is written name[unit] into designs and tables: it obeys the same rule.
+      if (has_unit && cells.size() == 4 && !cells[3].empty()) {
+        const std::string& unit = cells[3];
+        checkParameterUnit(unit);
+        if (!p.unit.empty() && p.unit != unit)
+          throw std::invalid_argument("'" + cells[0] + "' says unit '" + p.unit + "', the unit column '" + unit + "'");
+        p.unit = unit;
+      }
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(where + ": " + e.what());
+    }
     if (!names.insert(p.name).second)
       throw std::runtime_error(where + ": parameter '" + p.name + "' appears twice");
     p.min = parseBound(cells[1], where, "min");
     p.max = parseBound(cells[2], where, "max");
     if (!(p.min < p.max))
       throw std::runtime_error(where + ": parameter '" + p.name + "' needs min < max, got [" + cells[1] + ", " + cells[2] + "]");
-    if (has_unit && cells.size() == 4) p.unit = cells[3];
     params.push_back(p);
   }
   if (!header_seen) throw std::runtime_error(path + ": empty parameter spec (no header)");

@@ -16,6 +16,7 @@
 #include "quads/quad_mesh_io.h"
 #include "util/atomic_file.h"
 #include "util/interrupt.h"
+#include "util/parameter_header.h"
 
 namespace isoquad {
 
@@ -57,7 +58,8 @@ void writeQuadsTable(const FamilyTable& table, const std::vector<std::string>& o
   AtomicFile file(path);
   std::ofstream out(file.temp());
   out << "mesh";
-  for (const auto& name : table.parameter_names) out << ',' << name;
+  for (size_t k = 0; k < table.parameter_names.size(); ++k)
+    out << ',' << parameterHeader(table.parameter_names[k], k < table.parameter_units.size() ? table.parameter_units[k] : "");
   out << '\n';
   char number[32];
   for (size_t i = 0; i < table.instances.size(); ++i) {

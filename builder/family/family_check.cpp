@@ -95,6 +95,7 @@ nlohmann::json toJson(const FamilyReport& r) {
   json j;
   j["family"] = r.table.csv_path;
   j["parameters"] = r.table.parameter_names;
+  j["parameter_units"] = r.table.parameter_units;
   j["reference"] = r.reference < 0 ? json(nullptr) : json(r.table.instances[r.reference].mesh_cell);
   j["consistent"] = r.consistent();
   j["table_problems"] = r.table_problems;

@@ -26,17 +26,18 @@ std::vector<ParameterSpec> parameterSpecs(const std::vector<std::string>& names,
       throw std::runtime_error("parameter '" + p.name + "' has the same value in every instance (" +
                                std::to_string(p.min) + "): nothing to interpolate, drop the column");
     p.default_value = 0.5 * (p.min + p.max);
+    if (auto it = o.units.find(p.name); it != o.units.end()) p.unit = it->second;
     if (auto it = o.periods.find(p.name); it != o.periods.end()) {
       if (!(it->second > 0)) throw std::runtime_error("period of '" + p.name + "' must be > 0");
       p.period = it->second;
     }
     specs.push_back(p);
   }
-  for (const auto& [name, period] : o.periods) {
-    bool known = false;
-    for (const auto& n : names) known |= n == name;
-    if (!known) throw std::runtime_error("periodic parameter '" + name + "' is not a column of the table");
-  }
+  auto known = [&](const std::string& name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  for (const auto& [name, period] : o.periods)
+    if (!known(name)) throw std::runtime_error("periodic parameter '" + name + "' is not a column of the table");
+  for (const auto& [name, unit] : o.units)
+    if (!known(name)) throw std::runtime_error("the unit of parameter '" + name + "' is given but it is not a column of the table");
   return specs;
 }
 

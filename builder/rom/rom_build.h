@@ -28,6 +28,7 @@ struct RomOptions {
   KrigingOptions kriging;
   RbfOptions rbf;
   std::map<std::string, double> periods;  // parameter name -> period (parameter units)
+  std::map<std::string, std::string> units;  // parameter name -> unit label (absent: none)
   std::string length_unit;
   int threads = 0;                        // mode fits in parallel; 0: hardware threads
   HyperparameterSharing sharing = HyperparameterSharing::Auto;
@@ -41,7 +42,7 @@ struct RomOptions {
 
 // Returns the ROM of `snapshots` (consumed: its matrix is centred in place and dropped) at
 // the n x D raw parameter values `params` named `names`; throws std::runtime_error on a
-// constant parameter, an unknown periodic parameter or a failed fit.
+// constant parameter, an unknown periodic parameter or unit, or a failed fit.
 Rom buildRom(Snapshots&& snapshots, const std::vector<std::string>& names, const Eigen::MatrixXd& params,
              const RomOptions& options, Progress& progress);
 

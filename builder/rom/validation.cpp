@@ -18,6 +18,11 @@ ValidationResult validateRom(const Rom& rom, const ParamTable& table, Progress& 
     if (it == table.names.end())
       throw std::runtime_error(table.csv_path + ": no column for the ROM's parameter '" + name + "'");
     column[d] = Eigen::Index(it - table.names.begin());
+    // Units are labels, never converted: values in another unit would be silently wrong.
+    const std::string& unit = size_t(column[d]) < table.units.size() ? table.units[size_t(column[d])] : "";
+    if (!unit.empty() && !rom.parameters[d].unit.empty() && unit != rom.parameters[d].unit)
+      throw std::runtime_error(table.csv_path + ": column '" + name + "' is in " + unit + ", the ROM's parameter in " +
+                               rom.parameters[d].unit + " (values are not converted)");
   }
   ValidationResult r;
   double sum2 = 0;

@@ -5,8 +5,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 
 #include "util/input_error.h"
+#include "util/parameter_header.h"
 
 namespace isoquad {
 namespace {
@@ -62,8 +64,15 @@ FamilyTable readParamsCsv(const std::string& csv_path) {
       std::set<std::string> names;
       for (size_t c = 1; c < cells.size(); ++c) {
         if (cells[c].empty()) fail("column " + std::to_string(c + 1) + ": empty parameter name");
-        if (!names.insert(cells[c]).second) fail("column " + std::to_string(c + 1) + ": parameter '" + cells[c] + "' repeated");
-        t.parameter_names.push_back(cells[c]);
+        ParameterHeader h;
+        try {
+          h = parseParameterHeader(cells[c]);
+        } catch (const std::invalid_argument& e) {
+          fail("column " + std::to_string(c + 1) + ": " + e.what());
+        }
+        if (!names.insert(h.name).second) fail("column " + std::to_string(c + 1) + ": parameter '" + h.name + "' repeated");
+        t.parameter_names.push_back(h.name);
+        t.parameter_units.push_back(h.unit);
       }
       have_header = true;
       continue;

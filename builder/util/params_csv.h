@@ -1,5 +1,6 @@
 #pragma once
-// A family file: `params.csv` with header `mesh,<p1>,<p2>,...` and one row per instance.
+// A family file: `params.csv` with header `mesh,<p1>,<p2>,...` and one row per instance; a
+// parameter's header cell may carry its unit, `height[mm]` (util/parameter_header.h).
 // Mesh paths are relative to the CSV's folder; parameters must be finite numbers. The one
 // reader of the format: the family stages and the ROM (rom/param_table.h) both use it.
 #include <string>
@@ -17,6 +18,7 @@ struct FamilyInstance {
 struct FamilyTable {
   std::string csv_path;
   std::vector<std::string> parameter_names;
+  std::vector<std::string> parameter_units;  // one per name; "" when its header cell has no [unit]
   std::vector<FamilyInstance> instances;
 };
 

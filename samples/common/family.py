@@ -1,6 +1,7 @@
 """Runs a sample family script: reads the committed design tables, builds and meshes every
 instance with gmsh/OpenCASCADE (in parallel), writes binary STL, params.csv (header
-`mesh,<params>`), landmarks.json, and the same under validation/ for the validation points.
+`mesh,<params>`, each `name[unit]` as in the design), landmarks.json, and the same under
+validation/ for the validation points.
 
 A family module gives:
   NAME            file prefix of its meshes
@@ -26,8 +27,14 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mesh_io  # noqa: E402
 
 
+def parameter_name(cell):
+    """The name of a header cell `name` or `name[unit]` (the unit is the builder's to read)."""
+    return cell.split("[", 1)[0].strip() if cell.rstrip().endswith("]") else cell.strip()
+
+
 def read_design(path):
-    """Returns (names, rows) of a design CSV written by `isoquad design` (rows keep the text)."""
+    """Returns (header cells, rows) of a design CSV written by `isoquad design` (rows keep the
+    text; a cell is `name[unit]` when the spec gives a unit)."""
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     if not rows:
@@ -48,7 +55,7 @@ def _mesh_instance(job):
     module_path, out_dir, mesh_name, names, values, coarse = job
     import gmsh  # each worker process owns its gmsh session
     family = _load(module_path)
-    p = {n: float(v) for n, v in zip(names, values)}
+    p = {parameter_name(n): float(v) for n, v in zip(names, values)}
     t0 = time.time()
     gmsh.initialize(readConfigFiles=False)
     try:
@@ -105,7 +112,7 @@ def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse, module=N
                    "note": "named points computed from each instance's parameters; same name = analogous point",
                    "instances": [{"mesh": m, "points": lm} for m, _, _, lm in results]}, f, indent=1)
     if module is not None and hasattr(module, "sidecar"):
-        file_name, doc = module.sidecar([(m, {n: float(v) for n, v in zip(names, r)})
+        file_name, doc = module.sidecar([(m, {parameter_name(n): float(v) for n, v in zip(names, r)})
                                          for (m, *_), r in zip(results, rows)])
         with open(os.path.join(out_dir, file_name), "w") as f:
             if isinstance(doc, str):  # already formatted by the module

@@ -37,6 +37,21 @@ TEST(ParamsCsv, ReadsNamesRowsAndRelativePaths) {
   EXPECT_DOUBLE_EQ(t.instances[1].params[1], 45);
 }
 
+TEST(ParamsCsv, HeaderCellsCarryUnits) {
+  FamilyTable t = readParamsCsv(csv("p_units.csv", "mesh,height[mm], angle [deg] ,ratio\na.stl,1,2,3\n"));
+  EXPECT_EQ(t.parameter_names, (std::vector<std::string>{"height", "angle", "ratio"}));
+  EXPECT_EQ(t.parameter_units, (std::vector<std::string>{"mm", "deg", ""}));
+  std::string p = csv("p_unit_open.csv", "mesh,a,height[mm\nx.stl,1,2\n");
+  EXPECT_EQ(errorOf(p), p + ": line 1: column 3: 'height[mm': the unit must close the cell, as in name[unit]");
+  p = csv("p_unit_empty.csv", "mesh,height[]\nx.stl,1\n");
+  EXPECT_NE(errorOf(p).find("line 1: column 2: 'height[]': empty unit"), std::string::npos);
+  p = csv("p_unit_noname.csv", "mesh,[mm]\nx.stl,1\n");
+  EXPECT_NE(errorOf(p).find("line 1: column 2: '[mm]': empty parameter name"), std::string::npos);
+  // The name is what counts for repeats: a second unit does not make a second parameter.
+  p = csv("p_unit_dup.csv", "mesh,h[mm],h[cm]\nx.stl,1,2\n");
+  EXPECT_NE(errorOf(p).find("column 3: parameter 'h' repeated"), std::string::npos);
+}
+
 TEST(ParamsCsv, ErrorsNameFileLineAndColumn) {
   std::string p = csv("p_num.csv", "mesh,a,b\nx.stl,1,2\nx.stl,1,zz\n");
   EXPECT_EQ(errorOf(p), p + ": line 3: column 3 (b): 'zz' is not a finite number");

@@ -56,3 +56,7 @@ set_tests_properties(packaging.find_package_version_1_0 PROPERTIES
   PASS_REGULAR_EXPRESSION "found isoquad ${PROJECT_VERSION}")
 set_tests_properties(packaging.find_package_version_2_0 PROPERTIES
   PASS_REGULAR_EXPRESSION "requested version \"2.0\".*version: ${PROJECT_VERSION}")
+
+# An ASan build's libraries need the sanitizer runtime in every host: not what a user installs.
+get_property(pkg_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${pkg_tests} PROPERTIES LABELS nosan)

@@ -34,6 +34,13 @@ function(rom_cli_test name code regex)
 endfunction()
 rom_cli_test(build_validate 0 "validation on 10 held-out instances: RMS"
   ${ROM_FIX}/train.csv -o ${ROM_FIX}/train.iqrom --validate ${ROM_FIX}/test.csv --modes 8 --quiet --unit mm)
+set_tests_properties(rom_cli_build_validate PROPERTIES FIXTURES_SETUP rom_cli_train)
+# Units from the table's `height[mm]` header cells into the file, read back through the runtime.
+add_test(NAME rom_cli_units_round_trip COMMAND ${ISOQUAD} info ${ROM_FIX}/train.iqrom)
+set_tests_properties(rom_cli_units_round_trip PROPERTIES FIXTURES_REQUIRED "rom_cli;rom_cli_train"
+  PASS_REGULAR_EXPRESSION "height +\\[mm\\] +min 0\\.[0-9]+.*position +\\[mm\\].*stretch +\\[\\] +min")
+rom_cli_test(validate_unit_clash 1 "test_cm.csv: column 'height' is in cm, the ROM's parameter in mm"
+  ${ROM_FIX}/train.csv -o ${ROM_FIX}/x.iqrom --validate ${ROM_FIX}/test_cm.csv --interp rbf --modes 3 --quiet)
 rom_cli_test(json 0 "\"loo_rms_length\":[0-9.e-]+.*\"validation\":[{]\"count\":10"
   ${ROM_FIX}/train.csv -o ${ROM_FIX}/train_json.iqrom --validate ${ROM_FIX}/test.csv --json --kernel matern52 --nugget auto)
 rom_cli_test(rbf_periodic 0 "interpolation: rbf, kernel mq"

@@ -58,17 +58,19 @@ if(TARGET isoquad)
              $<TARGET_FILE:isoquad> ${ARGN})
     set_tests_properties(runtime.cli.${name} PROPERTIES FIXTURES_REQUIRED runtime_roms)
   endfunction()
-  runtime_cli_expect(eval_unknown_param 2 "no parameter 'nope'. its parameters are radius, twist"
+  runtime_cli_expect(eval_unknown_param 2 "no parameter 'nope'. its parameters are radius \\[mm\\] in \\[1, 2\\], twist \\[rad\\] in \\[0, 1.5\\]"
     eval ${RT_OUT}/twist.iqrom --set nope=1 -o ${RT_OUT}/x.glb)
   runtime_cli_expect(eval_far_extrapolation 1
-    "error: the result is not finite .*'radius' = 1e\\+40 \\(range \\[1, 2\\]\\) is too far outside"
+    "error: the result is not finite .*'radius' = 1e\\+40 mm \\(range \\[1, 2\\] mm\\) is too far outside"
     eval ${RT_OUT}/twist.iqrom --set radius=1e40 --range extrapolate -o ${RT_OUT}/cli_far.obj)
   add_test(NAME runtime.cli.eval_far_writes_nothing COMMAND sh -c "! test -e ${RT_OUT}/cli_far.obj")
   set_tests_properties(runtime.cli.eval_far_writes_nothing PROPERTIES DEPENDS runtime.cli.eval_far_extrapolation)
   runtime_cli_expect(eval_range_error 1
-    "error: parameter 'height' = 5 is outside its range \\[1, 3\\] \\(range policy: error\\)"
+    "error: parameter 'height' = 5 mm is outside its range \\[1, 3\\] mm \\(range policy: error\\)"
     eval ${RT_OUT}/cylinder.iqrom --set height=5 --range error -o ${RT_OUT}/x.obj)
-  runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: 'height' = 5 \\(range \\[1, 3\\]\\)"
+  runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: 'height' = 5 mm \\(range \\[1, 3\\] mm\\)"
+    eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
+  runtime_cli_expect(eval_prints_point 0 "^at radius = 1.5 mm, height = 5 mm$"
     eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
   runtime_cli_expect(eval_flag_typo 2 "unknown option --rnage. did you mean --range\\?"
     eval ${RT_OUT}/twist.iqrom --rnage error -o ${RT_OUT}/x.obj)

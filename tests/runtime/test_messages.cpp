@@ -55,7 +55,7 @@ TEST(RuntimeMessages, FarExtrapolationIsRefusedNotWrittenAsNaN) {
     EXPECT_EQ(iq_eval(m, near, 2, &extra, pos.data(), pos.size(), nullptr, 0, nullptr), IQ_OK);
     for (float v : pos) ASSERT_TRUE(std::isfinite(v));
     const std::string msg = explain(m, {1e40, 1}, IQ_RANGE_EXTRAPOLATE, IQ_ERR_NONFINITE);
-    EXPECT_NE(msg.find("'radius' = 1e+40 (range [1, 2]) is too far outside"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'radius' = 1e+40 mm (range [1, 2] mm) is too far outside"), std::string::npos) << msg;
     EXPECT_EQ(msg.find("height"), std::string::npos) << msg;
     EXPECT_EQ(msg.find("twist"), std::string::npos) << msg;
     explain(m, {2.5, 1}, IQ_RANGE_EXTRAPOLATE, IQ_OK);
@@ -77,10 +77,10 @@ TEST(RuntimeMessages, RangeErrorsNameTheParameterItsValueAndItsRange) {
   auto model = openParts(cylinderRom());
   iq_model* m = model.get();
   std::string msg = explain(m, {1.5, 3.5}, IQ_RANGE_ERROR, IQ_ERR_OUT_OF_RANGE);
-  EXPECT_EQ(msg, "parameter 'height' = 3.5 is outside its range [1, 3] (range policy: error)");
+  EXPECT_EQ(msg, "parameter 'height' = 3.5 mm is outside its range [1, 3] mm (range policy: error)");
   // Just past the end prints as itself, not rounded onto the bound.
   msg = explain(m, {1.5, 3.0000001}, IQ_RANGE_ERROR, IQ_ERR_OUT_OF_RANGE);
-  EXPECT_EQ(msg, "parameter 'height' = 3.0000001 is outside its range [1, 3] (range policy: error)");
+  EXPECT_EQ(msg, "parameter 'height' = 3.0000001 mm is outside its range [1, 3] mm (range policy: error)");
   msg = explain(m, {NAN, 2}, IQ_RANGE_CLAMP, IQ_ERR_PARAM_NAN);
   EXPECT_NE(msg.find("parameter 'radius' is nan"), std::string::npos) << msg;
   msg = explain(m, {1.5}, IQ_RANGE_CLAMP, IQ_ERR_SIZE);
@@ -88,15 +88,26 @@ TEST(RuntimeMessages, RangeErrorsNameTheParameterItsValueAndItsRange) {
   msg = explain(m, {1.5, 2}, (iq_range_policy)7, IQ_ERR_ARGUMENT);
   EXPECT_NE(msg.find("range policy 7"), std::string::npos) << msg;
   // On success the message says what the range policy did ("" inside the box).
-  EXPECT_EQ(explain(m, {1.5, 3.5}, IQ_RANGE_CLAMP, IQ_OK), "clamped into the range: 'height' = 3.5 (range [1, 3])");
+  EXPECT_EQ(explain(m, {1.5, 3.5}, IQ_RANGE_CLAMP, IQ_OK), "clamped into the range: 'height' = 3.5 mm (range [1, 3] mm)");
   EXPECT_EQ(explain(m, {0.5, 3.5}, IQ_RANGE_EXTRAPOLATE, IQ_OK),
-            "extrapolated: 'radius' = 0.5 (range [1, 2]), 'height' = 3.5 (range [1, 3])");
+            "extrapolated: 'radius' = 0.5 mm (range [1, 2] mm), 'height' = 3.5 mm (range [1, 3] mm)");
   EXPECT_EQ(explain(m, {1.5, 2}, IQ_RANGE_ERROR, IQ_OK), "");
   // The status agrees with iq_eval's.
   std::vector<float> pos(3 * iq_vertex_count(m));
   const double out[2] = {1.5, 3.5};
   iq_eval_options err = {IQ_RANGE_ERROR};
   EXPECT_EQ(iq_eval(m, out, 2, &err, pos.data(), pos.size(), nullptr, 0, nullptr), IQ_ERR_OUT_OF_RANGE);
+}
+
+TEST(RuntimeMessages, AParameterWithoutUnitIsShownWithoutOne) {
+  RomParts parts = cylinderRom();
+  parts.params[1].unit = "";
+  auto model = openParts(parts);
+  ASSERT_TRUE(model);
+  EXPECT_EQ(explain(model.get(), {1.5, 3.5}, IQ_RANGE_ERROR, IQ_ERR_OUT_OF_RANGE),
+            "parameter 'height' = 3.5 is outside its range [1, 3] (range policy: error)");
+  EXPECT_EQ(explain(model.get(), {0.5, 3.5}, IQ_RANGE_CLAMP, IQ_OK),
+            "clamped into the range: 'radius' = 0.5 mm (range [1, 2] mm), 'height' = 3.5 (range [1, 3])");
 }
 
 TEST(RuntimeMessages, NewStatusesHaveMessages) {

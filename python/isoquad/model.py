@@ -1,0 +1,306 @@
+"""isoquad.Model: one .iqrom file opened through the C runtime."""
+import os
+import warnings
+from ctypes import POINTER, byref, c_double, c_float, c_uint, c_uint32, c_void_p
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _library as _c
+
+_lib = _c.lib
+_POLICIES = {"clamp": 0, "extrapolate": 1, "error": 2}
+_CLAMPED, _EXTRAPOLATED = 1, 2  # IQ_EVAL_CLAMPED, IQ_EVAL_EXTRAPOLATED
+_IO_ERROR = 6                   # IQ_ERR_IO
+
+
+class IsoquadError(RuntimeError):
+    """A runtime call failed; `status` is the iq_status code, the message names the fault."""
+
+    def __init__(self, message, status):
+        super().__init__(message)
+        self.status = status
+
+
+class IsoquadWarning(UserWarning):
+    """A point was clamped into (or extrapolated outside) the parameter box."""
+
+
+class Parameter(NamedTuple):
+    name: str
+    unit: str       # "" when the ROM gives none
+    min: float
+    max: float
+    default: float
+    period: float   # 0: not cyclic
+
+
+class Mesh(NamedTuple):
+    positions: np.ndarray  # (V, 3) float32
+    quads: np.ndarray      # (Q, 4) uint32, counter-clockwise
+
+
+class Uncertainty(NamedTuple):
+    """Predicted RMS error in length units (arrays of n values for a batch)."""
+    kriging_rms: float
+    truncation_rms: float
+    total_rms: float
+
+
+def _status_message(status):
+    return _lib.iq_status_message(status).decode()
+
+
+def _ptr(array, ctype):
+    return array.ctypes.data_as(POINTER(ctype))
+
+
+class Model:
+    """A reduced order model. `range_policy` says what eval does with a point outside the
+    parameter box: "clamp" (default, with an IsoquadWarning), "extrapolate" (warning too) or
+    "error" (IsoquadError). The model is read-only; evaluations may run in parallel threads
+    (ctypes releases the GIL during each call)."""
+
+    def __init__(self, path, range_policy="clamp"):
+        if range_policy not in _POLICIES:
+            raise ValueError("range_policy must be one of %s, not %r" % (", ".join(_POLICIES), range_policy))
+        self.path = os.fspath(path)
+        self.range_policy = range_policy
+        self._m = c_void_p()
+        err = _c.Error()
+        status = _lib.iq_open_file(os.fsencode(self.path), None, byref(self._m), byref(err))
+        if status != 0:
+            self._m = c_void_p()
+            raise IsoquadError(err.message.decode(errors="replace"), status)
+        m = self._m
+        self.vertex_count = _lib.iq_vertex_count(m)
+        self.quad_count = _lib.iq_quad_count(m)
+        self.triangle_count = _lib.iq_triangle_count(m)
+        self.mode_count = _lib.iq_mode_count(m)
+        self.snapshot_count = _lib.iq_snapshot_count(m)
+        self.has_variance = bool(_lib.iq_has_variance(m))
+        self.quantized = bool(_lib.iq_is_quantized(m))
+        self.length_unit = _lib.iq_length_unit(m).decode()
+        params = []
+        info = _c.ParameterInfo()
+        for d in range(_lib.iq_parameter_count(m)):
+            _lib.iq_get_parameter(m, d, byref(info))
+            params.append(Parameter(info.name.decode(), info.unit.decode(), info.min, info.max,
+                                    info.default_value, info.period))
+        self.parameters = tuple(params)
+        self._index = {p.name: d for d, p in enumerate(params)}
+        quads = np.empty((self.quad_count, 4), dtype=np.uint32)
+        triangles = np.empty((self.triangle_count, 3), dtype=np.uint32)
+        _lib.iq_get_quads(m, _ptr(quads, c_uint32), quads.size)
+        _lib.iq_get_triangles(m, _ptr(triangles, c_uint32), triangles.size)
+        quads.flags.writeable = triangles.flags.writeable = False
+        self.quads, self.triangles = quads, triangles
+
+    # ---- lifetime ----
+    def close(self):
+        """Releases the model (also done when it is garbage collected)."""
+        if getattr(self, "_m", None) and self._m.value:
+            _lib.iq_close(self._m)
+            self._m = c_void_p()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        self.close()
+
+    def __repr__(self):
+        ps = ", ".join("%s%s" % (p.name, " [%s]" % p.unit if p.unit else "") for p in self.parameters)
+        return "<isoquad.Model %s: %d vertices, %d quads, %d modes; %s>" % (
+            self.path, self.vertex_count, self.quad_count, self.mode_count, ps)
+
+    def _model(self):
+        if not self._m.value:
+            raise ValueError("the model %s is closed" % self.path)
+        return self._m
+
+    # ---- parameter points ----
+    @property
+    def parameter_names(self):
+        return tuple(p.name for p in self.parameters)
+
+    @property
+    def defaults(self):
+        """The default point (D values, float64)."""
+        return np.array([p.default for p in self.parameters], dtype=np.float64)
+
+    def point(self, point=None, /, **values):
+        """The D parameter values (float64) of `point` (a sequence of D numbers, a dict
+        name -> value, or None for the defaults) with `values` set by name."""
+        D = len(self.parameters)
+        if point is None:
+            x = self.defaults
+        elif isinstance(point, dict):
+            x = self.defaults
+            values = {**point, **values}
+        else:
+            x = np.array(point, dtype=np.float64).reshape(-1)
+            if x.size != D:
+                raise ValueError("%d parameter values given, %s has %d (%s)" % (
+                    x.size, self.path, D, ", ".join(self.parameter_names)))
+        for name, v in values.items():
+            if name not in self._index:
+                raise ValueError("%s has no parameter %r; its parameters are %s" % (
+                    self.path, name, self._describe_parameters()))
+            x[self._index[name]] = float(v)
+        return np.ascontiguousarray(x, dtype=np.float64)
+
+    def _describe_parameters(self):
+        return ", ".join("%s%s in [%g, %g]" % (p.name, " [%s]" % p.unit if p.unit else "", p.min, p.max)
+                         for p in self.parameters)
+
+    def _options(self):
+        return _c.EvalOptions(_POLICIES[self.range_policy])
+
+    def _check(self, status, x, options):
+        """Raises IsoquadError with the runtime's explanation of a failed eval at x."""
+        if status == 0:
+            return
+        err = _c.Error()
+        _lib.iq_explain_eval(self._model(), _ptr(x, c_double), x.size, byref(options), byref(err))
+        message = err.message.decode(errors="replace") if err.status == status else _status_message(status)
+        raise IsoquadError(message, status)
+
+    def _warn(self, flags, x, options):
+        if flags & (_CLAMPED | _EXTRAPOLATED):
+            err = _c.Error()
+            _lib.iq_explain_eval(self._model(), _ptr(x, c_double), x.size, byref(options), byref(err))
+            warnings.warn(err.message.decode(errors="replace"), IsoquadWarning, stacklevel=3)
+
+    # ---- evaluation ----
+    def eval(self, point=None, /, **values):
+        """Returns Mesh(positions (V, 3) float32, quads (Q, 4) uint32) at the point (see
+        `point`: unset parameters take their defaults)."""
+        x = self.point(point, **values)
+        positions = np.empty((self.vertex_count, 3), dtype=np.float32)
+        options, flags = self._options(), c_uint(0)
+        status = _lib.iq_eval(self._model(), _ptr(x, c_double), x.size, byref(options),
+                              _ptr(positions, c_float), positions.size, None, 0, byref(flags))
+        self._check(status, x, options)
+        self._warn(flags.value, x, options)
+        return Mesh(positions, self.quads)
+
+    def normals(self, positions):
+        """Area-weighted unit vertex normals (V, 3) float32 of positions with this topology."""
+        p = np.ascontiguousarray(positions, dtype=np.float32)
+        if p.shape != (self.vertex_count, 3):
+            raise ValueError("positions must be (%d, 3), not %s" % (self.vertex_count, p.shape))
+        n = np.empty_like(p)
+        status = _lib.iq_compute_normals(self._model(), _ptr(p, c_float), p.size, _ptr(n, c_float), n.size)
+        if status != 0:
+            raise IsoquadError(_status_message(status), status)
+        return n
+
+    def coefficients(self, point=None, /, **values):
+        """The K mode coefficients (float64) at the point."""
+        x = self.point(point, **values)
+        c = np.empty(self.mode_count, dtype=np.float64)
+        options, flags = self._options(), c_uint(0)
+        status = _lib.iq_eval_coefficients(self._model(), _ptr(x, c_double), x.size, byref(options),
+                                           _ptr(c, c_double), c.size, byref(flags))
+        self._check(status, x, options)
+        return c
+
+    def eval_batch(self, points):
+        """Positions (n, V, 3) float32 at the n rows of `points` (an (n, D) array). One C call
+        per row into the one output array: the cost is n evaluations plus about a microsecond
+        of Python per row. Points outside the box follow range_policy; one warning says how
+        many were clamped or extrapolated."""
+        P = self._batch_points(points)
+        out = np.empty((P.shape[0], self.vertex_count, 3), dtype=np.float32)
+        options, flags = self._options(), c_uint(0)
+        m, per_row, moved = self._model(), self.vertex_count * 3, 0
+        for i in range(P.shape[0]):
+            row = P[i]
+            status = _lib.iq_eval(m, _ptr(row, c_double), row.size, byref(options),
+                                  _ptr(out[i], c_float), per_row, None, 0, byref(flags))
+            if status != 0:
+                try:
+                    self._check(status, np.ascontiguousarray(row), options)
+                except IsoquadError as e:
+                    raise IsoquadError("row %d: %s" % (i, e), status) from None
+            moved += bool(flags.value & (_CLAMPED | _EXTRAPOLATED))
+        if moved:
+            warnings.warn("%d of %d points were %s the parameter box" % (
+                moved, P.shape[0], "clamped into" if self.range_policy == "clamp" else "extrapolated outside"),
+                IsoquadWarning, stacklevel=2)
+        return out
+
+    def _batch_points(self, points):
+        P = np.ascontiguousarray(points, dtype=np.float64)
+        D = len(self.parameters)
+        if P.ndim == 1 and D == 1:
+            P = P.reshape(-1, 1)
+        if P.ndim != 2 or P.shape[1] != D:
+            raise ValueError("points must be an (n, %d) array (%s), not %s" % (
+                D, ", ".join(self.parameter_names), P.shape))
+        return P
+
+    def uncertainty(self, point=None, /, **values):
+        """Uncertainty(kriging_rms, truncation_rms, total_rms) at the point, in length units;
+        IsoquadError for a model without kriging variance data (an RBF model)."""
+        x = self.point(point, **values)
+        u, options, flags = _c.Uncertainty(), self._options(), c_uint(0)
+        status = _lib.iq_eval_uncertainty(self._model(), _ptr(x, c_double), x.size, byref(options),
+                                          byref(u), byref(flags))
+        self._check(status, x, options)
+        return Uncertainty(u.kriging_rms, u.truncation_rms, u.total_rms)
+
+    def uncertainty_batch(self, points):
+        """Uncertainty of arrays (n values each) at the n rows of an (n, D) array."""
+        P = self._batch_points(points)
+        out = np.empty((P.shape[0], 3), dtype=np.float64)
+        u, options, flags = _c.Uncertainty(), self._options(), c_uint(0)
+        m = self._model()
+        for i in range(P.shape[0]):
+            status = _lib.iq_eval_uncertainty(m, _ptr(P[i], c_double), P.shape[1], byref(options),
+                                              byref(u), byref(flags))
+            if status != 0:
+                self._check(status, np.ascontiguousarray(P[i]), options)
+            out[i] = (u.kriging_rms, u.truncation_rms, u.total_rms)
+        return Uncertainty(out[:, 0], out[:, 1], out[:, 2])
+
+    # ---- export ----
+    def export_glb(self, path, point=None, /, *, morph_targets=False, animate=None, keyframes=0, duration=0.0,
+                   **values):
+        """Writes a GLB at the point: the shape (quads split into triangles, normals), or with
+        morph_targets=True the whole ROM as morph targets with weights set for the point and,
+        with animate=NAME, an animation sweeping that parameter (keyframes, duration seconds;
+        0: the runtime's defaults). A parameter named like one of these options is given in
+        `point` as a dict."""
+        if animate is not None and not morph_targets:
+            raise ValueError("animate needs morph_targets=True")
+        x = self.point(point, **values)
+        o = _c.ExportOptions(_POLICIES[self.range_policy], 0, 0, int(keyframes), float(duration))
+        if animate is not None:
+            if animate not in self._index:
+                raise ValueError("animate: %s has no parameter %r; its parameters are %s" % (
+                    self.path, animate, self._describe_parameters()))
+            o.animate, o.animate_parameter = 1, self._index[animate]
+        write = _lib.iq_write_morph_glb_file if morph_targets else _lib.iq_write_glb_file
+        self._export(write, path, x, o)
+
+    def export_obj(self, path, point=None, /, **values):
+        """Writes a Wavefront OBJ at the point: vertices in model order, quads kept."""
+        x = self.point(point, **values)
+        self._export(_lib.iq_write_obj_file, path, x, _c.ExportOptions(_POLICIES[self.range_policy]))
+
+    def _export(self, write, path, x, o):
+        path = os.fspath(path)
+        status = write(self._model(), _ptr(x, c_double), x.size, byref(o), os.fsencode(path))
+        if status == 0:
+            return
+        if status == _IO_ERROR:
+            raise IsoquadError("%s: %s" % (path, _status_message(status)), status)
+        try:
+            self._check(status, x, self._options())
+        except IsoquadError as e:
+            raise IsoquadError("%s: %s" % (path, e), status) from None
