@@ -14,6 +14,7 @@ packages=(
   libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev
   python3-gmsh python3-numpy python3-sklearn python3-matplotlib
+  python3-pytest python3-venv python3-setuptools python3-wheel  # python/: tests, offline pip install into a venv
   slurm-wlm munge  # the Slurm route's test starts a single-node cluster (tests/family/slurm_route.sh)
 )
 # The machine may already carry a Node.js with its own npm (which conflicts with Debian's npm).

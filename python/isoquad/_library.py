@@ -10,8 +10,7 @@ to try the next):
 import ctypes
 import os
 
-from ctypes import POINTER, Structure, c_char, c_char_p, c_double, c_float, c_int, c_long, c_size_t, c_uint, \
-    c_uint32, c_void_p
+from ctypes import Structure, c_char, c_char_p, c_double, c_int, c_long, c_size_t, c_uint, c_void_p
 
 #: The runtime major version this package speaks (isoquad.h IQ_VERSION_MAJOR).
 API_MAJOR = 1
@@ -83,35 +82,36 @@ def _load():
 
 
 def _declare(lib):
-    model = c_void_p
-    dp, fp, up = POINTER(c_double), POINTER(c_float), POINTER(c_uint)
+    # Every pointer is passed as an address (c_void_p: numpy's .ctypes.data, ctypes.addressof):
+    # converting arguments costs ~0.2 us a call instead of ~2 us with POINTER types.
+    P = c_void_p
     sigs = {
         "iq_status_message": (c_char_p, [c_int]),
         "iq_version": (c_uint, []),
-        "iq_open_file": (c_int, [c_char_p, POINTER(OpenOptions), POINTER(c_void_p), POINTER(Error)]),
-        "iq_close": (None, [model]),
-        "iq_parameter_count": (c_size_t, [model]),
-        "iq_vertex_count": (c_size_t, [model]),
-        "iq_quad_count": (c_size_t, [model]),
-        "iq_triangle_count": (c_size_t, [model]),
-        "iq_mode_count": (c_size_t, [model]),
-        "iq_snapshot_count": (c_size_t, [model]),
-        "iq_has_variance": (c_int, [model]),
-        "iq_is_quantized": (c_int, [model]),
-        "iq_length_unit": (c_char_p, [model]),
-        "iq_get_parameter": (c_int, [model, c_size_t, POINTER(ParameterInfo)]),
-        "iq_find_parameter": (c_long, [model, c_char_p]),
-        "iq_default_parameters": (c_int, [model, dp, c_size_t]),
-        "iq_get_quads": (c_int, [model, POINTER(c_uint32), c_size_t]),
-        "iq_get_triangles": (c_int, [model, POINTER(c_uint32), c_size_t]),
-        "iq_eval_coefficients": (c_int, [model, dp, c_size_t, POINTER(EvalOptions), dp, c_size_t, up]),
-        "iq_eval": (c_int, [model, dp, c_size_t, POINTER(EvalOptions), fp, c_size_t, fp, c_size_t, up]),
-        "iq_explain_eval": (c_int, [model, dp, c_size_t, POINTER(EvalOptions), POINTER(Error)]),
-        "iq_compute_normals": (c_int, [model, fp, c_size_t, fp, c_size_t]),
-        "iq_eval_uncertainty": (c_int, [model, dp, c_size_t, POINTER(EvalOptions), POINTER(Uncertainty), up]),
-        "iq_write_glb_file": (c_int, [model, dp, c_size_t, POINTER(ExportOptions), c_char_p]),
-        "iq_write_morph_glb_file": (c_int, [model, dp, c_size_t, POINTER(ExportOptions), c_char_p]),
-        "iq_write_obj_file": (c_int, [model, dp, c_size_t, POINTER(ExportOptions), c_char_p]),
+        "iq_open_file": (c_int, [c_char_p, P, P, P]),
+        "iq_close": (None, [P]),
+        "iq_parameter_count": (c_size_t, [P]),
+        "iq_vertex_count": (c_size_t, [P]),
+        "iq_quad_count": (c_size_t, [P]),
+        "iq_triangle_count": (c_size_t, [P]),
+        "iq_mode_count": (c_size_t, [P]),
+        "iq_snapshot_count": (c_size_t, [P]),
+        "iq_has_variance": (c_int, [P]),
+        "iq_is_quantized": (c_int, [P]),
+        "iq_length_unit": (c_char_p, [P]),
+        "iq_get_parameter": (c_int, [P, c_size_t, P]),
+        "iq_find_parameter": (c_long, [P, c_char_p]),
+        "iq_default_parameters": (c_int, [P, P, c_size_t]),
+        "iq_get_quads": (c_int, [P, P, c_size_t]),
+        "iq_get_triangles": (c_int, [P, P, c_size_t]),
+        "iq_eval_coefficients": (c_int, [P, P, c_size_t, P, P, c_size_t, P]),
+        "iq_eval": (c_int, [P, P, c_size_t, P, P, c_size_t, P, c_size_t, P]),
+        "iq_explain_eval": (c_int, [P, P, c_size_t, P, P]),
+        "iq_compute_normals": (c_int, [P, P, c_size_t, P, c_size_t]),
+        "iq_eval_uncertainty": (c_int, [P, P, c_size_t, P, P, P]),
+        "iq_write_glb_file": (c_int, [P, P, c_size_t, P, c_char_p]),
+        "iq_write_morph_glb_file": (c_int, [P, P, c_size_t, P, c_char_p]),
+        "iq_write_obj_file": (c_int, [P, P, c_size_t, P, c_char_p]),
     }
     for name, (res, args) in sigs.items():
         f = getattr(lib, name)

@@ -1,7 +1,7 @@
 """isoquad.Model: one .iqrom file opened through the C runtime."""
 import os
 import warnings
-from ctypes import POINTER, byref, c_double, c_float, c_uint, c_uint32, c_void_p
+from ctypes import addressof as _ref, c_uint, c_void_p
 from typing import NamedTuple
 
 import numpy as np
@@ -12,6 +12,8 @@ _lib = _c.lib
 _POLICIES = {"clamp": 0, "extrapolate": 1, "error": 2}
 _CLAMPED, _EXTRAPOLATED = 1, 2  # IQ_EVAL_CLAMPED, IQ_EVAL_EXTRAPOLATED
 _IO_ERROR = 6                   # IQ_ERR_IO
+if _c.ctypes.sizeof(_c.Uncertainty) != 3 * 8:
+    raise ImportError("isoquad: iq_uncertainty is not three doubles on this platform")
 
 
 class IsoquadError(RuntimeError):
@@ -51,8 +53,9 @@ def _status_message(status):
     return _lib.iq_status_message(status).decode()
 
 
-def _ptr(array, ctype):
-    return array.ctypes.data_as(POINTER(ctype))
+def _at(array):
+    """The address of a C-contiguous numpy array's first element."""
+    return array.ctypes.data
 
 
 class Model:
@@ -68,7 +71,7 @@ class Model:
         self.range_policy = range_policy
         self._m = c_void_p()
         err = _c.Error()
-        status = _lib.iq_open_file(os.fsencode(self.path), None, byref(self._m), byref(err))
+        status = _lib.iq_open_file(os.fsencode(self.path), None, _ref(self._m), _ref(err))
         if status != 0:
             self._m = c_void_p()
             raise IsoquadError(err.message.decode(errors="replace"), status)
@@ -84,15 +87,15 @@ class Model:
         params = []
         info = _c.ParameterInfo()
         for d in range(_lib.iq_parameter_count(m)):
-            _lib.iq_get_parameter(m, d, byref(info))
+            _lib.iq_get_parameter(m, d, _ref(info))
             params.append(Parameter(info.name.decode(), info.unit.decode(), info.min, info.max,
                                     info.default_value, info.period))
         self.parameters = tuple(params)
         self._index = {p.name: d for d, p in enumerate(params)}
         quads = np.empty((self.quad_count, 4), dtype=np.uint32)
         triangles = np.empty((self.triangle_count, 3), dtype=np.uint32)
-        _lib.iq_get_quads(m, _ptr(quads, c_uint32), quads.size)
-        _lib.iq_get_triangles(m, _ptr(triangles, c_uint32), triangles.size)
+        _lib.iq_get_quads(m, _at(quads), quads.size)
+        _lib.iq_get_triangles(m, _at(triangles), triangles.size)
         quads.flags.writeable = triangles.flags.writeable = False
         self.quads, self.triangles = quads, triangles
 
@@ -165,14 +168,14 @@ class Model:
         if status == 0:
             return
         err = _c.Error()
-        _lib.iq_explain_eval(self._model(), _ptr(x, c_double), x.size, byref(options), byref(err))
+        _lib.iq_explain_eval(self._model(), _at(x), x.size, _ref(options), _ref(err))
         message = err.message.decode(errors="replace") if err.status == status else _status_message(status)
         raise IsoquadError(message, status)
 
     def _warn(self, flags, x, options):
         if flags & (_CLAMPED | _EXTRAPOLATED):
             err = _c.Error()
-            _lib.iq_explain_eval(self._model(), _ptr(x, c_double), x.size, byref(options), byref(err))
+            _lib.iq_explain_eval(self._model(), _at(x), x.size, _ref(options), _ref(err))
             warnings.warn(err.message.decode(errors="replace"), IsoquadWarning, stacklevel=3)
 
     # ---- evaluation ----
@@ -182,8 +185,8 @@ class Model:
         x = self.point(point, **values)
         positions = np.empty((self.vertex_count, 3), dtype=np.float32)
         options, flags = self._options(), c_uint(0)
-        status = _lib.iq_eval(self._model(), _ptr(x, c_double), x.size, byref(options),
-                              _ptr(positions, c_float), positions.size, None, 0, byref(flags))
+        status = _lib.iq_eval(self._model(), _at(x), x.size, _ref(options),
+                              _at(positions), positions.size, None, 0, _ref(flags))
         self._check(status, x, options)
         self._warn(flags.value, x, options)
         return Mesh(positions, self.quads)
@@ -194,7 +197,7 @@ class Model:
         if p.shape != (self.vertex_count, 3):
             raise ValueError("positions must be (%d, 3), not %s" % (self.vertex_count, p.shape))
         n = np.empty_like(p)
-        status = _lib.iq_compute_normals(self._model(), _ptr(p, c_float), p.size, _ptr(n, c_float), n.size)
+        status = _lib.iq_compute_normals(self._model(), _at(p), p.size, _at(n), n.size)
         if status != 0:
             raise IsoquadError(_status_message(status), status)
         return n
@@ -204,35 +207,39 @@ class Model:
         x = self.point(point, **values)
         c = np.empty(self.mode_count, dtype=np.float64)
         options, flags = self._options(), c_uint(0)
-        status = _lib.iq_eval_coefficients(self._model(), _ptr(x, c_double), x.size, byref(options),
-                                           _ptr(c, c_double), c.size, byref(flags))
+        status = _lib.iq_eval_coefficients(self._model(), _at(x), x.size, _ref(options),
+                                           _at(c), c.size, _ref(flags))
         self._check(status, x, options)
         return c
 
     def eval_batch(self, points):
         """Positions (n, V, 3) float32 at the n rows of `points` (an (n, D) array). One C call
-        per row into the one output array: the cost is n evaluations plus about a microsecond
-        of Python per row. Points outside the box follow range_policy; one warning says how
-        many were clamped or extrapolated."""
+        per row straight into the one output array: n evaluations plus about a microsecond of
+        Python per row (docs/packaging.md). Points outside the box follow range_policy; one
+        warning says how many were clamped or extrapolated."""
         P = self._batch_points(points)
-        out = np.empty((P.shape[0], self.vertex_count, 3), dtype=np.float32)
+        n, D = P.shape
+        out = np.empty((n, self.vertex_count, 3), dtype=np.float32)
         options, flags = self._options(), c_uint(0)
         m, per_row, moved = self._model(), self.vertex_count * 3, 0
-        for i in range(P.shape[0]):
-            row = P[i]
-            status = _lib.iq_eval(m, _ptr(row, c_double), row.size, byref(options),
-                                  _ptr(out[i], c_float), per_row, None, 0, byref(flags))
+        p0, pstep, o0, ostep = _at(P), P.strides[0], _at(out), out.strides[0]
+        opt, fl = _ref(options), _ref(flags)
+        for i in range(n):
+            status = _lib.iq_eval(m, p0 + i * pstep, D, opt, o0 + i * ostep, per_row, None, 0, fl)
             if status != 0:
-                try:
-                    self._check(status, np.ascontiguousarray(row), options)
-                except IsoquadError as e:
-                    raise IsoquadError("row %d: %s" % (i, e), status) from None
-            moved += bool(flags.value & (_CLAMPED | _EXTRAPOLATED))
+                self._batch_error(i, status, P[i], options)
+            moved += (flags.value & (_CLAMPED | _EXTRAPOLATED)) != 0
         if moved:
             warnings.warn("%d of %d points were %s the parameter box" % (
-                moved, P.shape[0], "clamped into" if self.range_policy == "clamp" else "extrapolated outside"),
+                moved, n, "clamped into" if self.range_policy == "clamp" else "extrapolated outside"),
                 IsoquadWarning, stacklevel=2)
         return out
+
+    def _batch_error(self, i, status, row, options):
+        try:
+            self._check(status, np.ascontiguousarray(row), options)
+        except IsoquadError as e:
+            raise IsoquadError("row %d: %s" % (i, e), status) from None
 
     def _batch_points(self, points):
         P = np.ascontiguousarray(points, dtype=np.float64)
@@ -249,23 +256,24 @@ class Model:
         IsoquadError for a model without kriging variance data (an RBF model)."""
         x = self.point(point, **values)
         u, options, flags = _c.Uncertainty(), self._options(), c_uint(0)
-        status = _lib.iq_eval_uncertainty(self._model(), _ptr(x, c_double), x.size, byref(options),
-                                          byref(u), byref(flags))
+        status = _lib.iq_eval_uncertainty(self._model(), _at(x), x.size, _ref(options),
+                                          _ref(u), _ref(flags))
         self._check(status, x, options)
         return Uncertainty(u.kriging_rms, u.truncation_rms, u.total_rms)
 
     def uncertainty_batch(self, points):
         """Uncertainty of arrays (n values each) at the n rows of an (n, D) array."""
         P = self._batch_points(points)
-        out = np.empty((P.shape[0], 3), dtype=np.float64)
-        u, options, flags = _c.Uncertainty(), self._options(), c_uint(0)
-        m = self._model()
-        for i in range(P.shape[0]):
-            status = _lib.iq_eval_uncertainty(m, _ptr(P[i], c_double), P.shape[1], byref(options),
-                                              byref(u), byref(flags))
+        n, D = P.shape
+        out = np.empty((n, 3), dtype=np.float64)
+        options, flags = self._options(), c_uint(0)
+        m, p0, pstep, o0, ostep = self._model(), _at(P), P.strides[0], _at(out), out.strides[0]
+        opt, fl = _ref(options), _ref(flags)
+        # iq_uncertainty is three doubles (checked at import): a row of `out` is one.
+        for i in range(n):
+            status = _lib.iq_eval_uncertainty(m, p0 + i * pstep, D, opt, o0 + i * ostep, fl)
             if status != 0:
-                self._check(status, np.ascontiguousarray(P[i]), options)
-            out[i] = (u.kriging_rms, u.truncation_rms, u.total_rms)
+                self._batch_error(i, status, P[i], options)
         return Uncertainty(out[:, 0], out[:, 1], out[:, 2])
 
     # ---- export ----
@@ -295,7 +303,7 @@ class Model:
 
     def _export(self, write, path, x, o):
         path = os.fspath(path)
-        status = write(self._model(), _ptr(x, c_double), x.size, byref(o), os.fsencode(path))
+        status = write(self._model(), _at(x), x.size, _ref(o), os.fsencode(path))
         if status == 0:
             return
         if status == _IO_ERROR:
