@@ -33,6 +33,7 @@ val=$fam/validation
 [ -f "$val/params.csv" ] || exit 0
 echo "== validation instances: own quads vs input, ROM vs input"
 IFS=, read -r -a names < <(sed -n 1p "$val/params.csv")
+names=("${names[@]%%\[*}")  # header cells are name[unit]
 mkdir -p "$out/validation"
 tail -n +2 "$val/params.csv" | while IFS=, read -r -a row; do
   mesh=${row[0]}

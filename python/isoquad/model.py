@@ -113,7 +113,10 @@ class Model:
         self.close()
 
     def __del__(self):
-        self.close()
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown may have torn down the library binding first
+            pass
 
     def __repr__(self):
         ps = ", ".join("%s%s" % (p.name, " [%s]" % p.unit if p.unit else "") for p in self.parameters)

@@ -3,9 +3,8 @@ were fitted to (tests/runtime/support/families.cpp) and against the runtime's ow
 import math
 import os
 import subprocess
+import re
 import sys
-import tomllib
-import warnings
 
 import numpy as np
 import pytest
@@ -41,8 +40,8 @@ def twist(rom_dir):
 
 def test_versions_agree():
     here = os.path.dirname(os.path.abspath(__file__))
-    with open(os.path.join(here, "..", "pyproject.toml"), "rb") as f:
-        assert tomllib.load(f)["project"]["version"] == isoquad.__version__
+    with open(os.path.join(here, "..", "pyproject.toml")) as f:
+        assert re.search(r'^version = "([^"]+)"', f.read(), re.M).group(1) == isoquad.__version__
     assert isoquad.runtime_version == isoquad.__version__
     assert os.path.isfile(isoquad.library_path)
 

@@ -25,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "common"))
 sys.path.insert(0, HERE)
 import affine  # noqa: E402
+import family  # noqa: E402
 import mesh_io  # noqa: E402
 import plate  # noqa: E402  (affine puts samples/plate on the path)
 
@@ -51,7 +52,7 @@ def check_set(d, expect, failures):
     for r in rows:
         mesh = r["mesh"]
         a = np.asarray(mats[mesh], float)
-        want = affine.matrix({k: float(v) for k, v in r.items() if k != "mesh"})
+        want = affine.matrix({family.parameter_name(k): float(v) for k, v in r.items() if k != "mesh"})
         if a.shape != (3, 3) or not np.allclose(a, want, atol=1e-9) or np.linalg.det(a) <= 0:
             failures.append("%s/%s: stored A %s, its parameters give %s" % (d, mesh, a.tolist(), want.tolist()))
             continue
