@@ -122,6 +122,9 @@ IQ_API int iq_has_variance(const iq_model* model);
 IQ_API int iq_is_quantized(const iq_model* model);
 /* Returns the length unit string ("" if unknown; never NULL). */
 IQ_API const char* iq_length_unit(const iq_model* model);
+/* Returns metres per length unit (mm 0.001, cm, m, um, km, in, ft and their spelled-out names,
+   any case), or 0 when the unit is empty or unknown. */
+IQ_API double iq_metres_per_length_unit(const iq_model* model);
 
 typedef struct iq_parameter_info {
   const char* name;      /* valid while the model is open */
@@ -209,10 +212,30 @@ IQ_API iq_status iq_eval_uncertainty(const iq_model* model, const double* params
                                      size_t param_count, const iq_eval_options* options,
                                      iq_uncertainty* out, unsigned* flags);
 
+/* Fills `stddev` (N floats, length units) with each vertex's predicted standard deviation at
+   `params`: sqrt(sum_k s2_k(x) |mode k at the vertex|^2), the map that iq_eval_uncertainty's
+   kriging_rms averages (sum over vertices of stddev^2 = N kriging_rms^2; the truncation error
+   is not known per vertex). IQ_ERR_NO_VARIANCE as there. Allocates only when n > 512. */
+IQ_API iq_status iq_eval_vertex_uncertainty(const iq_model* model, const double* params,
+                                            size_t param_count, const iq_eval_options* options,
+                                            float* stddev, size_t count, unsigned* flags);
+
 /* ---- exports (these allocate scratch memory through the model's allocator) ---- */
 
 /* Sink for exported bytes: returns non-zero on success. */
 typedef int (*iq_write_fn)(void* user, const void* data, size_t size);
+
+/* Coordinate frame of the glTF exports (docs/gltf.md). */
+typedef enum iq_gltf_frame {
+  IQ_FRAME_GLTF = 0,   /* glTF's frame: +Y up, metres (vertices converted, see below) */
+  IQ_FRAME_MODEL = 1   /* the model's coordinates and length unit, unchanged */
+} iq_gltf_frame;
+
+/* The model's up axis (a ROM does not store one; CAD data is usually +Z up). */
+typedef enum iq_up_axis {
+  IQ_UP_Z = 0,  /* +Z up: IQ_FRAME_GLTF maps (x, y, z) to (x, z, -y) */
+  IQ_UP_Y = 1   /* +Y up already: no rotation */
+} iq_up_axis;
 
 typedef struct iq_export_options {
   iq_range_policy range_policy;
@@ -223,15 +246,29 @@ typedef struct iq_export_options {
   size_t animate_parameter;
   unsigned keyframes;
   double duration_seconds;
+  /* GLB only (OBJ is written as stored). IQ_FRAME_GLTF (default): positions, normals and
+     morph displacements are rotated from `model_up` to +Y and scaled to metres by the length
+     unit (iq_length_unit: mm, cm, m, in, ft, ...; a model without a known unit is rotated
+     but not scaled, and the file says so); the node's extras keep the unit, the model's up
+     axis and the matrix back to model coordinates. IQ_FRAME_MODEL: as stored. */
+  iq_gltf_frame frame;
+  iq_up_axis model_up;
+  /* > 0: metres per length unit, overriding the unit's (IQ_FRAME_GLTF only); 0: from the unit. */
+  double metres_per_unit;
 } iq_export_options;
 
-/* Writes a GLB of the geometry at `params`: quads split into triangles, vertex normals. */
+/* Writes a GLB of the geometry at `params`: quads split into triangles, vertex normals, a PBR
+   metallic-roughness material. */
 IQ_API iq_status iq_write_glb(const iq_model* model, const double* params, size_t param_count,
                               const iq_export_options* options, iq_write_fn write, void* user);
 
-/* Writes a GLB of the whole ROM as morph targets (POSITION + NORMAL per mode), offset and
-   scaled so that every weight over the parameter box lies in [0,1], target names in
-   mesh.extras.targetNames, weights set for `params`, optionally an animation. */
+/* Writes a GLB of the whole ROM as morph targets. The base shape (all weights 0) is the design
+   centre: every parameter at its default value. Mode k gives two targets, "mode<k>+" and
+   "mode<k>-", moving its coefficient from the centre's value to the largest / smallest value
+   it takes over the parameter box, so every weight over the box lies in [0,1] and at most one
+   of each pair is non-zero; each target has POSITION and NORMAL displacements. Weights are
+   set for `params`; target names in mesh.extras.targetNames, coefficient ranges in
+   mesh.extras.targets (docs/gltf.md); optionally an animation. */
 IQ_API iq_status iq_write_morph_glb(const iq_model* model, const double* params,
                                     size_t param_count, const iq_export_options* options,
                                     iq_write_fn write, void* user);

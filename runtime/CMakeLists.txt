@@ -3,7 +3,7 @@
 # shared library needs only libc and libm (tests/runtime checks `ldd`).
 set(ISOQUAD_RUNTIME_SOURCES
   allocator.cpp error.cpp open.cpp checksum.cpp check_model.cpp interpolate.cpp geometry.cpp api.cpp
-  explain.cpp text.cpp coefficient_range.cpp glb_export.cpp obj_export.cpp file_export.cpp status.c)
+  explain.cpp text.cpp coefficient_range.cpp gltf_frame.cpp glb_export.cpp obj_export.cpp file_export.cpp status.c)
 
 add_library(isoquad_runtime_objects OBJECT ${ISOQUAD_RUNTIME_SOURCES})
 target_link_libraries(isoquad_runtime_objects PUBLIC isoquad_c_api isoquad_format)

@@ -1,15 +1,22 @@
 // The C API's accessors and evaluation entry points: argument checks, then the loops in
-// interpolate.cpp / geometry.cpp. Nothing here allocates except iq_eval_uncertainty for n > 512.
+// interpolate.cpp / geometry.cpp. Nothing here allocates except the uncertainty functions for n > 512.
 #include <math.h>
 #include <string.h>
 
 #include "geometry.h"
+#include "gltf_frame.h"
 #include "interpolate.h"
 #include "model.h"
 
 namespace {
-enum { kMaxModesOnStack = IQ_MAX_MODES };
+enum { kMaxModesOnStack = IQ_MAX_MODES, kScratchOnStack = 512 };
+
+// The n doubles of scratch a variance evaluation needs: `stack` (kScratchOnStack values) when
+// they fit, else from the model's allocator (NULL when it fails).
+double* variance_scratch(const iq_model* m, double* stack) {
+  return m->n > kScratchOnStack ? (double*)iq_alloc(&m->allocator, m->n * sizeof(double)) : stack;
 }
+}  // namespace
 
 extern "C" {
 
@@ -22,6 +29,7 @@ IQ_API size_t iq_snapshot_count(const iq_model* m) { return m ? m->n : 0; }
 IQ_API int iq_has_variance(const iq_model* m) { return m ? m->has_variance : 0; }
 IQ_API int iq_is_quantized(const iq_model* m) { return m && m->qvalues ? 1 : 0; }
 IQ_API const char* iq_length_unit(const iq_model* m) { return m ? m->length_unit : ""; }
+IQ_API double iq_metres_per_length_unit(const iq_model* m) { return m ? iq_metres_per_unit(m->length_unit) : 0; }
 
 IQ_API const void* iq_model_bytes(const iq_model* m, size_t* size) {
   if (size) *size = m ? m->size : 0;
@@ -130,18 +138,38 @@ IQ_API iq_status iq_eval_uncertainty(const iq_model* m, const double* params, si
   iq_status s = iq_normalise(m, params, param_count, iq_policy(options ? &options->range_policy : nullptr), x, flags);
   if (s != IQ_OK) return s;
   if (!m->has_variance) return IQ_ERR_NO_VARIANCE;
-  double stack[512];
-  double* r = stack;
-  if (m->n > 512) {
-    r = (double*)iq_alloc(&m->allocator, m->n * sizeof(double));
-    if (!r) return IQ_ERR_NO_MEMORY;
-  }
+  double stack[kScratchOnStack];
+  double* r = variance_scratch(m, stack);
+  if (!r) return IQ_ERR_NO_MEMORY;
   double sum = iq_variance_sum(m, x, r);
   if (r != stack) iq_free(&m->allocator, r);
   if (!isfinite(sum)) return IQ_ERR_NONFINITE;
   out->kriging_rms = sqrt(sum / (double)m->N);
   out->truncation_rms = m->truncation_rms;
   out->total_rms = sqrt(out->kriging_rms * out->kriging_rms + m->truncation_rms * m->truncation_rms);
+  return IQ_OK;
+}
+
+IQ_API iq_status iq_eval_vertex_uncertainty(const iq_model* m, const double* params, size_t param_count,
+                                            const iq_eval_options* options, float* stddev, size_t count,
+                                            unsigned* flags) {
+  if (flags) *flags = 0;
+  if (!m || !params || !stddev) return IQ_ERR_NULL;
+  if (count < m->N) return IQ_ERR_SIZE;
+  double x[IQ_MAX_PARAMETERS];
+  iq_status s = iq_normalise(m, params, param_count, iq_policy(options ? &options->range_policy : nullptr), x, flags);
+  if (s != IQ_OK) return s;
+  if (!m->has_variance) return IQ_ERR_NO_VARIANCE;
+  double stack[kScratchOnStack], s2[kMaxModesOnStack];
+  double* r = variance_scratch(m, stack);
+  if (!r) return IQ_ERR_NO_MEMORY;
+  iq_mode_variances(m, x, r, s2);
+  if (r != stack) iq_free(&m->allocator, r);
+  // Modes are unit vectors, so a vertex's variance is at most the sum: keep it a finite float.
+  double total = 0;
+  for (size_t k = 0; k < m->K; ++k) total += s2[k];
+  if (!(total <= 1e38)) return IQ_ERR_NONFINITE;
+  iq_vertex_spread(m, s2, stddev);
   return IQ_OK;
 }
 

@@ -32,13 +32,13 @@ void include(const iq_model* m, const double* x, double* lo, double* hi, double*
 
 }  // namespace
 
-void iq_coefficient_range(const iq_model* m, double* lo, double* width, double* c) {
-  double hi[IQ_MAX_MODES];
+void iq_coefficient_range(const iq_model* m, const double* x0, double* lo, double* hi, double* c) {
   double x[IQ_MAX_PARAMETERS];
   for (size_t k = 0; k < m->K; ++k) {
     lo[k] = INFINITY;
     hi[k] = -INFINITY;
   }
+  include(m, x0, lo, hi, c);
   for (size_t i = 0; i < m->n; ++i) {
     // Cyclic training points may lie outside [0,1]; the box is what matters.
     for (size_t d = 0; d < m->D; ++d) {
@@ -59,9 +59,11 @@ void iq_coefficient_range(const iq_model* m, double* lo, double* width, double* 
   }
   for (size_t k = 0; k < m->K; ++k) {
     double w = hi[k] - lo[k];
+    // A coefficient constant over the box still gets two targets of non-zero width (they
+    // then move nothing visible): a relative floor on the magnitude, absolute at zero.
     double floor = 1e-9 * (fabs(lo[k]) + fabs(hi[k])) + 1e-30;
     if (w < floor) w = floor;
     lo[k] -= 0.05 * w;
-    width[k] = 1.1 * w;
+    hi[k] += 0.05 * w;
   }
 }

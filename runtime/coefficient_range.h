@@ -2,7 +2,9 @@
 #pragma once
 #include "model.h"
 
-// Writes lo[k] and width[k] > 0 so that (c_k(x) - lo[k]) / width[k] is in [0,1] at every
-// sampled x of the box (training points, corners when D <= 12, 4096 Halton points), with a
-// 5% margin each side. A sampled bound, not a proof: callers clamp weights into [0,1].
-void iq_coefficient_range(const iq_model* m, double* lo, double* width, double* scratch_k);
+// Writes lo[k] < c_k(x0) < hi[k] such that c_k(x) lies in [lo[k], hi[k]] at every sampled x
+// of the box (training points, corners when D <= 12, 4096 Halton points) and at x0 (normalised
+// point in the box), widened by 5% of the range each side, so both sides of c_k(x0) have a
+// width of at least 5% of the range. A sampled bound, not a proof: callers clamp weights into
+// [0,1]. `scratch_k` holds K doubles.
+void iq_coefficient_range(const iq_model* m, const double* x0, double* lo, double* hi, double* scratch_k);

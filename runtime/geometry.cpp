@@ -92,6 +92,27 @@ void iq_accumulate(const iq_model* m, const double* c, float* out) {
   }
 }
 
+void iq_vertex_spread(const iq_model* m, const double* s2, float* out) {
+  const size_t N = m->N, n3 = 3 * N;
+  memset(out, 0, N * sizeof(float));
+  for (size_t k = 0; k < m->K; ++k) {
+    // Quantized modes: value = q * scale, so |value|^2 * s2 = q^2 * (scale^2 s2).
+    const float w = (float)(m->modes ? s2[k] : s2[k] * (double)m->qscale[k] * (double)m->qscale[k]);
+    if (m->modes) {
+      const float* v = m->modes + k * n3;
+      for (size_t i = 0; i < N; ++i)
+        out[i] += w * (v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2]);
+    } else {
+      const int16_t* q = m->qvalues + k * n3;
+      for (size_t i = 0; i < N; ++i) {
+        const float a = q[3 * i], b = q[3 * i + 1], c = q[3 * i + 2];
+        out[i] += w * (a * a + b * b + c * c);
+      }
+    }
+  }
+  for (size_t i = 0; i < N; ++i) out[i] = sqrtf(out[i]);
+}
+
 void iq_normals(const iq_model* m, const float* pos, float* nrm) {
   memset(nrm, 0, 3 * m->N * sizeof(float));
   for (size_t f = 0; f < m->quad_count; ++f) {

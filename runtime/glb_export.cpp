@@ -2,16 +2,22 @@
 // binary data (one for accessor min/max, one to stream it) keep memory at a few 3N buffers
 // instead of holding the whole morph-target buffer.
 //
-// Morph targets: base = mean + sum_k lo_k mode_k, target_k = width_k mode_k, weight_k =
-// (c_k - lo_k) / width_k, so every weight over the box is in [0,1] (coefficient_range.h).
-// NORMAL target_k = normal(base + target_k) - normal(base): exact at weight 0 or 1 of a single
-// target, a linearisation in between (glTF blends normal deltas linearly).
+// Morph targets (docs/gltf.md): the base is the design centre x0 (every parameter at its
+// default), c0 = c(x0). Mode k has a pair of targets: "+" = (hi_k - c0_k) mode_k and "-" =
+// (lo_k - c0_k) mode_k, [lo_k, hi_k] the coefficient's range over the box (coefficient_range.h),
+// with weights w+ = (c_k - c0_k) / (hi_k - c0_k) when c_k > c0_k and w- = (c0_k - c_k) /
+// (c0_k - lo_k) when c_k < c0_k: every weight over the box is in [0,1], all zero at the centre.
+// NORMAL target = normal(base + target) - normal(base): exact at weight 0 or 1 of a single
+// target, a linearisation in between (viewers blend normal deltas linearly, then normalise).
+// Coordinates are converted to the export frame (gltf_frame.h) as each segment is produced;
+// everything is computed in the model's frame first, so normals are the runtime's own.
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
 
 #include "coefficient_range.h"
 #include "geometry.h"
+#include "gltf_frame.h"
 #include "interpolate.h"
 #include "model.h"
 #include "text.h"
@@ -22,7 +28,7 @@ enum SegKind { kBasePos, kBaseNrm, kIndices, kTargetPos, kTargetNrm, kTimes, kWe
 
 struct Segment {
   SegKind kind;
-  size_t k;            // target index for kTarget*
+  size_t k;            // target index for kTarget*: mode k / 2, "+" when even
   size_t count;        // elements (VEC3 = 1 element)
   const char* type;    // "VEC3" / "SCALAR"
   int component;       // 5126 float, 5125 uint32
@@ -36,14 +42,16 @@ struct Segment {
 struct Exporter {
   const iq_model* m;
   const iq_allocator* a;
-  float *pos, *nrm, *tpos, *tnrm;  // 3N each
+  iq_frame frame;
+  float *pos, *nrm;                // 3N each: the base, model frame
+  float *out, *tpos, *tnrm;        // 3N each: scratch
   uint32_t* indices;               // 3T
   size_t tri_count;
-  size_t K;                        // targets (0 for a single geometry)
-  double *lo, *width, *coef;       // K each
+  size_t K;                        // modes with targets (0 for a single geometry)
+  double *c0, *lo, *hi, *coef;     // K each (coef K + 1)
   size_t frames;
-  float *times, *weights;          // frames, frames*K
-  Segment* seg;                    // 3 + 2K + 2 entries
+  float *times, *weights;          // frames, frames*2K
+  Segment* seg;                    // 3 + 2*2K + 2 entries
   size_t seg_count;
 };
 
@@ -52,23 +60,36 @@ float mode_value(const iq_model* m, size_t k, size_t i) {
   return m->modes ? m->modes[j] : (float)(m->qvalues[j] * (double)m->qscale[k]);
 }
 
-// Returns a pointer to the segment's bytes (valid until the next call).
+// Returns the coefficient of mode t / 2 at weight 1 of target t.
+double target_end(const Exporter* e, size_t t) { return t % 2 ? e->lo[t / 2] : e->hi[t / 2]; }
+
+// Returns a pointer to the segment's bytes in the export frame (valid until the next call).
 const void* produce(Exporter* e, const Segment& s) {
-  const size_t n3 = 3 * e->m->N;
+  const size_t N = e->m->N, n3 = 3 * N;
   switch (s.kind) {
-    case kBasePos: return e->pos;
-    case kBaseNrm: return e->nrm;
+    case kBasePos:
+    case kBaseNrm:
+      memcpy(e->out, s.kind == kBasePos ? e->pos : e->nrm, n3 * sizeof(float));
+      iq_frame_apply(&e->frame, e->out, N, s.kind == kBasePos);
+      return e->out;
     case kIndices: return e->indices;
     case kTimes: return e->times;
     case kWeights: return e->weights;
     case kTargetPos:
-    case kTargetNrm:
-      for (size_t i = 0; i < n3; ++i) e->tpos[i] = (float)(e->width[s.k] * mode_value(e->m, s.k, i));
-      if (s.kind == kTargetPos) return e->tpos;
+    case kTargetNrm: {
+      const size_t k = s.k / 2;
+      const double dc = target_end(e, s.k) - e->c0[k];
+      for (size_t i = 0; i < n3; ++i) e->tpos[i] = (float)(dc * mode_value(e->m, k, i));
+      if (s.kind == kTargetPos) {
+        iq_frame_apply(&e->frame, e->tpos, N, true);
+        return e->tpos;
+      }
       for (size_t i = 0; i < n3; ++i) e->tpos[i] += e->pos[i];
       iq_normals(e->m, e->tpos, e->tnrm);
       for (size_t i = 0; i < n3; ++i) e->tnrm[i] -= e->nrm[i];
+      iq_frame_apply(&e->frame, e->tnrm, N, false);
       return e->tnrm;
+    }
   }
   return nullptr;
 }
@@ -106,45 +127,8 @@ void json_floats(iq_text* t, const float* v, size_t n) {
   iq_text_printf(t, "]");
 }
 
-void json_doubles(iq_text* t, const double* v, size_t n) {
-  iq_text_printf(t, "[");
-  for (size_t i = 0; i < n; ++i) {
-    if (i) iq_text_printf(t, ",");
-    iq_text_number(t, v[i], 17);
-  }
-  iq_text_printf(t, "]");
-}
-
-void write_json(Exporter* e, iq_text* t, const double* params, const float* default_weights,
-                size_t bin_size, long animate) {
-  const iq_model* m = e->m;
-  iq_text_printf(t, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"isoquad runtime %u\"},",
-                 IQ_VERSION);
-  iq_text_printf(t, "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],");
-  iq_text_printf(t, "\"nodes\":[{\"mesh\":0,\"name\":\"isoquad\"}],");
-  iq_text_printf(t, "\"meshes\":[{\"name\":\"isoquad\",\"primitives\":[{\"attributes\":"
-                    "{\"POSITION\":0,\"NORMAL\":1},\"indices\":2,\"mode\":4");
-  if (e->K) {
-    iq_text_printf(t, ",\"targets\":[");
-    for (size_t k = 0; k < e->K; ++k)
-      iq_text_printf(t, "%s{\"POSITION\":%zu,\"NORMAL\":%zu}", k ? "," : "", 3 + 2 * k, 4 + 2 * k);
-    iq_text_printf(t, "]");
-  }
-  iq_text_printf(t, "}]");
-  if (e->K) {
-    iq_text_printf(t, ",\"weights\":");
-    json_floats(t, default_weights, e->K);
-  }
-  iq_text_printf(t, ",\"extras\":{");
-  if (e->K) {
-    iq_text_printf(t, "\"targetNames\":[");
-    for (size_t k = 0; k < e->K; ++k) iq_text_printf(t, "%s\"mode_%zu\"", k ? "," : "", k + 1);
-    iq_text_printf(t, "],\"coefficientOffset\":");
-    json_doubles(t, e->lo, e->K);
-    iq_text_printf(t, ",\"coefficientScale\":");
-    json_doubles(t, e->width, e->K);
-    iq_text_printf(t, ",");
-  }
+// Appends the mesh's parameter list: name, unit, range, the centre (base) and shown value.
+void json_parameters(const iq_model* m, iq_text* t, const double* shown) {
   iq_text_printf(t, "\"parameters\":[");
   for (size_t d = 0; d < m->D; ++d) {
     iq_text_printf(t, "%s{\"name\":", d ? "," : "");
@@ -155,11 +139,63 @@ void write_json(Exporter* e, iq_text* t, const double* params, const float* defa
     iq_text_number(t, m->pmin[d], 17);
     iq_text_printf(t, ",\"max\":");
     iq_text_number(t, m->pmax[d], 17);
+    iq_text_printf(t, ",\"centre\":");
+    iq_text_number(t, m->pdefault[d], 17);
     iq_text_printf(t, ",\"value\":");
-    iq_text_number(t, params[d], 17);
+    iq_text_number(t, shown[d], 17);
     iq_text_printf(t, "}");
   }
-  iq_text_printf(t, "],\"lengthUnit\":");
+  iq_text_printf(t, "]");
+}
+
+// Appends the morph targets' names and coefficient ranges (mesh extras).
+void json_targets(const Exporter* e, iq_text* t) {
+  const size_t T = 2 * e->K;
+  iq_text_printf(t, "\"targetNames\":[");
+  for (size_t j = 0; j < T; ++j) iq_text_printf(t, "%s\"mode%zu%c\"", j ? "," : "", j / 2 + 1, j % 2 ? '-' : '+');
+  iq_text_printf(t, "],\"targets\":[");
+  for (size_t j = 0; j < T; ++j) {
+    iq_text_printf(t, "%s{\"mode\":%zu,\"side\":\"%c\",\"coefficientAtWeight0\":", j ? "," : "", j / 2 + 1,
+                   j % 2 ? '-' : '+');
+    iq_text_number(t, e->c0[j / 2], 17);
+    iq_text_printf(t, ",\"coefficientAtWeight1\":");
+    iq_text_number(t, target_end(e, j), 17);
+    iq_text_printf(t, "}");
+  }
+  iq_text_printf(t, "],");
+}
+
+void write_json(Exporter* e, iq_text* t, const double* shown, const float* default_weights,
+                size_t bin_size, long animate) {
+  const iq_model* m = e->m;
+  const size_t T = 2 * e->K;
+  iq_text_printf(t, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"isoquad runtime %u\"},",
+                 IQ_VERSION);
+  iq_text_printf(t, "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],");
+  iq_text_printf(t, "\"nodes\":[{\"mesh\":0,\"name\":\"isoquad\",\"extras\":");
+  iq_frame_json(&e->frame, m, t);
+  // A neutral, non-metallic grey: metals look black without an environment map, and open
+  // surfaces are seen from both sides.
+  iq_text_printf(t, "}],\"materials\":[{\"name\":\"isoquad grey\",\"pbrMetallicRoughness\":"
+                    "{\"baseColorFactor\":[0.8,0.8,0.82,1],\"metallicFactor\":0,\"roughnessFactor\":0.5},"
+                    "\"doubleSided\":true}],");
+  iq_text_printf(t, "\"meshes\":[{\"name\":\"isoquad\",\"primitives\":[{\"attributes\":"
+                    "{\"POSITION\":0,\"NORMAL\":1},\"indices\":2,\"material\":0,\"mode\":4");
+  if (T) {
+    iq_text_printf(t, ",\"targets\":[");
+    for (size_t j = 0; j < T; ++j)
+      iq_text_printf(t, "%s{\"POSITION\":%zu,\"NORMAL\":%zu}", j ? "," : "", 3 + 2 * j, 4 + 2 * j);
+    iq_text_printf(t, "]");
+  }
+  iq_text_printf(t, "}]");
+  if (T) {
+    iq_text_printf(t, ",\"weights\":");
+    json_floats(t, default_weights, T);
+  }
+  iq_text_printf(t, ",\"extras\":{");
+  if (T) json_targets(e, t);
+  json_parameters(m, t, shown);
+  iq_text_printf(t, ",\"lengthUnit\":");
   iq_text_json_string(t, m->length_unit);
   iq_text_printf(t, "}}],");
   iq_text_printf(t, "\"buffers\":[{\"byteLength\":%zu}],\"bufferViews\":[", bin_size);
@@ -223,7 +259,8 @@ void* take(Exporter* e, size_t bytes, bool* ok) {
 }
 
 void release(Exporter* e) {
-  void* ptrs[] = {e->seg, e->pos, e->nrm, e->tpos, e->tnrm, e->indices, e->lo, e->width, e->coef, e->times, e->weights};
+  void* ptrs[] = {e->seg, e->pos, e->nrm, e->out, e->tpos, e->tnrm, e->indices, e->c0, e->lo, e->hi, e->coef,
+                  e->times, e->weights};
   for (void* p : ptrs) iq_free(e->a, p);
 }
 
@@ -239,6 +276,16 @@ void triangulate(const iq_model* m, uint32_t* out) {
 }
 
 float clamp01(double w) { return (float)(w < 0 ? 0 : w > 1 ? 1 : w); }
+
+// Writes the weights of mode k's pair of targets for coefficient c: the "+" target carries c
+// above the centre's value, the "-" target below it. Clamped into [0,1] unless the point
+// itself lies outside the box (extrapolation shows weights beyond 1 rather than hiding it).
+void pair_weights(const Exporter* e, size_t k, double c, bool clamp, float* w) {
+  const double up = c > e->c0[k] ? (c - e->c0[k]) / (e->hi[k] - e->c0[k]) : 0;
+  const double down = c < e->c0[k] ? (e->c0[k] - c) / (e->c0[k] - e->lo[k]) : 0;
+  w[0] = clamp ? clamp01(up) : (float)up;
+  w[1] = clamp ? clamp01(down) : (float)down;
+}
 
 iq_status export_glb(const iq_model* m, const double* params, size_t param_count,
                      const iq_export_options* o, iq_write_fn write, void* user, bool morph) {
@@ -261,43 +308,47 @@ iq_status export_glb(const iq_model* m, const double* params, size_t param_count
   memset(&e, 0, sizeof e);
   e.m = m;
   e.a = &m->allocator;
+  if ((s = iq_frame_from_options(m, o, &e.frame)) != IQ_OK) return s;
   const size_t N = m->N, n3 = 3 * N;
   e.tri_count = 2 * m->quad_count + m->triangle_count;
   e.K = morph ? m->K : 0;
+  const size_t T = 2 * e.K;
   bool ok = true;
   e.pos = (float*)take(&e, n3 * 4, &ok);
   e.nrm = (float*)take(&e, n3 * 4, &ok);
+  e.out = (float*)take(&e, n3 * 4, &ok);
   e.indices = (uint32_t*)take(&e, 3 * e.tri_count * 4, &ok);
   e.coef = (double*)take(&e, (m->K + 1) * 8, &ok);
-  e.seg = (Segment*)take(&e, (5 + 2 * e.K) * sizeof(Segment), &ok);
+  e.seg = (Segment*)take(&e, (5 + 2 * T) * sizeof(Segment), &ok);
   if (e.K) {
     e.tpos = (float*)take(&e, n3 * 4, &ok);
     e.tnrm = (float*)take(&e, n3 * 4, &ok);
+    e.c0 = (double*)take(&e, e.K * 8, &ok);
     e.lo = (double*)take(&e, e.K * 8, &ok);
-    e.width = (double*)take(&e, e.K * 8, &ok);
+    e.hi = (double*)take(&e, e.K * 8, &ok);
   }
   if (animate >= 0) {
     e.frames = o->keyframes >= 2 ? o->keyframes : 33;
     e.times = (float*)take(&e, e.frames * 4, &ok);
-    e.weights = (float*)take(&e, e.frames * e.K * 4, &ok);
+    e.weights = (float*)take(&e, e.frames * T * 4, &ok);
   }
   if (!ok) {
     release(&e);
     return IQ_ERR_NO_MEMORY;
   }
   triangulate(m, e.indices);
-  // Base geometry: the point itself (single GLB) or the offset base (morph GLB).
+  // Base geometry: the point itself (single GLB) or the design centre (morph GLB).
   iq_predict(m, x, e.coef);
-  float default_weights[IQ_MAX_MODES];
+  float default_weights[2 * IQ_MAX_MODES];
   if (e.K) {
-    iq_coefficient_range(m, e.lo, e.width, e.coef);
+    double x0[IQ_MAX_PARAMETERS];
+    for (size_t d = 0; d < m->D; ++d) x0[d] = (m->pdefault[d] - m->pmin[d]) / (m->pmax[d] - m->pmin[d]);
+    iq_coefficient_range(m, x0, e.lo, e.hi, e.coef);
+    iq_predict(m, x0, e.c0);
     iq_predict(m, x, e.coef);
     const bool inside = !(flags & IQ_EVAL_EXTRAPOLATED);
-    for (size_t k = 0; k < e.K; ++k) {
-      double w = (e.coef[k] - e.lo[k]) / e.width[k];
-      default_weights[k] = inside ? clamp01(w) : (float)w;
-      e.coef[k] = e.lo[k];
-    }
+    for (size_t k = 0; k < e.K; ++k) pair_weights(&e, k, e.coef[k], inside, default_weights + 2 * k);
+    memcpy(e.coef, e.c0, e.K * sizeof(double));
   }
   iq_accumulate(m, e.coef, e.pos);
   iq_normals(m, e.pos, e.nrm);
@@ -310,20 +361,19 @@ iq_status export_glb(const iq_model* m, const double* params, size_t param_count
       e.times[f] = (float)(duration * u);
       xa[animate] = u;
       iq_predict(m, xa, e.coef);
-      for (size_t k = 0; k < e.K; ++k)
-        e.weights[f * e.K + k] = clamp01((e.coef[k] - e.lo[k]) / e.width[k]);
+      for (size_t k = 0; k < e.K; ++k) pair_weights(&e, k, e.coef[k], true, e.weights + f * T + 2 * k);
     }
   }
   add_segment(&e, kBasePos, 0, N, "VEC3", 5126, 3, 34962, true);
   add_segment(&e, kBaseNrm, 0, N, "VEC3", 5126, 3, 34962, false);
   add_segment(&e, kIndices, 0, 3 * e.tri_count, "SCALAR", 5125, 1, 34963, false);
-  for (size_t k = 0; k < e.K; ++k) {
-    add_segment(&e, kTargetPos, k, N, "VEC3", 5126, 3, 34962, true);
-    add_segment(&e, kTargetNrm, k, N, "VEC3", 5126, 3, 34962, false);
+  for (size_t j = 0; j < T; ++j) {
+    add_segment(&e, kTargetPos, j, N, "VEC3", 5126, 3, 34962, true);
+    add_segment(&e, kTargetNrm, j, N, "VEC3", 5126, 3, 34962, false);
   }
   if (animate >= 0) {
     add_segment(&e, kTimes, 0, e.frames, "SCALAR", 5126, 1, 0, true);
-    add_segment(&e, kWeights, 0, e.frames * e.K, "SCALAR", 5126, 1, 0, false);
+    add_segment(&e, kWeights, 0, e.frames * T, "SCALAR", 5126, 1, 0, false);
   }
   size_t bin = 0;
   for (size_t i = 0; i < e.seg_count; ++i) {

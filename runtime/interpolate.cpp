@@ -134,10 +134,9 @@ void iq_predict(const iq_model* m, const double* x, double* c) {
   }
 }
 
-double iq_variance_sum(const iq_model* m, const double* x, double* r) {
+void iq_mode_variances(const iq_model* m, const double* x, double* r, double* s2) {
   double h[IQ_MAX_PARAMETERS + 1], u[IQ_MAX_PARAMETERS + 1];
   const size_t n = m->n;
-  double total = 0;
   for (size_t k = 0; k < m->K; ++k) {
     const iq_interpolant& in = m->interp[k];
     correlations(m, in, x, r);
@@ -157,8 +156,15 @@ double iq_variance_sum(const iq_model* m, const double* x, double* r) {
     double ugu = 0;
     for (size_t a = 0; a < in.p; ++a)
       for (size_t b = 0; b < in.p; ++b) ugu += u[a] * in.g[a * in.p + b] * u[b];
-    double s2 = in.sigma2 * (1 + in.nugget - rr + ugu);
-    total += s2 > 0 ? s2 : 0;
+    double v = in.sigma2 * (1 + in.nugget - rr + ugu);
+    s2[k] = v > 0 ? v : 0;  // rounding can make a variance at a training point slightly negative
   }
+}
+
+double iq_variance_sum(const iq_model* m, const double* x, double* r) {
+  double s2[IQ_MAX_MODES];
+  iq_mode_variances(m, x, r, s2);
+  double total = 0;
+  for (size_t k = 0; k < m->K; ++k) total += s2[k];
   return total;
 }

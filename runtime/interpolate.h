@@ -17,6 +17,10 @@ iq_status iq_normalise(const iq_model* m, const double* params, size_t count,
 // Returns the K coefficients c_k(x) into c (stack-sized work only).
 void iq_predict(const iq_model* m, const double* x, double* c);
 
+// Writes s2_k(x), the kriging variance of each mode's coefficient (K values, >= 0) into s2;
+// needs m->has_variance. `r` is scratch of n doubles.
+void iq_mode_variances(const iq_model* m, const double* x, double* r, double* s2);
+
 // Returns sum_k s2_k(x) (kriging variance summed over modes); needs m->has_variance.
 // `r` is scratch of n doubles.
 double iq_variance_sum(const iq_model* m, const double* x, double* r);

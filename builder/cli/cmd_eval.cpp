@@ -63,8 +63,10 @@ int runEval(int argc, char** argv) {
                     "       isoquad eval MODEL.iqrom --morph-targets [--animate NAME] -o FAMILY.glb",
             "Evaluate a ROM at parameter values (unset parameters take their defaults) and write the\n"
             "geometry as GLB (triangulated, with normals) or OBJ (quads and vertex order kept). With\n"
-            "--morph-targets, write the whole ROM as one GLB whose morph targets are the modes, with\n"
-            "weights in [0,1] over the parameter box, set for the given point.");
+            "--morph-targets, write the whole ROM as one GLB: the design centre as base shape and a\n"
+            "pair of targets per mode (mode1+, mode1-, ...) with weights in [0,1] over the parameter\n"
+            "box, set for the given point. GLBs are +Y up in metres (glTF's frame) unless --frame model;\n"
+            "OBJ keeps the model's coordinates (docs/gltf.md).");
   args.positional("MODEL.iqrom", "the ROM file");
   args.option("set", "NAME=VALUE", "a parameter value in the parameter's unit", std::nullopt, true);
   args.option("o", "FILE", "output file: .glb or .obj (.glb only with --morph-targets)");
@@ -72,6 +74,9 @@ int runEval(int argc, char** argv) {
   args.flag("morph-targets", "write the whole ROM as morph targets (GLB)");
   args.option("animate", "NAME", "with --morph-targets: add an animation sweeping this parameter");
   args.option("keyframes", "N", "animation keyframes", "33");
+  args.option("frame", "FRAME", "GLB coordinates: gltf (+Y up, metres) or model (as stored)", "gltf");
+  args.option("up", "AXIS", "the model's up axis, rotated to glTF's +Y: z or y", "z");
+  args.option("metres-per-unit", "S", "scale to metres when the ROM's length unit is missing or wrong");
   std::string error;
   if (int code = args.parseOrExit(argc, argv); code >= 0) return code;
   const std::string out = args.get("o"), policy = args.get("range");
@@ -94,6 +99,19 @@ int runEval(int argc, char** argv) {
   if (!args.getInt("keyframes", keyframes, error)) return usage(error);
   if (keyframes < 2 || keyframes > 100000) return usage("--keyframes must be in [2, 100000]");
   options.keyframes = unsigned(keyframes);
+  const std::string frame = args.get("frame"), up = args.get("up");
+  if (frame == "gltf") options.frame = IQ_FRAME_GLTF;
+  else if (frame == "model") options.frame = IQ_FRAME_MODEL;
+  else return usage("--frame " + frame + ": expected gltf or model");
+  if (up == "z") options.model_up = IQ_UP_Z;
+  else if (up == "y") options.model_up = IQ_UP_Y;
+  else return usage("--up " + up + ": expected z or y");
+  if (args.has("metres-per-unit")) {
+    if (!args.getDouble("metres-per-unit", options.metres_per_unit, error)) return usage(error);
+    if (!(options.metres_per_unit > 0) || !std::isfinite(options.metres_per_unit))
+      return usage("--metres-per-unit must be a positive number");
+    if (frame == "model") return usage("--metres-per-unit applies to --frame gltf only");
+  }
 
   const std::string path = args.positionals()[0];
   iq_model* raw = nullptr;
@@ -125,6 +143,11 @@ int runEval(int argc, char** argv) {
     return 1;
   }
   if (*err.message) std::fprintf(stderr, "isoquad eval: warning: %s\n", err.message);
+  if (!obj && options.frame == IQ_FRAME_GLTF && !args.has("metres-per-unit") && iq_metres_per_length_unit(raw) == 0)
+    std::fprintf(stderr,
+                 "isoquad eval: warning: %s states %s length unit: the GLB is rotated to +Y up but not scaled to "
+                 "metres (pass --metres-per-unit)\n",
+                 path.c_str(), *iq_length_unit(raw) ? ("an unknown (" + std::string(iq_length_unit(raw)) + ")").c_str() : "no");
   iq_uncertainty u;
   const std::string unit = *iq_length_unit(raw) ? iq_length_unit(raw) : "length units";
   if (iq_eval_uncertainty(raw, params.data(), params.size(), &eo, &u, nullptr) == IQ_OK)

@@ -52,6 +52,7 @@ if(TARGET isoquad)
   runtime_cli_test(eval_obj eval ${RT_OUT}/cylinder.iqrom --set height=2.5 -o ${RT_OUT}/cli_cylinder.obj)
   runtime_cli_test(eval_morph eval ${RT_OUT}/twist.iqrom --morph-targets --animate twist -o ${RT_OUT}/cli_morph.glb)
   runtime_cli_test(eval_morph_q16 eval ${RT_OUT}/twist_q16.iqrom --morph-targets -o ${RT_OUT}/cli_morph_q16.glb)
+  runtime_cli_test(eval_model_frame eval ${RT_OUT}/twist.iqrom --frame model --morph-targets -o ${RT_OUT}/cli_morph_model.glb)
   # Exit code and message together (tests/cli/expect.sh CODE REGEX COMMAND...).
   function(runtime_cli_expect name code regex)
     add_test(NAME runtime.cli.${name} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh ${code} ${regex}
@@ -70,6 +71,10 @@ if(TARGET isoquad)
     eval ${RT_OUT}/cylinder.iqrom --set height=5 --range error -o ${RT_OUT}/x.obj)
   runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: 'height' = 5 \\(range \\[1, 3\\]\\)"
     eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
+  runtime_cli_expect(eval_bad_frame 2 "--frame up: expected gltf or model"
+    eval ${RT_OUT}/twist.iqrom --frame up -o ${RT_OUT}/x.glb)
+  runtime_cli_expect(eval_scale_with_model_frame 2 "--metres-per-unit applies to --frame gltf only"
+    eval ${RT_OUT}/twist.iqrom --frame model --metres-per-unit 0.001 -o ${RT_OUT}/x.glb)
   runtime_cli_expect(eval_flag_typo 2 "unknown option --rnage. did you mean --range\\?"
     eval ${RT_OUT}/twist.iqrom --rnage error -o ${RT_OUT}/x.obj)
   runtime_cli_expect(info_integrity 0 "twist.iqrom: isoquad ROM format 1.0, [0-9]+ bytes, CRC-32C verified"
@@ -87,10 +92,11 @@ if(TARGET isoquad)
     "grep -c '^v ' ${RT_OUT}/cli_cylinder.obj | grep -qx 80 && grep -c '^f [0-9]* [0-9]* [0-9]* [0-9]*$' ${RT_OUT}/cli_cylinder.obj | grep -qx 64 && head -4 ${RT_OUT}/cli_cylinder.obj | grep -q '^v 1.5 0 0$'")
   set_tests_properties(runtime.cli.eval_obj_content PROPERTIES DEPENDS runtime.cli.eval_obj
     FIXTURES_REQUIRED runtime_roms)
-  foreach(t eval_glb eval_morph eval_morph_q16)
+  foreach(t eval_glb eval_morph eval_morph_q16 eval_model_frame)
     set_tests_properties(runtime.cli.${t} PROPERTIES FIXTURES_SETUP runtime_cli_glbs)
   endforeach()
-  list(APPEND RT_GLBS ${RT_OUT}/cli_single.glb ${RT_OUT}/cli_morph.glb ${RT_OUT}/cli_morph_q16.glb)
+  list(APPEND RT_GLBS ${RT_OUT}/cli_single.glb ${RT_OUT}/cli_morph.glb ${RT_OUT}/cli_morph_q16.glb
+       ${RT_OUT}/cli_morph_model.glb)
 endif()
 
 if(TARGET iq_host_c)

@@ -68,3 +68,48 @@ TEST(RuntimeUncertainty, KrigingWithoutStoredMatricesReportsNoVariance) {
   EXPECT_EQ(iq_eval_uncertainty(model.get(), p, 2, nullptr, &u, nullptr), IQ_ERR_NO_VARIANCE);
   EXPECT_EQ(iq_eval_uncertainty(model.get(), p, 2, nullptr, nullptr, nullptr), IQ_ERR_NULL);
 }
+
+// The per-vertex map: its mean square is kriging_rms^2 (modes are unit vectors), it vanishes
+// at a training point, and quantized modes give the same map to their rounding.
+TEST(RuntimeUncertainty, VertexMapAveragesToTheKrigingRms) {
+  RomParts parts = twistRom();
+  auto model = openParts(parts);
+  const size_t N = iq_vertex_count(model.get());
+  std::vector<float> sd(N);
+  const double between[2] = {1.5, 0.75}, train[2] = {1.0 + 1.0 / 3.0, 0.5};
+  ASSERT_EQ(iq_eval_vertex_uncertainty(model.get(), between, 2, nullptr, sd.data(), N, nullptr), IQ_OK);
+  iq_uncertainty u;
+  ASSERT_EQ(iq_eval_uncertainty(model.get(), between, 2, nullptr, &u, nullptr), IQ_OK);
+  double sum = 0, peak = 0;
+  for (float s : sd) {
+    EXPECT_GE(s, 0.0f);
+    sum += double(s) * s;
+    peak = std::max(peak, double(s));
+  }
+  EXPECT_NEAR(std::sqrt(sum / N), u.kriging_rms, 1e-6 * u.kriging_rms + 1e-12);
+  EXPECT_GT(peak, std::sqrt(sum / N));  // a map, not a constant: the twist moves the top rows most
+  ASSERT_EQ(iq_eval_vertex_uncertainty(model.get(), train, 2, nullptr, sd.data(), N, nullptr), IQ_OK);
+  for (float s : sd) EXPECT_LT(s, 1e-4);
+  RomParts q = parts;
+  q.quantize = true;
+  auto quantized = openParts(q);
+  std::vector<float> sq(N);
+  ASSERT_EQ(iq_eval_vertex_uncertainty(quantized.get(), between, 2, nullptr, sq.data(), N, nullptr), IQ_OK);
+  ASSERT_EQ(iq_eval_vertex_uncertainty(model.get(), between, 2, nullptr, sd.data(), N, nullptr), IQ_OK);
+  for (size_t i = 0; i < N; ++i) EXPECT_NEAR(sq[i], sd[i], 1e-3 * peak);
+}
+
+TEST(RuntimeUncertainty, VertexMapErrors) {
+  FitOptions o;
+  o.variance = false;
+  auto without = openParts(twistRom(o));
+  auto model = openParts(twistRom());
+  const size_t N = iq_vertex_count(model.get());
+  std::vector<float> sd(N);
+  const double p[2] = {1.5, 0.5}, nan[2] = {NAN, 0.5};
+  EXPECT_EQ(iq_eval_vertex_uncertainty(without.get(), p, 2, nullptr, sd.data(), N, nullptr), IQ_ERR_NO_VARIANCE);
+  EXPECT_EQ(iq_eval_vertex_uncertainty(model.get(), p, 2, nullptr, sd.data(), N - 1, nullptr), IQ_ERR_SIZE);
+  EXPECT_EQ(iq_eval_vertex_uncertainty(model.get(), p, 2, nullptr, nullptr, N, nullptr), IQ_ERR_NULL);
+  EXPECT_EQ(iq_eval_vertex_uncertainty(model.get(), nan, 2, nullptr, sd.data(), N, nullptr), IQ_ERR_PARAM_NAN);
+  EXPECT_EQ(iq_eval_vertex_uncertainty(model.get(), p, 1, nullptr, sd.data(), N, nullptr), IQ_ERR_SIZE);
+}
