@@ -33,6 +33,7 @@ set(ISOQUAD_VERSION_STRING "${PROJECT_VERSION}")
 add_subdirectory(formats)
 add_subdirectory(runtime)
 add_subdirectory(bindings_c)
+add_subdirectory(viewer)  # before builder: the CLI's `view` command reads ISOQUAD_VIEWER_STAGE
 if(ISOQUAD_BUILD_BUILDER)
   add_subdirectory(builder)
 endif()

@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev
   python3-gmsh python3-numpy python3-sklearn python3-matplotlib
   slurm-wlm munge  # the Slurm route's test starts a single-node cluster (tests/family/slurm_route.sh)
+  emscripten  # the web viewer's runtime as WebAssembly (viewer/, optional `viewer` target)
+  chromium    # headless browser tests (tests/browser, label `browser`)
 )
 # The machine may already carry a Node.js with its own npm (which conflicts with Debian's npm).
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
@@ -30,8 +32,13 @@ else
   echo "setup: Debian packages already installed"
 fi
 
-# Khronos glTF validator (a library; tools/validate_gltf.js wraps it) for the glTF tests.
-if [ ! -d tools/node_modules/gltf-validator ]; then
-  (cd tools && npm install --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10)
-fi
+# npm tools, pinned in tools/package.json: the Khronos glTF validator (tools/validate_gltf.js wraps
+# it), three.js (the web viewer and the GLB browser test) and playwright-core (drives Debian's
+# Chromium; it never downloads a browser).
+for m in gltf-validator three playwright-core; do
+  if [ ! -d "tools/node_modules/$m" ]; then
+    (cd tools && npm install --no-audit --no-fund --silent)
+    break
+  fi
+done
 echo "setup: done"

@@ -6,7 +6,7 @@ include(GoogleTest)
 set(ISOQUAD_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
 file(MAKE_DIRECTORY ${ISOQUAD_TEST_OUT})
 
-foreach(area support util cli mesh design samples surface decompose layout transport quads rom family runtime)
+foreach(area support util cli mesh design samples surface decompose layout transport quads rom family runtime browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

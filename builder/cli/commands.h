@@ -13,5 +13,6 @@ int runLayout(int argc, char** argv);   // quad layout on a reference mesh
 int runMesh(int argc, char** argv);     // one instance's quads from a layout
 int runBuild(int argc, char** argv);    // the whole family: layout, meshes, ROM
 int runPlan(int argc, char** argv);     // Slurm job files for a family build
+int runView(int argc, char** argv);     // web viewer folder of a ROM
 
 }  // namespace isoquad::cli

@@ -27,6 +27,7 @@ const Command kCommands[] = {
     {"plan", isoquad::cli::runPlan, "Slurm job files: layout, a mesh job array, the ROM (as build)"},
     {"info", isoquad::cli::runInfo, "describe a ROM file"},
     {"eval", isoquad::cli::runEval, "evaluate a ROM at parameter values to GLB or OBJ"},
+    {"view", isoquad::cli::runView, "write a web viewer of a ROM: a slider per parameter (docs/viewer.md)"},
 };
 
 void usage(FILE* out) {
