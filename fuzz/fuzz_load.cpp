@@ -42,6 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   iq_uncertainty u;
   iq_eval_uncertainty(m, params, D, nullptr, &u, nullptr);
+  iq_eval_vertex_uncertainty(m, params, D, nullptr, pos, N, nullptr);  // pos holds 3N floats
   // Exports are costly on big inputs; fuzzed files are small, keep them bounded anyway.
   if (N <= 4096 && iq_mode_count(m) <= 16) {
     iq_export_options o;

@@ -75,6 +75,9 @@ if(TARGET isoquad)
     eval ${RT_OUT}/twist.iqrom --frame up -o ${RT_OUT}/x.glb)
   runtime_cli_expect(eval_scale_with_model_frame 2 "--metres-per-unit applies to --frame gltf only"
     eval ${RT_OUT}/twist.iqrom --frame model --metres-per-unit 0.001 -o ${RT_OUT}/x.glb)
+  runtime_cli_expect(view_corrupt 1 "twist_corrupt.iqrom: checksum mismatch"
+    view ${RT_OUT}/twist_corrupt.iqrom -o ${RT_OUT}/view_corrupt)
+  runtime_cli_expect(view_no_output 2 "missing -o DIR" view ${RT_OUT}/twist.iqrom)
   runtime_cli_expect(eval_flag_typo 2 "unknown option --rnage. did you mean --range\\?"
     eval ${RT_OUT}/twist.iqrom --rnage error -o ${RT_OUT}/x.obj)
   runtime_cli_expect(info_integrity 0 "twist.iqrom: isoquad ROM format 1.0, [0-9]+ bytes, CRC-32C verified"
