@@ -7,7 +7,7 @@ set(ISOQUAD_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
 file(MAKE_DIRECTORY ${ISOQUAD_TEST_OUT})
 
 foreach(area support util cli mesh design samples surface decompose layout transport field quads rom family report runtime
-             packaging python)
+             packaging python browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -14,5 +14,6 @@ int runMesh(int argc, char** argv);     // one instance's quads from a layout
 int runBuild(int argc, char** argv);    // the whole family: layout, meshes, ROM
 int runPlan(int argc, char** argv);     // Slurm job files for a family build
 int runReport(int argc, char** argv);   // HTML page with pictures of a build
+int runView(int argc, char** argv);     // web viewer folder of a ROM
 
 }  // namespace isoquad::cli

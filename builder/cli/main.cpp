@@ -28,6 +28,7 @@ const Command kCommands[] = {
     {"report", isoquad::cli::runReport, "an HTML page with pictures of a build: layout, quality, ROM errors"},
     {"info", isoquad::cli::runInfo, "describe a ROM file"},
     {"eval", isoquad::cli::runEval, "evaluate a ROM at parameter values to GLB or OBJ"},
+    {"view", isoquad::cli::runView, "write a web viewer of a ROM: a slider per parameter (docs/viewer.md)"},
 };
 
 void usage(FILE* out) {
