@@ -6,7 +6,7 @@ include(GoogleTest)
 set(ISOQUAD_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
 file(MAKE_DIRECTORY ${ISOQUAD_TEST_OUT})
 
-foreach(area support util cli mesh design samples surface decompose layout transport field quads rom family runtime)
+foreach(area support util cli mesh design samples surface decompose layout transport field param quads rom family runtime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

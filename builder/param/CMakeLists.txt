@@ -3,3 +3,4 @@
 add_library(isoquad_param STATIC layout_embedding.cpp)
 target_include_directories(isoquad_param PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_param PUBLIC isoquad_decompose isoquad_layout isoquad_surface)
+add_subdirectory(global)
