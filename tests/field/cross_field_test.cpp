@@ -16,34 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Regular pentagon of circumradius 1 in z = 0: ring k (1..rings) has 5k vertices on the
-// pentagon scaled by k / rings, corners at every k-th; the centre has valence 5, each
-// boundary corner two triangles.
-TriMesh makePentagon(int rings) {
-  TriMesh m;
-  std::vector<std::vector<TriMesh::VertexHandle>> ring(size_t(rings) + 1);
-  ring[0].push_back(m.add_vertex(Vec3(0, 0, 0)));
-  auto corner = [](int c) { return Vec3(std::cos(2 * kPi * c / 5 + kPi / 2), std::sin(2 * kPi * c / 5 + kPi / 2), 0); };
-  for (int k = 1; k <= rings; ++k)
-    for (int i = 0; i < 5 * k; ++i) {
-      const int c = i / k;
-      const double t = double(i % k) / k;
-      ring[size_t(k)].push_back(m.add_vertex((corner(c) * (1 - t) + corner(c + 1) * t) * (double(k) / rings)));
-    }
-  for (int k = 1; k <= rings; ++k) {
-    const auto& in = ring[size_t(k) - 1];
-    const auto& out = ring[size_t(k)];
-    for (int c = 0; c < 5; ++c)
-      for (int j = 0; j < k; ++j) {  // side c: outer j, j+1; inner j (and j-1)
-        const auto o0 = out[size_t(c * k + j)], o1 = out[size_t((c * k + j + 1) % (5 * k))];
-        const auto i0 = in[size_t(k == 1 ? 0 : (c * (k - 1) + j) % (5 * (k - 1)))];
-        m.add_face(o0, o1, i0);
-        if (j + 1 < k) m.add_face(i0, o1, in[size_t((c * (k - 1) + j + 1) % (5 * (k - 1)))]);
-      }
-  }
-  return m;
-}
-
 // Flat 60/120-degree rhombus, n x n cells each split along the diagonal that leaves both
 // 60-degree corners to a single triangle.
 TriMesh makeRhombus(int n) {
@@ -155,7 +127,7 @@ TEST(CrossField, TorusFollowsItsPrincipalDirections) {
 }
 
 TEST(CrossField, PentagonNeedsOneNegativeCone) {
-  TriMesh m = makePentagon(6);
+  TriMesh m = test::makePentagon(6);
   auto f = computeCrossField(m, {{}, {{0, -1}}, {}});
   ASSERT_TRUE(f) << f.error;
   EXPECT_EQ(count(f.value, SingularityKind::FeatureCorner, 1), 5);
@@ -169,7 +141,7 @@ TEST(CrossField, PentagonNeedsOneNegativeCone) {
 }
 
 TEST(CrossField, PentagonConeWhereverPrescribed) {
-  TriMesh m = makePentagon(6);
+  TriMesh m = test::makePentagon(6);
   const int v = 1 + 5 + 10 + 2;  // a vertex of ring 3, off the centre
   auto f = computeCrossField(m, {{}, {{v, -1}}, {}});
   ASSERT_TRUE(f) << f.error;
@@ -183,7 +155,7 @@ TEST(CrossField, PentagonConeWhereverPrescribed) {
 
 TEST(CrossField, PentagonBoundaryNodePrescribed) {
   // A boundary vertex mid-side taking three quads (index -1/4) instead of the centre cone.
-  TriMesh m = makePentagon(6);
+  TriMesh m = test::makePentagon(6);
   const int mid = 1 + 5 + 10 + 15 + 20 + 25 + 3;  // ring 6, side 0, between its corners
   ASSERT_TRUE(m.is_boundary(TriMesh::VertexHandle(mid)));
   auto f = computeCrossField(m, {{}, {{mid, -1}}, {}});
@@ -198,7 +170,7 @@ TEST(CrossField, PentagonBoundaryNodePrescribed) {
 
 TEST(CrossField, PentagonBoundaryNodeByItsCorner) {
   // The same node given as three quad corners in its (only) sector, one entry per quad.
-  TriMesh m = makePentagon(6);
+  TriMesh m = test::makePentagon(6);
   const int mid = 1 + 5 + 10 + 15 + 20 + 25 + 3;
   const int face = m.vf_begin(TriMesh::VertexHandle(mid))->idx();
   auto f = computeCrossField(m, {{}, {}, {{mid, face, 1}, {mid, face, 1}, {mid, face, 1}}});
@@ -227,7 +199,7 @@ TEST(CrossField, OneTriangleCornerItCannotFollowIsReported) {
 }
 
 TEST(CrossField, PentagonWithoutConeIsRefused) {
-  TriMesh m = makePentagon(4);
+  TriMesh m = test::makePentagon(4);
   auto f = computeCrossField(m, {});
   ASSERT_FALSE(f);
   EXPECT_NE(f.error.find("region 0"), std::string::npos) << f.error;

@@ -12,6 +12,7 @@
 #include "param/global/chart_translations.h"
 #include "param/global/cut_graph.h"
 #include "param/global/seamless_param.h"
+#include "support/reference_charts.h"
 #include "support/shapes.h"
 
 namespace isoquad {
@@ -30,47 +31,6 @@ TriMesh makeSquare(int n) {
       m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
     }
   return m;
-}
-
-// Per halfedge with a face, the point of its from-vertex in a chart chosen per face.
-template <class Chart>
-std::vector<UV> cornerCharts(const TriMesh& m, Chart chart) {
-  std::vector<UV> uv(m.n_halfedges(), UV{0, 0});
-  for (auto f : m.faces()) {
-    std::vector<Vec3> p;
-    for (auto h : m.fh_range(f)) p.push_back(m.point(m.from_vertex_handle(h)));
-    int i = 0;
-    for (auto h : m.fh_range(f)) uv[size_t(h.idx())] = chart(f, p, i++);
-  }
-  return uv;
-}
-
-// The box's own chart per side: the two coordinates of the side's plane, ordered so the chart
-// keeps the outward orientation, times `scale`.
-std::vector<UV> boxCharts(const TriMesh& m, double scale) {
-  return cornerCharts(m, [&](OpenMesh::FaceHandle f, const std::vector<Vec3>& p, int i) {
-    const Vec3 n = m.calc_face_normal(f);
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
-      if (std::abs(n[a]) > std::abs(n[axis])) axis = a;
-    int a = (axis + 1) % 3, b = (axis + 2) % 3;
-    if (n[axis] < 0) std::swap(a, b);
-    return UV{scale * p[size_t(i)][a], scale * p[size_t(i)][b]};
-  });
-}
-
-// Angle coordinates of makeTorus (major radius 1) times nu / 2pi and nv / 2pi, each face's
-// corners on one branch.
-std::vector<UV> torusCharts(const TriMesh& m, int nu, int nv) {
-  return cornerCharts(m, [&](OpenMesh::FaceHandle, const std::vector<Vec3>& p, int i) {
-    auto angles = [](const Vec3& x) {
-      return std::array<double, 2>{std::atan2(x[1], x[0]), std::atan2(x[2], std::hypot(x[0], x[1]) - 1.0)};
-    };
-    const auto a0 = angles(p[0]);
-    auto a = angles(p[size_t(i)]);
-    for (int c = 0; c < 2; ++c) a[size_t(c)] -= 2 * M_PI * std::round((a[size_t(c)] - a0[size_t(c)]) / (2 * M_PI));
-    return UV{nu * a[0] / (2 * M_PI), nv * a[1] / (2 * M_PI)};
-  });
 }
 
 double maxDistance(const std::vector<UV>& a, const std::vector<UV>& b) {
@@ -177,7 +137,7 @@ TEST(Seamless, FlatSquareIsTheScaledIdentity) {
   ASSERT_TRUE(cut) << cut.error;
   EXPECT_TRUE(cut.value.arcs.empty());
   EXPECT_EQ(cut.value.cones.size(), 4u);  // the boundary corners
-  auto ref = translationsFromCharts(m, cut.value, cornerCharts(m, [&](auto, const std::vector<Vec3>& p, int i) {
+  auto ref = translationsFromCharts(m, cut.value, test::cornerCharts(m, [&](auto, const std::vector<Vec3>& p, int i) {
                                       return UV{s * p[size_t(i)][0], s * p[size_t(i)][1]};
                                     }));
   ASSERT_TRUE(ref) << ref.error;
@@ -261,7 +221,7 @@ TEST(Seamless, BoxWithCornerConesIsItsUnfolding) {
   TriMesh m = test::makeCube(4);
   std::vector<PrescribedSingularity> cones;
   for (int v : test::cubeCorners(m)) cones.push_back({v, 1});
-  const Solved s = solveAgainst(m, {{}, cones, {}}, boxCharts(m, 2), 2, false);
+  const Solved s = solveAgainst(m, {{}, cones, {}}, test::boxCharts(m, 2), 2, false);
   expectBoxMap(m, s);
   EXPECT_GT(s.cut.arcs.size(), 0u);
   EXPECT_EQ(s.param.value.report.pinned, 0);  // the arcs' turns fix the translation
@@ -271,7 +231,7 @@ TEST(Seamless, BoxWithFeatureEdgesKeepsThemIsoLines) {
   TriMesh m = test::makeCube(4);
   detectSharpFeatures(m);
   const std::vector<char> features = sharpFeatureEdges(m);
-  const Solved s = solveAgainst(m, {features, {}, {}}, boxCharts(m, 3), 3, true);
+  const Solved s = solveAgainst(m, {features, {}, {}}, test::boxCharts(m, 3), 3, true);
   expectBoxMap(m, s);
   EXPECT_LT(s.param.value.report.energy, 1e-14);  // the features align the field with the grid
   EXPECT_EQ(s.param.value.report.iso_edges, 12u * 4u);
@@ -281,7 +241,7 @@ TEST(Seamless, BoxWithFeatureEdgesKeepsThemIsoLines) {
 
 TEST(Seamless, TorusIsSeamlessWithoutCones) {
   TriMesh m = test::makeTorus(32, 16);
-  const Solved s = solveAgainst(m, {}, torusCharts(m, 12, 4), 2, false);
+  const Solved s = solveAgainst(m, {}, test::torusCharts(m, 12, 4), 2, false);
   ASSERT_TRUE(s.param) << s.param.error;
   const SeamlessParam& p = s.param.value;
   EXPECT_TRUE(p.cone_uv.empty());
@@ -298,7 +258,7 @@ TEST(Seamless, RefusesTranslationsThatPutAConeOffTheGrid) {
   TriMesh m = test::makeCube(3);
   std::vector<PrescribedSingularity> cones;
   for (int v : test::cubeCorners(m)) cones.push_back({v, 1});
-  Solved s = solveAgainst(m, {{}, cones, {}}, boxCharts(m, 2), 2, false);
+  Solved s = solveAgainst(m, {{}, cones, {}}, test::boxCharts(m, 2), 2, false);
   ASSERT_TRUE(s.param) << s.param.error;
   // A cone at a cut leaf is the fixed point of its arc's turn: shifting that arc by one unit
   // moves it by half a unit in u and v.
@@ -321,7 +281,7 @@ TEST(Seamless, RefusesInconsistentInput) {
   TriMesh m = test::makeCube(3);
   std::vector<PrescribedSingularity> cones;
   for (int v : test::cubeCorners(m)) cones.push_back({v, 1});
-  Solved s = solveAgainst(m, {{}, cones, {}}, boxCharts(m, 2), 2, false);
+  Solved s = solveAgainst(m, {{}, cones, {}}, test::boxCharts(m, 2), 2, false);
   ASSERT_TRUE(s.param) << s.param.error;
   SeamlessInput in = s.input;
   in.translation.pop_back();
@@ -362,6 +322,98 @@ TEST(Seamless, RefusesInconsistentInput) {
   EXPECT_NE(cut.error.find("directions"), std::string::npos) << cut.error;
 }
 
+TEST(Seamless, PentagonConeSitsAtTheOriginOfFiveSquares) {
+  // Five quad patches round the valence-5 centre: in the cut's chart, N x N squares turned by
+  // quarter turns about the cone, each side the iso-line at distance N. The cut's one arc
+  // turns by the cone's quarter, so translation 0 puts the cone at (0, 0).
+  const int n_quads = 3;
+  TriMesh m = test::makePentagon(6);
+  auto field = computeCrossField(m, {{}, {{0, -1}}, {}});
+  ASSERT_TRUE(field) << field.error;
+  auto cut = cutThroughCones(m, field.value);
+  ASSERT_TRUE(cut) << cut.error;
+  EXPECT_EQ(cut.value.cones.size(), 6u);  // the centre and the five corners
+  ASSERT_EQ(cut.value.arcs.size(), 1u);
+  EXPECT_NE(cut.value.arcs[0].k, 0);
+  SeamlessInput in;
+  in.scale = n_quads / std::cos(M_PI / 5);  // the inradius is cos 36deg
+  in.translation = {{0, 0}};
+  for (auto e : m.edges()) {
+    if (!m.is_boundary(e)) continue;
+    auto h = m.halfedge_handle(e, 0);
+    if (m.is_boundary(h)) h = m.opposite_halfedge_handle(h);
+    const size_t f = size_t(m.face_handle(h).idx());
+    const Vec3 mid = (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h))) / 2;
+    const Vec3 along = m.point(m.to_vertex_handle(h)) - m.point(m.from_vertex_handle(h));
+    const int c = std::abs(along | cut.value.d1[f]) > std::abs(along | cut.value.d2[f]) ? 1 : 0;
+    const double side = (mid | (c ? cut.value.d2[f] : cut.value.d1[f])) > 0 ? 1 : -1;
+    for (auto v : {m.from_vertex_handle(h), m.to_vertex_handle(h)}) in.fixed.push_back({v.idx(), int(f), c, side * n_quads});
+  }
+  auto p = solveSeamless(m, cut.value, in);
+  ASSERT_TRUE(p) << p.error;
+  const SeamlessParam& r = p.value;
+  EXPECT_LT(r.report.max_transition_residual, 1e-9);
+  EXPECT_LT(r.report.max_iso_residual, 1e-12);
+  EXPECT_EQ(r.report.folds, 0u);
+  ASSERT_EQ(r.cone_uv.size(), 6u);
+  EXPECT_EQ(cut.value.cones[0], 0);
+  EXPECT_NEAR(r.cone_uv[0][0], 0, 1e-9);
+  EXPECT_NEAR(r.cone_uv[0][1], 0, 1e-9);
+  for (size_t i = 1; i < 6; ++i) {  // corners at (+-N, +-N)
+    EXPECT_NEAR(std::abs(r.cone_uv[i][0]), n_quads, 1e-9);
+    EXPECT_NEAR(std::abs(r.cone_uv[i][1]), n_quads, 1e-9);
+  }
+}
+
+TEST(Seamless, CylinderCutJoinsItsTwoBoundaryLoops) {
+  // Two boundary loops: the cut is one arc between them; across it the map shifts by the
+  // circumference, an integer number of quads.
+  TriMesh m = test::makeCylinder(24, 8);
+  auto field = computeCrossField(m, {});
+  ASSERT_TRUE(field) << field.error;
+  auto cut = cutThroughCones(m, field.value);
+  ASSERT_TRUE(cut) << cut.error;
+  EXPECT_EQ(cut.value.boundary_loops, 2);
+  ASSERT_EQ(cut.value.arcs.size(), 1u);
+  EXPECT_EQ(cut.value.arcs[0].k, 0);
+  size_t cut_edges = 0;
+  for (char c : cut.value.cut) cut_edges += c;
+  EXPECT_EQ(long(cut.value.wedge_vertex.size()) - long(m.n_edges() + cut_edges) + long(m.n_faces()), 1);
+  const int around = 12, high = 4;  // quads round and along (height 2)
+  auto ref = translationsFromCharts(m, cut.value, test::cornerCharts(m, [&](auto, const std::vector<Vec3>& p, int i) {
+                                      double a = std::atan2(p[size_t(i)][1], p[size_t(i)][0]);
+                                      const double a0 = std::atan2(p[0][1], p[0][0]);
+                                      a -= 2 * M_PI * std::round((a - a0) / (2 * M_PI));
+                                      return UV{around * a / (2 * M_PI), high * p[size_t(i)][2] / 2};
+                                    }));
+  ASSERT_TRUE(ref) << ref.error;
+  auto t = integerTranslations(ref.value);
+  ASSERT_TRUE(t) << t.error;
+  EXPECT_EQ(std::abs(t.value[0][0]) + std::abs(t.value[0][1]), around);
+  SeamlessInput in;
+  in.scale = around / (2 * M_PI);  // square quads round the unit radius
+  in.translation = t.value;
+  // The rims are iso-lines (boundary): pin one point of the bottom rim (the gauge) and the
+  // constant coordinate of one point of the top rim (its iso-value).
+  fixAt(m, cut.value, ref.value.wedge_uv, 0, in);
+  for (auto h : m.halfedges()) {
+    if (!m.is_boundary(m.opposite_halfedge_handle(h)) || m.point(m.from_vertex_handle(h))[2] < 1) continue;
+    const size_t f = size_t(m.face_handle(h).idx());
+    const Vec3 along = m.point(m.to_vertex_handle(h)) - m.point(m.from_vertex_handle(h));
+    const int c = std::abs(along | cut.value.d1[f]) > std::abs(along | cut.value.d2[f]) ? 1 : 0;
+    const UV x = ref.value.wedge_uv[size_t(cut.value.corner_wedge[size_t(h.idx())])];
+    in.fixed.push_back({m.from_vertex_handle(h).idx(), int(f), c, x[size_t(c)]});
+    break;
+  }
+  auto p = solveSeamless(m, cut.value, in);
+  ASSERT_TRUE(p) << p.error;
+  EXPECT_LT(p.value.report.max_transition_residual, 1e-9);
+  EXPECT_EQ(p.value.report.folds, 0u);
+  // Every column of the mesh is alike: the minimiser is the reference (0.5 units a segment
+  // round, 2 units per unit of height).
+  EXPECT_LT(maxDistance(p.value.uv, ref.value.wedge_uv), 1e-9);
+}
+
 // The square of FlatSquareIsTheScaledIdentity (8 x 8 cells, 8 quads a side) with its centre
 // vertex pinned `pull` units off where the field puts it: the pinned point drags its fan over.
 Result<SeamlessParam> pulledSquare(double pull, const SeamlessOptions& o) {
@@ -371,7 +423,7 @@ Result<SeamlessParam> pulledSquare(double pull, const SeamlessOptions& o) {
   EXPECT_TRUE(field) << field.error;
   auto cut = cutThroughCones(m, field.value);
   EXPECT_TRUE(cut) << cut.error;
-  auto ref = translationsFromCharts(m, cut.value, cornerCharts(m, [&](auto, const std::vector<Vec3>& p, int i) {
+  auto ref = translationsFromCharts(m, cut.value, test::cornerCharts(m, [&](auto, const std::vector<Vec3>& p, int i) {
                                       return UV{n * p[size_t(i)][0], n * p[size_t(i)][1]};
                                     }));
   EXPECT_TRUE(ref) << ref.error;

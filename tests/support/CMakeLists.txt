@@ -2,7 +2,7 @@
 # Imported targets are directory-scoped: find them here too (builder/ finds its own).
 find_package(OpenMesh REQUIRED CONFIG)
 find_package(TinyGLTF CONFIG REQUIRED)
-add_library(isoquad_test_shapes STATIC shapes.cpp shapes_holes.cpp shapes_genus.cpp write_mesh.cpp)
+add_library(isoquad_test_shapes STATIC shapes.cpp shapes_holes.cpp shapes_genus.cpp write_mesh.cpp reference_charts.cpp)
 target_include_directories(isoquad_test_shapes PUBLIC ${CMAKE_SOURCE_DIR}/builder
                                                       ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(isoquad_test_shapes PUBLIC OpenMeshCore PRIVATE TinyGLTF::TinyGLTF)

@@ -194,4 +194,29 @@ TriMesh stretched(TriMesh mesh) {
   return mesh;
 }
 
+TriMesh makePentagon(int rings) {
+  TriMesh m;
+  std::vector<std::vector<TriMesh::VertexHandle>> ring(size_t(rings) + 1);
+  ring[0].push_back(m.add_vertex(Vec3(0, 0, 0)));
+  auto corner = [](int c) { return Vec3(std::cos(2 * M_PI * c / 5 + M_PI / 2), std::sin(2 * M_PI * c / 5 + M_PI / 2), 0); };
+  for (int k = 1; k <= rings; ++k)
+    for (int i = 0; i < 5 * k; ++i) {
+      const int c = i / k;
+      const double t = double(i % k) / k;
+      ring[size_t(k)].push_back(m.add_vertex((corner(c) * (1 - t) + corner(c + 1) * t) * (double(k) / rings)));
+    }
+  for (int k = 1; k <= rings; ++k) {
+    const auto& in = ring[size_t(k) - 1];
+    const auto& out = ring[size_t(k)];
+    for (int c = 0; c < 5; ++c)
+      for (int j = 0; j < k; ++j) {  // side c: outer j, j+1; inner j (and j-1)
+        const auto o0 = out[size_t(c * k + j)], o1 = out[size_t((c * k + j + 1) % (5 * k))];
+        const auto i0 = in[size_t(k == 1 ? 0 : (c * (k - 1) + j) % (5 * (k - 1)))];
+        m.add_face(o0, o1, i0);
+        if (j + 1 < k) m.add_face(i0, o1, in[size_t((c * (k - 1) + j + 1) % (5 * (k - 1)))]);
+      }
+  }
+  return m;
+}
+
 }  // namespace isoquad::test

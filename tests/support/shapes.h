@@ -36,6 +36,10 @@ TriMesh makeCylinder(int nu = 24, int nv = 8);
 // Open tube of revolution round z, radius(t) at height `height` t (t in [0,1]), nu segments
 // around and nv rows: chi=0, b=2; curved where radius(t) is (a neck: negative Gaussian curvature).
 TriMesh makeTube(int nu, int nv, double height, const std::function<double(double)>& radius);
+// Flat regular pentagon of circumradius 1 in z=0, centred at the origin (vertex 0, valence 5):
+// ring k (1..rings) has 5k vertices on the pentagon scaled by k / rings, corners at every k-th;
+// each boundary corner has two triangles. chi=1, b=1.
+TriMesh makePentagon(int rings);
 // Flat unit disk in z=0, `rings` rings of `nu` segments around a centre fan: chi=1, b=1.
 TriMesh makeDisk(int nu = 24, int rings = 6);
 
