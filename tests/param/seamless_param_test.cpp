@@ -414,6 +414,30 @@ TEST(Seamless, CylinderCutJoinsItsTwoBoundaryLoops) {
   EXPECT_LT(maxDistance(p.value.uv, ref.value.wedge_uv), 1e-9);
 }
 
+TEST(ChartTranslations, RefusesReferencesThatAreNotSeamlessOrNotIntegral) {
+  TriMesh m = test::makeCube(3);
+  std::vector<PrescribedSingularity> cones;
+  for (int v : test::cubeCorners(m)) cones.push_back({v, 1});
+  auto field = computeCrossField(m, {{}, cones, {}});
+  ASSERT_TRUE(field) << field.error;
+  auto cut = cutThroughCones(m, field.value);
+  ASSERT_TRUE(cut) << cut.error;
+  // Sides 2.5 quads long: the cones' translations are half-integers.
+  auto half = translationsFromCharts(m, cut.value, test::boxCharts(m, 2.5));
+  ASSERT_TRUE(half) << half.error;
+  auto t = integerTranslations(half.value);
+  ASSERT_FALSE(t);
+  EXPECT_NE(t.error.find("not an integer"), std::string::npos) << t.error;
+  // One face's chart shifted by a third of a unit: where it meets its neighbours, the charts
+  // differ by more than a quarter turn and a translation.
+  auto charts = test::boxCharts(m, 2);
+  for (auto h : m.fh_range(OpenMesh::FaceHandle(5))) charts[size_t(h.idx())][0] += (h == m.halfedge_handle(OpenMesh::FaceHandle(5))) ? 1.0 / 3 : 0;
+  auto bad = translationsFromCharts(m, cut.value, charts);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error.find("chart translations:"), std::string::npos) << bad.error;
+  EXPECT_FALSE(translationsFromCharts(m, cut.value, {}));
+}
+
 // The square of FlatSquareIsTheScaledIdentity (8 x 8 cells, 8 quads a side) with its centre
 // vertex pinned `pull` units off where the field puts it: the pinned point drags its fan over.
 Result<SeamlessParam> pulledSquare(double pull, const SeamlessOptions& o) {

@@ -3,16 +3,12 @@
 #include <cmath>
 #include <string>
 
+#include "param/global/message.h"
+
 namespace isoquad {
 namespace {
 
 using OpenMesh::HalfedgeHandle;
-
-std::string str(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
 
 UV add(UV a, UV b) { return {a[0] + b[0], a[1] + b[1]}; }
 UV sub(UV a, UV b) { return {a[0] - b[0], a[1] - b[1]}; }
@@ -72,7 +68,7 @@ Result<ChartTranslations> translationsFromCharts(const TriMesh& mesh, const CutG
       if (dist(C(cb), db) > tolerance * (1 + std::hypot(db[0], db[1])))
         return R::failure("chart translations: the charts of faces " + std::to_string(order[i]) + " and " + std::to_string(c) +
                           " do not differ by a quarter-turn rotation and a translation across edge " +
-                          std::to_string(e.idx()) + " (off by " + str(dist(C(cb), db)) + ")");
+                          std::to_string(e.idx()) + " (off by " + param::num(dist(C(cb), db)) + ")");
       order.push_back(c);
     }
 
@@ -117,7 +113,7 @@ Result<ChartTranslations> translationsFromCharts(const TriMesh& mesh, const CutG
     } else if (dist(out.wedge_uv[w], x) > tolerance * (1 + std::hypot(x[0], x[1]))) {
       return R::failure("chart translations: the reference is not seamless at vertex " +
                         std::to_string(mesh.from_vertex_handle(h).idx()) + " (off the cut; its charts differ by " +
-                        str(dist(out.wedge_uv[w], x)) + ")");
+                        param::num(dist(out.wedge_uv[w], x)) + ")");
     }
   }
 
@@ -138,7 +134,7 @@ Result<ChartTranslations> translationsFromCharts(const TriMesh& mesh, const CutG
           return R::failure("chart translations: across cut arc " + std::to_string(a) + " (vertices " +
                             std::to_string(arc.start) + " to " + std::to_string(arc.end) +
                             ") the reference's two sides do not differ by the field's rotation (" + std::to_string(arc.k) +
-                            " quarter turns) and one translation: it changes by " + str(dist(t, out.translation[a])));
+                            " quarter turns) and one translation: it changes by " + param::num(dist(t, out.translation[a])));
         }
       }
     }
@@ -155,7 +151,7 @@ Result<std::vector<std::array<int, 2>>> integerTranslations(const ChartTranslati
       const double x = t.translation[a][size_t(c)];
       if (!(std::abs(x - std::round(x)) <= tolerance) || std::abs(x) > 1e9)
         return R::failure("chart translations: cut arc " + std::to_string(a) + " has translation " +
-                          str(t.translation[a][0]) + ", " + str(t.translation[a][1]) + ": not an integer");
+                          param::num(t.translation[a][0]) + ", " + param::num(t.translation[a][1]) + ": not an integer");
       n[size_t(c)] = int(std::lround(x));
     }
     out.push_back(n);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "param/global/message.h"
 #include "param/global/signed_union.h"
 
 namespace isoquad {
@@ -13,12 +14,6 @@ namespace {
 
 using OpenMesh::HalfedgeHandle;
 using param::SignedUnion;
-
-std::string str(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
 
 // Coordinate c of R^k (u, v) is sign * coordinate src of (u, v).
 struct QuarterEntry {
@@ -129,7 +124,7 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
   if (cut.corner_wedge.size() != mesh.n_halfedges() || cut.d1.size() != mesh.n_faces())
     return R::failure("seamless parameterization: the cut graph is not of this mesh");
   if (!(in.scale > 0) || !std::isfinite(in.scale))
-    return R::failure("seamless parameterization: scale " + str(in.scale) + " (parameter units per length) must be positive");
+    return R::failure("seamless parameterization: scale " + param::num(in.scale) + " (parameter units per length) must be positive");
   if (in.translation.size() != cut.arcs.size())
     return R::failure("seamless parameterization: " + std::to_string(in.translation.size()) + " translations for " +
                       std::to_string(cut.arcs.size()) + " cut arcs");
@@ -141,7 +136,7 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
   SeamlessReport& rep = out.report;
   SignedUnion su(2 * nw);
   auto contradiction = [&](double off, const std::string& what) {
-    return R::failure("seamless parameterization: " + what + " contradicts the constraints before it (off by " + str(off) +
+    return R::failure("seamless parameterization: " + what + " contradicts the constraints before it (off by " + param::num(off) +
                       " parameter units)");
   };
   const double tol = 1e-9;
@@ -186,14 +181,14 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
     const std::string where = "fixed coordinate at vertex " + std::to_string(fc.vertex) + " of face " + std::to_string(fc.face);
     if (fc.face < 0 || size_t(fc.face) >= mesh.n_faces() || fc.coord < 0 || fc.coord > 1 || !std::isfinite(fc.value))
       return R::failure("seamless parameterization: " + where + ": no such face, coordinate " + std::to_string(fc.coord) +
-                        " or value " + str(fc.value));
+                        " or value " + param::num(fc.value));
     int w = -1;
     for (auto h : mesh.fh_range(OpenMesh::FaceHandle(fc.face)))
       if (mesh.from_vertex_handle(h).idx() == fc.vertex) w = cut.corner_wedge[size_t(h.idx())];
     if (w < 0) return R::failure("seamless parameterization: " + where + ": the vertex is not a corner of the face");
     const double off = su.setValue(2 * size_t(w) + size_t(fc.coord), fc.value);
     ++rep.constraints;
-    if (off > tolFor(fc.value)) return contradiction(off, where + " (" + (fc.coord ? "v" : "u") + " = " + str(fc.value) + ")");
+    if (off > tolFor(fc.value)) return contradiction(off, where + " (" + (fc.coord ? "v" : "u") + " = " + param::num(fc.value) + ")");
   }
   // A translation of the whole map that keeps every constraint (no arc turns, no coordinate
   // fixed) is pinned at a cone (else wedge 0).
@@ -224,7 +219,7 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
       const double x = su.value(i);
       if (std::abs(x - std::round(x)) > opt.integer_tolerance)
         return R::failure("seamless parameterization: cone at vertex " + std::to_string(v) + " would be at " + name + " = " +
-                          str(x) + ", not an integer: the translations (or iso-values) round it are not those of a "
+                          param::num(x) + ", not an integer: the translations (or iso-values) round it are not those of a "
                           "quad layout");
     }
   }
@@ -251,7 +246,7 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
     geo.push_back(faceGeometry(mesh, cut, f));
     if (!(geo.back().area > 0))
       return R::failure("seamless parameterization: face " + std::to_string(f.idx()) + " is degenerate (area " +
-                        str(geo.back().area) + ")");
+                        param::num(geo.back().area) + ")");
   }
   std::vector<double> weight(mesh.n_faces(), 1.0);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
