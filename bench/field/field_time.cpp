@@ -4,7 +4,8 @@
 // vertex: off features an irregular node is a cone of its valence's index; on features each
 // of its quads counts a quarter turn in the sector of the mesh face nearest the quad's centroid
 // (an approximation: nodes lie on feature curves, not at mesh vertices). Without it, no cones.
-// Prints the field report and the best wall time of N runs (feature detection not included).
+// Prints the field report and the best wall time of N runs (feature detection not included),
+// then the seamless parameterization's cut of the field (builder/param/global) and its time.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "family/build_instance.h"
 #include "field/cross_field.h"
 #include "mesh/sharp_features.h"
+#include "param/global/cut_graph.h"
 #include "quads/quad_mesh_io.h"
 #include "quads/quad_topology.h"
 #include "quads/quality.h"
@@ -158,6 +160,17 @@ int main(int argc, char** argv) {
       }
     }
     std::printf("time: %.3f s wall, %.3f s CPU (best of %d)\n", best_s, best_cpu, repeat);
+    // The seamless parameterization's cut of this field (builder/param/global/cut_graph.h).
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto cut = cutThroughCones(mesh, f.value);
+    const double cut_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!cut) return std::fprintf(stderr, "field_time: %s: %s\n", mesh_path.c_str(), cut.error.c_str()), 1;
+    size_t cut_edges = 0;
+    for (char c : cut.value.cut) cut_edges += c;
+    std::printf("cut: %zu cones, %zu arcs, %zu nodes, %zu edges, genus %d, %d boundary loops, chi of the cut mesh %ld; %.4f s wall\n",
+                cut.value.cones.size(), cut.value.arcs.size(), cut.value.nodes.size(), cut_edges, cut.value.genus,
+                cut.value.boundary_loops,
+                long(cut.value.wedge_vertex.size()) - long(mesh.n_edges() + cut_edges) + long(mesh.n_faces()), cut_s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "field_time: %s\n", e.what());
     return 1;
