@@ -276,14 +276,17 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
           rhs[var[xi]] += sign[xi] * r;
         }
     }
-    Eigen::SparseMatrix<double> Q(nvar, nvar);
-    Q.setFromTriplets(trip.begin(), trip.end());
-    if (!analysed) ldlt.analyzePattern(Q), analysed = true;
-    ldlt.factorize(Q);
-    if (ldlt.info() != Eigen::Success)
-      return R::failure("seamless parameterization: the reduced system (" + std::to_string(nvar) +
-                        " unknowns) could not be factorized");
-    const Eigen::VectorXd y = nvar > 0 ? Eigen::VectorXd(ldlt.solve(rhs)) : Eigen::VectorXd();
+    Eigen::VectorXd y;
+    if (nvar > 0) {  // (every coordinate fixed: nothing to solve; Eigen is not given empty systems)
+      Eigen::SparseMatrix<double> Q(nvar, nvar);
+      Q.setFromTriplets(trip.begin(), trip.end());
+      if (!analysed) ldlt.analyzePattern(Q), analysed = true;
+      ldlt.factorize(Q);
+      if (ldlt.info() != Eigen::Success)
+        return R::failure("seamless parameterization: the reduced system (" + std::to_string(nvar) +
+                          " unknowns) could not be factorized");
+      y = ldlt.solve(rhs);
+    }
     if (nvar > 0 && !y.allFinite())
       return R::failure("seamless parameterization: the reduced system is singular (a free coordinate the energy does not see)");
     for (size_t w = 0; w < nw; ++w)
