@@ -9,6 +9,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/feature_notes.h"
 #include "family/build_config.h"
 #include "family/build_family.h"
 #include "family/build_report.h"
@@ -41,6 +42,8 @@ int runBuild(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
+           "largest or N (the N-th largest by area; default: refuse such meshes, naming the components)");
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
@@ -54,6 +57,8 @@ int runBuild(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  ComponentChoice component;
+  if (error.empty() && a.has("component")) parseComponentChoice(a.get("component"), component, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad build: %s (see 'isoquad build --help')\n", error.c_str());
     return 2;
@@ -66,6 +71,7 @@ int runBuild(int argc, char** argv) {
     if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
     if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
     o.layout.transfer = a.get("transfer");
+    if (a.has("component")) o.layout.component = component;
     o.threads = int(threads);
     o.quads_out = a.get("quads-out");
     o.distance = !a.has("no-distance");
@@ -76,6 +82,7 @@ int runBuild(int argc, char** argv) {
       std::printf("isoquad build: %s, reference %s (design centre)\n", csv.c_str(),
                   b.table.instances[b.reference].mesh_cell.c_str());
       for (auto& r : b.regions) std::printf("  %s\n", r.c_str());
+      printFeatureNotes(b.layout.feature_notes);
       std::printf("instances get the layout by %s%s%s\n", b.layout.transfer.c_str(), b.layout.transfer_note.empty() ? "" : " (transport: ",
                   b.layout.transfer_note.empty() ? "" : (b.layout.transfer_note + ")").c_str());
       std::printf("layout: %zu nodes, %zu arcs, %zu patches, edge length %.6g\n\n%s\n", b.layout.layout.nodes.size(),
@@ -134,6 +141,7 @@ int runBuild(int argc, char** argv) {
                           {"quads_out", o.quads_out},
                           {"reference", b.table.instances[b.reference].mesh_cell},
                           {"regions", b.regions},
+                          {"feature_notes", b.layout.feature_notes},
                           {"transfer", b.layout.transfer},
                           {"transfer_note", b.layout.transfer_note},
                           {"instances", report},

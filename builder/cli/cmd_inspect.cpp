@@ -1,4 +1,5 @@
 // isoquad inspect: checks, topology, sharp features and curvature of meshes or of a family.
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -59,6 +60,14 @@ void printSummary(const MeshSummary& s, FILE* out) {
                g.sharp_edges, g.boundary_edges, g.curves.size(), closed, g.corners.size(), g.turn_corners);
   for (const auto& [d, n] : g.corner_degrees) std::fprintf(out, " %zux deg %d", n, d);
   std::fprintf(out, "\n");
+  // The feature decision's notes (feature_decision.h): the first few, then how many more.
+  auto lines = [&](const char* label, const std::vector<std::string>& v) {
+    const size_t shown = std::min<size_t>(v.size(), 5);
+    for (size_t i = 0; i < shown; ++i) std::fprintf(out, "  %-9s %s\n", label, v[i].c_str());
+    if (v.size() > shown) std::fprintf(out, "  %-9s ... and %zu more (--json lists all)\n", label, v.size() - shown);
+  };
+  lines("note", g.notes);
+  lines("dangling", g.dangling);
   if (s.curvature.fitted + s.curvature.failed)
     std::fprintf(out, "  curvature k1 in [%.4g, %.4g], k2 in [%.4g, %.4g], %zu vertices fitted, %zu failed\n",
                  s.curvature.k1_min, s.curvature.k1_max, s.curvature.k2_min, s.curvature.k2_max,
@@ -317,11 +326,18 @@ int runInspect(int argc, char** argv) {
   args.option("family", "CSV", "inspect a family: params.csv with header mesh,<p1>,... (paths relative to it)");
   args.flag("json", "print JSON (schema in docs/inspect.md) instead of the table; progress as JSON lines on stderr");
   args.flag("quiet", "no table and no progress; errors still go to stderr");
-  args.option("angle", "DEG", "dihedral angle above which an edge is sharp", "35");
+  args.option("angle", "DEG", "dihedral angle above which a curve is sharp (docs/features.md)", "35");
+  args.option("band", "DEG", "hysteresis half-width round --angle: with --family, an instance's curve within it takes\n"
+              "the reference's decision; an open curve ending inside a face within it or below is dropped", "10");
+  args.option("dangling-length", "FRAC", "an open curve ending inside a face shorter than FRAC of the diagonal is dropped", "0.02");
+  args.option("match-distance", "FRAC", "with --family: an instance's curve is the reference's when it lies within FRAC of\n"
+              "the reference's diagonal of it (after the bounding-box map)", "0.05");
   args.option("corner-angle", "DEG", "turn angle along a feature curve above which a vertex is a corner", "45");
   args.option("merge-tolerance", "DIST", "also merge vertices closer than DIST (any format); reports how many");
   args.flag("repair", "merge duplicate vertices, drop duplicate/degenerate faces, fix orientation; says what changed");
   args.option("output", "OUT", "with --repair and one FILE: write the repaired mesh to OUT (.stl .obj .off .ply)");
+  args.option("component", "WHICH", "of a mesh with several connected components, inspect this one: largest or N\n"
+              "(the N-th largest by area; default: report the components as an error)");
   args.flag("strict", "refuse non-triangle faces instead of triangulating them");
   args.flag("no-self-intersections", "skip the self-intersection check (the slowest check)");
   args.flag("no-curvature", "skip the principal curvature fit");
@@ -338,10 +354,23 @@ int runInspect(int argc, char** argv) {
     std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
     return 2;
   }
+  double band = 0, dangling = 0, match = 0;
+  if (!args.getDouble("band", band, error) || !args.getDouble("dangling-length", dangling, error) ||
+      !args.getDouble("match-distance", match, error)) {
+    std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
+    return 2;
+  }
   if (angle <= 0 || angle >= 180 || corner <= 0 || corner >= 180 || tol < 0) {
     std::fprintf(stderr, "isoquad inspect: --angle and --corner-angle must be in (0, 180), --merge-tolerance >= 0\n");
     return 2;
   }
+  if (!(band >= 0) || band >= angle || angle + band >= 180 || !(dangling >= 0) || !(match > 0)) {
+    std::fprintf(stderr, "isoquad inspect: --band must be >= 0 and keep the band inside (0, 180), --dangling-length >= 0, --match-distance > 0\n");
+    return 2;
+  }
+  options.features.sharp_band_deg = band;
+  options.features.dangling_min_length = dangling;
+  options.features.match_distance = match;
   const auto& files = args.positionals();
   const bool family = args.has("family");
   if (family == !files.empty()) {
@@ -361,6 +390,10 @@ int runInspect(int argc, char** argv) {
   options.load.read.merge_tolerance = tol;
   options.load.repair = args.has("repair");
   options.load.strict = args.has("strict");
+  if (args.has("component") && !parseComponentChoice(args.get("component"), options.load.component, error)) {
+    std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
+    return 2;
+  }
   options.load.self_intersections = !args.has("no-self-intersections");
   options.curvature = !args.has("no-curvature");
   options.repaired_out = args.get("output");

@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/feature_notes.h"
 #include "family/build_config.h"
 #include "family/build_instance.h"
 #include "layout/arc_counts.h"
@@ -30,6 +31,8 @@ int runLayout(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
+           "largest or N (the N-th largest by area; default: refuse such meshes, naming the components)");
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
@@ -44,6 +47,8 @@ int runLayout(int argc, char** argv) {
     error = error.empty() ? "--faces must be >= 1" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  ComponentChoice component;
+  if (error.empty() && a.has("component")) parseComponentChoice(a.get("component"), component, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad layout: %s (see 'isoquad layout --help')\n", error.c_str());
     return 2;
@@ -55,8 +60,9 @@ int runLayout(int argc, char** argv) {
     if (a.has("edge-length")) request.edge_length = h, request.faces.reset();
     if (a.has("faces")) request.faces = size_t(faces), request.edge_length.reset();
     request.transfer = a.get("transfer");
+    if (a.has("component")) request.component = component;
     progress.report("read", 0, 0, ref);
-    TriMesh mesh = readInstanceMesh(ref);
+    TriMesh mesh = readInstanceMesh(ref, request.component);
     progress.report("layout", 0, 0, ref);
     std::vector<std::string> regions;
     FamilyLayout f = layoutReference(mesh, request, ref, &regions);
@@ -71,7 +77,8 @@ int runLayout(int argc, char** argv) {
     const size_t chords = computeChords(f.layout).arcs.size();
     if (a.has("json")) {
       nlohmann::json j = {{"output", out},          {"reference", ref},
-                          {"regions", regions},      {"nodes", f.layout.nodes.size()},
+                          {"regions", regions},      {"feature_notes", f.feature_notes},
+                          {"nodes", f.layout.nodes.size()},
                           {"irregular_nodes", irregular}, {"arcs", f.layout.arcs.size()},
                           {"patches", f.layout.patches.size()}, {"chords", chords},
                           {"edge_length", f.edge_length}, {"quads", quads},
@@ -81,6 +88,7 @@ int runLayout(int argc, char** argv) {
     } else {
       std::printf("isoquad layout: %s -> %s (%.2f s)\n", ref.c_str(), out.c_str(), progress.elapsedSeconds());
       for (auto& r : regions) std::printf("  %s\n", r.c_str());
+      printFeatureNotes(f.feature_notes);
       std::printf("  instances get the layout by %s%s%s\n", f.transfer.c_str(), f.transfer_note.empty() ? "" : ": ", f.transfer_note.c_str());
       std::printf("layout: %zu nodes (%zu irregular), %zu arcs, %zu patches, %zu chords\n", f.layout.nodes.size(),
                   irregular, f.layout.arcs.size(), f.layout.patches.size(), chords);

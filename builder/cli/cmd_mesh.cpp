@@ -43,7 +43,7 @@ int runMesh(int argc, char** argv) {
   try {
     FamilyLayout family = loadFamilyLayout(a.get("layout"));
     progress.report("read", 0, 0, path);
-    TriMesh mesh = readInstanceMesh(path);
+    TriMesh mesh = readInstanceMesh(path, family.component);  // the component the layout was made on
     progress.report("mesh", 0, 0, path);
     QuadLayout embedded;
     auto writeLines = [&] {

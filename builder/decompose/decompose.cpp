@@ -19,6 +19,8 @@ using OpenMesh::VertexHandle;
 Result<LayoutCurves> Builder::run() {
   using R = Result<LayoutCurves>;
   FeatureGraph fg = detectSharpFeatures(mesh_, opt_.features);
+  if (auto e = featureRefusal(fg); !e.empty()) return R::failure(e);
+  out_.feature_notes = fg.notes;
   corners_ = fg.corners;
   for (const FeatureCurve& c : fg.curves)
     if (!c.closed && !c.boundary) open_sharp_.push_back(curve_from_vertices(c.vertices, false));

@@ -103,6 +103,7 @@ struct LayoutCurves {
   std::vector<CurveArc> arcs;                // interior arcs (the cut curves); boundary arcs follow from the cut
   std::vector<SurfaceCurve> closed_sharp;    // sharp loops cut whole (no hub pieces)
   std::vector<std::string> regions;          // describeRegions of the feature regions
+  std::vector<std::string> feature_notes;    // the feature decision's notes (sharp_features.h)
   DecompositionRecord record;
 };
 

@@ -62,8 +62,13 @@ Result<std::vector<MeshLoop>> cornerLoops(const TriMesh& mesh, const FeatureGrap
           visited[size_t(h.idx())] = 1;
           const int v = mesh.from_vertex_handle(h).idx();
           if (!edges_seen.insert(mesh.edge_handle(h).idx()).second)
-            return R::failure("an open sharp curve ends inside a face (the rim through vertex " + std::to_string(v) +
-                              " runs along both of its sides): no layout template for dangling sharp curves");
+          {
+            const Vec3& p = mesh.point(VertexHandle(v));
+            char at[96];
+            std::snprintf(at, sizeof at, "(%.4g, %.4g, %.4g)", p[0], p[1], p[2]);
+            return R::failure("an open sharp curve runs inside a face with the face on both of its sides (the rim through vertex " +
+                              std::to_string(v) + " at " + at + " runs along both): no layout template for it");
+          }
           boundary = boundary || mesh.is_boundary(mesh.edge_handle(h));
           l.vertices.push_back(v);
           HalfedgeHandle next = mesh.next_halfedge_handle(h);

@@ -100,7 +100,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   const FamilyInstance& ref = b.table.instances[b.reference];
   progress.report("layout", 0, 0, ref.mesh_cell + " (design centre)");
   {
-    TriMesh mesh = readInstanceMesh(ref.mesh);
+    TriMesh mesh = readInstanceMesh(ref.mesh, options.layout.component);
     b.layout = layoutReference(mesh, options.layout, ref.mesh_cell, &b.regions);
   }
   try {
@@ -120,7 +120,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
       InstanceOutcome& o = b.instances[i];
       o.mesh = in.mesh_cell;
       try {
-        TriMesh mesh = readInstanceMesh(in.mesh);
+        TriMesh mesh = readInstanceMesh(in.mesh, b.layout.component);
         o.quads = meshInstance(mesh, b.layout, in.mesh_cell, options.distance);
         o.obj = quadsPath(stage.string(), in);
         writeQuadMesh(o.obj, o.quads.quads);

@@ -5,6 +5,7 @@
 
 #include "layout/arc_counts.h"
 #include "layout/layout_checks.h"
+#include "mesh/feature_decision.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_error.h"
 #include "mesh/topology.h"
@@ -59,8 +60,9 @@ LayoutCheckOptions checks(const TriMesh& mesh) {
 
 }  // namespace
 
-TriMesh readInstanceMesh(const std::string& path) {
+TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component) {
   LoadOptions o;
+  o.component = component;
   o.self_intersections = false;  // `isoquad inspect` runs it; it would dominate meshing time
   LoadedMesh m = loadMesh(path, o);
   if (!m.mesh) throw MeshError(path, "no valid triangle mesh could be built (run 'isoquad inspect " + path + "')");
@@ -71,14 +73,20 @@ TriMesh readInstanceMesh(const std::string& path) {
 
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions) {
-  auto curves = decomposeReference(mesh, request.options);
+  // Sharpness is decided once, on the reference: every instance takes its decisions on the
+  // curves within the hysteresis band (mesh/feature_decision.h).
+  DecomposeOptions options = request.options;
+  if (!options.features.reference) options.features.reference = featureReference(mesh, options.features);
+  auto curves = decomposeReference(mesh, options);
   if (!curves) throw LayoutError(name + ": " + curves.error);
   if (regions) *regions = curves.value.regions;
   auto e = embed(mesh, curves.value, name);
   FamilyLayout f;
   f.layout = e->layout;
   f.record = curves.value.record;
-  f.options = request.options;
+  f.options = options;
+  f.feature_notes = curves.value.feature_notes;
+  f.component = request.component;
   f.reference = name;
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");

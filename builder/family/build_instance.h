@@ -19,6 +19,7 @@ struct LayoutRequest {
   std::optional<double> edge_length;  // absolute; default: 1% of the bounding-box diagonal
   std::optional<size_t> faces;        // target quad count instead of an edge length
   std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
+  ComponentChoice component;           // of a mesh with several components, the one meshed
 };
 
 struct InstanceQuads {
@@ -34,9 +35,10 @@ struct InstanceQuads {
   double seconds = 0;                 // decomposition to quads, without reading the file
 };
 
-// Returns `path` read and checked as a triangle mesh (self-intersections not checked); throws
-// MeshError naming the file when it cannot be read or is not a valid manifold mesh.
-TriMesh readInstanceMesh(const std::string& path);
+// Returns `path` read and checked as a triangle mesh (self-intersections not checked), of
+// several components the one `component` chooses; throws MeshError naming the file when it
+// cannot be read or is not a valid manifold mesh of one component.
+TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component = {});
 // Returns the family layout chosen on the reference mesh; throws LayoutError prefixed by `name`.
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions = nullptr);

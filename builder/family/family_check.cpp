@@ -65,13 +65,16 @@ FamilyReport checkFamily(const std::string& csv_path, const InspectOptions& opti
   table_only.files = table_only.read_meshes = false;  // every mesh is inspected below
   r.table_problems = checkFamilyInputs(r.table, table_only, progress);
   FamilySignature ref;
+  // Sharpness is decided for the family: every instance after the reference takes its
+  // decisions on the curves whose dihedral is within the band (feature_decision.h).
+  InspectOptions instance_options = options;
   const size_t n = r.table.instances.size();
   for (size_t i = 0; i < n; ++i) {
     InstanceReport ir;
     ir.instance = r.table.instances[i];
     progress.report("inspect", i + 1, n, ir.instance.mesh_cell);
     try {
-      ir.summary = inspectMesh(ir.instance.mesh, options);
+      ir.summary = inspectMesh(ir.instance.mesh, instance_options);
     } catch (const MeshError& e) {
       ir.error = e.what();
     }
@@ -80,8 +83,12 @@ FamilyReport checkFamily(const std::string& csv_path, const InspectOptions& opti
       if (r.reference < 0) {
         r.reference = int(i);
         ref = sig;
+        instance_options.features.reference = ir.summary.feature_reference;
       } else {
         ir.differences = signatureDifferences(ref, sig);
+        if (!ir.differences.empty())  // name the curves, when the decision could
+          for (const auto& d : ir.summary.features.differences) ir.differences.push_back(d);
+        ir.summary.feature_reference.reset();  // only the reference's is needed
       }
     }
     r.instances.push_back(std::move(ir));

@@ -1,7 +1,9 @@
 #pragma once
 // Loading a family: every instance is inspected (one at a time: only summaries are kept) and
 // compared with the first readable instance (the reference) on topology and on the structure
-// of the sharp-feature graph. Each instance that differs is named with what differs.
+// of the sharp-feature graph, its sharpness decided against the reference's (curves within
+// the hysteresis band follow the reference, feature_decision.h). Each instance that differs is
+// named with what differs.
 // checkFamilyInputs is the cheap first pass a build runs before meshing: the table itself
 // (parameters, names) and every mesh's polygon counts and topology, all problems at once.
 #include <string>

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "layout/layout_json.h"
+#include "mesh/feature_decision.h"
 #include "transport/transport_json.h"
 #include "util/atomic_file.h"
 
@@ -56,8 +57,14 @@ void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
                         {"edge_length", f.edge_length},
                         {"sharp_angle_deg", f.options.features.sharp_angle_deg},
                         {"corner_turn_deg", f.options.features.corner_turn_deg},
+                        {"sharp_band_deg", f.options.features.sharp_band_deg},
+                        {"dangling_min_length", f.options.features.dangling_min_length},
+                        {"match_distance", f.options.features.match_distance},
                         {"templates", templatesJson(f.options.templates)},
                         {"decomposition", recordToJson(f.record)}};
+  if (f.options.features.reference) fam["features"] = featureReferenceToJson(*f.options.features.reference);
+  if (!f.feature_notes.empty()) fam["feature_notes"] = f.feature_notes;
+  if (f.component.chosen()) fam["component"] = componentChoiceText(f.component);
   fam["transfer"] = f.transfer;
   if (!f.transfer_note.empty()) fam["transfer_note"] = f.transfer_note;
   if (f.transport)
@@ -88,6 +95,24 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
     f.edge_length = fam.at("edge_length").get<double>();
     f.options.features.sharp_angle_deg = fam.at("sharp_angle_deg").get<double>();
     f.options.features.corner_turn_deg = fam.at("corner_turn_deg").get<double>();
+    // A layout written before the family's feature decision was made per edge at the threshold,
+    // with no curve dropped: a band of 0 and no length rule decide the same.
+    const bool decided = fam.contains("sharp_band_deg");
+    f.options.features.sharp_band_deg = decided ? fam.at("sharp_band_deg").get<double>() : 0.0;
+    f.options.features.dangling_min_length = decided ? fam.at("dangling_min_length").get<double>() : 0.0;
+    if (decided) f.options.features.match_distance = fam.at("match_distance").get<double>();
+    if (fam.contains("features")) {
+      auto ref = std::make_shared<FeatureReference>();
+      std::string why;
+      if (!featureReferenceFromJson(fam["features"], *ref, why)) throw LayoutError(path + ": family.features: " + why);
+      f.options.features.reference = ref;
+    }
+    f.feature_notes = fam.value("feature_notes", std::vector<std::string>());
+    if (fam.contains("component")) {
+      std::string why;
+      if (!parseComponentChoice(fam.at("component").get<std::string>(), f.component, why))
+        throw LayoutError(path + ": family.component: " + why);
+    }
     if (fam.contains("hub_near")) {
       auto h = fam["hub_near"];
       f.options.hub_near = Vec3(h.at(0).get<double>(), h.at(1).get<double>(), h.at(2).get<double>());

@@ -11,9 +11,11 @@
 // file written before the transport has no "transport" object and is replayed, as it was made.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "decompose/decompose.h"
 #include "layout/quad_layout.h"
+#include "mesh/components.h"
 #include "transport/transport.h"
 
 namespace isoquad {
@@ -26,6 +28,8 @@ struct FamilyLayout {
   std::string reference;       // the reference mesh as given
   std::string transfer = "replay";     // "transport" or "replay" (see above)
   std::string transfer_note;           // why a requested transport fell back to replay
+  std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
+  ComponentChoice component;   // of meshes with several components, the one meshed (every instance)
   // Transport only: the reference mesh and curves (written to layout.json) and the prepared
   // reference side built from them.
   std::shared_ptr<const TriMesh> reference_mesh;

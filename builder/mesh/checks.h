@@ -12,7 +12,8 @@ namespace isoquad {
 struct CheckIssue {
   std::string code;     // "non_finite", "zero_area", "duplicate_faces", "duplicate_vertices",
                         // "non_manifold_edges", "non_manifold_vertices", "inconsistent_orientation",
-                        // "non_orientable", "components", "self_intersections", "non_triangle"
+                        // "non_orientable", "components", "self_intersections", "non_triangle",
+                        // "component_chosen" (a warning: --component kept one of several)
   bool error = true;    // false: reported, but the mesh is still usable
   size_t count = 0;
   std::string example;  // one location, e.g. "face 12 (v3, v4, v5)"

@@ -20,7 +20,9 @@ MeshSummary inspectMesh(const std::string& path, const InspectOptions& options) 
     TriMesh& mesh = *loaded.mesh;
     s.analysed = true;
     s.topology = computeTopology(mesh, s.checks.orientable);
-    s.features = detectSharpFeatures(mesh, options.features);
+    FeatureDecision d = decideFeatures(mesh, options.features);
+    s.features = std::move(d.graph);
+    s.feature_reference = std::make_shared<const FeatureReference>(std::move(d.own));
     for (auto& c : s.features.curves) c.vertices = {};
     if (options.curvature) s.curvature = computePrincipalCurvatures(mesh);
     if (!options.repaired_out.empty()) {
@@ -86,7 +88,8 @@ nlohmann::json toJson(const MeshSummary& s) {
     curves.push_back({{"closed", c.closed}, {"boundary", c.boundary}, {"length", c.length}});
   j["features"] = {{"sharp_edges", g.sharp_edges}, {"boundary_edges", g.boundary_edges},
                    {"corners", g.corners.size()}, {"turn_corners", g.turn_corners},
-                   {"corner_degrees", degrees}, {"curves", curves}};
+                   {"corner_degrees", degrees}, {"curves", curves}, {"notes", g.notes},
+                   {"dangling", g.dangling}, {"differences", g.differences}};
   const CurvatureSummary& k = s.curvature;
   j["curvature"] = {{"fitted", k.fitted}, {"failed", k.failed}, {"k1_min", k.k1_min}, {"k1_max", k.k1_max},
                     {"k2_min", k.k2_min}, {"k2_max", k.k2_max}, {"mean_abs_gaussian", k.mean_abs_gaussian}};

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh/curvature.h"
+#include "mesh/feature_decision.h"
 #include "mesh/load_mesh.h"
 #include "mesh/sharp_features.h"
 #include "mesh/topology.h"
@@ -28,6 +29,8 @@ struct MeshSummary {
   bool analysed = false;       // topology/features/curvature computed (a mesh could be built)
   Topology topology;
   FeatureGraph features;       // curves keep their lengths, not their vertex lists
+  // This mesh's candidate curves and decisions: the reference of a family (feature_decision.h).
+  std::shared_ptr<const FeatureReference> feature_reference;
   CurvatureSummary curvature;
   double seconds = 0;
   // True when no check found an error.

@@ -68,6 +68,22 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
                                      " non-triangle faces triangulated (fan; use --strict to refuse)"});
   if (!out.checks.buildable()) return out;
   out.mesh = buildTriMesh(path, soup);
+  if (options.component.chosen()) {
+    std::vector<int> comp;
+    const auto ranked = rankedComponents(*out.mesh, comp);
+    if (ranked.size() > 1 || options.component.rank > 1) {
+      if (size_t(options.component.rank) > ranked.size())
+        throw MeshError(path, "--component " + componentChoiceText(options.component) + ": the mesh has " +
+                                  std::to_string(ranked.size()) + " connected components: " + describeComponents(ranked));
+      const ComponentInfo& keep = ranked[size_t(options.component.rank - 1)];
+      out.mesh = extractComponent(*out.mesh, comp, keep.id);
+      out.checks.issues.push_back({"component_chosen", false, ranked.size(), "",
+                                   "component " + std::to_string(options.component.rank) + " of " +
+                                       std::to_string(ranked.size()) + " kept (--component " +
+                                       componentChoiceText(options.component) + "), the others dropped: " +
+                                       describeComponents(ranked)});
+    }
+  }
   // CGAL's intersection tests assume non-degenerate triangles: with zero-area faces present
   // (already an error) the check is skipped rather than run on its precondition's wrong side.
   const bool degenerate = out.checks.find("zero_area") != nullptr;

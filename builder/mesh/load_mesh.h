@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mesh/checks.h"
+#include "mesh/components.h"
 #include "mesh/read_mesh.h"
 #include "mesh/tri_mesh.h"
 
@@ -15,6 +16,7 @@ struct LoadOptions {
   bool repair = false;               // merge duplicate vertices, drop repeated/degenerate faces, orient
   bool strict = false;               // refuse non-triangle faces instead of triangulating them
   bool self_intersections = true;    // the CGAL check (the costliest one)
+  ComponentChoice component;         // keep one component of several (else they are refused)
 };
 
 struct RepairLog {

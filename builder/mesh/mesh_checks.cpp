@@ -2,23 +2,19 @@
 #include <cstdio>
 
 #include "mesh/checks.h"
+#include "mesh/components.h"
 #include "mesh/topology.h"
 
 namespace isoquad {
 
 void checkMesh(const TriMesh& mesh, CheckReport& report, bool self_intersections) {
   std::vector<int> comp;
-  const int n = faceComponents(mesh, comp);
-  if (n > 1) {
-    std::vector<size_t> sizes(n, 0);
-    for (int c : comp) ++sizes[c];
-    size_t first_face = 0;
-    while (first_face < comp.size() && comp[first_face] != 1) ++first_face;
-    report.issues.push_back({"components", true, size_t(n),
-                             "component 2 has " + std::to_string(sizes[1]) + " faces, e.g. face " +
-                                 std::to_string(first_face) + " (component 1 has " + std::to_string(sizes[0]) + ")",
-                             std::to_string(n) + " connected components (one surface expected)"});
-  }
+  const auto ranked = rankedComponents(mesh, comp);
+  if (ranked.size() > 1)
+    report.issues.push_back({"components", true, ranked.size(), "",
+                             std::to_string(ranked.size()) +
+                                 " connected components (one surface expected: a multi-solid or an assembly; choose one with "
+                                 "--component largest|N, ranked by area): " + describeComponents(ranked)});
   if (!self_intersections) return;
   auto pairs = selfIntersections(mesh, 1000);
   if (!pairs.empty()) {

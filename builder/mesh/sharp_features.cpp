@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/feature_decision.h"
+
 namespace isoquad {
 namespace {
 
@@ -22,56 +24,58 @@ double angleDeg(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
-  OpenMesh::EPropHandleT<bool> feature;
-  OpenMesh::VPropHandleT<bool> corner;
-  if (!mesh.get_property_handle(feature, kPropFeatureEdge)) mesh.add_property(feature, kPropFeatureEdge);
-  if (!mesh.get_property_handle(corner, kPropCorner)) mesh.add_property(corner, kPropCorner);
-
-  FeatureGraph g;
+std::vector<double> edgeDihedrals(const TriMesh& mesh) {
   std::vector<Vec3> fn(mesh.n_faces());
-  for (auto f : mesh.faces()) fn[f.idx()] = faceNormal(mesh, f);
+  for (auto f : mesh.faces()) fn[size_t(f.idx())] = faceNormal(mesh, f);
+  std::vector<double> out(mesh.n_edges(), 0.0);
   for (auto e : mesh.edges()) {
-    bool is = false;
-    if (mesh.is_boundary(e)) {
-      is = true;
-      ++g.boundary_edges;
-    } else {
-      auto a = mesh.face_handle(mesh.halfedge_handle(e, 0)), b = mesh.face_handle(mesh.halfedge_handle(e, 1));
-      // The angle between the two normals is the deviation from flat (0 = coplanar).
-      if (angleDeg(fn[a.idx()], fn[b.idx()]) > options.sharp_angle_deg) {
-        is = true;
-        ++g.sharp_edges;
-      }
-    }
-    mesh.property(feature, e) = is;
+    if (mesh.is_boundary(e)) continue;
+    auto a = mesh.face_handle(mesh.halfedge_handle(e, 0)), b = mesh.face_handle(mesh.halfedge_handle(e, 1));
+    // The angle between the two normals is the deviation from flat (0 = coplanar).
+    out[size_t(e.idx())] = angleDeg(fn[size_t(a.idx())], fn[size_t(b.idx())]);
   }
+  return out;
+}
+
+FeatureGraph featureGraphOfEdges(const TriMesh& mesh, std::vector<char> feature, double corner_turn_deg) {
+  FeatureGraph g;
+  feature.resize(mesh.n_edges(), 0);
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) {
+      feature[size_t(e.idx())] = 1;
+      ++g.boundary_edges;
+    } else if (feature[size_t(e.idx())]) {
+      ++g.sharp_edges;
+    }
+  }
+  auto is_feature = [&](TriMesh::HalfedgeHandle h) { return feature[size_t(mesh.edge_handle(h).idx())] != 0; };
 
   // Degree of each vertex in the feature graph, then corners.
   std::vector<int> degree(mesh.n_vertices(), 0);
   for (auto e : mesh.edges())
-    if (mesh.property(feature, e)) {
-      ++degree[mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx()];
-      ++degree[mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx()];
+    if (feature[size_t(e.idx())]) {
+      ++degree[size_t(mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx())];
+      ++degree[size_t(mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx())];
     }
+  std::vector<char> corner(mesh.n_vertices(), 0);
   for (auto v : mesh.vertices()) {
-    bool is = degree[v.idx()] > 0 && degree[v.idx()] != 2;
-    if (degree[v.idx()] == 2) {
+    const int d = degree[size_t(v.idx())];
+    bool is = d > 0 && d != 2;
+    if (d == 2) {
       Vec3 dir[2];
       int k = 0;
       for (auto h : mesh.voh_range(v))
-        if (mesh.property(feature, mesh.edge_handle(h)))
-          dir[k++] = (mesh.point(mesh.to_vertex_handle(h)) - mesh.point(v)).normalized();
+        if (is_feature(h)) dir[k++] = (mesh.point(mesh.to_vertex_handle(h)) - mesh.point(v)).normalized();
       // Straight on: the two edges point opposite ways (angle 180); the turn is 180 - angle.
-      if (180.0 - angleDeg(dir[0], dir[1]) > options.corner_turn_deg) {
+      if (180.0 - angleDeg(dir[0], dir[1]) > corner_turn_deg) {
         is = true;
         ++g.turn_corners;
       }
     }
-    mesh.property(corner, v) = is;
+    corner[size_t(v.idx())] = is;
     if (is) {
       g.corners.push_back(v.idx());
-      ++g.corner_degrees[degree[v.idx()]];
+      ++g.corner_degrees[d];
     }
   }
 
@@ -82,16 +86,16 @@ FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
     c.boundary = mesh.is_boundary(mesh.edge_handle(h));
     c.vertices.push_back(mesh.from_vertex_handle(h).idx());
     while (true) {
-      used[mesh.edge_handle(h).idx()] = 1;
+      used[size_t(mesh.edge_handle(h).idx())] = 1;
       c.length += mesh.calc_edge_length(h);
       auto v = mesh.to_vertex_handle(h);
-      if (mesh.property(corner, v)) {
+      if (corner[size_t(v.idx())]) {
         c.vertices.push_back(v.idx());
         return;
       }
       TriMesh::HalfedgeHandle next;
       for (auto o : mesh.voh_range(v))
-        if (mesh.property(feature, mesh.edge_handle(o)) && !used[mesh.edge_handle(o).idx()]) next = o;
+        if (is_feature(o) && !used[size_t(mesh.edge_handle(o).idx())]) next = o;
       if (!next.is_valid()) return;  // back at the start of a closed loop
       c.vertices.push_back(v.idx());
       h = next;
@@ -99,19 +103,46 @@ FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
   };
   for (int ci : g.corners)
     for (auto h : mesh.voh_range(TriMesh::VertexHandle(ci)))
-      if (mesh.property(feature, mesh.edge_handle(h)) && !used[mesh.edge_handle(h).idx()]) {
+      if (is_feature(h) && !used[size_t(mesh.edge_handle(h).idx())]) {
         FeatureCurve c;
         walk(h, c);
         g.curves.push_back(std::move(c));
       }
   for (auto e : mesh.edges())
-    if (mesh.property(feature, e) && !used[e.idx()]) {
+    if (feature[size_t(e.idx())] && !used[size_t(e.idx())]) {
       FeatureCurve c;
       c.closed = true;
       walk(mesh.halfedge_handle(e, 0), c);
       g.curves.push_back(std::move(c));
     }
   return g;
+}
+
+FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
+  FeatureDecision d = decideFeatures(mesh, options);
+  FeatureGraph g = std::move(d.graph);
+
+  OpenMesh::EPropHandleT<bool> feature;
+  OpenMesh::VPropHandleT<bool> corner;
+  if (!mesh.get_property_handle(feature, kPropFeatureEdge)) mesh.add_property(feature, kPropFeatureEdge);
+  if (!mesh.get_property_handle(corner, kPropCorner)) mesh.add_property(corner, kPropCorner);
+  for (auto e : mesh.edges()) mesh.property(feature, e) = mesh.is_boundary(e) || d.feature_edge[size_t(e.idx())];
+  for (auto v : mesh.vertices()) mesh.property(corner, v) = false;
+  for (int c : g.corners) mesh.property(corner, TriMesh::VertexHandle(c)) = true;
+  return g;
+}
+
+std::string featureRefusal(const FeatureGraph& g) {
+  auto some = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (size_t i = 0; i < v.size() && i < 3; ++i) out += (i ? "; " : "") + v[i];
+    if (v.size() > 3) out += "; and " + std::to_string(v.size() - 3) + " more";
+    return out;
+  };
+  if (!g.differences.empty()) return "sharp features differ from the reference's: " + some(g.differences);
+  if (!g.dangling.empty())
+    return some(g.dangling) + ": no layout construction ends arcs inside a region yet (a strong curve is kept, not dropped)";
+  return "";
 }
 
 }  // namespace isoquad

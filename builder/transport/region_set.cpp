@@ -127,6 +127,7 @@ Result<RegionSet> regionSet(TriMesh& mesh, const FeatureOptions& features, const
   using R = Result<RegionSet>;
   RegionSet s;
   FeatureGraph fg = detectSharpFeatures(mesh, features);
+  if (auto e = featureRefusal(fg); !e.empty()) return R::failure(e);
   std::vector<SurfaceCurve> open;
   for (const FeatureCurve& c : fg.curves)
     if (!c.closed && !c.boundary) open.push_back(curve_from_vertices(c.vertices, false));
