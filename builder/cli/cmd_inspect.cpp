@@ -364,8 +364,8 @@ int runInspect(int argc, char** argv) {
     std::fprintf(stderr, "isoquad inspect: --angle and --corner-angle must be in (0, 180), --merge-tolerance >= 0\n");
     return 2;
   }
-  if (!(band >= 0) || band >= angle || angle + band >= 180 || !(dangling >= 0) || !(match > 0)) {
-    std::fprintf(stderr, "isoquad inspect: --band must be >= 0 and keep the band inside (0, 180), --dangling-length >= 0, --match-distance > 0\n");
+  if (!(band >= 0) || !(dangling >= 0) || !(match > 0)) {
+    std::fprintf(stderr, "isoquad inspect: --band and --dangling-length must be >= 0, --match-distance > 0\n");
     return 2;
   }
   options.features.sharp_band_deg = band;

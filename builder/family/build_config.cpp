@@ -39,7 +39,7 @@ LayoutRequest readBuildConfig(const std::string& path) {
   if (j.contains("sharp_angle_deg")) r.options.features.sharp_angle_deg = number("sharp_angle_deg", 0);
   if (j.contains("corner_turn_deg")) r.options.features.corner_turn_deg = number("corner_turn_deg", 0);
   // The feature decision (docs/features.md): 0 is allowed (no band: per edge at the threshold;
-  // no length rule), a band reaching 0 deg or 180 deg is not.
+  // no length rule).
   auto nonNegative = [&](const char* key) {
     const auto& v = j[key];
     if (!v.is_number() || !(v.get<double>() >= 0)) throw LayoutError(path + ": \"" + key + "\" must be a number >= 0");
@@ -48,9 +48,7 @@ LayoutRequest readBuildConfig(const std::string& path) {
   if (j.contains("sharp_band_deg")) r.options.features.sharp_band_deg = nonNegative("sharp_band_deg");
   if (j.contains("dangling_min_length")) r.options.features.dangling_min_length = nonNegative("dangling_min_length");
   if (j.contains("match_distance")) r.options.features.match_distance = number("match_distance", 0);
-  const FeatureOptions& fo = r.options.features;
-  if (fo.sharp_band_deg >= fo.sharp_angle_deg || fo.sharp_angle_deg + fo.sharp_band_deg >= 180)
-    throw LayoutError(path + ": \"sharp_band_deg\" must leave the band inside (0, 180) deg round \"sharp_angle_deg\"");
+
   if (j.contains("edge_length")) r.edge_length = number("edge_length", 0);
   if (j.contains("faces")) r.faces = size_t(number("faces", 0));
   if (j.contains("pants_criterion")) {

@@ -145,7 +145,9 @@ struct Candidate {
 FeatureDecision decideFeatures(const TriMesh& mesh, const FeatureOptions& o) {
   FeatureDecision d;
   const std::vector<double> dihedral = edgeDihedrals(mesh);
-  const double lo = o.sharp_angle_deg - o.sharp_band_deg, hi = o.sharp_angle_deg + o.sharp_band_deg;
+  // The band stays inside (0, 180) deg: at most half the way to either end.
+  const double band = std::min({o.sharp_band_deg, 0.5 * o.sharp_angle_deg, 0.5 * (180 - o.sharp_angle_deg)});
+  const double lo = o.sharp_angle_deg - band, hi = o.sharp_angle_deg + band;
   const auto box = boundingBox(mesh);
   const double diagonal = (box.second - box.first).norm();
   const FeatureReference* ref = o.reference.get();

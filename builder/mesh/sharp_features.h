@@ -28,7 +28,8 @@ struct FeatureOptions {
   double sharp_angle_deg = 35.0;
   // Hysteresis half-width: a curve whose mean dihedral lies within this of sharp_angle_deg is
   // one whose sharpness the triangulation alone can flip (a coarse fillet's facet rows, a
-  // crease between chord-faceted faces); on an instance it takes the reference's decision.
+  // crease between chord-faceted faces); on an instance it takes the reference's decision. At
+  // most half the way from the threshold to 0 or 180 deg (a smaller threshold narrows it).
   double sharp_band_deg = 10.0;
   double corner_turn_deg = 45.0;  // a degree-2 feature vertex turning more than this is a corner
   // An open sharp curve ending inside a face (a feature vertex of degree 1) shorter than this

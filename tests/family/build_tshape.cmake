@@ -29,7 +29,7 @@ add_test(NAME family.build.tshape_replay_refuses_pants
   COMMAND $<TARGET_FILE:isoquad> mesh ${ISOQUAD_TEST_OUT}/decompose/pants.stl --layout ${built}/layout.json -o ${built}/p.obj --quiet)
 set_tests_properties(family.build.tshape_replay_refuses_pants PROPERTIES
   FIXTURES_REQUIRED "family_tshape_built;decompose_shapes" LABELS nosan
-  PASS_REGULAR_EXPRESSION "pants.stl: layout replay failed: feature graph differs from the reference: 0 closed sharp curves, reference has 1")
+  PASS_REGULAR_EXPRESSION "pants.stl: layout replay failed: sharp features differ from the reference.s: the reference.s sharp closed curve [^\n]* has no sharp curve of this instance")
 # The quads folder's params.csv refits the ROM without remeshing, here with 16-bit modes.
 add_test(NAME family.build.tshape_rom_from_quads_dir
   COMMAND $<TARGET_FILE:isoquad> rom ${built}/params.csv -o ${built}/tshape_q16.iqrom --quantize16 --modes 8 --quiet)
