@@ -104,8 +104,10 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   return f;
 }
 
-InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
-                           QuadLayout* embedded) {
+namespace {
+
+InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
+                       QuadLayout* embedded, bool fair) {
   auto t0 = std::chrono::steady_clock::now();
   InstanceQuads out;
   out.name = name;
@@ -113,7 +115,8 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   Result<LayoutCurves> curves;
   if (family.transport) {
     out.transfer = "transport";
-    curves = transportLayout(*family.transport, mesh, &out.transport);
+    curves = transportLayout(*family.transport, mesh, &out.transport, fair);
+    out.transport.faired = fair;
     if (!curves) throw LayoutError(name + ": layout transport failed: " + curves.error);
   } else {
     out.transfer = "replay";
@@ -145,6 +148,21 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   for (const LayoutNode& n : out.layout.nodes) out.irregular_nodes += n.irregular;
   if (distance) out.distance = twoSidedDistance(out.quads, mesh);
   return out;
+}
+
+}  // namespace
+
+InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
+                           QuadLayout* embedded) {
+  if (!family.transport) return meshWith(mesh, family, name, distance, embedded, false);
+  // The faired arcs (arc_fairing.h) mend the map's kinks; where they do not cut the instance
+  // into quad patches (a faired arc passing a node on its other side), the layout as
+  // transported is meshed instead, and the report says so.
+  try {
+    return meshWith(mesh, family, name, distance, embedded, true);
+  } catch (const LayoutError&) {
+    return meshWith(mesh, family, name, distance, embedded, false);
+  }
 }
 
 }  // namespace isoquad

@@ -42,6 +42,12 @@ bool isSimple(const std::vector<Eigen::Vector2d>& p) {
   return true;
 }
 
+bool onBoundary(const TriMesh& mesh, const SurfacePoint& p) {
+  if (p.is_vertex()) return mesh.is_boundary(OpenMesh::VertexHandle(p.index));
+  if (p.is_edge()) return mesh.is_boundary(OpenMesh::EdgeHandle(p.index));
+  return false;
+}
+
 }  // namespace
 
 double meanEdgeLength(const RegionChart& c) {
@@ -115,7 +121,9 @@ std::vector<Eigen::Vector2d> fairedRun(const RegionChart& c, const RegionChart& 
     if (!(wsum > 0)) continue;
     const Vec3 y = sum / wsum + Vec3(fit(long(i), 0), fit(long(i), 1), fit(long(i), 2));
     const SurfacePoint q = nearest_in_faces(disk, y, faceRings(disk, run[i], 2));
-    if (q.index < 0) continue;
+    // A point put onto the disk's boundary (a loop, a cut side) would make the arc touch it
+    // there, a junction the cut would read as a node: it stays where it was.
+    if (q.index < 0 || onBoundary(disk, q)) continue;
     const Eigen::Vector2d u = c.locator->image(q);
     if (u.allFinite()) faired[i] = u;
   }

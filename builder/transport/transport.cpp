@@ -349,7 +349,7 @@ size_t splitAtCutEnds(TriMesh& instance, const RegionSet& I, const std::vector<L
 
 }  // namespace
 
-Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report) {
+Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report, bool fair) {
   using R = Result<LayoutCurves>;
   const auto t0 = std::chrono::steady_clock::now();
   auto irs = transport::regionSet(instance, src.options.features, &src.regions);
@@ -539,7 +539,8 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
       if (!plain) return R::failure(plain.error);
       ca.curve = std::move(plain.value);
       // The faired arc where it holds together (it is put back below if it crosses another).
-      if (auto faired = assemble(true); faired && first_broken_segment(instance, faired.value) < 0) {
+      auto faired = fair ? assemble(true) : Result<SurfaceCurve>::failure("not faired");
+      if (faired && first_broken_segment(instance, faired.value) < 0) {
         as_transported[a] = std::move(ca.curve);
         ca.curve = std::move(faired.value);
       }

@@ -46,6 +46,7 @@ struct TransportReport {
   double energy = 0;                  // area-weighted mean symmetric Dirichlet energy of the final maps (4 = isometry)
   int relax_iterations = 0;           // ARAP iterations taken, over all regions
   size_t unfaired = 0;                // faired arcs put back as transported: they crossed another arc
+  bool faired = true;                 // false: the instance's layout as transported (its faired one did not mesh)
   double seconds = 0;
 };
 
@@ -54,9 +55,10 @@ struct TransportReport {
 // cannot be mapped (its kind is not handled, or it cannot be cut into a disk).
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
                                                                 const DecomposeOptions& options);
-// Returns the reference's layout curves carried onto `instance`; error naming the region or
-// loop and the reason when the instance's feature regions differ from the reference's or a map
-// is not bijective.
-Result<LayoutCurves> transportLayout(const TransportSource& source, TriMesh& instance, TransportReport* report = nullptr);
+// Returns the reference's layout curves carried onto `instance`, its arcs faired where the
+// map is not affine (`fair`, arc_fairing.h); error naming the region or loop and the reason
+// when the instance's feature regions differ from the reference's or a map is not bijective.
+Result<LayoutCurves> transportLayout(const TransportSource& source, TriMesh& instance, TransportReport* report = nullptr,
+                                     bool fair = true);
 
 }  // namespace isoquad
