@@ -45,8 +45,11 @@ class Uncertainty(Structure):
 
 
 class ExportOptions(Structure):
+    # iq_export_options, every field: the runtime reads the whole struct, so a missing tail
+    # field would be read from whatever memory follows.
     _fields_ = [("range_policy", c_int), ("animate", c_int), ("animate_parameter", c_size_t),
-                ("keyframes", c_uint), ("duration_seconds", c_double)]
+                ("keyframes", c_uint), ("duration_seconds", c_double),
+                ("frame", c_int), ("model_up", c_int), ("metres_per_unit", c_double)]
 
 
 def _candidates():
@@ -99,6 +102,7 @@ def _declare(lib):
         "iq_has_variance": (c_int, [P]),
         "iq_is_quantized": (c_int, [P]),
         "iq_length_unit": (c_char_p, [P]),
+        "iq_metres_per_length_unit": (c_double, [P]),
         "iq_get_parameter": (c_int, [P, c_size_t, P]),
         "iq_find_parameter": (c_long, [P, c_char_p]),
         "iq_default_parameters": (c_int, [P, P, c_size_t]),

@@ -10,10 +10,15 @@ from . import _library as _c
 
 _lib = _c.lib
 _POLICIES = {"clamp": 0, "extrapolate": 1, "error": 2}
+_FRAMES = {"gltf": 0, "model": 1}  # IQ_FRAME_GLTF, IQ_FRAME_MODEL
+_UP_AXES = {"z": 0, "y": 1}        # IQ_UP_Z, IQ_UP_Y
 _CLAMPED, _EXTRAPOLATED = 1, 2  # IQ_EVAL_CLAMPED, IQ_EVAL_EXTRAPOLATED
 _IO_ERROR = 6                   # IQ_ERR_IO
 if _c.ctypes.sizeof(_c.Uncertainty) != 3 * 8:
     raise ImportError("isoquad: iq_uncertainty is not three doubles on this platform")
+# iq_export_options on x86-64/aarch64: int, int, size_t, unsigned, double, two enums, double.
+if _c.ctypes.sizeof(_c.ExportOptions) != 48:
+    raise ImportError("isoquad: iq_export_options does not have the layout this package declares")
 
 
 class IsoquadError(RuntimeError):
@@ -84,6 +89,9 @@ class Model:
         self.has_variance = bool(_lib.iq_has_variance(m))
         self.quantized = bool(_lib.iq_is_quantized(m))
         self.length_unit = _lib.iq_length_unit(m).decode()
+        # Metres per length unit (the scale of the default glTF frame); 0.0 when the unit is
+        # empty or unknown.
+        self.metres_per_unit = _lib.iq_metres_per_length_unit(m)
         params = []
         info = _c.ParameterInfo()
         for d in range(_lib.iq_parameter_count(m)):
@@ -281,16 +289,25 @@ class Model:
 
     # ---- export ----
     def export_glb(self, path, point=None, /, *, morph_targets=False, animate=None, keyframes=0, duration=0.0,
-                   **values):
+                   frame="gltf", up="z", metres_per_unit=0.0, **values):
         """Writes a GLB at the point: the shape (quads split into triangles, normals), or with
         morph_targets=True the whole ROM as morph targets with weights set for the point and,
         with animate=NAME, an animation sweeping that parameter (keyframes, duration seconds;
-        0: the runtime's defaults). A parameter named like one of these options is given in
-        `point` as a dict."""
+        0: the runtime's defaults). frame="gltf" (default) writes glTF's frame, +Y up in metres,
+        from a model whose up axis is `up` ("z" or "y") and whose scale is its length unit or
+        `metres_per_unit` (> 0); frame="model" writes the coordinates as stored (docs/gltf.md).
+        A parameter named like one of these options is given in `point` as a dict."""
         if animate is not None and not morph_targets:
             raise ValueError("animate needs morph_targets=True")
+        if frame not in _FRAMES:
+            raise ValueError("frame must be one of %s, not %r" % (", ".join(_FRAMES), frame))
+        if up not in _UP_AXES:
+            raise ValueError("up must be one of %s, not %r" % (", ".join(_UP_AXES), up))
+        if not metres_per_unit >= 0:
+            raise ValueError("metres_per_unit must be >= 0 (0: from the length unit), not %r" % (metres_per_unit,))
         x = self.point(point, **values)
-        o = _c.ExportOptions(_POLICIES[self.range_policy], 0, 0, int(keyframes), float(duration))
+        o = _c.ExportOptions(_POLICIES[self.range_policy], 0, 0, int(keyframes), float(duration),
+                             _FRAMES[frame], _UP_AXES[up], float(metres_per_unit))
         if animate is not None:
             if animate not in self._index:
                 raise ValueError("animate: %s has no parameter %r; its parameters are %s" % (

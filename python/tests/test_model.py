@@ -1,9 +1,11 @@
 """isoquad.Model over the C runtime, checked against the analytic families the fixture ROMs
 were fitted to (tests/runtime/support/families.cpp) and against the runtime's own outputs."""
+import json
 import math
 import os
 import subprocess
 import re
+import struct
 import sys
 
 import numpy as np
@@ -52,6 +54,7 @@ def test_parameters_have_names_ranges_and_units(cylinder):
     assert (r.unit, r.min, r.max, r.default, r.period) == ("mm", 1, 2, 1.5, 0)
     assert (h.unit, h.min, h.max, h.default) == ("mm", 1, 3, 2)
     assert cylinder.length_unit == "mm"
+    assert cylinder.metres_per_unit == 0.001
     assert cylinder.vertex_count == AROUND * ROWS
     assert "radius [mm]" in repr(cylinder)
 
@@ -168,6 +171,35 @@ def test_exports(cylinder, tmp_path):
         cylinder.export_glb(glb, animate="height")
     with pytest.raises(isoquad.IsoquadError, match="no_such_dir"):
         cylinder.export_glb(tmp_path / "no_such_dir" / "x.glb")
+
+
+def glb_json(path):
+    data = path.read_bytes()
+    (length,) = struct.unpack_from("<I", data, 12)
+    return json.loads(data[20:20 + length])
+
+
+def test_glb_frames(cylinder, tmp_path):
+    # The default frame is glTF's (+Y up, metres); the options reach the runtime intact.
+    positions, _ = cylinder.eval(height=2.5)
+    cases = {"gltf": ({}, 0.001, "glTF"), "model": ({"frame": "model"}, 1.0, "model"),
+             "scaled": ({"metres_per_unit": 0.01}, 0.01, "glTF")}
+    for name, (options, scale, frame) in cases.items():
+        path = tmp_path / (name + ".glb")
+        cylinder.export_glb(path, {"height": 2.5}, **options)
+        doc = glb_json(path)
+        extras = doc["nodes"][0]["extras"]
+        assert extras["frame"] == frame
+        if frame == "glTF":
+            assert extras["metresPerUnit"] == pytest.approx(scale)
+        box = doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]
+        want = positions if frame == "model" else scale * positions[:, [0, 2, 1]] * [1, 1, -1]
+        np.testing.assert_allclose(box["max"], want.max(axis=0), rtol=1e-5, atol=1e-7)
+        np.testing.assert_allclose(box["min"], want.min(axis=0), rtol=1e-5, atol=1e-7)
+    with pytest.raises(ValueError, match="frame must be"):
+        cylinder.export_glb(tmp_path / "x.glb", frame="blender")
+    with pytest.raises(ValueError, match="up must be"):
+        cylinder.export_glb(tmp_path / "x.glb", up="x")
 
 
 def test_bad_files_are_refused_with_the_runtimes_message(rom_dir, tmp_path):
