@@ -35,11 +35,17 @@ if "bool" not in vars(np):
 # float32 positions carry ~6e-8 relative error; a morphed shape is a sum over every target, so
 # allow 1e-5 of the shape's size (the browser test's bound is 1e-6 for fewer terms).
 POSITION_TOLERANCE = 1e-5
-# What "clean shading" means here: the normal Blender shades a morphed vertex with is within
-# this angle of the runtime's normal of the same surface. A bound on visible shading error,
-# not a fit to one family: the test ROM's modes twist the tube by up to 86 degrees, which is
-# the hard case for any morph-target normal.
-SHADING_ANGLE_DEG = 30.0
+# Shading normals against the runtime's normals of the same surface, in degrees.
+# The static GLB: Blender keeps the file's NORMAL as custom split normals, which it stores
+# rounded to 16-bit coefficients: only that rounding may remain.
+STATIC_SHADING_WORST_DEG = 0.5
+# A morphed shape: Blender ignores the NORMAL displacements (see main) and carries the base's
+# normals along with the deforming faces. "Clean shading": most of the surface (the median
+# vertex) within 1 degree of the true normal, and no vertex off by more than 30 degrees (a
+# bound on a visible highlight error, not fitted to one family; shading with the base's normals
+# unchanged is 35 degrees off on the test's twisting tube).
+MORPH_SHADING_MEDIAN_DEG = 1.0
+MORPH_SHADING_WORST_DEG = 30.0
 
 
 def fail(message):
@@ -97,8 +103,16 @@ def unit(v):
     return v / np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-30)
 
 
+def angles_deg(a, b):
+    return np.degrees(np.arccos(np.clip(np.sum(a * b, axis=1), -1.0, 1.0)))
+
+
 def worst_angle_deg(a, b):
-    return math.degrees(math.acos(min(1.0, max(-1.0, float(np.min(np.sum(a * b, axis=1)))))))
+    return float(np.max(angles_deg(a, b)))
+
+
+def spread(angles):
+    return "worst %.2f, 99%% %.2f, median %.2f deg" % (np.max(angles), np.percentile(angles, 99), np.median(angles))
 
 
 def compare_positions(what, got, want, size):
@@ -122,16 +136,20 @@ def check_extent(what, got, want):
         fail("%s: dimensions differ from the runtime's (true size in metres, model +Z up = Blender +Z)" % what)
 
 
-def check_shading(what, obj_eval, runtime_normals, bound_deg):
+def check_shading(what, obj_eval, runtime_normals, worst_deg, median_deg=None):
     co, loop_normals, loop_vertex, vertex_normals, custom = obj_eval
-    want = runtime_normals[loop_vertex]
-    shaded = worst_angle_deg(loop_normals, want)
-    geometric = worst_angle_deg(vertex_normals, runtime_normals)
-    print("%s: custom split normals %s; worst angle to the runtime's normals: shading normals %.2f deg, "
-          "Blender's own vertex normals of the evaluated mesh %.2f deg" % (what, "present" if custom else "absent",
-                                                                         shaded, geometric))
-    if bound_deg is not None and shaded > bound_deg:
-        fail("%s: Blender shades with normals %.1f deg from the surface's (bound %.0f deg)" % (what, shaded, bound_deg))
+    shading = angles_deg(loop_normals, runtime_normals[loop_vertex])
+    shaded = float(np.max(shading))
+    geometric = angles_deg(vertex_normals, runtime_normals)
+    print("%s: custom split normals %s; angle to the runtime's normals: shading normals (per loop) %s; "
+          "Blender's own vertex normals of the evaluated mesh %s" % (what, "present" if custom else "absent",
+                                                                   spread(shading), spread(geometric)))
+    if shaded > worst_deg:
+        fail("%s: Blender shades a vertex with a normal %.2f deg from the surface's (bound %g deg)"
+             % (what, shaded, worst_deg))
+    if median_deg is not None and np.median(shading) > median_deg:
+        fail("%s: Blender's shading normals are %.2f deg from the surface's at the median vertex (bound %g deg)"
+             % (what, np.median(shading), median_deg))
     return shaded
 
 
@@ -146,7 +164,13 @@ def weights_for(coefficients, targets):
     return w
 
 
-def render(obj, path, size_m):
+def point_text(point):
+    return ", ".join("%s=%g" % kv for kv in point.items()) or "the design centre"
+
+
+def render(obj, path, size_m, title):
+    """A Workbench render (CPU through Mesa, no display needed) seen from the front-right and
+    above, with the title and Blender's own dimensions of the object stamped in."""
     scene = bpy.context.scene
     scene.render.engine = "BLENDER_WORKBENCH"
     scene.display.shading.light = "STUDIO"
@@ -167,7 +191,17 @@ def render(obj, path, size_m):
     cam.rotation_euler = (-direction).to_track_quat("-Z", "Y").to_euler()
     cam_data.clip_start, cam_data.clip_end = size_m * 0.01, size_m * 100
     scene.camera = cam
-    scene.render.filepath = path
+    dims = co.max(axis=0) - co.min(axis=0)
+    r = scene.render
+    r.use_stamp = True
+    for flag in ("date", "time", "render_time", "frame", "camera", "lens", "scene", "filename", "memory",
+                 "marker", "frame_range", "sequencer_strip", "hostname"):
+        if hasattr(r, "use_stamp_" + flag):
+            setattr(r, "use_stamp_" + flag, False)
+    r.use_stamp_note = True
+    r.stamp_note_text = "%s | size %.4g x %.4g x %.4g m (x, y, z), +Z up" % ((title,) + tuple(dims))
+    r.stamp_font_size = 14
+    r.filepath = path
     bpy.ops.render.render(write_still=True)
     print("rendered %s" % path)
 
@@ -205,9 +239,10 @@ def main(argv):
     ev = evaluated(obj)
     compare_positions("static", ev[0], want_point, size)
     check_extent("static", ev[0], want_point)
-    check_shading("static", ev, normals_point, SHADING_ANGLE_DEG)
+    check_shading("static", ev, normals_point, STATIC_SHADING_WORST_DEG)
     if do_render:
-        render(obj, os.path.join(out, "blender_static.png"), size)
+        render(obj, os.path.join(out, "blender_static.png"), size,
+               "Blender %s, static GLB at %s" % (bpy.app.version_string, point_text(point)))
 
     # Morph GLB: base at the centre, shape keys set by this script.
     morph = os.path.join(out, "morph.glb")
@@ -237,7 +272,7 @@ def main(argv):
     ev = evaluated(obj)
     compare_positions("morph, shape keys at %s" % point, ev[0], want_point, size)
     check_extent("morph", ev[0], want_point)
-    shaded = check_shading("morph", ev, normals_point, SHADING_ANGLE_DEG)
+    shaded = check_shading("morph", ev, normals_point, MORPH_SHADING_WORST_DEG, MORPH_SHADING_MEDIAN_DEG)
     # Blender's importer reads no NORMAL morph displacement (shape keys hold positions only): it
     # shades with the base's custom normals, carried along by the deformed faces. How far those
     # are from the centre's normals says how much the deformation moved them.
@@ -245,7 +280,12 @@ def main(argv):
     print("morph: shading normals moved by up to %.2f deg from the centre's as the shape keys deformed the mesh "
           "(runtime normals moved by up to %.2f deg)" % (moved, worst_angle_deg(normals_point, m.normals(at_centre))))
     if do_render:
-        render(obj, os.path.join(out, "blender_morph.png"), size)
+        render(obj, os.path.join(out, "blender_morph.png"), size,
+               "Blender %s, morph GLB, shape keys at %s" % (bpy.app.version_string, point_text(point)))
+        for k in blocks:
+            k.value = 0.0
+        render(obj, os.path.join(out, "blender_morph_centre.png"), size,
+               "Blender %s, morph GLB, all shape keys 0 (design centre)" % bpy.app.version_string)
     print("PASS: Blender %s reads the static and morph GLBs of %s as the runtime (worst shading angle %.1f deg)"
           % (bpy.app.version_string, os.path.basename(rom), shaded))
 
