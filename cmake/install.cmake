@@ -15,6 +15,16 @@ install(TARGETS isoquad_runtime isoquad_runtime_static isoquad_c_api
 install(FILES ${CMAKE_SOURCE_DIR}/bindings_c/isoquad.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET isoquad)
   install(TARGETS isoquad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The web viewer's files, where an installed `isoquad view` looks first
+  # (<bindir>/../share/isoquad/viewer). The `viewer` target is outside `all` (emscripten is
+  # slow and optional), so the stage is installed only when it was built; otherwise the install
+  # says so and `isoquad view` from the prefix explains how to get the files.
+  if(ISOQUAD_HAVE_VIEWER)
+    install(DIRECTORY ${ISOQUAD_VIEWER_STAGE}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/isoquad/viewer OPTIONAL)
+    install(CODE "if(NOT EXISTS \"${ISOQUAD_VIEWER_STAGE}/index.html\")
+  message(STATUS \"isoquad: web viewer not installed: build the `viewer` target first\")
+endif()")
+  endif()
 endif()
 
 install(EXPORT isoquadTargets NAMESPACE isoquad:: DESTINATION ${ISOQUAD_CMAKE_DIR})

@@ -84,12 +84,14 @@ void replaceOnce(std::string& page, const std::string& marker, const std::string
 std::string findViewerFiles() {
   std::vector<fs::path> tried;
   if (const char* env = std::getenv("ISOQUAD_VIEWER_DIR"); env && *env) tried.emplace_back(env);
-#ifdef ISOQUAD_VIEWER_STAGE
-  tried.emplace_back(ISOQUAD_VIEWER_STAGE);
-#endif
+  // An installed CLI's own prefix before the build tree it was built in: the installed files
+  // are the ones that match it, and the build tree may have moved on or be gone.
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) tried.push_back(exe.parent_path().parent_path() / "share" / "isoquad" / "viewer");
+#ifdef ISOQUAD_VIEWER_STAGE
+  tried.emplace_back(ISOQUAD_VIEWER_STAGE);
+#endif
   std::string places;
   for (const fs::path& p : tried) {
     if (hasViewerFiles(p)) return p.string();

@@ -7,8 +7,9 @@
 
 namespace isoquad::cli {
 
-// Returns the folder with the staged viewer files: $ISOQUAD_VIEWER_DIR when set, else the
-// build tree's stage, else <folder of the executable>/../share/isoquad/viewer. Throws
+// Returns the folder with the staged viewer files: $ISOQUAD_VIEWER_DIR when set, else
+// <folder of the executable>/../share/isoquad/viewer (an installed CLI), else the build tree's
+// stage. Throws
 // std::runtime_error naming the places tried when none holds them.
 std::string findViewerFiles();
 

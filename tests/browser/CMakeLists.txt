@@ -20,10 +20,7 @@ set_tests_properties(browser.three_reads_runtime_glbs PROPERTIES FIXTURES_REQUIR
   LABELS "browser;nosan" TIMEOUT 300 ENVIRONMENT ISOQUAD_CHROMIUM=${ISOQUAD_CHROMIUM})
 
 if(ISOQUAD_HAVE_VIEWER)
-  # The wasm build is the optional `viewer` target; this fixture builds it (incremental: a
-  # no-op when up to date).
-  add_test(NAME browser.build_viewer COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target viewer)
-  set_tests_properties(browser.build_viewer PROPERTIES FIXTURES_SETUP viewer_files LABELS "browser;nosan" TIMEOUT 900)
+  # viewer_files: the `viewer` target, built by the test viewer.build (tests/CMakeLists.txt).
   add_test(NAME browser.viewer_matches_runtime
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.js $<TARGET_FILE:isoquad> ${RT_OUT}/twist.iqrom ${BR_OUT}/viewer)
   set_tests_properties(browser.viewer_matches_runtime PROPERTIES FIXTURES_REQUIRED "runtime_roms;viewer_files"

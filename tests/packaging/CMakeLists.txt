@@ -12,6 +12,16 @@ add_test(NAME packaging.install
           -DVERSION=${PROJECT_VERSION} -DCLI=$<TARGET_EXISTS:isoquad> -P ${here}/install_prefix.cmake)
 set_tests_properties(packaging.install PROPERTIES FIXTURES_SETUP packaging_prefix)
 
+# The installed CLI writes the web viewer from the prefix's share/isoquad/viewer (when the
+# `viewer` target exists: it needs emscripten).
+if(ISOQUAD_HAVE_VIEWER AND TARGET isoquad)
+  set_property(TEST packaging.install APPEND PROPERTY FIXTURES_REQUIRED viewer_files)
+  add_test(NAME packaging.installed_view
+    COMMAND ${CMAKE_COMMAND} -DPREFIX=${PKG_OUT}/prefix -DROM=${RT_OUT}/twist.iqrom -DWORK=${PKG_OUT}/view
+            -P ${here}/installed_view.cmake)
+  set_tests_properties(packaging.installed_view PROPERTIES FIXTURES_REQUIRED "packaging_prefix;runtime_roms")
+endif()
+
 # The runtime alone, built from scratch with no builder dependency, then installed.
 add_test(NAME packaging.runtime_only_build
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${PKG_OUT}/runtime_only
