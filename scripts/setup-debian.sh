@@ -19,6 +19,8 @@ packages=(
   emscripten  # the web viewer's runtime as WebAssembly (viewer/, optional `viewer` target)
   chromium    # headless browser tests (tests/browser, label `browser`)
 )
+# Not installed: blender (528 MB) for the optional test blender.reads_runtime_glbs (label
+# `blender`, reported as skipped without it): `apt-get install blender` enables it.
 # The machine may already carry a Node.js with its own npm (which conflicts with Debian's npm).
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 missing=()
