@@ -15,12 +15,12 @@ vertices must be the model's coordinates in metres, s (x, y, z), with the model'
 Prints one line per check; exits non-zero (through --python-exit-code) on the first failure.
 """
 import json
-import math
 import os
 import struct
 import sys
 
 import bpy
+import mathutils
 import numpy as np
 
 import isoquad
@@ -185,7 +185,6 @@ def render(obj, path, size_m, title):
     cam = bpy.data.objects.new("cam", cam_data)
     scene.collection.objects.link(cam)
     # Seen from the front-right and a little above, Blender's +Z up: an upright part stands up.
-    import mathutils
     direction = mathutils.Vector((1.0, -1.6, 0.8)).normalized()
     cam.location = mathutils.Vector(centre) + direction * (2.2 * size_m)
     cam.rotation_euler = (-direction).to_track_quat("-Z", "Y").to_euler()
