@@ -129,7 +129,8 @@ for edge in EDGES:
     if rc != 0:
         fail(f"complete build at edge length {edge}: rc {rc}\n{err}")
         sys.exit(1)
-    vertices_of_edge[edge] = obj_counts(os.path.join(quads, sorted(os.listdir(quads))[0]))[0]
+    first_obj = sorted(n for n in os.listdir(quads) if n.endswith(".obj"))[0]
+    vertices_of_edge[edge] = obj_counts(os.path.join(quads, first_obj))[0]
     vertices_of_pid[pid] = vertices_of_edge[edge]
     check_state(f"complete build {edge}", vertices_of_pid)
 events = sum(l.startswith("{") for l in err.splitlines())
