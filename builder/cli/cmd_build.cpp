@@ -45,6 +45,9 @@ int runBuild(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  a.option("param", "HOW", "how each instance's patches are mapped: patch-maps (one map per patch onto its\n"
+           "rectangle, the default) or global (one seamless parameterization of the whole instance; docs/layout.md,\n"
+           "\"Global parameterization\")", std::string("patch-maps"));
   a.option("report", "DIR", "also write DIR/report.html with pictures of the build (as 'isoquad report', plus the\n"
            "ROM fit's time and every instance's leave-one-out error)");
   a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
@@ -62,6 +65,8 @@ int runBuild(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  if (error.empty() && a.get("param") != "patch-maps" && a.get("param") != "global")
+    error = "--param must be patch-maps or global";
   ComponentChoice component;
   if (error.empty() && a.has("component")) parseComponentChoice(a.get("component"), component, error);
   if (!error.empty()) {
@@ -76,6 +81,7 @@ int runBuild(int argc, char** argv) {
     if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
     if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
     o.layout.transfer = a.get("transfer");
+    o.layout.param = a.get("param");
     if (a.has("component")) o.layout.component = component;
     o.threads = int(threads);
     o.quads_out = a.get("quads-out");

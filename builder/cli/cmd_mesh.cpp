@@ -26,6 +26,9 @@ int runMesh(int argc, char** argv) {
   a.option("o", "FILE", "output quad mesh (.obj or .ply)");
   a.option("lines-out", "FILE", "also write this instance's layout as lines: .obj, .gltf or .glb (written also when\n"
            "meshing fails after the layout is embedded, e.g. on folded quads)");
+  a.option("param", "HOW", "how the patches are mapped: patch-maps (one map per patch, the default) or global (one\n"
+           "seamless parameterization of the whole instance; docs/layout.md, \"Global parameterization\")",
+           std::string("patch-maps"));
   a.flag("report-json", "print the quality report as JSON on stdout");
   a.flag("no-distance", "skip the two-sided distance to the input");
   a.flag("json", "progress as JSON lines on stderr");
@@ -34,6 +37,7 @@ int runMesh(int argc, char** argv) {
   if (int code = a.parseOrExit(argc, argv); code >= 0) return code;
   if (a.get("layout").empty()) error = "missing --layout layout.json";
   else if (a.get("o").empty()) error = "missing -o quads.obj";
+  else if (a.get("param") != "patch-maps" && a.get("param") != "global") error = "--param must be patch-maps or global";
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad mesh: %s (see 'isoquad mesh --help')\n", error.c_str());
     return 2;
@@ -42,6 +46,7 @@ int runMesh(int argc, char** argv) {
   Progress progress = Progress::fromFlags(a.has("quiet"), a.has("json"));
   try {
     FamilyLayout family = loadFamilyLayout(a.get("layout"));
+    family.param = a.get("param");
     progress.report("read", 0, 0, path);
     TriMesh mesh = readInstanceMesh(path, family.component);  // the component the layout was made on
     progress.report("mesh", 0, 0, path);
@@ -64,6 +69,9 @@ int runMesh(int argc, char** argv) {
     } else {
       std::printf("isoquad mesh: %s -> %s\n%s\n%s\n", path.c_str(), out.c_str(), qualityTableHeader().c_str(),
                   qualityTableRow(q).c_str());
+      if (q.param == "global")
+        std::printf("global parameterization: %zu cones, %zu folded triangles, %.3g s\n", q.param_cones, q.param_folds,
+                    q.param_seconds);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isoquad mesh: error: %s\n", e.what());

@@ -9,6 +9,7 @@
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_error.h"
 #include "mesh/topology.h"
+#include "param/global_layout_maps.h"
 #include "param/layout_embedding.h"
 #include "quads/extract_quads.h"
 
@@ -91,6 +92,9 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
   f.transfer = request.transfer;
+  if (request.param != "patch-maps" && request.param != "global")
+    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global)");
+  f.param = request.param;
   if (request.faces) {
     setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
     f.edge_length = 0;
@@ -132,8 +136,23 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   requireValidLayout(e->layout, name, checks(mesh));
   out.flipped = e->flipped;
   std::vector<PatchMap> maps;
-  for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(e->patchMap(int(p)));
-  out.quads = extractQuads(e->layout, maps);
+  ExtractOptions extract;
+  out.param = family.param;
+  Result<std::shared_ptr<GlobalLayoutMaps>> g;  // the maps point into it: alive until the quads are extracted
+  if (family.param == "global") {
+    g = globalLayoutMaps(e);
+    if (!g) throw LayoutError(name + ": " + g.error);
+    for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(g.value->patchMap(int(p)));
+    extract.arc_points_from_maps = true;
+    out.param_folds = g.value->report.seamless.folds;
+    out.param_cones = g.value->report.cones;
+    out.param_seconds = g.value->report.seconds;
+  } else if (family.param == "patch-maps") {
+    for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(e->patchMap(int(p)));
+  } else {
+    throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global)");
+  }
+  out.quads = extractQuads(e->layout, maps, extract);
   out.layout = e->layout;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.quality = elementQuality(out.quads);

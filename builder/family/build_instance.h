@@ -19,6 +19,7 @@ struct LayoutRequest {
   std::optional<double> edge_length;  // absolute; default: 1% of the bounding-box diagonal
   std::optional<size_t> faces;        // target quad count instead of an edge length
   std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
+  std::string param = "patch-maps";    // how instances are mapped (FamilyLayout::param)
   ComponentChoice component;           // of a mesh with several components, the one meshed
 };
 
@@ -33,6 +34,10 @@ struct InstanceQuads {
   std::string transfer;               // "transport" or "replay": how this instance got the layout
   TransportReport transport;          // the maps, when transported
   double seconds = 0;                 // decomposition to quads, without reading the file
+  std::string param = "patch-maps";  // how the patches were mapped (FamilyLayout::param)
+  size_t param_folds = 0;             // global: flipped triangles of the seamless parameterization
+  size_t param_cones = 0;             // global: the cut's cones (irregular nodes and corners)
+  double param_seconds = 0;           // global: field + cut + solve + locators
 };
 
 // Returns `path` read and checked as a triangle mesh (self-intersections not checked), of

@@ -30,6 +30,8 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
           {"flipped_map_triangles", q.flipped},
           {"seconds", q.seconds},
           {"transfer", q.transfer}};
+  j["param"] = q.param;
+  if (q.param == "global") j["global_param"] = {{"folds", q.param_folds}, {"cones", q.param_cones}, {"seconds", q.param_seconds}};
   if (q.transfer == "transport")
     j["transport"] = {{"regions", q.transport.regions},
                       {"flipped", q.transport.flipped},

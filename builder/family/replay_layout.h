@@ -29,6 +29,10 @@ struct FamilyLayout {
   std::string transfer = "replay";     // "transport" or "replay" (see above)
   std::string transfer_note;           // why a requested transport fell back to replay
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
+  // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default)
+  // or "global" (one seamless parameterization, param/global_layout_maps.h). Chosen per run
+  // by the command (--param), not stored in layout.json.
+  std::string param = "patch-maps";
   ComponentChoice component;   // of meshes with several components, the one meshed (every instance)
   // Transport only: the reference mesh and curves (written to layout.json) and the prepared
   // reference side built from them.

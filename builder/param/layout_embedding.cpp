@@ -166,7 +166,9 @@ Result<std::shared_ptr<EmbeddedLayout>> embedLayout(const TriMesh& mesh, const L
                         ": their order would not be the same on every instance");
   QuadLayout& L = out->layout;
   L.nodes.resize(curves.nodes.size());
+  out->node_refined.assign(curves.nodes.size(), -1);
   for (auto [r, n] : node_of_refined) {
+    out->node_refined[size_t(n)] = r;
     L.nodes[n].position = C.refined.mesh.point(VertexHandle(r));
     L.nodes[n].on_sharp = curves.node_sharp[n];
     const SurfacePoint& sp = curves.nodes[n];

@@ -25,6 +25,7 @@ struct EmbeddedLayout {
   QuadLayout layout;                    // counts not set
   CutMesh cut;
   std::vector<int> cut_patch;           // layout patch -> patch of the cut
+  std::vector<int> node_refined;        // layout node -> its vertex of cut.refined
   std::vector<PlanarMap> maps;          // per layout patch
   std::vector<std::unique_ptr<UvLocator>> locators;  // per layout patch, over cut.patches[cut_patch[p]]
   size_t flipped = 0;                   // flipped triangles over all patch maps (0 for a bijective map)

@@ -86,6 +86,29 @@ QuadMesh extractQuads(const QuadLayout& layout, const std::vector<PatchMap>& map
     std::vector<Vec3> pts = sampleByArcLength(arc.polyline, arc.count);
     for (int k = 1; k < arc.count; ++k) mesh.positions[o.arc[a] + k - 1] = toArray(pts[k]);
   }
+  if (options.arc_points_from_maps) {
+    std::vector<char> done(layout.arcs.size(), 0);
+    for (size_t p = 0; p < layout.patches.size(); ++p) {
+      const LayoutPatch& patch = layout.patches[p];
+      const int nu = layout.arcs[patch.sides[0].arc].count, nv = layout.arcs[patch.sides[1].arc].count;
+      for (int s = 0; s < 4; ++s) {
+        const PatchSide& side = patch.sides[size_t(s)];
+        if (done[size_t(side.arc)] || !maps[p]) continue;
+        done[size_t(side.arc)] = 1;
+        const int count = layout.arcs[side.arc].count;
+        for (int k = 1; k < count; ++k) {
+          const int w = side.forward ? k : count - k;  // position along the side's walk
+          const double u = s == 0 ? double(w) / nu : s == 1 ? 1.0 : s == 2 ? double(nu - w) / nu : 0.0;
+          const double v = s == 0 ? 0.0 : s == 1 ? double(w) / nv : s == 2 ? 1.0 : double(nv - w) / nv;
+          const Vec3 x = maps[p](u, v);
+          if (!std::isfinite(x.sqrnorm()))
+            throw LayoutError("quad extraction: patch " + std::to_string(p) + " gives a non-finite point on arc " +
+                              std::to_string(side.arc));
+          mesh.positions[o.arc[size_t(side.arc)] + size_t(k - 1)] = toArray(x);
+        }
+      }
+    }
+  }
   const double tol = options.corner_tolerance * layoutDiagonal(layout);
   const double corner_uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for (size_t p = 0; p < layout.patches.size(); ++p) {

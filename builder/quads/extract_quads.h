@@ -26,6 +26,11 @@ struct ExtractOptions {
   // Patch maps must hit the patch corners within this distance (relative to the layout's
   // bounding-box diagonal): a map given for the wrong patch or rotated is an error.
   double corner_tolerance = 1e-4;
+  // Arc interior points from the patch map of the first patch with that arc on a side (at the
+  // side's grid parameter) instead of by arc length along the polyline: for maps that place
+  // the points along the arcs themselves, one map for all patches (a seamless global
+  // parameterization, whose integer points on an arc agree from both sides).
+  bool arc_points_from_maps = false;
 };
 
 // The quad mesh of the layout; throws LayoutError naming the patch when the layout is invalid

@@ -2,3 +2,8 @@
 add_executable(test_global_param seamless_param_test.cpp)
 target_link_libraries(test_global_param PRIVATE isoquad_global_param isoquad_test_shapes GTest::gtest_main)
 gtest_discover_tests(test_global_param DISCOVERY_TIMEOUT 30)
+
+# --param global against the per-patch maps through meshInstance (small generated shapes).
+add_executable(test_global_layout global_layout_test.cpp)
+target_link_libraries(test_global_layout PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
+gtest_discover_tests(test_global_layout DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,264 @@
+// The layout's patch maps from one seamless parameterization: field, cut, translations off the
+// per-patch maps, solve, and per-patch point location.
+#include "param/global_layout_maps.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "param/global/chart_translations.h"
+#include "param/global/cut_graph.h"
+
+namespace isoquad {
+
+namespace {
+
+using OpenMesh::FaceHandle;
+using OpenMesh::HalfedgeHandle;
+using OpenMesh::VertexHandle;
+
+UV sub(UV a, UV b) { return {a[0] - b[0], a[1] - b[1]}; }
+UV add(UV a, UV b) { return {a[0] + b[0], a[1] + b[1]}; }
+
+// The refined halfedge of face `f` leaving vertex `v` (-1 if v is not a corner of f).
+int halfedgeFrom(const TriMesh& m, int f, int v) {
+  for (auto h : m.fh_range(FaceHandle(f)))
+    if (m.from_vertex_handle(h).idx() == v) return h.idx();
+  return -1;
+}
+
+
+// The refined mesh with every face that has two or more feature (or boundary) edges split at its centroid,
+// so no sector of a feature vertex is a single triangle (a one-triangle corner is aligned to
+// one of its edges and cannot turn the field through it), and the charts carried over.
+struct SplitMesh {
+  TriMesh mesh;
+  std::vector<int> face_origin;   // face -> refined face
+  std::vector<char> feature;      // per edge
+  std::vector<UV> corner_uv;      // per halfedge with a face: its from_vertex in the face's patch chart
+};
+
+SplitMesh splitFeatureCorners(const TriMesh& R, const std::vector<char>& on_curve, const std::vector<UV>& refined_uv) {
+  SplitMesh S;
+  for (auto v : R.vertices()) S.mesh.add_vertex(R.point(v));
+  std::vector<std::pair<int, UV>> corners;  // per new face's halfedge, in face order
+  for (auto f : R.faces()) {
+    std::array<int, 3> v{}, h{};
+    int i = 0, features = 0;
+    for (auto rh : R.fh_range(f)) {
+      h[size_t(i)] = rh.idx(), v[size_t(i)] = R.from_vertex_handle(rh).idx(), ++i;
+      features += on_curve[size_t(R.edge_handle(rh).idx())] != 0 || R.is_boundary(R.edge_handle(rh));
+    }
+    auto addFace = [&](std::array<int, 3> vs, std::array<UV, 3> uv) {
+      auto nf = S.mesh.add_face(VertexHandle(vs[0]), VertexHandle(vs[1]), VertexHandle(vs[2]));
+      S.face_origin.push_back(f.idx());
+      S.corner_uv.resize(S.mesh.n_halfedges(), UV{0, 0});
+      for (auto nh : S.mesh.fh_range(nf))
+        for (int k = 0; k < 3; ++k)
+          if (S.mesh.from_vertex_handle(nh).idx() == vs[size_t(k)]) S.corner_uv[size_t(nh.idx())] = uv[size_t(k)];
+    };
+    const std::array<UV, 3> uv{refined_uv[size_t(h[0])], refined_uv[size_t(h[1])], refined_uv[size_t(h[2])]};
+    if (features < 2) {
+      addFace(v, uv);
+      continue;
+    }
+    const Vec3 c = (R.point(VertexHandle(v[0])) + R.point(VertexHandle(v[1])) + R.point(VertexHandle(v[2]))) / 3.0;
+    const int cv = S.mesh.add_vertex(c).idx();
+    const UV cu{(uv[0][0] + uv[1][0] + uv[2][0]) / 3, (uv[0][1] + uv[1][1] + uv[2][1]) / 3};
+    for (int k = 0; k < 3; ++k) addFace({v[size_t(k)], v[size_t((k + 1) % 3)], cv}, {uv[size_t(k)], uv[size_t((k + 1) % 3)], cu});
+  }
+  S.corner_uv.resize(S.mesh.n_halfedges(), UV{0, 0});
+  S.feature.assign(S.mesh.n_edges(), 0);
+  const int nv = int(R.n_vertices());
+  for (auto e : S.mesh.edges()) {
+    const auto h = S.mesh.halfedge_handle(e, 0);
+    const int a = S.mesh.from_vertex_handle(h).idx(), b = S.mesh.to_vertex_handle(h).idx();
+    if (a >= nv || b >= nv) continue;
+    const auto rh = R.find_halfedge(VertexHandle(a), VertexHandle(b));
+    S.feature[size_t(e.idx())] = rh.is_valid() && on_curve[size_t(R.edge_handle(rh).idx())];
+  }
+  return S;
+}
+
+}  // namespace
+
+std::function<Vec3(double, double)> GlobalLayoutMaps::patchMap(int p) const {
+  const UvLocator* loc = locators[size_t(p)].get();
+  const TriMesh* mesh = &patch_mesh[size_t(p)];
+  const std::array<int, 2> nm = size[size_t(p)];
+  return [loc, mesh, nm, p](double u, double v) {
+    // Point location tolerance: a grid point on a patch side lies on the uv domain's border
+    // up to the solve's rounding (iso-lines are exact up to it).
+    auto s = loc->locate(Eigen::Vector2d(u * nm[0], v * nm[1]), 1e-7 * (1 + nm[0] + nm[1]));
+    if (!s)
+      throw LayoutError("patch " + std::to_string(p) + " global map: (" + std::to_string(u) + ", " + std::to_string(v) +
+                        "): " + s.error);
+    return position(*mesh, s.value);
+  };
+}
+
+Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const EmbeddedLayout> embedded) {
+  using R = Result<std::shared_ptr<GlobalLayoutMaps>>;
+  const auto t0 = std::chrono::steady_clock::now();
+  const EmbeddedLayout& E = *embedded;
+  const QuadLayout& L = E.layout;
+  const TriMesh& Ref = E.cut.refined.mesh;
+  auto out = std::make_shared<GlobalLayoutMaps>();
+  out->embedded = embedded;
+  GlobalLayoutReport& rep = out->report;
+  const std::string where = "global parameterization: ";
+
+  // Patch sizes in quads and the per-patch maps as charts of the refined faces.
+  std::vector<UV> refined_uv(Ref.n_halfedges(), UV{0, 0});
+  std::vector<char> corner_set(Ref.n_halfedges(), 0);
+  std::vector<int> layout_patch(Ref.n_faces(), -1);
+  std::vector<std::array<int, 2>> node_corner;  // (vertex on a patch's border, refined face of that patch there)
+  std::vector<char> is_node(Ref.n_vertices(), 0);
+  for (int r : E.node_refined)
+    if (r >= 0) is_node[size_t(r)] = 1;
+  for (size_t p = 0; p < L.patches.size(); ++p) {
+    const int n = L.arcs[size_t(L.patches[p].sides[0].arc)].count, m = L.arcs[size_t(L.patches[p].sides[1].arc)].count;
+    if (n < 1 || m < 1) return R::failure(where + "patch " + std::to_string(p) + " has no counts");
+    out->size.push_back({n, m});
+    const Patch& P = E.cut.patches[size_t(E.cut_patch[p])];
+    const PlanarMap& map = E.maps[p];
+    if (map.reversed)
+      return R::failure(where + "patch " + std::to_string(p) + "'s square map mirrors its faces: it is no chart of them");
+    for (auto pf : P.mesh.faces()) {
+      const int rf = P.face_refined[size_t(pf.idx())];
+      layout_patch[size_t(rf)] = int(p);
+      for (auto ph : P.mesh.fh_range(pf)) {
+        const int pv = P.mesh.from_vertex_handle(ph).idx();
+        const int h = halfedgeFrom(Ref, rf, P.vertex_refined[size_t(pv)]);
+        if (h < 0) return R::failure(where + "patch " + std::to_string(p) + ": a face's corner is not on its refined face");
+        refined_uv[size_t(h)] = {map.uv[size_t(pv)].x() * n, map.uv[size_t(pv)].y() * m};
+        corner_set[size_t(h)] = 1;
+      }
+    }
+    for (auto pv : P.mesh.vertices())
+      if (P.mesh.is_boundary(pv)) {
+        const int rv = P.vertex_refined[size_t(pv.idx())];
+        node_corner.push_back({rv, P.face_refined[size_t((*P.mesh.vf_range(pv).begin()).idx())]});
+      }
+  }
+  for (auto f : Ref.faces())
+    for (auto h : Ref.fh_range(f))
+      if (!corner_set[size_t(h.idx())])
+        return R::failure(where + "refined face " + std::to_string(f.idx()) + " belongs to no layout patch");
+
+  const SplitMesh S = splitFeatureCorners(Ref, E.cut.refined.on_curve, refined_uv);
+  const TriMesh& M = S.mesh;
+  rep.faces = M.n_faces();
+  CrossFieldInput fin;
+  fin.feature_edge = S.feature;
+  // Every sector of a patch's border is prescribed, not read off its angle: at a corner one
+  // quad corner (one quarter turn, so the node gets the layout's index), elsewhere a straight
+  // grid line (two quarters) -- an arc inserted into a coarse mesh zig-zags, and its angles
+  // would round to spurious corners.
+  for (auto [rv, rf] : node_corner) {
+    int face = -1;
+    for (auto f : M.vf_range(VertexHandle(rv)))
+      if (S.face_origin[size_t(f.idx())] == rf) face = f.idx();
+    fin.corners.push_back({rv, face, is_node[size_t(rv)] ? 1 : 2});
+  }
+
+  auto field = computeCrossField(M, fin);
+  if (!field) return R::failure(where + "cross field: " + field.error);
+  rep.field_unexpected = field.value.report.unexpected;
+  if (rep.field_unexpected)
+    return R::failure(where + "the cross field has " + std::to_string(rep.field_unexpected) +
+                      " singularities the layout does not have");
+  auto cut = cutThroughCones(M, field.value);
+  if (!cut) return R::failure(where + cut.error);
+  rep.cones = cut.value.cones.size(), rep.cut_arcs = cut.value.arcs.size();
+  // Tolerance in quad units: the two patches of an arc place its vertices by the same arc
+  // length fractions times the same count, so they agree up to rounding.
+  auto charts = translationsFromCharts(M, cut.value, S.corner_uv, 1e-7);
+  if (!charts) return R::failure(where + "the per-patch maps as charts: " + charts.error);
+  auto translation = integerTranslations(charts.value);
+  if (!translation) return R::failure(where + "the per-patch maps' translations: " + translation.error);
+
+  SeamlessInput sin;
+  // One quad per `scale` length: the layout's mean, total count over total arc length.
+  double count = 0, length = 0;
+  for (const LayoutArc& a : L.arcs) {
+    count += a.count;
+    for (size_t i = 1; i < a.polyline.size(); ++i) length += (a.polyline[i] - a.polyline[i - 1]).norm();
+  }
+  if (!(length > 0)) return R::failure(where + "the layout's arcs have no length");
+  sin.scale = count / length;
+  sin.translation = translation.value;
+  sin.iso_edge = S.feature;
+  // Every node at its integer point of the per-patch maps (each wedge round it).
+  const CutGraph& C = cut.value;
+  for (size_t n = 0; n < E.node_refined.size(); ++n) {
+    const int r = E.node_refined[n];
+    if (r < 0) continue;
+    std::map<int, int> face_of_wedge;
+    for (auto h : M.voh_range(VertexHandle(r)))
+      if (!M.is_boundary(h)) face_of_wedge.emplace(C.corner_wedge[size_t(h.idx())], M.face_handle(h).idx());
+    for (auto [w, f] : face_of_wedge)
+      for (int c = 0; c < 2; ++c) {
+        const double x = charts.value.wedge_uv[size_t(w)][size_t(c)];
+        if (std::abs(x - std::round(x)) > 1e-6)
+          return R::failure(where + "node " + std::to_string(n) + " is not at an integer point of the per-patch maps (" +
+                            std::to_string(x) + ")");
+        sin.fixed.push_back({r, f, c, std::round(x)});
+      }
+  }
+  auto param = solveSeamless(M, C, sin);
+  if (!param) return R::failure(where + param.error);
+  rep.seamless = param.value.report;
+
+  // Per patch: its faces as one mesh, drawn at the global map in the patch's frame. Face f's
+  // reference chart (local) and the developed reference differ by a quarter turn and a
+  // translation, dev = R^k local + t; the global map is in the developed reference's gauge,
+  // so local = R^-k (uv - t).
+  const std::vector<UV>& dev = charts.value.wedge_uv;
+  const std::vector<UV>& uv = param.value.uv;
+  out->patch_mesh.resize(L.patches.size());
+  std::vector<std::vector<Eigen::Vector2d>> local(L.patches.size());
+  std::vector<std::map<int, int>> vertex_of(L.patches.size());
+  for (auto f : M.faces()) {
+    const size_t p = size_t(layout_patch[size_t(S.face_origin[size_t(f.idx())])]);
+    TriMesh& pm = out->patch_mesh[p];
+    std::array<int, 3> h{};
+    int i = 0;
+    for (auto fh : M.fh_range(f)) h[size_t(i++)] = fh.idx();
+    auto w = [&](int k) { return size_t(C.corner_wedge[size_t(h[size_t(k)])]); };
+    const UV el = sub(S.corner_uv[size_t(h[1])], S.corner_uv[size_t(h[0])]), ed = sub(dev[w(1)], dev[w(0)]);
+    const double turn = std::atan2(ed[1], ed[0]) - std::atan2(el[1], el[0]);
+    const int k = int(((std::lround(turn / (M_PI / 2)) % 4) + 4) % 4);
+    const UV t = sub(dev[w(0)], rotateQuarter(k, S.corner_uv[size_t(h[0])]));
+    std::array<VertexHandle, 3> pv;
+    for (int c = 0; c < 3; ++c) {
+      const UV x = rotateQuarter(4 - k, sub(uv[w(c)], t));
+      const int mv = M.from_vertex_handle(HalfedgeHandle(h[size_t(c)])).idx();
+      auto [it, fresh] = vertex_of[p].emplace(mv, int(pm.n_vertices()));
+      if (fresh) {
+        pm.add_vertex(M.point(VertexHandle(mv)));
+        local[p].emplace_back(x[0], x[1]);
+      } else {
+        const Eigen::Vector2d& y = local[p][size_t(it->second)];
+        rep.frame_mismatch = std::max(rep.frame_mismatch, std::hypot(y.x() - x[0], y.y() - x[1]));
+      }
+      pv[size_t(c)] = VertexHandle(it->second);
+    }
+    if (!pm.add_face(pv[0], pv[1], pv[2]).is_valid())
+      return R::failure(where + "patch " + std::to_string(p) + "'s faces do not make a manifold mesh");
+  }
+  for (size_t p = 0; p < L.patches.size(); ++p) {  // DEBUG
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (auto& x : local[p]) for (int c = 0; c < 2; ++c) lo[c] = std::min(lo[c], x[c]), hi[c] = std::max(hi[c], x[c]);
+    std::fprintf(stderr, "patch %zu n %d m %d uv [%g %g]x[%g %g]\n", p, out->size[p][0], out->size[p][1], lo[0], hi[0], lo[1], hi[1]);
+  }
+  std::fprintf(stderr, "folds %zu mismatch %g cones %zu arcs %zu iso %zu skipped %zu trans %g\n", rep.seamless.folds, rep.frame_mismatch, rep.cones, rep.cut_arcs, rep.seamless.iso_edges, rep.seamless.iso_edges_skipped, rep.seamless.max_transition_residual);
+  for (size_t p = 0; p < L.patches.size(); ++p)
+    out->locators.push_back(std::make_unique<UvLocator>(out->patch_mesh[p], std::move(local[p])));
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return R::success(std::move(out));
+}
+
+}  // namespace isoquad
