@@ -144,7 +144,7 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
     if (!g) throw LayoutError(name + ": " + g.error);
     for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(g.value->patchMap(int(p)));
     extract.arc_points_from_maps = true;
-    out.param_folds = g.value->report.seamless.folds;
+    out.param_folds = g.value->report.folds;
     out.param_cones = g.value->report.cones;
     out.param_seconds = g.value->report.seconds;
   } else if (family.param == "patch-maps") {

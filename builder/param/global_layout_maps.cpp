@@ -211,6 +211,25 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
   auto param = solveSeamless(M, C, sin);
   if (!param) return R::failure(where + param.error);
   rep.seamless = param.value.report;
+  // Ears: triangles with all three corners on one arc have zero area in every map in which
+  // that arc is an iso-line (the per-patch maps exempt them too). Their flips, when their
+  // global area is below a millionth of a quad, cover nothing and are counted apart.
+  {
+    std::vector<char> flipped;
+    countFlipped(M, cut.value, param.value.uv, &flipped);
+    auto area = [](UV a, UV b, UV c) { return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]); };
+    for (auto f : M.faces()) {
+      if (!flipped[size_t(f.idx())]) continue;
+      std::array<int, 3> h{};
+      int i = 0;
+      for (auto fh : M.fh_range(f)) h[size_t(i++)] = fh.idx();
+      auto ref = [&](int k) { return S.corner_uv[size_t(h[size_t(k)])]; };
+      auto glob = [&](int k) { return param.value.uv[size_t(cut.value.corner_wedge[size_t(h[size_t(k)])])]; };
+      const bool ear = std::abs(area(ref(0), ref(1), ref(2))) < 1e-12 && std::abs(area(glob(0), glob(1), glob(2))) < 1e-6;
+      rep.ears += ear;
+      rep.folds += !ear;
+    }
+  }
 
   // Per patch: its faces as one mesh, drawn at the global map in the patch's frame. Face f's
   // reference chart (local) and the developed reference differ by a quarter turn and a
@@ -249,12 +268,6 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
     if (!pm.add_face(pv[0], pv[1], pv[2]).is_valid())
       return R::failure(where + "patch " + std::to_string(p) + "'s faces do not make a manifold mesh");
   }
-  for (size_t p = 0; p < L.patches.size(); ++p) {  // DEBUG
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (auto& x : local[p]) for (int c = 0; c < 2; ++c) lo[c] = std::min(lo[c], x[c]), hi[c] = std::max(hi[c], x[c]);
-    std::fprintf(stderr, "patch %zu n %d m %d uv [%g %g]x[%g %g]\n", p, out->size[p][0], out->size[p][1], lo[0], hi[0], lo[1], hi[1]);
-  }
-  std::fprintf(stderr, "folds %zu mismatch %g cones %zu arcs %zu iso %zu skipped %zu trans %g\n", rep.seamless.folds, rep.frame_mismatch, rep.cones, rep.cut_arcs, rep.seamless.iso_edges, rep.seamless.iso_edges_skipped, rep.seamless.max_transition_residual);
   for (size_t p = 0; p < L.patches.size(); ++p)
     out->locators.push_back(std::make_unique<UvLocator>(out->patch_mesh[p], std::move(local[p])));
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -27,6 +27,8 @@ struct GlobalLayoutReport {
   size_t cones = 0, cut_arcs = 0;
   size_t field_unexpected = 0;   // singularities the field has that the layout does not
   SeamlessReport seamless;       // folds, reweighting rounds, residuals
+  size_t folds = 0;              // flipped triangles of the global map, ears aside
+  size_t ears = 0;               // flipped triangles with all corners on one arc: zero area in any such map
   double frame_mismatch = 0;     // max over patch vertices of the disagreement of its copies (parameter units)
   double seconds = 0;            // field + cut + translations + solve + locators
 };
