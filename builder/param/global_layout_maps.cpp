@@ -3,7 +3,6 @@
 #include "param/global_layout_maps.h"
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <map>
 #include <string>
@@ -211,12 +210,39 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
   auto param = solveSeamless(M, C, sin);
   if (!param) return R::failure(where + param.error);
   rep.seamless = param.value.report;
+  // The split vertices only let the field turn through a one-triangle corner; their uv is
+  // free in the solve, which near a corner can push one out of its triangle's image. Put each
+  // at the centroid of its triangle's image instead (then its three triangles are as positive
+  // as that image), where the cut does not run through it (one wedge: all three corners seen
+  // in one frame); on the cut it keeps the solve's uv, which the transitions tie.
+  std::vector<UV> uv = param.value.uv;
+  {
+    const CutGraph& C0 = cut.value;
+    for (int cv = int(Ref.n_vertices()); cv < int(M.n_vertices()); ++cv) {
+      std::map<int, UV> corner;  // vertex -> uv, in the frame of the vertex's wedge
+      int wedge = -1;
+      bool one = true;
+      for (auto h : M.voh_range(VertexHandle(cv))) {
+        if (M.is_boundary(h)) continue;
+        const int w = C0.corner_wedge[size_t(h.idx())];
+        one = one && (wedge < 0 || w == wedge);
+        wedge = w;
+        for (auto fh : M.fh_range(M.face_handle(h)))
+          if (M.from_vertex_handle(fh).idx() != cv)
+            corner[M.from_vertex_handle(fh).idx()] = param.value.uv[size_t(C0.corner_wedge[size_t(fh.idx())])];
+      }
+      if (!one || wedge < 0 || corner.size() != 3) continue;
+      UV c{0, 0};
+      for (auto& [v, x] : corner) c = add(c, x);
+      uv[size_t(wedge)] = {c[0] / 3, c[1] / 3};
+    }
+  }
   // Ears: triangles with all three corners on one arc have zero area in every map in which
   // that arc is an iso-line (the per-patch maps exempt them too). Their flips, when their
   // global area is below a millionth of a quad, cover nothing and are counted apart.
   {
     std::vector<char> flipped;
-    countFlipped(M, cut.value, param.value.uv, &flipped);
+    countFlipped(M, cut.value, uv, &flipped);
     auto area = [](UV a, UV b, UV c) { return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]); };
     for (auto f : M.faces()) {
       if (!flipped[size_t(f.idx())]) continue;
@@ -224,9 +250,10 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
       int i = 0;
       for (auto fh : M.fh_range(f)) h[size_t(i++)] = fh.idx();
       auto ref = [&](int k) { return S.corner_uv[size_t(h[size_t(k)])]; };
-      auto glob = [&](int k) { return param.value.uv[size_t(cut.value.corner_wedge[size_t(h[size_t(k)])])]; };
+      auto glob = [&](int k) { return uv[size_t(cut.value.corner_wedge[size_t(h[size_t(k)])])]; };
       const bool ear = std::abs(area(ref(0), ref(1), ref(2))) < 1e-12 && std::abs(area(glob(0), glob(1), glob(2))) < 1e-6;
       rep.ears += ear;
+
       rep.folds += !ear;
     }
   }
@@ -236,7 +263,6 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
   // translation, dev = R^k local + t; the global map is in the developed reference's gauge,
   // so local = R^-k (uv - t).
   const std::vector<UV>& dev = charts.value.wedge_uv;
-  const std::vector<UV>& uv = param.value.uv;
   out->patch_mesh.resize(L.patches.size());
   std::vector<std::vector<Eigen::Vector2d>> local(L.patches.size());
   std::vector<std::map<int, int>> vertex_of(L.patches.size());
