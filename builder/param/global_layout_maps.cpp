@@ -113,6 +113,7 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
   std::vector<UV> refined_uv(Ref.n_halfedges(), UV{0, 0});
   std::vector<char> corner_set(Ref.n_halfedges(), 0);
   std::vector<int> layout_patch(Ref.n_faces(), -1);
+  std::vector<int> patch_face(Ref.n_faces(), -1);  // refined face -> its face in its cut patch
   std::vector<std::array<int, 2>> node_corner;  // (vertex on a patch's border, refined face of that patch there)
   std::vector<char> is_node(Ref.n_vertices(), 0);
   for (int r : E.node_refined)
@@ -128,6 +129,7 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
     for (auto pf : P.mesh.faces()) {
       const int rf = P.face_refined[size_t(pf.idx())];
       layout_patch[size_t(rf)] = int(p);
+      patch_face[size_t(rf)] = pf.idx();
       for (auto ph : P.mesh.fh_range(pf)) {
         const int pv = P.mesh.from_vertex_handle(ph).idx();
         const int h = halfedgeFrom(Ref, rf, P.vertex_refined[size_t(pv)]);
@@ -278,10 +280,18 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
     const int k = int(((std::lround(turn / (M_PI / 2)) % 4) + 4) % 4);
     const UV t = sub(dev[w(0)], rotateQuarter(k, S.corner_uv[size_t(h[0])]));
     std::array<VertexHandle, 3> pv;
+    // A patch vertex per copy the cut made (a patch can meet itself along an arc: the torus'),
+    // the split vertices each their own.
+    const Patch& P = E.cut.patches[size_t(E.cut_patch[p])];
+    const auto pf = OpenMesh::FaceHandle(patch_face[size_t(S.face_origin[size_t(f.idx())])]);
     for (int c = 0; c < 3; ++c) {
       const UV x = rotateQuarter(4 - k, sub(uv[w(c)], t));
       const int mv = M.from_vertex_handle(HalfedgeHandle(h[size_t(c)])).idx();
-      auto [it, fresh] = vertex_of[p].emplace(mv, int(pm.n_vertices()));
+      int key = int(P.mesh.n_vertices()) + mv;
+      if (mv < int(Ref.n_vertices()))
+        for (auto v : P.mesh.fv_range(pf))
+          if (P.vertex_refined[size_t(v.idx())] == mv) key = v.idx();
+      auto [it, fresh] = vertex_of[p].emplace(key, int(pm.n_vertices()));
       if (fresh) {
         pm.add_vertex(M.point(VertexHandle(mv)));
         local[p].emplace_back(x[0], x[1]);
@@ -294,6 +304,10 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
     if (!pm.add_face(pv[0], pv[1], pv[2]).is_valid())
       return R::failure(where + "patch " + std::to_string(p) + "'s faces do not make a manifold mesh");
   }
+  // Copies of a patch vertex seen from faces the cut separates must agree: the map is seamless.
+  if (rep.frame_mismatch > 1e-6)
+    return R::failure(where + "a patch vertex gets points " + std::to_string(rep.frame_mismatch) +
+                      " quads apart from its faces: the map is not seamless inside a patch");
   for (size_t p = 0; p < L.patches.size(); ++p)
     out->locators.push_back(std::make_unique<UvLocator>(out->patch_mesh[p], std::move(local[p])));
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

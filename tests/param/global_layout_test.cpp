@@ -46,6 +46,31 @@ TEST(GlobalLayoutMaps, PantsSameConnectivityNoFoldsFewerKinks) {
   EXPECT_GT(b.global.quality.sj_min, 0.0);
 }
 
+// Every node a feature corner (index 1/4 each), every arc sharp: flat square patches.
+TEST(GlobalLayoutMaps, CubeSameConnectivityNoFolds) {
+  TriMesh m = test::makeCube(4);
+  LayoutRequest r;
+  r.edge_length = 0.125;
+  Both b = meshBoth(m, r, "cube");
+  expectSameConnectivity(b);
+  EXPECT_EQ(b.global.param_folds, 0u);
+  EXPECT_EQ(b.global.quality.inverted, 0u);
+  EXPECT_EQ(b.global.param_cones, 8u);
+  EXPECT_GT(b.global.quality.sj_min, 0.9);
+}
+
+// Genus 1, no cone: the translations across the two handle loops come from the patch maps.
+TEST(GlobalLayoutMaps, TorusSameConnectivityNoFolds) {
+  TriMesh m = test::makeTorus(32, 16);
+  LayoutRequest r;
+  r.edge_length = 0.15;
+  Both b = meshBoth(m, r, "torus");
+  expectSameConnectivity(b);
+  EXPECT_EQ(b.global.param_folds, 0u);
+  EXPECT_EQ(b.global.quality.inverted, 0u);
+  EXPECT_EQ(b.global.param_cones, 0u);
+}
+
 TEST(GlobalLayoutMaps, UnknownParameterizationIsRefusedByName) {
   TriMesh m = test::makeCube(4);
   LayoutRequest r;
