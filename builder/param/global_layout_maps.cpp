@@ -212,32 +212,48 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
   auto param = solveSeamless(M, C, sin);
   if (!param) return R::failure(where + param.error);
   rep.seamless = param.value.report;
+  // Face f's reference chart (its patch's map scaled to n x m, "local") and the developed
+  // reference differ by a quarter turn and a translation, dev = R^k local + t; the global map
+  // is in the developed reference's gauge, so local = R^-k (uv - t). Faces of one patch that
+  // the cut does not separate share (k, t); across the cut they differ by its transition.
+  const std::vector<UV>& dev = charts.value.wedge_uv;
+  std::vector<std::pair<int, UV>> frame(M.n_faces());
+  auto corners = [&](OpenMesh::FaceHandle f) {
+    std::array<int, 3> h{};
+    int i = 0;
+    for (auto fh : M.fh_range(f)) h[size_t(i++)] = fh.idx();
+    return h;
+  };
+  for (auto f : M.faces()) {
+    const auto h = corners(f);
+    auto w = [&](int k) { return size_t(C.corner_wedge[size_t(h[size_t(k)])]); };
+    const UV el = sub(S.corner_uv[size_t(h[1])], S.corner_uv[size_t(h[0])]), ed = sub(dev[w(1)], dev[w(0)]);
+    const double turn = std::atan2(ed[1], ed[0]) - std::atan2(el[1], el[0]);
+    const int k = int(((std::lround(turn / (M_PI / 2)) % 4) + 4) % 4);
+    frame[size_t(f.idx())] = {k, sub(dev[w(0)], rotateQuarter(k, S.corner_uv[size_t(h[0])]))};
+  }
+  auto toLocal = [&](int f, UV x) { return rotateQuarter(4 - frame[size_t(f)].first, sub(x, frame[size_t(f)].second)); };
+  auto fromLocal = [&](int f, UV x) { return add(rotateQuarter(frame[size_t(f)].first, x), frame[size_t(f)].second); };
   // The split vertices only let the field turn through a one-triangle corner; their uv is
   // free in the solve, which near a corner can push one out of its triangle's image. Put each
-  // at the centroid of its triangle's image instead (then its three triangles are as positive
-  // as that image), where the cut does not run through it (one wedge: all three corners seen
-  // in one frame); on the cut it keeps the solve's uv, which the transitions tie.
+  // at the centroid of its triangle's image instead, so its three triangles are as positive
+  // as that image: the centroid is taken in the patch's frame and written into each wedge
+  // through its face's frame, which keeps the transitions where the cut runs through it.
   std::vector<UV> uv = param.value.uv;
-  {
-    const CutGraph& C0 = cut.value;
-    for (int cv = int(Ref.n_vertices()); cv < int(M.n_vertices()); ++cv) {
-      std::map<int, UV> corner;  // vertex -> uv, in the frame of the vertex's wedge
-      int wedge = -1;
-      bool one = true;
-      for (auto h : M.voh_range(VertexHandle(cv))) {
-        if (M.is_boundary(h)) continue;
-        const int w = C0.corner_wedge[size_t(h.idx())];
-        one = one && (wedge < 0 || w == wedge);
-        wedge = w;
-        for (auto fh : M.fh_range(M.face_handle(h)))
-          if (M.from_vertex_handle(fh).idx() != cv)
-            corner[M.from_vertex_handle(fh).idx()] = param.value.uv[size_t(C0.corner_wedge[size_t(fh.idx())])];
+  for (int cv = int(Ref.n_vertices()); cv < int(M.n_vertices()); ++cv) {
+    std::map<int, UV> corner;  // vertex -> local uv
+    for (auto f : M.vf_range(VertexHandle(cv)))
+      for (int hi : corners(f)) {
+        const int v = M.from_vertex_handle(HalfedgeHandle(hi)).idx();
+        if (v != cv) corner[v] = toLocal(f.idx(), param.value.uv[size_t(C.corner_wedge[size_t(hi)])]);
       }
-      if (!one || wedge < 0 || corner.size() != 3) continue;
-      UV c{0, 0};
-      for (auto& [v, x] : corner) c = add(c, x);
-      uv[size_t(wedge)] = {c[0] / 3, c[1] / 3};
-    }
+    if (corner.size() != 3) continue;
+    UV c{0, 0};
+    for (auto& [v, x] : corner) c = add(c, x);
+    c = {c[0] / 3, c[1] / 3};
+    for (auto f : M.vf_range(VertexHandle(cv)))
+      for (int hi : corners(f))
+        if (M.from_vertex_handle(HalfedgeHandle(hi)).idx() == cv) uv[size_t(C.corner_wedge[size_t(hi)])] = fromLocal(f.idx(), c);
   }
   // Ears: triangles with all three corners on one arc have zero area in every map in which
   // that arc is an iso-line (the per-patch maps exempt them too). Their flips, when their
@@ -260,32 +276,22 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
     }
   }
 
-  // Per patch: its faces as one mesh, drawn at the global map in the patch's frame. Face f's
-  // reference chart (local) and the developed reference differ by a quarter turn and a
-  // translation, dev = R^k local + t; the global map is in the developed reference's gauge,
-  // so local = R^-k (uv - t).
-  const std::vector<UV>& dev = charts.value.wedge_uv;
+  // Per patch: its faces as one mesh, drawn at the global map in the patch's frame.
   out->patch_mesh.resize(L.patches.size());
   std::vector<std::vector<Eigen::Vector2d>> local(L.patches.size());
   std::vector<std::map<int, int>> vertex_of(L.patches.size());
   for (auto f : M.faces()) {
     const size_t p = size_t(layout_patch[size_t(S.face_origin[size_t(f.idx())])]);
     TriMesh& pm = out->patch_mesh[p];
-    std::array<int, 3> h{};
-    int i = 0;
-    for (auto fh : M.fh_range(f)) h[size_t(i++)] = fh.idx();
+    const auto h = corners(f);
     auto w = [&](int k) { return size_t(C.corner_wedge[size_t(h[size_t(k)])]); };
-    const UV el = sub(S.corner_uv[size_t(h[1])], S.corner_uv[size_t(h[0])]), ed = sub(dev[w(1)], dev[w(0)]);
-    const double turn = std::atan2(ed[1], ed[0]) - std::atan2(el[1], el[0]);
-    const int k = int(((std::lround(turn / (M_PI / 2)) % 4) + 4) % 4);
-    const UV t = sub(dev[w(0)], rotateQuarter(k, S.corner_uv[size_t(h[0])]));
     std::array<VertexHandle, 3> pv;
     // A patch vertex per copy the cut made (a patch can meet itself along an arc: the torus'),
     // the split vertices each their own.
     const Patch& P = E.cut.patches[size_t(E.cut_patch[p])];
     const auto pf = OpenMesh::FaceHandle(patch_face[size_t(S.face_origin[size_t(f.idx())])]);
     for (int c = 0; c < 3; ++c) {
-      const UV x = rotateQuarter(4 - k, sub(uv[w(c)], t));
+      const UV x = toLocal(f.idx(), uv[w(c)]);
       const int mv = M.from_vertex_handle(HalfedgeHandle(h[size_t(c)])).idx();
       int key = int(P.mesh.n_vertices()) + mv;
       if (mv < int(Ref.n_vertices()))
