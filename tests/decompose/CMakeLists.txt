@@ -66,6 +66,20 @@ add_test(NAME decompose.cli.replay_refuses_cylinder
 set_tests_properties(decompose.cli.replay_refuses_cylinder PROPERTIES
   FIXTURES_REQUIRED "decompose_shapes;decompose_pants_layout"
   PASS_REGULAR_EXPRESSION "cylinder.stl: layout replay failed: feature graph differs from the reference: 2 boundary loops, reference has 3")
+# --param global: one seamless parameterization instead of the patch maps; the same faces.
+add_test(NAME decompose.cli.mesh_pants_global
+  COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl --layout ${out}/pants_layout.json -o ${out}/pants_global_quads.obj
+          --param global --no-distance)
+set_tests_properties(decompose.cli.mesh_pants_global PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_pants_layout"
+  FIXTURES_SETUP decompose_pants_global_quads PASS_REGULAR_EXPRESSION "global parameterization: [0-9]+ cones, 0 folded triangles")
+add_test(NAME decompose.cli.global_same_connectivity
+  COMMAND ${CMAKE_COMMAND} -DA=${out}/pants_quads.obj -DB=${out}/pants_global_quads.obj
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/same_faces.cmake)
+set_tests_properties(decompose.cli.global_same_connectivity PROPERTIES
+  FIXTURES_REQUIRED "decompose_pants_quads;decompose_pants_global_quads")
+add_test(NAME decompose.cli.mesh_refuses_unknown_param
+  COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl --layout ${out}/pants_layout.json -o x.obj --param mips)
+set_tests_properties(decompose.cli.mesh_refuses_unknown_param PROPERTIES PASS_REGULAR_EXPRESSION "--param must be patch-maps or global")
 add_test(NAME decompose.cli.mesh_needs_layout COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl -o x.obj)
 set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXPRESSION "missing --layout")
 
