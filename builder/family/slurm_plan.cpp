@@ -96,7 +96,7 @@ SlurmPlan writeSlurmPlan(const std::string& params_csv, const SlurmPlanOptions& 
             header("isoquad-mesh", logs + "/mesh_%a.log", o, array) +
                 "IFS=$'\\t' read -r mesh out < <(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + quote(tsv_path) + ")\n" +
                 "exec " + quote(exe) + " mesh \"$mesh\" --layout " + quote(layout) + " -o \"$out\"" +
-                (o.distance ? "" : " --no-distance") + " --quiet\n",
+                (o.param == "patch-maps" ? "" : " --param " + quote(o.param)) + (o.distance ? "" : " --no-distance") + " --quiet\n",
             true);
 
   // Step 3: the ROM from the quads table, with `isoquad build`'s ROM options (the defaults).

@@ -16,6 +16,7 @@ struct SlurmPlanOptions {
   std::string config;                     // family config JSON ("" = none)
   std::optional<double> edge_length;      // build's --edge-length
   std::string transfer = "replay";        // build's --transfer
+  std::string param = "patch-maps";       // build's --param (passed to the mesh tasks)
   std::string unit;                       // length unit stored in the ROM
   bool distance = true;                   // false: --no-distance on the mesh tasks
   std::vector<std::string> sbatch_lines;  // extra "#SBATCH <line>" in every job, e.g. --partition=p

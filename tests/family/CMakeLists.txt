@@ -101,6 +101,13 @@ add_test(NAME family.plan.missing_mesh
   COMMAND ${EXPECT} 1 "missing.csv line 3: mesh 'nope.stl' not found"
           $<TARGET_FILE:isoquad> plan ${plan_fam}/missing.csv -o ${plan_fam}/m.iqrom --quads-out ${plan_fam}/q2)
 add_test(NAME family.plan.missing_out COMMAND ${EXPECT} 2 "missing -o" $<TARGET_FILE:isoquad> plan ${plan_fam}/params.csv)
+add_test(NAME family.plan.param_global
+  COMMAND ${EXPECT} 0 "3 instances"
+          $<TARGET_FILE:isoquad> plan ${plan_fam}/params.csv -o ${plan_fam}/m.iqrom --quads-out ${plan_fam}/q3 --param global)
+set_tests_properties(family.plan.param_global PROPERTIES FIXTURES_SETUP family_plan_global)
+add_test(NAME family.plan.param_global_mesh_array
+  COMMAND ${EXPECT} 0 "mesh \"[$]mesh\" --layout .* --param 'global'" cat ${plan_fam}/q3/slurm/mesh.sbatch)
+set_tests_properties(family.plan.param_global_mesh_array PROPERTIES FIXTURES_REQUIRED family_plan_global)
 
 # Scale invariance (issue 17 item 3, docs/tolerances.md): the coarse T-shape family written as
 # OFF at scales 1e-6, 1 and 1e6
