@@ -13,6 +13,8 @@ packages=(
   libflatbuffers-dev flatbuffers-compiler
   libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev
+  # CAD input (builder/mesh/cad); OpenCASCADE's CMake targets name libtbb.so, hence libtbb-dev
+  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev libtbb-dev
   python3-gmsh python3-numpy python3-sklearn python3-matplotlib
   slurm-wlm munge  # the Slurm route's test starts a single-node cluster (tests/family/slurm_route.sh)
 )

@@ -1,6 +1,6 @@
 # The isoquad executable: thin subcommands over the builder libraries and the runtime.
 add_executable(isoquad
-  main.cpp args.cpp
+  main.cpp args.cpp cad_options.cpp
   cmd_inspect.cpp cmd_design.cpp cmd_layout.cpp cmd_mesh.cpp
   cmd_rom.cpp cmd_build.cpp cmd_plan.cpp cmd_info.cpp cmd_eval.cpp)
 target_include_directories(isoquad PRIVATE ${CMAKE_SOURCE_DIR}/builder)

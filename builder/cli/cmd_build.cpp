@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.h"
+#include "cli/cad_options.h"
 #include "cli/commands.h"
 #include "family/build_config.h"
 #include "family/build_family.h"
@@ -36,7 +37,8 @@ int runBuild(int argc, char** argv) {
   a.option("threads", "T", "instances meshed in parallel (0: all cores)", std::string("0"));
   a.option("config", "FILE", "family config JSON (docs/layout.md)");
   a.option("edge-length", "H", "target quad edge length (default: 1% of the reference's bounding-box diagonal)");
-  a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
+  addCadOptions(a, "length unit stored in the ROM, e.g. mm (default: CAD input's own unit); mm, m or in also\n"
+                "convert CAD input (STEP, IGES) to that unit");
   a.flag("no-distance", "skip the two-sided distance in the quality table");
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
@@ -54,6 +56,8 @@ int runBuild(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  ReadOptions read;
+  if (error.empty()) readCadOptions(a, read.cad, error, /*unit_is_label=*/true);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad build: %s (see 'isoquad build --help')\n", error.c_str());
     return 2;
@@ -69,6 +73,7 @@ int runBuild(int argc, char** argv) {
     o.threads = int(threads);
     o.quads_out = a.get("quads-out");
     o.distance = !a.has("no-distance");
+    o.read = read;
     FamilyBuild b = buildFamilyQuads(csv, o, progress);
     const bool json = a.has("json");
     nlohmann::json report = nlohmann::json::array();
@@ -115,7 +120,7 @@ int runBuild(int argc, char** argv) {
     inputs.insert(inputs.end(), table.meshes.begin(), table.meshes.end());
     rom::Provenance provenance = rom::makeProvenance(command, meshStem(csv), inputs);
     rom::RomOptions ro;
-    ro.length_unit = a.get("unit");
+    ro.length_unit = a.has("unit") ? a.get("unit") : b.unit;
     rom::Rom model = rom::buildRom(std::move(snaps), table.names, table.values, ro, progress);
     model.provenance = std::move(provenance);
     const std::string rom_note = "the quads folder " + o.quads_out + " is complete (this build), " + out +

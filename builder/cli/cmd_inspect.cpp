@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/args.h"
+#include "cli/cad_options.h"
 #include "cli/commands.h"
 #include "decompose/feature_regions.h"
 #include "decompose/loops.h"
@@ -51,6 +52,19 @@ void printSummary(const MeshSummary& s, FILE* out) {
     std::fprintf(out, "  loops    ");
     for (const auto& b : t.boundaries) std::fprintf(out, " %zu edges/%.4g long", b.edges, b.length);
     std::fprintf(out, "\n");
+  }
+  if (s.read.cad) {
+    const cad::CadSummary& c = *s.read.cad;
+    std::fprintf(out, "  b-rep     %zu faces, %zu edges (", c.faces, c.edges);
+    for (int k = 0; k < cad::kEdgeKinds; ++k)
+      std::fprintf(out, "%s%zu %s", k ? ", " : "", c.edges_by_kind[size_t(k)], cad::edgeKindName(cad::EdgeKind(k)));
+    std::fprintf(out, "), %zu vertices; %s%s; %zu feature edges\n", c.vertices,
+                 c.solids ? "a solid" : "a shell", c.sewn ? " (sewn from loose faces)" : "", s.brep_feature_edges);
+    std::fprintf(out, "  unit      %s (the file states %s%s)\n", c.unit.empty() ? "none" : c.unit.c_str(),
+                 c.file_unit.empty() ? "no unit" : c.file_unit.c_str(),
+                 c.scale != 1 ? (", coordinates scaled by " + std::to_string(c.scale)).c_str() : "");
+    std::fprintf(out, "  triangles deflection %.4g, longest edge %.4g, read %.3f s, triangulated %.3f s\n", c.deflection,
+                 c.max_edge, c.seconds_read, c.seconds_mesh);
   }
   const FeatureGraph& g = s.features;
   size_t closed = 0;
@@ -306,10 +320,11 @@ int inspectPants(const std::string& file, const InspectOptions& options, const s
 
 int runInspect(int argc, char** argv) {
   Args args("inspect", "[options] FILE... | --family params.csv",
-            "Read meshes (STL, OBJ, PLY, OFF, glTF/GLB), check them (truncation, NaN/Inf, zero-area and\n"
+            "Read meshes (STL, OBJ, PLY, OFF, glTF/GLB, or CAD files: STEP, IGES, BREP), check them (truncation, NaN/Inf, zero-area and\n"
             "duplicate faces, duplicate vertices, non-manifold edges and vertices, orientation,\n"
             "components, self-intersections) and report topology (V, E, F, components, boundary loops,\n"
-            "chi, genus, orientability), the sharp-feature graph and principal curvatures.\n"
+            "chi, genus, orientability), the sharp-feature graph and principal curvatures. CAD files are\n"
+            "triangulated and their sharp features are the B-Rep's crease edges (docs/step.md).\n"
             "With --family, check that every instance of params.csv has the reference's topology and\n"
             "feature-graph structure. Exit 0 if all is well, 1 on bad input data, 2 on a bad command line.\n"
             "Polygons with more than 3 corners are triangulated (fan) and reported, or refused with --strict.");
@@ -319,7 +334,8 @@ int runInspect(int argc, char** argv) {
   args.flag("quiet", "no table and no progress; errors still go to stderr");
   args.option("angle", "DEG", "dihedral angle above which an edge is sharp", "35");
   args.option("corner-angle", "DEG", "turn angle along a feature curve above which a vertex is a corner", "45");
-  args.option("merge-tolerance", "DIST", "also merge vertices closer than DIST (any format); reports how many");
+  args.option("merge-tolerance", "DIST", "also merge vertices closer than DIST (mesh formats); reports how many");
+  addCadOptions(args, "CAD input: convert coordinates to mm, m or in (default: the file's unit; mesh files state none)");
   args.flag("repair", "merge duplicate vertices, drop duplicate/degenerate faces, fix orientation; says what changed");
   args.option("output", "OUT", "with --repair and one FILE: write the repaired mesh to OUT (.stl .obj .off .ply)");
   args.flag("strict", "refuse non-triangle faces instead of triangulating them");
@@ -335,6 +351,10 @@ int runInspect(int argc, char** argv) {
   double angle = 0, corner = 0, tol = 0;
   if (!args.getDouble("angle", angle, error) || !args.getDouble("corner-angle", corner, error) ||
       (args.has("merge-tolerance") && !args.getDouble("merge-tolerance", tol, error))) {
+    std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
+    return 2;
+  }
+  if (!readCadOptions(args, options.load.read.cad, error)) {
     std::fprintf(stderr, "isoquad inspect: %s\n", error.c_str());
     return 2;
   }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.h"
+#include "cli/cad_options.h"
 #include "cli/commands.h"
 #include "family/build_config.h"
 #include "family/build_instance.h"
@@ -21,7 +22,7 @@ int runLayout(int argc, char** argv) {
          "Chooses the quad layout of a family on its reference mesh: feature regions from the sharp\n"
          "curves, a template per region class, feature points, arcs on the surface, patches, and the\n"
          "per-arc subdivision counts for a target edge length. 'isoquad mesh --layout' replays it.");
-  a.positional("REF_MESH", "the reference instance (STL, OBJ, PLY, OFF, glTF)");
+  a.positional("REF_MESH", "the reference instance (STL, OBJ, PLY, OFF, glTF, or STEP, IGES, BREP)");
   a.option("o", "FILE", "output layout JSON");
   a.option("config", "FILE", "family config JSON (docs/layout.md): overrides of the automatic choices");
   a.option("edge-length", "H", "target quad edge length (default: 1% of the bounding-box diagonal)");
@@ -30,11 +31,14 @@ int runLayout(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  addCadOptions(a, "CAD input: convert coordinates to mm, m or in (default: the file's unit)");
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
   if (int code = a.parseOrExit(argc, argv); code >= 0) return code;
+  ReadOptions read;
   if (a.get("o").empty()) error = "missing -o layout.json";
+  else readCadOptions(a, read.cad, error);
   double h = 0;
   long faces = 0;
   if (error.empty() && a.has("edge-length") && a.has("faces")) error = "give --edge-length or --faces, not both";
@@ -56,7 +60,7 @@ int runLayout(int argc, char** argv) {
     if (a.has("faces")) request.faces = size_t(faces), request.edge_length.reset();
     request.transfer = a.get("transfer");
     progress.report("read", 0, 0, ref);
-    TriMesh mesh = readInstanceMesh(ref);
+    TriMesh mesh = readInstanceMesh(ref, read);
     progress.report("layout", 0, 0, ref);
     std::vector<std::string> regions;
     FamilyLayout f = layoutReference(mesh, request, ref, &regions);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.h"
+#include "cli/cad_options.h"
 #include "cli/commands.h"
 #include "family/build_instance.h"
 #include "family/build_report.h"
@@ -21,19 +22,22 @@ int runMesh(int argc, char** argv) {
          "Meshes one instance of a family with the family's layout: the reference's layout is\n"
          "replayed on this mesh (same feature points, same arcs, same counts), so the quad mesh has\n"
          "the family's connectivity. Fails, naming the mesh, when its layout graph differs.");
-  a.positional("MESH", "the instance (STL, OBJ, PLY, OFF, glTF)");
+  a.positional("MESH", "the instance (STL, OBJ, PLY, OFF, glTF, or STEP, IGES, BREP)");
   a.option("layout", "FILE", "the family's layout.json (from 'isoquad layout' or 'isoquad build')");
   a.option("o", "FILE", "output quad mesh (.obj or .ply)");
   a.option("lines-out", "FILE", "also write this instance's layout as lines: .obj, .gltf or .glb (written also when\n"
            "meshing fails after the layout is embedded, e.g. on folded quads)");
   a.flag("report-json", "print the quality report as JSON on stdout");
   a.flag("no-distance", "skip the two-sided distance to the input");
+  addCadOptions(a, "CAD input: convert coordinates to mm, m or in (default: the file's unit)");
   a.flag("json", "progress as JSON lines on stderr");
   a.flag("quiet", "no progress output");
   std::string error;
   if (int code = a.parseOrExit(argc, argv); code >= 0) return code;
+  ReadOptions read;
   if (a.get("layout").empty()) error = "missing --layout layout.json";
   else if (a.get("o").empty()) error = "missing -o quads.obj";
+  else readCadOptions(a, read.cad, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad mesh: %s (see 'isoquad mesh --help')\n", error.c_str());
     return 2;
@@ -43,7 +47,7 @@ int runMesh(int argc, char** argv) {
   try {
     FamilyLayout family = loadFamilyLayout(a.get("layout"));
     progress.report("read", 0, 0, path);
-    TriMesh mesh = readInstanceMesh(path);
+    TriMesh mesh = readInstanceMesh(path, read);
     progress.report("mesh", 0, 0, path);
     QuadLayout embedded;
     auto writeLines = [&] {

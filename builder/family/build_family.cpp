@@ -12,6 +12,7 @@
 
 #include "family/family_check.h"
 #include "family/quads_folder.h"
+#include "mesh/brep_tags.h"
 #include "quads/family_checks.h"
 #include "quads/quad_mesh_io.h"
 #include "util/atomic_file.h"
@@ -86,6 +87,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   threads = int(std::min<size_t>(size_t(threads), b.table.instances.size()));
   InputCheckOptions checks;
   checks.threads = threads;
+  checks.read = options.read;
   requireFamilyInputs(b.table, checks, progress);  // every table and file problem, before any meshing
   if (interruptRequested())
     throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") during the input checks; nothing written");
@@ -100,7 +102,8 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   const FamilyInstance& ref = b.table.instances[b.reference];
   progress.report("layout", 0, 0, ref.mesh_cell + " (design centre)");
   {
-    TriMesh mesh = readInstanceMesh(ref.mesh);
+    TriMesh mesh = readInstanceMesh(ref.mesh, options.read);
+    if (const BrepTags* brep = brepTags(mesh)) b.unit = brep->summary.unit;
     b.layout = layoutReference(mesh, options.layout, ref.mesh_cell, &b.regions);
   }
   try {
@@ -120,7 +123,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
       InstanceOutcome& o = b.instances[i];
       o.mesh = in.mesh_cell;
       try {
-        TriMesh mesh = readInstanceMesh(in.mesh);
+        TriMesh mesh = readInstanceMesh(in.mesh, options.read);
         o.quads = meshInstance(mesh, b.layout, in.mesh_cell, options.distance);
         o.obj = quadsPath(stage.string(), in);
         writeQuadMesh(o.obj, o.quads.quads);

@@ -19,6 +19,7 @@ struct BuildOptions {
   int threads = 0;         // 0: hardware threads
   std::string quads_out;   // folder for the OBJs and layout.json (created)
   bool distance = true;    // two-sided distance per instance
+  ReadOptions read;        // how the meshes are read (CAD triangulation and unit)
 };
 
 struct InstanceOutcome {
@@ -35,6 +36,7 @@ struct FamilyBuild {
   std::vector<std::string> regions;   // the reference's feature regions
   std::vector<InstanceOutcome> instances;
   std::optional<std::string> connectivity;  // first connectivity difference, if any
+  std::string unit;                   // CAD input: the length unit of the coordinates ("" for meshes)
   // Returns true when every instance was meshed and the connectivity is identical.
   bool ok() const;
 };

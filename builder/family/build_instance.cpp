@@ -59,8 +59,9 @@ LayoutCheckOptions checks(const TriMesh& mesh) {
 
 }  // namespace
 
-TriMesh readInstanceMesh(const std::string& path) {
+TriMesh readInstanceMesh(const std::string& path, const ReadOptions& read) {
   LoadOptions o;
+  o.read = read;
   o.self_intersections = false;  // `isoquad inspect` runs it; it would dominate meshing time
   LoadedMesh m = loadMesh(path, o);
   if (!m.mesh) throw MeshError(path, "no valid triangle mesh could be built (run 'isoquad inspect " + path + "')");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "family/replay_layout.h"
+#include "mesh/read_mesh.h"
 #include "mesh/tri_mesh.h"
 #include "quads/quad_mesh.h"
 #include "quads/quality.h"
@@ -34,9 +35,10 @@ struct InstanceQuads {
   double seconds = 0;                 // decomposition to quads, without reading the file
 };
 
-// Returns `path` read and checked as a triangle mesh (self-intersections not checked); throws
-// MeshError naming the file when it cannot be read or is not a valid manifold mesh.
-TriMesh readInstanceMesh(const std::string& path);
+// Returns `path` read and checked as a triangle mesh (self-intersections not checked; CAD files
+// triangulated as `read.cad` says, carrying their B-Rep tags); throws MeshError naming the file
+// when it cannot be read or is not a valid manifold mesh.
+TriMesh readInstanceMesh(const std::string& path, const ReadOptions& read = {});
 // Returns the family layout chosen on the reference mesh; throws LayoutError prefixed by `name`.
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions = nullptr);

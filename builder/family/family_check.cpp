@@ -32,6 +32,12 @@ FamilySignature signatureOf(const MeshSummary& s) {
   g.curves = s.features.curves.size();
   for (const auto& c : s.features.curves) g.closed_curves += c.closed;
   g.corner_degrees = s.features.corner_degrees;
+  if (s.read.cad) {
+    g.brep_faces = s.read.cad->faces;
+    g.brep_edges = s.read.cad->edges;
+    g.brep_vertices = s.read.cad->vertices;
+    g.brep_feature_edges = s.brep_feature_edges;
+  }
   return g;
 }
 
@@ -47,6 +53,10 @@ std::vector<std::string> signatureDifferences(const FamilySignature& ref, const 
   cmp("feature corners", long(ref.corners), long(o.corners));
   cmp("feature curves", long(ref.curves), long(o.curves));
   cmp("closed feature curves", long(ref.closed_curves), long(o.closed_curves));
+  cmp("B-Rep faces", long(ref.brep_faces), long(o.brep_faces));
+  cmp("B-Rep edges", long(ref.brep_edges), long(o.brep_edges));
+  cmp("B-Rep vertices", long(ref.brep_vertices), long(o.brep_vertices));
+  cmp("B-Rep feature edges", long(ref.brep_feature_edges), long(o.brep_feature_edges));
   if (ref.corner_degrees != o.corner_degrees) {
     auto text = [](const std::map<int, size_t>& m) {
       std::string s;
@@ -166,9 +176,10 @@ void checkNames(const FamilyTable& t, bool stems, std::vector<std::string>& out)
 struct MeshHeader {
   std::string error;
   SoupTopology topology;
+  std::optional<cad::CadSummary> cad;  // CAD input
 };
 
-MeshHeader readHeader(const FamilyInstance& in, bool read) {
+MeshHeader readHeader(const FamilyInstance& in, bool read, const ReadOptions& options) {
   MeshHeader h;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(in.mesh, ec)) {
@@ -181,15 +192,18 @@ MeshHeader readHeader(const FamilyInstance& in, bool read) {
   }
   try {
     ReadReport report;
-    h.topology = soupTopology(readMesh(in.mesh, ReadOptions{}, report));
+    h.topology = soupTopology(readMesh(in.mesh, options, report));
+    h.cad = report.cad;
   } catch (const std::exception& e) {
     h.error = e.what();
   }
   return h;
 }
 
-void compareTopology(const FamilyInstance& in, const SoupTopology& t, const FamilyInstance* ref,
-                     const SoupTopology* r, std::vector<std::string>& out) {
+void compareTopology(const FamilyInstance& in, const MeshHeader& h, const FamilyInstance* ref, const MeshHeader* rh,
+                     std::vector<std::string>& out) {
+  const SoupTopology& t = h.topology;
+  const SoupTopology* r = rh ? &rh->topology : nullptr;
   if (t.faces == 0) return out.push_back(where(in) + ": no faces");
   if (t.invalid_faces)
     out.push_back(where(in) + ": " + std::to_string(t.invalid_faces) + " faces use vertex indices outside the file's vertices");
@@ -203,6 +217,17 @@ void compareTopology(const FamilyInstance& in, const SoupTopology& t, const Fami
   cmp("components", r->components, t.components);
   cmp("euler characteristic", r->euler, t.euler);
   cmp("boundary loops", long(r->boundary_loops), long(t.boundary_loops));
+  // Family consistency by the B-Rep: the same faces, edges and vertices, in the same unit.
+  if (bool(h.cad) != bool(rh->cad))
+    return out.push_back(where(in) + ": " + (h.cad ? "a CAD file" : "a mesh file") + ", " + where(*ref) + " is " +
+                         (rh->cad ? "a CAD file" : "a mesh file"));
+  if (!h.cad) return;
+  cmp("B-Rep faces", long(rh->cad->faces), long(h.cad->faces));
+  cmp("B-Rep edges", long(rh->cad->edges), long(h.cad->edges));
+  cmp("B-Rep vertices", long(rh->cad->vertices), long(h.cad->vertices));
+  if (h.cad->unit != rh->cad->unit)
+    out.push_back(where(in) + ": length unit '" + h.cad->unit + "', " + where(*ref) + " has '" + rh->cad->unit +
+                  "' (give --unit to convert every file to one unit)");
 }
 
 }  // namespace
@@ -217,7 +242,7 @@ std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputChec
   std::atomic<size_t> next{0}, finished{0};
   auto work = [&] {
     for (size_t i; (i = next++) < n;) {
-      headers[i] = readHeader(t.instances[i], options.read_meshes);
+      headers[i] = readHeader(t.instances[i], options.read_meshes, options.read);
       if (options.read_meshes) progress.report("check", ++finished, n, t.instances[i].mesh_cell);
     }
   };
@@ -234,7 +259,7 @@ std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputChec
                                (read ? ", " + std::to_string(lo) + "-" + std::to_string(hi) + " faces" : ""));
   }
   const FamilyInstance* ref = nullptr;
-  const SoupTopology* ref_topology = nullptr;
+  const MeshHeader* ref_header = nullptr;
   for (size_t i = 0; i < n; ++i) {
     const FamilyInstance& in = t.instances[i];
     if (!headers[i].error.empty()) {
@@ -242,8 +267,8 @@ std::vector<std::string> checkFamilyInputs(const FamilyTable& t, const InputChec
       continue;
     }
     if (!options.read_meshes) continue;
-    compareTopology(in, headers[i].topology, ref, ref_topology, out);
-    if (!ref && headers[i].topology.faces) ref = &in, ref_topology = &headers[i].topology;
+    compareTopology(in, headers[i], ref, ref_header, out);
+    if (!ref && headers[i].topology.faces) ref = &in, ref_header = &headers[i];
   }
   return out;
 }

@@ -21,6 +21,8 @@ struct FamilySignature {
   long euler = 0, genus = 0;
   size_t boundaries = 0, corners = 0, curves = 0, closed_curves = 0;
   std::map<int, size_t> corner_degrees;
+  // CAD input: the B-Rep's structure (all zero for mesh files), and its edges chosen as features.
+  size_t brep_faces = 0, brep_edges = 0, brep_vertices = 0, brep_feature_edges = 0;
 };
 
 struct InstanceReport {
@@ -55,7 +57,9 @@ struct InputCheckOptions {
   bool parameters = true;    // constant parameter columns, repeated parameter points
   bool output_stems = true;  // two meshes that would write the same <stem>.obj
   bool files = true;         // every mesh file exists and can be opened
-  bool read_meshes = true;   // with files: read every mesh's polygons (readers' errors, counts, topology vs the first)
+  bool read_meshes = true;   // with files: read every mesh's polygons (readers' errors, counts, topology vs the first;
+                             // CAD files: B-Rep face/edge/vertex counts and unit vs the first)
+  ReadOptions read;          // how meshes are read (CAD triangulation and unit)
   int threads = 1;           // meshes read in parallel
 };
 

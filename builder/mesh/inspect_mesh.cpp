@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "mesh/brep_features.h"
 #include "mesh/mesh_error.h"
 #include "util/atomic_file.h"
 
@@ -21,6 +22,8 @@ MeshSummary inspectMesh(const std::string& path, const InspectOptions& options) 
     s.analysed = true;
     s.topology = computeTopology(mesh, s.checks.orientable);
     s.features = detectSharpFeatures(mesh, options.features);
+    if (const BrepTags* brep = brepTags(mesh))
+      for (const auto& e : brep->edges) s.brep_feature_edges += isBrepFeature(e, options.features);
     for (auto& c : s.features.curves) c.vertices = {};
     if (options.curvature) s.curvature = computePrincipalCurvatures(mesh);
     if (!options.repaired_out.empty()) {
@@ -60,6 +63,15 @@ nlohmann::json toJson(const MeshSummary& s) {
     issues.push_back({{"code", i.code}, {"severity", i.error ? "error" : "warning"}, {"count", i.count},
                       {"example", i.example}, {"message", i.what}});
   j["checks"] = issues;
+  if (s.read.cad) {
+    const cad::CadSummary& c = *s.read.cad;
+    json kinds = json::object();
+    for (int k = 0; k < cad::kEdgeKinds; ++k) kinds[cad::edgeKindName(cad::EdgeKind(k))] = c.edges_by_kind[size_t(k)];
+    j["brep"] = {{"faces", c.faces}, {"edges", c.edges}, {"edges_by_kind", kinds}, {"vertices", c.vertices},
+                 {"solids", c.solids}, {"shells", c.shells}, {"sewn", c.sewn}, {"feature_edges", s.brep_feature_edges},
+                 {"unit", c.unit}, {"file_unit", c.file_unit}, {"scale", c.scale}, {"deflection", c.deflection}, {"max_edge", c.max_edge},
+                 {"seconds_read", c.seconds_read}, {"seconds_triangulate", c.seconds_mesh}};
+  }
   j["repairs"] = {{"merged_vertices", s.repairs.merged_vertices},
                   {"degenerate_faces_removed", s.repairs.degenerate_faces},
                   {"duplicate_faces_removed", s.repairs.duplicate_faces},

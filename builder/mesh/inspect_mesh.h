@@ -28,6 +28,7 @@ struct MeshSummary {
   bool analysed = false;       // topology/features/curvature computed (a mesh could be built)
   Topology topology;
   FeatureGraph features;       // curves keep their lengths, not their vertex lists
+  size_t brep_feature_edges = 0;  // CAD input: B-Rep edges chosen as features
   CurvatureSummary curvature;
   double seconds = 0;
   // True when no check found an error.

@@ -1,5 +1,6 @@
 #include "mesh/load_mesh.h"
 
+#include "mesh/brep_tags.h"
 #include "mesh/mesh_error.h"
 #include "mesh/soup_repair.h"
 
@@ -51,7 +52,10 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
     return out;
   }
   out.triangulated_polygons = triangulatePolygons(soup);
-  if (options.repair) {
+  if (options.repair && soup.brep) {
+    out.checks.issues.push_back({"repair_skipped", false, 1, "",
+                                 "--repair not applied: CAD input is welded along its B-Rep edges by the reader"});
+  } else if (options.repair) {
     out.repairs.merged_vertices = mergeVertices(soup, 0.0);
     out.repairs.degenerate_faces = removeIndexDegenerateFaces(soup);
     out.repairs.duplicate_faces = removeDuplicateFaces(soup);
@@ -61,13 +65,16 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
   }
   const bool merged_by_reader = out.read.format.rfind("stl", 0) == 0 || out.read.format == "gltf" ||
                                 out.read.format == "glb";
+  std::vector<CheckIssue> reader_notes = std::move(out.checks.issues);
   out.checks = checkSoup(soup, !merged_by_reader);
+  out.checks.issues.insert(out.checks.issues.begin(), reader_notes.begin(), reader_notes.end());
   if (out.triangulated_polygons)
     out.checks.issues.push_back({"non_triangle", false, out.triangulated_polygons, "",
                                  std::to_string(out.triangulated_polygons) +
                                      " non-triangle faces triangulated (fan; use --strict to refuse)"});
   if (!out.checks.buildable()) return out;
   out.mesh = buildTriMesh(path, soup);
+  if (soup.brep) attachBrepTags(*out.mesh, soup.brep, path);
   // CGAL's intersection tests assume non-degenerate triangles: with zero-area faces present
   // (already an error) the check is skipped rather than run on its precondition's wrong side.
   const bool degenerate = out.checks.find("zero_area") != nullptr;

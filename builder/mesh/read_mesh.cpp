@@ -46,8 +46,16 @@ PolygonSoup readMesh(const std::string& path, const ReadOptions& options, ReadRe
     soup = detail::readGltf(path, ext == "glb");
     report.format = ext;
     merge_exact = true;  // exporters split vertices at every normal/UV seam
+  } else if (cad::isCadExtension(ext)) {
+    cad::CadSummary summary;
+    soup = detail::readCadSoup(path, options.cad, summary);
+    report.format = summary.format;
+    report.file_vertices = soup.points.size();
+    report.cad = std::move(summary);
+    return soup;  // welded exactly by the reader; merging would renumber the B-Rep tags
   } else {
-    throw MeshError(path, "unknown mesh format '." + ext + "' (expected .stl .obj .ply .off .gltf .glb)");
+    throw MeshError(path, "unknown mesh format '." + ext +
+                              "' (expected .stl .obj .ply .off .gltf .glb .step .stp .iges .igs .brep)");
   }
   if (soup.faces.empty()) throw MeshError(path, "no faces in the file");
   report.file_vertices = soup.points.size();

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/brep_features.h"
+#include "mesh/brep_tags.h"
+#include "mesh/feature_curves.h"
+
 namespace isoquad {
 namespace {
 
@@ -23,6 +27,7 @@ double angleDeg(const Vec3& a, const Vec3& b) {
 }  // namespace
 
 FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
+  if (const BrepTags* brep = brepTags(mesh)) return detectBrepFeatures(mesh, *brep, options);
   OpenMesh::EPropHandleT<bool> feature;
   OpenMesh::VPropHandleT<bool> corner;
   if (!mesh.get_property_handle(feature, kPropFeatureEdge)) mesh.add_property(feature, kPropFeatureEdge);
@@ -48,12 +53,7 @@ FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
   }
 
   // Degree of each vertex in the feature graph, then corners.
-  std::vector<int> degree(mesh.n_vertices(), 0);
-  for (auto e : mesh.edges())
-    if (mesh.property(feature, e)) {
-      ++degree[mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx()];
-      ++degree[mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx()];
-    }
+  const std::vector<int> degree = featureDegrees(mesh, feature);
   for (auto v : mesh.vertices()) {
     bool is = degree[v.idx()] > 0 && degree[v.idx()] != 2;
     if (degree[v.idx()] == 2) {
@@ -75,42 +75,7 @@ FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
     }
   }
 
-  // Chain feature edges into curves: from every corner along each unvisited feature edge
-  // until the next corner; what is left are closed loops without corners.
-  std::vector<char> used(mesh.n_edges(), 0);
-  auto walk = [&](TriMesh::HalfedgeHandle h, FeatureCurve& c) {
-    c.boundary = mesh.is_boundary(mesh.edge_handle(h));
-    c.vertices.push_back(mesh.from_vertex_handle(h).idx());
-    while (true) {
-      used[mesh.edge_handle(h).idx()] = 1;
-      c.length += mesh.calc_edge_length(h);
-      auto v = mesh.to_vertex_handle(h);
-      if (mesh.property(corner, v)) {
-        c.vertices.push_back(v.idx());
-        return;
-      }
-      TriMesh::HalfedgeHandle next;
-      for (auto o : mesh.voh_range(v))
-        if (mesh.property(feature, mesh.edge_handle(o)) && !used[mesh.edge_handle(o).idx()]) next = o;
-      if (!next.is_valid()) return;  // back at the start of a closed loop
-      c.vertices.push_back(v.idx());
-      h = next;
-    }
-  };
-  for (int ci : g.corners)
-    for (auto h : mesh.voh_range(TriMesh::VertexHandle(ci)))
-      if (mesh.property(feature, mesh.edge_handle(h)) && !used[mesh.edge_handle(h).idx()]) {
-        FeatureCurve c;
-        walk(h, c);
-        g.curves.push_back(std::move(c));
-      }
-  for (auto e : mesh.edges())
-    if (mesh.property(feature, e) && !used[e.idx()]) {
-      FeatureCurve c;
-      c.closed = true;
-      walk(mesh.halfedge_handle(e, 0), c);
-      g.curves.push_back(std::move(c));
-    }
+  chainFeatureCurves(mesh, g);
   return g;
 }
 

@@ -91,7 +91,7 @@ CheckReport checkSoup(const PolygonSoup& soup, bool report_duplicate_vertices) {
   }
   // Duplicate vertices (same position, different index).
   if (report_duplicate_vertices) {
-    PolygonSoup copy{soup.points, {}};
+    PolygonSoup copy{soup.points, {}, nullptr};
     size_t merged = mergeVertices(copy, 0.0);
     std::string example;
     if (merged) {
@@ -105,7 +105,7 @@ CheckReport checkSoup(const PolygonSoup& soup, bool report_duplicate_vertices) {
     add(r, "duplicate_vertices", true, merged, example, "duplicate vertices (same position, not shared by faces)");
   }
   // Duplicate faces; the edge checks below run on the faces without repeats.
-  PolygonSoup uniq{soup.points, {}};
+  PolygonSoup uniq{soup.points, {}, nullptr};
   {
     std::map<std::vector<int>, size_t> seen;
     size_t nd = 0;

@@ -57,6 +57,12 @@ def _mesh_instance(job):
         gmsh.model.add(mesh_name)
         landmarks, closed = family.build(gmsh, p, coarse)
         gmsh.model.occ.synchronize()
+        if mesh_name.endswith(".step"):
+            # The B-Rep itself, written by gmsh from its OpenCASCADE model (lengths in mm);
+            # isoquad triangulates it. The count reported is the number of B-Rep faces.
+            gmsh.write(os.path.join(out_dir, mesh_name))
+            faces = len(gmsh.model.getEntities(2))
+            return mesh_name, faces, time.time() - t0, {k: [round(float(c), 6) for c in v] for k, v in landmarks.items()}
         gmsh.model.mesh.generate(2)
         points, tris = mesh_io.gmsh_triangles(gmsh)
     finally:
@@ -77,11 +83,12 @@ def _load(module_path):
     return mod
 
 
-def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse, module=None, numbers=None):
-    """numbers: the design row number of each row (its mesh name), default 0, 1, ..."""
+def _write_set(pool, module_path, out_dir, prefix, names, rows, coarse, module=None, numbers=None, ext="stl"):
+    """numbers: the design row number of each row (its mesh name), default 0, 1, ...
+    ext: "stl" (gmsh's triangulation) or "step" (the B-Rep)"""
     os.makedirs(out_dir, exist_ok=True)
     numbers = range(len(rows)) if numbers is None else numbers
-    jobs = [(module_path, out_dir, "%s_%03d.stl" % (prefix, i), names, r, coarse) for i, r in zip(numbers, rows)]
+    jobs = [(module_path, out_dir, "%s_%03d.%s" % (prefix, i, ext), names, r, coarse) for i, r in zip(numbers, rows)]
     if pool:
         # A worker that dies (gmsh/OpenCASCADE can terminate the process on a bad B-Rep) breaks
         # the pool: name the instance instead of waiting for it forever.
@@ -125,6 +132,9 @@ def main(module_file, description):
     ap.add_argument("--only", type=int, default=0, help="first K design points only (0: all)")
     ap.add_argument("--rows", default="", help="these design points only (0-based row numbers, comma "
                     "separated; meshes keep their row number), and the first validation point")
+    ap.add_argument("--format", choices=("stl", "step"), default="stl",
+                    help="stl: gmsh's triangulation (default); step: the B-Rep as a STEP file (isoquad "
+                    "triangulates it and takes its sharp edges from the B-Rep)")
     args = ap.parse_args()
     names, rows = read_design(os.path.join(here, "design.csv"))
     vnames, vrows = read_design(os.path.join(here, "validation_design.csv"))
@@ -142,17 +152,21 @@ def main(module_file, description):
     if args.only > 0:
         rows, vrows = rows[:args.only], vrows[:1]
     module = _load(os.path.abspath(module_file))
+    if args.format == "step" and hasattr(module, "deform"):
+        raise SystemExit("--format step: this family deforms its meshes after gmsh has meshed them (deform()), "
+                         "which a STEP file of the B-Rep cannot carry")
     t0 = time.time()
     pool = concurrent.futures.ProcessPoolExecutor(args.jobs) if args.jobs > 1 else None
     try:
         res = _write_set(pool, os.path.abspath(module_file), args.out, module.NAME, names, rows, args.coarse,
-                         module, numbers)
+                         module, numbers, args.format)
         vres = _write_set(pool, os.path.abspath(module_file), os.path.join(args.out, "validation"),
-                          module.NAME + "_val", names, vrows, args.coarse, module)
+                          module.NAME + "_val", names, vrows, args.coarse, module, None, args.format)
     finally:
         if pool:
             pool.shutdown()
     tri = [n for _, n, _, _ in res + vres]
-    print("%s: %d instances + %d validation, triangles min %d mean %d max %d, %.1f s wall (%d jobs)"
-          % (module.NAME, len(res), len(vres), min(tri), int(np.mean(tri)), max(tri),
+    print("%s: %d instances + %d validation, %s min %d mean %d max %d, %.1f s wall (%d jobs)"
+          % (module.NAME, len(res), len(vres), "B-Rep faces" if args.format == "step" else "triangles",
+             min(tri), int(np.mean(tri)), max(tri),
              time.time() - t0, args.jobs))
