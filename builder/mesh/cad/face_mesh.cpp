@@ -143,6 +143,17 @@ size_t FaceMesh::flipTowardsDelaunay(double max_edge) {
   return flips;
 }
 
+bool FaceMesh::sound(double min_area) const {
+  for (const auto& t : tris)
+    if (normal(xyz[size_t(t[0])], xyz[size_t(t[1])], xyz[size_t(t[2])]).Magnitude() / 2 <= min_area) return false;
+  std::map<std::array<double, 3>, int> at;
+  for (size_t k = 0; k < xyz.size(); ++k) {
+    auto [it, fresh] = at.emplace(std::array<double, 3>{xyz[k].X(), xyz[k].Y(), xyz[k].Z()}, point[k]);
+    if (!fresh && (it->second < 0 || it->second != point[k])) return false;
+  }
+  return true;
+}
+
 void FaceMesh::refine(const BRepAdaptor_Surface& surface, double max_edge) {
   // Split, then flip until (nearly) Delaunay, and again: flipping between the passes keeps the
   // splits from piling up at fan apexes, so edges end between half and all of max_edge.

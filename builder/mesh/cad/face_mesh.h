@@ -29,6 +29,9 @@ struct FaceMesh {
   // opposite angles add up to more than 180 deg (Delaunay) where the flip keeps both
   // triangles' orientation in (u, v).
   void refine(const BRepAdaptor_Surface& surface, double max_edge);
+  // True when no triangle is flat in space (area below `min_area`) and no two nodes share a
+  // position unless they are the same output point (a seam's two sides).
+  bool sound(double min_area) const;
 
  private:
   bool splitLongEdges(const BRepAdaptor_Surface& surface, double max_edge);

@@ -174,8 +174,15 @@ void weldTriangulation(const std::string& name, const TopoDS_Shape& surface, con
       }
     }
     // Simplification: a face with a pole keeps BRepMesh's own interior (split and flip in
-    // (u, v) fold triangles where (u, v) squeezes to the pole); its edges are still split.
-    if (has_uv && !singular) fm.refine(BRepAdaptor_Surface(f), max_edge);
+    // (u, v) fold triangles where (u, v) squeezes to the pole); its edges are still split. So
+    // does a face whose refinement leaves a triangle flat in space (seen next to the seams of
+    // swept B-spline faces; cause not pinned down): refinement must never make a mesh invalid.
+    if (has_uv && !singular && max_edge > 0) {
+      FaceMesh unrefined = fm;
+      fm.refine(BRepAdaptor_Surface(f), max_edge);
+      // Flat: below 1e-9 of a full-size triangle's area (the mesh checks refuse 1e-14 of diag^2).
+      if (!fm.sound(1e-9 * max_edge * max_edge)) fm = std::move(unrefined);
+    }
     for (size_t k = 0; k < fm.point.size(); ++k)
       if (fm.point[k] < 0) fm.point[k] = addPoint(out, fm.xyz[k], -1);
     const bool reversed = f.Orientation() == TopAbs_REVERSED;
