@@ -1,0 +1,17 @@
+#pragma once
+// CAD fixtures for cad_test.cpp, built with OpenCASCADE and written under ISOQUAD_TEST_OUT;
+// each returns the file's path (lengths in mm; `unit` is the unit the STEP file is written in).
+#include <string>
+
+namespace cad_fixtures {
+
+std::string boxStep(const std::string& name, const char* unit = "MM");  // 10 x 20 x 30 box
+std::string filletedBoxStep(const std::string& name);  // the box, vertical edges rounded r = 3
+std::string cylinderStep(const std::string& name);     // r = 5, h = 10
+std::string boxBrep(const std::string& name);          // the box as BREP (no unit)
+std::string assemblyStep(const std::string& name);     // the box and a cylinder: two solids
+std::string openSolidBrep(const std::string& name);    // a solid of the box's first 5 faces
+std::string openShellBrep(const std::string& name);    // those 5 faces as a shell
+std::string vertexBrep(const std::string& name);       // a lone vertex: no faces
+
+}  // namespace cad_fixtures

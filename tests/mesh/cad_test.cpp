@@ -1,0 +1,193 @@
+// CAD input on STEP/BREP files written by the test (cad_fixtures, OpenCASCADE; no binary
+// fixtures): bad input, B-Rep face ids on triangles, the continuity rule for features, units.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+
+#include "cad_fixtures.h"
+#include "mesh/brep_tags.h"
+#include "mesh/cad/read_cad.h"
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_error.h"
+#include "mesh/sharp_features.h"
+
+using namespace isoquad;
+using namespace cad_fixtures;
+
+namespace {
+
+cad::CadOptions coarse() {
+  cad::CadOptions o;
+  o.max_edge = 0.1;
+  return o;
+}
+
+// Small meshes keep the tests fast: triangle edges up to 10 % of the diagonal.
+LoadedMesh loadCad(const std::string& path) {
+  LoadOptions o;
+  o.read.cad.max_edge = 0.1;
+  return loadMesh(path, o);
+}
+
+cad::CadSummary summaryOf(const std::string& path, const cad::CadOptions& o = coarse()) { return cad::readCad(path, o).summary; }
+
+std::string errorOf(const std::string& path) {
+  try {
+    cad::readCad(path, coarse());
+  } catch (const MeshError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Cad, BoxHasTwelveCreaseEdgesAndTheyAreTheFeatures) {
+  const std::string path = boxStep("box.step");
+  LoadedMesh m = loadCad(path);
+  ASSERT_TRUE(m.mesh) << path;
+  ASSERT_TRUE(m.read.cad);
+  EXPECT_EQ(m.read.format, "step");
+  EXPECT_EQ(m.read.cad->faces, 6u);
+  EXPECT_EQ(m.read.cad->edges, 12u);
+  EXPECT_EQ(m.read.cad->vertices, 8u);
+  EXPECT_EQ(m.read.cad->edges_by_kind[size_t(cad::EdgeKind::kCrease)], 12u);
+  FeatureGraph g = detectSharpFeatures(*m.mesh);
+  EXPECT_EQ(g.curves.size(), 12u);
+  EXPECT_EQ(g.corners.size(), 8u);
+  EXPECT_EQ(g.corner_degrees.at(3), 8u);
+  // The feature curves are the B-Rep edges themselves: every feature mesh edge lies on one.
+  OpenMesh::EPropHandleT<bool> feature;
+  OpenMesh::EPropHandleT<int> brep_edge;
+  ASSERT_TRUE(m.mesh->get_property_handle(feature, kPropFeatureEdge));
+  ASSERT_TRUE(m.mesh->get_property_handle(brep_edge, kPropBrepEdge));
+  for (auto e : m.mesh->edges()) EXPECT_EQ(m.mesh->property(feature, e), m.mesh->property(brep_edge, e) >= 0);
+}
+
+TEST(Cad, FilletEdgesAreTangentNotFeatures) {
+  const std::string path = filletedBoxStep("fillet.step");
+  LoadedMesh m = loadCad(path);
+  ASSERT_TRUE(m.mesh);
+  const auto& c = *m.read.cad;
+  EXPECT_EQ(c.faces, 10u);  // 6 sides + 4 fillets
+  // Each fillet meets its two sides along tangent edges; its ends are creases on top/bottom.
+  EXPECT_EQ(c.edges_by_kind[size_t(cad::EdgeKind::kTangent)], 8u);
+  EXPECT_EQ(c.edges_by_kind[size_t(cad::EdgeKind::kCrease)], 16u);
+  FeatureGraph g = detectSharpFeatures(*m.mesh);
+  // Two closed rounded rectangles (top and bottom), no corners: the tangent edges are no curves.
+  EXPECT_EQ(g.corners.size(), 0u);
+  ASSERT_EQ(g.curves.size(), 2u);
+  EXPECT_TRUE(g.curves[0].closed && g.curves[1].closed);
+}
+
+TEST(Cad, TrianglesCarryTheirFaceIds) {
+  const std::string path = boxStep("faces.step");
+  LoadedMesh m = loadCad(path);
+  ASSERT_TRUE(m.mesh);
+  OpenMesh::FPropHandleT<int> face;
+  ASSERT_TRUE(m.mesh->get_property_handle(face, kPropBrepFace));
+  std::set<int> ids;
+  for (auto f : m.mesh->faces()) {
+    const int id = m.mesh->property(face, f);
+    ids.insert(id);
+    // A box face is planar: every triangle of one id has the same normal.
+    const Vec3 n = m.mesh->calc_face_normal(f);
+    for (auto g : m.mesh->faces())
+      if (m.mesh->property(face, g) == id) {
+        EXPECT_GT(OpenMesh::dot(n, m.mesh->calc_face_normal(g)), 0.999);
+        break;
+      }
+  }
+  EXPECT_EQ(ids, (std::set<int>{0, 1, 2, 3, 4, 5}));
+  // Neighbouring triangles across a crease lie on different faces, and never elsewhere.
+  OpenMesh::EPropHandleT<int> brep_edge;
+  ASSERT_TRUE(m.mesh->get_property_handle(brep_edge, kPropBrepEdge));
+  for (auto e : m.mesh->edges()) {
+    auto a = m.mesh->face_handle(m.mesh->halfedge_handle(e, 0)), b = m.mesh->face_handle(m.mesh->halfedge_handle(e, 1));
+    EXPECT_EQ(m.mesh->property(face, a) != m.mesh->property(face, b), m.mesh->property(brep_edge, e) >= 0);
+  }
+}
+
+TEST(Cad, SeamsAndPolesWeldIntoAClosedSurface) {
+  LoadedMesh m = loadCad(cylinderStep("cylinder.step"));
+  ASSERT_TRUE(m.mesh);
+  EXPECT_TRUE(m.checks.ok());
+  EXPECT_EQ(m.read.cad->edges_by_kind[size_t(cad::EdgeKind::kSeam)], 1u);
+  EXPECT_EQ(m.read.cad->edges_by_kind[size_t(cad::EdgeKind::kCrease)], 2u);
+  for (auto e : m.mesh->edges()) ASSERT_FALSE(m.mesh->is_boundary(e));
+  FeatureGraph g = detectSharpFeatures(*m.mesh);
+  EXPECT_EQ(g.curves.size(), 2u);  // the two rims, closed; the seam is no curve
+  EXPECT_EQ(g.corners.size(), 0u);
+}
+
+TEST(Cad, TriangulationDoesNotChangeTheFeatures) {
+  const std::string path = filletedBoxStep("deflections.step");
+  std::vector<size_t> curves, triangles;
+  for (double d : {3e-3, 1e-3, 3e-4}) {
+    LoadOptions o;
+    o.self_intersections = false;
+    o.read.cad.deflection = d;
+    o.read.cad.max_edge = 0.1;  // BRepMesh's own sampling decides, here 0.1 bounds only slivers
+    LoadedMesh m = loadMesh(path, o);
+    ASSERT_TRUE(m.mesh);
+    triangles.push_back(m.mesh->n_faces());
+    FeatureGraph g = detectSharpFeatures(*m.mesh);
+    curves.push_back(g.curves.size() * 100 + g.corners.size());
+  }
+  EXPECT_LT(triangles[0], triangles[2]);
+  EXPECT_EQ(curves[0], curves[1]);
+  EXPECT_EQ(curves[1], curves[2]);
+}
+
+TEST(Cad, UnitsAreTheFilesOwnOrConverted) {
+  const std::string mm = boxStep("unit_mm.step", "MM");
+  const std::string in = boxStep("unit_in.step", "INCH");
+  auto extent = [](const cad::CadMesh& m) {
+    double hi = 0;
+    for (const auto& p : m.points) hi = std::max(hi, p[2]);
+    return hi;
+  };
+  cad::CadMesh a = cad::readCad(mm, coarse());
+  EXPECT_EQ(a.summary.unit, "mm");
+  EXPECT_NEAR(extent(a), 30.0, 1e-6);
+  // OpenCASCADE's writer writes the shape's numbers with the unit it is told: this box is 30 in
+  // tall, and read in its own unit it stays 30 (OpenCASCADE itself reads it as 762 mm).
+  cad::CadMesh b = cad::readCad(in, coarse());
+  EXPECT_EQ(b.summary.file_unit, "inch");
+  EXPECT_EQ(b.summary.unit, "in");
+  EXPECT_NEAR(extent(b), 30.0, 1e-6);
+  cad::CadOptions to_m = coarse(), to_mm = coarse();
+  to_m.unit = "m";
+  to_mm.unit = "mm";
+  cad::CadMesh c = cad::readCad(in, to_m);
+  EXPECT_EQ(c.summary.unit, "m");
+  EXPECT_NEAR(extent(c), 30 * 0.0254, 1e-9);
+  EXPECT_NEAR(extent(cad::readCad(in, to_mm)), 30 * 25.4, 1e-6);
+  // A BREP file states no unit: coordinates as they are, and no conversion to ask for.
+  const std::string brep = boxBrep("nounit.brep");
+  EXPECT_EQ(summaryOf(brep).unit, "");
+  EXPECT_THROW(cad::readCad(brep, to_m), MeshError);
+}
+
+TEST(Cad, BadInputIsANamedError) {
+  // Not STEP at all.
+  const std::string garbage = std::string(ISOQUAD_TEST_OUT) + "/cad_garbage.step";
+  std::ofstream(garbage) << "this is not ISO-10303-21\n";
+  EXPECT_NE(errorOf(garbage).find("cannot read"), std::string::npos) << errorOf(garbage);
+  // An assembly of two solids.
+  const std::string assembly = assemblyStep("assembly.step");
+  EXPECT_NE(errorOf(assembly).find("assembly of 2 solids"), std::string::npos) << errorOf(assembly);
+  // A solid whose shell lacks a face.
+  const std::string solid = openSolidBrep("open_solid.brep");
+  EXPECT_NE(errorOf(solid).find("open shell where a solid was expected"), std::string::npos) << errorOf(solid);
+  // No faces: a lone vertex.
+  const std::string vertex = vertexBrep("vertex.brep");
+  EXPECT_NE(errorOf(vertex).find("no faces"), std::string::npos) << errorOf(vertex);
+  // The same open shell alone is a valid surface with one boundary loop.
+  cad::CadSummary s = summaryOf(openShellBrep("open_shell.brep"));
+  EXPECT_EQ(s.faces, 5u);
+  EXPECT_EQ(s.edges_by_kind[size_t(cad::EdgeKind::kFree)], 4u);
+  // Every message names the file.
+  EXPECT_EQ(errorOf(assembly).rfind(assembly, 0), 0u);
+}
