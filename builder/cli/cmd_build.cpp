@@ -10,15 +10,19 @@
 #include "cli/args.h"
 #include "cli/cad_options.h"
 #include "cli/commands.h"
+#include "cli/feature_notes.h"
 #include "family/build_config.h"
 #include "family/build_family.h"
 #include "family/build_report.h"
+#include "report/report_data.h"
+#include "report/report_page.h"
 #include "rom/param_table.h"
 #include "rom/provenance.h"
 #include "rom/rom_build.h"
 #include "rom/rom_file.h"
 #include "rom/snapshots.h"
 #include "util/interrupt.h"
+#include "util/resource_usage.h"
 
 namespace isoquad::cli {
 
@@ -27,7 +31,7 @@ int runBuild(int argc, char** argv) {
          "Builds a family end to end: the quad layout on the design centre (the row nearest the\n"
          "centre of the parameter box), isotopological quads for every instance (parallel threads;\n"
          "DIR gets <mesh stem>.obj per instance, the family's layout.json, a params.csv of the\n"
-         "quad files for 'isoquad rom' and manifest.json; DIR is replaced as a whole when the\n"
+         "quad files for 'isoquad rom', build_report.json and manifest.json; DIR is replaced as a whole when the\n"
          "meshing ends, so it must be new, empty or an earlier build's), a quality table,\n"
          "then the ROM (POD + kriging, default options of 'isoquad rom'). The table and every mesh\n"
          "are checked first (all problems listed, nothing meshed); SIGINT/SIGTERM stop it cleanly.");
@@ -43,6 +47,10 @@ int runBuild(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  a.option("report", "DIR", "also write DIR/report.html with pictures of the build (as 'isoquad report', plus the\n"
+           "ROM fit's time and every instance's leave-one-out error)");
+  a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
+           "largest or N (the N-th largest by area; default: refuse such meshes, naming the components)");
   a.flag("json", "print the summary as JSON on stdout (progress as JSON lines on stderr)");
   a.flag("quiet", "no progress output");
   std::string error;
@@ -58,6 +66,8 @@ int runBuild(int argc, char** argv) {
     error = "--transfer must be transport or replay";
   ReadOptions read;
   if (error.empty()) readCadOptions(a, read.cad, error, /*unit_is_label=*/true);
+  ComponentChoice component;
+  if (error.empty() && a.has("component")) parseComponentChoice(a.get("component"), component, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad build: %s (see 'isoquad build --help')\n", error.c_str());
     return 2;
@@ -70,6 +80,7 @@ int runBuild(int argc, char** argv) {
     if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
     if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
     o.layout.transfer = a.get("transfer");
+    if (a.has("component")) o.layout.component = component;
     o.threads = int(threads);
     o.quads_out = a.get("quads-out");
     o.distance = !a.has("no-distance");
@@ -81,6 +92,7 @@ int runBuild(int argc, char** argv) {
       std::printf("isoquad build: %s, reference %s (design centre)\n", csv.c_str(),
                   b.table.instances[b.reference].mesh_cell.c_str());
       for (auto& r : b.regions) std::printf("  %s\n", r.c_str());
+      printFeatureNotes(b.layout.feature_notes);
       std::printf("instances get the layout by %s%s%s\n", b.layout.transfer.c_str(), b.layout.transfer_note.empty() ? "" : " (transport: ",
                   b.layout.transfer_note.empty() ? "" : (b.layout.transfer_note + ")").c_str());
       std::printf("layout: %zu nodes, %zu arcs, %zu patches, edge length %.6g\n\n%s\n", b.layout.layout.nodes.size(),
@@ -109,6 +121,7 @@ int runBuild(int argc, char** argv) {
       return 1;
     }
     // The ROM from the quads in memory, with params.csv's parameter values.
+    const double rom_start = progress.elapsedSeconds();
     rom::ParamTable table = rom::readParamTable(csv);
     rom::Snapshots snaps = rom::collectSnapshots(
         b.instances.size(), [&](size_t i) { return b.instances[i].quads.quads; },
@@ -121,6 +134,7 @@ int runBuild(int argc, char** argv) {
     rom::Provenance provenance = rom::makeProvenance(command, meshStem(csv), inputs);
     rom::RomOptions ro;
     ro.length_unit = a.has("unit") ? a.get("unit") : b.unit;
+    ro.units = rom::parameterUnits(table);
     rom::Rom model = rom::buildRom(std::move(snaps), table.names, table.values, ro, progress);
     model.provenance = std::move(provenance);
     const std::string rom_note = "the quads folder " + o.quads_out + " is complete (this build), " + out +
@@ -133,12 +147,29 @@ int runBuild(int argc, char** argv) {
       throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") while writing the ROM; " + rom_note);
     }
     progress.done("build", out);
+    if (a.has("report")) {
+      report::ReportInputs ri;
+      ri.quads_dir = o.quads_out;
+      ri.rom = out;
+      ri.loo_rms.assign(model.errors.loo_rms_per_instance.data(),
+                        model.errors.loo_rms_per_instance.data() + model.errors.loo_rms_per_instance.size());
+      ri.loo_max.assign(model.errors.loo_max_per_instance.data(),
+                        model.errors.loo_max_per_instance.data() + model.errors.loo_max_per_instance.size());
+      report::PageExtras extras;
+      extras.stages.push_back({"rom", progress.elapsedSeconds() - rom_start});
+      extras.total_seconds = progress.elapsedSeconds();
+      extras.peak_memory_bytes = peakResidentBytes();
+      extras.command = command;
+      report::writeReportPage(report::gatherReportData(ri), a.get("report"), extras);
+      progress.done("report", a.get("report") + "/report.html");
+    }
     const double diag = model.errors.bbox_diagonal > 0 ? model.errors.bbox_diagonal : 1;
     if (json) {
       nlohmann::json j = {{"output", out},
                           {"quads_out", o.quads_out},
                           {"reference", b.table.instances[b.reference].mesh_cell},
                           {"regions", b.regions},
+                          {"feature_notes", b.layout.feature_notes},
                           {"transfer", b.layout.transfer},
                           {"transfer_note", b.layout.transfer_note},
                           {"instances", report},

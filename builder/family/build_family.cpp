@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "family/build_report.h"
 #include "family/family_check.h"
 #include "family/quads_folder.h"
 #include "mesh/brep_tags.h"
@@ -17,6 +19,7 @@
 #include "quads/quad_mesh_io.h"
 #include "util/atomic_file.h"
 #include "util/interrupt.h"
+#include "util/parameter_header.h"
 
 namespace isoquad {
 
@@ -58,7 +61,8 @@ void writeQuadsTable(const FamilyTable& table, const std::vector<std::string>& o
   AtomicFile file(path);
   std::ofstream out(file.temp());
   out << "mesh";
-  for (const auto& name : table.parameter_names) out << ',' << name;
+  for (size_t k = 0; k < table.parameter_names.size(); ++k)
+    out << ',' << parameterHeader(table.parameter_names[k], k < table.parameter_units.size() ? table.parameter_units[k] : "");
   out << '\n';
   char number[32];
   for (size_t i = 0; i < table.instances.size(); ++i) {
@@ -82,15 +86,23 @@ static std::string leftNote(const std::string& dir, bool existed) {
 
 FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& options, Progress& progress) {
   FamilyBuild b;
+  auto clock = std::chrono::steady_clock::now();
+  auto stageDone = [&](const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    b.stages.push_back({stage, std::chrono::duration<double>(now - clock).count()});
+    clock = now;
+  };
   b.table = readParamsCsv(params_csv);
   int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   threads = int(std::min<size_t>(size_t(threads), b.table.instances.size()));
+  b.threads = threads;
   InputCheckOptions checks;
   checks.threads = threads;
   checks.read = options.read;
   requireFamilyInputs(b.table, checks, progress);  // every table and file problem, before any meshing
   if (interruptRequested())
     throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") during the input checks; nothing written");
+  stageDone("inputs");
   b.reference = designCentre(b.table);
   const bool existed = std::filesystem::exists(options.quads_out);
   QuadsFolderWriter folder(options.quads_out);
@@ -102,7 +114,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   const FamilyInstance& ref = b.table.instances[b.reference];
   progress.report("layout", 0, 0, ref.mesh_cell + " (design centre)");
   {
-    TriMesh mesh = readInstanceMesh(ref.mesh, options.read);
+    TriMesh mesh = readInstanceMesh(ref.mesh, options.layout.component, options.read);
     if (const BrepTags* brep = brepTags(mesh)) b.unit = brep->summary.unit;
     b.layout = layoutReference(mesh, options.layout, ref.mesh_cell, &b.regions);
   }
@@ -112,6 +124,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
     throw stopped("after the layout");
   }
   progress.done("layout", std::to_string(b.layout.layout.patches.size()) + " patches");
+  stageDone("layout");
   if (interruptRequested()) throw stopped("after the layout");
 
   const size_t n = b.table.instances.size();
@@ -123,7 +136,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
       InstanceOutcome& o = b.instances[i];
       o.mesh = in.mesh_cell;
       try {
-        TriMesh mesh = readInstanceMesh(in.mesh, options.read);
+        TriMesh mesh = readInstanceMesh(in.mesh, b.layout.component, options.read);
         o.quads = meshInstance(mesh, b.layout, in.mesh_cell, options.distance);
         o.obj = quadsPath(stage.string(), in);
         writeQuadMesh(o.obj, o.quads.quads);
@@ -143,6 +156,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   if (interruptRequested())
     throw stopped("while meshing, " + std::to_string(finished.load()) + " of " + std::to_string(n) + " instances done");
   progress.done("mesh", std::to_string(n) + " instances");
+  stageDone("mesh");
 
   std::vector<const QuadMesh*> meshes;
   std::vector<std::string> names;
@@ -160,6 +174,8 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
     std::vector<std::string> objs;
     for (const auto& o : b.instances) objs.push_back(o.error.empty() ? o.obj : "");
     writeQuadsTable(b.table, objs, stage.string());
+    const std::string report = buildReportJson(b, params_csv).dump(1);
+    writeFileAtomically((stage / kBuildReportFile).string(), report.data(), report.size());
     folder.commit(std::move(manifest));
   } catch (const Interrupted&) {
     throw stopped("while writing the folder's table and manifest");

@@ -5,6 +5,8 @@
 
 #include "layout/arc_counts.h"
 #include "layout/layout_checks.h"
+#include "mesh/brep_tags.h"
+#include "mesh/feature_decision.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_error.h"
 #include "mesh/topology.h"
@@ -59,8 +61,9 @@ LayoutCheckOptions checks(const TriMesh& mesh) {
 
 }  // namespace
 
-TriMesh readInstanceMesh(const std::string& path, const ReadOptions& read) {
+TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component, const ReadOptions& read) {
   LoadOptions o;
+  o.component = component;
   o.read = read;
   o.self_intersections = false;  // `isoquad inspect` runs it; it would dominate meshing time
   LoadedMesh m = loadMesh(path, o);
@@ -72,14 +75,22 @@ TriMesh readInstanceMesh(const std::string& path, const ReadOptions& read) {
 
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions) {
-  auto curves = decomposeReference(mesh, request.options);
+  // Sharpness is decided once, on the reference: every instance takes its decisions on the
+  // curves within the hysteresis band (mesh/feature_decision.h). A reference read from CAD has
+  // none to make: its B-Rep edges decide, on every instance alike (mesh/brep_features.h).
+  DecomposeOptions options = request.options;
+  if (!options.features.reference && !brepTags(mesh))
+    options.features.reference = featureReference(mesh, options.features);
+  auto curves = decomposeReference(mesh, options);
   if (!curves) throw LayoutError(name + ": " + curves.error);
   if (regions) *regions = curves.value.regions;
   auto e = embed(mesh, curves.value, name);
   FamilyLayout f;
   f.layout = e->layout;
   f.record = curves.value.record;
-  f.options = request.options;
+  f.options = options;
+  f.feature_notes = curves.value.feature_notes;
+  f.component = request.component;
   f.reference = name;
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
@@ -97,8 +108,10 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   return f;
 }
 
-InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
-                           QuadLayout* embedded) {
+namespace {
+
+InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
+                       QuadLayout* embedded, bool fair) {
   auto t0 = std::chrono::steady_clock::now();
   InstanceQuads out;
   out.name = name;
@@ -106,7 +119,8 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   Result<LayoutCurves> curves;
   if (family.transport) {
     out.transfer = "transport";
-    curves = transportLayout(*family.transport, mesh, &out.transport);
+    curves = transportLayout(*family.transport, mesh, &out.transport, fair);
+    out.transport.faired = fair;
     if (!curves) throw LayoutError(name + ": layout transport failed: " + curves.error);
   } else {
     out.transfer = "replay";
@@ -138,6 +152,21 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
   for (const LayoutNode& n : out.layout.nodes) out.irregular_nodes += n.irregular;
   if (distance) out.distance = twoSidedDistance(out.quads, mesh);
   return out;
+}
+
+}  // namespace
+
+InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
+                           QuadLayout* embedded) {
+  if (!family.transport) return meshWith(mesh, family, name, distance, embedded, false);
+  // The faired arcs (arc_fairing.h) mend the map's kinks; where they do not cut the instance
+  // into quad patches (a faired arc passing a node on its other side), the layout as
+  // transported is meshed instead, and the report says so.
+  try {
+    return meshWith(mesh, family, name, distance, embedded, true);
+  } catch (const LayoutError&) {
+    return meshWith(mesh, family, name, distance, embedded, false);
+  }
 }
 
 }  // namespace isoquad

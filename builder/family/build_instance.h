@@ -20,6 +20,7 @@ struct LayoutRequest {
   std::optional<double> edge_length;  // absolute; default: 1% of the bounding-box diagonal
   std::optional<size_t> faces;        // target quad count instead of an edge length
   std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
+  ComponentChoice component;           // of a mesh with several components, the one meshed
 };
 
 struct InstanceQuads {
@@ -36,9 +37,10 @@ struct InstanceQuads {
 };
 
 // Returns `path` read and checked as a triangle mesh (self-intersections not checked; CAD files
-// triangulated as `read.cad` says, carrying their B-Rep tags); throws MeshError naming the file
-// when it cannot be read or is not a valid manifold mesh.
-TriMesh readInstanceMesh(const std::string& path, const ReadOptions& read = {});
+// triangulated as `read.cad` says, carrying their B-Rep tags), of several components the one
+// `component` chooses; throws MeshError naming the file when it cannot be read or is not a valid
+// manifold mesh of one component.
+TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component = {}, const ReadOptions& read = {});
 // Returns the family layout chosen on the reference mesh; throws LayoutError prefixed by `name`.
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions = nullptr);

@@ -24,11 +24,13 @@ FeatureGraph detectBrepFeatures(TriMesh& mesh, const BrepTags& brep, const Featu
   std::vector<char> chosen(brep.edges.size());
   for (size_t i = 0; i < brep.edges.size(); ++i) chosen[i] = isBrepFeature(brep.edges[i], options);
   FeatureGraph g;
+  std::vector<char> is_feature(mesh.n_edges(), 0), is_corner(mesh.n_vertices(), 0);
   for (auto e : mesh.edges()) {
     const int b = mesh.property(brep_edge, e);
     const bool boundary = mesh.is_boundary(e);
     const bool is = boundary || (b >= 0 && chosen[size_t(b)]);
     mesh.property(feature, e) = is;
+    is_feature[size_t(e.idx())] = is;
     if (boundary) ++g.boundary_edges;
     else if (is) ++g.sharp_edges;
   }
@@ -42,7 +44,7 @@ FeatureGraph detectBrepFeatures(TriMesh& mesh, const BrepTags& brep, const Featu
         const auto& t = brep.edges[i].out_tangent[size_t(k)];
         if (v >= 0 && size_t(v) < leaving.size()) leaving[size_t(v)].push_back(Vec3(t[0], t[1], t[2]));
       }
-  const std::vector<int> degree = featureDegrees(mesh, feature);
+  const std::vector<int> degree = featureDegrees(mesh, is_feature);
   for (auto v : mesh.vertices()) {
     const int b = mesh.property(brep_vertex, v), d = degree[size_t(v.idx())];
     bool is = b >= 0 && d > 0 && d != 2;
@@ -56,12 +58,13 @@ FeatureGraph detectBrepFeatures(TriMesh& mesh, const BrepTags& brep, const Featu
       g.turn_corners += is;
     }
     mesh.property(corner, v) = is;
+    is_corner[size_t(v.idx())] = is;
     if (is) {
       g.corners.push_back(v.idx());
       ++g.corner_degrees[d];
     }
   }
-  chainFeatureCurves(mesh, g);
+  chainFeatureCurves(mesh, is_feature, is_corner, g);
   return g;
 }
 

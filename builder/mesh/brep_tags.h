@@ -27,6 +27,12 @@ struct BrepTags {
 // order). Throws MeshError(path) when an edge polyline does not follow mesh edges.
 void attachBrepTags(TriMesh& mesh, std::shared_ptr<const BrepTags> tags, const std::string& path);
 
+// Returns `tags` restricted to the soup faces of component `id` (`component`: an id per face),
+// over the points renumbered by `new_vertex` (-1: not in it; extractComponent's numbering). The
+// B-Rep edges of other components are dropped; the summary stays the file's.
+std::shared_ptr<const BrepTags> brepTagsOfComponent(const BrepTags& tags, const std::vector<int>& component, int id,
+                                                    const std::vector<int>& new_vertex);
+
 // Returns the mesh's B-Rep tags, or nullptr when it was not read from a CAD file.
 const BrepTags* brepTags(const TriMesh& mesh);
 

@@ -52,24 +52,34 @@ if(TARGET isoquad)
   runtime_cli_test(eval_obj eval ${RT_OUT}/cylinder.iqrom --set height=2.5 -o ${RT_OUT}/cli_cylinder.obj)
   runtime_cli_test(eval_morph eval ${RT_OUT}/twist.iqrom --morph-targets --animate twist -o ${RT_OUT}/cli_morph.glb)
   runtime_cli_test(eval_morph_q16 eval ${RT_OUT}/twist_q16.iqrom --morph-targets -o ${RT_OUT}/cli_morph_q16.glb)
+  runtime_cli_test(eval_model_frame eval ${RT_OUT}/twist.iqrom --frame model --morph-targets -o ${RT_OUT}/cli_morph_model.glb)
   # Exit code and message together (tests/cli/expect.sh CODE REGEX COMMAND...).
   function(runtime_cli_expect name code regex)
     add_test(NAME runtime.cli.${name} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh ${code} ${regex}
              $<TARGET_FILE:isoquad> ${ARGN})
     set_tests_properties(runtime.cli.${name} PROPERTIES FIXTURES_REQUIRED runtime_roms)
   endfunction()
-  runtime_cli_expect(eval_unknown_param 2 "no parameter 'nope'. its parameters are radius, twist"
+  runtime_cli_expect(eval_unknown_param 2 "no parameter 'nope'. its parameters are radius \\[mm\\] in \\[1, 2\\], twist \\[rad\\] in \\[0, 1.5\\]"
     eval ${RT_OUT}/twist.iqrom --set nope=1 -o ${RT_OUT}/x.glb)
   runtime_cli_expect(eval_far_extrapolation 1
-    "error: the result is not finite .*'radius' = 1e\\+40 \\(range \\[1, 2\\]\\) is too far outside"
+    "error: the result is not finite .*'radius' = 1e\\+40 mm \\(range \\[1, 2\\] mm\\) is too far outside"
     eval ${RT_OUT}/twist.iqrom --set radius=1e40 --range extrapolate -o ${RT_OUT}/cli_far.obj)
   add_test(NAME runtime.cli.eval_far_writes_nothing COMMAND sh -c "! test -e ${RT_OUT}/cli_far.obj")
   set_tests_properties(runtime.cli.eval_far_writes_nothing PROPERTIES DEPENDS runtime.cli.eval_far_extrapolation)
   runtime_cli_expect(eval_range_error 1
-    "error: parameter 'height' = 5 is outside its range \\[1, 3\\] \\(range policy: error\\)"
+    "error: parameter 'height' = 5 mm is outside its range \\[1, 3\\] mm \\(range policy: error\\)"
     eval ${RT_OUT}/cylinder.iqrom --set height=5 --range error -o ${RT_OUT}/x.obj)
-  runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: 'height' = 5 \\(range \\[1, 3\\]\\)"
+  runtime_cli_expect(eval_clamp_warning 0 "warning: clamped into the range: 'height' = 5 mm \\(range \\[1, 3\\] mm\\)"
     eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
+  runtime_cli_expect(eval_prints_point 0 "^at radius = 1.5 mm, height = 5 mm$"
+    eval ${RT_OUT}/cylinder.iqrom --set height=5 -o ${RT_OUT}/cli_clamped.obj)
+  runtime_cli_expect(eval_bad_frame 2 "--frame up: expected gltf or model"
+    eval ${RT_OUT}/twist.iqrom --frame up -o ${RT_OUT}/x.glb)
+  runtime_cli_expect(eval_scale_with_model_frame 2 "--metres-per-unit applies to --frame gltf only"
+    eval ${RT_OUT}/twist.iqrom --frame model --metres-per-unit 0.001 -o ${RT_OUT}/x.glb)
+  runtime_cli_expect(view_corrupt 1 "twist_corrupt.iqrom: checksum mismatch"
+    view ${RT_OUT}/twist_corrupt.iqrom -o ${RT_OUT}/view_corrupt)
+  runtime_cli_expect(view_no_output 2 "missing -o DIR" view ${RT_OUT}/twist.iqrom)
   runtime_cli_expect(eval_flag_typo 2 "unknown option --rnage. did you mean --range\\?"
     eval ${RT_OUT}/twist.iqrom --rnage error -o ${RT_OUT}/x.obj)
   runtime_cli_expect(info_integrity 0 "twist.iqrom: isoquad ROM format 1.0, [0-9]+ bytes, CRC-32C verified"
@@ -87,10 +97,11 @@ if(TARGET isoquad)
     "grep -c '^v ' ${RT_OUT}/cli_cylinder.obj | grep -qx 80 && grep -c '^f [0-9]* [0-9]* [0-9]* [0-9]*$' ${RT_OUT}/cli_cylinder.obj | grep -qx 64 && head -4 ${RT_OUT}/cli_cylinder.obj | grep -q '^v 1.5 0 0$'")
   set_tests_properties(runtime.cli.eval_obj_content PROPERTIES DEPENDS runtime.cli.eval_obj
     FIXTURES_REQUIRED runtime_roms)
-  foreach(t eval_glb eval_morph eval_morph_q16)
+  foreach(t eval_glb eval_morph eval_morph_q16 eval_model_frame)
     set_tests_properties(runtime.cli.${t} PROPERTIES FIXTURES_SETUP runtime_cli_glbs)
   endforeach()
-  list(APPEND RT_GLBS ${RT_OUT}/cli_single.glb ${RT_OUT}/cli_morph.glb ${RT_OUT}/cli_morph_q16.glb)
+  list(APPEND RT_GLBS ${RT_OUT}/cli_single.glb ${RT_OUT}/cli_morph.glb ${RT_OUT}/cli_morph_q16.glb
+       ${RT_OUT}/cli_morph_model.glb)
 endif()
 
 if(TARGET iq_host_c)

@@ -6,6 +6,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "mesh/polygon_soup.h"
 #include "mesh/tri_mesh.h"
@@ -14,6 +15,8 @@ namespace isoquad::test {
 
 // Closed axis-aligned cube [0,1]^3, n x n grid per side: chi=2, g=0, 12 sharp edges, 8 corners.
 TriMesh makeCube(int n = 4);
+// The 8 corner vertices of makeCube's mesh (coordinates all 0 or 1), in vertex order.
+std::vector<int> cubeCorners(const TriMesh& cube);
 // Closed torus (major radius 1, minor 0.35), nu x nv quads split in two: chi=0, g=1, smooth.
 TriMesh makeTorus(int nu = 24, int nv = 12);
 // Open "pair of pants": unit sphere (projected cube grid, 6 n^2 cells) with three holes
@@ -33,6 +36,10 @@ TriMesh makeCylinder(int nu = 24, int nv = 8);
 // Open tube of revolution round z, radius(t) at height `height` t (t in [0,1]), nu segments
 // around and nv rows: chi=0, b=2; curved where radius(t) is (a neck: negative Gaussian curvature).
 TriMesh makeTube(int nu, int nv, double height, const std::function<double(double)>& radius);
+// Flat regular pentagon of circumradius 1 in z=0, centred at the origin (vertex 0, valence 5):
+// ring k (1..rings) has 5k vertices on the pentagon scaled by k / rings, corners at every k-th;
+// each boundary corner has two triangles. chi=1, b=1.
+TriMesh makePentagon(int rings);
 // Flat unit disk in z=0, `rings` rings of `nu` segments around a centre fan: chi=1, b=1.
 TriMesh makeDisk(int nu = 24, int rings = 6);
 
