@@ -191,3 +191,26 @@ TEST(Cad, BadInputIsANamedError) {
   // Every message names the file.
   EXPECT_EQ(errorOf(assembly).rfind(assembly, 0), 0u);
 }
+
+TEST(Cad, TagsOfAComponentFollowItsVertexNumbering) {
+  LoadedMesh m = loadCad(boxStep("box_component.step"));
+  ASSERT_TRUE(m.mesh);
+  const BrepTags* tags = brepTags(*m.mesh);
+  ASSERT_TRUE(tags);
+  // The whole box as component 0, its vertices renumbered in reverse: the twelve edges follow.
+  const std::vector<int> comp(m.mesh->n_faces(), 0);
+  std::vector<int> reversed(m.mesh->n_vertices());
+  for (size_t i = 0; i < reversed.size(); ++i) reversed[i] = int(reversed.size() - 1 - i);
+  auto kept = brepTagsOfComponent(*tags, comp, 0, reversed);
+  ASSERT_EQ(kept->edges.size(), tags->edges.size());
+  for (size_t i = 0; i < kept->edges.size(); ++i)
+    for (size_t k = 0; k < kept->edges[i].points.size(); ++k)
+      EXPECT_EQ(kept->edges[i].points[k], reversed[size_t(tags->edges[i].points[k])]);
+  EXPECT_EQ(kept->vertex_of_point[reversed[0]], tags->vertex_of_point[0]);
+  EXPECT_EQ(kept->face_of_triangle, tags->face_of_triangle);
+  // Another component: none of the box's faces, edges or vertices is kept.
+  auto none = brepTagsOfComponent(*tags, comp, 1, std::vector<int>(m.mesh->n_vertices(), -1));
+  EXPECT_TRUE(none->edges.empty());
+  EXPECT_TRUE(none->face_of_triangle.empty());
+  EXPECT_EQ(none->summary.edges, 12u);  // the file's summary
+}
