@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.h"
+#include "cli/cad_options.h"
 #include "cli/commands.h"
 #include "cli/feature_notes.h"
 #include "family/build_config.h"
@@ -40,7 +41,8 @@ int runBuild(int argc, char** argv) {
   a.option("threads", "T", "instances meshed in parallel (0: all cores)", std::string("0"));
   a.option("config", "FILE", "family config JSON (docs/layout.md)");
   a.option("edge-length", "H", "target quad edge length (default: 1% of the reference's bounding-box diagonal)");
-  a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
+  addCadOptions(a, "length unit stored in the ROM, e.g. mm (default: CAD input's own unit); mm, m or in also\n"
+                "convert CAD input (STEP, IGES) to that unit");
   a.flag("no-distance", "skip the two-sided distance in the quality table");
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
@@ -67,6 +69,8 @@ int runBuild(int argc, char** argv) {
     error = "--transfer must be transport or replay";
   if (error.empty() && a.get("param") != "patch-maps" && a.get("param") != "global")
     error = "--param must be patch-maps or global";
+  ReadOptions read;
+  if (error.empty()) readCadOptions(a, read.cad, error, /*unit_is_label=*/true);
   ComponentChoice component;
   if (error.empty() && a.has("component")) parseComponentChoice(a.get("component"), component, error);
   if (!error.empty()) {
@@ -86,6 +90,7 @@ int runBuild(int argc, char** argv) {
     o.threads = int(threads);
     o.quads_out = a.get("quads-out");
     o.distance = !a.has("no-distance");
+    o.read = read;
     FamilyBuild b = buildFamilyQuads(csv, o, progress);
     const bool json = a.has("json");
     nlohmann::json report = nlohmann::json::array();
@@ -134,7 +139,7 @@ int runBuild(int argc, char** argv) {
     inputs.insert(inputs.end(), table.meshes.begin(), table.meshes.end());
     rom::Provenance provenance = rom::makeProvenance(command, meshStem(csv), inputs);
     rom::RomOptions ro;
-    ro.length_unit = a.get("unit");
+    ro.length_unit = a.has("unit") ? a.get("unit") : b.unit;
     ro.units = rom::parameterUnits(table);
     rom::Rom model = rom::buildRom(std::move(snaps), table.names, table.values, ro, progress);
     model.provenance = std::move(provenance);

@@ -14,6 +14,7 @@
 #include "family/build_report.h"
 #include "family/family_check.h"
 #include "family/quads_folder.h"
+#include "mesh/brep_tags.h"
 #include "quads/family_checks.h"
 #include "quads/quad_mesh_io.h"
 #include "util/atomic_file.h"
@@ -97,6 +98,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   b.threads = threads;
   InputCheckOptions checks;
   checks.threads = threads;
+  checks.read = options.read;
   requireFamilyInputs(b.table, checks, progress);  // every table and file problem, before any meshing
   if (interruptRequested())
     throw Interrupted("interrupted (" + signalName(interruptSignal()) + ") during the input checks; nothing written");
@@ -112,7 +114,8 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
   const FamilyInstance& ref = b.table.instances[b.reference];
   progress.report("layout", 0, 0, ref.mesh_cell + " (design centre)");
   {
-    TriMesh mesh = readInstanceMesh(ref.mesh, options.layout.component);
+    TriMesh mesh = readInstanceMesh(ref.mesh, options.layout.component, options.read);
+    if (const BrepTags* brep = brepTags(mesh)) b.unit = brep->summary.unit;
     b.layout = layoutReference(mesh, options.layout, ref.mesh_cell, &b.regions);
   }
   try {
@@ -133,7 +136,7 @@ FamilyBuild buildFamilyQuads(const std::string& params_csv, const BuildOptions& 
       InstanceOutcome& o = b.instances[i];
       o.mesh = in.mesh_cell;
       try {
-        TriMesh mesh = readInstanceMesh(in.mesh, b.layout.component);
+        TriMesh mesh = readInstanceMesh(in.mesh, b.layout.component, options.read);
         o.quads = meshInstance(mesh, b.layout, in.mesh_cell, options.distance);
         o.obj = quadsPath(stage.string(), in);
         writeQuadMesh(o.obj, o.quads.quads);

@@ -5,6 +5,7 @@
 
 #include "layout/arc_counts.h"
 #include "layout/layout_checks.h"
+#include "mesh/brep_tags.h"
 #include "mesh/feature_decision.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_error.h"
@@ -61,9 +62,10 @@ LayoutCheckOptions checks(const TriMesh& mesh) {
 
 }  // namespace
 
-TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component) {
+TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component, const ReadOptions& read) {
   LoadOptions o;
   o.component = component;
+  o.read = read;
   o.self_intersections = false;  // `isoquad inspect` runs it; it would dominate meshing time
   LoadedMesh m = loadMesh(path, o);
   if (!m.mesh) throw MeshError(path, "no valid triangle mesh could be built (run 'isoquad inspect " + path + "')");
@@ -75,9 +77,11 @@ TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& compone
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions) {
   // Sharpness is decided once, on the reference: every instance takes its decisions on the
-  // curves within the hysteresis band (mesh/feature_decision.h).
+  // curves within the hysteresis band (mesh/feature_decision.h). A reference read from CAD has
+  // none to make: its B-Rep edges decide, on every instance alike (mesh/brep_features.h).
   DecomposeOptions options = request.options;
-  if (!options.features.reference) options.features.reference = featureReference(mesh, options.features);
+  if (!options.features.reference && !brepTags(mesh))
+    options.features.reference = featureReference(mesh, options.features);
   auto curves = decomposeReference(mesh, options);
   if (!curves) throw LayoutError(name + ": " + curves.error);
   if (regions) *regions = curves.value.regions;

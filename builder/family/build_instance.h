@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "family/replay_layout.h"
+#include "mesh/read_mesh.h"
 #include "mesh/tri_mesh.h"
 #include "quads/quad_mesh.h"
 #include "quads/quality.h"
@@ -40,10 +41,11 @@ struct InstanceQuads {
   double param_seconds = 0;           // global: field + cut + solve + locators
 };
 
-// Returns `path` read and checked as a triangle mesh (self-intersections not checked), of
-// several components the one `component` chooses; throws MeshError naming the file when it
-// cannot be read or is not a valid manifold mesh of one component.
-TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component = {});
+// Returns `path` read and checked as a triangle mesh (self-intersections not checked; CAD files
+// triangulated as `read.cad` says, carrying their B-Rep tags), of several components the one
+// `component` chooses; throws MeshError naming the file when it cannot be read or is not a valid
+// manifold mesh of one component.
+TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component = {}, const ReadOptions& read = {});
 // Returns the family layout chosen on the reference mesh; throws LayoutError prefixed by `name`.
 FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const std::string& name,
                              std::vector<std::string>* regions = nullptr);

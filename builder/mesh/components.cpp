@@ -57,7 +57,8 @@ std::string describeComponents(const std::vector<ComponentInfo>& ranked) {
   return out;
 }
 
-TriMesh extractComponent(const TriMesh& mesh, const std::vector<int>& component, int id) {
+TriMesh extractComponent(const TriMesh& mesh, const std::vector<int>& component, int id,
+                         std::vector<int>* new_vertex) {
   TriMesh out;
   std::vector<int> to_new(mesh.n_vertices(), -1);
   std::vector<TriMesh::VertexHandle> vs;
@@ -71,6 +72,7 @@ TriMesh extractComponent(const TriMesh& mesh, const std::vector<int>& component,
     }
     out.add_face(vs);
   }
+  if (new_vertex) *new_vertex = std::move(to_new);
   return out;
 }
 

@@ -32,7 +32,9 @@ struct ComponentInfo {
 std::vector<ComponentInfo> rankedComponents(const TriMesh& mesh, std::vector<int>& component);
 // Returns "1: 2400 triangles, area 1.2e+04, box (x, y, z)-(x, y, z); 2: ...".
 std::string describeComponents(const std::vector<ComponentInfo>& ranked);
-// Returns the faces of component `id` as a mesh of their own (vertices renumbered in order of use).
-TriMesh extractComponent(const TriMesh& mesh, const std::vector<int>& component, int id);
+// Returns the faces of component `id` as a mesh of their own (vertices renumbered in order of use,
+// faces kept in order); `new_vertex`, when given, gets each old vertex's new id (-1: dropped).
+TriMesh extractComponent(const TriMesh& mesh, const std::vector<int>& component, int id,
+                         std::vector<int>* new_vertex = nullptr);
 
 }  // namespace isoquad

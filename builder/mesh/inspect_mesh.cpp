@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "mesh/brep_features.h"
 #include "mesh/mesh_error.h"
 #include "util/atomic_file.h"
 
@@ -20,9 +21,16 @@ MeshSummary inspectMesh(const std::string& path, const InspectOptions& options) 
     TriMesh& mesh = *loaded.mesh;
     s.analysed = true;
     s.topology = computeTopology(mesh, s.checks.orientable);
-    FeatureDecision d = decideFeatures(mesh, options.features);
-    s.features = std::move(d.graph);
-    s.feature_reference = std::make_shared<const FeatureReference>(std::move(d.own));
+    if (const BrepTags* brep = brepTags(mesh)) {
+      // CAD input: the B-Rep's edges decide (detectSharpFeatures), so there is no family
+      // decision to serve as a reference; feature_reference stays null.
+      s.features = detectSharpFeatures(mesh, options.features);
+      for (const auto& e : brep->edges) s.brep_feature_edges += isBrepFeature(e, options.features);
+    } else {
+      FeatureDecision d = decideFeatures(mesh, options.features);
+      s.features = std::move(d.graph);
+      s.feature_reference = std::make_shared<const FeatureReference>(std::move(d.own));
+    }
     for (auto& c : s.features.curves) c.vertices = {};
     if (options.curvature) s.curvature = computePrincipalCurvatures(mesh);
     if (!options.repaired_out.empty()) {
@@ -62,6 +70,15 @@ nlohmann::json toJson(const MeshSummary& s) {
     issues.push_back({{"code", i.code}, {"severity", i.error ? "error" : "warning"}, {"count", i.count},
                       {"example", i.example}, {"message", i.what}});
   j["checks"] = issues;
+  if (s.read.cad) {
+    const cad::CadSummary& c = *s.read.cad;
+    json kinds = json::object();
+    for (int k = 0; k < cad::kEdgeKinds; ++k) kinds[cad::edgeKindName(cad::EdgeKind(k))] = c.edges_by_kind[size_t(k)];
+    j["brep"] = {{"faces", c.faces}, {"edges", c.edges}, {"edges_by_kind", kinds}, {"vertices", c.vertices},
+                 {"solids", c.solids}, {"shells", c.shells}, {"sewn", c.sewn}, {"feature_edges", s.brep_feature_edges},
+                 {"unit", c.unit}, {"file_unit", c.file_unit}, {"scale", c.scale}, {"deflection", c.deflection}, {"max_edge", c.max_edge},
+                 {"seconds_read", c.seconds_read}, {"seconds_triangulate", c.seconds_mesh}};
+  }
   j["repairs"] = {{"merged_vertices", s.repairs.merged_vertices},
                   {"degenerate_faces_removed", s.repairs.degenerate_faces},
                   {"duplicate_faces_removed", s.repairs.duplicate_faces},

@@ -29,6 +29,7 @@ struct MeshSummary {
   bool analysed = false;       // topology/features/curvature computed (a mesh could be built)
   Topology topology;
   FeatureGraph features;       // curves keep their lengths, not their vertex lists
+  size_t brep_feature_edges = 0;  // CAD input: B-Rep edges chosen as features
   // This mesh's candidate curves and decisions: the reference of a family (feature_decision.h).
   std::shared_ptr<const FeatureReference> feature_reference;
   CurvatureSummary curvature;

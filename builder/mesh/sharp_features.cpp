@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/brep_features.h"
+#include "mesh/brep_tags.h"
+#include "mesh/feature_curves.h"
 #include "mesh/feature_decision.h"
 
 namespace isoquad {
@@ -51,12 +54,7 @@ FeatureGraph featureGraphOfEdges(const TriMesh& mesh, std::vector<char> feature,
   auto is_feature = [&](TriMesh::HalfedgeHandle h) { return feature[size_t(mesh.edge_handle(h).idx())] != 0; };
 
   // Degree of each vertex in the feature graph, then corners.
-  std::vector<int> degree(mesh.n_vertices(), 0);
-  for (auto e : mesh.edges())
-    if (feature[size_t(e.idx())]) {
-      ++degree[size_t(mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx())];
-      ++degree[size_t(mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx())];
-    }
+  const std::vector<int> degree = featureDegrees(mesh, feature);
   std::vector<char> corner(mesh.n_vertices(), 0);
   for (auto v : mesh.vertices()) {
     const int d = degree[size_t(v.idx())];
@@ -79,46 +77,15 @@ FeatureGraph featureGraphOfEdges(const TriMesh& mesh, std::vector<char> feature,
     }
   }
 
-  // Chain feature edges into curves: from every corner along each unvisited feature edge
-  // until the next corner; what is left are closed loops without corners.
-  std::vector<char> used(mesh.n_edges(), 0);
-  auto walk = [&](TriMesh::HalfedgeHandle h, FeatureCurve& c) {
-    c.boundary = mesh.is_boundary(mesh.edge_handle(h));
-    c.vertices.push_back(mesh.from_vertex_handle(h).idx());
-    while (true) {
-      used[size_t(mesh.edge_handle(h).idx())] = 1;
-      c.length += mesh.calc_edge_length(h);
-      auto v = mesh.to_vertex_handle(h);
-      if (corner[size_t(v.idx())]) {
-        c.vertices.push_back(v.idx());
-        return;
-      }
-      TriMesh::HalfedgeHandle next;
-      for (auto o : mesh.voh_range(v))
-        if (is_feature(o) && !used[size_t(mesh.edge_handle(o).idx())]) next = o;
-      if (!next.is_valid()) return;  // back at the start of a closed loop
-      c.vertices.push_back(v.idx());
-      h = next;
-    }
-  };
-  for (int ci : g.corners)
-    for (auto h : mesh.voh_range(TriMesh::VertexHandle(ci)))
-      if (is_feature(h) && !used[size_t(mesh.edge_handle(h).idx())]) {
-        FeatureCurve c;
-        walk(h, c);
-        g.curves.push_back(std::move(c));
-      }
-  for (auto e : mesh.edges())
-    if (feature[size_t(e.idx())] && !used[size_t(e.idx())]) {
-      FeatureCurve c;
-      c.closed = true;
-      walk(mesh.halfedge_handle(e, 0), c);
-      g.curves.push_back(std::move(c));
-    }
+  chainFeatureCurves(mesh, feature, corner, g);
   return g;
 }
 
 FeatureGraph detectSharpFeatures(TriMesh& mesh, const FeatureOptions& options) {
+  // A mesh read from CAD takes its B-Rep's crease edges, and no family decision: the decision
+  // exists because a triangulation alone can flip a curve's sharpness, while the B-Rep edges are
+  // the same on every instance whatever the triangulation (options.reference is not consulted).
+  if (const BrepTags* brep = brepTags(mesh)) return detectBrepFeatures(mesh, *brep, options);
   FeatureDecision d = decideFeatures(mesh, options);
   FeatureGraph g = std::move(d.graph);
 

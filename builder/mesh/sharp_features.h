@@ -8,6 +8,8 @@
 // band round sharp_angle_deg; a curve clearly above the band is sharp, one inside it takes the
 // decision of its matching curve on the family's reference (options.reference), or on a mesh
 // decided alone the threshold's; open curves that end inside a face are dropped when weak.
+// A mesh read from a CAD file (brep_tags.h) takes its B-Rep's crease edges instead
+// (brep_features.h), with no family decision: its B-Rep edges do not depend on the triangulation.
 #include <map>
 #include <memory>
 #include <string>
