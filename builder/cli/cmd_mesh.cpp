@@ -41,7 +41,7 @@ int runMesh(int argc, char** argv) {
   if (a.get("layout").empty()) error = "missing --layout layout.json";
   else if (a.get("o").empty()) error = "missing -o quads.obj";
   else if (a.get("param") != "patch-maps" && a.get("param") != "global") error = "--param must be patch-maps or global";
-  else if (error.empty()) readCadOptions(a, read.cad, error);
+  else readCadOptions(a, read.cad, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad mesh: %s (see 'isoquad mesh --help')\n", error.c_str());
     return 2;
