@@ -38,6 +38,8 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
                       {"loop_rotation_turns", q.transport.loop_rotation},
                       {"map_energy", q.transport.energy},
                       {"relax_iterations", q.transport.relax_iterations},
+                      {"arcs_faired", q.transport.faired},
+                      {"arcs_put_back", q.transport.unfaired},
                       {"seconds", q.transport.seconds}};
   return j;
 }
