@@ -19,7 +19,7 @@ iq=build/builder/cli/isoquad
 fam=out/t_shape
 /usr/bin/python3 samples/t_shape/t_shape.py --out "$fam" $size
 "$iq" inspect --family "$fam/params.csv"
-"$iq" build "$fam/params.csv" -o out/t_shape.iqrom --quads-out out/t_shape_quads
+"$iq" build "$fam/params.csv" -o out/t_shape.iqrom --quads-out out/t_shape_quads --unit mm
 "$iq" info out/t_shape.iqrom
 
 # An instance the ROM never saw: mesh it with the family's layout (same connectivity) and
