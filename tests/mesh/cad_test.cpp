@@ -214,3 +214,12 @@ TEST(Cad, TagsOfAComponentFollowItsVertexNumbering) {
   EXPECT_TRUE(none->face_of_triangle.empty());
   EXPECT_EQ(none->summary.edges, 12u);  // the file's summary
 }
+
+TEST(Cad, AReaderCrashIsANamedError) {
+  // A fuzzed STEP file on which OpenCASCADE 7.6's own translator dereferences a null entity
+  // (StepShape_OrientedEdge::EdgeElement inside TransferRoots): a named error, not a crash.
+  const std::string path = std::string(ISOQUAD_TEST_DATA) + "/occt_reader_crash.step";
+  const std::string e = errorOf(path);
+  EXPECT_NE(e.find("reader crashed on this file"), std::string::npos) << e;
+  EXPECT_EQ(e.rfind(path, 0), 0u) << e;
+}

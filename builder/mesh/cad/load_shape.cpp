@@ -1,8 +1,14 @@
 // Reading a STEP, IGES or BREP file into an OpenCASCADE shape, with the file's length unit.
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <mutex>
 #include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
@@ -145,13 +151,9 @@ std::string unitName(double mm) {
   return "";
 }
 
-LoadedShape loadShape(const std::string& name, const std::string& bytes) {
-  silenceOnce();
-  const std::string ext = extensionOf(name);
-  // The STEP and IGES translators keep their parameters (Interface_Static) and models in
-  // process-wide state: one file at a time (reading is a small part of an instance's time).
-  static std::mutex translators;
-  std::lock_guard<std::mutex> lock(translators);
+namespace {
+
+LoadedShape readAny(const std::string& name, const std::string& ext, const std::string& bytes) {
   try {
     LoadedShape s;
     if (ext == "step" || ext == "stp") s = readStep(name, bytes);
@@ -163,6 +165,49 @@ LoadedShape loadShape(const std::string& name, const std::string& bytes) {
   } catch (const Standard_Failure& e) {
     throw MeshError(name, std::string("OpenCASCADE failed reading the file: ") + e.GetMessageString());
   }
+}
+
+// OpenCASCADE's translators can crash on a malformed file (a fuzzed STEP file makes 7.6's
+// TransferRoots dereference a null entity), and a crash there would take the whole build down
+// with it. The file is read once in a child process first: a child that dies of a signal makes
+// a named error; one that exits (read or refused) lets the read below run in this process,
+// which then gives the shape or the reader's own message. The child runs only the reader, on
+// one thread, under the translators' lock (no other thread is in the translators), and leaves
+// by _exit (no destructors, no buffered output). Where fork fails the file is read in-process.
+void probeInChild(const std::string& name, const std::string& ext, const std::string& bytes) {
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return;
+  if (pid == 0) {
+    try {
+      readAny(name, ext, bytes);
+    } catch (...) {
+    }
+    _exit(0);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return;
+  // The child leaves by _exit(0) on every path it controls; anything else is a crash (a
+  // sanitizer runtime, for one, reports a fault and exits non-zero instead of dying of it).
+  const bool crashed = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0);
+  if (crashed)
+    throw MeshError(name, std::string("OpenCASCADE's reader crashed on this file (") +
+                              (WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "exit " + std::to_string(WEXITSTATUS(status))) +
+                              "): it is malformed or uses a construct the reader cannot handle");
+}
+
+}  // namespace
+
+LoadedShape loadShape(const std::string& name, const std::string& bytes) {
+  silenceOnce();
+  const std::string ext = extensionOf(name);
+  // The STEP and IGES translators keep their parameters (Interface_Static) and models in
+  // process-wide state: one file at a time (reading is a small part of an instance's time).
+  static std::mutex translators;
+  std::lock_guard<std::mutex> lock(translators);
+  if (ext == "step" || ext == "stp" || ext == "iges" || ext == "igs") probeInChild(name, ext, bytes);
+  return readAny(name, ext, bytes);
 }
 
 }  // namespace isoquad::cad::detail
