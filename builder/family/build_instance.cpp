@@ -178,14 +178,25 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
 InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
                            QuadLayout* embedded) {
   if (!family.transport) return meshWith(mesh, family, name, distance, embedded, false);
-  // The faired arcs (arc_fairing.h) mend the map's kinks; where they do not cut the instance
-  // into quad patches (a faired arc passing a node on its other side), the layout as
-  // transported is meshed instead, and the report says so.
+  // The faired arcs (arc_fairing.h) mend the map's kinks, but can also pull an arc towards a
+  // node it passes: the layout as transported is meshed too, and the one whose worst quad is
+  // better (higher scaled-Jacobian minimum) is kept; where the faired one does not cut the
+  // instance into quad patches, the transported one. The report says which (transport.faired).
+  QuadLayout faired_layout, plain_layout;
+  InstanceQuads faired;
   try {
-    return meshWith(mesh, family, name, distance, embedded, true);
+    faired = meshWith(mesh, family, name, false, embedded ? &faired_layout : nullptr, true);
   } catch (const LayoutError&) {
     return meshWith(mesh, family, name, distance, embedded, false);
   }
+  try {
+    InstanceQuads plain = meshWith(mesh, family, name, false, embedded ? &plain_layout : nullptr, false);
+    if (plain.quality.sj_min > faired.quality.sj_min) faired = std::move(plain), faired_layout = std::move(plain_layout);
+  } catch (const LayoutError&) {
+  }
+  if (embedded) *embedded = std::move(faired_layout);
+  if (distance) faired.distance = twoSidedDistance(faired.quads, mesh);
+  return faired;
 }
 
 }  // namespace isoquad
