@@ -50,14 +50,11 @@ bool onBoundary(const TriMesh& mesh, const SurfacePoint& p) {
 
 }  // namespace
 
-double meanEdgeLength(const RegionChart& c) {
-  double sum = 0;
-  size_t n = 0;
-  for (auto e : c.disk->edges()) sum += c.disk->calc_edge_length(e), ++n;
-  return n ? sum / double(n) : 0;
-}
+namespace {
 
-std::vector<Eigen::Vector2d> fairedRun(const RegionChart& c, const RegionChart& ref, const std::vector<SurfacePoint>& run, double sigma) {
+// The faired run's uv polyline (`fairedRun` without the trace): the run's own images where
+// fairing does not apply.
+std::vector<Eigen::Vector2d> fairedUv(const RegionChart& c, const RegionChart& ref, const std::vector<SurfacePoint>& run, double sigma) {
   const TriMesh& disk = *c.disk;
   const size_t n = run.size();
   std::vector<Eigen::Vector2d> uv(n);
@@ -131,7 +128,27 @@ std::vector<Eigen::Vector2d> fairedRun(const RegionChart& c, const RegionChart& 
   return isSimple(faired) ? faired : uv;
 }
 
+}  // namespace
+
+std::vector<SurfacePoint> fairedRun(const RegionChart& c, const RegionChart& ref, const std::vector<SurfacePoint>& run, double sigma) {
+  const std::vector<Eigen::Vector2d> uv = fairedUv(c, ref, run, sigma);
+  std::vector<SurfacePoint> traced;
+  for (size_t i = 0; i + 1 < uv.size(); ++i) {
+    if ((uv[i + 1] - uv[i]).norm() < 1e-12) continue;
+    auto seg = c.locator->inverse_segment(uv[i], uv[i + 1]);
+    // Every faired point was put back on a disk face, so the trace stays in the disk; should it
+    // not, the run stays as transported.
+    if (!seg) return run;
+    for (const SurfacePoint& q : seg.value.points)
+      if (traced.empty() || !same_point(*c.disk, traced.back(), q, 1e-9)) traced.push_back(q);
+  }
+  if (traced.size() < 2) return run;
+  traced.front() = run.front(), traced.back() = run.back();
+  return traced;
+}
+
 size_t keepApart(const TriMesh& mesh, std::vector<CurveArc>& arcs, std::vector<SurfaceCurve>& as_transported) {
+  if (std::all_of(as_transported.begin(), as_transported.end(), [](const SurfaceCurve& c) { return c.points.empty(); })) return 0;
   auto facesOf = [&](const SurfaceCurve& c) {
     std::set<int> f;
     for (const SurfacePoint& p : c.points)

@@ -6,7 +6,8 @@
 // and only where the map is not affine: each run point is compared with its reference point
 // (the same disk coordinates on the reference's chart); the best affine fit of the run's points
 // to their reference points is kept, and what is left (the map's deviation from it) is averaged
-// along the arc by a Gaussian whose width is the larger of the two regions' mean edge lengths.
+// along the arc by a Gaussian whose width the caller gives (the transport: twice the larger of
+// the two regions' mean edge lengths).
 // The points are put back on the instance's disk (nearest point within two face rings) and
 // traced again straight in the disk. The ends stay where they were (the average is taken
 // against the run reflected through each end); a map that is affine along the run (a rigid
@@ -21,19 +22,16 @@
 
 namespace isoquad::transport {
 
-// Returns the uv polyline of `run` (points of c's disk, consecutive ones sharing a disk face)
-// faired at width `sigma` (length units) against `ref`, the paired reference chart: first and
-// last point are the run's own images; the run's own images when a point has no reference
-// point.
-std::vector<Eigen::Vector2d> fairedRun(const RegionChart& c, const RegionChart& ref, const std::vector<SurfacePoint>& run, double sigma);
+// Returns `run` (points of c's disk, consecutive ones sharing a disk face) faired at width
+// `sigma` (length units) against `ref`, the paired reference chart, and traced again on c's
+// disk; its ends are the run's own. The run itself when a point has no reference point, when
+// the faired run would cross itself, or when its trace leaves the disk.
+std::vector<SurfacePoint> fairedRun(const RegionChart& c, const RegionChart& ref, const std::vector<SurfacePoint>& run, double sigma);
 
 // Puts back the curve as transported (as_transported[a], non-empty where arc a was faired) of
 // every faired arc that crosses or touches another arc anywhere but at their ends, until no
 // faired arc does; returns how many were put back. Fairing moves an arc by a fraction of an
 // edge length, which is enough to cross a neighbour that leaves the same node at a small angle.
 size_t keepApart(const TriMesh& mesh, std::vector<CurveArc>& arcs, std::vector<SurfaceCurve>& as_transported);
-
-// Returns the mean edge length of the chart's disk mesh.
-double meanEdgeLength(const RegionChart& c);
 
 }  // namespace isoquad::transport

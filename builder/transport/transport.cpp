@@ -132,7 +132,7 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
     if (auto m = transport::mapToCircle(c.value); !m) return R::failure("transport: " + S.regions[r].name + ": " + m.error);
     if (!c.value.flipped.empty())
       return R::failure("transport: " + S.regions[r].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in the reference's disk map");
-    src->fair_width.push_back(transport::meanEdgeLength(c.value));
+    src->fair_width.push_back(meanEdgeLength(*c.value.disk));
     src->charts.push_back(std::move(c.value));
   }
   for (const auto& P : S.params) {
@@ -406,6 +406,9 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
     charts[r] = std::move(c.value);
   }
   rep.energy = transport::mapEnergy(src.charts, charts);
+  // Per region, the fairing's width: the map kinks at the edges of either mesh (arc_fairing.h).
+  std::vector<double> fair_sigma(S.regions.size());
+  for (size_t r = 0; r < S.regions.size(); ++r) fair_sigma[r] = kFairWidth * std::max(src.fair_width[r], meanEdgeLength(*charts[r].disk));
   // The layout through the maps.
   LayoutCurves out;
   out.record = src.record;
@@ -503,27 +506,9 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
         for (size_t k = 0; k < runs.size(); ++k) {
           const Run& run = runs[k];
           const RegionChart& C = charts[size_t(run.region)];
-          std::vector<SurfacePoint> pts = run.points;
-          if (fair && run.fair) {
-            const double sigma = kFairWidth * std::max(src.fair_width[size_t(run.region)], transport::meanEdgeLength(C));
-            const auto uv = transport::fairedRun(C, src.charts[size_t(run.region)], run.points, sigma);
-            std::vector<SurfacePoint> traced;
-            bool ok = true;
-            for (size_t i = 0; ok && i + 1 < uv.size(); ++i) {
-              if ((uv[i + 1] - uv[i]).norm() < 1e-12) continue;
-              auto seg = C.locator->inverse_segment(uv[i], uv[i + 1]);
-              if (!seg) ok = false;
-              else
-                for (const SurfacePoint& q : seg.value.points)
-                  if (traced.empty() || !same_point(*C.disk, traced.back(), q, 1e-9)) traced.push_back(q);
-            }
-            // Every faired point was put back on a disk face, so the trace stays in the disk;
-            // should it not, the run stays as transported.
-            if (ok && traced.size() >= 2) {
-              traced.front() = pts.front(), traced.back() = pts.back();
-              pts = std::move(traced);
-            }
-          }
+          const std::vector<SurfacePoint> pts =
+              fair && run.fair ? transport::fairedRun(C, src.charts[size_t(run.region)], run.points, fair_sigma[size_t(run.region)])
+                               : run.points;
           for (const SurfacePoint& q : pts)
             if (!append(instance, curve, transport::toOriginal(instance, C, q)))
               return Result<SurfaceCurve>::failure("layout arc " + std::to_string(a) + ": its run " + std::to_string(k) + " of " +
@@ -539,11 +524,11 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
       if (!plain) return R::failure(plain.error);
       ca.curve = std::move(plain.value);
       // The faired arc where it holds together (it is put back below if it crosses another).
-      auto faired = fair ? assemble(true) : Result<SurfaceCurve>::failure("not faired");
-      if (faired && first_broken_segment(instance, faired.value) < 0) {
-        as_transported[a] = std::move(ca.curve);
-        ca.curve = std::move(faired.value);
-      }
+      if (fair)
+        if (auto faired = assemble(true); faired && first_broken_segment(instance, faired.value) < 0) {
+          as_transported[a] = std::move(ca.curve);
+          ca.curve = std::move(faired.value);
+        }
     }
     if (const int broken = first_broken_segment(instance, ca.curve); broken >= 0)
       return R::failure("layout arc " + std::to_string(a) + (arc.loop >= 0 ? " (along loop " + std::to_string(arc.loop) + ")" : std::string()) +

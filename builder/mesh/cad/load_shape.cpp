@@ -167,7 +167,7 @@ LoadedShape readAny(const std::string& name, const std::string& ext, const std::
   }
 }
 
-// OpenCASCADE's translators can crash on a malformed file (a fuzzed STEP file makes 7.6's
+// OpenCASCADE's readers can crash on a malformed file (a fuzzed STEP file makes 7.6's
 // TransferRoots dereference a null entity), and a crash there would take the whole build down
 // with it. The file is read once in a child process first: a child that dies of a signal makes
 // a named error; one that exits (read or refused) lets the read below run in this process,
@@ -206,7 +206,7 @@ LoadedShape loadShape(const std::string& name, const std::string& bytes) {
   // process-wide state: one file at a time (reading is a small part of an instance's time).
   static std::mutex translators;
   std::lock_guard<std::mutex> lock(translators);
-  if (ext == "step" || ext == "stp" || ext == "iges" || ext == "igs") probeInChild(name, ext, bytes);
+  probeInChild(name, ext, bytes);
   return readAny(name, ext, bytes);
 }
 
