@@ -27,8 +27,9 @@ int runMesh(int argc, char** argv) {
   a.option("o", "FILE", "output quad mesh (.obj or .ply)");
   a.option("lines-out", "FILE", "also write this instance's layout as lines: .obj, .gltf or .glb (written also when\n"
            "meshing fails after the layout is embedded, e.g. on folded quads)");
-  a.option("param", "HOW", "how the patches are mapped: patch-maps (one map per patch, the default) or global (one\n"
-           "seamless parameterization of the whole instance; docs/layout.md, \"Global parameterization\")",
+  a.option("param", "HOW", "how the patches are mapped: patch-maps (one map per patch, the default), global (one\n"
+           "seamless parameterization of the whole instance; docs/layout.md, \"Global parameterization\") or carried\n"
+           "(the reference's quads carried by the transport's map; a layout made with --transfer transport)",
            std::string("patch-maps"));
   a.flag("report-json", "print the quality report as JSON on stdout");
   a.flag("no-distance", "skip the two-sided distance to the input");
@@ -40,7 +41,7 @@ int runMesh(int argc, char** argv) {
   ReadOptions read;
   if (a.get("layout").empty()) error = "missing --layout layout.json";
   else if (a.get("o").empty()) error = "missing -o quads.obj";
-  else if (a.get("param") != "patch-maps" && a.get("param") != "global") error = "--param must be patch-maps or global";
+  else if (a.get("param") != "patch-maps" && a.get("param") != "global" && a.get("param") != "carried") error = "--param must be patch-maps, global or carried";
   else readCadOptions(a, read.cad, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad mesh: %s (see 'isoquad mesh --help')\n", error.c_str());

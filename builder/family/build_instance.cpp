@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "family/carried_quads.h"
 #include "layout/arc_counts.h"
 #include "layout/layout_checks.h"
 #include "mesh/brep_tags.h"
@@ -96,8 +97,10 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
   f.transfer = request.transfer;
-  if (request.param != "patch-maps" && request.param != "global")
-    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global)");
+  if (request.param != "patch-maps" && request.param != "global" && request.param != "carried")
+    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, carried)");
+  if (request.param == "carried" && request.transfer != "transport")
+    throw LayoutError(name + ": --param carried carries the reference's quads by the transport's map: it needs --transfer transport");
   f.param = request.param;
   if (request.faces) {
     setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
@@ -114,12 +117,24 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
 
 namespace {
 
+InstanceQuads finish(InstanceQuads out, const TriMesh& mesh, const std::string& name, bool distance,
+                     std::chrono::steady_clock::time_point t0);
+
 InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
                        QuadLayout* embedded, bool fair) {
   auto t0 = std::chrono::steady_clock::now();
   InstanceQuads out;
   out.name = name;
   out.input_triangles = mesh.n_faces();
+  if (family.param == "carried") {
+    // No layout of its own: the reference's quads through the map (carried_quads.h).
+    out.transfer = "transport";
+    out.param = family.param;
+    out.quads = carriedQuads(family, mesh, name, &out.transport);
+    out.layout = family.layout;
+    if (embedded) *embedded = family.layout;
+    return finish(std::move(out), mesh, name, distance, t0);
+  }
   Result<LayoutCurves> curves;
   if (family.transport) {
     out.transfer = "transport";
@@ -161,6 +176,13 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   }
   out.quads = extractQuads(e->layout, maps, extract);
   out.layout = e->layout;
+  return finish(std::move(out), mesh, name, distance, t0);
+}
+
+// The instance's quads measured (time, quality, irregular vertices, distance); a folded quad
+// refused by name.
+InstanceQuads finish(InstanceQuads out, const TriMesh& mesh, const std::string& name, bool distance,
+                     std::chrono::steady_clock::time_point t0) {
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.quality = elementQuality(out.quads);
   // A folded quad is a wrong mesh, whatever the rest of the report says: refuse it by name.
@@ -177,7 +199,7 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
 
 InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std::string& name, bool distance,
                            QuadLayout* embedded) {
-  if (!family.transport) return meshWith(mesh, family, name, distance, embedded, false);
+  if (!family.transport || family.param == "carried") return meshWith(mesh, family, name, distance, embedded, false);
   // The faired arcs (arc_fairing.h) mend the map's kinks, but can also pull an arc towards a
   // node it passes: the layout as transported is meshed too, and the one whose worst quad is
   // better (higher scaled-Jacobian minimum) is kept; where the faired one does not cut the
@@ -188,6 +210,13 @@ InstanceQuads meshInstance(TriMesh& mesh, const FamilyLayout& family, const std:
     faired = meshWith(mesh, family, name, false, embedded ? &faired_layout : nullptr, true);
   } catch (const LayoutError&) {
     return meshWith(mesh, family, name, distance, embedded, false);
+  }
+  // Where the map was affine along every arc the fairing moved none: the layout as transported
+  // is the same one, and meshing it again would only double the time.
+  if (faired.transport.moved == 0) {
+    if (embedded) *embedded = std::move(faired_layout);
+    if (distance) faired.distance = twoSidedDistance(faired.quads, mesh);
+    return faired;
   }
   try {
     InstanceQuads plain = meshWith(mesh, family, name, false, embedded ? &plain_layout : nullptr, false);

@@ -40,6 +40,7 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
                       {"relax_iterations", q.transport.relax_iterations},
                       {"arcs_faired", q.transport.faired},
                       {"arcs_put_back", q.transport.unfaired},
+                      {"arcs_moved", q.transport.moved},
                       {"seconds", q.transport.seconds}};
   return j;
 }

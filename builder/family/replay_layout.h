@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "decompose/decompose.h"
+#include "family/carried_quads.h"
 #include "layout/quad_layout.h"
 #include "mesh/components.h"
 #include "transport/transport.h"
@@ -29,8 +30,9 @@ struct FamilyLayout {
   std::string transfer = "replay";     // "transport" or "replay" (see above)
   std::string transfer_note;           // why a requested transport fell back to replay
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
-  // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default)
-  // or "global" (one seamless parameterization, param/global_layout_maps.h). Chosen per run
+  // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default),
+  // "global" (one seamless parameterization, param/global_layout_maps.h) or "carried" (the
+  // reference's quads carried by the transport's map, carried_quads.h). Chosen per run
   // by the command (--param), not stored in layout.json.
   std::string param = "patch-maps";
   ComponentChoice component;   // of meshes with several components, the one meshed (every instance)
@@ -39,6 +41,8 @@ struct FamilyLayout {
   std::shared_ptr<const TriMesh> reference_mesh;
   std::shared_ptr<const LayoutCurves> reference_curves;
   std::shared_ptr<const TransportSource> transport;
+  // --param carried: the reference's quads, made on first use (carried_quads.h).
+  std::shared_ptr<ReferenceQuadsOnce> reference_quads = std::make_shared<ReferenceQuadsOnce>();
 };
 
 // Sets family.transport (and the mesh and curves it is made from) for the reference `mesh`

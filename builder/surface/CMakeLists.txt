@@ -12,6 +12,7 @@ add_library(isoquad_surface STATIC
   hole_fill.cpp
   square_map.cpp
   point_location.cpp
-  curve_intersection.cpp)
+  curve_intersection.cpp
+  closest_point.cpp)
 target_include_directories(isoquad_surface PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_surface PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE CGAL::CGAL)

@@ -110,7 +110,7 @@ Affine boundaryAffine(const RegionChart& ref, const RegionChart& inst) {
 
 }  // namespace
 
-Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int iterations) {
+Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, const RelaxOptions& options) {
   using R = Result<RelaxReport>;
   RelaxReport rep;
   const TriMesh& D = *inst.disk;
@@ -148,7 +148,6 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int it
       grad[size_t(f.idx())][size_t(k)] = Eigen::Vector2d(-e.y(), e.x()) / a2;
     }
   }
-  // The system over the interior vertices (the boundary stays): K = sum_t A_t g_i . g_j.
   std::vector<int> unknown(nv, -1);
   std::vector<char> fixed(nv, 0);
   for (int b : inst.boundary) fixed[size_t(b)] = 1;
@@ -156,16 +155,22 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int it
   for (size_t v = 0; v < nv; ++v)
     if (!fixed[v]) unknown[v] = n++;
   if (n == 0) return R::success(rep);
-  std::vector<Eigen::Triplet<double>> trip;
-  for (size_t t = 0; t < nf; ++t)
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const int a = unknown[size_t(corner[t][size_t(i)])], b = unknown[size_t(corner[t][size_t(j)])];
-        if (a >= 0 && b >= 0) trip.emplace_back(a, b, area[t] * grad[t][size_t(i)].dot(grad[t][size_t(j)]));
-      }
-  Eigen::SparseMatrix<double> K(n, n);
-  K.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
+  // The system over the interior vertices (the boundary stays): K = sum_t w_t A_t g_i . g_j.
+  std::vector<double> weight(nf, 1.0);  // per triangle, the strain norm's reweighting
+  auto assemble = [&](Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& solver) {
+    std::vector<Eigen::Triplet<double>> trip;
+    for (size_t t = 0; t < nf; ++t)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const int a = unknown[size_t(corner[t][size_t(i)])], b = unknown[size_t(corner[t][size_t(j)])];
+          if (a >= 0 && b >= 0) trip.emplace_back(a, b, weight[t] * area[t] * grad[t][size_t(i)].dot(grad[t][size_t(j)]));
+        }
+    Eigen::SparseMatrix<double> K(n, n);
+    K.setFromTriplets(trip.begin(), trip.end());
+    solver.compute(K);
+  };
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  assemble(solver);
   if (solver.info() != Eigen::Success) return R::failure("the ARAP system cannot be factorised");
   auto jacobian = [&](size_t t, const std::vector<Eigen::Vector2d>& uv) {
     Eigen::Matrix2d G = Eigen::Matrix2d::Zero();
@@ -174,6 +179,7 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int it
   };
   // Targets L_t = M^-1 R: M at the face's place in the reference's disk, R the rotation nearest
   // to the composite Jacobian M G.
+  std::vector<Eigen::Matrix2d> L(nf), Ms(nf, Eigen::Matrix2d::Identity());
   auto targets = [&](const std::vector<Eigen::Vector2d>& uv, std::vector<Eigen::Matrix2d>& L) {
     for (size_t t = 0; t < nf; ++t) {
       const Eigen::Vector2d centre = (uv[size_t(corner[t][0])] + uv[size_t(corner[t][1])] + uv[size_t(corner[t][2])]) / 3.0;
@@ -182,35 +188,61 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, int it
       if (p) M = ref_m[size_t(incident_faces(*ref.disk, p.value).front().idx())];
       const Eigen::Matrix2d G = jacobian(t, uv);
       L[t] = std::abs(M.determinant()) > 0 ? Eigen::Matrix2d(M.inverse() * nearestRotation(M * G)) : G;
+      Ms[t] = M;
     }
   };
-  std::vector<Eigen::Matrix2d> L(nf);
+  // The worst triangle's shape under the composite map: det / squared Frobenius norm of M G,
+  // 1/2 for a similarity, 0 for a collapsed triangle, negative for a flipped one.
+  auto worstShape = [&](const std::vector<Eigen::Vector2d>& uv) {
+    double w = 0.5;
+    for (size_t t = 0; t < nf; ++t) {
+      if (!(area[t] > 0)) continue;
+      const Eigen::Matrix2d J = Ms[t] * jacobian(t, uv);
+      const double f2 = J.squaredNorm();
+      if (f2 > 0) w = std::min(w, J.determinant() / f2);
+    }
+    return w;
+  };
   targets(inst.uv, L);
-  for (int it = 0; it < iterations; ++it) {
+  for (int it = 0; it < options.iterations; ++it) {
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
     for (size_t t = 0; t < nf; ++t)
       for (int i = 0; i < 3; ++i) {
         const int a = unknown[size_t(corner[t][size_t(i)])];
         if (a < 0) continue;
         for (int c = 0; c < 2; ++c) {
-          double r = area[t] * grad[t][size_t(i)].dot(L[t].row(c).transpose());
+          const double wa = weight[t] * area[t];
+          double r = wa * grad[t][size_t(i)].dot(L[t].row(c).transpose());
           for (int j = 0; j < 3; ++j)  // the fixed boundary's share moves to the right-hand side
-            if (const int v = corner[t][size_t(j)]; fixed[size_t(v)]) r -= area[t] * grad[t][size_t(i)].dot(grad[t][size_t(j)]) * inst.uv[size_t(v)][c];
+            if (const int v = corner[t][size_t(j)]; fixed[size_t(v)]) r -= wa * grad[t][size_t(i)].dot(grad[t][size_t(j)]) * inst.uv[size_t(v)][c];
           rhs(a, c) += r;
         }
       }
     const Eigen::MatrixXd x = solver.solve(rhs);
     if (solver.info() != Eigen::Success || !x.allFinite()) return R::failure("the ARAP solve failed");
     std::vector<Eigen::Vector2d> uv = inst.uv;
-    for (size_t v = 0; v < nv; ++v)
-      if (unknown[v] >= 0) uv[v] = x.row(unknown[v]).transpose();
-    if (!flipped_faces(D, uv, false).empty()) {
+    const double before = worstShape(inst.uv);
+    bool taken = false;
+    for (double alpha = 1; alpha > 1.0 / 64 && !taken; alpha /= 2) {
+      for (size_t v = 0; v < nv; ++v)
+        if (unknown[v] >= 0) uv[v] = inst.uv[v] + alpha * (Eigen::Vector2d(x.row(unknown[v]).transpose()) - inst.uv[v]);
+      taken = flipped_faces(D, uv, false).empty() && worstShape(uv) >= std::min(before, options.worst_shape);
+    }
+    if (!taken) {
       rep.stopped_by_flip = true;
       break;
     }
     inst.uv = std::move(uv);
     rep.iterations = it + 1;
     targets(inst.uv, L);
+    if (options.norm < 2) {
+      for (size_t t = 0; t < nf; ++t) {
+        const double r = (jacobian(t, inst.uv) - L[t]).norm() / std::max(1e-300, L[t].norm());
+        weight[t] = std::pow(std::max(r, options.strain_floor), options.norm - 2);
+      }
+      assemble(solver);
+      if (solver.info() != Eigen::Success) return R::failure("the ARAP system cannot be factorised");
+    }
   }
   inst.locator = std::make_unique<UvLocator>(*inst.disk, inst.uv);
   return R::success(rep);

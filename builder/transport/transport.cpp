@@ -59,8 +59,6 @@ struct TransportSource {
 
 namespace {
 
-// ARAP local/global iterations on each instance chart (chart_relax.h).
-constexpr int kRelaxIterations = 8;
 // Width (sigma) of the arc fairing in mean edge lengths of the coarser of the two meshes
 // (arc_fairing.h): the map's kinks sit at the edges of either mesh, a few edges apart; a
 // Gaussian of two edge lengths leaves under 1 % of a wiggle four edges long and 82 % of one
@@ -349,9 +347,19 @@ size_t splitAtCutEnds(TriMesh& instance, const RegionSet& I, const std::vector<L
 
 }  // namespace
 
-Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report, bool fair) {
-  using R = Result<LayoutCurves>;
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+
+// The maps reference -> instance, region by region: the instance's regions paired with the
+// reference's, its loops' correspondences, its disk charts relaxed against the reference's.
+struct InstanceMaps {
+  RegionSet I;
+  std::vector<int> pair;  // per reference region, the instance's
+  std::vector<LoopMap> loops;
+  std::vector<RegionChart> charts;  // per reference region
+};
+
+Result<InstanceMaps> instanceMaps(const TransportSource& src, TriMesh& instance, TransportReport& rep) {
+  using R = Result<InstanceMaps>;
   auto irs = transport::regionSet(instance, src.options.features, &src.regions);
   if (!irs) return R::failure(irs.error);
   const RegionSet& S = src.regions;
@@ -377,7 +385,6 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
   // Loops: anchors, rotations, the correspondence of each loop; where a cut end's image falls
   // inside a loop edge, the edge is split there and the loops mapped again (the image is then
   // a vertex, and the ends of both cuts correspond exactly).
-  TransportReport rep;
   auto lm = mapLoops(src, instance, irs.value, rep);
   if (!lm) return R::failure(lm.error);
   if (splitAtCutEnds(instance, irs.value, lm.value) > 0) {
@@ -388,24 +395,45 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
     lm = mapLoops(src, instance, irs.value, rep);
     if (!lm) return R::failure(lm.error);
   }
-  RegionSet& I = irs.value;
-  const std::vector<int>& pair = paired.value;
-  const std::vector<LoopMap>& loops = lm.value;
+  InstanceMaps M;
+  M.I = std::move(irs.value);
+  M.pair = std::move(paired.value);
+  M.loops = std::move(lm.value);
+  const RegionSet& I = M.I;
+  const std::vector<int>& pair = M.pair;
+  const std::vector<LoopMap>& loops = M.loops;
   // Per region: the reference's cut replayed between the matched ends, the disk map.
-  std::vector<RegionChart> charts(S.regions.size());
+  std::vector<RegionChart>& charts = M.charts;
+  charts.resize(S.regions.size());
   for (size_t r = 0; r < S.regions.size(); ++r) {
     auto c = instanceChart(src, instance, I, int(r), pair[r], loops);
     if (!c) return R::failure(c.error);
     if (!c.value.flipped.empty())
       return R::failure(I.regions[size_t(pair[r])].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in its disk map");
-    // The interior made as rigid as possible against the reference (the MVC map is the start).
-    auto relaxed = transport::relaxChart(src.charts[r], c.value, kRelaxIterations);
+    // The interior made as rigid as possible against the reference, its strain in L1 (chart_relax.h).
+    auto relaxed = transport::relaxChart(src.charts[r], c.value);
     if (!relaxed) return R::failure(I.regions[size_t(pair[r])].name + ": " + relaxed.error);
     rep.relax_iterations += relaxed.value.iterations;
     rep.flipped += c.value.flipped.size();
     charts[r] = std::move(c.value);
   }
   rep.energy = transport::mapEnergy(src.charts, charts);
+  return R::success(std::move(M));
+}
+
+}  // namespace
+
+Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report, bool fair) {
+  using R = Result<LayoutCurves>;
+  const auto t0 = std::chrono::steady_clock::now();
+  const RegionSet& S = src.regions;
+  TransportReport rep;
+  auto maps = instanceMaps(src, instance, rep);
+  if (!maps) return R::failure(maps.error);
+  const RegionSet& I = maps.value.I;
+  const std::vector<int>& pair = maps.value.pair;
+  const std::vector<LoopMap>& loops = maps.value.loops;
+  const std::vector<RegionChart>& charts = maps.value.charts;
   // Per region, the fairing's width: the map kinks at the edges of either mesh (arc_fairing.h).
   std::vector<double> fair_sigma(S.regions.size());
   for (size_t r = 0; r < S.regions.size(); ++r) fair_sigma[r] = kFairWidth * std::max(src.fair_width[r], meanEdgeLength(*charts[r].disk));
@@ -537,9 +565,57 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
     out.arcs.push_back(std::move(ca));
   }
   rep.unfaired = transport::keepApart(instance, out.arcs, as_transported);
+  // An arc counts as moved when a faired point lies off its transported curve's points by more
+  // than a millionth of the instance's size: round-off of an affine run is not a move.
+  const double moved_eps = 1e-6 * boundingBoxDiagonal(instance);
+  for (size_t a = 0; a < out.arcs.size(); ++a) {
+    if (as_transported[a].points.empty()) continue;
+    const std::vector<Vec3> f = positions(instance, out.arcs[a].curve), t = positions(instance, as_transported[a]);
+    bool same = f.size() == t.size();
+    for (size_t i = 0; same && i < f.size(); ++i) same = (f[i] - t[i]).norm() <= moved_eps;
+    rep.moved += !same;
+  }
 
   for (int k : src.closed_sharp) out.closed_sharp.push_back(loopCurve(I.loops[size_t(k)]));
   for (size_t r = 0; r < I.regions.size(); ++r) out.regions.push_back(I.regions[r].name);
+  rep.regions = S.regions.size();
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (report) *report = std::move(rep);
+  return R::success(std::move(out));
+}
+
+Result<std::vector<SurfacePoint>> transportPoints(const TransportSource& src, const TriMesh& reference, TriMesh& instance,
+                                                  const std::vector<SurfacePoint>& points, TransportReport* report) {
+  using R = Result<std::vector<SurfacePoint>>;
+  const auto t0 = std::chrono::steady_clock::now();
+  const RegionSet& S = src.regions;
+  TransportReport rep;
+  auto maps = instanceMaps(src, instance, rep);
+  if (!maps) return R::failure(maps.error);
+  const RegionSet& I = maps.value.I;
+  std::vector<SurfacePoint> out;
+  out.reserve(points.size());
+  // Each point as a layout node would go: along its loop's correspondence when it lies on a
+  // loop, else through its region's disk maps (a point on a cut to the same place of the
+  // instance's cut).
+  for (size_t i = 0; i < points.size(); ++i) {
+    double s = 0;
+    if (const int loop = loopOfPoint(reference, S, points[i], s); loop >= 0) {
+      out.push_back(transport::pointAt(instance, I.params[size_t(loop)], maps.value.loops[size_t(loop)].toInstance(s)));
+      continue;
+    }
+    const int f = faceOf(reference, points[i]);
+    const int region = f < 0 ? -1 : S.face_region[size_t(f)];
+    if (region < 0) return R::failure("point " + std::to_string(i) + " lies in no region of the reference");
+    const RegionChart& RC = src.charts[size_t(region)];
+    const RegionChart& IC = maps.value.charts[size_t(region)];
+    const Eigen::Vector2d uv = transport::chartUv(reference, RC, points[i], f);
+    const transport::BoundaryPlace place = transport::placeAt(RC, uv);
+    const Eigen::Vector2d at = place.path >= 0 ? transport::uvAt(IC, place) : uv;
+    auto p = transport::chartPoint(instance, IC, at.allFinite() ? at : uv);
+    if (!p) return R::failure("point " + std::to_string(i) + " in " + I.regions[size_t(maps.value.pair[size_t(region)])].name + ": " + p.error);
+    out.push_back(p.value);
+  }
   rep.regions = S.regions.size();
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report) *report = std::move(rep);

@@ -46,6 +46,7 @@ struct TransportReport {
   double energy = 0;                  // area-weighted mean symmetric Dirichlet energy of the final maps (4 = isometry)
   int relax_iterations = 0;           // ARAP iterations taken, over all regions
   size_t unfaired = 0;                // faired arcs put back as transported: they crossed another arc
+  size_t moved = 0;                   // arcs the fairing moved (kept, not put back); 0: the map was affine along every arc
   bool faired = true;                 // false: the instance's layout as transported (its faired one did not mesh)
   double seconds = 0;
 };
@@ -60,5 +61,11 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
 // when the instance's feature regions differ from the reference's or a map is not bijective.
 Result<LayoutCurves> transportLayout(const TransportSource& source, TriMesh& instance, TransportReport* report = nullptr,
                                      bool fair = true);
+// Returns the images on `instance` of points of the reference surface (`reference`, the mesh
+// the source was prepared on) through the same maps as the layout: the map reference ->
+// instance itself, for measuring it and for carrying the reference's quads. Error naming the
+// point and region when a point has no image.
+Result<std::vector<SurfacePoint>> transportPoints(const TransportSource& source, const TriMesh& reference, TriMesh& instance,
+                                                  const std::vector<SurfacePoint>& points, TransportReport* report = nullptr);
 
 }  // namespace isoquad

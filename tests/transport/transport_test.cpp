@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "family/build_instance.h"
+#include "family/carried_quads.h"
 #include "quads/family_checks.h"
 #include "support/shapes.h"
 #include "transport/transport.h"
@@ -133,6 +134,83 @@ TEST(Transport, DISABLED_TwistedTubeCarriesItsInterior) {
     worst = std::max(worst, (image - Vec3(q[0], q[1], q[2])).norm());
   }
   EXPECT_LT(worst, 1.0 * h);
+}
+
+TEST(Transport, PointsOfARigidCopyLandOnTheirImages) {
+  TriMesh ref = test::makePants(8);
+  FamilyLayout f = layoutReference(ref, transportRequest(), "pants");
+  ASSERT_TRUE(f.transport) << f.transfer_note;
+  TriMesh other = moved(test::makePants(8), rigid);
+  std::vector<SurfacePoint> points;
+  for (auto v : f.reference_mesh->vertices()) points.push_back(SurfacePoint::at_vertex(v));
+  for (auto fh : f.reference_mesh->faces()) points.push_back(SurfacePoint::in_face(fh, {0.2, 0.3, 0.5}));
+  auto images = transportPoints(*f.transport, *f.reference_mesh, other, points);
+  ASSERT_TRUE(images) << images.error;
+  ASSERT_EQ(images.value.size(), points.size());
+  double worst = 0;
+  for (size_t i = 0; i < points.size(); ++i)
+    worst = std::max(worst, (rigid(position(*f.reference_mesh, points[i])) - position(other, images.value[i])).norm());
+  EXPECT_LT(worst, 1e-6);
+}
+
+// The pants (a sphere with holes round +x, +y, +z) stretched by half above z = -0.5, holes and
+// all: the map keeps the points of the unchanged bottom cap near where they are, its strain
+// measured in L1 staying in the stretched part (chart_relax.h): 0.043 of the radius (measured).
+// With the strain squared (plain ARAP) they slide by 0.105.
+Vec3 stretchedTop(const Vec3& p) { return p[2] <= -0.5 ? p : Vec3(p[0], p[1], -0.5 + 1.5 * (p[2] + 0.5)); }
+
+TEST(Transport, WhatDoesNotChangeStaysWhereAnotherPartStretches) {
+  TriMesh ref = test::makePants(10);
+  FamilyLayout f = layoutReference(ref, transportRequest(0.1), "pants");
+  ASSERT_TRUE(f.transport) << f.transfer_note;
+  TriMesh other = moved(test::makePants(10), stretchedTop);
+  // Same triangulation: vertex v of the instance is the true image of reference vertex v.
+  std::vector<SurfacePoint> points;
+  std::vector<Vec3> truth;
+  for (auto v : f.reference_mesh->vertices())
+    if (f.reference_mesh->point(v)[2] < -0.7) points.push_back(SurfacePoint::at_vertex(v)), truth.push_back(other.point(OpenMesh::VertexHandle(v.idx())));
+  ASSERT_GT(points.size(), 16u);
+  auto images = transportPoints(*f.transport, *f.reference_mesh, other, points);
+  ASSERT_TRUE(images) << images.error;
+  double worst = 0;
+  for (size_t i = 0; i < points.size(); ++i) worst = std::max(worst, (truth[i] - position(other, images.value[i])).norm());
+  EXPECT_LT(worst, 0.06);  // of the radius 1
+}
+
+TEST(Transport, CarriedQuadsOfARigidCopyLandOnTheirImages) {
+  TriMesh ref = test::makePants(8);
+  LayoutRequest r = transportRequest();
+  r.param = "carried";
+  FamilyLayout f = layoutReference(ref, r, "pants");
+  ASSERT_TRUE(f.transport) << f.transfer_note;
+  TriMesh other = moved(test::makePants(8), rigid);
+  InstanceQuads a = meshInstance(ref, f, "pants", false), b = meshInstance(other, f, "pants_moved", false);
+  EXPECT_EQ(b.param, "carried");
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"a", "b"}).has_value());
+  const QuadMesh& q0 = referenceQuads(f).quads;
+  ASSERT_EQ(q0.positions.size(), b.quads.positions.size());
+  double worst = 0;
+  for (size_t v = 0; v < q0.positions.size(); ++v) {
+    const auto& p = q0.positions[v];
+    const auto& q = b.quads.positions[v];
+    worst = std::max(worst, (rigid(Vec3(p[0], p[1], p[2])) - Vec3(q[0], q[1], q[2])).norm());
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(b.quality.inverted, 0u);
+}
+
+TEST(Transport, CarriedQuadsWithoutTheTransportAreRefused) {
+  TriMesh ref = test::makePants(8);
+  LayoutRequest r = transportRequest();
+  r.param = "carried";
+  r.transfer = "replay";
+  try {
+    layoutReference(ref, r, "pants");
+    FAIL() << "no error";
+  } catch (const LayoutError& e) {
+    EXPECT_NE(std::string(e.what()).find("--param carried"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--transfer transport"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Transport, LayoutFileKeepsWhatTheTransportNeeds) {
