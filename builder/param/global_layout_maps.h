@@ -18,6 +18,7 @@
 
 #include "field/cross_field.h"
 #include "param/global/seamless_param.h"
+#include "param/global_solve.h"
 #include "param/layout_embedding.h"
 
 namespace isoquad {
@@ -41,6 +42,7 @@ struct GlobalLayoutMaps {
   std::vector<TriMesh> patch_mesh;
   std::vector<std::unique_ptr<UvLocator>> locators;
   GlobalLayoutReport report;
+  std::shared_ptr<const GlobalSolve> solve;        // the parameterization the maps are read from
 
   // Patch p's map (u, v) in [0,1]^2 -> surface point; throws LayoutError outside the patch.
   // It points into this object, which must outlive it.

@@ -248,6 +248,11 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
       return R::failure("seamless parameterization: face " + std::to_string(f.idx()) + " is degenerate (area " +
                         param::num(geo.back().area) + ")");
   }
+  for (const SoftPoint& sp : in.soft)
+    if (sp.face < 0 || size_t(sp.face) >= mesh.n_faces() || !(sp.weight >= 0) || !std::isfinite(sp.target[0]) ||
+        !std::isfinite(sp.target[1]))
+      return R::failure("seamless parameterization: soft point in face " + std::to_string(sp.face) +
+                        ": no such face, or a negative weight or non-finite target");
   std::vector<double> weight(mesh.n_faces(), 1.0);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   bool analysed = false;
@@ -275,6 +280,27 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
           }
           rhs[var[xi]] += sign[xi] * r;
         }
+    }
+    // Soft points: weight * (sum_i b_i x_i - target)^2 per coordinate.
+    for (const SoftPoint& sp : in.soft) {
+      const FaceGeometry& fg = geo[size_t(sp.face)];
+      for (int c = 0; c < 2; ++c) {
+        double fixed_part = -sp.target[size_t(c)];
+        for (int j = 0; j < 3; ++j) {
+          const size_t xj = 2 * size_t(fg.wedge[j]) + size_t(c);
+          fixed_part += sp.bary[size_t(j)] * offset[xj];
+        }
+        for (int i = 0; i < 3; ++i) {
+          const size_t xi = 2 * size_t(fg.wedge[i]) + size_t(c);
+          if (var[xi] < 0) continue;
+          const double bi = sp.weight * sp.bary[size_t(i)] * sign[xi];
+          rhs[var[xi]] -= bi * fixed_part;
+          for (int j = 0; j < 3; ++j) {
+            const size_t xj = 2 * size_t(fg.wedge[j]) + size_t(c);
+            if (var[xj] >= 0) trip.emplace_back(var[xi], var[xj], bi * sp.bary[size_t(j)] * sign[xj]);
+          }
+        }
+      }
     }
     Eigen::VectorXd y;
     if (nvar > 0) {  // (every coordinate fixed: nothing to solve; Eigen is not given empty systems)
@@ -324,6 +350,14 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
       g[c] -= in.scale;
       rep.energy += fg.area * (g[0] * g[0] + g[1] * g[1]);
     }
+  for (const SoftPoint& sp : in.soft) {
+    const FaceGeometry& fg = geo[size_t(sp.face)];
+    for (int c = 0; c < 2; ++c) {
+      double x = -sp.target[size_t(c)];
+      for (int j = 0; j < 3; ++j) x += sp.bary[size_t(j)] * out.uv[size_t(fg.wedge[j])][size_t(c)];
+      rep.soft_energy += sp.weight * x * x;
+    }
+  }
   rep.max_transition_residual = maxTransitionResidual(mesh, cut, in.translation, out.uv);
   for (auto e : mesh.edges()) {
     const IsoEdge ie = isoEdge(mesh, cut, in.iso_edge, e, opt.iso_alignment_tolerance);

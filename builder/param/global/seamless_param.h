@@ -35,6 +35,18 @@ struct FixedCoordinate {
   double value = 0;
 };
 
+// A soft point: weight * |sum_i bary_i uv(corner i of face) - target|^2 is added to the
+// energy (corners in fh_range order from halfedge_handle(face); target in that face's wedges'
+// frame). The weight is in the energy's units per squared parameter unit: displacing the point
+// by one quad from `target` costs as much as `weight` quads of surface whose map gradient is off
+// by its whole length.
+struct SoftPoint {
+  int face = -1;
+  std::array<double, 3> bary{1, 0, 0};
+  UV target{0, 0};
+  double weight = 0;
+};
+
 struct SeamlessInput {
   double scale = 1;  // parameter units per length unit (> 0)
   // Per cut arc (CutGraph::arcs, same order): t of uv(right) = R^k uv(left) + t, in parameter
@@ -44,6 +56,7 @@ struct SeamlessInput {
   // always are.
   std::vector<char> iso_edge;
   std::vector<FixedCoordinate> fixed;
+  std::vector<SoftPoint> soft;  // soft point targets (anchors), may be empty
 };
 
 struct SeamlessOptions {
@@ -65,7 +78,8 @@ struct SeamlessReport {
   size_t iso_edges = 0;         // iso-line edges constrained
   size_t iso_edges_skipped = 0; // iso-line edges no field direction follows (not constrained)
   int pinned = 0;               // coordinates pinned to remove a translational null space (0..2)
-  double energy = 0;            // of the final solve, unweighted
+  double energy = 0;            // of the final solve, unweighted, soft points aside
+  double soft_energy = 0;       // the soft points' term of the final solve
   std::vector<size_t> flipped;  // flipped triangles after each solve (first: before reweighting)
   int rounds = 0;               // reweighting rounds done
   int kept_round = 0;           // the solve returned: the first with the fewest flips
