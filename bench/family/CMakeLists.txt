@@ -19,3 +19,5 @@ target_link_libraries(handle_loops_measure PRIVATE isoquad_decompose)
 # Grid-line kinks of every quad mesh of a --quads-out folder (builder/quads/grid_kink.h).
 add_executable(grid_kinks grid_kinks.cpp)
 target_link_libraries(grid_kinks PRIVATE isoquad_quads)
+add_executable(kink_sites kink_sites.cpp)
+target_link_libraries(kink_sites PRIVATE isoquad_quads isoquad_layout)

@@ -17,6 +17,10 @@ tools=("$iq" "$bld/bench/family/family_drift" "$bld/bench/family/quad_distance" 
 for tool in "${tools[@]}"; do
   [ -x "$tool" ] || { echo "measure_family: $tool is not built (cmake --build $bld --target isoquad family_drift quad_distance grid_kinks affine_drift)" >&2; exit 2; }
 done
+# The validation instances are meshed with the build's --param (it is not stored in layout.json).
+param=()
+args=("$@")
+for i in "${!args[@]}"; do [ "${args[$i]}" = "--param" ] && param=(--param "${args[$((i + 1))]}"); done
 mkdir -p "$out"
 echo "== build ($(date -u +%FT%TZ), $(nproc) cores)"
 /usr/bin/time -v "$iq" build "$fam/params.csv" -o "$out/model.iqrom" --quads-out "$out/quads" --threads 2 "$@" \
@@ -40,7 +44,7 @@ mkdir -p "$out/validation"
 tail -n +2 "$val/params.csv" | while IFS=, read -r -a row; do
   mesh=${row[0]}
   stem=${mesh%.*}
-  "$iq" mesh "$val/$mesh" --layout "$out/quads/layout.json" -o "$out/validation/$stem.obj" --quiet
+  "$iq" mesh "$val/$mesh" --layout "$out/quads/layout.json" -o "$out/validation/$stem.obj" --quiet "${param[@]}"
   sets=()
   for i in $(seq 1 $((${#names[@]} - 1))); do sets+=(--set "${names[$i]}=${row[$i]}"); done
   "$iq" eval "$out/model.iqrom" "${sets[@]}" -o "$out/validation/${stem}_rom.obj" > /dev/null

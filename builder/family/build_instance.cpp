@@ -96,8 +96,8 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
   f.transfer = request.transfer;
-  if (request.param != "patch-maps" && request.param != "global")
-    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global)");
+  if (!knownParam(request.param))
+    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-fixed)");
   f.param = request.param;
   if (request.faces) {
     setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
@@ -146,9 +146,16 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   ExtractOptions extract;
   out.param = family.param;
   Result<std::shared_ptr<GlobalLayoutMaps>> g;  // the maps point into it: alive until the quads are extracted
-  if (family.param == "global") {
+  if (globalParam(family.param)) {
     g = globalLayoutMaps(e);
     if (!g) throw LayoutError(name + ": " + g.error);
+    if (family.param == "global") {
+      // Nodes and free arcs moved where the parameterization puts them (the graph unchanged).
+      OptimizedEmbedding opt = optimizeEmbedding(mesh, curves.value, e, g.value, family.layout);
+      e = opt.embedded, g.value = opt.maps;
+      out.embedding = std::move(opt.report);
+      if (embedded) *embedded = e->layout;
+    }
     for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(g.value->patchMap(int(p)));
     extract.arc_points_from_maps = true;
     out.param_folds = g.value->report.folds;
@@ -157,7 +164,7 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   } else if (family.param == "patch-maps") {
     for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(e->patchMap(int(p)));
   } else {
-    throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global)");
+    throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global, global-fixed)");
   }
   out.quads = extractQuads(e->layout, maps, extract);
   out.layout = e->layout;

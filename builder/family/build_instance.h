@@ -9,6 +9,7 @@
 #include "family/replay_layout.h"
 #include "mesh/read_mesh.h"
 #include "mesh/tri_mesh.h"
+#include "param/embedding_optimization.h"
 #include "quads/quad_mesh.h"
 #include "quads/quality.h"
 #include "quads/surface_distance.h"
@@ -39,6 +40,7 @@ struct InstanceQuads {
   size_t param_folds = 0;             // global: flipped triangles of the seamless parameterization
   size_t param_cones = 0;             // global: the cut's cones (irregular nodes and corners)
   double param_seconds = 0;           // global: field + cut + solve + locators
+  EmbeddingReport embedding;          // "global": the layout embedding optimization
 };
 
 // Returns `path` read and checked as a triangle mesh (self-intersections not checked; CAD files

@@ -31,7 +31,18 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
           {"seconds", q.seconds},
           {"transfer", q.transfer}};
   j["param"] = q.param;
-  if (q.param == "global") j["global_param"] = {{"folds", q.param_folds}, {"cones", q.param_cones}, {"seconds", q.param_seconds}};
+  if (globalParam(q.param)) j["global_param"] = {{"folds", q.param_folds}, {"cones", q.param_cones}, {"seconds", q.param_seconds}};
+  if (q.param == "global") {
+    nlohmann::json h = nlohmann::json::array();
+    for (const EmbeddingIteration& s : q.embedding.history)
+      h.push_back({{"relaxed_energy", s.relaxed_energy}, {"energy", s.energy}, {"anchor_energy", s.anchor_energy},
+                   {"relaxed_folds", s.relaxed_folds}, {"folds", s.folds}, {"moved_nodes", s.moved_nodes},
+                   {"retraced_arcs", s.retraced_arcs}, {"max_shift_quads", s.max_shift}, {"kept", s.kept}, {"note", s.note}});
+    j["embedding_optimization"] = {{"initial_energy", q.embedding.initial_energy}, {"final_energy", q.embedding.final_energy},
+                                   {"iterations", q.embedding.iterations}, {"moves", q.embedding.moves},
+                                   {"max_anchor_distance_quads", q.embedding.max_anchor_distance},
+                                   {"seconds", q.embedding.seconds}, {"history", h}};
+  }
   if (q.transfer == "transport")
     j["transport"] = {{"regions", q.transport.regions},
                       {"flipped", q.transport.flipped},
