@@ -7,3 +7,8 @@ gtest_discover_tests(test_global_param DISCOVERY_TIMEOUT 30)
 add_executable(test_global_layout global_layout_test.cpp)
 target_link_libraries(test_global_layout PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 gtest_discover_tests(test_global_layout DISCOVERY_TIMEOUT 30)
+
+# Layout embedding optimization (node relocation, arcs re-traced) on a hand-made layout.
+add_executable(test_embedding_optimization embedding_optimization_test.cpp)
+target_link_libraries(test_embedding_optimization PRIVATE isoquad_param GTest::gtest_main)
+gtest_discover_tests(test_embedding_optimization DISCOVERY_TIMEOUT 30)

@@ -191,12 +191,15 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
     if (off > tolFor(fc.value)) return contradiction(off, where + " (" + (fc.coord ? "v" : "u") + " = " + param::num(fc.value) + ")");
   }
   // A translation of the whole map that keeps every constraint (no arc turns, no coordinate
-  // fixed) is pinned at a cone (else wedge 0).
+  // fixed, no soft point) is pinned at a cone (else wedge 0).
   bool turns = false;
   for (const CutArc& arc : cut.arcs) turns |= arc.k != 0;
   if (!turns) {
     bool has[2] = {false, false};
     for (const FixedCoordinate& fc : in.fixed) has[fc.coord] = true;
+    // Soft points with weight hold the map in place as well.
+    for (const SoftPoint& sp : in.soft)
+      if (sp.weight > 0) has[0] = has[1] = true;
     size_t w0 = 0;
     if (!cut.cones.empty())
       for (size_t w = 0; w < nw; ++w)
