@@ -48,8 +48,8 @@ int runBuild(int argc, char** argv) {
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
   a.option("param", "HOW", "how each instance's patches are mapped: patch-maps (one map per patch onto its\n"
-           "rectangle, the default), global (one seamless parameterization of the whole instance, nodes and free\n"
-           "arcs moved where it puts them; docs/layout.md, \"Global parameterization\") or global-fixed (without moving them)", std::string("patch-maps"));
+           "rectangle, the default), global (one seamless parameterization of the whole instance; docs/layout.md,\n"
+           "\"Global parameterization\") or global-opt (the same after layout embedding optimization)", std::string("patch-maps"));
   a.option("report", "DIR", "also write DIR/report.html with pictures of the build (as 'isoquad report', plus the\n"
            "ROM fit's time and every instance's leave-one-out error)");
   a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
@@ -68,7 +68,7 @@ int runBuild(int argc, char** argv) {
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
   if (error.empty() && !knownParam(a.get("param")))
-    error = "--param must be patch-maps, global or global-fixed";
+    error = "--param must be patch-maps, global or global-opt";
   ReadOptions read;
   if (error.empty()) readCadOptions(a, read.cad, error, /*unit_is_label=*/true);
   ComponentChoice component;

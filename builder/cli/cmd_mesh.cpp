@@ -28,9 +28,8 @@ int runMesh(int argc, char** argv) {
   a.option("lines-out", "FILE", "also write this instance's layout as lines: .obj, .gltf or .glb (written also when\n"
            "meshing fails after the layout is embedded, e.g. on folded quads)");
   a.option("param", "HOW", "how the patches are mapped: patch-maps (one map per patch, the default), global (one\n"
-           "seamless parameterization of the whole instance after moving nodes and free arcs where it puts them;\n"
-           "docs/layout.md, \"Global parameterization\", \"Layout embedding optimization\") or global-fixed (the same,\n"
-           "nodes and arcs left where the transfer put them)",
+           "seamless parameterization of the whole instance; docs/layout.md, \"Global parameterization\") or global-opt\n"
+           "(the same after moving nodes and free arcs where a relaxed one puts them; \"Layout embedding optimization\")",
            std::string("patch-maps"));
   a.flag("report-json", "print the quality report as JSON on stdout");
   a.flag("no-distance", "skip the two-sided distance to the input");
@@ -42,7 +41,7 @@ int runMesh(int argc, char** argv) {
   ReadOptions read;
   if (a.get("layout").empty()) error = "missing --layout layout.json";
   else if (a.get("o").empty()) error = "missing -o quads.obj";
-  else if (!knownParam(a.get("param"))) error = "--param must be patch-maps, global or global-fixed";
+  else if (!knownParam(a.get("param"))) error = "--param must be patch-maps, global or global-opt";
   else readCadOptions(a, read.cad, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad mesh: %s (see 'isoquad mesh --help')\n", error.c_str());
@@ -78,7 +77,7 @@ int runMesh(int argc, char** argv) {
       if (globalParam(q.param))
         std::printf("global parameterization: %zu cones, %zu folded triangles, %.3g s\n", q.param_cones, q.param_folds,
                     q.param_seconds);
-      if (q.param == "global")
+      if (q.param == "global-opt")
         std::printf("embedding optimization: %d iterations kept, %zu node moves, energy %.4g -> %.4g, %.3g s%s%s\n",
                     q.embedding.iterations, q.embedding.moves, q.embedding.initial_energy, q.embedding.final_energy,
                     q.embedding.seconds, q.embedding.history.empty() || q.embedding.history.back().note.empty() ? "" : "; stopped: ",

@@ -35,7 +35,7 @@ int runPlan(int argc, char** argv) {
   a.option("config", "FILE", "family config JSON (docs/layout.md)");
   a.option("edge-length", "H", "target quad edge length (default: 1% of the reference's bounding-box diagonal)");
   a.option("transfer", "HOW", "replay | transport, as for 'isoquad build'", std::string("replay"));
-  a.option("param", "HOW", "patch-maps | global | global-fixed, as for 'isoquad build'", std::string("patch-maps"));
+  a.option("param", "HOW", "patch-maps | global | global-opt, as for 'isoquad build'", std::string("patch-maps"));
   a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
   a.option("isoquad", "PATH", "the isoquad executable as the nodes see it (default: this one)");
   a.option("sbatch", "LINE", "an extra '#SBATCH LINE' for every job, e.g. --partition=long; repeatable",
@@ -53,7 +53,7 @@ int runPlan(int argc, char** argv) {
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
   if (error.empty() && !knownParam(a.get("param")))
-    error = "--param must be patch-maps, global or global-fixed";
+    error = "--param must be patch-maps, global or global-opt";
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad plan: %s (see 'isoquad plan --help')\n", error.c_str());
     return 2;

@@ -97,7 +97,7 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
   f.transfer = request.transfer;
   if (!knownParam(request.param))
-    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-fixed)");
+    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-opt)");
   f.param = request.param;
   if (request.faces) {
     setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
@@ -149,7 +149,7 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   if (globalParam(family.param)) {
     g = globalLayoutMaps(e);
     if (!g) throw LayoutError(name + ": " + g.error);
-    if (family.param == "global") {
+    if (family.param == "global-opt") {
       // Nodes and free arcs moved where the parameterization puts them (the graph unchanged).
       OptimizedEmbedding opt = optimizeEmbedding(mesh, curves.value, e, g.value, family.layout);
       e = opt.embedded, g.value = opt.maps;
@@ -164,7 +164,7 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   } else if (family.param == "patch-maps") {
     for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(e->patchMap(int(p)));
   } else {
-    throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global, global-fixed)");
+    throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global, global-opt)");
   }
   out.quads = extractQuads(e->layout, maps, extract);
   out.layout = e->layout;

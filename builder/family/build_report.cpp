@@ -32,7 +32,7 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
           {"transfer", q.transfer}};
   j["param"] = q.param;
   if (globalParam(q.param)) j["global_param"] = {{"folds", q.param_folds}, {"cones", q.param_cones}, {"seconds", q.param_seconds}};
-  if (q.param == "global") {
+  if (q.param == "global-opt") {
     nlohmann::json h = nlohmann::json::array();
     for (const EmbeddingIteration& s : q.embedding.history)
       h.push_back({{"relaxed_energy", s.relaxed_energy}, {"energy", s.energy}, {"anchor_energy", s.anchor_energy},

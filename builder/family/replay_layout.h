@@ -21,8 +21,8 @@
 namespace isoquad {
 
 // The parameterizations `param` may name, and whether it is one of the global ones.
-inline bool knownParam(const std::string& p) { return p == "patch-maps" || p == "global" || p == "global-fixed"; }
-inline bool globalParam(const std::string& p) { return p == "global" || p == "global-fixed"; }
+inline bool knownParam(const std::string& p) { return p == "patch-maps" || p == "global" || p == "global-opt"; }
+inline bool globalParam(const std::string& p) { return p == "global" || p == "global-opt"; }
 
 struct FamilyLayout {
   QuadLayout layout;           // the reference's, counts set
@@ -34,9 +34,9 @@ struct FamilyLayout {
   std::string transfer_note;           // why a requested transport fell back to replay
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
   // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default)
-  // or "global" (one seamless parameterization, param/global_layout_maps.h, after layout
-  // embedding optimization, param/embedding_optimization.h) or "global-fixed" (the same
-  // without the optimization: nodes and arcs where the transfer put them). Chosen per run
+  // or "global" (one seamless parameterization, param/global_layout_maps.h, nodes and arcs
+  // where the transfer put them) or "global-opt" (the same after layout embedding
+  // optimization, param/embedding_optimization.h: measured, not the default). Chosen per run
   // by the command (--param), not stored in layout.json.
   std::string param = "patch-maps";
   ComponentChoice component;   // of meshes with several components, the one meshed (every instance)

@@ -71,6 +71,26 @@ TEST(GlobalLayoutMaps, TorusSameConnectivityNoFolds) {
   EXPECT_EQ(b.global.param_cones, 0u);
 }
 
+// global-opt: the embedding optimization runs (its report filled), the layout graph and so the
+// quads' connectivity stay those of the per-patch maps, and a kept iteration lowered the energy.
+TEST(GlobalLayoutMaps, PantsOptimizedEmbeddingKeepsConnectivity) {
+  TriMesh m = test::makePants(12);
+  LayoutRequest r;
+  r.edge_length = 0.1;
+  FamilyLayout f = layoutReference(m, r, "pants");
+  const InstanceQuads patch = meshInstance(m, f, "pants", false);
+  f.param = "global-opt";
+  const InstanceQuads opt = meshInstance(m, f, "pants", false);
+  EXPECT_EQ(opt.param, "global-opt");
+  EXPECT_EQ(opt.quads.quads, patch.quads.quads);
+  EXPECT_EQ(opt.quads.quad_patch, patch.quads.quad_patch);
+  EXPECT_EQ(opt.quality.inverted, 0u);
+  ASSERT_FALSE(opt.embedding.history.empty());
+  EXPECT_GT(opt.embedding.initial_energy, 0);
+  if (opt.embedding.iterations > 0) EXPECT_LT(opt.embedding.final_energy, opt.embedding.initial_energy);
+  else EXPECT_EQ(opt.embedding.final_energy, opt.embedding.initial_energy);
+}
+
 TEST(GlobalLayoutMaps, UnknownParameterizationIsRefusedByName) {
   TriMesh m = test::makeCube(4);
   LayoutRequest r;
