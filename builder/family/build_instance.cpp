@@ -166,7 +166,11 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   } else {
     throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global, global-opt)");
   }
-  out.quads = extractQuads(e->layout, maps, extract);
+  try {
+    out.quads = extractQuads(e->layout, maps, extract);
+  } catch (const LayoutError& err) {
+    throw LayoutError(name + ": " + err.what());  // the instance named: extraction's messages name only the patch
+  }
   out.layout = e->layout;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.quality = elementQuality(out.quads);
