@@ -49,8 +49,9 @@ int runBuild(int argc, char** argv) {
            "docs/layout.md, \"Transport\")", std::string("replay"));
   a.option("param", "HOW", "how each instance's patches are mapped: patch-maps (one map per patch onto its\n"
            "rectangle, the default), global (one seamless parameterization of the whole instance; docs/layout.md,\n"
-           "\"Global parameterization\") or carried (the reference's quads carried by the transport's map; needs\n"
-           "--transfer transport; docs/layout.md, \"Quads carried by the map\")", std::string("patch-maps"));
+           "\"Global parameterization\"), global-opt (the same after layout embedding optimization) or carried (the\n"
+           "reference's quads carried by the transport's map; needs --transfer transport; docs/layout.md, \"Quads carried\n"
+           "by the map\")", std::string("patch-maps"));
   a.option("report", "DIR", "also write DIR/report.html with pictures of the build (as 'isoquad report', plus the\n"
            "ROM fit's time and every instance's leave-one-out error)");
   a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
@@ -68,8 +69,8 @@ int runBuild(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
-  if (error.empty() && a.get("param") != "patch-maps" && a.get("param") != "global" && a.get("param") != "carried")
-    error = "--param must be patch-maps, global or carried";
+  if (error.empty() && !knownParam(a.get("param")))
+    error = "--param must be patch-maps, global, global-opt or carried";
   ReadOptions read;
   if (error.empty()) readCadOptions(a, read.cad, error, /*unit_is_label=*/true);
   ComponentChoice component;

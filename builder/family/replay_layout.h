@@ -21,6 +21,10 @@
 
 namespace isoquad {
 
+// The parameterizations `param` may name, and whether it is one of the global ones.
+inline bool knownParam(const std::string& p) { return p == "patch-maps" || p == "global" || p == "global-opt" || p == "carried"; }
+inline bool globalParam(const std::string& p) { return p == "global" || p == "global-opt"; }
+
 struct FamilyLayout {
   QuadLayout layout;           // the reference's, counts set
   DecompositionRecord record;  // the reference's combinatorial choices
@@ -31,8 +35,10 @@ struct FamilyLayout {
   std::string transfer_note;           // why a requested transport fell back to replay
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
   // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default),
-  // "global" (one seamless parameterization, param/global_layout_maps.h) or "carried" (the
-  // reference's quads carried by the transport's map, carried_quads.h). Chosen per run
+  // "global" (one seamless parameterization, param/global_layout_maps.h, nodes and arcs where
+  // the transfer put them), "global-opt" (the same after layout embedding optimization,
+  // param/embedding_optimization.h: measured, not the default) or "carried" (the reference's
+  // quads carried by the transport's map, carried_quads.h). Chosen per run
   // by the command (--param), not stored in layout.json.
   std::string param = "patch-maps";
   ComponentChoice component;   // of meshes with several components, the one meshed (every instance)
