@@ -1,12 +1,14 @@
 #pragma once
 // Internal to builder/mesh/cad (includes OpenCASCADE): the steps of readCad, one file each.
 #include <string>
+#include <vector>
 
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS_Shape.hxx>
 
 #include "mesh/cad/read_cad.h"
+#include "mesh/cad/remesh_faces.h"
 
 namespace isoquad::cad::detail {
 
@@ -37,13 +39,31 @@ struct BrepIndex {
 // MeshError(name) for an edge with more than two faces.
 void classifyEdges(const std::string& name, const BrepIndex& index, CadMesh& out);
 
-// Triangulates `surface` (BRepMesh, absolute `deflection`, `angle_rad`; then no triangle edge
-// longer than `max_edge`, 0: no limit) and fills out.points, triangles, triangle_face,
-// point_vertex and the edges' polylines: the faces' triangulations joined through each edge's
-// polygon on them, so neighbouring faces share their edge points exactly. Throws MeshError(name)
-// when a face has no triangulation or two faces disagree on an edge.
-void weldTriangulation(const std::string& name, const TopoDS_Shape& surface, const BrepIndex& index,
-                       double deflection, double angle_rad, double max_edge, CadMesh& out);
+// Triangulates every face of `surface` with BRepMesh (absolute linear `deflection`, angular
+// `angle_rad`); throws MeshError(name) when it fails.
+void meshFaces(const std::string& name, const TopoDS_Shape& surface, double deflection, double angle_rad);
+
+// Fills out.points, triangles, triangle_face, point_vertex and the edges' polylines from the
+// faces' BRepMesh triangulations, joined through each edge's polygon on them, so neighbouring
+// faces share their edge points exactly; an edge's segments longer than edge_size[e] (> 0) are
+// split at equal parameter steps, the new points on the exact curve. Throws MeshError(name) when
+// a face has no triangulation or two faces disagree on an edge.
+void weldTriangulation(const std::string& name, const BrepIndex& index, const std::vector<double>& edge_size,
+                       CadMesh& out);
+
+// Returns the triangle size each face is remeshed to (output of meshFaces needed): `max_edge`,
+// shortened on a curved face so that an edge turns the normal by at most `angle_rad` and strays
+// from the surface by at most `deflection` (all absolute, the shape's unit; max_edge 0: all 0).
+std::vector<double> faceSizes(const BrepIndex& index, double max_edge, double deflection, double angle_rad);
+
+// Returns each edge's longest segment: the smallest size of the faces beside it.
+std::vector<double> edgeSizes(const BrepIndex& index, const std::vector<double>& face_size);
+
+// Returns the projection onto the exact faces (edges) of `index`, by face (edge) id; it keeps
+// their geometry. A point is left where it is when its nearest surface (curve) point is more
+// than half the face's (edge's) size away.
+Projector faceProjector(const BrepIndex& index, const std::vector<double>& face_size);
+Projector edgeProjector(const BrepIndex& index, const std::vector<double>& edge_size);
 
 // Returns the short name of the unit of `mm` millimetres ("mm", "m", "in", "cm", "ft", "um"),
 // or "" when it is none of these.

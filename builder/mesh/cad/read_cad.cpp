@@ -1,4 +1,4 @@
-// readCad: load, pick the surface, classify the edges, triangulate and weld, convert units.
+// readCad: load, pick the surface, classify the edges, triangulate, weld and remesh, convert units.
 #include "mesh/cad/read_cad.h"
 
 #include <chrono>
@@ -90,7 +90,13 @@ CadMesh readCadBytes(const std::string& name, const std::string& bytes, const Ca
     const double diag = std::sqrt(box.SquareExtent());
     if (!(diag > 0)) throw MeshError(name, "the B-Rep has an empty bounding box");
     const double deflection = options.deflection * diag, max_edge = options.max_edge * diag;
-    detail::weldTriangulation(name, surface, index, deflection, options.angle_deg * M_PI / 180.0, max_edge, out);
+    const double angle = options.angle_deg * M_PI / 180.0;
+    detail::meshFaces(name, surface, deflection, angle);
+    const std::vector<double> size = detail::faceSizes(index, max_edge, deflection, angle);
+    const std::vector<double> edge_size = detail::edgeSizes(index, size);
+    detail::weldTriangulation(name, index, edge_size, out);
+    if (max_edge > 0)
+      detail::remeshFaces(name, size, detail::faceProjector(index, size), detail::edgeProjector(index, edge_size), out);
     sum.deflection = deflection * sum.scale;
     sum.max_edge = max_edge * sum.scale;
     sum.seconds_mesh = seconds(t1);

@@ -1,15 +1,13 @@
 // BRepMesh per face, then one point set: B-Rep vertices first, each edge's polygon once (split
-// where longer than the largest edge length, new points on the exact curve), each face's own
-// nodes. Every face's triangles are re-indexed through its edges' polygons on its triangulation
+// where longer than the edge's size, new points on the exact curve), each face's own nodes.
+// Every face's triangles are re-indexed through its edges' polygons on its triangulation
 // (BRep_Tool::PolygonOnTriangulation), which is what makes the faces share their edge points
-// exactly and a seam close on itself; then each face is refined in its (u, v) plane.
+// exactly and a seam close on itself.
 #include <cmath>
 
 #include <BRepAdaptor_Curve.hxx>
-#include <BRepAdaptor_Surface.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
-#include <Geom2d_Curve.hxx>
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
 #include <TopExp_Explorer.hxx>
@@ -53,25 +51,15 @@ struct EdgeSamples {
   std::vector<size_t> polygon_at;
 };
 
-// Returns the parameter curve of `e` on `f` that passes through `uv` at parameter t: on a seam,
-// the side the polygon being placed lies on (the curve BRep_Tool picks by the edge's orientation
-// is not always the side of the polygon it picks by that orientation), elsewhere the one curve.
-Handle(Geom2d_Curve) sidePcurve(const TopoDS_Edge& e, const TopoDS_Face& f, const gp_Pnt2d& uv, double t) {
-  double first, last;
-  Handle(Geom2d_Curve) a = BRep_Tool::CurveOnSurface(e, f, first, last);
-  if (a.IsNull() || !BRep_Tool::IsClosed(e, f)) return a;
-  Handle(Geom2d_Curve) b = BRep_Tool::CurveOnSurface(TopoDS::Edge(e.Reversed()), f, first, last);
-  if (b.IsNull()) return a;
-  return a->Value(t).SquareDistance(uv) <= b->Value(t).SquareDistance(uv) ? a : b;
-}
-
 }  // namespace
 
-void weldTriangulation(const std::string& name, const TopoDS_Shape& surface, const BrepIndex& index,
-                       double deflection, double angle_rad, double max_edge, CadMesh& out) {
+void meshFaces(const std::string& name, const TopoDS_Shape& surface, double deflection, double angle_rad) {
   BRepMesh_IncrementalMesh mesher(surface, deflection, /*isRelative=*/false, angle_rad, /*isInParallel=*/false);
   if (!mesher.IsDone()) throw MeshError(name, "BRepMesh could not triangulate the B-Rep");
+}
 
+void weldTriangulation(const std::string& name, const BrepIndex& index, const std::vector<double>& edge_size,
+                       CadMesh& out) {
   for (int v = 1; v <= index.vertices.Extent(); ++v) addPoint(out, BRep_Tool::Pnt(TopoDS::Vertex(index.vertices(v))), v - 1);
 
   // Each edge's polyline, from the polygon on its first face's triangulation.
@@ -90,6 +78,7 @@ void weldTriangulation(const std::string& name, const TopoDS_Shape& surface, con
       throw MeshError(name, "BRepMesh left edge " + std::to_string(i - 1) + " without a polygon on its face");
     const int n = poly->NbNodes();
     const bool forward = runsForward(*poly, *tri, loc, out, c);
+    const double max_edge = edge_size[size_t(i - 1)];
     const bool split = max_edge > 0 && poly->HasParameters() && c.kind != EdgeKind::kDegenerate;
     BRepAdaptor_Curve curve(e);
     c.points = {c.vertices[0]};
@@ -124,10 +113,9 @@ void weldTriangulation(const std::string& name, const TopoDS_Shape& surface, con
     TopLoc_Location loc;
     const Handle(Poly_Triangulation)& tri = BRep_Tool::Triangulation(f, loc);
     if (tri.IsNull()) throw MeshError(name, "BRepMesh left face " + std::to_string(fi - 1) + " without triangles");
-    const bool has_uv = tri->HasUVNodes();
     FaceMesh fm;
     for (int k = 1; k <= tri->NbNodes(); ++k)
-      fm.addNode(has_uv ? tri->UVNode(k) : gp_Pnt2d(), tri->Node(k).Transformed(loc), -1);
+      fm.addNode(tri->Node(k).Transformed(loc), -1);
     for (int t = 1; t <= tri->NbTriangles(); ++t) {
       int a, b, c;
       tri->Triangle(t).Get(a, b, c);
@@ -136,12 +124,10 @@ void weldTriangulation(const std::string& name, const TopoDS_Shape& surface, con
     const auto fail = [&](int edge, const std::string& what) {
       return MeshError(name, "face " + std::to_string(fi - 1) + ", edge " + std::to_string(edge) + ": " + what);
     };
-    bool singular = false;  // a pole or apex on the face: (u, v) squeezes to a point there
     for (TopExp_Explorer x(f, TopAbs_EDGE); x.More(); x.Next()) {
       const TopoDS_Edge& e = TopoDS::Edge(x.Current());  // oriented: a seam's two sides in turn
       const int ei = index.edges.FindIndex(e) - 1;
       const CadEdge& c = out.edges[size_t(ei)];
-      singular = singular || c.kind == EdgeKind::kDegenerate;
       const EdgeSamples& s = samples[size_t(ei)];
       const Handle(Poly_PolygonOnTriangulation)& poly = BRep_Tool::PolygonOnTriangulation(e, tri, loc);
       if (poly.IsNull() || size_t(poly->NbNodes()) != s.polygon_at.size())
@@ -159,29 +145,14 @@ void weldTriangulation(const std::string& name, const TopoDS_Shape& surface, con
         fm.point[size_t(node)] = id;
         nodes[size_t(k)] = node;
       }
-      const Handle(Geom2d_Curve) pcurve =
-          has_uv ? sidePcurve(e, f, fm.uv[size_t(nodes[0])], s.t[0]) : Handle(Geom2d_Curve)();
       for (int k = 0; k + 1 < n; ++k) {
         const int a = nodes[size_t(k)], b = nodes[size_t(k + 1)];
-        fm.on_edge[{std::min(a, b), std::max(a, b)}] = 1;
         std::vector<int> between;
-        for (size_t j = s.polygon_at[size_t(k)] + 1; j < s.polygon_at[size_t(k + 1)]; ++j) {
-          if (pcurve.IsNull() || !has_uv) throw fail(ei, "no parameter curve on the face to place the edge's points");
-          between.push_back(fm.addNode(pcurve->Value(s.t[j]), pointOf(out, c.points[j]), c.points[j]));
-        }
+        for (size_t j = s.polygon_at[size_t(k)] + 1; j < s.polygon_at[size_t(k + 1)]; ++j)
+          between.push_back(fm.addNode(pointOf(out, c.points[j]), c.points[j]));
         if (!between.empty() && !fm.splitBoundary(a, b, between))
           throw fail(ei, "no triangle of the face lies along the edge's polygon");
       }
-    }
-    // Simplification: a face with a pole keeps BRepMesh's own interior (split and flip in
-    // (u, v) fold triangles where (u, v) squeezes to the pole); its edges are still split. So
-    // does a face whose refinement leaves a triangle flat in space (seen next to the seams of
-    // swept B-spline faces; cause not pinned down): refinement must never make a mesh invalid.
-    if (has_uv && !singular && max_edge > 0) {
-      FaceMesh unrefined = fm;
-      fm.refine(BRepAdaptor_Surface(f), max_edge);
-      // Flat: below 1e-9 of a full-size triangle's area (the mesh checks refuse 1e-14 of diag^2).
-      if (!fm.sound(1e-9 * max_edge * max_edge)) fm = std::move(unrefined);
     }
     for (size_t k = 0; k < fm.point.size(); ++k)
       if (fm.point[k] < 0) fm.point[k] = addPoint(out, fm.xyz[k], -1);
