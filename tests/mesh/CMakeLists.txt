@@ -9,6 +9,6 @@ find_package(OpenCASCADE CONFIG REQUIRED)
 add_executable(test_cad cad_test.cpp cad_fixtures.cpp)
 set_source_files_properties(cad_fixtures.cpp PROPERTIES INCLUDE_DIRECTORIES ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(test_cad PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}" ISOQUAD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(test_cad PRIVATE isoquad_mesh TKSTEP TKXSBase TKFillet TKPrim TKBO TKTopAlgo TKBRep TKMath TKernel
+target_link_libraries(test_cad PRIVATE isoquad_mesh TKSTEP TKIGES TKXSBase TKFillet TKPrim TKBO TKTopAlgo TKBRep TKMath TKernel
   GTest::gtest_main)
 gtest_discover_tests(test_cad DISCOVERY_TIMEOUT 30)

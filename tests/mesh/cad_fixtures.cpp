@@ -9,6 +9,8 @@
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Writer.hxx>
 #include <Interface_Static.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopExp.hxx>
@@ -43,11 +45,20 @@ std::string writeBrep(const TopoDS_Shape& shape, const std::string& name) {
   return path;
 }
 
-TopoDS_Shape box() { return BRepPrimAPI_MakeBox(10, 20, 30).Shape(); }
+// IGES in its B-Rep mode (faces, edges and vertices as entities 510/504/502 in a 186 solid).
+std::string writeIges(const TopoDS_Shape& shape, const std::string& name) {
+  const std::string path = tmp(name);
+  IGESControl_Controller::Init();
+  IGESControl_Writer w("MM", /*modecr=BRep*/ 1);
+  if (!w.AddShape(shape) || (w.ComputeModel(), !w.Write(path.c_str()))) throw std::runtime_error("cannot write " + path);
+  return path;
+}
+
+TopoDS_Shape box(double x = 10, double y = 20, double z = 30) { return BRepPrimAPI_MakeBox(x, y, z).Shape(); }
 
 // A box with its four vertical edges rounded (radius 3): the fillets meet the sides tangentially.
-TopoDS_Shape filletedBox() {
-  TopoDS_Shape b = box();
+TopoDS_Shape filletedBox(double x = 10, double y = 20, double z = 30) {
+  TopoDS_Shape b = box(x, y, z);
   BRepFilletAPI_MakeFillet fillet(b);
   TopTools_IndexedMapOfShape edges;
   TopExp::MapShapes(b, TopAbs_EDGE, edges);
@@ -74,6 +85,12 @@ TopoDS_Shell fiveFaces() {
 
 std::string boxStep(const std::string& name, const char* unit) { return writeStep(box(), name, unit); }
 std::string filletedBoxStep(const std::string& name) { return writeStep(filletedBox(), name, "MM"); }
+std::string filletedBoxStep(const std::string& name, double x, double y, double z) {
+  return writeStep(filletedBox(x, y, z), name, "MM");
+}
+std::string filletedBoxIges(const std::string& name, double x, double y, double z) {
+  return writeIges(filletedBox(x, y, z), name);
+}
 std::string cylinderStep(const std::string& name) { return writeStep(BRepPrimAPI_MakeCylinder(5, 10).Shape(), name, "MM"); }
 std::string boxBrep(const std::string& name) { return writeBrep(box(), name); }
 

@@ -7,6 +7,9 @@ namespace cad_fixtures {
 
 std::string boxStep(const std::string& name, const char* unit = "MM");  // 10 x 20 x 30 box
 std::string filletedBoxStep(const std::string& name);  // the box, vertical edges rounded r = 3
+// The same of size x by y by z, as STEP and as IGES (B-Rep mode).
+std::string filletedBoxStep(const std::string& name, double x, double y, double z);
+std::string filletedBoxIges(const std::string& name, double x, double y, double z);
 std::string cylinderStep(const std::string& name);     // r = 5, h = 10
 std::string boxBrep(const std::string& name);          // the box as BREP (no unit)
 std::string assemblyStep(const std::string& name);     // the box and a cylinder: two solids

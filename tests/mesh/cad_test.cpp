@@ -2,6 +2,8 @@
 // fixtures): bad input, B-Rep face ids on triangles, the continuity rule for features, units.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 
@@ -222,4 +224,70 @@ TEST(Cad, AReaderCrashIsANamedError) {
   const std::string e = errorOf(path);
   EXPECT_NE(e.find("reader crashed on this file"), std::string::npos) << e;
   EXPECT_EQ(e.rfind(path, 0), 0u) << e;
+}
+
+TEST(Cad, IgesReadsLikeItsStepTwin) {
+  // The same filleted box written by OpenCASCADE as STEP and as IGES: the same B-Rep (faces,
+  // edges by kind, vertices), so the same features, through either reader.
+  const cad::CadSummary step = summaryOf(filletedBoxStep("twin.step", 10, 20, 30));
+  const std::string iges_path = filletedBoxIges("twin.igs", 10, 20, 30);
+  const cad::CadSummary iges = summaryOf(iges_path);
+  EXPECT_EQ(iges.format, "iges");
+  EXPECT_EQ(iges.unit, "mm");
+  EXPECT_EQ(iges.faces, step.faces);
+  EXPECT_EQ(iges.edges, step.edges);
+  EXPECT_EQ(iges.vertices, step.vertices);
+  EXPECT_EQ(iges.edges_by_kind, step.edges_by_kind);
+  LoadedMesh a = loadCad(filletedBoxStep("twin_features.step", 10, 20, 30)), b = loadCad(iges_path);
+  ASSERT_TRUE(a.mesh && b.mesh);
+  FeatureGraph fa = detectSharpFeatures(*a.mesh), fb = detectSharpFeatures(*b.mesh);
+  EXPECT_EQ(fb.curves.size(), fa.curves.size());
+  EXPECT_EQ(fb.corners.size(), fa.corners.size());
+  EXPECT_EQ(fb.curves.size(), 2u);
+}
+
+TEST(Cad, RemeshedTrianglesAreNearIsotropicAndOnTheBrep) {
+  // The filleted box remeshed at 5 % of its diagonal: faces keep their ids (every triangle of
+  // a flat side lies in its plane), no triangle is a sliver, and the fillets (radius 3, at most
+  // 15 deg of turn per edge) get shorter edges than the flat sides.
+  cad::CadOptions o;
+  o.max_edge = 0.05;
+  const cad::CadMesh m = cad::readCad(filletedBoxStep("remeshed.step", 10, 20, 30), o);
+  const double diag = std::sqrt(10.0 * 10 + 20 * 20 + 30 * 30);
+  double worst_aspect = 0, flat_sum = 0, round_sum = 0;
+  size_t flat_n = 0, round_n = 0;
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    std::array<std::array<double, 3>, 3> p;
+    for (int k = 0; k < 3; ++k) p[size_t(k)] = m.points[size_t(m.triangles[t][size_t(k)])];
+    auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+      return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    };
+    auto len = [](const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
+    const auto u = sub(p[1], p[0]), v = sub(p[2], p[0]);
+    const std::array<double, 3> n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double lmax = std::max({len(u), len(v), len(sub(p[2], p[1]))});
+    worst_aspect = std::max(worst_aspect, lmax * lmax / len(n) * std::sqrt(3.0) / 2);  // 1: equilateral
+    // Triangles of the box's top and bottom (z = 0 or 30) and of a fillet (the rest of the
+    // curved band: not on x = 0/10 or y = 0/20 planes).
+    const bool top = std::abs(p[0][2] - p[1][2]) < 1e-9 && std::abs(p[0][2] - p[2][2]) < 1e-9;
+    bool side = false;
+    for (int axis = 0; axis < 2; ++axis)
+      side = side || (std::abs(p[0][size_t(axis)] - p[1][size_t(axis)]) < 1e-9 &&
+                      std::abs(p[0][size_t(axis)] - p[2][size_t(axis)]) < 1e-9);
+    if (top || side) flat_sum += len(u), ++flat_n;
+    else round_sum += len(u), ++round_n;
+  }
+  EXPECT_LT(worst_aspect, 6.0);
+  ASSERT_GT(flat_n, 0u);
+  ASSERT_GT(round_n, 0u);
+  EXPECT_LT(round_sum / double(round_n), 0.75 * flat_sum / double(flat_n));
+  EXPECT_LT(flat_sum / double(flat_n), 1.34 * 0.05 * diag);
+  // Every point of a fillet triangle lies on its cylinder of radius 3 round a vertical axis at
+  // (3 or 7, 3 or 17): the remesher's points were put back on the exact surface.
+  for (size_t i = 0; i < m.points.size(); ++i) {
+    const auto& q = m.points[i];
+    const double cx = q[0] < 3 ? 3 : q[0] > 7 ? 7 : -1, cy = q[1] < 3 ? 3 : q[1] > 17 ? 17 : -1;
+    if (cx < 0 || cy < 0 || q[2] < 1e-9 || q[2] > 30 - 1e-9) continue;  // a flat side, the top or bottom
+    EXPECT_NEAR(std::hypot(q[0] - cx, q[1] - cy), 3.0, 1e-6) << i;
+  }
 }

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <cmath>
 #include <mutex>
@@ -91,8 +92,18 @@ double igesFlagMm(int flag) {
 
 LoadedShape readIges(const std::string& name, const std::string& bytes) {
   IGESControl_Reader reader;
-  std::istringstream in(bytes);
-  if (reader.ReadStream(name.c_str(), in) != IFSelect_RetDone)
+  // OpenCASCADE 7.6 reads IGES from files only (its IGES work library has no stream reader:
+  // ReadStream always fails), so the bytes go through a temporary file.
+  const char* dir = std::getenv("TMPDIR");
+  std::string tmp = std::string(dir && *dir ? dir : "/tmp") + "/isoquad-iges-XXXXXX";
+  const int fd = mkstemp(tmp.data());
+  if (fd < 0) throw MeshError(name, std::string("cannot make a temporary file to read the IGES from: ") + std::strerror(errno));
+  const bool written = ::write(fd, bytes.data(), bytes.size()) == ssize_t(bytes.size());
+  ::close(fd);
+  const IFSelect_ReturnStatus status = written ? reader.ReadFile(tmp.c_str()) : IFSelect_RetFail;
+  std::remove(tmp.c_str());
+  if (!written) throw MeshError(name, "cannot write the temporary file to read the IGES from (" + tmp + ")");
+  if (status != IFSelect_RetDone)
     throw MeshError(name, "OpenCASCADE cannot read the file as IGES (not an IGES file, or malformed)");
   LoadedShape out;
   out.format = "iges";

@@ -1,13 +1,14 @@
 // Points put back on their exact B-Rep face or edge (for the remeshing): the nearest point of the
-// face's surface (ShapeAnalysis_Surface: analytic for elementary surfaces, a cached grid then
-// Newton for B-splines; periodic and singular surfaces handled) or of the edge's curve
-// (ShapeAnalysis_Curve).
+// face's surface within its (u, v) bounds (GeomAPI_ProjectPointOnSurf, initialised once per
+// face: analytic for elementary surfaces, a grid built once then Newton for the others) or of
+// the edge's curve (ShapeAnalysis_Curve).
 #include <memory>
 
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <ShapeAnalysis_Curve.hxx>
-#include <ShapeAnalysis_Surface.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
@@ -32,19 +33,26 @@ constexpr double kPrecision = 1e-4;
 
 Projector faceProjector(const BrepIndex& index, const std::vector<double>& face_size) {
   struct Faces {
-    std::vector<Handle(ShapeAnalysis_Surface)> surface;
+    std::vector<std::unique_ptr<GeomAPI_ProjectPointOnSurf>> surface;
     std::vector<double> size;
   };
   auto faces = std::make_shared<Faces>();
   faces->size = face_size;
-  for (int i = 1; i <= index.faces.Extent(); ++i)
+  for (int i = 1; i <= index.faces.Extent(); ++i) {
+    const TopoDS_Face& f = TopoDS::Face(index.faces(i));
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(f, u0, u1, v0, v1);
+    faces->surface.push_back(std::make_unique<GeomAPI_ProjectPointOnSurf>());
     // BRep_Tool::Surface(face) applies the face's location: the surface is in the shape's space.
-    faces->surface.push_back(new ShapeAnalysis_Surface(BRep_Tool::Surface(TopoDS::Face(index.faces(i)))));
+    faces->surface.back()->Init(BRep_Tool::Surface(f), u0, u1, v0, v1, kPrecision * face_size[size_t(i - 1)],
+                                Extrema_ExtAlgo_Tree);
+  }
   return [faces](int face, const std::array<double, 3>& p) {
-    ShapeAnalysis_Surface& s = *faces->surface[size_t(face)];
+    GeomAPI_ProjectPointOnSurf& s = *faces->surface[size_t(face)];
     const gp_Pnt x(p[0], p[1], p[2]);
-    const double h = faces->size[size_t(face)];
-    return nearOrSame(s.Value(s.ValueOfUV(x, kPrecision * h)), x, h, p);
+    s.Perform(x);
+    if (!s.IsDone() || s.NbPoints() == 0) return p;
+    return nearOrSame(s.NearestPoint(), x, faces->size[size_t(face)], p);
   };
 }
 
