@@ -44,6 +44,12 @@ double largestCurvature(const TopoDS_Face& f) {
 // within a hundred times the uniform one (gmsh's MeshSizeMin / MeshSizeMax plays this part).
 constexpr double kSmallestFraction = 0.1;
 
+// Two faces that share an edge get sizes within this ratio: the triangles along their edge then
+// have sides within 1.5x of each other (a coarse face beside a fine fillet would otherwise meet
+// the fillet's edge points with slivers). Simplification: the grading is face to face, not
+// within a face (gmsh grows the size smoothly away from a fine boundary instead).
+constexpr double kNeighbourRatio = 1.5;
+
 }  // namespace
 
 std::vector<double> faceSizes(const BrepIndex& index, double max_edge, double deflection, double angle_rad) {
@@ -57,6 +63,20 @@ std::vector<double> faceSizes(const BrepIndex& index, double max_edge, double de
     // h^2 / (8 r) from the arc.
     const double h = std::min({max_edge, angle_rad * r, std::sqrt(8 * r * deflection)});
     size[size_t(i - 1)] = std::max(h, kSmallestFraction * max_edge);
+  }
+  // Shrink each face towards its finer neighbours until no pair is further apart than the ratio
+  // (each pass settles at least one more face, so it ends within the face count).
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 1; i <= index.edges.Extent(); ++i) {
+      const auto& faces = index.edge_faces.FindFromIndex(i);
+      for (const auto& a : faces)
+        for (const auto& b : faces) {
+          double& ha = size[size_t(index.faces.FindIndex(a) - 1)];
+          const double hb = size[size_t(index.faces.FindIndex(b) - 1)];
+          if (ha > kNeighbourRatio * hb) ha = kNeighbourRatio * hb, changed = true;
+        }
+    }
   }
   return size;
 }
