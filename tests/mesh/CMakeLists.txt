@@ -12,3 +12,10 @@ target_compile_definitions(test_cad PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT
 target_link_libraries(test_cad PRIVATE isoquad_mesh TKSTEP TKIGES TKXSBase TKFillet TKPrim TKBO TKTopAlgo TKBRep TKMath TKernel
   GTest::gtest_main)
 gtest_discover_tests(test_cad DISCOVERY_TIMEOUT 30)
+
+# CAD families through layout + meshing (layout on one filleted box, instances meshed with it).
+add_executable(test_cad_family cad_family_test.cpp cad_fixtures.cpp)
+target_compile_definitions(test_cad_family PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
+target_link_libraries(test_cad_family PRIVATE isoquad_family TKSTEP TKIGES TKXSBase TKFillet TKPrim TKBO TKTopAlgo TKBRep
+  TKMath TKernel GTest::gtest_main)
+gtest_discover_tests(test_cad_family DISCOVERY_TIMEOUT 30)

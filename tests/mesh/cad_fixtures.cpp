@@ -2,6 +2,7 @@
 // cannot meet in one translation unit): shapes built and written as STEP or BREP.
 #include "cad_fixtures.h"
 
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -71,6 +72,13 @@ TopoDS_Shape filletedBox(double x = 10, double y = 20, double z = 30) {
   return fillet.Shape();
 }
 
+// An x by y by z box whose side y = y is replaced by a vertical cylinder of radius y round the
+// middle of the side y = 0: six faces of four corners each, like the box, one of them curved.
+TopoDS_Shape archedBox(double x, double y, double z) {
+  const TopoDS_Shape round = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x / 2, 0, -1), gp_Dir(0, 0, 1)), y, z + 2).Shape();
+  return BRepAlgoAPI_Common(box(x, y, z), round).Shape();
+}
+
 TopoDS_Shell fiveFaces() {
   BRep_Builder b;
   TopoDS_Shell open;
@@ -87,6 +95,12 @@ std::string boxStep(const std::string& name, const char* unit) { return writeSte
 std::string filletedBoxStep(const std::string& name) { return writeStep(filletedBox(), name, "MM"); }
 std::string filletedBoxStep(const std::string& name, double x, double y, double z) {
   return writeStep(filletedBox(x, y, z), name, "MM");
+}
+std::string archedBoxStep(const std::string& name, double x, double y, double z) {
+  return writeStep(archedBox(x, y, z), name, "MM");
+}
+std::string archedBoxIges(const std::string& name, double x, double y, double z) {
+  return writeIges(archedBox(x, y, z), name);
 }
 std::string filletedBoxIges(const std::string& name, double x, double y, double z) {
   return writeIges(filletedBox(x, y, z), name);

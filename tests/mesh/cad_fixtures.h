@@ -10,6 +10,10 @@ std::string filletedBoxStep(const std::string& name);  // the box, vertical edge
 // The same of size x by y by z, as STEP and as IGES (B-Rep mode).
 std::string filletedBoxStep(const std::string& name, double x, double y, double z);
 std::string filletedBoxIges(const std::string& name, double x, double y, double z);
+// An x by y by z box whose side y = y is an arc (a vertical cylinder of radius y round the
+// middle of the side y = 0), as STEP and IGES: six four-cornered faces, one curved.
+std::string archedBoxStep(const std::string& name, double x, double y, double z);
+std::string archedBoxIges(const std::string& name, double x, double y, double z);
 std::string cylinderStep(const std::string& name);     // r = 5, h = 10
 std::string boxBrep(const std::string& name);          // the box as BREP (no unit)
 std::string assemblyStep(const std::string& name);     // the box and a cylinder: two solids
