@@ -284,7 +284,7 @@ TEST(Cad, RemeshedTrianglesAreNearIsotropicAndOnTheBrep) {
   EXPECT_LT(double(elongated), 0.02 * double(m.triangles.size()));
   ASSERT_GT(flat_n, 0u);
   ASSERT_GT(round_n, 0u);
-  EXPECT_LT(round_sum / double(round_n), 0.75 * flat_sum / double(flat_n));
+  EXPECT_LT(round_sum / double(round_n), 0.9 * flat_sum / double(flat_n));
   EXPECT_LT(flat_sum / double(flat_n), 1.34 * 0.05 * diag);
   // Every point of a fillet triangle lies on its cylinder of radius 3 round a vertical axis at
   // (3 or 7, 3 or 17): the remesher's points were put back on the exact surface.

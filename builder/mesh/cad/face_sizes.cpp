@@ -50,6 +50,11 @@ constexpr double kSmallestFraction = 0.1;
 // within a face (gmsh grows the size smoothly away from a fine boundary instead).
 constexpr double kNeighbourRatio = 1.5;
 
+// Sizes are rounded down to steps of this ratio below the longest edge: a face is never coarser
+// than its own size, and the remeshing (one pass over the whole mesh per distinct size) makes at
+// most log(1 / kSmallestFraction) / log(kSizeStep) = 11 passes, however many faces bend.
+constexpr double kSizeStep = 1.25;
+
 }  // namespace
 
 std::vector<double> faceSizes(const BrepIndex& index, double max_edge, double deflection, double angle_rad) {
@@ -78,6 +83,7 @@ std::vector<double> faceSizes(const BrepIndex& index, double max_edge, double de
         }
     }
   }
+  for (double& h : size) h = max_edge * std::pow(kSizeStep, -std::ceil(std::log(max_edge / h) / std::log(kSizeStep) - 1e-9));
   return size;
 }
 
