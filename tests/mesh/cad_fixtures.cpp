@@ -2,6 +2,7 @@
 // cannot meet in one translation unit): shapes built and written as STEP or BREP.
 #include "cad_fixtures.h"
 
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -9,6 +10,8 @@
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Writer.hxx>
 #include <Interface_Static.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopExp.hxx>
@@ -43,11 +46,20 @@ std::string writeBrep(const TopoDS_Shape& shape, const std::string& name) {
   return path;
 }
 
-TopoDS_Shape box() { return BRepPrimAPI_MakeBox(10, 20, 30).Shape(); }
+// IGES in its B-Rep mode (faces, edges and vertices as entities 510/504/502 in a 186 solid).
+std::string writeIges(const TopoDS_Shape& shape, const std::string& name) {
+  const std::string path = tmp(name);
+  IGESControl_Controller::Init();
+  IGESControl_Writer w("MM", /*modecr=BRep*/ 1);
+  if (!w.AddShape(shape) || (w.ComputeModel(), !w.Write(path.c_str()))) throw std::runtime_error("cannot write " + path);
+  return path;
+}
+
+TopoDS_Shape box(double x = 10, double y = 20, double z = 30) { return BRepPrimAPI_MakeBox(x, y, z).Shape(); }
 
 // A box with its four vertical edges rounded (radius 3): the fillets meet the sides tangentially.
-TopoDS_Shape filletedBox() {
-  TopoDS_Shape b = box();
+TopoDS_Shape filletedBox(double x = 10, double y = 20, double z = 30) {
+  TopoDS_Shape b = box(x, y, z);
   BRepFilletAPI_MakeFillet fillet(b);
   TopTools_IndexedMapOfShape edges;
   TopExp::MapShapes(b, TopAbs_EDGE, edges);
@@ -58,6 +70,13 @@ TopoDS_Shape filletedBox() {
     if (std::abs(p.X() - q.X()) < 1e-9 && std::abs(p.Y() - q.Y()) < 1e-9) fillet.Add(3.0, TopoDS::Edge(edges(i)));
   }
   return fillet.Shape();
+}
+
+// An x by y by z box whose side y = y is replaced by a vertical cylinder of radius y round the
+// middle of the side y = 0: six faces of four corners each, like the box, one of them curved.
+TopoDS_Shape archedBox(double x, double y, double z) {
+  const TopoDS_Shape round = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x / 2, 0, -1), gp_Dir(0, 0, 1)), y, z + 2).Shape();
+  return BRepAlgoAPI_Common(box(x, y, z), round).Shape();
 }
 
 TopoDS_Shell fiveFaces() {
@@ -74,6 +93,18 @@ TopoDS_Shell fiveFaces() {
 
 std::string boxStep(const std::string& name, const char* unit) { return writeStep(box(), name, unit); }
 std::string filletedBoxStep(const std::string& name) { return writeStep(filletedBox(), name, "MM"); }
+std::string filletedBoxStep(const std::string& name, double x, double y, double z) {
+  return writeStep(filletedBox(x, y, z), name, "MM");
+}
+std::string archedBoxStep(const std::string& name, double x, double y, double z) {
+  return writeStep(archedBox(x, y, z), name, "MM");
+}
+std::string archedBoxIges(const std::string& name, double x, double y, double z) {
+  return writeIges(archedBox(x, y, z), name);
+}
+std::string filletedBoxIges(const std::string& name, double x, double y, double z) {
+  return writeIges(filletedBox(x, y, z), name);
+}
 std::string cylinderStep(const std::string& name) { return writeStep(BRepPrimAPI_MakeCylinder(5, 10).Shape(), name, "MM"); }
 std::string boxBrep(const std::string& name) { return writeBrep(box(), name); }
 
