@@ -254,7 +254,7 @@ std::string pantsPieces(const std::string& file, const InspectOptions& options, 
   auto names = describeRegions(in.regions, in.loops);
   for (size_t k = 0; k < in.regions.regions.size(); ++k) {
     const Region& g = in.regions.regions[k];
-    if (g.kind != "pant" && g.kind.rfind("loops-", 0) != 0) continue;
+    if (!g.kind.is(RegionClass::Pant) && !g.kind.is(RegionClass::LoopsN)) continue;
     const Patch& P = in.regions.cut.patches[g.patch];
     PantsPiece p{"", names[k], &P.mesh, std::vector<int>(P.mesh.n_faces())};
     std::vector<int> ids;

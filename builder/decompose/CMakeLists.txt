@@ -3,6 +3,8 @@
 # (nodes + arcs on the surface) of a whole mesh, replayable on every instance of a family.
 add_library(isoquad_decompose STATIC
   loops.cpp
+  region_kind.cpp
+  schemes.cpp
   feature_regions.cpp
   templates.cpp
   pant_ring.cpp

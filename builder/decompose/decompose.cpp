@@ -48,7 +48,8 @@ Result<LayoutCurves> Builder::run() {
   if (!regions) return R::failure(regions.error);
   out_.regions = describeRegions(regions.value, loops_);
   for (auto& g : regions.value.regions) out_.record.region_kinds.push_back(g.kind);
-  std::sort(out_.record.region_kinds.begin(), out_.record.region_kinds.end());
+  std::sort(out_.record.region_kinds.begin(), out_.record.region_kinds.end(),
+            [](const RegionKind& a, const RegionKind& b) { return a.name() < b.name(); });
   if (rec_ && out_.record.region_kinds != rec_->region_kinds)
     return R::failure("feature regions differ from the reference's (" + join(out_.record.region_kinds) +
                       " vs " + join(rec_->region_kinds) + ")");
@@ -59,9 +60,9 @@ Result<LayoutCurves> Builder::run() {
   }
   if (auto e = cornerRegions(regions.value); !e.empty()) return R::failure(e);
   for (size_t i = 0; i < regions.value.regions.size(); ++i) {
-    const std::string& k = regions.value.regions[i].kind;
-    if (k != "pant" && k != "annulus" && k != "disk" && k.rfind("loops-", 0) != 0 && k.rfind("genus-", 0) != 0)
-      return R::failure(out_.regions[i] + ": no template for a " + k + " region in this build (known: pant, annulus, loops-n, genus-g-loops-n, disk with 4 corners)");
+    const RegionKind& k = regions.value.regions[i].kind;
+    if (k.is(RegionClass::Sphere))
+      return R::failure(out_.regions[i] + ": no template for a " + k.name() + " region in this build (known: pant, annulus, loops-n, genus-g-loops-n, disk with 4 corners)");
   }
   cornerNodes();
   if (auto e = cutIntoPants(regions.value); !e.empty()) return R::failure(e);
@@ -88,10 +89,10 @@ Result<LayoutCurves> Builder::run() {
 }
 
 // The regions whose kind starts with `prefix`, as (sorted loop ids, region index), in that order.
-std::vector<std::pair<std::vector<int>, int>> Builder::regionsByLoops(const FeatureRegions& regions, const std::string& prefix) {
+std::vector<std::pair<std::vector<int>, int>> Builder::regionsByLoops(const FeatureRegions& regions, RegionClass cls) {
   std::vector<std::pair<std::vector<int>, int>> order;
   for (size_t i = 0; i < regions.regions.size(); ++i) {
-    if (regions.regions[i].kind.rfind(prefix, 0) != 0) continue;
+    if (!regions.regions[i].kind.is(cls)) continue;
     std::vector<int> ids;
     for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
     std::sort(ids.begin(), ids.end());
@@ -108,7 +109,7 @@ std::vector<std::pair<std::vector<int>, int>> Builder::regionsByLoops(const Feat
 // the junction squares of two neighbouring pants). Then the genus-g regions, the same way
 // after their handle loops (genusRegions).
 std::string Builder::cutIntoPants(const FeatureRegions& regions) {
-  const auto order = regionsByLoops(regions, "loops-");
+  const auto order = regionsByLoops(regions, RegionClass::LoopsN);
   if (rec_ && order.size() != rec_->region_schemes.size())
     return std::to_string(order.size()) + " loops-n regions, the layout records the schemes of " +
            std::to_string(rec_->region_schemes.size()) + (rec_->region_schemes.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : "");
@@ -117,17 +118,17 @@ std::string Builder::cutIntoPants(const FeatureRegions& regions) {
     const Region& g = regions.regions[size_t(order[k].second)];
     const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
     std::string& where = out_.regions[size_t(order[k].second)];
-    std::string scheme = rec_ ? rec_->region_schemes[k] : opt_.templates.loops.scheme;
-    if (scheme == "sectors") {
+    LoopsScheme scheme = rec_ ? rec_->region_schemes[k] : opt_.templates.loops.scheme;
+    if (scheme == LoopsScheme::Sectors) {
       const SectorsRecord* sr = rec_ ? &rec_->region_sectors[sectors_used++] : nullptr;
       const std::string e = sectorRegion(regions, g, where, sr);
       if (e.empty()) {
         out_.record.region_schemes.push_back(scheme);
         continue;
       }
-      if (rec_ || opt_.templates.loops.fallback.empty()) return e;
+      if (rec_ || !opt_.templates.loops.fallback) return e;
       where += " (sectors do not apply: " + e + "; pants instead)";
-      scheme = opt_.templates.loops.fallback;
+      scheme = *opt_.templates.loops.fallback;
     }
     if (rec_ && pants_used >= rec_->region_pants.size()) return where + ": the layout records no pants decomposition for it";
     auto pd = rec_ ? replayPants(rm, rec_->region_pants[pants_used++], where) : decomposePants(rm, opt_.pants_criterion);
@@ -136,7 +137,7 @@ std::string Builder::cutIntoPants(const FeatureRegions& regions) {
     if (!relaxed) return where + ": pants cycles off the holes: " + relaxed.error;
     for (const SurfaceCurve& c : relaxed.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
     out_.record.region_pants.push_back(pd.value.record);
-    out_.record.region_schemes.push_back("pants");
+    out_.record.region_schemes.push_back(LoopsScheme::Pants);
   }
   return genusRegions(regions);
 }
@@ -206,7 +207,7 @@ void Builder::addCycle(SurfaceCurve on_input, bool handle) {
 // loops, then the genus-0 remainder into pants (genus_cut.h); both kinds of curve become
 // cycles on the input, each handle loop once (its two sides get two ids: nameCycleLoops).
 std::string Builder::genusRegions(const FeatureRegions& regions) {
-  const auto order = regionsByLoops(regions, "genus-");
+  const auto order = regionsByLoops(regions, RegionClass::Genus);
   if (rec_ && order.size() != rec_->region_handles.size())
     return std::to_string(order.size()) + " genus-g regions, the layout records handle loops of " +
            std::to_string(rec_->region_handles.size()) +
@@ -256,9 +257,9 @@ std::string Builder::nameCycleLoops(FeatureRegions& r) const {
   return "";
 }
 
-std::string Builder::join(const std::vector<std::string>& v) {
+std::string Builder::join(const std::vector<RegionKind>& v) {
   std::string s;
-  for (auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (auto& x : v) s += (s.empty() ? "" : ", ") + x.name();
   return s;
 }
 

@@ -29,7 +29,9 @@
 #include "decompose/pants_decomposition.h"
 #include "decompose/templates.h"
 #include "mesh/sharp_features.h"
-#include "surface/result.h"
+#include "decompose/region_kind.h"
+#include "decompose/schemes.h"
+#include "util/result.h"
 #include "surface/surface_point.h"
 
 namespace isoquad {
@@ -64,8 +66,8 @@ struct SectorsRecord {
 struct DecompositionRecord {
   std::vector<MeshLoop> loops;
   std::vector<int> pant_hubs;
-  std::vector<std::string> region_kinds;
-  std::vector<std::string> pant_schemes;  // per pant region, the template scheme used (replayed as is)
+  std::vector<RegionKind> region_kinds;  // sorted by name
+  std::vector<PantScheme> pant_schemes;  // per pant region, the template scheme used (replayed as is)
   // Per pant (as pant_hubs), the four-cuboid's corner fractions (FourCuboidOptions): 1/4, 1/4
   // unless feature points moved them (and for the other schemes). Older layouts: all 1/4.
   std::vector<std::array<double, 2>> pant_corner_fractions;
@@ -80,9 +82,9 @@ struct DecompositionRecord {
   // Per pant cut out of a loops-n region (in pant order), the level of its hub square's
   // iso-curve (smooth hub; 0 for a sharp hub); other pants use the template's level.
   std::vector<double> pant_levels;
-  // Per loops-n feature region (ordered by their sorted loop ids), its scheme: "sectors" or
-  // "pants" (layouts written before sectors: all "pants").
-  std::vector<std::string> region_schemes;
+  // Per loops-n feature region (ordered by their sorted loop ids), its scheme: sectors or
+  // pants (layouts written before sectors: all pants).
+  std::vector<LoopsScheme> region_schemes;
   // Per loops-n region laid out as sectors, in that order.
   std::vector<SectorsRecord> region_sectors;
   // Per loops-n region cut into pants, in that order, its pants decomposition.

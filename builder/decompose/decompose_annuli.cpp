@@ -218,7 +218,7 @@ std::string Builder::annuliWave(const FeatureRegions& fr) {
   for (size_t i = 0; i < fr.regions.size(); ++i) {
     const Region& g = fr.regions[i];
     const Patch& P = fr.cut.patches[g.patch];
-    if (g.kind == "disk") {  // a finished patch (four-cuboid pant; the embedding checks its corners), or a face to split
+    if (g.kind.is(RegionClass::Disk)) {  // a finished patch (four-cuboid pant; the embedding checks its corners), or a face to split
       if (g.loops.size() != 1) continue;
       auto found = nodesOnLoop(P.mesh, g.loops[0].vertices);
       if (found.size() <= 4) continue;
@@ -226,9 +226,9 @@ std::string Builder::annuliWave(const FeatureRegions& fr) {
       split = true;
       continue;
     }
-    if (g.kind != "annulus")
+    if (!g.kind.is(RegionClass::Annulus))
       return "after the pant rings, region " + std::to_string(i) + " (" + std::to_string(P.mesh.n_faces()) +
-             " faces) is a " + g.kind + ", expected an annulus";
+             " faces) is a " + g.kind.name() + ", expected an annulus";
     Job job{{}, int(i), {}};
     for (size_t l = 0; l < 2; ++l) {
       job.found[l] = nodesOnLoop(P.mesh, g.loops[l].vertices);

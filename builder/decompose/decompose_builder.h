@@ -28,14 +28,14 @@ class Builder {
 
  private:
   // decompose.cpp: loops, regions, loops-n and genus-g regions, nodes and arcs.
-  static std::vector<std::pair<std::vector<int>, int>> regionsByLoops(const FeatureRegions& regions, const std::string& prefix);
+  static std::vector<std::pair<std::vector<int>, int>> regionsByLoops(const FeatureRegions& regions, RegionClass cls);
   std::string cutIntoPants(const FeatureRegions& regions);
   std::string sectorRegion(const FeatureRegions& regions, const Region& g, const std::string& where, const SectorsRecord* rec);
   void addCycle(SurfaceCurve on_input, bool handle);
   std::string genusRegions(const FeatureRegions& regions);
   std::string nameCycleLoops(FeatureRegions& r) const;
   bool isSharp(int id) const { return id >= 0 && size_t(id) < loops_.size() && loops_[size_t(id)].sharp; }
-  static std::string join(const std::vector<std::string>& v);
+  static std::string join(const std::vector<RegionKind>& v);
   int addNode(const SurfacePoint& p, bool sharp);
   void addArc(SurfaceCurve c, int from, int to, bool sharp);
   std::string loopName(int id) const;

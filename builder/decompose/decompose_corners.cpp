@@ -24,7 +24,7 @@ std::string Builder::cornerRegions(const FeatureRegions& fr) const {
   for (size_t i = 0; i < fr.regions.size(); ++i) {
     const Region& g = fr.regions[i];
     const std::string& name = out_.regions[i];
-    if (g.kind == "disk" && g.loops.size() == 1 && (g.loops[0].mesh_loop < 0 || !isCornerLoop(loops_[size_t(g.loops[0].mesh_loop)])))
+    if (g.kind.is(RegionClass::Disk) && g.loops.size() == 1 && (g.loops[0].mesh_loop < 0 || !isCornerLoop(loops_[size_t(g.loops[0].mesh_loop)])))
       return name + ": a disk with 0 corners on its rim inside a larger surface: no template (a one-patch disk needs " +
              std::to_string(opt_.templates.disk.corners) + " corners; the O-grid is for a whole-mesh disk)";
     if (!any) continue;
@@ -32,15 +32,15 @@ std::string Builder::cornerRegions(const FeatureRegions& fr) const {
       if (l.mesh_loop < 0) return name + ": a loop follows no boundary, closed sharp curve or face rim";
       const size_t c = loops_[size_t(l.mesh_loop)].corner_points.size();
       const std::string count = std::to_string(c) + " corners on loop " + std::to_string(l.mesh_loop);
-      if (g.kind == "disk") {
+      if (g.kind.is(RegionClass::Disk)) {
         if (c != size_t(opt_.templates.disk.corners))
           return name + ": a disk with " + count + ": the one-patch disk template needs " + std::to_string(opt_.templates.disk.corners);
-      } else if (g.kind == "pant") {
+      } else if (g.kind.is(RegionClass::Pant)) {
         if (c != 0 && c != size_t(opt_.templates.corner_loop.pant_leg_corners))
           return name + ": " + count + ": a pant loop with corners needs " + std::to_string(opt_.templates.corner_loop.pant_leg_corners) +
                  " (the four-cuboid's branch square has 4 nodes)";
       } else if (c != 0) {
-        return name + ": " + count + ": no template puts corners on the loops of a region of kind " + g.kind;
+        return name + ": " + count + ": no template puts corners on the loops of a region of kind " + g.kind.name();
       }
     }
   }
@@ -85,8 +85,8 @@ void Builder::sideArc(const std::vector<int>& loop, int a, int b, bool sharp) {
 std::optional<std::string> Builder::directLayout(const FeatureRegions& regions) {
   if (regions.regions.size() != 1) return std::nullopt;
   const Region& g = regions.regions[0];
-  if (loops_.empty() && g.kind == "genus-1-loops-0") return torus();
-  if (loops_.size() != 1 || loops_[0].sharp || g.kind != "disk") return std::nullopt;
+  if (loops_.empty() && g.kind == RegionKind{RegionClass::Genus, 1, 0}) return torus();
+  if (loops_.size() != 1 || loops_[0].sharp || !g.kind.is(RegionClass::Disk)) return std::nullopt;
   std::optional<DiskFrame> frame;
   if (rec_) {
     if (rec_->disk_frames.size() != 1) return "the reference recorded no O-grid frame for this disk";

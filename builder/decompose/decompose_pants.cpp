@@ -32,19 +32,19 @@ int Builder::chooseHub(const Region& g, size_t pant_index, std::string& error) c
     return h;
   }
   if (!corner.empty()) return corner[0];
-  for (const std::string& rule : opt_.templates.pant.hub_rule) {
-    if (rule == "config" && opt_.hub_near) {
+  for (HubRule rule : opt_.templates.pant.hub_rule) {
+    if (rule == HubRule::Config && opt_.hub_near) {
       return *std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
         return (loops_[a].centroid - *opt_.hub_near).norm() < (loops_[b].centroid - *opt_.hub_near).norm();
       });
     }
-    if (rule == "sharp") {
+    if (rule == HubRule::Sharp) {
       int n = 0, s = -1;
       for (int i : ids) if (loops_[i].sharp) ++n, s = i;
       if (n == 1) return s;
     }
-    if (rule == "shortest" || rule == "longest") {
-      const bool shortest = rule == "shortest";
+    if (rule == HubRule::Shortest || rule == HubRule::Longest) {
+      const bool shortest = rule == HubRule::Shortest;
       return *std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
         return shortest ? loops_[a].length < loops_[b].length : loops_[a].length > loops_[b].length;
       });
@@ -92,7 +92,7 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
   std::vector<std::string> names;  // describeRegions, with the cycles named
   for (size_t i = 0; i < regions.regions.size(); ++i) {
     const Region& g = regions.regions[i];
-    std::string s = "region " + std::to_string(i) + ": " + g.kind + " (" +
+    std::string s = "region " + std::to_string(i) + ": " + g.kind.name() + " (" +
                     std::to_string(regions.cut.patches[size_t(g.patch)].mesh.n_faces()) + " faces), loops:";
     for (const RegionLoop& l : g.loops)
       s += l.mesh_loop < 0 ? std::string(" [cut arcs]")
@@ -104,7 +104,7 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
   }
   std::vector<std::pair<std::vector<int>, int>> order;
   for (size_t i = 0; i < regions.regions.size(); ++i) {
-    if (regions.regions[i].kind != "pant") continue;
+    if (!regions.regions[i].kind.is(RegionClass::Pant)) continue;
     std::vector<int> ids;
     for (auto& l : regions.regions[i].loops) ids.push_back(l.mesh_loop);
     std::sort(ids.begin(), ids.end());
@@ -134,23 +134,23 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
     std::sort(others.begin(), others.end(), [](auto a, auto b) { return a->mesh_loop < b->mesh_loop; });
     const std::vector<Vec3> points = featurePointsOf(hub);
     const bool corner_hub = isCornerLoop(loops_[size_t(hub)]);
-    const std::string scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k]
+    const PantScheme scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k]
                                : corner_hub                          ? opt_.templates.pant.corner_hub
                                                                      : opt_.templates.pant.scheme;
     out_.record.pant_schemes.push_back(scheme);
-    if (!points.empty() && scheme != "four-cuboid")
+    if (!points.empty() && scheme != PantScheme::FourCuboid)
       return names[order[k].second] + ": " + std::to_string(points.size()) + " feature points lie nearest its hub loop " +
-             std::to_string(hub) + ", but its scheme " + scheme + (corner_hub ? " (a corner-loop hub)" : "") +
+             std::to_string(hub) + ", but its scheme " + schemeName(scheme) + (corner_hub ? " (a corner-loop hub)" : "") +
              " takes none: only a four-cuboid's hub square takes feature points";
-    if (scheme != "four-cuboid") out_.record.pant_corner_fractions.push_back({0.25, 0.25}), out_.record.pant_square_curvature.push_back(0);
+    if (scheme != PantScheme::FourCuboid) out_.record.pant_corner_fractions.push_back({0.25, 0.25}), out_.record.pant_square_curvature.push_back(0);
     if (corner_hub) {
-      if (scheme != "four-cuboid" && scheme != "corner-grid")
-        return names[order[k].second] + ": the " + scheme + " scheme has no corner-loop hub (corner-grid and four-cuboid have)";
-      if (auto e = cornerHubPant(regions, g, *hl, hub, others, names[order[k].second], scheme == "corner-grid"); !e.empty()) return e;
+      if (scheme != PantScheme::FourCuboid && scheme != PantScheme::CornerGrid)
+        return names[order[k].second] + ": the " + schemeName(scheme) + " scheme has no corner-loop hub (corner-grid and four-cuboid have)";
+      if (auto e = cornerHubPant(regions, g, *hl, hub, others, names[order[k].second], scheme == PantScheme::CornerGrid); !e.empty()) return e;
       continue;
     }
-    if (scheme == "corner-grid") return names[order[k].second] + ": the corner-grid scheme needs a corner-loop hub";
-    if (scheme == "four-cuboid") {  // central cuboid here; its branches are annuli (annuli())
+    if (scheme == PantScheme::CornerGrid) return names[order[k].second] + ": the corner-grid scheme needs a corner-loop hub";
+    if (scheme == PantScheme::FourCuboid) {  // central cuboid here; its branches are annuli (annuli())
       FourCuboidOptions fo;
       fo.hub_square_level = opt_.templates.pant.hub_square_level;
       fo.hub_square = opt_.templates.pant.hub_square;  // the level found on every instance anew
@@ -158,7 +158,7 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       if (rec_) {
         if (k >= rec_->pant_corner_fractions.size()) return names[order[k].second] + ": the layout records no corner fractions for it";
         fo.corner_fractions = rec_->pant_corner_fractions[k];
-        fo.hub_square = k < rec_->pant_square_curvature.size() && rec_->pant_square_curvature[k] ? "curvature" : "level";
+        fo.hub_square = k < rec_->pant_square_curvature.size() && rec_->pant_square_curvature[k] ? HubSquare::Curvature : HubSquare::Level;
       } else {
         fo.corner_points = points;
       }
@@ -167,17 +167,17 @@ std::string Builder::pants(const FeatureRegions& regions, std::vector<char>& hub
       const int branch_loop[3] = {others[0]->mesh_loop, others[1]->mesh_loop, hub};
       for (size_t l = 0; l < 3 && rec_; ++l)
         if (size_t(branch_loop[l]) < rec_->loop_directions.size()) fo.branch_directions[l] = rec_->loop_directions[size_t(branch_loop[l])];
-      for (size_t l = 0; l < (sh ? 2u : 3u) && rec_ && fo.construction == "paper-maps"; ++l)
+      for (size_t l = 0; l < (sh ? 2u : 3u) && rec_ && fo.construction == CuboidConstruction::PaperMaps; ++l)
         if (fo.branch_directions[l].size() != 4)
           return names[order[k].second] + ": the layout records " + std::to_string(fo.branch_directions[l].size()) +
                  " directions of D on " + loopName(branch_loop[l]) + ", paper-maps needs 4: rerun 'isoquad layout'";
       if (sh) fo.branch_directions[2].clear();  // a sharp hub's branch (another region) keeps the annulus template's
       // paper-maps on a sharp hub: the leg maps on the pant with the real branch across the hub
       // (the annulus region on the loop's other side), as the paper's pant has it.
-      if (sh && fo.construction == "paper-maps")
+      if (sh && fo.construction == CuboidConstruction::PaperMaps)
         for (size_t j = 0; j < regions.regions.size(); ++j) {
           const Region& o = regions.regions[j];
-          if (int(j) == order[k].second || o.kind != "annulus") continue;
+          if (int(j) == order[k].second || !o.kind.is(RegionClass::Annulus)) continue;
           for (const RegionLoop& l : o.loops)
             if (l.mesh_loop == hub) fo.hub_branch = &regions.cut.patches[size_t(o.patch)].mesh, fo.hub_branch_loop = l.vertices;
         }
@@ -296,7 +296,7 @@ std::string Builder::cyclePant(const FeatureRegions& regions, const Region& g, s
                       std::vector<char>& hub_used) {
   std::vector<int> candidates, cycles;
   if (rec_) {
-    if (k >= rec_->pant_hubs.size() || rec_->pant_schemes[k] != "four-cuboid")
+    if (k >= rec_->pant_hubs.size() || rec_->pant_schemes[k] != PantScheme::FourCuboid)
       return name + ": the reference has no four-cuboid pant " + std::to_string(k);
     candidates = {rec_->pant_hubs[k]};
   } else {
@@ -372,7 +372,7 @@ std::string Builder::cyclePant(const FeatureRegions& regions, const Region& g, s
     ++levels_used_;
     out_.record.pant_levels.push_back(best.level);
     out_.record.pant_hubs.push_back(best.hub);
-    out_.record.pant_schemes.push_back("four-cuboid");
+    out_.record.pant_schemes.push_back(PantScheme::FourCuboid);
     out_.record.pant_corner_fractions.push_back(best.fc.corner_fractions);
     out_.record.pant_square_curvature.push_back(0);  // a loops-n region's pants: recorded levels (pant_levels)
     std::array<int, 8> ids;

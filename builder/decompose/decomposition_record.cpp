@@ -21,12 +21,16 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
     for (auto& v : per_loop) d.push_back({v[0], v[1], v[2]});
     dirs.push_back(d);
   }
-  nlohmann::json out{{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", r.region_kinds},
-                     {"pant_schemes", r.pant_schemes}, {"loop_node_directions", dirs}};
+  std::vector<std::string> kinds, pant_schemes, region_schemes;
+  for (const RegionKind& k : r.region_kinds) kinds.push_back(k.name());
+  for (PantScheme s : r.pant_schemes) pant_schemes.push_back(schemeName(s));
+  for (LoopsScheme s : r.region_schemes) region_schemes.push_back(schemeName(s));
+  nlohmann::json out{{"loops", loops}, {"pant_hubs", r.pant_hubs}, {"region_kinds", kinds},
+                     {"pant_schemes", pant_schemes}, {"loop_node_directions", dirs}};
   nlohmann::json pants = nlohmann::json::array();
   for (auto& p : r.region_pants) pants.push_back(pantsRecordToJson(p));
   out["region_pants"] = pants;
-  out["region_schemes"] = r.region_schemes;
+  out["region_schemes"] = region_schemes;
   out["region_sectors"] = nlohmann::json::array();
   for (auto& s : r.region_sectors) out["region_sectors"].push_back({{"inner", s.inner}, {"outer", s.outer}, {"holes", s.holes}});
   out["pant_levels"] = r.pant_levels;
@@ -69,9 +73,17 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
       r.loops.push_back(m);
     }
     r.pant_hubs = j.at("pant_hubs").get<std::vector<int>>();
-    r.region_kinds = j.at("region_kinds").get<std::vector<std::string>>();
+    for (const std::string& name : j.at("region_kinds").get<std::vector<std::string>>()) {
+      auto k = RegionKind::parse(name);
+      if (!k) throw std::runtime_error("region_kinds: " + k.error);
+      r.region_kinds.push_back(k.value);
+    }
     // Layout files from before the four-cuboid scheme used hub-ring on every pant.
-    r.pant_schemes = j.value("pant_schemes", std::vector<std::string>(r.pant_hubs.size(), "hub-ring"));
+    for (const std::string& name : j.value("pant_schemes", std::vector<std::string>(r.pant_hubs.size(), "hub-ring"))) {
+      const auto s = parseScheme<PantScheme>(name);
+      if (!s) return R::failure(source + ": pant scheme '" + name + "' is unknown");
+      r.pant_schemes.push_back(*s);
+    }
     // Layout files from before feature points: every four-cuboid by the quarter-length rule.
     r.pant_corner_fractions = j.value("pant_corner_fractions", std::vector<std::array<double, 2>>(r.pant_hubs.size(), {0.25, 0.25}));
     // Layout files from before the curvature rule: every smooth hub square at the fixed level.
@@ -170,28 +182,28 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
   }
   // Absent in layouts written before the sectors scheme: every loops-n region was cut into pants.
   try {
-    r.region_schemes = j.value("region_schemes", std::vector<std::string>(r.region_pants.size(), "pants"));
+    for (const std::string& name : j.value("region_schemes", std::vector<std::string>(r.region_pants.size(), "pants"))) {
+      const auto s = parseScheme<LoopsScheme>(name);
+      if (!s) return R::failure(source + ": loops-n scheme '" + name + "' is unknown");
+      r.region_schemes.push_back(*s);
+    }
     if (j.contains("region_sectors"))
       for (auto& s : j.at("region_sectors"))
         r.region_sectors.push_back({s.at("inner").get<int>(), s.at("outer").get<int>(), s.at("holes").get<std::vector<int>>()});
   } catch (const std::exception& e) {
     return R::failure(source + ": bad \"decomposition\" record: region_schemes / region_sectors: " + e.what());
   }
-  const auto sector_regions = size_t(std::count(r.region_schemes.begin(), r.region_schemes.end(), "sectors"));
+  const auto sector_regions = size_t(std::count(r.region_schemes.begin(), r.region_schemes.end(), LoopsScheme::Sectors));
   if (sector_regions != r.region_sectors.size() || r.region_schemes.size() - sector_regions != r.region_pants.size())
     return R::failure(source + ": region_schemes names " + std::to_string(sector_regions) + " sector and " +
                       std::to_string(r.region_schemes.size() - sector_regions) + " pants regions, the record has " +
                       std::to_string(r.region_sectors.size()) + " and " + std::to_string(r.region_pants.size()));
-  for (auto& s : r.region_schemes)
-    if (s != "sectors" && s != "pants") return R::failure(source + ": loops-n scheme '" + s + "' is unknown");
   for (auto& s : r.region_sectors) {
     std::vector<int> ids = s.holes;
     ids.push_back(s.inner), ids.push_back(s.outer);
     for (int id : ids)
       if (id < 0 || size_t(id) >= r.loops.size()) return R::failure(source + ": a sectors record names loop " + std::to_string(id) + ", not a mesh loop");
   }
-  for (auto& s : r.pant_schemes)
-    if (s != "hub-ring" && s != "four-cuboid" && s != "corner-grid") return R::failure(source + ": pant scheme '" + s + "' is unknown");
   if (r.pant_schemes.size() != r.pant_hubs.size()) return R::failure(source + ": pant_schemes and pant_hubs differ in length");
   if (r.pant_corner_fractions.size() != r.pant_hubs.size())
     return R::failure(source + ": pant_corner_fractions and pant_hubs differ in length");

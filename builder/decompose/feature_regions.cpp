@@ -8,23 +8,6 @@
 
 namespace isoquad {
 
-namespace {
-
-std::string classify(long euler, size_t loops) {
-  // chi = 2 - 2g - b on one connected orientable region.
-  long twice_genus = 2 - euler - long(loops);
-  if (twice_genus != 0) return "genus-" + std::to_string(twice_genus / 2) + "-loops-" + std::to_string(loops);
-  switch (loops) {
-    case 0: return "sphere";
-    case 1: return "disk";
-    case 2: return "annulus";
-    case 3: return "pant";
-    default: return "loops-" + std::to_string(loops);
-  }
-}
-
-}  // namespace
-
 Result<FeatureRegions> featureRegions(const TriMesh& mesh, const std::vector<MeshLoop>& loops,
                                       const std::vector<SurfaceCurve>& curves) {
   using R = Result<FeatureRegions>;
@@ -69,7 +52,7 @@ Result<FeatureRegions> featureRegions(const TriMesh& mesh, const std::vector<Mes
       rl.vertices = std::move(vs);
       r.loops.push_back(std::move(rl));
     }
-    r.kind = classify(r.euler, r.loops.size());
+    r.kind = RegionKind::classify(r.euler, r.loops.size());
     out.regions.push_back(std::move(r));
   }
   return R::success(std::move(out));
@@ -79,7 +62,7 @@ std::vector<std::string> describeRegions(const FeatureRegions& r, const std::vec
   std::vector<std::string> out;
   for (size_t i = 0; i < r.regions.size(); ++i) {
     const Region& g = r.regions[i];
-    std::string s = "region " + std::to_string(i) + ": " + g.kind + " (" +
+    std::string s = "region " + std::to_string(i) + ": " + g.kind.name() + " (" +
                     std::to_string(r.cut.patches[g.patch].mesh.n_faces()) + " faces), loops:";
     for (const RegionLoop& l : g.loops) {
       if (l.mesh_loop < 0) s += " [cut arcs]";

@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "decompose/loops.h"
+#include "decompose/region_kind.h"
 #include "surface/cut.h"
-#include "surface/result.h"
+#include "util/result.h"
 
 namespace isoquad {
 
@@ -20,7 +21,7 @@ struct Region {
   int patch = -1;                 // index into the cut's patches
   std::vector<RegionLoop> loops;  // its boundary loops
   long euler = 0;
-  std::string kind;               // "disk", "annulus", "pant", "sphere", "loops-<n>", "genus-<g>"
+  RegionKind kind;
 };
 
 struct FeatureRegions {

@@ -32,7 +32,7 @@ OpenMesh::HalfedgeHandle boundaryHalfedge(const TriMesh& m, const std::vector<in
 
 // The pant with both legs filled, mapped onto the unit square with its corners at the
 // square's, turned so that B1's image lies on the u = 0 side of B2's; h1, h2 their boxes.
-struct HubSquare {
+struct HubSquareMap {
   TriMesh filled;
   std::vector<Eigen::Vector2d> uv;
   Eigen::AlignedBox2d h1, h2;
@@ -42,10 +42,10 @@ struct HubSquare {
   }
 };
 
-Result<HubSquare> hubSquare(const TriMesh& pant, const std::array<int, 4>& corners, const std::vector<int>& b1,
+Result<HubSquareMap> hubSquare(const TriMesh& pant, const std::array<int, 4>& corners, const std::vector<int>& b1,
                             const std::vector<int>& b2) {
-  using S = Result<HubSquare>;
-  HubSquare out;
+  using S = Result<HubSquareMap>;
+  HubSquareMap out;
   out.nv = pant.n_vertices(), out.ne = pant.n_edges(), out.nf = pant.n_faces();
   out.filled = pant;
   TriMesh& filled = out.filled;
@@ -90,7 +90,7 @@ Result<CornerGrid> cornerHubGrid(const TriMesh& pant, const std::array<int, 4>& 
   using S = Result<CornerGrid>;
   auto sq = hubSquare(pant, corners, b1, b2);
   if (!sq) return S::failure(sq.error);
-  const HubSquare& H = sq.value;
+  const HubSquareMap& H = sq.value;
   // The blocks' sides at fixed fractions of the room round the legs' boxes: kRoom of the way
   // from a box to the square's side, kGap of the gap between the boxes. The rows, shared by
   // both blocks, start from the boxes' mean extent in v, so every node moves smoothly with the
@@ -173,7 +173,7 @@ Result<FourCuboid> cornerHubCuboid(const TriMesh& pant, const std::array<int, 4>
                                    const std::vector<int>& b2) {
   auto sq = hubSquare(pant, corners, b1, b2);
   if (!sq) return R::failure(sq.error);
-  const HubSquare& H = sq.value;
+  const HubSquareMap& H = sq.value;
   const std::vector<Eigen::Vector2d>& uv = H.uv;
   const Eigen::AlignedBox2d& h1 = H.h1;
   const Eigen::AlignedBox2d& h2 = H.h2;

@@ -218,11 +218,11 @@ R onCore(const TriMesh& M, const std::vector<int>& h, const std::vector<int>& b1
   out.corner_fractions = fractions;
   out.nodes[0] = side[0].points.front(), out.nodes[1] = side[1].points.front();
   out.nodes[2] = side[1].points.back(), out.nodes[3] = side[0].points.back();
-  if (o.construction == "paper-maps" && legs_later) {
+  if (o.construction == CuboidConstruction::PaperMaps && legs_later) {
     appendHubPieces(M, h, at, out);
     return R::success(std::move(out));
   }
-  if (o.construction == "paper-maps") {  // sharp hub: the leg maps on the flanged pant, then Step 3 [B] in U_3
+  if (o.construction == CuboidConstruction::PaperMaps) {  // sharp hub: the leg maps on the flanged pant, then Step 3 [B] in U_3
     appendHubPieces(M, h, at, out);
     HubCylinderMap u3;
     std::optional<HubFlange> branch;
@@ -287,10 +287,10 @@ Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, 
   if (!f3) return R::failure("four-cuboid harmonic function f3: " + f3.error);
   double level = options.hub_square_level;
   bool from_curvature = false;
-  if (options.hub_square != "level") {
+  if (options.hub_square != HubSquare::Level) {
     auto c = curvatureHubLevel(pant, f3.value);
     if (c) level = c.value.level, from_curvature = true;
-    else if (options.hub_square == "curvature") return R::failure("four-cuboid hub square from curvature: " + c.error);
+    else if (options.hub_square == HubSquare::Curvature) return R::failure("four-cuboid hub square from curvature: " + c.error);
   }
   auto curves = iso_curves(pant, f3.value, level);
   if (!curves) return R::failure("four-cuboid hub square: " + curves.error);
@@ -315,7 +315,7 @@ Result<FourCuboid> fourCuboid(const TriMesh& pant, const std::vector<int>& hub, 
       else if (o.is_vertex() && in2.count(o.index)) l2 = &l;
     }
     if (!h || !l1 || !l2) return R::failure("four-cuboid: the core's loops are not the hub square, B1 and B2");
-    const bool legs = options.construction == "paper-maps";
+    const bool legs = options.construction == CuboidConstruction::PaperMaps;
     auto core = onCore(P.mesh, *h, *l1, *l2, options, legs);
     if (!core) return core;
     core.value.square_from_curvature = from_curvature;

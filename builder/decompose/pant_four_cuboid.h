@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "mesh/tri_mesh.h"
-#include "surface/result.h"
+#include "decompose/schemes.h"
+#include "util/result.h"
 #include "surface/surface_point.h"
 
 namespace isoquad {
@@ -20,16 +21,16 @@ struct FourCuboidOptions {
   // Smooth hub only: the hub's junction square is the iso-curve f3 = hub_square_level of the
   // harmonic f3 (0 on the hub, 1 on the other two loops). A sharp hub is the square itself.
   double hub_square_level = 0.25;
-  // "level": that level; "curvature": the level where the pant's Gaussian curvature
-  // concentrates (decompose/curvature_level.h), an error if it does not; "auto": curvature
+  // Level: that level; Curvature: the level where the pant's Gaussian curvature
+  // concentrates (decompose/curvature_level.h), an error if it does not; Auto: curvature
   // where it concentrates, else the level (FourCuboid::square_from_curvature says which).
-  std::string hub_square = "level";
+  HubSquare hub_square = HubSquare::Level;
   // Where the two edges under the central cuboid (Y+/Z- and Y-/Z-) leave the X- square's
   // free side, as fractions of that side's arc length.
   std::array<double, 2> strip_split{1.0 / 3.0, 2.0 / 3.0};
   // "harmonic-lines": the edges below are iso-curves and gradient lines of g; "paper-maps":
   // the same corners, the other edges by the paper's unit-square maps (pant_feature_curves.h).
-  std::string construction = "harmonic-lines";
+  CuboidConstruction construction = CuboidConstruction::HarmonicLines;
   // The hub square's corners (the paper's set C): the square's pieces with g < lo and g > hi
   // are these fractions of its length (the quarter-length rule: 1/4 each; on a round junction
   // the corners sit 90 degrees apart). Given `corner_points` (4 world points, the family

@@ -29,17 +29,18 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
     if (!e.is_object() || !e.contains("region") || !e.contains("scheme")) return fail(where + " needs \"region\" and \"scheme\"");
     const std::string region = e["region"].get<std::string>(), scheme = e["scheme"].get<std::string>();
     if (region == "pant") {
-      if (scheme != "hub-ring" && scheme != "four-cuboid")
+      const auto ps = parseScheme<PantScheme>(scheme);
+      if (!ps || *ps == PantScheme::CornerGrid)
         return fail(where + ": pant scheme '" + scheme + "' is unknown (known: hub-ring, four-cuboid)");
       if (pant) return fail(where + ": a second template for \"pant\"");
-      t.pant.scheme = scheme;
+      t.pant.scheme = *ps;
       if (e.contains("hub")) {
         t.pant.hub_rule.clear();
         for (const auto& h : e["hub"]) {
           std::string s = h.get<std::string>();
-          if (s != "config" && s != "sharp" && s != "shortest" && s != "longest")
-            return fail(where + ".hub: '" + s + "' is not config, sharp, shortest or longest");
-          t.pant.hub_rule.push_back(s);
+          const auto rule = parseScheme<HubRule>(s);
+          if (!rule) return fail(where + ".hub: '" + s + "' is not config, sharp, shortest or longest");
+          t.pant.hub_rule.push_back(*rule);
         }
         if (t.pant.hub_rule.empty()) return fail(where + ".hub is empty");
       }
@@ -48,15 +49,19 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
       t.pant.hub_square_level = e.value("hub_square_level", 0.25);
       if (!(t.pant.hub_square_level > 0.02 && t.pant.hub_square_level < 0.6))
         return fail(where + ".hub_square_level must lie in (0.02, 0.6)");
-      t.pant.hub_square = e.value("hub_square", "auto");
-      if (t.pant.hub_square != "level" && t.pant.hub_square != "curvature" && t.pant.hub_square != "auto")
-        return fail(where + ".hub_square '" + t.pant.hub_square + "' is unknown (known: auto, curvature, level)");
-      t.pant.construction = e.value("construction", "harmonic-lines");
-      if (t.pant.construction != "harmonic-lines" && t.pant.construction != "paper-maps")
-        return fail(where + ".construction '" + t.pant.construction + "' is unknown (known: harmonic-lines, paper-maps)");
-      t.pant.corner_hub = e.value("corner_hub", "corner-grid");
-      if (t.pant.corner_hub != "corner-grid" && t.pant.corner_hub != "four-cuboid")
-        return fail(where + ".corner_hub '" + t.pant.corner_hub + "' is unknown (known: corner-grid, four-cuboid)");
+      const std::string square = e.value("hub_square", "auto");
+      const auto hs = parseScheme<HubSquare>(square);
+      if (!hs) return fail(where + ".hub_square '" + square + "' is unknown (known: " + knownSchemes<HubSquare>() + ")");
+      t.pant.hub_square = *hs;
+      const std::string construction = e.value("construction", "harmonic-lines");
+      const auto cc = parseScheme<CuboidConstruction>(construction);
+      if (!cc) return fail(where + ".construction '" + construction + "' is unknown (known: " + knownSchemes<CuboidConstruction>() + ")");
+      t.pant.construction = *cc;
+      const std::string corner_hub = e.value("corner_hub", "corner-grid");
+      const auto ch = parseScheme<PantScheme>(corner_hub);
+      if (!ch || *ch == PantScheme::HubRing)
+        return fail(where + ".corner_hub '" + corner_hub + "' is unknown (known: corner-grid, four-cuboid)");
+      t.pant.corner_hub = *ch;
       pant = true;
     } else if (region == "annulus") {
       if (scheme != "gradient-arcs") return fail(where + ": annulus scheme '" + scheme + "' is unknown (known: gradient-arcs)");
@@ -78,11 +83,13 @@ Result<Templates> parseTemplates(const nlohmann::json& doc, const std::string& s
                     " (the four-cuboid's branch square has 4 nodes)");
       corner_loop = true;
     } else if (region == "loops-n") {
-      if (scheme != "sectors" && scheme != "pants") return fail(where + ": loops-n scheme '" + scheme + "' is unknown (known: sectors, pants)");
+      const auto ls = parseScheme<LoopsScheme>(scheme);
+      if (!ls) return fail(where + ": loops-n scheme '" + scheme + "' is unknown (known: " + knownSchemes<LoopsScheme>() + ")");
       if (loops) return fail(where + ": a second template for \"loops-n\"");
-      t.loops.scheme = scheme;
-      t.loops.fallback = e.value("fallback", std::string(scheme == "sectors" ? "pants" : ""));
-      if (t.loops.fallback != "" && t.loops.fallback != "pants") return fail(where + ".fallback must be \"pants\" or \"\"");
+      t.loops.scheme = *ls;
+      const std::string fallback = e.value("fallback", std::string(*ls == LoopsScheme::Sectors ? "pants" : ""));
+      if (fallback != "" && fallback != "pants") return fail(where + ".fallback must be \"pants\" or \"\"");
+      t.loops.fallback = fallback.empty() ? std::nullopt : std::optional<LoopsScheme>(LoopsScheme::Pants);
       loops = true;
     } else {
       return fail(where + ": region class '" + region + "' has no scheme in this build (known: pant, annulus, disk, corner-loop, loops-n)");

@@ -2,12 +2,14 @@
 // Cuboid templates as data (docs/layout.md): for each feature-region class, which scheme
 // makes its arcs and with which parameters. The built-in set is templates/default.json,
 // compiled in; a family config may give its own file.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "surface/result.h"
+#include "decompose/schemes.h"
+#include "util/result.h"
 
 namespace isoquad {
 
@@ -21,16 +23,16 @@ namespace isoquad {
 // the reference), the level of f3 where the pant's negative Gaussian curvature concentrates
 // (decompose/curvature_level.h), found on every instance anew.
 struct PantTemplate {
-  std::string scheme = "four-cuboid";  // templates/default.json decides; kept equal
-  std::vector<std::string> hub_rule{"config", "sharp", "shortest"};  // tried in order
+  PantScheme scheme = PantScheme::FourCuboid;  // templates/default.json decides; kept equal
+  std::vector<HubRule> hub_rule{HubRule::Config, HubRule::Sharp, HubRule::Shortest};  // tried in order
   double ring_level = 0.5;
-  std::string hub_square = "auto";  // "auto", "curvature" or "level" (FourCuboidOptions::hub_square)
+  HubSquare hub_square = HubSquare::Auto;  // FourCuboidOptions::hub_square
   double hub_square_level = 0.25;
-  // four-cuboid: "harmonic-lines" or "paper-maps" (FourCuboidOptions::construction).
-  std::string construction = "harmonic-lines";
+  // four-cuboid: harmonic-lines or paper-maps (FourCuboidOptions::construction).
+  CuboidConstruction construction = CuboidConstruction::HarmonicLines;
   // A pant whose hub is a corner loop (pant_corner_hub.h): "corner-grid" (a grid of rectangles
   // with an O-grid round each leg) or "four-cuboid".
-  std::string corner_hub = "corner-grid";
+  PantScheme corner_hub = PantScheme::CornerGrid;
 };
 
 // Annulus ("gradient-arcs"): from each node on the loop that has nodes, the steepest descent
@@ -61,8 +63,8 @@ struct CornerLoopTemplate {
 // annulus round its hole) or "pants" (pants decomposition, then every pant four-cuboid). When
 // the scheme does not apply on the reference, `fallback` ("pants" or "" for none) is used.
 struct LoopsTemplate {
-  std::string scheme = "sectors";
-  std::string fallback = "pants";
+  LoopsScheme scheme = LoopsScheme::Sectors;
+  std::optional<LoopsScheme> fallback = LoopsScheme::Pants;  // none: no fallback
 };
 
 struct Templates {

@@ -16,15 +16,18 @@ namespace {
 
 // The template options as the template file format (so layout.json can be read back by parseTemplates).
 nlohmann::json templatesJson(const Templates& t) {
+  std::vector<std::string> hub;
+  for (HubRule r : t.pant.hub_rule) hub.push_back(schemeName(r));
   return {{"format", "isoquad-templates"},
           {"version", 1},
           {"templates",
-           {{{"region", "pant"}, {"scheme", t.pant.scheme}, {"hub", t.pant.hub_rule}, {"ring_level", t.pant.ring_level},
-             {"hub_square", t.pant.hub_square},
-             {"hub_square_level", t.pant.hub_square_level}, {"construction", t.pant.construction}, {"corner_hub", t.pant.corner_hub}},
+           {{{"region", "pant"}, {"scheme", schemeName(t.pant.scheme)}, {"hub", hub}, {"ring_level", t.pant.ring_level},
+             {"hub_square", schemeName(t.pant.hub_square)},
+             {"hub_square_level", t.pant.hub_square_level}, {"construction", schemeName(t.pant.construction)},
+             {"corner_hub", schemeName(t.pant.corner_hub)}},
             {{"region", "annulus"}, {"scheme", "gradient-arcs"}, {"corners_from", t.annulus.corners_from}},
             {{"region", "disk"}, {"scheme", t.disk.scheme}, {"corners", t.disk.corners}},
-            {{"region", "loops-n"}, {"scheme", t.loops.scheme}, {"fallback", t.loops.fallback}},
+            {{"region", "loops-n"}, {"scheme", schemeName(t.loops.scheme)}, {"fallback", t.loops.fallback ? schemeName(*t.loops.fallback) : ""}},
             {{"region", "corner-loop"}, {"scheme", t.corner_loop.scheme}, {"pant_leg_corners", t.corner_loop.pant_leg_corners}}}}};
 }
 

@@ -101,7 +101,7 @@ std::vector<int> sideLoops(const RegionSet& s, int k, int sign) {
 }
 
 std::string describe(const RegionSet& s, size_t i) {
-  std::string out = "region " + std::to_string(i) + " (" + s.split.regions[i].kind + ", loops";
+  std::string out = "region " + std::to_string(i) + " (" + s.split.regions[i].kind.name() + ", loops";
   for (int k : s.regions[i].loops) out += " " + std::to_string(k);
   return out + ")";
 }

@@ -115,9 +115,9 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
   src->regions = std::move(rs.value);
   RegionSet& S = src->regions;
   for (size_t r = 0; r < S.regions.size(); ++r) {
-    const std::string& kind = S.split.regions[r].kind;
-    if (kind == "sphere" || kind.rfind("genus-", 0) == 0)
-      return R::failure("transport: " + S.regions[r].name + ": regions of kind " + kind + " are not mapped yet (genus-0 regions with loops only)");
+    const RegionKind& kind = S.split.regions[r].kind;
+    if (kind.is(RegionClass::Sphere) || kind.is(RegionClass::Genus))
+      return R::failure("transport: " + S.regions[r].name + ": regions of kind " + kind.name() + " are not mapped yet (genus-0 regions with loops only)");
     for (int k : S.regions[r].loops)
       if (k < 0) return R::failure("transport: " + S.regions[r].name + ": a loop follows no boundary or sharp curve");
     auto p = transport::referenceCutEnds(S, int(r));

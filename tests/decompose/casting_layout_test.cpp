@@ -42,8 +42,8 @@ LayoutRequest request() {
 
 LayoutRequest pantsRequest() {
   LayoutRequest r = request();
-  r.options.templates.loops.scheme = "pants";
-  r.options.templates.loops.fallback = "";
+  r.options.templates.loops.scheme = LoopsScheme::Pants;
+  r.options.templates.loops.fallback = std::nullopt;
   return r;
 }
 
@@ -53,7 +53,7 @@ TEST(CastingLayout, SixLoopPlateGetsFourSectorsAndMeshesWithoutFolds) {
   FamilyLayout f = layoutReference(m, request(), "plate6", &regions);
   ASSERT_EQ(regions.size(), 1u);
   EXPECT_NE(regions[0].find("loops-6"), std::string::npos) << regions[0];
-  EXPECT_EQ(f.record.region_schemes, std::vector<std::string>{"sectors"});
+  EXPECT_EQ(f.record.region_schemes, std::vector<LoopsScheme>{LoopsScheme::Sectors});
   ASSERT_EQ(f.record.region_sectors.size(), 1u);
   EXPECT_TRUE(f.record.region_pants.empty());
   const SectorsRecord& s = f.record.region_sectors[0];
@@ -136,10 +136,10 @@ TEST(CastingLayout, SectorsFallBackToPantsWhereTheyDoNotApply) {
   ASSERT_EQ(regions.size(), 1u);
   EXPECT_NE(regions[0].find("(sectors do not apply: "), std::string::npos) << regions[0];
   EXPECT_NE(regions[0].find("; pants instead)"), std::string::npos) << regions[0];
-  EXPECT_EQ(f.record.region_schemes, std::vector<std::string>{"pants"});
+  EXPECT_EQ(f.record.region_schemes, std::vector<LoopsScheme>{LoopsScheme::Pants});
   EXPECT_TRUE(f.record.region_sectors.empty());
   LayoutRequest strict = request();
-  strict.options.templates.loops.fallback = "";
+  strict.options.templates.loops.fallback = std::nullopt;
   TriMesh again = test::makeSphereWithHoles(8, test::centredHoles(8, 4));
   try {
     layoutReference(again, strict, "sphere4");
@@ -155,12 +155,12 @@ TEST(CastingLayout, PantsTemplateGetsFourPantsAndAValidLayout) {
   FamilyLayout f = layoutReference(m, pantsRequest(), "plate6", &regions);
   ASSERT_EQ(regions.size(), 1u);
   EXPECT_NE(regions[0].find("loops-6"), std::string::npos) << regions[0];
-  EXPECT_EQ(f.record.region_schemes, std::vector<std::string>{"pants"});
+  EXPECT_EQ(f.record.region_schemes, std::vector<LoopsScheme>{LoopsScheme::Pants});
   ASSERT_EQ(f.record.region_pants.size(), 1u);
   EXPECT_EQ(f.record.region_pants[0].steps.size(), 3u);  // 6 loops -> 4 pants, 3 cycles
   ASSERT_EQ(f.record.pant_hubs.size(), 4u);
   for (int h : f.record.pant_hubs) EXPECT_LT(h, 9) << "a hub is one of the 6 loops or the 3 cycles";
-  for (auto& s : f.record.pant_schemes) EXPECT_EQ(s, "four-cuboid");
+  for (auto& s : f.record.pant_schemes) EXPECT_EQ(s, PantScheme::FourCuboid);
   LayoutCheckOptions o;
   o.expected_euler = 2 - 6;  // a sphere with six holes
   EXPECT_TRUE(checkLayout(f.layout, o).empty());
@@ -181,9 +181,9 @@ TEST(CastingLayout, PantsLayoutRoundTripsAndFoldedQuadsAreRefused) {
   saveFamilyLayout(f, path);
   FamilyLayout g = loadFamilyLayout(path);
   ASSERT_EQ(g.record.region_pants.size(), 1u);
-  EXPECT_EQ(g.record.region_schemes, std::vector<std::string>{"pants"});
-  EXPECT_EQ(g.options.templates.loops.scheme, "pants");  // the family's templates travel with it
-  EXPECT_EQ(g.options.templates.loops.fallback, "");
+  EXPECT_EQ(g.record.region_schemes, std::vector<LoopsScheme>{LoopsScheme::Pants});
+  EXPECT_EQ(g.options.templates.loops.scheme, LoopsScheme::Pants);  // the family's templates travel with it
+  EXPECT_FALSE(g.options.templates.loops.fallback.has_value());
   EXPECT_EQ(g.record.pant_hubs, f.record.pant_hubs);
   EXPECT_EQ(g.record.pant_levels, f.record.pant_levels);
   TriMesh again = test::makeFlatPlateSixLoops(36);
@@ -221,7 +221,7 @@ TEST(CastingLayout, RecordSchemesDefaultToPantsAndSectorLoopsAreChecked) {
   j.erase("region_sectors");
   auto old = recordFromJson(j, "old.json");
   ASSERT_TRUE(old) << old.error;
-  EXPECT_EQ(old.value.region_schemes, std::vector<std::string>{"pants"});
+  EXPECT_EQ(old.value.region_schemes, std::vector<LoopsScheme>{LoopsScheme::Pants});
   FamilyLayout s = layoutReference(ref, request(), "plate6");
   nlohmann::json k = recordToJson(s.record);
   auto back = recordFromJson(k, "s.json");

@@ -400,7 +400,7 @@ TEST(CornerLayout, RoundHolePlateRimNodesKeepTheirDirectionsOnAnInstance) {
   const double sep = 2.0;
   TriMesh ref = roundHolePlate(0.45, 0.45, sep);
   LayoutRequest r = coarse(0.1);
-  r.options.templates.pant.corner_hub = "four-cuboid";  // the box corners' arcs run to the holes there
+  r.options.templates.pant.corner_hub = PantScheme::FourCuboid;  // the box corners' arcs run to the holes there
   FamilyLayout f = layoutReference(ref, r, "plate");
   TriMesh other = roundHolePlate(0.3, 0.6, 2.3, 40, 6);  // other radii, separation and triangulation
   InstanceQuads a = meshInstance(ref, f, "plate", false);
@@ -455,7 +455,7 @@ TEST(CornerLayout, RoundHolePlateCornerGridReplaysWithSquareQuads) {
   FamilyLayout f = layoutReference(ref, coarse(0.1), "plate");
   EXPECT_EQ(f.layout.patches.size(), 66u);
   ASSERT_EQ(f.record.pant_schemes.size(), 2u);
-  for (const std::string& s : f.record.pant_schemes) EXPECT_EQ(s, "corner-grid");
+  for (PantScheme s : f.record.pant_schemes) EXPECT_EQ(s, PantScheme::CornerGrid);
   TriMesh other = roundHolePlate(0.3, 0.6, 2.3, 40, 6);
   InstanceQuads a = meshInstance(ref, f, "plate", false);
   InstanceQuads b = meshInstance(other, f, "plate_b", false);
@@ -469,7 +469,7 @@ TEST(CornerLayout, RoundHolePlateCornerGridReplaysWithSquareQuads) {
   }
   // The four-cuboid corner hub on the same meshes: its long trapezoids bend many more quads.
   LayoutRequest r4 = coarse(0.1);
-  r4.options.templates.pant.corner_hub = "four-cuboid";
+  r4.options.templates.pant.corner_hub = PantScheme::FourCuboid;
   FamilyLayout f4 = layoutReference(ref, r4, "plate");
   for (auto [mesh, grid] : {std::pair{&ref, &a}, std::pair{&other, &b}}) {
     InstanceQuads q4 = meshInstance(*mesh, f4, grid->name + "_four_cuboid", false);
@@ -480,7 +480,7 @@ TEST(CornerLayout, RoundHolePlateCornerGridReplaysWithSquareQuads) {
   saveFamilyLayout(f, path);
   FamilyLayout back = loadFamilyLayout(path);
   EXPECT_EQ(back.record.pant_schemes, f.record.pant_schemes);
-  EXPECT_EQ(back.options.templates.pant.corner_hub, "corner-grid");
+  EXPECT_EQ(back.options.templates.pant.corner_hub, PantScheme::CornerGrid);
   TriMesh again = roundHolePlate(0.3, 0.6, 2.3, 40, 6);
   InstanceQuads c = meshInstance(again, back, "plate_c", false);
   EXPECT_FALSE(firstConnectivityDifference({&a.quads, &c.quads}, {"plate", "plate_c"}));
@@ -492,7 +492,7 @@ TEST(CornerLayout, SideFaceWithNodesOnOneSideOnlyIsRefusedByName) {
   TriMesh ref = roundHolePlate(0.45, 0.45, 2.0);
   FamilyLayout f = layoutReference(ref, coarse(0.1), "plate");
   ASSERT_EQ(f.record.pant_schemes.size(), 2u);
-  f.record.pant_schemes[1] = "four-cuboid";
+  f.record.pant_schemes[1] = PantScheme::FourCuboid;
   TriMesh other = roundHolePlate(0.45, 0.45, 2.0);
   std::string error;
   try {

@@ -19,7 +19,7 @@ namespace {
 LayoutRequest fourCuboidRequest() {
   LayoutRequest r;
   r.edge_length = 0.1;
-  r.options.templates.pant.scheme = "four-cuboid";
+  r.options.templates.pant.scheme = PantScheme::FourCuboid;
   return r;
 }
 
@@ -45,7 +45,7 @@ TEST(FourCuboid, SmoothPantGetsFifteenPatchesAndFourValenceFiveNodes) {
   EXPECT_EQ(boundary3, 12u);
   EXPECT_EQ(irregular, 4u);
   ASSERT_EQ(f.record.pant_schemes.size(), 1u);
-  EXPECT_EQ(f.record.pant_schemes[0], "four-cuboid");
+  EXPECT_EQ(f.record.pant_schemes[0], PantScheme::FourCuboid);
 }
 
 TEST(FourCuboid, ReplayOnAStretchedPantGivesIdenticalConnectivity) {
@@ -73,7 +73,7 @@ TEST(FourCuboid, TheRecordReplaysTheSchemeWhateverTheTemplatesSay) {
   FamilyLayout f = layoutReference(ref, fourCuboidRequest(), "pants");
   TriMesh other = test::stretched(test::makePants(8));
   DecomposeOptions hubRing;
-  hubRing.templates.pant.scheme = "hub-ring";
+  hubRing.templates.pant.scheme = PantScheme::HubRing;
   auto replay = decomposeReplay(other, hubRing, f.record);
   ASSERT_TRUE(replay.ok()) << replay.error;
   EXPECT_EQ(replay.value.nodes.size(), 20u);  // 8 cuboid corners + 12 rim nodes (hub-ring would give 10)
@@ -92,7 +92,7 @@ TEST(FourCuboid, RecordJsonCarriesTheSchemeAndOldFilesMeanHubRing) {
   j.erase("pant_schemes");
   back = recordFromJson(j, "old.json");
   ASSERT_TRUE(back.ok()) << back.error;
-  EXPECT_EQ(back.value.pant_schemes, std::vector<std::string>{"hub-ring"});
+  EXPECT_EQ(back.value.pant_schemes, std::vector<PantScheme>{PantScheme::HubRing});
   j["pant_schemes"] = {"five-cuboid"};
   back = recordFromJson(j, "bad.json");
   ASSERT_FALSE(back.ok());
@@ -147,7 +147,7 @@ TEST(FourCuboid, TemplatesSelectTheSchemeAndCheckItsLevel) {
   doc["templates"][0]["hub_square_level"] = 0.3;
   auto t = parseTemplates(doc, "mine.json");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.scheme, "four-cuboid");
+  EXPECT_EQ(t.value.pant.scheme, PantScheme::FourCuboid);
   EXPECT_DOUBLE_EQ(t.value.pant.hub_square_level, 0.3);
   doc["templates"][0]["hub_square_level"] = 0.9;
   t = parseTemplates(doc, "mine.json");
@@ -189,7 +189,7 @@ TEST(FourCuboid, FeaturePointsMoveTheHubCornersAndTheirFractionsReplayThem) {
     // and keeps their fractions.
     if (!on_loop) {
       FourCuboidOptions paper = picked;
-      paper.construction = "paper-maps";
+      paper.construction = CuboidConstruction::PaperMaps;
       auto by_maps = fourCuboid(m, loops[0], loops[1], loops[2], on_loop, paper);
       ASSERT_TRUE(by_maps.ok()) << by_maps.error;
       EXPECT_EQ(by_maps.value.corner_fractions, got.value.corner_fractions);
@@ -239,7 +239,7 @@ TEST(FourCuboid, HubSquareFromCurvatureNeedsNegativeCurvature) {
   ASSERT_FALSE(back.ok());
   EXPECT_NE(back.error.find("bad.json: pant_square_curvature and pant_hubs differ in length"), std::string::npos) << back.error;
   LayoutRequest r = fourCuboidRequest();
-  r.options.templates.pant.hub_square = "curvature";
+  r.options.templates.pant.hub_square = HubSquare::Curvature;
   std::string error;
   try {
     layoutReference(m, r, "pants_7.stl");

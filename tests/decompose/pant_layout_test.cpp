@@ -16,7 +16,7 @@ namespace {
 LayoutRequest coarse() {
   LayoutRequest r;
   r.edge_length = 0.1;
-  r.options.templates.pant.scheme = "hub-ring";  // these tests are about hub-ring (the default is four-cuboid)
+  r.options.templates.pant.scheme = PantScheme::HubRing;  // these tests are about hub-ring (the default is four-cuboid)
   return r;
 }
 

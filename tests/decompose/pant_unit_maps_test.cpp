@@ -32,8 +32,8 @@ namespace {
 LayoutRequest paperRequest() {
   LayoutRequest r;
   r.edge_length = 0.1;
-  r.options.templates.pant.scheme = "four-cuboid";
-  r.options.templates.pant.construction = "paper-maps";
+  r.options.templates.pant.scheme = PantScheme::FourCuboid;
+  r.options.templates.pant.construction = CuboidConstruction::PaperMaps;
   return r;
 }
 
@@ -81,7 +81,7 @@ TEST(PantUnitMaps, FreeSidesStartAtTheirFeaturePointsAndDifferFromTheHarmonicLin
   TriMesh m = test::makePants(8);
   auto loops = boundary_loops(m);
   FourCuboidOptions o;
-  o.construction = "paper-maps";
+  o.construction = CuboidConstruction::PaperMaps;
   for (bool sharp : {true, false}) {
     auto paper = fourCuboid(m, loops[0], loops[1], loops[2], sharp, o);
     ASSERT_TRUE(paper.ok()) << paper.error;
@@ -170,7 +170,7 @@ TEST(PantUnitMaps, LegCylindersAreCylindersWithUnflippedSquareMapsHoldingC) {
 // The hub-square corners and pieces of the paper-maps construction on a smooth hub (on the pant).
 FourCuboid hubPart(const TriMesh& m, const std::vector<std::vector<int>>& loops) {
   FourCuboidOptions o;
-  o.construction = "paper-maps";
+  o.construction = CuboidConstruction::PaperMaps;
   auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
   EXPECT_TRUE(r.ok()) << r.error;
   FourCuboid h;
@@ -248,7 +248,7 @@ TEST(PantUnitMaps, LegConstructionHoldsOverHubSquareLevelsAndRefusesALowOneByIts
     TriMesh m = test::makePants(n);
     auto loops = boundary_loops(m);
     FourCuboidOptions o;
-    o.construction = "paper-maps";
+    o.construction = CuboidConstruction::PaperMaps;
     for (double level : {0.25, 0.3, 0.35}) {
       o.hub_square_level = level;
       auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
@@ -333,7 +333,7 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
   ASSERT_EQ(legs.size(), 2u);
   std::sort(legs.begin(), legs.end());  // B1: the lower loop id
   FourCuboidOptions fo;
-  fo.construction = "paper-maps";
+  fo.construction = CuboidConstruction::PaperMaps;
   auto fc = fourCuboid(ref, loops[hub], loops[legs[0].second], loops[legs[1].second], false, fo);
   ASSERT_TRUE(fc.ok()) << fc.error;
   for (auto& d : fc.value.branch_nodes) {
@@ -353,7 +353,7 @@ TEST(PantUnitMaps, LayoutIsTheFourCuboidsAndReplaysWithIdenticalConnectivity) {
   // layout.json records the construction, so a replay from the file uses it
   const std::string path = std::string(ISOQUAD_TEST_OUT) + "/decompose_paper_maps_layout.json";
   saveFamilyLayout(f, path);
-  EXPECT_EQ(loadFamilyLayout(path).options.templates.pant.construction, "paper-maps");
+  EXPECT_EQ(loadFamilyLayout(path).options.templates.pant.construction, CuboidConstruction::PaperMaps);
 }
 
 TEST(PantUnitMaps, SharpHubLegCurvesPassThroughCAndStayOffTheFlange) {
@@ -477,7 +477,7 @@ TEST(PantUnitMaps, SharpHubLayoutIsTheFourCuboidsAndReplaysWithIdenticalConnecti
   EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"collared", "collared_stretched"}));
   // the free sides differ from the harmonic-lines construction's (same nodes 0-3, other curves)
   LayoutRequest lines = r;
-  lines.options.templates.pant.construction = "harmonic-lines";
+  lines.options.templates.pant.construction = CuboidConstruction::HarmonicLines;
   TriMesh ref2 = collaredPants(12);
   FamilyLayout g = layoutReference(ref2, lines, "collared");
   ASSERT_EQ(g.layout.nodes.size(), f.layout.nodes.size());
@@ -542,7 +542,7 @@ TEST(PantUnitMaps, BranchArcsJoinTheirCornersToDOnTheirLoopsWithoutCrossings) {
   TriMesh m = test::makePants(8);
   auto loops = boundary_loops(m);
   FourCuboidOptions o;
-  o.construction = "paper-maps";
+  o.construction = CuboidConstruction::PaperMaps;
   for (bool sharp : {true, false}) {
     const std::string hub = sharp ? "sharp hub" : "smooth hub";
     auto r = fourCuboid(m, loops[0], loops[1], loops[2], sharp, o);
@@ -598,7 +598,7 @@ TEST(PantUnitMaps, BranchArcsRefuseRecordedDirectionsOutOfOrderOrMissing) {
   TriMesh m = test::makePants(8);
   auto loops = boundary_loops(m);
   FourCuboidOptions o;
-  o.construction = "paper-maps";
+  o.construction = CuboidConstruction::PaperMaps;
   auto r = fourCuboid(m, loops[0], loops[1], loops[2], false, o);
   ASSERT_TRUE(r.ok()) << r.error;
   for (int b : {0, 2}) {  // a leg in U_3, the hub's branch in U_2
@@ -624,11 +624,11 @@ TEST(PantUnitMaps, TemplatesSelectTheConstructionAndRefuseUnknownOnes) {
   auto doc = nlohmann::json::parse(builtinTemplatesJson());
   auto t = parseTemplates(doc, "built-in");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.construction, "harmonic-lines");
+  EXPECT_EQ(t.value.pant.construction, CuboidConstruction::HarmonicLines);
   doc["templates"][0]["construction"] = "paper-maps";
   t = parseTemplates(doc, "mine.json");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.construction, "paper-maps");
+  EXPECT_EQ(t.value.pant.construction, CuboidConstruction::PaperMaps);
   doc["templates"][0]["construction"] = "zeng";
   t = parseTemplates(doc, "mine.json");
   ASSERT_FALSE(t.ok());

@@ -31,7 +31,7 @@ TEST(FeatureRegions, SmoothPantIsOnePantRegion) {
   auto r = featureRegions(m, loops.value, {});
   ASSERT_TRUE(r.ok()) << r.error;
   ASSERT_EQ(r.value.regions.size(), 1u);
-  EXPECT_EQ(r.value.regions[0].kind, "pant");
+  EXPECT_EQ(r.value.regions[0].kind.name(), "pant");
   for (auto& l : r.value.regions[0].loops) EXPECT_GE(l.mesh_loop, 0);
 }
 
@@ -46,7 +46,7 @@ TEST(FeatureRegions, SharpRingSplitsFlaredCylinderIntoTwoAnnuli) {
   ASSERT_TRUE(r.ok()) << r.error;
   ASSERT_EQ(r.value.regions.size(), 2u);
   for (auto& g : r.value.regions) {
-    EXPECT_EQ(g.kind, "annulus");
+    EXPECT_EQ(g.kind.name(), "annulus");
     ASSERT_EQ(g.loops.size(), 2u);
     // each annulus is bounded by one rim and the crease
     EXPECT_TRUE(g.loops[0].mesh_loop == 2 || g.loops[1].mesh_loop == 2);

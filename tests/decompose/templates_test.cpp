@@ -18,9 +18,9 @@ TEST(Templates, ShippedFileParsesAndIsTheBuiltIn) {
   EXPECT_EQ(text.str(), builtinTemplatesJson());
   auto t = parseTemplates(nlohmann::json::parse(text.str()), "default.json");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.hub_rule, (std::vector<std::string>{"config", "sharp", "shortest"}));
+  EXPECT_EQ(t.value.pant.hub_rule, (std::vector<HubRule>{HubRule::Config, HubRule::Sharp, HubRule::Shortest}));
   EXPECT_DOUBLE_EQ(t.value.pant.ring_level, 0.5);
-  EXPECT_EQ(t.value.pant.corner_hub, "corner-grid");
+  EXPECT_EQ(t.value.pant.corner_hub, PantScheme::CornerGrid);
 }
 
 // A corner-loop hub takes corner-grid unless the file says four-cuboid; anything else is named.
@@ -29,11 +29,11 @@ TEST(Templates, CornerHubDefaultsToTheGridAndRefusesUnknownSchemes) {
   doc["templates"][0].erase("corner_hub");
   auto t = parseTemplates(doc, "mine.json");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.corner_hub, "corner-grid");
+  EXPECT_EQ(t.value.pant.corner_hub, PantScheme::CornerGrid);
   doc["templates"][0]["corner_hub"] = "four-cuboid";
   t = parseTemplates(doc, "mine.json");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.corner_hub, "four-cuboid");
+  EXPECT_EQ(t.value.pant.corner_hub, PantScheme::FourCuboid);
   doc["templates"][0]["corner_hub"] = "corner-split";
   t = parseTemplates(doc, "mine.json");
   ASSERT_FALSE(t.ok());
@@ -46,16 +46,16 @@ TEST(Templates, HubSquareDefaultsToAutoAndRefusesUnknownRules) {
   auto doc = nlohmann::json::parse(builtinTemplatesJson());
   auto t = parseTemplates(doc, "built-in");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.hub_square, "auto");
+  EXPECT_EQ(t.value.pant.hub_square, HubSquare::Auto);
   doc["templates"][0].erase("hub_square");
   t = parseTemplates(doc, "mine.json");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.value.pant.hub_square, "auto");
+  EXPECT_EQ(t.value.pant.hub_square, HubSquare::Auto);
   for (const char* rule : {"level", "curvature"}) {
     doc["templates"][0]["hub_square"] = rule;
     t = parseTemplates(doc, "mine.json");
     ASSERT_TRUE(t.ok()) << t.error;
-    EXPECT_EQ(t.value.pant.hub_square, rule);
+    EXPECT_STREQ(schemeName(t.value.pant.hub_square), rule);
   }
   doc["templates"][0]["hub_square"] = "gauss";
   t = parseTemplates(doc, "mine.json");
