@@ -32,6 +32,16 @@ add_library(isoquad_decompose STATIC
   decompose_pants.cpp
   decompose_corners.cpp
   decompose_annuli.cpp
+  region_layout.cpp
+  cuboid/four_cuboid_pant.cpp
+  cuboid/hub_ring_pant.cpp
+  cuboid/corner_hub_pant.cpp
+  cuboid/sectors_region.cpp
+  cuboid/annulus_region.cpp
+  cuboid/face_split.cpp
+  pants/pants_region.cpp
+  handles/genus_region.cpp
+  direct/direct_regions.cpp
   decomposition_record.cpp)
 target_include_directories(isoquad_decompose PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_decompose PUBLIC isoquad_mesh isoquad_surface nlohmann_json::nlohmann_json)

@@ -1,16 +1,13 @@
-// Regions -> templates -> nodes and arcs, on the reference (choosing) or an instance (replaying):
-// the builder's run, its loops-n and genus-g regions, nodes and arcs (decompose_builder.h).
+// Regions -> constructions -> nodes and arcs, on the reference (choosing) or an instance
+// (replaying): the builder's run, its loops-n and genus-g regions, and the one place where a
+// construction's pieces become layout nodes and arcs (decompose_builder.h).
 #include "decompose/decompose_builder.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "decompose/genus_cut.h"
 #include "decompose/handle_sides.h"
-#include "decompose/loops_sectors.h"
-#include "decompose/pants_decomposition.h"
-#include "decompose/pants_relax.h"
 
 namespace isoquad::detail {
 
@@ -54,18 +51,18 @@ Result<LayoutCurves> Builder::run() {
     return R::failure("feature regions differ from the reference's (" + join(out_.record.region_kinds) +
                       " vs " + join(rec_->region_kinds) + ")");
   if (auto direct = directLayout(regions.value)) {
-    if (!direct->empty()) return R::failure(out_.regions[0] + ": " + *direct);
+    if (!direct->ok()) return R::failure(out_.regions[0] + ": " + direct->error);
     if (auto e = unusedFeaturePoint(); !e.empty()) return R::failure(e);
     return R::success(std::move(out_));
   }
-  if (auto e = cornerRegions(regions.value); !e.empty()) return R::failure(e);
+  if (auto e = cornerRegions(regions.value); !e) return R::failure(e.error);
   for (size_t i = 0; i < regions.value.regions.size(); ++i) {
     const RegionKind& k = regions.value.regions[i].kind;
     if (k.is(RegionClass::Sphere))
       return R::failure(out_.regions[i] + ": no template for a " + k.name() + " region in this build (known: pant, annulus, loops-n, genus-g-loops-n, disk with 4 corners)");
   }
   cornerNodes();
-  if (auto e = cutIntoPants(regions.value); !e.empty()) return R::failure(e);
+  if (auto e = cutIntoPants(regions.value); !e) return R::failure(e.error);
   // The pants of the loops-n regions are regions of the mesh cut along the sharp curves and
   // the decompositions' cycles; the other regions are the same as before.
   FeatureRegions pant_regions;
@@ -75,20 +72,20 @@ Result<LayoutCurves> Builder::run() {
     auto r = featureRegions(mesh_, loops_, curves);
     if (!r) return R::failure("cutting along the pants cycles: " + r.error);
     pant_regions = std::move(r.value);
-    if (auto e = nameCycleLoops(pant_regions); !e.empty()) return R::failure(e);
+    if (auto e = nameCycleLoops(pant_regions); !e) return R::failure(e.error);
   } else {
     pant_regions = std::move(regions.value);
   }
   std::vector<char> hub_used(loops_.size(), 0);
-  if (auto e = pants(pant_regions, hub_used); !e.empty()) return R::failure(e);
+  if (auto e = pants(pant_regions, hub_used); !e) return R::failure(e.error);
   if (auto e = unusedFeaturePoint(); !e.empty()) return R::failure(e);
   for (size_t k = 0; k < loops_.size(); ++k)  // corner loops are in the layout as their sides
     if (loops_[k].sharp && !isCornerLoop(loops_[k]) && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
-  if (auto e = annuli(); !e.empty()) return R::failure(e);
+  if (auto e = annuli(); !e) return R::failure(e.error);
   return R::success(std::move(out_));
 }
 
-// The regions whose kind starts with `prefix`, as (sorted loop ids, region index), in that order.
+// The regions of class `cls`, as (sorted loop ids, region index), in that order.
 std::vector<std::pair<std::vector<int>, int>> Builder::regionsByLoops(const FeatureRegions& regions, RegionClass cls) {
   std::vector<std::pair<std::vector<int>, int>> order;
   for (size_t i = 0; i < regions.regions.size(); ++i) {
@@ -103,92 +100,39 @@ std::vector<std::pair<std::vector<int>, int>> Builder::regionsByLoops(const Feat
 }
 
 // Each loops-n region (in the order of its sorted loop ids) takes the loops-n template: sectors
-// (sectorRegion) or pants. Pants: cut into pants (choosing on the reference, replaying the
-// record on an instance); the cycles, mapped onto the input, become loops L, L+1, ...
-// (cycles_), used only to cut the pants out: the layout's arcs cross them (the annuli between
-// the junction squares of two neighbouring pants). Then the genus-g regions, the same way
-// after their handle loops (genusRegions).
-std::string Builder::cutIntoPants(const FeatureRegions& regions) {
+// or pants. Pants: cut into pants (choosing on the reference, replaying the record on an
+// instance); the cycles, mapped onto the input, become loops L, L+1, ... (cycles_), used only
+// to cut the pants out: the layout's arcs cross them (the annuli between the junction squares
+// of two neighbouring pants). Sectors that do not apply on the reference fall back to the
+// template's fallback. Then the genus-g regions, the same way after their handle loops.
+Status Builder::cutIntoPants(const FeatureRegions& regions) {
   const auto order = regionsByLoops(regions, RegionClass::LoopsN);
   if (rec_ && order.size() != rec_->region_schemes.size())
-    return std::to_string(order.size()) + " loops-n regions, the layout records the schemes of " +
-           std::to_string(rec_->region_schemes.size()) + (rec_->region_schemes.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : "");
+    return Status::failure(std::to_string(order.size()) + " loops-n regions, the layout records the schemes of " +
+                           std::to_string(rec_->region_schemes.size()) +
+                           (rec_->region_schemes.empty() ? " (layout written before loops-n regions had a template: rerun 'isoquad layout')" : ""));
   size_t sectors_used = 0, pants_used = 0;
   for (size_t k = 0; k < order.size(); ++k) {
     const Region& g = regions.regions[size_t(order[k].second)];
-    const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
     std::string& where = out_.regions[size_t(order[k].second)];
     LoopsScheme scheme = rec_ ? rec_->region_schemes[k] : opt_.templates.loops.scheme;
     if (scheme == LoopsScheme::Sectors) {
-      const SectorsRecord* sr = rec_ ? &rec_->region_sectors[sectors_used++] : nullptr;
-      const std::string e = sectorRegion(regions, g, where, sr);
-      if (e.empty()) {
+      auto s = apply(Construction::Sectors, inputFor(regions, g, where, sectors_used));
+      if (s) {
+        ++sectors_used;
         out_.record.region_schemes.push_back(scheme);
         continue;
       }
-      if (rec_ || !opt_.templates.loops.fallback) return e;
-      where += " (sectors do not apply: " + e + "; pants instead)";
+      if (rec_ || !opt_.templates.loops.fallback) return Status::failure(s.error);
+      where += " (sectors do not apply: " + s.error + "; pants instead)";
       scheme = *opt_.templates.loops.fallback;
     }
-    if (rec_ && pants_used >= rec_->region_pants.size()) return where + ": the layout records no pants decomposition for it";
-    auto pd = rec_ ? replayPants(rm, rec_->region_pants[pants_used++], where) : decomposePants(rm, opt_.pants_criterion);
-    if (!pd) return where + ": pants decomposition: " + pd.error;
-    auto relaxed = relaxPantsCycles(rm, pd.value);
-    if (!relaxed) return where + ": pants cycles off the holes: " + relaxed.error;
-    for (const SurfaceCurve& c : relaxed.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
-    out_.record.region_pants.push_back(pd.value.record);
+    if (rec_ && pants_used >= rec_->region_pants.size())
+      return Status::failure(where + ": the layout records no pants decomposition for it");
+    if (auto p = apply(Construction::PantsCut, inputFor(regions, g, where, pants_used++)); !p) return Status::failure(p.error);
     out_.record.region_schemes.push_back(LoopsScheme::Pants);
   }
   return genusRegions(regions);
-}
-
-// A loops-n region split into sectors (loops_sectors.h): the reference takes the longest loop
-// as the outer one and the next longest as the inner one, the others are the holes; an
-// instance takes the recorded loops and must meet its holes in the recorded order. The
-// radials' ends are nodes, the radials arcs; each sector is left to the annulus waves as an
-// annulus round its hole. Returns the error.
-std::string Builder::sectorRegion(const FeatureRegions& regions, const Region& g, const std::string& where, const SectorsRecord* rec) {
-  std::vector<int> ids;
-  for (const RegionLoop& l : g.loops) {
-    if (l.mesh_loop < 0 || size_t(l.mesh_loop) >= loops_.size()) return where + ": a loop follows no boundary or closed sharp curve";
-    if (isCornerLoop(loops_[size_t(l.mesh_loop)])) return where + ": a loop has corners (no sector template for that)";
-    ids.push_back(l.mesh_loop);
-  }
-  SectorsRecord r;
-  if (rec) {
-    r = *rec;
-  } else {
-    std::vector<int> by_length = ids;
-    std::sort(by_length.begin(), by_length.end(), [&](int a, int b) { return loops_[size_t(a)].length > loops_[size_t(b)].length; });
-    r.outer = by_length[0], r.inner = by_length[1];
-  }
-  auto loop = [&](int id) -> const std::vector<int>* {
-    for (const RegionLoop& l : g.loops)
-      if (l.mesh_loop == id) return &l.vertices;
-    return nullptr;
-  };
-  if (!loop(r.inner) || !loop(r.outer))
-    return where + ": not bounded by the reference's inner and outer loops " + std::to_string(r.inner) + ", " + std::to_string(r.outer);
-  std::vector<int> hole_ids;
-  std::vector<std::vector<int>> holes;
-  std::sort(ids.begin(), ids.end());
-  for (int id : ids)
-    if (id != r.inner && id != r.outer) hole_ids.push_back(id), holes.push_back(*loop(id));
-  const TriMesh& rm = regions.cut.patches[size_t(g.patch)].mesh;
-  auto s = sectorRadials(rm, *loop(r.inner), *loop(r.outer), holes, where + ", sectors round " + loopName(r.inner));
-  if (!s) return s.error;
-  std::vector<int> order;
-  for (int h : s.value.hole_order) order.push_back(hole_ids[size_t(h)]);
-  if (rec && order != rec->holes)
-    return where + ": its holes lie round " + loopName(r.inner) + " in another order than on the reference";
-  r.holes = order;
-  for (size_t k = 0; k < s.value.radials.size(); ++k) {
-    const int a = addNode(to_original(mesh_, regions.cut, g.patch, s.value.inner[k]), isSharp(r.inner));
-    const int b = addNode(to_original(mesh_, regions.cut, g.patch, s.value.outer[k]), isSharp(r.outer));
-    addArc(to_original(mesh_, regions.cut, g.patch, s.value.radials[k]), a, b, false);
-  }
-  out_.record.region_sectors.push_back(std::move(r));
-  return "";
 }
 
 // A closed curve on the input becomes loop L + cycles_.size().
@@ -206,27 +150,24 @@ void Builder::addCycle(SurfaceCurve on_input, bool handle) {
 // Each genus-g region (g >= 1; in the order of its sorted loop ids) is cut along its g handle
 // loops, then the genus-0 remainder into pants (genus_cut.h); both kinds of curve become
 // cycles on the input, each handle loop once (its two sides get two ids: nameCycleLoops).
-std::string Builder::genusRegions(const FeatureRegions& regions) {
+Status Builder::genusRegions(const FeatureRegions& regions) {
   const auto order = regionsByLoops(regions, RegionClass::Genus);
   if (rec_ && order.size() != rec_->region_handles.size())
-    return std::to_string(order.size()) + " genus-g regions, the layout records handle loops of " +
-           std::to_string(rec_->region_handles.size()) +
-           (rec_->region_handles.empty() ? " (layout written before genus-g regions were cut along handle loops: rerun 'isoquad layout')" : "");
+    return Status::failure(std::to_string(order.size()) + " genus-g regions, the layout records handle loops of " +
+                           std::to_string(rec_->region_handles.size()) +
+                           (rec_->region_handles.empty() ? " (layout written before genus-g regions were cut along handle loops: rerun 'isoquad layout')" : ""));
   for (size_t k = 0; k < order.size(); ++k) {
     const Region& g = regions.regions[size_t(order[k].second)];
-    auto r = cutGenusRegion(regions.cut.patches[size_t(g.patch)].mesh, g.loops, rec_ ? &rec_->region_handles[k] : nullptr, opt_.pants_criterion);
-    if (!r) return out_.regions[size_t(order[k].second)] + ": " + r.error;
-    for (auto& c : r.value.handles) addCycle(to_original(mesh_, regions.cut, g.patch, c), true);
-    for (auto& c : r.value.cycles) addCycle(to_original(mesh_, regions.cut, g.patch, c), false);
-    out_.record.region_handles.push_back(std::move(r.value.record));
+    if (auto r = apply(Construction::GenusCut, inputFor(regions, g, out_.regions[size_t(order[k].second)], k)); !r)
+      return Status::failure(r.error);
   }
-  return "";
+  return Status::success({});
 }
 
 // Region loops along a cycle (mesh_loop -1 after featureRegions) get the cycle's loop id,
 // the cycle nearest by centroid and length (matchByCentroidAndLength's measure). A region may
 // lie on both sides of a handle loop: the side right of it gets id L + C + k (handle_sides.h).
-std::string Builder::nameCycleLoops(FeatureRegions& r) const {
+Status Builder::nameCycleLoops(FeatureRegions& r) const {
   const size_t C = cycles_.size();
   for (size_t i = 0; i < r.regions.size(); ++i) {
     Region& g = r.regions[i];
@@ -236,7 +177,7 @@ std::string Builder::nameCycleLoops(FeatureRegions& r) const {
     for (auto& l : g.loops) {
       if (l.mesh_loop >= 0) continue;
       auto [centroid, length] = loopShape(pm, l.vertices);
-      if (C == 0) return which + "a loop along no cycle";
+      if (C == 0) return Status::failure(which + "a loop along no cycle");
       size_t best = 0;
       double bd = std::numeric_limits<double>::infinity();
       for (size_t k = 0; k < C; ++k)
@@ -245,16 +186,16 @@ std::string Builder::nameCycleLoops(FeatureRegions& r) const {
       int id = int(loops_.size() + best);
       if (cycle_handle_[best]) {
         auto side = sideOfCurve(pm, l.vertices, cycle_areas_[best]);
-        if (!side) return which + "its loop along handle loop " + std::to_string(id) + ": " + side.error;
+        if (!side) return Status::failure(which + "its loop along handle loop " + std::to_string(id) + ": " + side.error);
         if (side.value == 1) id += int(C);
       }
       if (std::find(used.begin(), used.end(), id) != used.end())
-        return which + "two of its loops follow cycle " + std::to_string(best) + (cycle_handle_[best] ? " on the same side" : "");
+        return Status::failure(which + "two of its loops follow cycle " + std::to_string(best) + (cycle_handle_[best] ? " on the same side" : ""));
       used.push_back(id);
       l.mesh_loop = id;
     }
   }
-  return "";
+  return Status::success({});
 }
 
 std::string Builder::join(const std::vector<RegionKind>& v) {
@@ -302,6 +243,116 @@ void Builder::addArc(SurfaceCurve c, int from, int to, bool sharp) {
 std::string Builder::loopName(int id) const {
   if (id < 0) return "a loop of layout arcs";
   return "loop " + std::to_string(id) + (loops_[size_t(id)].sharp ? " (sharp curve)" : " (boundary)");
+}
+
+
+RegionInput Builder::inputFor(const FeatureRegions& regions, const Region& g, const std::string& name, size_t index) const {
+  RegionInput in;
+  in.input = &mesh_;
+  in.regions = &regions;
+  in.region = &g;
+  in.name = name;
+  in.loops = &loops_;
+  in.options = &opt_;
+  in.reference = rec_;
+  in.index = index;
+  in.first_new_node = int(out_.nodes.size());
+  in.input_corners = &corners_;
+  return in;
+}
+
+Result<std::vector<int>> Builder::apply(Construction c, const RegionInput& in, RegionPieces* kept) {
+  using R = Result<std::vector<int>>;
+  auto p = regionLayout(c).layout(in);
+  if (!p) return R::failure(p.error, p.code);
+  auto ids = commit(in, p.value);
+  if (kept) *kept = std::move(p.value);
+  return R::success(std::move(ids));
+}
+
+// Nodes first, in order (a corner's node is made once, an existing node keeps its id), then the
+// arcs, the hub pieces, the cycles and the record.
+std::vector<int> Builder::commit(const RegionInput& in, RegionPieces& p) {
+  const CutMesh& cut = in.regions->cut;
+  const int patch = in.region->patch;
+  std::vector<int> ids;
+  for (const PieceNode& n : p.nodes) {
+    if (n.existing >= 0) ids.push_back(n.existing);
+    else if (n.corner_vertex >= 0) ids.push_back(cornerNode(n.corner_vertex));
+    else ids.push_back(addNode(n.on_input ? n.point : to_original(mesh_, cut, patch, n.point), n.sharp));
+  }
+  for (PieceArc& a : p.arcs) {
+    if (!a.side.empty()) sideArc(std::move(a.side), a.sharp);
+    else addArc(a.on_input ? std::move(a.curve) : to_original(mesh_, cut, patch, a.curve), ids[size_t(a.from)], ids[size_t(a.to)], a.sharp);
+  }
+  if (p.split_sharp_loop >= 0) hubPieces(loops_[size_t(p.split_sharp_loop)], {ids[0], ids[1], ids[2], ids[3]});
+  for (size_t k = 0; k < p.cycles.size(); ++k) addCycle(to_original(mesh_, cut, patch, p.cycles[k]), p.cycle_handle[k] != 0);
+  if (p.pant) recordPant(*p.pant);
+  for (auto& [loop, dirs] : p.loop_directions) out_.record.loop_directions[size_t(loop)] = dirs;
+  if (p.sectors) out_.record.region_sectors.push_back(*p.sectors);
+  if (p.pants) out_.record.region_pants.push_back(*p.pants);
+  if (p.handles) out_.record.region_handles.push_back(*p.handles);
+  if (p.disk) out_.record.disk_frames.push_back(*p.disk);
+  if (p.torus) out_.record.torus_frames.push_back(*p.torus);
+  return ids;
+}
+
+// The sharp hub loop split at the hub nodes into sharp arcs.
+void Builder::hubPieces(const MeshLoop& loop, const std::array<int, 4>& nodes) {
+  const size_t n = loop.vertices.size();
+  std::map<int, int> at;
+  for (size_t i = 0; i < n; ++i) at[loop.vertices[i]] = int(i);
+  std::vector<std::pair<double, int>> param;  // position along the loop, node
+  for (int id : nodes) {
+    const SurfacePoint& p = out_.nodes[id];
+    double t = -1;
+    if (p.is_vertex()) {
+      t = at.count(p.index) ? at[p.index] : -1;
+    } else if (p.is_edge()) {
+      auto h = mesh_.halfedge_handle(OpenMesh::EdgeHandle(p.index), 0);
+      int a = mesh_.from_vertex_handle(h).idx(), b = mesh_.to_vertex_handle(h).idx();
+      if (at.count(a) && at.count(b)) {
+        if (size_t(at[b]) == (at[a] + 1) % n) t = at[a] + p.t;
+        else if (size_t(at[a]) == (at[b] + 1) % n) t = at[b] + 1 - p.t;
+      }
+    }
+    param.emplace_back(t, id);
+  }
+  std::sort(param.begin(), param.end());
+  for (size_t k = 0; k < param.size(); ++k) {
+    auto [ta, a] = param[k];
+    auto [tb, b] = param[(k + 1) % param.size()];
+    if (tb <= ta) tb += double(n);
+    SurfaceCurve c;
+    c.points.push_back(out_.nodes[a]);
+    for (long i = long(std::floor(ta)) + 1; double(i) < tb; ++i)
+      c.points.push_back(SurfacePoint::at_vertex(VertexHandle(loop.vertices[size_t(i) % n])));
+    c.points.push_back(out_.nodes[b]);
+    addArc(std::move(c), a, b, true);
+  }
+}
+
+// The node at input vertex v (made on first use).
+int Builder::cornerNode(int v) {
+  auto it = corner_node_.find(v);
+  if (it != corner_node_.end()) return it->second;
+  return corner_node_[v] = addNode(SurfacePoint::at_vertex(VertexHandle(v)), true);
+}
+
+std::set<int> Builder::cornerNodeIds() const {
+  std::set<int> ids;
+  for (auto& c : corner_node_) ids.insert(c.second);
+  return ids;
+}
+
+// The arc along a piece of a loop between two corners (input vertices, in order), between
+// their corner nodes; skipped when that piece (either way round) is an arc already.
+void Builder::sideArc(std::vector<int> side, bool sharp) {
+  std::vector<int> key = side, back(side.rbegin(), side.rend());
+  key = std::min(key, back);
+  if (!sides_.insert(key).second) return;
+  const int from = cornerNode(side.front()), to = cornerNode(side.back());
+  addArc(curve_from_vertices(side, false), from, to, sharp);
 }
 
 }  // namespace isoquad::detail

@@ -36,6 +36,31 @@
 
 namespace isoquad {
 
+// Thresholds of the four-cuboid on a pant cut out of a loops-n or genus region (CutPant,
+// region_layout.h), each with its geometric meaning.
+struct CutPantOptions {
+  // A cuboid whose corners come closer to each other or to a leg's loop than this fraction of
+  // the pant's bounding-box diagonal leaves a branch no room: that hub and level are refused.
+  double min_room = 1e-3;
+  // Hub-square levels tried below the template's (f3 from 0 on the hub to 1 on the legs): each
+  // the previous times level_step, while above smallest_level (a square that close to the hub
+  // loop is the loop itself).
+  double level_step = 0.25;
+  double smallest_level = 1e-6;
+};
+
+// Thresholds of the annulus arcs (AnnulusArcs, region_layout.h), each with its geometric meaning.
+struct AnnulusOptions {
+  // A loop vertex where the region's angle is below this (degrees) is a corner: its arc first
+  // runs along the wedge's bisector (the discrete gradient there follows the triangulation).
+  double corner_wedge_deg = 150.0;
+  // How far that straight run goes, in local edge lengths, before the arc descends the gradient.
+  double bisector_run_edges = 2.0;
+  // Gradient arcs landing closer together than this fraction of the far loop's mean node
+  // spacing (its length / node count) are crowded: the far nodes go straight across instead.
+  double crowded_landing = 0.25;
+};
+
 struct DecomposeOptions {
   FeatureOptions features;
   Templates templates = builtinTemplates();
@@ -48,6 +73,8 @@ struct DecomposeOptions {
   // Config: how the reference's pants decompositions (loops-n regions, genus remainders) rank
   // their cycles (pants_decomposition.h); recorded, so instances replay its choices.
   PantsCriterion pants_criterion = PantsCriterion::Length;
+  CutPantOptions cut_pant;
+  AnnulusOptions annulus;
 };
 
 // A loops-n region split into sectors (loops_sectors.h): its inner and outer loop (ids) and

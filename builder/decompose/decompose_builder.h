@@ -1,12 +1,12 @@
 #pragma once
 // The builder behind decomposeReference / decomposeReplay (decompose.h), private to
 // builder/decompose: one object per mesh, choosing (reference) or replaying (instance) every
-// combinatorial decision. Its phases live in one file each: decompose.cpp (loops, regions,
-// loops-n and genus-g regions, nodes and arcs), decompose_pants.cpp (pant regions),
-// decompose_corners.cpp (corner loops, layouts without pants), decompose_annuli.cpp (the
-// annuli, in waves). Data flows one way through run(): loops -> regions -> per-region
-// templates -> annuli.
-#include <array>
+// combinatorial decision. It dispatches each region to a construction (region_layout.h) and is
+// the only code that turns the constructions' pieces into layout nodes and arcs. Its phases
+// live in one file each: decompose.cpp (run, loops-n and genus-g regions, committing pieces),
+// decompose_pants.cpp (pant regions: hub choice, scheme), decompose_corners.cpp (corner loops,
+// layouts without pants), decompose_annuli.cpp (the annuli, in waves). Data flows one way
+// through run(): loops -> regions -> per-region constructions -> annuli.
 #include <map>
 #include <optional>
 #include <set>
@@ -16,6 +16,7 @@
 
 #include "decompose/decompose.h"
 #include "decompose/feature_regions.h"
+#include "decompose/region_layout.h"
 #include "surface/cut.h"
 
 namespace isoquad::detail {
@@ -27,52 +28,47 @@ class Builder {
   Result<LayoutCurves> run();
 
  private:
-  // decompose.cpp: loops, regions, loops-n and genus-g regions, nodes and arcs.
+  // decompose.cpp
   static std::vector<std::pair<std::vector<int>, int>> regionsByLoops(const FeatureRegions& regions, RegionClass cls);
-  std::string cutIntoPants(const FeatureRegions& regions);
-  std::string sectorRegion(const FeatureRegions& regions, const Region& g, const std::string& where, const SectorsRecord* rec);
+  Status cutIntoPants(const FeatureRegions& regions);
+  Status genusRegions(const FeatureRegions& regions);
   void addCycle(SurfaceCurve on_input, bool handle);
-  std::string genusRegions(const FeatureRegions& regions);
-  std::string nameCycleLoops(FeatureRegions& r) const;
+  Status nameCycleLoops(FeatureRegions& r) const;
   bool isSharp(int id) const { return id >= 0 && size_t(id) < loops_.size() && loops_[size_t(id)].sharp; }
   static std::string join(const std::vector<RegionKind>& v);
   int addNode(const SurfacePoint& p, bool sharp);
   void addArc(SurfaceCurve c, int from, int to, bool sharp);
   std::string loopName(int id) const;
-
-  // decompose_pants.cpp: pant regions (hub choice, four-cuboid, hub-ring, corner hub).
-  int chooseHub(const Region& g, size_t pant_index, std::string& error) const;
+  // What a construction sees of region g (its patch in `regions`).
+  RegionInput inputFor(const FeatureRegions& regions, const Region& g, const std::string& name, size_t index) const;
+  // Runs construction c and commits its pieces; the new pieces' node ids are returned.
+  Result<std::vector<int>> apply(Construction c, const RegionInput& in, RegionPieces* kept = nullptr);
+  // Turns pieces on region g's patch into layout nodes and arcs; returns the node ids.
+  std::vector<int> commit(const RegionInput& in, RegionPieces& p);
   void hubPieces(const MeshLoop& loop, const std::array<int, 4>& nodes);
-  std::string pants(const FeatureRegions& regions, std::vector<char>& hub_used);
-  std::string cornerHubPant(const FeatureRegions& regions, const Region& g, const RegionLoop& hl, int hub,
-                            const std::vector<const RegionLoop*>& others, const std::string& name, bool grid);
+  int cornerNode(int v);
+  void sideArc(std::vector<int> side, bool sharp);
+  std::set<int> cornerNodeIds() const;
+
+  // decompose_pants.cpp
+  Result<int> chooseHub(const Region& g, size_t pant_index) const;
+  Status pants(const FeatureRegions& regions, std::vector<char>& hub_used);
+  Status cutPant(const FeatureRegions& regions, const Region& g, size_t k, const std::string& name, std::vector<char>& hub_used);
+  void recordPant(const PantChoice& c);
   int nearestLoop(const Vec3& p) const;
   std::vector<Vec3> featurePointsOf(int hub);
   std::string unusedFeaturePoint() const;
-  std::string cyclePant(const FeatureRegions& regions, const Region& g, size_t k, const std::string& name,
-                        std::vector<char>& hub_used);
 
-  // decompose_corners.cpp: corner loops and the layouts without pants (disk, torus).
-  std::string cornerRegions(const FeatureRegions& fr) const;
+  // decompose_corners.cpp
+  Status cornerRegions(const FeatureRegions& fr) const;
   void cornerNodes();
-  int cornerNode(int v);
-  void sideArc(const std::vector<int>& loop, int a, int b, bool sharp);
-  std::optional<std::string> directLayout(const FeatureRegions& regions);
-  std::string cornerPatch(const std::optional<DiskFrame>& frame);
-  std::string torus();
-  std::string splitCornerPatch(const CutMesh& cut, int patch, const std::vector<int>& loop,
-                               const std::vector<std::pair<int, int>>& found, const std::string& where);
+  std::optional<Status> directLayout(const FeatureRegions& regions);
 
-  // decompose_annuli.cpp: the annuli, in waves (corner transfer).
+  // decompose_annuli.cpp
   std::vector<std::pair<int, int>> nodesOnLoop(const TriMesh& m, const std::vector<int>& loop) const;
-  static bool isBoundaryLoop(const RegionLoop& l, const std::vector<MeshLoop>& loops);
-  static bool landingsCrowded(const TriMesh& m, const std::vector<int>& loop, const std::vector<SurfacePoint>& points);
-  Result<std::vector<Vec3>> recordedDirections(int id, size_t count) const;
-  std::string arcsAcross(const CutMesh& cut, int patch, const std::vector<SurfacePoint>& near, const std::vector<int>& near_ids,
-                         std::vector<SurfacePoint> far, std::vector<int> far_ids, std::vector<Vec3>* far_dirs,
-                         const std::string& where, bool far_sharp = false, bool in_order = false);
-  std::string annuli();
-  std::string annuliWave(const FeatureRegions& fr);
+  Status annuli();
+  // One wave: true when some annulus or face was processed (go again), false when none is left.
+  Result<bool> annuliWave(const FeatureRegions& fr);
 
   TriMesh& mesh_;
   const DecomposeOptions& opt_;

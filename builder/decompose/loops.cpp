@@ -245,4 +245,13 @@ double loopPosition(const TriMesh& m, const std::unordered_map<int, int>& at, si
   return -1;
 }
 
+std::vector<int> loopPiece(const std::vector<int>& loop, int a, int b) {
+  const size_t n = loop.size();
+  size_t i = size_t(std::find(loop.begin(), loop.end(), a) - loop.begin());
+  std::vector<int> side{loop[i]};
+  do i = (i + 1) % n, side.push_back(loop[i]);
+  while (loop[i] != b);
+  return side;
+}
+
 }  // namespace isoquad

@@ -38,6 +38,8 @@ LoopShape loopShape(const TriMesh& mesh, const std::vector<int>& loop);
 
 // Returns whether the loop is a chain of open sharp curves through corners.
 inline bool isCornerLoop(const MeshLoop& l) { return !l.corner_points.empty(); }
+// Returns the part of closed vertex loop `loop` from vertex a to the next occurrence of b (after a).
+std::vector<int> loopPiece(const std::vector<int>& loop, int a, int b);
 
 // Returns the boundary loops, closed sharp curves and corner loops of `mesh`, in a fixed order
 // (boundaries as boundary_loops() finds them, closed sharp curves, corner loops). Corner loops
