@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "decompose/handle_loops.h"
+#include "decompose/handles/handle_loops.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_error.h"
 

@@ -14,7 +14,7 @@
 #include "cli/commands.h"
 #include "decompose/feature_regions.h"
 #include "decompose/loops.h"
-#include "decompose/pants_decomposition.h"
+#include "decompose/pants/pants_decomposition.h"
 #include "family/family_check.h"
 #include "mesh/inspect_mesh.h"
 #include "mesh/mesh_error.h"

@@ -7,27 +7,27 @@ add_library(isoquad_decompose STATIC
   schemes.cpp
   feature_regions.cpp
   templates.cpp
-  pant_ring.cpp
-  pant_four_cuboid.cpp
-  curvature_level.cpp
-  pant_corner_hub.cpp
-  pant_unit_maps.cpp
-  pant_feature_curves.cpp
-  pant_branch_arcs.cpp
-  loop_nodes.cpp
-  annulus_arcs.cpp
-  loops_sectors.cpp
-  pants_decomposition.cpp
-  pants_record.cpp
-  pants_criteria.cpp
-  pants_relax.cpp
-  homology.cpp
-  handle_loops.cpp
-  handle_loops_side.cpp
-  handle_sides.cpp
-  genus_cut.cpp
-  disk_layout.cpp
-  torus_layout.cpp
+  cuboid/pant_ring.cpp
+  cuboid/pant_four_cuboid.cpp
+  cuboid/curvature_level.cpp
+  cuboid/pant_corner_hub.cpp
+  cuboid/pant_unit_maps.cpp
+  cuboid/pant_feature_curves.cpp
+  cuboid/pant_branch_arcs.cpp
+  cuboid/loop_nodes.cpp
+  cuboid/annulus_arcs.cpp
+  cuboid/loops_sectors.cpp
+  pants/pants_decomposition.cpp
+  pants/pants_record.cpp
+  pants/pants_criteria.cpp
+  pants/pants_relax.cpp
+  handles/homology.cpp
+  handles/handle_loops.cpp
+  handles/handle_loops_side.cpp
+  handles/handle_sides.cpp
+  handles/genus_cut.cpp
+  direct/disk_layout.cpp
+  direct/torus_layout.cpp
   decompose.cpp
   decompose_pants.cpp
   decompose_corners.cpp

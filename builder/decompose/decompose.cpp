@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "decompose/handle_sides.h"
+#include "decompose/handles/handle_sides.h"
 
 namespace isoquad::detail {
 

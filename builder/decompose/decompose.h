@@ -22,11 +22,11 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "decompose/disk_layout.h"
-#include "decompose/genus_cut.h"
+#include "decompose/direct/disk_layout.h"
+#include "decompose/handles/genus_cut.h"
 #include "decompose/loops.h"
-#include "decompose/torus_layout.h"
-#include "decompose/pants_decomposition.h"
+#include "decompose/direct/torus_layout.h"
+#include "decompose/pants/pants_decomposition.h"
 #include "decompose/templates.h"
 #include "mesh/sharp_features.h"
 #include "decompose/region_kind.h"

@@ -1,7 +1,7 @@
 // The registry of region-layout constructions (region_layout.h): one table, indexed by Construction.
 #include "decompose/region_layout.h"
 
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
 namespace isoquad {
 

@@ -1,6 +1,6 @@
 # builder/decompose (+ param, family build_*): templates, feature regions, smooth-pant and
 # replay tests on generated shapes; CLI tests on them.
-add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp pants_decomposition_test.cpp pants_relax_test.cpp direct_layouts_test.cpp casting_layout_test.cpp corner_layout_test.cpp)
+add_executable(test_decompose templates_test.cpp regions_test.cpp pant_layout_test.cpp loop_nodes_test.cpp annulus_arcs_test.cpp cylinder_layout_test.cpp pants_decomposition_test.cpp pants_relax_test.cpp direct_layouts_test.cpp casting_layout_test.cpp corner_layout_test.cpp region_layout_test.cpp)
 target_link_libraries(test_decompose PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 target_compile_definitions(test_decompose PRIVATE
   ISOQUAD_TEMPLATES_FILE="${CMAKE_SOURCE_DIR}/builder/decompose/templates/default.json"

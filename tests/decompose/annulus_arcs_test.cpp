@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "decompose/annulus_arcs.h"
-#include "decompose/loop_nodes.h"
+#include "decompose/cuboid/annulus_arcs.h"
+#include "decompose/cuboid/loop_nodes.h"
 #include "support/shapes.h"
 #include "surface/harmonic.h"
 

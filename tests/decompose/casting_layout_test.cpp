@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
-#include "decompose/loops_sectors.h"
+#include "decompose/cuboid/loops_sectors.h"
 #include "family/build_family.h"
 #include "family/build_instance.h"
 #include "layout/layout_checks.h"

@@ -12,7 +12,7 @@
 
 #include "decompose/decompose.h"
 #include "decompose/loops.h"
-#include "decompose/pant_corner_hub.h"
+#include "decompose/cuboid/pant_corner_hub.h"
 #include "decompose/templates.h"
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
@@ -471,6 +471,12 @@ TEST(CornerLayout, RoundHolePlateCornerGridReplaysWithSquareQuads) {
   LayoutRequest r4 = coarse(0.1);
   r4.options.templates.pant.corner_hub = PantScheme::FourCuboid;
   FamilyLayout f4 = layoutReference(ref, r4, "plate");
+  // Its layout.json loads again: every pant records corner fractions (a corner hub's 1/4, 1/4).
+  const std::string path4 = ::testing::TempDir() + "/corner_hub_cuboid_layout.json";
+  saveFamilyLayout(f4, path4);
+  FamilyLayout back4 = loadFamilyLayout(path4);
+  EXPECT_EQ(back4.record.pant_corner_fractions.size(), back4.record.pant_hubs.size());
+  EXPECT_EQ(back4.record.pant_schemes, f4.record.pant_schemes);
   for (auto [mesh, grid] : {std::pair{&ref, &a}, std::pair{&other, &b}}) {
     InstanceQuads q4 = meshInstance(*mesh, f4, grid->name + "_four_cuboid", false);
     EXPECT_GT(grid->quality.sj_mean, q4.quality.sj_mean + 0.05) << grid->name << " " << q4.quality.sj_mean;

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "decompose/curvature_level.h"
+#include "decompose/cuboid/curvature_level.h"
 #include "mesh/angle_defects.h"
 #include "support/shapes.h"
 #include "surface/harmonic.h"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "decompose/disk_layout.h"
+#include "decompose/direct/disk_layout.h"
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
 #include "layout/layout_checks.h"

@@ -6,7 +6,7 @@
 
 #include "decompose/decompose.h"
 #include "decompose/loops.h"
-#include "decompose/pant_four_cuboid.h"
+#include "decompose/cuboid/pant_four_cuboid.h"
 #include "family/build_instance.h"
 #include "layout/layout_checks.h"
 #include "quads/family_checks.h"

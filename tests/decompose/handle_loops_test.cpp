@@ -12,8 +12,8 @@
 #include <cmath>
 #include <set>
 
-#include "decompose/handle_loops.h"
-#include "decompose/homology.h"
+#include "decompose/handles/handle_loops.h"
+#include "decompose/handles/homology.h"
 #include "mesh/topology.h"
 #include "support/shapes.h"
 #include "support/shapes_genus.h"

@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "decompose/homology.h"
+#include "decompose/handles/homology.h"
 #include "mesh/topology.h"
 #include "support/shapes.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "decompose/loop_nodes.h"
+#include "decompose/cuboid/loop_nodes.h"
 
 namespace isoquad {
 namespace {

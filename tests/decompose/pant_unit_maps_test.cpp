@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose/decompose.h"
-#include "decompose/pant_branch_arcs.h"
-#include "decompose/pant_feature_curves.h"
-#include "decompose/pant_four_cuboid.h"
-#include "decompose/pant_unit_maps.h"
+#include "decompose/cuboid/pant_branch_arcs.h"
+#include "decompose/cuboid/pant_feature_curves.h"
+#include "decompose/cuboid/pant_four_cuboid.h"
+#include "decompose/cuboid/pant_unit_maps.h"
 #include "family/build_instance.h"
 #include "family/replay_layout.h"
 #include "layout/layout_checks.h"

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "decompose/pants_criteria.h"
-#include "decompose/pants_decomposition.h"
+#include "decompose/pants/pants_criteria.h"
+#include "decompose/pants/pants_decomposition.h"
 #include "mesh/topology.h"
 #include "support/shapes.h"
 #include "support/shapes_holes.h"

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "decompose/pants_relax.h"
+#include "decompose/pants/pants_relax.h"
 #include "mesh/topology.h"
 #include "support/shapes_holes.h"
 #include "surface/cut.h"

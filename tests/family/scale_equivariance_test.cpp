@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "decompose/pants_decomposition.h"
+#include "decompose/pants/pants_decomposition.h"
 #include "family/build_instance.h"
 #include "support/shapes.h"
 #include "support/shapes_genus.h"

@@ -7,14 +7,14 @@
 // loop-node rule too, at the directions where the reference's gradient arcs land (straight
 // across in the annulus' square map where two landings crowd; gradient arcs if the rim is not
 // star-shaped). The builder runs it in waves (corner transfer, decompose_annuli.cpp).
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "decompose/annulus_arcs.h"
-#include "decompose/loop_nodes.h"
+#include "decompose/cuboid/annulus_arcs.h"
+#include "decompose/cuboid/loop_nodes.h"
 #include "surface/harmonic.h"
 #include "surface/trace.h"
 

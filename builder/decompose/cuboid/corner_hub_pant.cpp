@@ -1,11 +1,11 @@
 // A pant whose hub is a 4-corner loop (a box face's rim; pant_corner_hub.h) as a RegionLayout:
 // the corner grid (CornerHubGrid) or the four-cuboid whose hub square's corners are the
 // loop's (CornerHubCuboid). The corners' nodes are the feature-graph corners' (shared).
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
 #include <algorithm>
 
-#include "decompose/pant_corner_hub.h"
+#include "decompose/cuboid/pant_corner_hub.h"
 
 namespace isoquad {
 

@@ -5,7 +5,7 @@
 // (corners at the square's corners) pulled back. Every instance splits alike (the nodes come
 // in the same order). Error when the rim does not hold exactly 4 corners or the side nodes are
 // not on two opposite sides in equal numbers.
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
 #include <algorithm>
 

@@ -1,12 +1,12 @@
 // The paper's four-cuboid pant ("Cuboid decomposition templates", the 4-cuboid template) as
 // a RegionLayout: on a pant whose hub loop the builder chose (FourCuboidPant), and on a pant cut
 // out of a loops-n or genus region, whose hub it chooses itself (CutPant).
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
 #include <algorithm>
 #include <limits>
 
-#include "decompose/pant_four_cuboid.h"
+#include "decompose/cuboid/pant_four_cuboid.h"
 
 namespace isoquad {
 

@@ -1,8 +1,8 @@
 // The pant's "hub-ring" scheme (templates.h) as a RegionLayout: four hub nodes and the ring
 // splitting the pant into two annuli (pant_ring.h); a sharp hub is split into sharp arcs at them.
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
-#include "decompose/pant_ring.h"
+#include "decompose/cuboid/pant_ring.h"
 
 namespace isoquad {
 

@@ -1,11 +1,11 @@
 // The "sectors" template of a loops-n region (loops_sectors.h) as a RegionLayout: radials of
 // constant angle round the inner loop's axis, one in each angular gap between the holes; each
 // sector is left to the annulus construction as an annulus round its hole.
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
 #include <algorithm>
 
-#include "decompose/loops_sectors.h"
+#include "decompose/cuboid/loops_sectors.h"
 
 namespace isoquad {
 

@@ -1,10 +1,10 @@
 // Surfaces laid out without pants (isoquad's direct layouts, disk_layout.h, torus_layout.h) as
 // RegionLayouts: a whole-mesh smooth disk (O-grid), a whole-mesh disk with 4 rim corners (one
 // patch), a smooth closed torus (one patch). Each is the whole mesh, so its pieces lie on the input.
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
-#include "decompose/disk_layout.h"
-#include "decompose/torus_layout.h"
+#include "decompose/direct/disk_layout.h"
+#include "decompose/direct/torus_layout.h"
 
 namespace isoquad {
 

@@ -1,9 +1,9 @@
 // A genus-g region (g >= 1) cut along its g handle loops, the genus-0 remainder into pants
 // (genus_cut.h), as a RegionLayout: only cycles, each handle loop once (its two sides get two
 // loop ids from the builder).
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
-#include "decompose/genus_cut.h"
+#include "decompose/handles/genus_cut.h"
 
 namespace isoquad {
 

@@ -1,9 +1,9 @@
 // A loops-n region cut into pants ("Pants decomposition", Algorithms 1-3; pants_decomposition.h)
 // as a RegionLayout: no nodes or arcs, only the cycles (relaxed off the holes, pants_relax.h)
 // that cut the region into pants; the builder lays out each pant by itself.
-#include "decompose/cuboid/pant_constructions.h"
+#include "decompose/constructions.h"
 
-#include "decompose/pants_relax.h"
+#include "decompose/pants/pants_relax.h"
 
 namespace isoquad {
 

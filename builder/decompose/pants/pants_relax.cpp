@@ -1,5 +1,5 @@
 // Pants cycles moved off the holes: level curves of a harmonic function on two pants.
-#include "decompose/pants_relax.h"
+#include "decompose/pants/pants_relax.h"
 
 #include <algorithm>
 #include <cmath>

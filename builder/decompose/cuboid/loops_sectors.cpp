@@ -1,11 +1,11 @@
 // Radials between the holes of a loops-n region: angular gaps round the inner loop, gradient descents.
-#include "decompose/loops_sectors.h"
+#include "decompose/cuboid/loops_sectors.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "decompose/loop_nodes.h"
+#include "decompose/cuboid/loop_nodes.h"
 #include "decompose/loops.h"
 #include "surface/trace.h"
 

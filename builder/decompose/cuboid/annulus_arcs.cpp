@@ -1,6 +1,6 @@
 // Arcs across an annulus between given nodes: open it into the unit square, pair the nodes,
 // pull the straight segments back (partial line inverse mapping).
-#include "decompose/annulus_arcs.h"
+#include "decompose/cuboid/annulus_arcs.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 // a cycle whose U has no such level is kept as it was (said in the result).
 #include <vector>
 
-#include "decompose/pants_decomposition.h"
+#include "decompose/pants/pants_decomposition.h"
 #include "mesh/tri_mesh.h"
 #include "surface/result.h"
 #include "surface/surface_point.h"

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "decompose/feature_regions.h"
-#include "decompose/handle_loops.h"
-#include "decompose/pants_decomposition.h"
+#include "decompose/handles/handle_loops.h"
+#include "decompose/pants/pants_decomposition.h"
 
 namespace isoquad {
 

@@ -1,11 +1,11 @@
 // Handle loops, their sides on the remainder, and the remainder's pants (genus_cut.h).
-#include "decompose/genus_cut.h"
+#include "decompose/handles/genus_cut.h"
 
 #include <algorithm>
 #include <limits>
 #include <string>
 
-#include "decompose/handle_sides.h"
+#include "decompose/handles/handle_sides.h"
 #include "surface/harmonic.h"
 
 namespace isoquad {

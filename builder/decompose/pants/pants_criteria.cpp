@@ -1,4 +1,4 @@
-#include "decompose/pants_criteria.h"
+#include "decompose/pants/pants_criteria.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,11 +1,11 @@
 // The one-patch torus layout: a harmonic meridian and a pulled-back straight longitude.
-#include "decompose/torus_layout.h"
+#include "decompose/direct/torus_layout.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "decompose/homology.h"
+#include "decompose/handles/homology.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"

@@ -1,11 +1,11 @@
 // Partial line inverse mapping of the central cuboid's edges in U_1 (pant_feature_curves.h).
-#include "decompose/pant_feature_curves.h"
+#include "decompose/cuboid/pant_feature_curves.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "decompose/pant_unit_maps.h"
+#include "decompose/cuboid/pant_unit_maps.h"
 #include "surface/point_location.h"
 
 namespace isoquad {

@@ -35,8 +35,8 @@
 #include <string>
 #include <vector>
 
-#include "decompose/pant_four_cuboid.h"
-#include "decompose/pant_unit_maps.h"
+#include "decompose/cuboid/pant_four_cuboid.h"
+#include "decompose/cuboid/pant_unit_maps.h"
 #include "mesh/tri_mesh.h"
 #include "surface/result.h"
 #include "surface/surface_point.h"

@@ -1,7 +1,7 @@
 // The O-grid of a disk: rim nodes by the recorded frame, inner nodes and arcs in the circle map.
-#include "decompose/disk_layout.h"
+#include "decompose/direct/disk_layout.h"
 
-#include "decompose/loop_nodes.h"
+#include "decompose/cuboid/loop_nodes.h"
 
 #include <algorithm>
 #include <cmath>

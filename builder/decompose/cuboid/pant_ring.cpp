@@ -1,6 +1,6 @@
 // Hub nodes and ring of a pant: harmonic g between the two non-hub loops, its iso-curve
 // through the middle of g's range on the hub.
-#include "decompose/pant_ring.h"
+#include "decompose/cuboid/pant_ring.h"
 
 #include <algorithm>
 #include <string>

@@ -29,7 +29,7 @@
 #include <array>
 #include <vector>
 
-#include "decompose/pant_four_cuboid.h"
+#include "decompose/cuboid/pant_four_cuboid.h"
 #include "mesh/tri_mesh.h"
 #include "surface/result.h"
 

@@ -1,5 +1,5 @@
 // Loop frames and nodes at recorded world directions around a loop's centroid.
-#include "decompose/loop_nodes.h"
+#include "decompose/cuboid/loop_nodes.h"
 
 #include <algorithm>
 #include <cmath>

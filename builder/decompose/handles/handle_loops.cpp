@@ -1,4 +1,4 @@
-#include "decompose/handle_loops.h"
+#include "decompose/handles/handle_loops.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "decompose/homology.h"
+#include "decompose/handles/homology.h"
 #include "mesh/topology.h"
 
 namespace isoquad {

@@ -1,6 +1,6 @@
 // The four-cuboid of a pant whose hub is a 4-corner loop: straight segments in the square map
 // of the pant with its holes filled, pulled back onto the surface.
-#include "decompose/pant_corner_hub.h"
+#include "decompose/cuboid/pant_corner_hub.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "decompose/pants_decomposition.h"
+#include "decompose/pants/pants_decomposition.h"
 
 namespace isoquad {
 

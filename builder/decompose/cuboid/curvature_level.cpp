@@ -1,4 +1,4 @@
-#include "decompose/curvature_level.h"
+#include "decompose/cuboid/curvature_level.h"
 
 #include <cmath>
 #include <cstdio>

@@ -13,7 +13,7 @@
 // construction: no temporary cylinders P_Tk with seeds and unit-square maps U_Tk / U_k, no
 // partial line inverse mapping (the "paper-maps" construction has them); the edges come from
 // iso-curves and gradient lines of one harmonic function.
-#include "decompose/pant_four_cuboid.h"
+#include "decompose/cuboid/pant_four_cuboid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,11 +22,11 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "decompose/curvature_level.h"
+#include "decompose/cuboid/curvature_level.h"
 #include "decompose/loops.h"
-#include "decompose/pant_branch_arcs.h"
-#include "decompose/pant_feature_curves.h"
-#include "decompose/pant_unit_maps.h"
+#include "decompose/cuboid/pant_branch_arcs.h"
+#include "decompose/cuboid/pant_feature_curves.h"
+#include "decompose/cuboid/pant_unit_maps.h"
 #include "surface/cut.h"
 #include "surface/harmonic.h"
 #include "surface/iso_curves.h"

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <string>
 
-#include "decompose/handle_loops.h"
-#include "decompose/homology.h"
+#include "decompose/handles/handle_loops.h"
+#include "decompose/handles/homology.h"
 #include "surface/hole_fill.h"
 
 namespace isoquad {

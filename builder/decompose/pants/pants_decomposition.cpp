@@ -1,5 +1,5 @@
 // Pants decomposition (paper Algorithms 1-3) on edge paths of the input mesh.
-#include "decompose/pants_decomposition.h"
+#include "decompose/pants/pants_decomposition.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <set>
 
 #include "decompose/loops.h"
-#include "decompose/pants_criteria.h"
+#include "decompose/pants/pants_criteria.h"
 #include "mesh/topology.h"
 #include "surface/harmonic.h"
 #include "surface/point_location.h"

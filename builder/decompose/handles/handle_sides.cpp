@@ -1,5 +1,5 @@
 // Sides of cut handle loops, and curves on a cut mesh taken back to the uncut one.
-#include "decompose/handle_sides.h"
+#include "decompose/handles/handle_sides.h"
 
 #include <cmath>
 #include <string>

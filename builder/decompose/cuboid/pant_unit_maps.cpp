@@ -1,6 +1,6 @@
 // P_Tk and U_Tk of pant_unit_maps.h. The fill is appended by fill_hole, so every handle of the
 // core keeps its index in the cylinder: a cylinder curve that avoids the fill is a core curve.
-#include "decompose/pant_unit_maps.h"
+#include "decompose/cuboid/pant_unit_maps.h"
 
 #include <string>
 #include <cmath>

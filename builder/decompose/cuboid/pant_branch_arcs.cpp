@@ -1,11 +1,11 @@
 // Step 3 [B]: the branch arcs in U_3 (legs) and U_2 (a smooth hub's branch), pant_branch_arcs.h.
-#include "decompose/pant_branch_arcs.h"
+#include "decompose/cuboid/pant_branch_arcs.h"
 
 #include <cmath>
 #include <functional>
 #include <string>
 
-#include "decompose/loop_nodes.h"
+#include "decompose/cuboid/loop_nodes.h"
 #include "surface/curve_intersection.h"
 #include "surface/point_location.h"
 

@@ -1,4 +1,4 @@
-#include "decompose/homology.h"
+#include "decompose/handles/homology.h"
 
 #include <algorithm>
 #include <limits>
