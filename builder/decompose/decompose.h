@@ -22,17 +22,44 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "decompose/disk_layout.h"
-#include "decompose/genus_cut.h"
+#include "decompose/direct/disk_layout.h"
+#include "decompose/handles/genus_cut.h"
 #include "decompose/loops.h"
-#include "decompose/torus_layout.h"
-#include "decompose/pants_decomposition.h"
+#include "decompose/direct/torus_layout.h"
+#include "decompose/pants/pants_decomposition.h"
 #include "decompose/templates.h"
 #include "mesh/sharp_features.h"
-#include "surface/result.h"
+#include "decompose/region_kind.h"
+#include "decompose/schemes.h"
+#include "util/result.h"
 #include "surface/surface_point.h"
 
 namespace isoquad {
+
+// Thresholds of the four-cuboid on a pant cut out of a loops-n or genus region (CutPant,
+// region_layout.h), each with its geometric meaning.
+struct CutPantOptions {
+  // A cuboid whose corners come closer to each other or to a leg's loop than this fraction of
+  // the pant's bounding-box diagonal leaves a branch no room: that hub and level are refused.
+  double min_room = 1e-3;
+  // Hub-square levels tried below the template's (f3 from 0 on the hub to 1 on the legs): each
+  // the previous times level_step, while above smallest_level (a square that close to the hub
+  // loop is the loop itself).
+  double level_step = 0.25;
+  double smallest_level = 1e-6;
+};
+
+// Thresholds of the annulus arcs (AnnulusArcs, region_layout.h), each with its geometric meaning.
+struct AnnulusOptions {
+  // A loop vertex where the region's angle is below this (degrees) is a corner: its arc first
+  // runs along the wedge's bisector (the discrete gradient there follows the triangulation).
+  double corner_wedge_deg = 150.0;
+  // How far that straight run goes, in local edge lengths, before the arc descends the gradient.
+  double bisector_run_edges = 2.0;
+  // Gradient arcs landing closer together than this fraction of the far loop's mean node
+  // spacing (its length / node count) are crowded: the far nodes go straight across instead.
+  double crowded_landing = 0.25;
+};
 
 struct DecomposeOptions {
   FeatureOptions features;
@@ -46,6 +73,8 @@ struct DecomposeOptions {
   // Config: how the reference's pants decompositions (loops-n regions, genus remainders) rank
   // their cycles (pants_decomposition.h); recorded, so instances replay its choices.
   PantsCriterion pants_criterion = PantsCriterion::Length;
+  CutPantOptions cut_pant;
+  AnnulusOptions annulus;
 };
 
 // A loops-n region split into sectors (loops_sectors.h): its inner and outer loop (ids) and
@@ -64,8 +93,8 @@ struct SectorsRecord {
 struct DecompositionRecord {
   std::vector<MeshLoop> loops;
   std::vector<int> pant_hubs;
-  std::vector<std::string> region_kinds;
-  std::vector<std::string> pant_schemes;  // per pant region, the template scheme used (replayed as is)
+  std::vector<RegionKind> region_kinds;  // sorted by name
+  std::vector<PantScheme> pant_schemes;  // per pant region, the template scheme used (replayed as is)
   // Per pant (as pant_hubs), the four-cuboid's corner fractions (FourCuboidOptions): 1/4, 1/4
   // unless feature points moved them (and for the other schemes). Older layouts: all 1/4.
   std::vector<std::array<double, 2>> pant_corner_fractions;
@@ -80,9 +109,9 @@ struct DecompositionRecord {
   // Per pant cut out of a loops-n region (in pant order), the level of its hub square's
   // iso-curve (smooth hub; 0 for a sharp hub); other pants use the template's level.
   std::vector<double> pant_levels;
-  // Per loops-n feature region (ordered by their sorted loop ids), its scheme: "sectors" or
-  // "pants" (layouts written before sectors: all "pants").
-  std::vector<std::string> region_schemes;
+  // Per loops-n feature region (ordered by their sorted loop ids), its scheme: sectors or
+  // pants (layouts written before sectors: all pants).
+  std::vector<LoopsScheme> region_schemes;
   // Per loops-n region laid out as sectors, in that order.
   std::vector<SectorsRecord> region_sectors;
   // Per loops-n region cut into pants, in that order, its pants decomposition.
