@@ -47,6 +47,9 @@ int runBuild(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  a.option("map-strain", "NORM", "transport: how the region maps measure strain: l2 (plain ARAP, the default) or l1 (keeps\n"
+           "what does not change in place where another part stretches, can bend arcs; docs/layout.md, \"Transport\")",
+           std::string("l2"));
   a.option("param", "HOW", "how each instance's patches are mapped: patch-maps (one map per patch onto its\n"
            "rectangle, the default), global (one seamless parameterization of the whole instance; docs/layout.md,\n"
            "\"Global parameterization\"), global-opt (the same after layout embedding optimization) or carried (the\n"
@@ -69,6 +72,7 @@ int runBuild(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  if (error.empty() && a.get("map-strain") != "l2" && a.get("map-strain") != "l1") error = "--map-strain must be l2 or l1";
   if (error.empty() && !knownParam(a.get("param")))
     error = "--param must be patch-maps, global, global-opt or carried";
   ReadOptions read;
@@ -87,6 +91,7 @@ int runBuild(int argc, char** argv) {
     if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
     if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
     o.layout.transfer = a.get("transfer");
+    o.layout.map_strain = a.get("map-strain");
     o.layout.param = a.get("param");
     if (a.has("component")) o.layout.component = component;
     o.threads = int(threads);

@@ -32,6 +32,9 @@ int runLayout(int argc, char** argv) {
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
+  a.option("map-strain", "NORM", "transport: how the region maps measure strain: l2 (plain ARAP, the default) or l1 (keeps\n"
+           "what does not change in place where another part stretches, can bend arcs; docs/layout.md, \"Transport\")",
+           std::string("l2"));
   addCadOptions(a, "CAD input: convert coordinates to mm, m or in (default: the file's unit)");
   a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
            "largest or N (the N-th largest by area; default: refuse such meshes, naming the components)");
@@ -51,6 +54,7 @@ int runLayout(int argc, char** argv) {
     error = error.empty() ? "--faces must be >= 1" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  if (error.empty() && a.get("map-strain") != "l2" && a.get("map-strain") != "l1") error = "--map-strain must be l2 or l1";
   ComponentChoice component;
   if (error.empty() && a.has("component")) parseComponentChoice(a.get("component"), component, error);
   if (!error.empty()) {
@@ -64,6 +68,7 @@ int runLayout(int argc, char** argv) {
     if (a.has("edge-length")) request.edge_length = h, request.faces.reset();
     if (a.has("faces")) request.faces = size_t(faces), request.edge_length.reset();
     request.transfer = a.get("transfer");
+    request.map_strain = a.get("map-strain");
     if (a.has("component")) request.component = component;
     progress.report("read", 0, 0, ref);
     TriMesh mesh = readInstanceMesh(ref, request.component, read);

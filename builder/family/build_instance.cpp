@@ -97,6 +97,7 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
   f.transfer = request.transfer;
+  f.map_strain = request.map_strain;
   if (!knownParam(request.param))
     throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-opt, carried)");
   if (request.param == "carried" && request.transfer != "transport")

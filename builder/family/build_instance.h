@@ -21,6 +21,7 @@ struct LayoutRequest {
   std::optional<double> edge_length;  // absolute; default: 1% of the bounding-box diagonal
   std::optional<size_t> faces;        // target quad count instead of an edge length
   std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
+  std::string map_strain = "l2";       // transport: how its maps measure strain (FamilyLayout::map_strain)
   std::string param = "patch-maps";    // how instances are mapped (FamilyLayout::param)
   ComponentChoice component;           // of a mesh with several components, the one meshed
 };

@@ -42,7 +42,7 @@ void prepareFamilyTransport(FamilyLayout& f, const TriMesh& mesh, const LayoutCu
   c.value.record = curves.record;
   c.value.regions = curves.regions;
   auto ref = std::make_shared<TriMesh>(std::move(m.value));
-  auto src = prepareTransport(*ref, c.value, f.options);
+  auto src = prepareTransport(*ref, c.value, f.options, f.map_strain);
   if (!src) {
     f.transfer = "replay";
     f.transfer_note = src.error;
@@ -70,6 +70,7 @@ void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
   if (f.component.chosen()) fam["component"] = componentChoiceText(f.component);
   fam["transfer"] = f.transfer;
   if (!f.transfer_note.empty()) fam["transfer_note"] = f.transfer_note;
+  if (f.transfer == "transport") fam["map_strain"] = f.map_strain;
   if (f.transport)
     fam["transport"] = {{"version", 1}, {"mesh", meshToJson(*f.reference_mesh)},
                         {"curves", curvesToJson(*f.reference_mesh, *f.reference_curves)}};
@@ -132,6 +133,7 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
   // Transfer: a file without it was written before the transport and is replayed as made.
   f.transfer = fam.value("transfer", std::string("replay"));
   f.transfer_note = fam.value("transfer_note", std::string());
+  f.map_strain = fam.value("map_strain", std::string("l2"));  // files written before the option: plain ARAP
   if (f.transfer != "transport" && f.transfer != "replay")
     throw LayoutError(path + ": family.transfer is \"" + f.transfer + "\" (known: transport, replay)");
   if (f.transfer == "transport") {
@@ -146,7 +148,7 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
     auto c = curvesFromJson(*ref, t.value("curves", nlohmann::json()), path + ": family.transport.curves");
     if (!c) throw LayoutError(c.error);
     c.value.record = f.record;
-    auto src = prepareTransport(*ref, c.value, f.options);
+    auto src = prepareTransport(*ref, c.value, f.options, f.map_strain);
     if (!src) throw LayoutError(path + ": the reference kept for the transport cannot be mapped: " + src.error);
     f.reference_mesh = ref;
     f.reference_curves = std::make_shared<LayoutCurves>(std::move(c.value));

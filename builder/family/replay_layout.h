@@ -33,6 +33,7 @@ struct FamilyLayout {
   std::string reference;       // the reference mesh as given
   std::string transfer = "replay";     // "transport" or "replay" (see above)
   std::string transfer_note;           // why a requested transport fell back to replay
+  std::string map_strain = "l2";       // transport: how its maps measure strain, "l2" or "l1" (transport/chart_relax.h)
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
   // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default),
   // "global" (one seamless parameterization, param/global_layout_maps.h, nodes and arcs where

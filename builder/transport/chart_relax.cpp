@@ -221,12 +221,12 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, const 
     const Eigen::MatrixXd x = solver.solve(rhs);
     if (solver.info() != Eigen::Success || !x.allFinite()) return R::failure("the ARAP solve failed");
     std::vector<Eigen::Vector2d> uv = inst.uv;
-    const double before = worstShape(inst.uv);
+    const double before = options.norm < 2 ? worstShape(inst.uv) : 0;
     bool taken = false;
     for (double alpha = 1; alpha > 1.0 / 64 && !taken; alpha /= 2) {
       for (size_t v = 0; v < nv; ++v)
         if (unknown[v] >= 0) uv[v] = inst.uv[v] + alpha * (Eigen::Vector2d(x.row(unknown[v]).transpose()) - inst.uv[v]);
-      taken = flipped_faces(D, uv, false).empty() && worstShape(uv) >= std::min(before, options.worst_shape);
+      taken = flipped_faces(D, uv, false).empty() && (options.norm >= 2 || worstShape(uv) >= std::min(before, options.worst_shape));
     }
     if (!taken) {
       rep.stopped_by_flip = true;
@@ -246,6 +246,12 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, const 
   }
   inst.locator = std::make_unique<UvLocator>(*inst.disk, inst.uv);
   return R::success(rep);
+}
+
+RelaxOptions relaxOptionsFor(const std::string& strain) {
+  RelaxOptions o;
+  if (strain == "l1") o.norm = 1, o.iterations = 40;
+  return o;
 }
 
 }  // namespace isoquad::transport

@@ -23,6 +23,7 @@ using transport::RegionSet;
 
 struct TransportSource {
   DecomposeOptions options;
+  transport::RelaxOptions relax;  // the instance maps' relaxation
   DecompositionRecord record;
   RegionSet regions;
   std::vector<std::vector<CutPath>> paths;  // per region
@@ -103,10 +104,12 @@ int faceOf(const TriMesh& mesh, const SurfacePoint& p) {
 }  // namespace
 
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
-                                                                const DecomposeOptions& options) {
+                                                                const DecomposeOptions& options, const std::string& map_strain) {
   using R = Result<std::shared_ptr<const TransportSource>>;
+  if (map_strain != "l2" && map_strain != "l1") return R::failure("transport: unknown map strain \"" + map_strain + "\" (known: l2, l1)");
   auto src = std::make_shared<TransportSource>();
   src->options = options;
+  src->relax = transport::relaxOptionsFor(map_strain);
   src->record = curves.record;
   auto rs = transport::regionSet(reference, options.features, nullptr);
   if (!rs) return R::failure("transport: " + rs.error);
@@ -410,8 +413,8 @@ Result<InstanceMaps> instanceMaps(const TransportSource& src, TriMesh& instance,
     if (!c) return R::failure(c.error);
     if (!c.value.flipped.empty())
       return R::failure(I.regions[size_t(pair[r])].name + ": " + std::to_string(c.value.flipped.size()) + " triangles flip in its disk map");
-    // The interior made as rigid as possible against the reference, its strain in L1 (chart_relax.h).
-    auto relaxed = transport::relaxChart(src.charts[r], c.value);
+    // The interior made as rigid as possible against the reference (chart_relax.h).
+    auto relaxed = transport::relaxChart(src.charts[r], c.value, src.relax);
     if (!relaxed) return R::failure(I.regions[size_t(pair[r])].name + ": " + relaxed.error);
     rep.relax_iterations += relaxed.value.iterations;
     rep.flipped += c.value.flipped.size();

@@ -54,8 +54,9 @@ struct TransportReport {
 // Returns the reference side of the transport for `curves` (the reference's layout curves on
 // `reference`, as decomposeReference returned them); error naming the region when a region
 // cannot be mapped (its kind is not handled, or it cannot be cut into a disk).
+// `map_strain`: how the instance maps measure strain, "l2" (plain ARAP) or "l1" (chart_relax.h).
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
-                                                                const DecomposeOptions& options);
+                                                                const DecomposeOptions& options, const std::string& map_strain = "l2");
 // Returns the reference's layout curves carried onto `instance`, its arcs faired where the
 // map is not affine (`fair`, arc_fairing.h); error naming the region or loop and the reason
 // when the instance's feature regions differ from the reference's or a map is not bijective.

@@ -154,27 +154,37 @@ TEST(Transport, PointsOfARigidCopyLandOnTheirImages) {
 }
 
 // The pants (a sphere with holes round +x, +y, +z) stretched by half above z = -0.5, holes and
-// all: the map keeps the points of the unchanged bottom cap near where they are, its strain
-// measured in L1 staying in the stretched part (chart_relax.h): 0.043 of the radius (measured).
-// With the strain squared (plain ARAP) they slide by 0.105.
+// all: with --map-strain l1 the map keeps the points of the unchanged bottom cap near where they
+// are, the strain staying in the stretched part (chart_relax.h): 0.043 of the radius (measured);
+// with the strain squared (plain ARAP, the default) they slide by 0.105.
 Vec3 stretchedTop(const Vec3& p) { return p[2] <= -0.5 ? p : Vec3(p[0], p[1], -0.5 + 1.5 * (p[2] + 0.5)); }
 
-TEST(Transport, WhatDoesNotChangeStaysWhereAnotherPartStretches) {
+double capSlide(const std::string& strain) {
   TriMesh ref = test::makePants(10);
-  FamilyLayout f = layoutReference(ref, transportRequest(0.1), "pants");
-  ASSERT_TRUE(f.transport) << f.transfer_note;
+  LayoutRequest r = transportRequest(0.1);
+  r.map_strain = strain;
+  FamilyLayout f = layoutReference(ref, r, "pants");
+  EXPECT_TRUE(f.transport) << f.transfer_note;
+  if (!f.transport) return INFINITY;
   TriMesh other = moved(test::makePants(10), stretchedTop);
   // Same triangulation: vertex v of the instance is the true image of reference vertex v.
   std::vector<SurfacePoint> points;
   std::vector<Vec3> truth;
   for (auto v : f.reference_mesh->vertices())
     if (f.reference_mesh->point(v)[2] < -0.7) points.push_back(SurfacePoint::at_vertex(v)), truth.push_back(other.point(OpenMesh::VertexHandle(v.idx())));
-  ASSERT_GT(points.size(), 16u);
+  EXPECT_GT(points.size(), 16u);
   auto images = transportPoints(*f.transport, *f.reference_mesh, other, points);
-  ASSERT_TRUE(images) << images.error;
+  EXPECT_TRUE(images) << images.error;
+  if (!images) return INFINITY;
   double worst = 0;
   for (size_t i = 0; i < points.size(); ++i) worst = std::max(worst, (truth[i] - position(other, images.value[i])).norm());
-  EXPECT_LT(worst, 0.06);  // of the radius 1
+  return worst;
+}
+
+TEST(Transport, WhatDoesNotChangeStaysWhereAnotherPartStretches) {
+  const double l1 = capSlide("l1"), l2 = capSlide("l2");
+  EXPECT_LT(l1, 0.06);  // of the radius 1
+  EXPECT_LT(l1, 0.6 * l2);
 }
 
 TEST(Transport, CarriedQuadsOfARigidCopyLandOnTheirImages) {
