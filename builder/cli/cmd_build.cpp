@@ -44,6 +44,9 @@ int runBuild(int argc, char** argv) {
   addCadOptions(a, "length unit stored in the ROM, e.g. mm (default: CAD input's own unit); mm, m or in also\n"
                 "convert CAD input (STEP, IGES) to that unit");
   a.flag("no-distance", "skip the two-sided distance in the quality table");
+  a.option("layout", "HOW", "which construction lays out the reference: templates (the default), general (any genus-0\n"
+           "feature regions, docs/layout.md \"General construction\"; needs --transfer transport) or auto (the templates,\n"
+           "and the general construction for the whole mesh where they refuse)", std::string("templates"));
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
@@ -67,6 +70,8 @@ int runBuild(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
+    error = "--layout must be templates, general or auto";
   if (error.empty() && a.get("param") != "patch-maps" && a.get("param") != "global")
     error = "--param must be patch-maps or global";
   ReadOptions read;
@@ -85,6 +90,7 @@ int runBuild(int argc, char** argv) {
     if (a.has("config")) o.layout = readBuildConfig(a.get("config"));
     if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
     o.layout.transfer = a.get("transfer");
+    if (a.has("layout")) o.layout.layout = a.get("layout");
     o.layout.param = a.get("param");
     if (a.has("component")) o.layout.component = component;
     o.threads = int(threads);
@@ -99,6 +105,8 @@ int runBuild(int argc, char** argv) {
                   b.table.instances[b.reference].mesh_cell.c_str());
       for (auto& r : b.regions) std::printf("  %s\n", r.c_str());
       printFeatureNotes(b.layout.feature_notes);
+      std::printf("laid out by the %s%s%s\n", b.layout.construction == "general" ? "general construction" : "templates",
+                  b.layout.construction_note.empty() ? "" : " (", b.layout.construction_note.empty() ? "" : (b.layout.construction_note + ")").c_str());
       std::printf("instances get the layout by %s%s%s\n", b.layout.transfer.c_str(), b.layout.transfer_note.empty() ? "" : " (transport: ",
                   b.layout.transfer_note.empty() ? "" : (b.layout.transfer_note + ")").c_str());
       std::printf("layout: %zu nodes, %zu arcs, %zu patches, edge length %.6g\n\n%s\n", b.layout.layout.nodes.size(),
@@ -176,7 +184,7 @@ int runBuild(int argc, char** argv) {
                           {"reference", b.table.instances[b.reference].mesh_cell},
                           {"regions", b.regions},
                           {"feature_notes", b.layout.feature_notes},
-                          {"transfer", b.layout.transfer},
+                          {"transfer", b.layout.transfer}, {"construction", b.layout.construction},
                           {"transfer_note", b.layout.transfer_note},
                           {"instances", report},
                           {"modes", model.modeCount()},

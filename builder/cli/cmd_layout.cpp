@@ -29,6 +29,9 @@ int runLayout(int argc, char** argv) {
   a.option("edge-length", "H", "target quad edge length (default: 1% of the bounding-box diagonal)");
   a.option("faces", "N", "target quad count instead of an edge length");
   a.option("lines-out", "FILE", "also write the layout as lines: .obj, .gltf or .glb");
+  a.option("layout", "HOW", "which construction lays out the reference: templates (the default), general (any genus-0\n"
+           "feature regions, docs/layout.md \"General construction\"; needs --transfer transport) or auto (the templates,\n"
+           "and the general construction for the whole mesh where they refuse)", std::string("templates"));
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
@@ -51,6 +54,8 @@ int runLayout(int argc, char** argv) {
     error = error.empty() ? "--faces must be >= 1" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
+    error = "--layout must be templates, general or auto";
   ComponentChoice component;
   if (error.empty() && a.has("component")) parseComponentChoice(a.get("component"), component, error);
   if (!error.empty()) {
@@ -64,6 +69,7 @@ int runLayout(int argc, char** argv) {
     if (a.has("edge-length")) request.edge_length = h, request.faces.reset();
     if (a.has("faces")) request.faces = size_t(faces), request.edge_length.reset();
     request.transfer = a.get("transfer");
+    if (a.has("layout")) request.layout = a.get("layout");
     if (a.has("component")) request.component = component;
     progress.report("read", 0, 0, ref);
     TriMesh mesh = readInstanceMesh(ref, request.component, read);
@@ -87,12 +93,15 @@ int runLayout(int argc, char** argv) {
                           {"patches", f.layout.patches.size()}, {"chords", chords},
                           {"edge_length", f.edge_length}, {"quads", quads},
                           {"transfer", f.transfer}, {"transfer_note", f.transfer_note},
+                          {"construction", f.construction}, {"construction_note", f.construction_note},
                           {"seconds", progress.elapsedSeconds()}};
       std::printf("%s\n", j.dump().c_str());
     } else {
       std::printf("isoquad layout: %s -> %s (%.2f s)\n", ref.c_str(), out.c_str(), progress.elapsedSeconds());
       for (auto& r : regions) std::printf("  %s\n", r.c_str());
       printFeatureNotes(f.feature_notes);
+      std::printf("  laid out by the %s%s%s\n", f.construction == "general" ? "general construction" : "templates",
+                  f.construction_note.empty() ? "" : " (", f.construction_note.empty() ? "" : (f.construction_note + ")").c_str());
       std::printf("  instances get the layout by %s%s%s\n", f.transfer.c_str(), f.transfer_note.empty() ? "" : ": ", f.transfer_note.c_str());
       std::printf("layout: %zu nodes (%zu irregular), %zu arcs, %zu patches, %zu chords\n", f.layout.nodes.size(),
                   irregular, f.layout.arcs.size(), f.layout.patches.size(), chords);

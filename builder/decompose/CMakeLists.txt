@@ -38,3 +38,6 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/templates/default.json ISOQUAD_DEFAULT_TEM
 configure_file(templates/default_json.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/decompose_default_templates.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS templates/default.json)
 target_include_directories(isoquad_decompose PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The general construction (issue 16, item 1): its own library, downstream of the templates'.
+add_subdirectory(general)

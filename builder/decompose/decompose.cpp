@@ -312,6 +312,8 @@ Result<LayoutCurves> decomposeReference(TriMesh& mesh, const DecomposeOptions& o
 }
 
 Result<LayoutCurves> decomposeReplay(TriMesh& mesh, const DecomposeOptions& options, const DecompositionRecord& record) {
+  if (!record.general_regions.empty())
+    return Result<LayoutCurves>::failure(record.general_regions.front() + ": laid out by the general construction: use --transfer transport");
   return detail::Builder(mesh, options, &record).run();
 }
 

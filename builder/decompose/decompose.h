@@ -89,6 +89,10 @@ struct DecompositionRecord {
   std::vector<PantsRecord> region_pants;
   // Per genus-g region (g >= 1, not the one-patch torus), ordered by sorted loop ids.
   std::vector<HandleRegionRecord> region_handles;
+  // The regions (describeRegions lines) laid out by the general construction
+  // (decompose/general/general_layout.h): such a layout is carried by the transport only, and
+  // decomposeReplay refuses it naming the first.
+  std::vector<std::string> general_regions;
 };
 
 struct CurveArc {

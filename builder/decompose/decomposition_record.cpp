@@ -27,6 +27,7 @@ nlohmann::json recordToJson(const DecompositionRecord& r) {
   for (auto& p : r.region_pants) pants.push_back(pantsRecordToJson(p));
   out["region_pants"] = pants;
   out["region_schemes"] = r.region_schemes;
+  if (!r.general_regions.empty()) out["general_regions"] = r.general_regions;
   out["region_sectors"] = nlohmann::json::array();
   for (auto& s : r.region_sectors) out["region_sectors"].push_back({{"inner", s.inner}, {"outer", s.outer}, {"holes", s.holes}});
   out["pant_levels"] = r.pant_levels;
@@ -107,8 +108,9 @@ Result<DecompositionRecord> recordFromJson(const nlohmann::json& j, const std::s
   }
   try {
     r.pant_levels = j.value("pant_levels", std::vector<double>{});
+    r.general_regions = j.value("general_regions", std::vector<std::string>{});
   } catch (const std::exception& e) {
-    return R::failure(source + ": bad \"decomposition\" record: pant_levels: " + e.what());
+    return R::failure(source + ": bad \"decomposition\" record: pant_levels / general_regions: " + e.what());
   }
   for (double l : r.pant_levels)
     if (!(l >= 0 && l < 1)) return R::failure(source + ": pant level " + std::to_string(l) + " is not in [0, 1)");

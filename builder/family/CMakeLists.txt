@@ -5,4 +5,4 @@ add_library(isoquad_family STATIC family_check.cpp
 target_include_directories(isoquad_family PUBLIC ${CMAKE_SOURCE_DIR}/builder)
 target_link_libraries(isoquad_family PUBLIC isoquad_mesh isoquad_util)
 # The layout -> quads -> ROM pipeline (build_*, replay_*).
-target_link_libraries(isoquad_family PUBLIC isoquad_transport isoquad_param isoquad_quads isoquad_rom)
+target_link_libraries(isoquad_family PUBLIC isoquad_decompose_general isoquad_transport isoquad_param isoquad_quads isoquad_rom)

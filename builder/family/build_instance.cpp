@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "decompose/general/general_layout.h"
 #include "layout/arc_counts.h"
 #include "layout/layout_checks.h"
 #include "mesh/brep_tags.h"
@@ -82,7 +83,21 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   DecomposeOptions options = request.options;
   if (!options.features.reference && !brepTags(mesh))
     options.features.reference = featureReference(mesh, options.features);
-  auto curves = decomposeReference(mesh, options);
+  if (request.layout != "templates" && request.layout != "general" && request.layout != "auto")
+    throw LayoutError(name + ": unknown layout construction \"" + request.layout + "\" (known: templates, general, auto)");
+  Result<LayoutCurves> curves;
+  std::string construction = request.layout, construction_note;
+  if (request.layout != "general") curves = decomposeReference(mesh, options);
+  if (request.layout == "general" || (request.layout == "auto" && !curves)) {
+    if (request.layout == "auto") construction_note = "the templates refuse: " + curves.error;
+    construction = "general";
+    curves = generalLayout(mesh, options);
+    if (curves && request.transfer != "transport")
+      throw LayoutError(name + ": " + curves.value.record.general_regions.front() +
+                        ": laid out by the general construction: use --transfer transport");
+  } else {
+    construction = "templates";
+  }
   if (!curves) throw LayoutError(name + ": " + curves.error);
   if (regions) *regions = curves.value.regions;
   auto e = embed(mesh, curves.value, name);
@@ -91,6 +106,8 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   f.record = curves.value.record;
   f.options = options;
   f.feature_notes = curves.value.feature_notes;
+  f.construction = construction;
+  f.construction_note = construction_note;
   f.component = request.component;
   f.reference = name;
   if (request.transfer != "transport" && request.transfer != "replay")

@@ -20,6 +20,10 @@ struct LayoutRequest {
   std::optional<double> edge_length;  // absolute; default: 1% of the bounding-box diagonal
   std::optional<size_t> faces;        // target quad count instead of an edge length
   std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
+  // Which construction lays out the reference: "templates" (decompose.h), "general"
+  // (decompose/general/general_layout.h, needs the transport) or "auto" (the templates, and
+  // the general construction for the whole mesh when the templates refuse it).
+  std::string layout = "templates";
   std::string param = "patch-maps";    // how instances are mapped (FamilyLayout::param)
   ComponentChoice component;           // of a mesh with several components, the one meshed
 };

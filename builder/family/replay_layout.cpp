@@ -41,6 +41,9 @@ void prepareFamilyTransport(FamilyLayout& f, const TriMesh& mesh, const LayoutCu
   auto ref = std::make_shared<TriMesh>(std::move(m.value));
   auto src = prepareTransport(*ref, c.value, f.options);
   if (!src) {
+    if (!curves.record.general_regions.empty())
+      throw LayoutError(f.reference + ": the transport cannot map this layout (" + src.error +
+                        "), and a layout of the general construction is not replayed");
     f.transfer = "replay";
     f.transfer_note = src.error;
     return;
@@ -64,6 +67,8 @@ void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
                         {"decomposition", recordToJson(f.record)}};
   if (f.options.features.reference) fam["features"] = featureReferenceToJson(*f.options.features.reference);
   if (!f.feature_notes.empty()) fam["feature_notes"] = f.feature_notes;
+  fam["construction"] = f.construction;
+  if (!f.construction_note.empty()) fam["construction_note"] = f.construction_note;
   if (f.component.chosen()) fam["component"] = componentChoiceText(f.component);
   fam["transfer"] = f.transfer;
   if (!f.transfer_note.empty()) fam["transfer_note"] = f.transfer_note;
@@ -108,6 +113,8 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
       f.options.features.reference = ref;
     }
     f.feature_notes = fam.value("feature_notes", std::vector<std::string>());
+    f.construction = fam.value("construction", std::string("templates"));
+    f.construction_note = fam.value("construction_note", std::string());
     if (fam.contains("component")) {
       std::string why;
       if (!parseComponentChoice(fam.at("component").get<std::string>(), f.component, why))

@@ -29,6 +29,8 @@ struct FamilyLayout {
   std::string transfer = "replay";     // "transport" or "replay" (see above)
   std::string transfer_note;           // why a requested transport fell back to replay
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
+  std::string construction = "templates";  // which construction laid out the reference: templates or general
+  std::string construction_note;           // with --layout auto: why the templates were not used
   // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default)
   // or "global" (one seamless parameterization, param/global_layout_maps.h). Chosen per run
   // by the command (--param), not stored in layout.json.

@@ -1,0 +1,129 @@
+#include "decompose/general/edge_path_arcs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace isoquad::general {
+
+namespace {
+
+using OpenMesh::VertexHandle;
+
+Vec3 at(const TriMesh& m, int v) { return m.point(VertexHandle(v)); }
+
+// A fraction within this of a segment's end is that end (rounding of the arc-length sums).
+constexpr double kAtEnd = 1e-9;
+
+}  // namespace
+
+int EdgePathArcs::find(const std::vector<int>& vertices) const {
+  std::vector<int> back(vertices.rbegin(), vertices.rend());
+  auto it = key_.find(std::min(vertices, back));
+  return it == key_.end() ? -1 : it->second;
+}
+
+int EdgePathArcs::add(std::vector<int> vertices, int from, int to, bool sharp) {
+  if (int k = find(vertices); k >= 0) return k;
+  std::vector<int> back(vertices.rbegin(), vertices.rend());
+  key_[std::min(vertices, back)] = int(arcs_.size());
+  EdgePathArc a;
+  a.vertices = std::move(vertices);
+  a.from = from, a.to = to, a.sharp = sharp;
+  arcs_.push_back(std::move(a));
+  return int(arcs_.size()) - 1;
+}
+
+void EdgePathArcs::subdivide(const TriMesh& mesh, LayoutSink& sink) {
+  for (EdgePathArc& a : arcs_) {
+    const auto& v = a.vertices;
+    double total = 0;
+    for (size_t i = 0; i + 1 < v.size(); ++i) total += (at(mesh, v[i + 1]) - at(mesh, v[i])).norm();
+    size_t k = 0;
+    double t = 0, s = 0;
+    for (; k + 1 < v.size(); ++k) {
+      const double l = (at(mesh, v[k + 1]) - at(mesh, v[k])).norm();
+      if (s + l >= total / 2 || k + 2 == v.size()) {
+        t = l > 0 ? std::clamp((total / 2 - s) / l, 0.0, 1.0) : 0.0;
+        break;
+      }
+      s += l;
+    }
+    if (t > 1 - kAtEnd) ++k, t = 0;
+    if (t < kAtEnd) t = 0;
+    a.mid_segment = k, a.mid_t = t;
+    std::vector<int> head(v.begin(), v.begin() + long(k) + 1), tail(v.begin() + long(k) + (t > 0 ? 1 : 0), v.end());
+    SurfacePoint mid;
+    if (t == 0) {
+      mid = SurfacePoint::at_vertex(VertexHandle(v[k]));
+    } else {
+      auto h = mesh.find_halfedge(VertexHandle(v[k]), VertexHandle(v[k + 1]));
+      auto e = mesh.edge_handle(h);
+      const bool along = mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx() == v[k];
+      mid = SurfacePoint::on_edge(e, along ? t : 1 - t);
+    }
+    a.mid = sink.addNode(mid, a.sharp);
+    SurfaceCurve c1 = curve_from_vertices(head, false), c2 = curve_from_vertices(tail, false);
+    if (t > 0) c1.points.push_back(mid), c2.points.insert(c2.points.begin(), mid);
+    sink.addArc(std::move(c1), a.from, a.mid, a.sharp);
+    sink.addArc(std::move(c2), a.mid, a.to, a.sharp);
+  }
+}
+
+void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, const std::vector<int>& corners, int min_nodes,
+                LayoutSink& sink, EdgePathArcs& arcs) {
+  const std::set<int> corner_set(corners.begin(), corners.end());
+  for (const MeshLoop& l : loops) {
+    const auto& L = l.vertices;
+    const size_t n = L.size();
+    std::vector<double> s(n + 1, 0.0);  // s[i]: arc length from L[0] to L[i]; s[n] = the loop's length
+    for (size_t i = 0; i < n; ++i) s[i + 1] = s[i] + (at(mesh, L[(i + 1) % n]) - at(mesh, L[i])).norm();
+    std::vector<size_t> nodes;
+    for (size_t i = 0; i < n; ++i)
+      if (corner_set.count(L[i]) || sink.nodeAt(L[i]) >= 0) nodes.push_back(i);
+    // The loop vertex nearest arc length x (modulo the length), not already a node.
+    auto nearest = [&](double x) {
+      x = std::fmod(std::fmod(x, s[n]) + s[n], s[n]);
+      size_t best = n;
+      double bd = INFINITY;
+      for (size_t i = 0; i < n; ++i) {
+        const double d = std::min(std::abs(s[i] - x), s[n] - std::abs(s[i] - x));
+        if (d < bd && std::find(nodes.begin(), nodes.end(), i) == nodes.end()) bd = d, best = i;
+      }
+      return best;
+    };
+    if (nodes.size() <= 1 && int(n) >= min_nodes) {
+      // Evenly round the loop from its one node (or its first vertex).
+      const double s0 = nodes.empty() ? 0.0 : s[nodes[0]];
+      if (nodes.empty()) nodes.push_back(0);
+      for (int k = 1; k < min_nodes; ++k)
+        if (size_t i = nearest(s0 + s[n] * k / min_nodes); i < n) nodes.push_back(i);
+    }
+    while (int(nodes.size()) < min_nodes && nodes.size() < n) {
+      std::sort(nodes.begin(), nodes.end());
+      size_t gap = 0;
+      double gl = -1;
+      for (size_t k = 0; k < nodes.size(); ++k) {
+        const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
+        const double len = b > a ? s[b] - s[a] : s[n] - s[a] + s[b];
+        if (len > gl) gl = len, gap = k;
+      }
+      const size_t i = nearest(s[nodes[gap]] + gl / 2);
+      if (i >= n) break;
+      nodes.push_back(i);
+    }
+    std::sort(nodes.begin(), nodes.end());
+    for (size_t i : nodes) sink.vertexNode(L[i], l.sharp);
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
+      std::vector<int> piece{L[a]};
+      for (size_t i = (a + 1) % n;; i = (i + 1) % n) {
+        piece.push_back(L[i]);
+        if (i == b) break;
+      }
+      arcs.add(std::move(piece), sink.nodeAt(L[a]), sink.nodeAt(L[b]), l.sharp);
+    }
+  }
+}
+
+}  // namespace isoquad::general

@@ -1,0 +1,24 @@
+#pragma once
+// The general layout construction (issue 16, item 1): a conforming quad layout for a mesh whose
+// feature regions the templates refuse — any number of loops, any number of corners on them,
+// genus 0 regions (see README.md in this folder for the method and why it is general).
+//
+// It runs on the reference only: its DecompositionRecord marks every region as laid out by this
+// construction, and decomposeReplay refuses such a record by name, because an instance gets
+// the layout through the transport (builder/transport), which carries any nodes and arcs.
+#include "decompose/decompose.h"
+
+namespace isoquad {
+
+struct GeneralLayoutOptions {
+  // Every loop carries at least this many nodes (corners first, then evenly by arc length):
+  // a region's polygon needs three corners to be cut into triangles, and a loop with fewer
+  // nodes would give a layout arc that starts and ends at one node.
+  int min_loop_nodes = 3;
+};
+
+// Returns the layout curves of `mesh` made by the general construction; error naming the
+// region and why when a region is outside it (genus >= 1, no loop, cannot be cut into a disk).
+Result<LayoutCurves> generalLayout(TriMesh& mesh, const DecomposeOptions& options, const GeneralLayoutOptions& general = {});
+
+}  // namespace isoquad

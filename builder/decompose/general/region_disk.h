@@ -1,0 +1,41 @@
+#pragma once
+// Internal to the general construction: one feature region opened into a disk along cut
+// paths that join its loops between existing nodes (a tree: b - 1 paths for b loops), mapped
+// onto the unit circle (MVC, Floater: convex boundary => bijective), so that a straight
+// segment between two points of the disk is a curve inside the region, and two such segments
+// meet only where they do in the disk.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "decompose/feature_regions.h"
+#include "decompose/general/layout_sink.h"
+#include "surface/point_location.h"
+
+namespace isoquad::general {
+
+struct RegionDisk {
+  const TriMesh* input = nullptr;
+  const FeatureRegions* regions = nullptr;
+  int region = -1;
+  std::vector<std::vector<int>> cut_paths;  // as input vertices, each from a node to a node
+  CutMesh cut;                              // the region's patch cut along them: patch 0 is the disk
+  std::vector<int> input_vertex;            // per disk vertex: its input vertex (-1 when none)
+  std::vector<int> boundary;                // disk boundary vertices, counter-clockwise with the faces
+  std::vector<Eigen::Vector2d> uv;          // per disk vertex, on the unit circle's disk
+  std::unique_ptr<UvLocator> locator;
+
+  const TriMesh& disk() const { return cut.patches[0].mesh; }
+  // Returns a point (curve) of the disk as a point (curve) of the input mesh.
+  SurfacePoint toInput(const SurfacePoint& p) const;
+  SurfaceCurve toInput(const SurfaceCurve& c) const;
+};
+
+// Returns region `region` opened into a disk and mapped; `where` names it in errors (no interior
+// path between two loops' nodes, the cut not a disk, a flipped map).
+Result<std::unique_ptr<RegionDisk>> regionDisk(const TriMesh& input, const FeatureRegions& regions, int region,
+                                               const LayoutSink& nodes, const std::string& where);
+
+}  // namespace isoquad::general
