@@ -153,6 +153,30 @@ Result<PlanarMap> map_to_circle(const TriMesh& disk, int start) {
   return solve_map(disk, d, false);
 }
 
+Result<PlanarMap> map_to_circle_sides(const TriMesh& disk, const std::vector<int>& breaks) {
+  using R = Result<PlanarMap>;
+  auto ok = check_disk(disk);
+  if (!ok) return R::failure(ok.error);
+  if (breaks.empty()) return R::failure("no side break on the boundary");
+  std::vector<int> loop = ccw_loop(disk);
+  auto first = std::find(loop.begin(), loop.end(), breaks.front());
+  if (first == loop.end()) return R::failure("break vertex " + std::to_string(breaks.front()) + " is not on the boundary");
+  std::rotate(loop.begin(), first, loop.end());
+  std::vector<int> at;
+  for (int b : breaks) {
+    const long i = std::find(loop.begin(), loop.end(), b) - loop.begin();
+    if (i == long(loop.size()) || (!at.empty() && i <= at.back()))
+      return R::failure("break vertex " + std::to_string(b) + " is not on the boundary after the previous one");
+    at.push_back(int(i));
+  }
+  const double k = double(at.size());
+  auto d = boundary_by_arc_length(disk, loop, at, [k](double s, int side) {
+    const double a = 2 * M_PI * (side + s) / k;
+    return Eigen::Vector2d(std::cos(a), std::sin(a));
+  });
+  return solve_map(disk, d, false);
+}
+
 Result<AnnulusMap> map_annulus(const TriMesh& cylinder, int seed) {
   if (seed < 0 || seed >= int(cylinder.n_vertices()))
     return Result<AnnulusMap>::failure("seed vertex " + std::to_string(seed) + " does not exist");

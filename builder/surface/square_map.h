@@ -32,6 +32,11 @@ int corner_order(const TriMesh& disk, const std::array<int, 4>& corners);
 Result<PlanarMap> map_to_square(const TriMesh& disk, const std::array<int, 4>& corners);
 // Returns the MVC map of the disk onto the unit circle, `start` at (1,0), boundary by arc length, counter-clockwise.
 Result<PlanarMap> map_to_circle(const TriMesh& disk, int start);
+// Returns the MVC map of the disk onto the unit circle with its boundary cut into sides at the
+// boundary vertices `breaks` (counter-clockwise, the first at (1,0)): each side an equal arc of
+// the circle, by arc length within it (a region opened along cut paths: loops and cut sides
+// alike, so that a short cut is not squeezed into a sliver of the circle).
+Result<PlanarMap> map_to_circle_sides(const TriMesh& disk, const std::vector<int>& breaks);
 // Returns the faces whose uv image is not positively oriented (negatively if `reversed`).
 std::vector<int> flipped_faces(const TriMesh& mesh, const std::vector<Eigen::Vector2d>& uv, bool reversed);
 

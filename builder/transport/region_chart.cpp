@@ -467,8 +467,10 @@ std::vector<std::array<Eigen::Vector2d, 2>> chartSegments(const TriMesh& mesh, c
     for (int k = 0; k < 3 && s0 <= s1; ++k) {
       const Eigen::Vector2d e0 = t[size_t(k)], e1 = t[size_t((k + 1) % 3)];
       const double f0 = cross(e1 - e0, a - e0) / area, fd = cross(e1 - e0, d) / area;  // inside: f >= 0
-      if (std::abs(fd) < 1e-300) {
-        if (f0 < -eps) s1 = -1;
+      // Parallel to the side (within rounding: a segment along a mesh edge the cut follows);
+      // barycentrics are of order 1, so 1e-12 is rounding, not geometry.
+      if (std::abs(fd) < 1e-12) {
+        if (f0 < -1e-9) s1 = -1;
         continue;
       }
       const double s = -f0 / fd;

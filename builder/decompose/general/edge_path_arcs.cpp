@@ -70,28 +70,60 @@ void EdgePathArcs::subdivide(const TriMesh& mesh, LayoutSink& sink) {
   }
 }
 
-void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, const std::vector<int>& corners, int min_nodes,
-                LayoutSink& sink, EdgePathArcs& arcs) {
+namespace {
+
+// Arc length from L[0] to L[i] for every i, and the loop's length at index n.
+std::vector<double> arcLengths(const TriMesh& mesh, const std::vector<int>& L) {
+  const size_t n = L.size();
+  std::vector<double> s(n + 1, 0.0);
+  for (size_t i = 0; i < n; ++i) s[i + 1] = s[i] + (at(mesh, L[(i + 1) % n]) - at(mesh, L[i])).norm();
+  return s;
+}
+
+}  // namespace
+
+void placeLoopNodes(const TriMesh& mesh, const std::vector<MeshLoop>& loops, const std::vector<int>& corners,
+                    const std::vector<std::vector<int>>& partners, int min_nodes, LayoutSink& sink) {
   const std::set<int> corner_set(corners.begin(), corners.end());
-  for (const MeshLoop& l : loops) {
+  std::vector<size_t> order(loops.size());
+  for (size_t k = 0; k < loops.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return isCornerLoop(loops[a]) > isCornerLoop(loops[b]); });
+  std::vector<char> done(loops.size(), 0);
+  for (size_t li : order) {
+    const MeshLoop& l = loops[li];
     const auto& L = l.vertices;
     const size_t n = L.size();
-    std::vector<double> s(n + 1, 0.0);  // s[i]: arc length from L[0] to L[i]; s[n] = the loop's length
-    for (size_t i = 0; i < n; ++i) s[i + 1] = s[i] + (at(mesh, L[(i + 1) % n]) - at(mesh, L[i])).norm();
+    const std::vector<double> s = arcLengths(mesh, L);
     std::vector<size_t> nodes;
     for (size_t i = 0; i < n; ++i)
       if (corner_set.count(L[i]) || sink.nodeAt(L[i]) >= 0) nodes.push_back(i);
-    // The loop vertex nearest arc length x (modulo the length), not already a node.
+    auto has = [&](size_t i) { return std::find(nodes.begin(), nodes.end(), i) != nodes.end(); };
+    // The loop vertex nearest arc length x (modulo the length), not already a node (n: none).
     auto nearest = [&](double x) {
       x = std::fmod(std::fmod(x, s[n]) + s[n], s[n]);
       size_t best = n;
       double bd = INFINITY;
       for (size_t i = 0; i < n; ++i) {
         const double d = std::min(std::abs(s[i] - x), s[n] - std::abs(s[i] - x));
-        if (d < bd && std::find(nodes.begin(), nodes.end(), i) == nodes.end()) bd = d, best = i;
+        if (d < bd && !has(i)) bd = d, best = i;
       }
       return best;
     };
+    if (int(nodes.size()) < min_nodes) {
+      std::vector<size_t> moved = nodes;
+      for (int p : partners[li]) {
+        if (!done[size_t(p)]) continue;
+        for (int v : loops[size_t(p)].vertices) {
+          if (sink.nodeAt(v) < 0) continue;
+          size_t best = n;
+          double bd = INFINITY;
+          for (size_t i = 0; i < n; ++i)
+            if (double d = (at(mesh, L[i]) - at(mesh, v)).norm(); d < bd) bd = d, best = i;
+          if (best < n && std::find(moved.begin(), moved.end(), best) == moved.end()) moved.push_back(best);
+        }
+      }
+      if (int(moved.size()) >= min_nodes) nodes = moved;
+    }
     if (nodes.size() <= 1 && int(n) >= min_nodes) {
       // Evenly round the loop from its one node (or its first vertex).
       const double s0 = nodes.empty() ? 0.0 : s[nodes[0]];
@@ -112,8 +144,18 @@ void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, const s
       if (i >= n) break;
       nodes.push_back(i);
     }
-    std::sort(nodes.begin(), nodes.end());
     for (size_t i : nodes) sink.vertexNode(L[i], l.sharp);
+    done[li] = 1;
+  }
+}
+
+void loopPieces(const std::vector<MeshLoop>& loops, LayoutSink& sink, EdgePathArcs& arcs) {
+  for (const MeshLoop& l : loops) {
+    const auto& L = l.vertices;
+    const size_t n = L.size();
+    std::vector<size_t> nodes;
+    for (size_t i = 0; i < n; ++i)
+      if (sink.nodeAt(L[i]) >= 0) nodes.push_back(i);
     for (size_t k = 0; k < nodes.size(); ++k) {
       const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
       std::vector<int> piece{L[a]};

@@ -34,10 +34,13 @@ class EdgePathArcs {
   std::map<std::vector<int>, int> key_;
 };
 
-// Makes the loops' nodes (the feature corners, then on every loop with fewer than
-// `min_nodes` nodes more at the middle of its longest gaps, by arc length) and adds the loop
-// pieces between consecutive nodes to `arcs`.
-void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, const std::vector<int>& corners, int min_nodes,
-                LayoutSink& sink, EdgePathArcs& arcs);
+// Makes the loops' nodes: the feature corners; then each loop with fewer than `min_nodes`
+// takes the nodes of the loops it shares an annulus region with (`partners`, loop ids; the
+// nearest vertex to each, so that the two ends of a band start their arcs across it alike),
+// or else nodes at the middle of its longest gaps by arc length. Loops with corners go first.
+void placeLoopNodes(const TriMesh& mesh, const std::vector<MeshLoop>& loops, const std::vector<int>& corners,
+                    const std::vector<std::vector<int>>& partners, int min_nodes, LayoutSink& sink);
+// Adds each loop's pieces between consecutive nodes to `arcs`.
+void loopPieces(const std::vector<MeshLoop>& loops, LayoutSink& sink, EdgePathArcs& arcs);
 
 }  // namespace isoquad::general

@@ -37,14 +37,22 @@ Result<LayoutCurves> generalLayout(TriMesh& mesh, const DecomposeOptions& option
 
   LayoutSink sink(mesh);
   EdgePathArcs arcs;
-  loopPieces(mesh, loops.value, fg.corners, general.min_loop_nodes, sink, arcs);
+  // Loops that bound one annulus region take each other's nodes (placeLoopNodes).
+  std::vector<std::vector<int>> partners(loops.value.size());
+  for (const Region& g : regions.value.regions)
+    if (g.loops.size() == 2 && g.euler == 0 && g.loops[0].mesh_loop >= 0 && g.loops[1].mesh_loop >= 0) {
+      partners[size_t(g.loops[0].mesh_loop)].push_back(g.loops[1].mesh_loop);
+      partners[size_t(g.loops[1].mesh_loop)].push_back(g.loops[0].mesh_loop);
+    }
+  placeLoopNodes(mesh, loops.value, fg.corners, partners, general.min_loop_nodes, sink);
   std::vector<std::unique_ptr<RegionDisk>> disks;
   for (size_t i = 0; i < regions.value.regions.size(); ++i) {
-    auto d = regionDisk(mesh, regions.value, int(i), sink, names[i]);
+    auto d = regionDisk(mesh, regions.value, int(i), loops.value, sink, names[i]);
     if (!d) return R::failure(d.error);
     for (const auto& p : d.value->cut_paths) arcs.add(p, sink.nodeAt(p.front()), sink.nodeAt(p.back()), false);
     disks.push_back(std::move(d.value));
   }
+  loopPieces(loops.value, sink, arcs);
   arcs.subdivide(mesh, sink);
   for (size_t i = 0; i < disks.size(); ++i) {
     auto c = subdivideRegion(*disks[i], arcs, sink, names[i]);

@@ -21,6 +21,15 @@ int LayoutSink::addNode(const SurfacePoint& p, bool sharp) {
 }
 
 void LayoutSink::addArc(SurfaceCurve c, int from, int to, bool sharp) {
+  // Points a hair from a vertex or an edge (a segment pulled back through a chart crossing an
+  // edge right beside its end) are put on it, and repeated points dropped: a segment of zero
+  // length has no image in a chart (the transport's).
+  std::vector<SurfacePoint> clean;
+  for (const SurfacePoint& q : c.points) {
+    SurfacePoint r = canonical(mesh_, q, 1e-7);
+    if (clean.empty() || !same_point(mesh_, clean.back(), r, 1e-9)) clean.push_back(r);
+  }
+  c.points = std::move(clean);
   auto& p = c.points;
   // An end computed through a chart lands within rounding of its node: it is replaced when the
   // node shares a face with the next point, else the node is put in front of it.

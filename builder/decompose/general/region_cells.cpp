@@ -51,6 +51,16 @@ SurfacePoint curveMidpoint(const TriMesh& m, const SurfaceCurve& c) {
   return c.points[c.points.size() / 2];
 }
 
+// The segment a-b of the disk pulled back; when b lies on the disk's boundary inside an edge,
+// rounding can put it a hair outside: then it ends a little short of b, inside (the arc's node
+// is attached to its end by the sink).
+Result<SurfaceCurve> segmentTo(const UvLocator& locator, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  auto c = locator.inverse_segment(a, b);
+  for (double f : {1e-9, 1e-7, 1e-5})
+    if (!c) c = locator.inverse_segment(a, b + f * (a - b));
+  return c;
+}
+
 }  // namespace
 
 Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arcs, LayoutSink& sink, const std::string& where) {
@@ -217,7 +227,7 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     for (int j = 0; j < 3; ++j) {
       auto m = sideMid(cell[size_t(j)], cell[size_t((j + 1) % 3)]);
       if (!m) return R::failure(m.error);
-      auto spoke = d.locator->inverse_segment(c_uv, m.value.second);
+      auto spoke = segmentTo(*d.locator, c_uv, m.value.second);
       if (!spoke) return R::failure(where + ": a spoke of a cell: " + spoke.error);
       sink.addArc(d.toInput(spoke.value), cn, m.value.first, false);
     }

@@ -71,7 +71,7 @@ SurfaceCurve RegionDisk::toInput(const SurfaceCurve& c) const {
 }
 
 Result<std::unique_ptr<RegionDisk>> regionDisk(const TriMesh& input, const FeatureRegions& regions, int region,
-                                               const LayoutSink& nodes, const std::string& where) {
+                                               const std::vector<MeshLoop>& loops, LayoutSink& nodes, const std::string& where) {
   using R = Result<std::unique_ptr<RegionDisk>>;
   auto out = std::make_unique<RegionDisk>();
   out->input = &input, out->regions = &regions, out->region = region;
@@ -93,16 +93,25 @@ Result<std::unique_ptr<RegionDisk>> regionDisk(const TriMesh& input, const Featu
     for (int v : g.loops[k].vertices) loop_of[size_t(v)] = int(k);
   std::vector<SurfaceCurve> curves;
   for (size_t step = 1; step < g.loops.size(); ++step) {
-    std::vector<char> source(n, 0), target(n, 0);
-    for (size_t v = 0; v < n; ++v) {
-      if (loop_of[v] < 0) continue;
-      const int iv = patchInputVertex(regions, g.patch, int(v));
-      if (iv < 0 || nodes.nodeAt(iv) < 0) continue;
-      (joined[size_t(loop_of[v])] ? source : target)[v] = 1;
+    std::vector<int> path;
+    for (bool any : {false, true}) {
+      std::vector<char> source(n, 0), target(n, 0);
+      for (size_t v = 0; v < n; ++v) {
+        if (loop_of[v] < 0) continue;
+        const int iv = patchInputVertex(regions, g.patch, int(v));
+        if (iv < 0 || (!any && nodes.nodeAt(iv) < 0)) continue;
+        (joined[size_t(loop_of[v])] ? source : target)[v] = 1;
+      }
+      path = shortestCut(rm, source, target, blocked);
+      if (path.size() >= 2) break;
     }
-    std::vector<int> path = shortestCut(rm, source, target, blocked);
     if (path.size() < 2)
-      return R::failure(where + ": no path through its interior joins the nodes of its loops (the general construction cuts a region with several loops into a disk between loop nodes)");
+      return R::failure(where + ": no path through its interior joins its loops (the general construction cuts a region with several loops into a disk)");
+    for (int end : {path.front(), path.back()}) {
+      const int iv = patchInputVertex(regions, g.patch, end);
+      const int ml = g.loops[size_t(loop_of[size_t(end)])].mesh_loop;
+      if (iv >= 0) nodes.vertexNode(iv, ml >= 0 && loops[size_t(ml)].sharp);
+    }
     for (size_t i = 1; i + 1 < path.size(); ++i) blocked[size_t(path[i])] = 1;
     joined[size_t(loop_of[size_t(path.back())])] = 1;
     std::vector<int> in_input;
@@ -126,7 +135,15 @@ Result<std::unique_ptr<RegionDisk>> regionDisk(const TriMesh& input, const Featu
   }
   out->boundary = boundary_loops(disk).front();
   std::reverse(out->boundary.begin(), out->boundary.end());  // boundary halfedges run clockwise
-  auto map = map_to_circle(disk, out->boundary.front());
+  // Sides of the disk's boundary: broken at every copy of a cut path's end (loop traversals and
+  // cut sides alternate), or none for a region with one loop.
+  std::set<int> ends;
+  for (const auto& p : out->cut_paths) ends.insert(p.front()), ends.insert(p.back());
+  std::vector<int> breaks;
+  for (int v : out->boundary)
+    if (ends.count(out->input_vertex[size_t(v)])) breaks.push_back(v);
+  if (breaks.empty()) breaks.push_back(out->boundary.front());
+  auto map = map_to_circle_sides(disk, breaks);
   if (!map) return R::failure(where + ": mapping its disk onto the circle: " + map.error);
   if (!map.value.flipped.empty())
     return R::failure(where + ": " + std::to_string(map.value.flipped.size()) + " triangles flip in its disk map");

@@ -12,6 +12,7 @@
 
 #include "decompose/feature_regions.h"
 #include "decompose/general/layout_sink.h"
+#include "decompose/loops.h"
 #include "surface/point_location.h"
 
 namespace isoquad::general {
@@ -34,8 +35,10 @@ struct RegionDisk {
 };
 
 // Returns region `region` opened into a disk and mapped; `where` names it in errors (no interior
-// path between two loops' nodes, the cut not a disk, a flipped map).
+// path between two loops, the cut not a disk, a flipped map). A path runs between nodes when
+// one does; else (a band one triangle wide whose nodes share no edge) between any vertices of
+// the two loops, whose ends become nodes.
 Result<std::unique_ptr<RegionDisk>> regionDisk(const TriMesh& input, const FeatureRegions& regions, int region,
-                                               const LayoutSink& nodes, const std::string& where);
+                                               const std::vector<MeshLoop>& loops, LayoutSink& nodes, const std::string& where);
 
 }  // namespace isoquad::general
