@@ -9,30 +9,52 @@ double cornerScore(double angle) { return angle > 0 && angle < M_PI ? std::sin(a
 
 namespace {
 
-// (worst corner, sum of cells' worst corners), compared lexicographically.
-using Score = std::pair<double, double>;
+// (worst corner, sum of cells' worst corners, cells), compared by worst then mean.
+struct Score {
+  double worst = INFINITY, sum = 0;
+  int cells = 0;
+  bool better(const Score& o) const {
+    if (worst != o.worst) return worst > o.worst;
+    return sum * o.cells > o.sum * cells;
+  }
+};
 
-Score cellScore(const CornerAngle& angle, int a, int b, int c) {
-  const double w = std::min({cornerScore(angle(a, b, c)), cornerScore(angle(b, c, a)), cornerScore(angle(c, a, b))});
-  return {w, w};
+Score combine(const Score& x, const Score& y) { return {std::min(x.worst, y.worst), x.sum + y.sum, x.cells + y.cells}; }
+
+Score cellScore(const CornerAngle& angle, const std::vector<int>& c) {
+  double w = INFINITY;
+  for (size_t j = 0; j < c.size(); ++j) w = std::min(w, cornerScore(angle(c[j], c[(j + 1) % c.size()], c[(j + c.size() - 1) % c.size()])));
+  return {w, w, 1};
 }
-
-Score combine(const Score& x, const Score& y) { return {std::min(x.first, y.first), x.second + y.second}; }
 
 }  // namespace
 
 Triangulation chooseTriangulation(int n, const CornerAngle& angle) {
-  // best[i][j]: the best triangulation of the sub-polygon i..j (chord i-j closing it).
-  const Score none{INFINITY, 0.0};
+  // Angles are asked many times: cached per (at, next, prev) over the polygon and the hub.
+  const int m = n + 1;
+  std::vector<double> cache(size_t(m) * size_t(m) * size_t(m), NAN);
+  CornerAngle cached = [&](int a, int b, int c) {
+    double& x = cache[(size_t(a) * size_t(m) + size_t(b)) * size_t(m) + size_t(c)];
+    if (std::isnan(x)) x = angle(a, b, c);
+    return x;
+  };
+  // best[i][j]: the best partition of the sub-polygon i..j (chord i-j closing it); its last
+  // cell is i, k, j (triangle) or i, k, l, j (quadrilateral).
+  const Score none;
   std::vector<std::vector<Score>> best(size_t(n), std::vector<Score>(size_t(n), none));
-  std::vector<std::vector<int>> apex(size_t(n), std::vector<int>(size_t(n), -1));
+  std::vector<std::vector<std::pair<int, int>>> apex(size_t(n), std::vector<std::pair<int, int>>(size_t(n), {-1, -1}));
   for (int len = 2; len < n; ++len)
     for (int i = 0; i + len < n; ++i) {
       const int j = i + len;
-      Score b{-INFINITY, -INFINITY};
+      Score b{-INFINITY, 0, 1};
       for (int k = i + 1; k < j; ++k) {
-        Score s = combine(combine(best[size_t(i)][size_t(k)], best[size_t(k)][size_t(j)]), cellScore(angle, i, k, j));
-        if (s > b) b = s, apex[size_t(i)][size_t(j)] = k;
+        Score s = combine(combine(best[size_t(i)][size_t(k)], best[size_t(k)][size_t(j)]), cellScore(cached, {i, k, j}));
+        if (s.better(b)) b = s, apex[size_t(i)][size_t(j)] = {k, -1};
+        for (int l = k + 1; l < j; ++l) {
+          Score q = combine(combine(best[size_t(i)][size_t(k)], best[size_t(k)][size_t(l)]),
+                            combine(best[size_t(l)][size_t(j)], cellScore(cached, {i, k, l, j})));
+          if (q.better(b)) b = q, apex[size_t(i)][size_t(j)] = {k, l};
+        }
       }
       best[size_t(i)][size_t(j)] = b;
     }
@@ -42,24 +64,27 @@ Triangulation chooseTriangulation(int n, const CornerAngle& angle) {
     auto [i, j] = todo.back();
     todo.pop_back();
     if (j - i < 2) continue;
-    const int k = apex[size_t(i)][size_t(j)];
-    dp.cells.push_back({i, k, j});
-    todo.push_back({i, k}), todo.push_back({k, j});
+    auto [k, l] = apex[size_t(i)][size_t(j)];
+    if (l < 0) {
+      dp.cells.push_back({i, k, j});
+      todo.push_back({i, k}), todo.push_back({k, j});
+    } else {
+      dp.cells.push_back({i, k, l, j});
+      todo.push_back({i, k}), todo.push_back({k, l}), todo.push_back({l, j});
+    }
   }
   const Score dp_score = best[0][size_t(n - 1)];
-  dp.worst = dp_score.first;
+  dp.worst = dp_score.worst;
 
   Triangulation fan;
   fan.hub = true;
   Score fan_score = none;
   for (int i = 0; i < n; ++i) {
     fan.cells.push_back({i, (i + 1) % n, n});
-    fan_score = combine(fan_score, cellScore(angle, i, (i + 1) % n, n));
+    fan_score = combine(fan_score, cellScore(cached, fan.cells.back()));
   }
-  fan.worst = fan_score.first;
-  // Ties by the mean of the cells' worst corners (the fan has two cells more).
-  const Score dp_mean{dp_score.first, dp_score.second / (n - 2)}, fan_mean{fan_score.first, fan_score.second / n};
-  return fan_mean > dp_mean ? fan : dp;
+  fan.worst = fan_score.worst;
+  return fan_score.better(dp_score) ? fan : dp;
 }
 
 }  // namespace isoquad::general

@@ -219,13 +219,17 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
   out.cells = tri.cells.size(), out.hub = tri.hub;
   double worst = INFINITY;
   for (const auto& cell : tri.cells) {
-    for (int j = 0; j < 3; ++j) worst = std::min(worst, cornerScore(angle(cell[size_t(j)], cell[size_t((j + 1) % 3)], cell[size_t((j + 2) % 3)])));
-    const Eigen::Vector2d c_uv = (uvOf(cell[0]) + uvOf(cell[1]) + uvOf(cell[2])) / 3;
+    const size_t k = cell.size();
+    Eigen::Vector2d c_uv(0, 0);
+    for (size_t j = 0; j < k; ++j) {
+      worst = std::min(worst, cornerScore(angle(cell[j], cell[(j + 1) % k], cell[(j + k - 1) % k])));
+      c_uv += uvOf(cell[j]) / double(k);
+    }
     auto centre = d.locator->locate(c_uv);
     if (!centre) return R::failure(where + ": a cell centre: " + centre.error);
     const int cn = sink.addNode(d.toInput(centre.value), false);
-    for (int j = 0; j < 3; ++j) {
-      auto m = sideMid(cell[size_t(j)], cell[size_t((j + 1) % 3)]);
+    for (size_t j = 0; j < k; ++j) {
+      auto m = sideMid(cell[j], cell[(j + 1) % k]);
       if (!m) return R::failure(m.error);
       auto spoke = segmentTo(*d.locator, c_uv, m.value.second);
       if (!spoke) return R::failure(where + ": a spoke of a cell: " + spoke.error);

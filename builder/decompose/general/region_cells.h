@@ -1,8 +1,8 @@
 #pragma once
-// Internal to the general construction: a region's disk cut into triangular cells between its
-// loop nodes (cell_triangulation.h) and each cell subdivided at its centre: the chords and hub
-// spokes split at their midpoints, the centre joined to the midpoint of each of the cell's
-// three sides (the loop pieces' and cut paths' midpoints are shared with the neighbouring
+// Internal to the general construction: a region's disk cut into cells (triangles and
+// quadrilaterals) between its loop nodes (cell_triangulation.h) and each cell subdivided at its
+// centre: the chords and hub spokes split at their midpoints, the centre joined to the
+// midpoint of each of the cell's sides (the loop pieces' and cut paths' midpoints are shared with the neighbouring
 // region). All drawn straight in the disk, so they are curves inside the region that meet only
 // at their nodes.
 #include <string>
