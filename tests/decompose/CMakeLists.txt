@@ -6,6 +6,10 @@ target_compile_definitions(test_decompose PRIVATE
   ISOQUAD_TEMPLATES_FILE="${CMAKE_SOURCE_DIR}/builder/decompose/templates/default.json"
   ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
 gtest_discover_tests(test_decompose DISCOVERY_TIMEOUT 30)
+# The general construction (decompose/general): analytic meshes, laid out and transported.
+add_executable(test_general_layout general_layout_test.cpp)
+target_link_libraries(test_general_layout PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
+gtest_discover_tests(test_general_layout DISCOVERY_TIMEOUT 30)
 
 # CLI: layout on a smooth pant, replay on a stretched one (same connectivity), refusal of a cylinder.
 set(out ${ISOQUAD_TEST_OUT}/decompose)

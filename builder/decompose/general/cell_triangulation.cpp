@@ -9,22 +9,23 @@ double cornerScore(double angle) { return angle > 0 && angle < M_PI ? std::sin(a
 
 namespace {
 
-// (worst corner, sum of cells' worst corners, cells), compared by worst then mean.
+// A partition's score: the sum over its cells of log(the cell's worst corner) — every cell
+// counts, a corner near 0 or 180 degrees weighs without bound — and the worst corner.
 struct Score {
-  double worst = INFINITY, sum = 0;
+  double worst = INFINITY, logsum = 0;
   int cells = 0;
   bool better(const Score& o) const {
-    if (worst != o.worst) return worst > o.worst;
-    return sum * o.cells > o.sum * cells;
+    if (logsum != o.logsum) return logsum > o.logsum;
+    return worst > o.worst;
   }
 };
 
-Score combine(const Score& x, const Score& y) { return {std::min(x.worst, y.worst), x.sum + y.sum, x.cells + y.cells}; }
+Score combine(const Score& x, const Score& y) { return {std::min(x.worst, y.worst), x.logsum + y.logsum, x.cells + y.cells}; }
 
 Score cellScore(const CornerAngle& angle, const std::vector<int>& c) {
   double w = INFINITY;
   for (size_t j = 0; j < c.size(); ++j) w = std::min(w, cornerScore(angle(c[j], c[(j + 1) % c.size()], c[(j + c.size() - 1) % c.size()])));
-  return {w, w, 1};
+  return {w, w > 0 ? std::log(w) : -INFINITY, 1};
 }
 
 }  // namespace
@@ -46,7 +47,7 @@ Triangulation chooseTriangulation(int n, const CornerAngle& angle) {
   for (int len = 2; len < n; ++len)
     for (int i = 0; i + len < n; ++i) {
       const int j = i + len;
-      Score b{-INFINITY, 0, 1};
+      Score b{-INFINITY, -INFINITY, 1};
       for (int k = i + 1; k < j; ++k) {
         Score s = combine(combine(best[size_t(i)][size_t(k)], best[size_t(k)][size_t(j)]), cellScore(cached, {i, k, j}));
         if (s.better(b)) b = s, apex[size_t(i)][size_t(j)] = {k, -1};
@@ -84,7 +85,11 @@ Triangulation chooseTriangulation(int n, const CornerAngle& angle) {
     fan_score = combine(fan_score, cellScore(cached, fan.cells.back()));
   }
   fan.worst = fan_score.worst;
-  return fan_score.better(dp_score) ? fan : dp;
+  // The fan has more cells than any partition by chords: compared by the mean log.
+  const bool fan_better = fan_score.logsum / fan_score.cells != dp_score.logsum / dp_score.cells
+                              ? fan_score.logsum / fan_score.cells > dp_score.logsum / dp_score.cells
+                              : fan_score.worst > dp_score.worst;
+  return fan_better ? fan : dp;
 }
 
 }  // namespace isoquad::general

@@ -3,9 +3,10 @@
 // region's polygon (its loop nodes counter-clockwise round its disk). Candidates: every
 // partition of the polygon by chords into triangles and quadrilaterals (dynamic programming),
 // and the fan of triangles from one hub inside it. Each cell corner becomes the corner of one
-// quad patch, so a candidate is scored by its worst corner: sin(angle), and -1 for an angle of
-// 180 degrees or more (a corner the patch cannot make). The best worst corner wins, ties by
-// the mean over cells of their worst corners.
+// quad patch; a cell is scored by its worst corner, sin(angle) (-1 for 180 degrees or more: a
+// corner no patch can make), a partition by the sum of the logs of its cells' scores (every
+// cell counts, and a corner near 0 or 180 degrees without bound; the fan against a partition:
+// by the mean log, the fan has more cells), ties by the worst corner.
 #include <functional>
 #include <vector>
 

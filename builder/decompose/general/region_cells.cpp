@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 
 #include "decompose/general/cell_triangulation.h"
+#include "surface/harmonic.h"
+#include "surface/square_map.h"
 
 namespace isoquad::general {
 
@@ -31,11 +34,11 @@ double polylineLength(const std::vector<Vec3>& pts) {
   return total;
 }
 
-// The point of `c` (consecutive points share a face of `m`) at half its 3D length.
-SurfacePoint curveMidpoint(const TriMesh& m, const SurfaceCurve& c) {
+// `c` (consecutive points share a face of `m`) split at half its 3D length: the two halves,
+// sharing the midpoint.
+std::pair<SurfaceCurve, SurfaceCurve> splitAtMiddle(const TriMesh& m, const SurfaceCurve& c) {
   const auto pts = positions(m, c);
-  double total = 0;
-  for (size_t i = 0; i + 1 < pts.size(); ++i) total += (pts[i + 1] - pts[i]).norm();
+  const double total = polylineLength(pts);
   double s = 0;
   for (size_t i = 0; i + 1 < c.points.size(); ++i) {
     const double l = (pts[i + 1] - pts[i]).norm();
@@ -44,21 +47,45 @@ SurfacePoint curveMidpoint(const TriMesh& m, const SurfaceCurve& c) {
       FaceHandle f = common_face(m, c.points[i], c.points[i + 1]);
       std::array<double, 3> a, b;
       if (!f.is_valid() || !barycentric_in_face(m, c.points[i], f, a) || !barycentric_in_face(m, c.points[i + 1], f, b)) break;
-      return from_barycentric(m, f, {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
+      SurfacePoint mid = from_barycentric(m, f, {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
+      SurfaceCurve h1, h2;
+      h1.points.assign(c.points.begin(), c.points.begin() + long(i) + 1);
+      h2.points.assign(c.points.begin() + long(i) + 1, c.points.end());
+      if (!same_point(m, h1.points.back(), mid)) h1.points.push_back(mid);
+      else h1.points.back() = mid;
+      if (!same_point(m, h2.points.front(), mid)) h2.points.insert(h2.points.begin(), mid);
+      else h2.points.front() = mid;
+      return {h1, h2};
     }
     s += l;
   }
-  return c.points[c.points.size() / 2];
+  const size_t i = c.points.size() / 2;
+  SurfaceCurve h1, h2;
+  h1.points.assign(c.points.begin(), c.points.begin() + long(i) + 1);
+  h2.points.assign(c.points.begin() + long(i), c.points.end());
+  return {h1, h2};
 }
 
-// The segment a-b of the disk pulled back; when b lies on the disk's boundary inside an edge,
-// rounding can put it a hair outside: then it ends a little short of b, inside (the arc's node
-// is attached to its end by the sink).
+// The segment a-b of a map pulled back; when b lies on the boundary inside an edge, rounding
+// can put it a hair outside: then it ends a little short of b, inside.
 Result<SurfaceCurve> segmentTo(const UvLocator& locator, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   auto c = locator.inverse_segment(a, b);
   for (double f : {1e-9, 1e-7, 1e-5})
     if (!c) c = locator.inverse_segment(a, b + f * (a - b));
   return c;
+}
+
+// The uv at the point of closed polyline `loop` (mesh vertices, with uv) nearest to x.
+Eigen::Vector2d uvOnLoop(const TriMesh& m, const std::vector<int>& loop, const std::vector<Eigen::Vector2d>& uv, const Vec3& x) {
+  double bd = INFINITY;
+  Eigen::Vector2d best = uv[size_t(loop[0])];
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const int a = loop[i], b = loop[(i + 1) % loop.size()];
+    const Vec3 pa = m.point(VertexHandle(a)), d = m.point(VertexHandle(b)) - pa;
+    const double t = d.sqrnorm() > 0 ? std::clamp(((x - pa) | d) / d.sqrnorm(), 0.0, 1.0) : 0.0;
+    if (double e = (pa + d * t - x).norm(); e < bd) bd = e, best = uv[size_t(a)] + t * (uv[size_t(b)] - uv[size_t(a)]);
+  }
+  return best;
 }
 
 }  // namespace
@@ -88,28 +115,50 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
   }
   auto point = [&](int v) { return disk.point(VertexHandle(v)); };
   auto vertexOf = [&](int k) { return d.boundary[at[size_t(k)]]; };
-  const Eigen::Vector2d hub_uv(0, 0);
-  auto uvOf = [&](int k) { return k == n ? hub_uv : d.uv[size_t(vertexOf(k))]; };
+  auto hub = d.locator->locate(Eigen::Vector2d(0, 0));
+  if (!hub) return R::failure(where + ": its disk's centre: " + hub.error);
+  const Vec3 hub_point = position(disk, hub.value);
 
-  // Segments straight in the disk between polygon vertices (and the hub), made once.
+  // Chords between polygon vertices (and the hub, index n), made once: straight in the
+  // region's plane when it is flat and the segment stays inside the disk, else straight in
+  // the circle chart (always inside: the chart is convex).
   std::map<std::pair<int, int>, SurfaceCurve> chords;
   std::string chord_error;
+  auto planarChord = [&](int a, int b) -> Result<SurfaceCurve> {
+    const Eigen::Vector2d pa = d.plane_uv[size_t(vertexOf(a))], pb = d.plane_uv[size_t(vertexOf(b))];
+    // Nudged off both ends, so that the walk starts and ends on the right copy of a cut; and,
+    // when the walk fails along a line of mesh vertices (a CAD grid), moved off it sideways by
+    // a millionth of its length.
+    const Eigen::Vector2d side(pa.y() - pb.y(), pb.x() - pa.x());
+    Result<SurfaceCurve> c = Result<SurfaceCurve>::failure("not drawn");
+    for (double off : {0.0, 1e-6, -1e-6})
+      if (!c) c = d.plane_locator->inverse_segment(pa + 1e-6 * (pb - pa) + off * side, pb + 1e-6 * (pa - pb) + off * side);
+    if (!c) return c;
+    c.value.points.insert(c.value.points.begin(), SurfacePoint::at_vertex(VertexHandle(vertexOf(a))));
+    c.value.points.push_back(SurfacePoint::at_vertex(VertexHandle(vertexOf(b))));
+    if (first_broken_segment(disk, c.value) >= 0) return Result<SurfaceCurve>::failure("a planar chord leaves its end's faces");
+    return c;
+  };
   auto chord = [&](int a, int b) -> const SurfaceCurve* {
     auto key = std::minmax(a, b);
     auto it = chords.find(key);
     if (it == chords.end()) {
-      auto c = d.locator->inverse_segment(uvOf(key.first), uvOf(key.second));
+      Result<SurfaceCurve> c = Result<SurfaceCurve>::failure("not drawn");
+      const bool to_hub = key.second == n;  // the hub's spokes are all drawn in the chart
+      if (d.planar && !to_hub) c = planarChord(key.first, key.second);
+      if (!c && (!d.planar || to_hub)) {
+        auto uvOf = [&](int k) { return k == n ? Eigen::Vector2d(0, 0) : d.uv[size_t(vertexOf(k))]; };
+        c = d.locator->inverse_segment(uvOf(key.first), uvOf(key.second));
+      }
       if (!c) {
         chord_error = c.error;
+        chords.emplace(key, SurfaceCurve{});
         return nullptr;
       }
       it = chords.emplace(key, std::move(c.value)).first;
     }
-    return &it->second;
+    return it->second.points.empty() ? nullptr : &it->second;
   };
-  auto nodeOf0 = [&](int k) { return sink.nodeAt(d.input_vertex[size_t(vertexOf(k))]); };
-  auto hub = d.locator->locate(hub_uv);
-  if (!hub) return R::failure(where + ": its disk's centre: " + hub.error);
   // The surface normal at polygon vertex k (the faces round its disk vertex), or at the hub.
   auto normal = [&](int k) {
     Vec3 nrm(0, 0, 0);
@@ -120,7 +169,7 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     }
     return nrm.normalized();
   };
-  auto origin = [&](int k) { return k == n ? position(disk, hub.value) : point(vertexOf(k)); };
+  auto origin = [&](int k) { return k == n ? hub_point : point(vertexOf(k)); };
   // The mean length of the disk's edges at polygon vertex k (at the hub: of its face's edges).
   auto localEdge = [&](int k) {
     double sum = 0;
@@ -154,89 +203,125 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     const Vec3 nrm = normal(at_k);
     Vec3 a = direction(at_k, next), b = direction(at_k, prev);
     a -= nrm * (a | nrm), b -= nrm * (b | nrm);
-    if (a.norm() == 0 || b.norm() == 0) return 2 * M_PI;  // a segment that fails: never chosen
+    if (a.norm() == 0 || b.norm() == 0) return 2 * M_PI;  // a chord that cannot be drawn: never chosen
     double t = std::atan2(nrm | (a % b), a | b);
     return t < 0 ? t + 2 * M_PI : t;
   };
+  if (std::getenv("ISOQUAD_GENERAL_DEBUG"))
+    for (int i = 0; i < n; ++i)
+      std::fprintf(stderr, "fan %d: %.1f %.1f %.1f chord %d\n", i, angle(i, (i + 1) % n, n) * 180 / M_PI, angle((i + 1) % n, n, i) * 180 / M_PI,
+                   angle(n, i, (i + 1) % n) * 180 / M_PI, chord(i, n) != nullptr);
   Triangulation tri = chooseTriangulation(n, angle);
-  if (std::getenv("ISOQUAD_GENERAL_DEBUG")) {
-    std::fprintf(stderr, "%s: n=%d hub=%d worst=%g\n", where.c_str(), n, int(tri.hub), tri.worst);
-    for (int i = 0; i < n; ++i) {
-      std::fprintf(stderr, "  v%d node %d side-angle %.1f:", i, nodeOf0(i), angle(i, (i + 1) % n, (i + n - 1) % n) * 180 / M_PI);
-      for (int j = 0; j < n; ++j) if (j != i && j != (i+1)%n && j != (i+n-1)%n) std::fprintf(stderr, " [%d: %.0f,%.0f]", j, angle(i, (i + 1) % n, j) * 180 / M_PI, angle(i, j, (i + n - 1) % n) * 180 / M_PI);
-      std::fprintf(stderr, "\n");
-    }
-  }
-  if (tri.worst <= -1) return R::failure(where + ": no triangulation of its " + std::to_string(n) + "-node polygon has every cell corner below 180 degrees" +
+  if (std::getenv("ISOQUAD_GENERAL_DEBUG")) std::fprintf(stderr, "%s: n=%d hub=%d worst=%g planar=%d\n", where.c_str(), n, int(tri.hub), tri.worst, int(d.planar));
+  if (tri.worst <= -1) return R::failure(where + ": no partition of its " + std::to_string(n) + "-node polygon into triangles and quadrilaterals has every cell corner below 180 degrees" +
                                          (chord_error.empty() ? "" : " (" + chord_error + ")"));
 
-  // Midpoint of each cell side: shared loop pieces and cut paths already have theirs; chords
-  // and hub spokes get theirs here (3D half length), with their two halves.
-  std::map<std::pair<int, int>, std::pair<int, Eigen::Vector2d>> mid;  // (a < b) -> (node, uv)
+  // The chosen chords split at their midpoints (3D half length), as disk curves and as arcs.
   const int hub_node = tri.hub ? sink.addNode(d.toInput(hub.value), false) : -1;
   auto nodeOf = [&](int k) { return k == n ? hub_node : sink.nodeAt(d.input_vertex[size_t(vertexOf(k))]); };
-  auto sideMid = [&](int a, int b) -> Result<std::pair<int, Eigen::Vector2d>> {
-    using M = Result<std::pair<int, Eigen::Vector2d>>;
-    auto key = std::minmax(a, b);
-    if (auto it = mid.find(key); it != mid.end()) return M::success(it->second);
-    std::pair<int, Eigen::Vector2d> m;
-    const bool boundary_side = a < n && b < n && (b == (a + 1) % n || a == (b + 1) % n);
-    if (boundary_side) {
-      const int k = b == (a + 1) % n ? a : b;
-      const EdgePathArc& e = arcs.arcs()[size_t(side_arc[size_t(k)])];
-      const int va = e.vertices[e.mid_segment], vb = e.vertices[std::min(e.mid_segment + 1, e.vertices.size() - 1)];
-      const auto& s = side[size_t(k)];
-      bool found = false;
-      for (size_t i = 0; i < s.size() && !found; ++i) {
-        if (d.input_vertex[size_t(s[i])] != va) continue;
-        if (e.mid_t == 0) {
-          m = {e.mid, d.uv[size_t(s[i])]}, found = true;
-          break;
-        }
-        for (int j : {int(i) - 1, int(i) + 1})
-          if (j >= 0 && j < int(s.size()) && d.input_vertex[size_t(s[size_t(j)])] == vb)
-            m = {e.mid, d.uv[size_t(s[i])] + e.mid_t * (d.uv[size_t(s[size_t(j)])] - d.uv[size_t(s[i])])}, found = true;
-      }
-      if (!found) return M::failure(where + ": a side's midpoint is not on its disk's boundary");
-    } else {
+  auto isSide = [&](int a, int b) { return a < n && b < n && (b == (a + 1) % n || a == (b + 1) % n); };
+  std::map<std::pair<int, int>, int> chord_mid;  // chord -> its midpoint node
+  std::map<std::pair<int, int>, std::array<int, 2>> chord_halves;  // chord -> its halves in `halves`
+  std::vector<SurfaceCurve> halves;
+  for (const auto& cell : tri.cells)
+    for (size_t j = 0; j < cell.size(); ++j) {
+      const int a = cell[j], b = cell[(j + 1) % cell.size()];
+      auto key = std::minmax(a, b);
+      if (isSide(a, b) || chord_mid.count(key)) continue;
       const SurfaceCurve* c = chord(key.first, key.second);
-      if (!c) return M::failure(where + ": a chord of its disk: " + chord_error);
-      const SurfacePoint p = curveMidpoint(disk, *c);
-      const Eigen::Vector2d q = d.locator->image(p);
-      m = {sink.addNode(d.toInput(p), false), q};
-      const int ends[2][2] = {{nodeOf(key.first), m.first}, {m.first, nodeOf(key.second)}};
-      const Eigen::Vector2d uvs[2][2] = {{uvOf(key.first), q}, {q, uvOf(key.second)}};
-      for (int h = 0; h < 2; ++h) {
-        auto half = d.locator->inverse_segment(uvs[h][0], uvs[h][1]);
-        if (!half) return M::failure(where + ": half a chord of its disk: " + half.error);
-        sink.addArc(d.toInput(half.value), ends[h][0], ends[h][1], false);
-      }
+      if (!c) return R::failure(where + ": a chord of its disk: " + chord_error);
+      auto [h1, h2] = splitAtMiddle(disk, *c);
+      const int m = sink.addNode(d.toInput(h1.points.back()), false);
+      chord_mid[key] = m;
+      sink.addArc(d.toInput(h1), nodeOf(key.first), m, false);
+      sink.addArc(d.toInput(h2), m, nodeOf(key.second), false);
+      chord_halves[key] = {int(halves.size()), int(halves.size()) + 1};
+      halves.push_back(std::move(h1)), halves.push_back(std::move(h2));
     }
-    mid[key] = m;
-    return M::success(m);
-  };
+
+  // Each cell is a piece of the disk cut along the chords, mapped onto the circle on its own:
+  // its centre is the mean of its sides' midpoints there, its spokes straight to them.
+  auto cells = cut_along(disk, halves);
+  if (!cells) return R::failure(where + ": cutting its disk into cells: " + cells.error);
+  const CutMesh& C = cells.value;
+  std::map<int, int> refined_of_disk;  // disk vertex -> refined vertex
+  for (size_t r = 0; r < C.refined.vertex_origin.size(); ++r)
+    if (C.refined.vertex_origin[r].is_vertex()) refined_of_disk[C.refined.vertex_origin[r].index] = int(r);
+  const int hub_refined = tri.hub && !chord_halves.empty() ? C.refined.curve_vertices[size_t(chord_halves.begin()->second[1])].back() : -1;
+  auto refinedOf = [&](int k) { return k == n ? hub_refined : refined_of_disk[vertexOf(k)]; };
+  // Cut piece -> the refined vertices round it.
+  std::vector<std::set<int>> piece_refined(C.patches.size());
+  for (size_t p = 0; p < C.patches.size(); ++p)
+    for (int r : C.patches[p].vertex_refined) piece_refined[p].insert(r);
   RegionCells out;
-  out.cells = tri.cells.size(), out.hub = tri.hub;
-  double worst = INFINITY;
+  out.cells = tri.cells.size(), out.hub = tri.hub, out.worst_sin = tri.worst;
   for (const auto& cell : tri.cells) {
     const size_t k = cell.size();
-    Eigen::Vector2d c_uv(0, 0);
-    for (size_t j = 0; j < k; ++j) {
-      worst = std::min(worst, cornerScore(angle(cell[j], cell[(j + 1) % k], cell[(j + k - 1) % k])));
-      c_uv += uvOf(cell[j]) / double(k);
+    int piece = -1;
+    for (size_t p = 0; p < C.patches.size() && piece < 0; ++p) {
+      bool all = true;
+      for (int v : cell) all = all && piece_refined[p].count(refinedOf(v));
+      for (size_t j = 0; j < k && all; ++j) {  // and its chords' midpoints (two cells can share all corners)
+        auto key = std::minmax(cell[j], cell[(j + 1) % k]);
+        if (auto it = chord_halves.find(key); it != chord_halves.end())
+          all = piece_refined[p].count(C.refined.curve_vertices[size_t(it->second[0])].back()) > 0;
+      }
+      if (all) piece = int(p);
     }
-    auto centre = d.locator->locate(c_uv);
-    if (!centre) return R::failure(where + ": a cell centre: " + centre.error);
-    const int cn = sink.addNode(d.toInput(centre.value), false);
+    if (piece < 0) return R::failure(where + ": a cell of its disk is no piece of the disk cut along its chords");
+    const TriMesh& cm = C.patches[size_t(piece)].mesh;
+    std::vector<int> loop = boundary_loops(cm).front();
+    auto map = map_to_circle(cm, loop.front());
+    if (!map) return R::failure(where + ": mapping a cell onto the circle: " + map.error);
+    if (!map.value.flipped.empty()) return R::failure(where + ": " + std::to_string(map.value.flipped.size()) + " triangles flip in a cell's map");
+    UvLocator loc(cm, map.value.uv);
+    std::vector<std::pair<int, Eigen::Vector2d>> mids;  // per side: midpoint node, its uv in the cell's map
     for (size_t j = 0; j < k; ++j) {
-      auto m = sideMid(cell[j], cell[(j + 1) % k]);
-      if (!m) return R::failure(m.error);
-      auto spoke = segmentTo(*d.locator, c_uv, m.value.second);
-      if (!spoke) return R::failure(where + ": a spoke of a cell: " + spoke.error);
-      sink.addArc(d.toInput(spoke.value), cn, m.value.first, false);
+      const int a = cell[j], b = cell[(j + 1) % k];
+      auto key = std::minmax(a, b);
+      if (isSide(a, b)) {
+        const EdgePathArc& e = arcs.arcs()[size_t(side_arc[size_t(b == (a + 1) % n ? a : b)])];
+        mids.push_back({e.mid, uvOnLoop(cm, loop, map.value.uv, position(*d.input, sink.node(e.mid)))});
+      } else {
+        const int r = C.refined.curve_vertices[size_t(chord_halves[key][0])].back();
+        const auto& vr = C.patches[size_t(piece)].vertex_refined;
+        const long v = std::find(vr.begin(), vr.end(), r) - vr.begin();
+        mids.push_back({chord_mid[key], map.value.uv[size_t(v)]});
+      }
     }
+    // The centre: the mean of the midpoints in the cell's map, else (a spoke's walk failing on
+    // a sliver triangle) the map's centre or a point between.
+    Eigen::Vector2d mean(0, 0);
+    for (auto& m : mids) mean += m.second / double(k);
+    std::string error;
+    bool drawn = false;
+    const Eigen::Vector2d jog(0.7071e-4, 0.3183e-4);  // off a line of mesh vertices through the centre
+    for (const Eigen::Vector2d& c_uv : {Eigen::Vector2d(mean + jog), Eigen::Vector2d(jog), Eigen::Vector2d(mean / 2 + jog)}) {
+      auto centre = loc.locate(c_uv);
+      if (!centre) {
+        error = centre.error;
+        continue;
+      }
+      std::vector<SurfaceCurve> spokes;
+      for (auto& m : mids) {
+        auto spoke = segmentTo(loc, c_uv, m.second);
+        if (!spoke && std::getenv("ISOQUAD_GENERAL_DEBUG"))
+          std::fprintf(stderr, "spoke (%g %g) -> (%g %g) |%g|: %s\n", c_uv.x(), c_uv.y(), m.second.x(), m.second.y(), m.second.norm(), spoke.error.c_str());
+        if (!spoke) break;
+        spokes.push_back(std::move(spoke.value));
+      }
+      if (spokes.size() < mids.size()) {
+        error = "a spoke leaves the cell's map";
+        continue;
+      }
+      auto toInput = [&](const SurfaceCurve& c) { return d.toInput(to_original(disk, C, piece, c)); };
+      const int cn = sink.addNode(d.toInput(to_original(disk, C, piece, centre.value)), false);
+      for (size_t j = 0; j < k; ++j) sink.addArc(toInput(spokes[j]), cn, mids[j].first, false);
+      drawn = true;
+      break;
+    }
+    if (!drawn) return R::failure(where + ": a cell's centre and spokes: " + error);
   }
-  out.worst_sin = worst;
   return R::success(out);
 }
 

@@ -1,6 +1,7 @@
 #include "decompose/general/region_disk.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <queue>
 #include <set>
@@ -149,6 +150,21 @@ Result<std::unique_ptr<RegionDisk>> regionDisk(const TriMesh& input, const Featu
     return R::failure(where + ": " + std::to_string(map.value.flipped.size()) + " triangles flip in its disk map");
   out->uv = map.value.uv;
   out->locator = std::make_unique<UvLocator>(disk, out->uv);
+  Vec3 mean(0, 0, 0);
+  for (auto f : disk.faces()) {
+    auto c = face_corners(disk, f);
+    mean += (disk.point(c[1]) - disk.point(c[0])) % (disk.point(c[2]) - disk.point(c[0]));
+  }
+  if (mean.norm() > 0) {
+    mean.normalize();
+    out->planar = true;
+    for (auto f : disk.faces()) out->planar = out->planar && (disk.calc_face_normal(f) | mean) > std::cos(0.5 * M_PI / 180);
+  }
+  if (out->planar) {
+    const Vec3 e1 = (std::abs(mean[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)) % mean, u = e1.normalized(), w = mean % u;
+    for (auto v : disk.vertices()) out->plane_uv.emplace_back(disk.point(v) | u, disk.point(v) | w);
+    out->plane_locator = std::make_unique<UvLocator>(disk, out->plane_uv);
+  }
   return R::success(std::move(out));
 }
 

@@ -27,6 +27,12 @@ struct RegionDisk {
   std::vector<int> boundary;                // disk boundary vertices, counter-clockwise with the faces
   std::vector<Eigen::Vector2d> uv;          // per disk vertex, on the unit circle's disk
   std::unique_ptr<UvLocator> locator;
+  // A flat region (every face normal within half a degree of their mean): the disk drawn in the
+  // region's plane as well, where a straight segment between two nodes is the shortest curve
+  // (the disk's two copies of a cut path overlap there).
+  bool planar = false;
+  std::vector<Eigen::Vector2d> plane_uv;
+  std::unique_ptr<UvLocator> plane_locator;
 
   const TriMesh& disk() const { return cut.patches[0].mesh; }
   // Returns a point (curve) of the disk as a point (curve) of the input mesh.
