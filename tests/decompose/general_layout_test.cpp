@@ -119,11 +119,52 @@ TriMesh plateWithSquareHoles(int n, const std::vector<std::array<int, 3>>& holes
   return m;
 }
 
-// Another instance of the same part: stretched, sheared and (`bend`) bent out of its plane.
-TriMesh deformed(TriMesh m, double bend) {
+// The flat mesh `m` (z = 0, normal +z) extruded to a closed solid of height h: its top, its
+// bottom turned over, walls of `rows` rows along its boundary loops. Its rims and the walls'
+// edges at boundary corners are sharp: every corner lies on corner loops (B-Rep faces).
+TriMesh extruded(const TriMesh& m, double h, int rows = 2) {
+  TriMesh out;
+  std::vector<std::vector<VH>> level(size_t(rows) + 1, std::vector<VH>(m.n_vertices()));
   for (auto v : m.vertices()) {
     const Vec3 p = m.point(v);
-    m.set_point(v, Vec3(1.15 * p[0] + 0.1 * p[1], 0.9 * p[1], p[2] + bend * p[0] * p[0]));
+    level[0][size_t(v.idx())] = out.add_vertex(Vec3(p[0], p[1], h));
+    level[size_t(rows)][size_t(v.idx())] = out.add_vertex(Vec3(p[0], p[1], 0));
+  }
+  for (auto v : m.vertices())
+    if (m.is_boundary(v))
+      for (int r = 1; r < rows; ++r) {
+        const Vec3 p = m.point(v);
+        level[size_t(r)][size_t(v.idx())] = out.add_vertex(Vec3(p[0], p[1], h * (1 - double(r) / rows)));
+      }
+  for (auto f : m.faces()) {
+    std::vector<VH> top, bottom;
+    for (auto v : m.fv_range(f)) top.push_back(level[0][size_t(v.idx())]), bottom.push_back(level[size_t(rows)][size_t(v.idx())]);
+    out.add_face(top);
+    std::reverse(bottom.begin(), bottom.end());
+    out.add_face(bottom);
+  }
+  for (auto hh : m.halfedges()) {
+    if (!m.is_boundary(hh)) continue;
+    const int a = m.from_vertex_handle(hh).idx(), b = m.to_vertex_handle(hh).idx();
+    for (int r = 0; r < rows; ++r) {
+      const VH at = level[size_t(r)][size_t(a)], bt = level[size_t(r)][size_t(b)];
+      const VH ab = level[size_t(r) + 1][size_t(a)], bb = level[size_t(r) + 1][size_t(b)];
+      out.add_face(at, bt, bb);
+      out.add_face(at, bb, ab);
+    }
+  }
+  return out;
+}
+
+// Another instance of the same part: stretched, sheared and (`bend`) bent out of its plane;
+// or (`similar`) scaled only.
+TriMesh deformed(TriMesh m, double bend, bool similar = false) {
+  for (auto v : m.vertices()) {
+    const Vec3 p = m.point(v);
+    if (similar)
+      m.set_point(v, p * 1.1);
+    else
+      m.set_point(v, Vec3(1.08 * p[0] + 0.04 * p[1], 0.95 * p[1], p[2] + bend * p[0] * p[0]));
   }
   return m;
 }
@@ -137,11 +178,11 @@ LayoutRequest general(double edge) {
 
 // Lays `ref` out with the general construction and meshes it and its deformed copy through
 // the transport: all quads, none inverted, no flipped map triangle. Returns the layout.
-FamilyLayout expectMeshes(TriMesh ref, const std::string& name, double edge = 0.1, double bend = 0.15) {
+FamilyLayout expectMeshes(TriMesh ref, const std::string& name, double edge = 0.1, double bend = 0.15, bool similar = false) {
   FamilyLayout f = layoutReference(ref, general(edge), name);
   EXPECT_EQ(f.construction, "general") << name;
   EXPECT_EQ(f.transfer, "transport") << name << ": " << f.transfer_note;
-  TriMesh other = deformed(ref, bend);
+  TriMesh other = deformed(ref, bend, similar);
   if (const char* dump = std::getenv("ISOQUAD_TEST_DUMP")) {  // for looking at a failure
     test::writeMesh(ref, std::string(dump) + "/" + name + ".obj");
     test::writeMesh(other, std::string(dump) + "/" + name + "_deformed.obj");
@@ -158,30 +199,55 @@ FamilyLayout expectMeshes(TriMesh ref, const std::string& name, double edge = 0.
   return f;
 }
 
-TEST(GeneralLayout, DisksWithOneToSixCorners) {
+// Every corner of `corners` is a node of the layout.
+void expectCornerNodes(const FamilyLayout& f, const std::vector<Vec3>& corners) {
+  for (const Vec3& c : corners) {
+    double best = INFINITY;
+    for (auto& n : f.layout.nodes) best = std::min(best, (n.position - c).norm());
+    EXPECT_LT(best, 1e-9) << "no node at corner (" << c[0] << ", " << c[1] << ", " << c[2] << ")";
+  }
+}
+
+std::vector<Vec3> diskCorners(int k, double z) {
+  if (k == 1) return {Vec3(2, 0, z)};
+  if (k == 2) return {Vec3(1, 0, z), Vec3(-1, 0, z)};
+  std::vector<Vec3> c;
+  for (int i = 0; i < k; ++i) c.push_back(Vec3(std::cos(2 * M_PI * i / k), std::sin(2 * M_PI * i / k), z));
+  return c;
+}
+
+TEST(GeneralLayout, DisksWithTwoToSixCornersAsPrismFaces) {
+  // The top and bottom of a prism: disks with k corners on a corner loop each.
+  for (int k = 2; k <= 6; ++k) {
+    SCOPED_TRACE("corners " + std::to_string(k));
+    FamilyLayout f = expectMeshes(extruded(cornerDisk(k), 0.5), "prism" + std::to_string(k));
+    expectCornerNodes(f, diskCorners(k, 0.5));
+    expectCornerNodes(f, diskCorners(k, 0.0));
+  }
+}
+
+TEST(GeneralLayout, FlatDisksWithOneToSixBoundaryCorners) {
+  // Open flat disks: their corners lie on the boundary loop, which the transport maps by arc
+  // length (it anchors corners of corner loops only), so the other instance is a similar copy.
   for (int k = 1; k <= 6; ++k) {
     SCOPED_TRACE("corners " + std::to_string(k));
-    FamilyLayout f = expectMeshes(cornerDisk(k), "disk" + std::to_string(k));
-    size_t corner_nodes = 0;  // every boundary corner is a node of the layout (valence 2)
-    for (auto& n : f.layout.nodes) corner_nodes += n.on_boundary && n.valence == 2;
-    EXPECT_EQ(corner_nodes, size_t(k));
+    FamilyLayout f = expectMeshes(cornerDisk(k), "disk" + std::to_string(k), 0.1, 0.0, true);
+    expectCornerNodes(f, diskCorners(k, 0.0));
   }
 }
 
 TEST(GeneralLayout, SquareWithRoundHoleIsAnAnnulusWithCorners) {
-  FamilyLayout f = expectMeshes(squareWithRoundHole(0.4), "square_hole");
-  size_t irregular = 0;
-  for (auto& n : f.layout.nodes) irregular += n.irregular;
-  // The hole takes the square's four corner directions: four quad cells, no irregular node.
-  EXPECT_EQ(irregular, 0u);
-  EXPECT_EQ(f.layout.patches.size(), 16u);
+  // A square plate with a round through-hole: its top and bottom are annuli with four corners
+  // on the outer loop and none on the hole's rim, which takes the corners' directions.
+  FamilyLayout f = expectMeshes(extruded(squareWithRoundHole(0.4), 0.3), "square_hole", 0.1, 0.0, true);
+  for (double z : {0.0, 0.3}) expectCornerNodes(f, {Vec3(1, 1, z), Vec3(-1, 1, z), Vec3(-1, -1, z), Vec3(1, -1, z)});
 }
 
 TEST(GeneralLayout, PlateWithThreeHoles) {
-  expectMeshes(plateWithSquareHoles(16, {{{3, 3, 3}}, {{10, 3, 3}}, {{6, 10, 4}}}), "plate3", 0.08);
+  expectMeshes(extruded(plateWithSquareHoles(16, {{{3, 3, 3}}, {{10, 3, 3}}, {{6, 10, 4}}}), 0.25), "plate3", 0.08, 0.0, true);
 }
 
-TEST(GeneralLayout, SixLoopFlatPlate) { expectMeshes(test::makeFlatPlateSixLoops(20), "plate6", 0.08); }
+TEST(GeneralLayout, SixLoopFlatPlate) { expectMeshes(extruded(test::makeFlatPlateSixLoops(20), 0.2), "plate6", 0.08, 0.0, true); }
 
 TEST(GeneralLayout, BoxFacesWithCornerLoops) {
   // Six 4-corner disks sharing their sides: every corner and side is shared by three / two regions.

@@ -149,13 +149,48 @@ void placeLoopNodes(const TriMesh& mesh, const std::vector<MeshLoop>& loops, con
   }
 }
 
-void loopPieces(const std::vector<MeshLoop>& loops, LayoutSink& sink, EdgePathArcs& arcs) {
+void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, double max_ratio, LayoutSink& sink, EdgePathArcs& arcs) {
+  auto nodesOf = [&](const std::vector<int>& L) {
+    std::vector<size_t> nodes;
+    for (size_t i = 0; i < L.size(); ++i)
+      if (sink.nodeAt(L[i]) >= 0) nodes.push_back(i);
+    return nodes;
+  };
+  std::vector<double> lengths;
+  for (const MeshLoop& l : loops) {
+    const std::vector<double> s = arcLengths(mesh, l.vertices);
+    const auto nodes = nodesOf(l.vertices);
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
+      lengths.push_back(b > a ? s[b] - s[a] : s.back() - s[a] + s[b]);
+    }
+  }
+  if (!lengths.empty() && max_ratio > 0) {
+    std::nth_element(lengths.begin(), lengths.begin() + long(lengths.size() / 2), lengths.end());
+    const double limit = max_ratio * lengths[lengths.size() / 2];
+    for (const MeshLoop& l : loops) {
+      const auto& L = l.vertices;
+      const std::vector<double> s = arcLengths(mesh, L);
+      const auto nodes = nodesOf(L);
+      for (size_t k = 0; k < nodes.size(); ++k) {
+        const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
+        const double len = b > a ? s[b] - s[a] : s.back() - s[a] + s[b];
+        const int parts = int(std::ceil(len / limit));
+        for (int p = 1; p < parts; ++p) {
+          const double x = std::fmod(s[a] + len * p / parts, s.back());
+          size_t best = a;
+          double bd = INFINITY;
+          for (size_t i = (a + 1) % L.size(); i != b; i = (i + 1) % L.size())
+            if (double dd = std::abs(s[i] - x); dd < bd) bd = dd, best = i;
+          if (best != a) sink.vertexNode(L[best], l.sharp);
+        }
+      }
+    }
+  }
   for (const MeshLoop& l : loops) {
     const auto& L = l.vertices;
     const size_t n = L.size();
-    std::vector<size_t> nodes;
-    for (size_t i = 0; i < n; ++i)
-      if (sink.nodeAt(L[i]) >= 0) nodes.push_back(i);
+    const auto nodes = nodesOf(L);
     for (size_t k = 0; k < nodes.size(); ++k) {
       const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
       std::vector<int> piece{L[a]};

@@ -40,7 +40,10 @@ class EdgePathArcs {
 // or else nodes at the middle of its longest gaps by arc length. Loops with corners go first.
 void placeLoopNodes(const TriMesh& mesh, const std::vector<MeshLoop>& loops, const std::vector<int>& corners,
                     const std::vector<std::vector<int>>& partners, int min_nodes, LayoutSink& sink);
-// Adds each loop's pieces between consecutive nodes to `arcs`.
-void loopPieces(const std::vector<MeshLoop>& loops, LayoutSink& sink, EdgePathArcs& arcs);
+// Adds each loop's pieces between consecutive nodes to `arcs`; a piece longer than
+// `max_ratio` times the median piece is first split evenly (new nodes at the nearest loop
+// vertices): a quad strip takes the count of its longest arc, so arcs of like lengths keep it
+// from over-refining the short ones.
+void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, double max_ratio, LayoutSink& sink, EdgePathArcs& arcs);
 
 }  // namespace isoquad::general

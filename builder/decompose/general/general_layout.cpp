@@ -52,7 +52,7 @@ Result<LayoutCurves> generalLayout(TriMesh& mesh, const DecomposeOptions& option
     for (const auto& p : d.value->cut_paths) arcs.add(p, sink.nodeAt(p.front()), sink.nodeAt(p.back()), false);
     disks.push_back(std::move(d.value));
   }
-  loopPieces(loops.value, sink, arcs);
+  loopPieces(mesh, loops.value, general.max_piece_ratio, sink, arcs);
   arcs.subdivide(mesh, sink);
   for (size_t i = 0; i < disks.size(); ++i) {
     auto c = subdivideRegion(*disks[i], arcs, sink, names[i]);

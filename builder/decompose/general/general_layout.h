@@ -11,10 +11,14 @@
 namespace isoquad {
 
 struct GeneralLayoutOptions {
-  // Every loop carries at least this many nodes (corners first, then evenly by arc length):
-  // a region's polygon needs three corners to be cut into triangles, and a loop with fewer
-  // nodes would give a layout arc that starts and ends at one node.
-  int min_loop_nodes = 3;
+  // Every loop carries at least this many nodes (corners first, then evenly by arc length): a
+  // region's polygon needs three to be cut into cells, a loop with one would give an arc from a
+  // node to itself, and with four a round hole's rim is cut into quarters (the O-grid's: cells
+  // across a band between two rims are quadrilaterals, and a disk's four nodes make one).
+  int min_loop_nodes = 4;
+  // A loop piece longer than this many times the median piece is split evenly (edge_path_arcs.h:
+  // a quad strip takes the count of its longest arc); 0: never.
+  double max_piece_ratio = 2.0;
 };
 
 // Returns the layout curves of `mesh` made by the general construction; error naming the

@@ -68,10 +68,14 @@ std::pair<SurfaceCurve, SurfaceCurve> splitAtMiddle(const TriMesh& m, const Surf
 
 // The segment a-b of a map pulled back; when b lies on the boundary inside an edge, rounding
 // can put it a hair outside: then it ends a little short of b, inside.
+// Also turned about a (its end moved sideways by up to a thousandth of its length) when the walk
+// fails along a line of mesh vertices or across a sliver the cut made.
 Result<SurfaceCurve> segmentTo(const UvLocator& locator, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   auto c = locator.inverse_segment(a, b);
-  for (double f : {1e-9, 1e-7, 1e-5})
-    if (!c) c = locator.inverse_segment(a, b + f * (a - b));
+  const Eigen::Vector2d side(a.y() - b.y(), b.x() - a.x());
+  for (double off : {0.0, 1e-6, -1e-6, 1e-4, -1e-4, 1e-3, -1e-3})
+    for (double f : {1e-9, 1e-7, 1e-5})
+      if (!c) c = locator.inverse_segment(a, b + f * (a - b) + off * side);  // from a itself: the cell centre's node
   return c;
 }
 
@@ -115,7 +119,7 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
   }
   auto point = [&](int v) { return disk.point(VertexHandle(v)); };
   auto vertexOf = [&](int k) { return d.boundary[at[size_t(k)]]; };
-  auto hub = d.locator->locate(Eigen::Vector2d(0, 0));
+  auto hub = d.locator->locate(Eigen::Vector2d(0.7071e-4, 0.3183e-4));
   if (!hub) return R::failure(where + ": its disk's centre: " + hub.error);
   const Vec3 hub_point = position(disk, hub.value);
 
@@ -124,32 +128,35 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
   // the circle chart (always inside: the chart is convex).
   std::map<std::pair<int, int>, SurfaceCurve> chords;
   std::string chord_error;
-  auto planarChord = [&](int a, int b) -> Result<SurfaceCurve> {
-    const Eigen::Vector2d pa = d.plane_uv[size_t(vertexOf(a))], pb = d.plane_uv[size_t(vertexOf(b))];
-    // Nudged off both ends, so that the walk starts and ends on the right copy of a cut; and,
-    // when the walk fails along a line of mesh vertices (a CAD grid), moved off it sideways by
-    // a millionth of its length.
+  // A segment of a map from polygon vertex (or hub) a to b: nudged off both ends, so that the
+  // walk starts and ends on the right copy of a cut (in the plane, whose copies overlap), and,
+  // when the walk fails along a line of mesh vertices (a CAD grid, a symmetric fan), moved off
+  // it sideways by a millionth of its length; the exact end points put back.
+  const Eigen::Vector2d hub_uv(0.7071e-4, 0.3183e-4);  // the chart's centre, off a line of vertices
+  auto endPoint = [&](int k) { return k == n ? hub.value : SurfacePoint::at_vertex(VertexHandle(vertexOf(k))); };
+  auto draw = [&](const UvLocator& loc, const std::vector<Eigen::Vector2d>& uv, int a, int b) -> Result<SurfaceCurve> {
+    const Eigen::Vector2d pa = a == n ? hub_uv : uv[size_t(vertexOf(a))], pb = b == n ? hub_uv : uv[size_t(vertexOf(b))];
     const Eigen::Vector2d side(pa.y() - pb.y(), pb.x() - pa.x());
     Result<SurfaceCurve> c = Result<SurfaceCurve>::failure("not drawn");
     for (double off : {0.0, 1e-6, -1e-6})
-      if (!c) c = d.plane_locator->inverse_segment(pa + 1e-6 * (pb - pa) + off * side, pb + 1e-6 * (pa - pb) + off * side);
+      if (!c) c = loc.inverse_segment(pa + 1e-6 * (pb - pa) + off * side, pb + 1e-6 * (pa - pb) + off * side);
     if (!c) return c;
-    c.value.points.insert(c.value.points.begin(), SurfacePoint::at_vertex(VertexHandle(vertexOf(a))));
-    c.value.points.push_back(SurfacePoint::at_vertex(VertexHandle(vertexOf(b))));
-    if (first_broken_segment(disk, c.value) >= 0) return Result<SurfaceCurve>::failure("a planar chord leaves its end's faces");
+    auto& pts = c.value.points;
+    if (!same_point(disk, pts.front(), endPoint(a))) pts.insert(pts.begin(), endPoint(a));
+    else pts.front() = endPoint(a);
+    if (!same_point(disk, pts.back(), endPoint(b))) pts.push_back(endPoint(b));
+    else pts.back() = endPoint(b);
+    if (first_broken_segment(disk, c.value) >= 0) return Result<SurfaceCurve>::failure("a chord leaves its end's faces");
     return c;
   };
   auto chord = [&](int a, int b) -> const SurfaceCurve* {
     auto key = std::minmax(a, b);
     auto it = chords.find(key);
     if (it == chords.end()) {
-      Result<SurfaceCurve> c = Result<SurfaceCurve>::failure("not drawn");
-      const bool to_hub = key.second == n;  // the hub's spokes are all drawn in the chart
-      if (d.planar && !to_hub) c = planarChord(key.first, key.second);
-      if (!c && (!d.planar || to_hub)) {
-        auto uvOf = [&](int k) { return k == n ? Eigen::Vector2d(0, 0) : d.uv[size_t(vertexOf(k))]; };
-        c = d.locator->inverse_segment(uvOf(key.first), uvOf(key.second));
-      }
+      // Straight in the plane of a flat region (the walk fails where it would leave the region),
+      // else, and for the hub's spokes, straight in the circle chart.
+      const bool plane = d.planar && key.second != n;
+      auto c = plane ? draw(*d.plane_locator, d.plane_uv, key.first, key.second) : draw(*d.locator, d.uv, key.first, key.second);
       if (!c) {
         chord_error = c.error;
         chords.emplace(key, SurfaceCurve{});
