@@ -228,7 +228,7 @@ def measure_family(a, iq, log, entry, transfers):
         mdir = os.path.join(a.out, "measure", name, t)
         subprocess.run(["rm", "-rf", mdir])
         _, out = run(["bash", os.path.join(ROOT, "bench", "family", "measure_family.sh"), fam, mdir,
-                      a.build_dir, "--", "--json", "--transfer", t], log)
+                      a.build_dir, "--", "--json", "--transfer", t] + (["--layout", a.layout] if a.layout else []), log)
         os.makedirs(mdir, exist_ok=True)  # measure_family.sh stops before making it when a tool is missing
         with open(os.path.join(mdir, "measure.txt"), "w") as f:
             f.write(out)
@@ -248,6 +248,7 @@ def main():
     ap.add_argument("--families", default="", help="comma-separated names (default: all of families.txt)")
     ap.add_argument("--jobs", type=int, default=2, help="parallel gmsh processes per family")
     ap.add_argument("--transfers", default="replay,transport")
+    ap.add_argument("--layout", default="", help="isoquad build --layout: templates, general or auto (default: isoquad's)")
     ap.add_argument("--table-only", action="store_true", help="measure nothing: only the table of OUT/results/")
     ap.add_argument("--doc", default="", help="write the table of every family measured in --out (its results/) "
                     "into this markdown file, below its marker line (e.g. docs/corpus.md)")

@@ -1,8 +1,6 @@
 #include "decompose/general/region_cells.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -68,15 +66,24 @@ std::pair<SurfaceCurve, SurfaceCurve> splitAtMiddle(const TriMesh& m, const Surf
 
 // The segment a-b of a map pulled back; when b lies on the boundary inside an edge, rounding
 // can put it a hair outside: then it ends a little short of b, inside.
-// Also turned about a (its end moved sideways by up to a thousandth of its length) when the walk
-// fails along a line of mesh vertices or across a sliver the cut made.
+// Also turned about a (its end moved short of b and sideways, by up to a hundredth of its
+// length) when the walk fails along a line of mesh vertices or across a sliver the cut made.
 Result<SurfaceCurve> segmentTo(const UvLocator& locator, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   auto c = locator.inverse_segment(a, b);
   const Eigen::Vector2d side(a.y() - b.y(), b.x() - a.x());
-  for (double off : {0.0, 1e-6, -1e-6, 1e-4, -1e-4, 1e-3, -1e-3})
-    for (double f : {1e-9, 1e-7, 1e-5})
-      if (!c) c = locator.inverse_segment(a, b + f * (a - b) + off * side);  // from a itself: the cell centre's node
+  for (double f : {1e-9, 1e-7, 1e-5, 1e-3, 1e-2})  // short of b by f, sideways by at most f / 10 (b may be a corner of the domain)
+    for (double off : {0.0, 0.1, -0.1, 0.01, -0.01})
+      if (!c) c = locator.inverse_segment(a, b + f * (a - b) + off * f * side);  // from a itself: the cell centre's node
   return c;
+}
+
+// Whether segments p0-p1 and q0-q1 cross at a point inside both (touching ends do not count).
+bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0, const Eigen::Vector2d& q1) {
+  auto orient = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
+  const double d1 = orient(q0, q1, p0), d2 = orient(q0, q1, p1), d3 = orient(p0, p1, q0), d4 = orient(p0, p1, q1);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
 // The uv at the point of closed polyline `loop` (mesh vertices, with uv) nearest to x.
@@ -214,12 +221,7 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     double t = std::atan2(nrm | (a % b), a | b);
     return t < 0 ? t + 2 * M_PI : t;
   };
-  if (std::getenv("ISOQUAD_GENERAL_DEBUG"))
-    for (int i = 0; i < n; ++i)
-      std::fprintf(stderr, "fan %d: %.1f %.1f %.1f chord %d\n", i, angle(i, (i + 1) % n, n) * 180 / M_PI, angle((i + 1) % n, n, i) * 180 / M_PI,
-                   angle(n, i, (i + 1) % n) * 180 / M_PI, chord(i, n) != nullptr);
   Triangulation tri = chooseTriangulation(n, angle);
-  if (std::getenv("ISOQUAD_GENERAL_DEBUG")) std::fprintf(stderr, "%s: n=%d hub=%d worst=%g planar=%d\n", where.c_str(), n, int(tri.hub), tri.worst, int(d.planar));
   if (tri.worst <= -1) return R::failure(where + ": no partition of its " + std::to_string(n) + "-node polygon into triangles and quadrilaterals has every cell corner below 180 degrees" +
                                          (chord_error.empty() ? "" : " (" + chord_error + ")"));
 
@@ -246,7 +248,7 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
       halves.push_back(std::move(h1)), halves.push_back(std::move(h2));
     }
 
-  // Each cell is a piece of the disk cut along the chords, mapped onto the circle on its own:
+  // Else the cell is a piece of the disk cut along the chords, mapped onto the circle on its own:
   // its centre is the mean of its sides' midpoints there, its spokes straight to them.
   auto cells = cut_along(disk, halves);
   if (!cells) return R::failure(where + ": cutting its disk into cells: " + cells.error);
@@ -262,7 +264,63 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     for (int r : C.patches[p].vertex_refined) piece_refined[p].insert(r);
   RegionCells out;
   out.cells = tri.cells.size(), out.hub = tri.hub, out.worst_sin = tri.worst;
+  // First in the region's own map: the circle chart, where a cell whose chords are straight is
+  // convex (so are its spokes from the mean of its midpoints), or the plane of a flat region,
+  // where the spokes are checked against the cell's sides.
+  auto regionSpokes = [&](const std::vector<int>& cell) -> bool {
+    const size_t k = cell.size();
+    const bool plane = d.planar && std::find(cell.begin(), cell.end(), n) == cell.end();
+    const UvLocator& loc = plane ? *d.plane_locator : *d.locator;
+    const std::vector<Eigen::Vector2d>& uv = plane ? d.plane_uv : d.uv;
+    std::vector<std::vector<Eigen::Vector2d>> sides;  // the cell's sides in the map
+    std::vector<std::pair<int, Eigen::Vector2d>> mids;
+    for (size_t j = 0; j < k; ++j) {
+      const int a = cell[j], b = cell[(j + 1) % k];
+      auto key = std::minmax(a, b);
+      std::vector<Eigen::Vector2d> poly;
+      if (isSide(a, b)) {
+        const int sk = b == (a + 1) % n ? a : b;
+        std::vector<int> sv = side[size_t(sk)];
+        for (int v : sv) poly.push_back(uv[size_t(v)]);
+        const EdgePathArc& e = arcs.arcs()[size_t(side_arc[size_t(sk)])];
+        sv.pop_back();  // uvOnLoop walks a closed loop: the side's last segment would close it
+        std::vector<int> open = side[size_t(sk)];
+        const Vec3 x = position(*d.input, sink.node(e.mid));
+        double bd = INFINITY;
+        Eigen::Vector2d best = poly.front();
+        for (size_t i = 0; i + 1 < open.size(); ++i) {
+          const Vec3 pa = point(open[i]), dd = point(open[i + 1]) - pa;
+          const double t = dd.sqrnorm() > 0 ? std::clamp(((x - pa) | dd) / dd.sqrnorm(), 0.0, 1.0) : 0.0;
+          if (double err = (pa + dd * t - x).norm(); err < bd) bd = err, best = poly[i] + t * (poly[i + 1] - poly[i]);
+        }
+        mids.push_back({e.mid, best});
+      } else {
+        for (const SurfacePoint& q : chords[key].points) poly.push_back(loc.image(q));
+        const int r = chord_halves[key][0];
+        mids.push_back({chord_mid[key], loc.image(halves[size_t(r)].points.back())});
+      }
+      sides.push_back(std::move(poly));
+    }
+    Eigen::Vector2d c_uv(0, 0);
+    for (auto& m : mids) c_uv += m.second / double(k);
+    auto centre = loc.locate(c_uv);
+    if (!centre) return false;
+    std::vector<SurfaceCurve> spokes;
+    for (auto& m : mids) {
+      auto spoke = segmentTo(loc, c_uv, m.second);
+      if (!spoke) return false;
+      if (plane)
+        for (const auto& poly : sides)
+          for (size_t i = 0; i + 1 < poly.size(); ++i)
+            if (segmentsCross(c_uv, m.second, poly[i], poly[i + 1])) return false;
+      spokes.push_back(std::move(spoke.value));
+    }
+    const int cn = sink.addNode(d.toInput(centre.value), false);
+    for (size_t j = 0; j < k; ++j) sink.addArc(d.toInput(spokes[j]), cn, mids[j].first, false);
+    return true;
+  };
   for (const auto& cell : tri.cells) {
+    if (regionSpokes(cell)) continue;
     const size_t k = cell.size();
     int piece = -1;
     for (size_t p = 0; p < C.patches.size() && piece < 0; ++p) {
@@ -312,8 +370,6 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
       std::vector<SurfaceCurve> spokes;
       for (auto& m : mids) {
         auto spoke = segmentTo(loc, c_uv, m.second);
-        if (!spoke && std::getenv("ISOQUAD_GENERAL_DEBUG"))
-          std::fprintf(stderr, "spoke (%g %g) -> (%g %g) |%g|: %s\n", c_uv.x(), c_uv.y(), m.second.x(), m.second.y(), m.second.norm(), spoke.error.c_str());
         if (!spoke) break;
         spokes.push_back(std::move(spoke.value));
       }
