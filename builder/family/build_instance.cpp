@@ -92,6 +92,13 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
     if (request.layout == "auto") construction_note = "the templates refuse: " + curves.error;
     construction = "general";
     curves = generalLayout(mesh, options);
+    // Straight chords in flat regions are the better layout, the circle chart's the safer one
+    // (convex cells): when the first does not embed, the second is taken.
+    if (curves && !embedLayout(mesh, curves.value)) {
+      GeneralLayoutOptions chart;
+      chart.planar_chords = false;
+      if (auto c = generalLayout(mesh, options, chart); c && embedLayout(mesh, c.value)) curves = std::move(c);
+    }
     if (curves && request.transfer != "transport")
       throw LayoutError(name + ": " + curves.value.record.general_regions.front() +
                         ": laid out by the general construction: use --transfer transport");

@@ -5,7 +5,12 @@
 
 namespace isoquad::general {
 
-double cornerScore(double angle) { return angle > 0 && angle < M_PI ? std::sin(angle) : -1.0; }
+// Below 2 degrees a cell corner is a sliver between two curves that run together (a chord
+// along a straight loop side through the node between its ends), not a corner of a patch.
+double cornerScore(double angle) {
+  const double sliver = 2 * M_PI / 180;
+  return angle > sliver && angle < M_PI - sliver ? std::sin(angle) : -1.0;
+}
 
 namespace {
 

@@ -3,8 +3,8 @@
 // region's polygon (its loop nodes counter-clockwise round its disk). Candidates: every
 // partition of the polygon by chords into triangles and quadrilaterals (dynamic programming),
 // and the fan of triangles from one hub inside it. Each cell corner becomes the corner of one
-// quad patch; a cell is scored by its worst corner, sin(angle) (-1 for 180 degrees or more: a
-// corner no patch can make), a partition by the sum of the logs of its cells' scores (every
+// quad patch; a cell is scored by its worst corner, sin(angle) (-1 within 2 degrees of 0 or of
+// 180 degrees or beyond: a corner no patch can make), a partition by the sum of the logs of its cells' scores (every
 // cell counts, and a corner near 0 or 180 degrees without bound; the fan against a partition:
 // by the mean log, the fan has more cells), ties by the worst corner.
 #include <functional>

@@ -49,6 +49,7 @@ Result<LayoutCurves> generalLayout(TriMesh& mesh, const DecomposeOptions& option
   for (size_t i = 0; i < regions.value.regions.size(); ++i) {
     auto d = regionDisk(mesh, regions.value, int(i), loops.value, sink, names[i]);
     if (!d) return R::failure(d.error);
+    if (!general.planar_chords) d.value->planar = false;
     for (const auto& p : d.value->cut_paths) arcs.add(p, sink.nodeAt(p.front()), sink.nodeAt(p.back()), false);
     disks.push_back(std::move(d.value));
   }

@@ -19,6 +19,8 @@ struct GeneralLayoutOptions {
   // A loop piece longer than this many times the median piece is split evenly (edge_path_arcs.h:
   // a quad strip takes the count of its longest arc); 0: never.
   double max_piece_ratio = 2.0;
+  // Chords of a flat region straight in its plane (else all in the circle chart).
+  bool planar_chords = true;
 };
 
 // Returns the layout curves of `mesh` made by the general construction; error naming the
