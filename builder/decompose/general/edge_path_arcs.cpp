@@ -12,8 +12,10 @@ using OpenMesh::VertexHandle;
 
 Vec3 at(const TriMesh& m, int v) { return m.point(VertexHandle(v)); }
 
-// A fraction within this of a segment's end is that end (rounding of the arc-length sums).
-constexpr double kAtEnd = 1e-9;
+// A midpoint within this fraction of an edge's end is put on that end: a node a hair from a
+// vertex that other arcs pass through would cut a sliver off there (and the layout's patch
+// beside it would lose the node as a corner); a tenth of an edge moves no arc visibly.
+constexpr double kAtEnd = 0.1;
 
 }  // namespace
 

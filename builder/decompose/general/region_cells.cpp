@@ -151,10 +151,15 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     for (double off : {0.0, 1e-6, -1e-6})
       if (!c) c = loc.inverse_segment(pa + 1e-6 * (pb - pa) + off * side, pb + 1e-6 * (pa - pb) + off * side);
     if (!c) return c;
+    // The nudged ends are replaced by the exact ones (kept beside them, two arcs leaving one
+    // node would cut a sliver off between their nudged points, and the patch beyond it would
+    // miss the node as a corner).
     auto& pts = c.value.points;
-    if (!same_point(disk, pts.front(), endPoint(a))) pts.insert(pts.begin(), endPoint(a));
+    if (pts.size() > 1 && common_face(disk, endPoint(a), pts[1]).is_valid()) pts.front() = endPoint(a);
+    else if (!same_point(disk, pts.front(), endPoint(a))) pts.insert(pts.begin(), endPoint(a));
     else pts.front() = endPoint(a);
-    if (!same_point(disk, pts.back(), endPoint(b))) pts.push_back(endPoint(b));
+    if (pts.size() > 1 && common_face(disk, endPoint(b), pts[pts.size() - 2]).is_valid()) pts.back() = endPoint(b);
+    else if (!same_point(disk, pts.back(), endPoint(b))) pts.push_back(endPoint(b));
     else pts.back() = endPoint(b);
     if (first_broken_segment(disk, c.value) >= 0) return Result<SurfaceCurve>::failure("a chord leaves its end's faces");
     return c;
@@ -167,6 +172,19 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
       // else, and for the hub's spokes, straight in the circle chart.
       const bool plane = d.planar && key.second != n;
       auto c = plane ? draw(*d.plane_locator, d.plane_uv, key.first, key.second) : draw(*d.locator, d.uv, key.first, key.second);
+      // In the plane a chord may run through a third node (nodes in a line): it would pass a
+      // node without ending there, so it is not drawn (in the chart the nodes lie on the circle).
+      if (c && plane) {
+        const Eigen::Vector2d pa = d.plane_uv[size_t(vertexOf(key.first))], pb = d.plane_uv[size_t(vertexOf(key.second))];
+        const double len = (pb - pa).norm();
+        for (int k = 0; k < n && c; ++k) {
+          if (k == key.first || k == key.second) continue;
+          const Eigen::Vector2d q = d.plane_uv[size_t(vertexOf(k))];
+          if ((q - pa).norm() < 1e-6 * len || (q - pb).norm() < 1e-6 * len) continue;  // a cut end's other copy
+          const double t = std::clamp((q - pa).dot(pb - pa) / (len * len), 0.0, 1.0);
+          if ((pa + t * (pb - pa) - q).norm() < 1e-6 * len) c = Result<SurfaceCurve>::failure("it runs through another node");
+        }
+      }
       if (!c) {
         chord_error = c.error;
         chords.emplace(key, SurfaceCurve{});
