@@ -246,3 +246,16 @@ layout_replay_tests(plate SAMPLE plate STEM plate REFERENCE 000 INSTANCES 000 00
 # a quad with gradient O-grid arcs): pure quads, same faces.
 layout_replay_tests(casting SAMPLE casting STEM casting REFERENCE 000 INSTANCES 000 010 032 049 SAME 010 032
   REGEX "loops-6.*loops-6.*layout: 56 nodes \\(16 irregular\\), 128 arcs, 64 patches")
+# --layout general (decompose/general): through the transport; --transfer replay refused by region.
+add_test(NAME decompose.cli.general_layout_cylinder
+  COMMAND $<TARGET_FILE:isoquad> layout ${out}/cylinder.stl -o ${out}/cylinder_general.json --layout general --transfer transport --edge-length 0.1)
+set_tests_properties(decompose.cli.general_layout_cylinder PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  FIXTURES_SETUP decompose_general_cylinder PASS_REGULAR_EXPRESSION "laid out by the general construction.*16 patches")
+add_test(NAME decompose.cli.general_mesh_cylinder
+  COMMAND $<TARGET_FILE:isoquad> mesh ${out}/cylinder.stl --layout ${out}/cylinder_general.json -o ${out}/cylinder_general_quads.obj)
+set_tests_properties(decompose.cli.general_mesh_cylinder PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_general_cylinder"
+  PASS_REGULAR_EXPRESSION " 1.000 ")
+add_test(NAME decompose.cli.general_layout_refuses_replay
+  COMMAND $<TARGET_FILE:isoquad> layout ${out}/cylinder.stl -o ${out}/cylinder_general_replay.json --layout general --edge-length 0.1)
+set_tests_properties(decompose.cli.general_layout_refuses_replay PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "region 0: annulus .*: laid out by the general construction: use --transfer transport")

@@ -301,11 +301,9 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
       std::vector<Eigen::Vector2d> poly;
       if (isSide(a, b)) {
         const int sk = b == (a + 1) % n ? a : b;
-        std::vector<int> sv = side[size_t(sk)];
-        for (int v : sv) poly.push_back(uv[size_t(v)]);
+        const std::vector<int>& open = side[size_t(sk)];
+        for (int v : open) poly.push_back(uv[size_t(v)]);
         const EdgePathArc& e = arcs.arcs()[size_t(side_arc[size_t(sk)])];
-        sv.pop_back();  // uvOnLoop walks a closed loop: the side's last segment would close it
-        std::vector<int> open = side[size_t(sk)];
         const Vec3 x = position(*d.input, sink.node(e.mid));
         double bd = INFINITY;
         Eigen::Vector2d best = poly.front();
