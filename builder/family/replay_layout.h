@@ -35,6 +35,8 @@ struct FamilyLayout {
   std::string transfer_note;           // why a requested transport fell back to replay
   std::string map_strain = "l2";       // transport: how its maps measure strain, "l2" or "l1" (transport/chart_relax.h)
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
+  std::string construction = "templates";  // which construction laid out the reference: templates or general
+  std::string construction_note;           // with --layout auto: why the templates were not used
   // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default),
   // "global" (one seamless parameterization, param/global_layout_maps.h, nodes and arcs where
   // the transfer put them), "global-opt" (the same after layout embedding optimization,

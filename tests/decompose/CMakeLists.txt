@@ -6,6 +6,10 @@ target_compile_definitions(test_decompose PRIVATE
   ISOQUAD_TEMPLATES_FILE="${CMAKE_SOURCE_DIR}/builder/decompose/templates/default.json"
   ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}")
 gtest_discover_tests(test_decompose DISCOVERY_TIMEOUT 30)
+# The general construction (decompose/general): analytic meshes, laid out and transported.
+add_executable(test_general_layout general_layout_test.cpp)
+target_link_libraries(test_general_layout PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
+gtest_discover_tests(test_general_layout DISCOVERY_TIMEOUT 30)
 
 # CLI: layout on a smooth pant, replay on a stretched one (same connectivity), refusal of a cylinder.
 set(out ${ISOQUAD_TEST_OUT}/decompose)
@@ -242,3 +246,16 @@ layout_replay_tests(plate SAMPLE plate STEM plate REFERENCE 000 INSTANCES 000 00
 # a quad with gradient O-grid arcs): pure quads, same faces.
 layout_replay_tests(casting SAMPLE casting STEM casting REFERENCE 000 INSTANCES 000 010 032 049 SAME 010 032
   REGEX "loops-6.*loops-6.*layout: 56 nodes \\(16 irregular\\), 128 arcs, 64 patches")
+# --layout general (decompose/general): through the transport; --transfer replay refused by region.
+add_test(NAME decompose.cli.general_layout_cylinder
+  COMMAND $<TARGET_FILE:isoquad> layout ${out}/cylinder.stl -o ${out}/cylinder_general.json --layout general --transfer transport --edge-length 0.1)
+set_tests_properties(decompose.cli.general_layout_cylinder PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  FIXTURES_SETUP decompose_general_cylinder PASS_REGULAR_EXPRESSION "laid out by the general construction.*16 patches")
+add_test(NAME decompose.cli.general_mesh_cylinder
+  COMMAND $<TARGET_FILE:isoquad> mesh ${out}/cylinder.stl --layout ${out}/cylinder_general.json -o ${out}/cylinder_general_quads.obj)
+set_tests_properties(decompose.cli.general_mesh_cylinder PROPERTIES FIXTURES_REQUIRED "decompose_shapes;decompose_general_cylinder"
+  PASS_REGULAR_EXPRESSION " 1.000 ")
+add_test(NAME decompose.cli.general_layout_refuses_replay
+  COMMAND $<TARGET_FILE:isoquad> layout ${out}/cylinder.stl -o ${out}/cylinder_general_replay.json --layout general --edge-length 0.1)
+set_tests_properties(decompose.cli.general_layout_refuses_replay PROPERTIES FIXTURES_REQUIRED decompose_shapes
+  PASS_REGULAR_EXPRESSION "region 0: annulus .*: laid out by the general construction: use --transfer transport")
