@@ -101,6 +101,20 @@ int faceOf(const TriMesh& mesh, const SurfacePoint& p) {
   return f.empty() ? -1 : f.front().idx();
 }
 
+// Where reference point p lies for the maps: on a loop (its arc length there), else in a
+// region's disk (its uv, and its place when that is on the disk's boundary).
+Result<TransportSource::Node> referencePlace(const TransportSource& src, const TriMesh& reference, const SurfacePoint& p) {
+  TransportSource::Node node;
+  node.loop = loopOfPoint(reference, src.regions, p, node.s);
+  if (node.loop >= 0) return Result<TransportSource::Node>::success(node);
+  const int f = faceOf(reference, p);
+  node.region = f < 0 ? -1 : src.regions.face_region[size_t(f)];
+  if (node.region < 0) return Result<TransportSource::Node>::failure("it lies in no region");
+  node.uv = transport::chartUv(reference, src.charts[size_t(node.region)], p, f);
+  node.place = transport::placeAt(src.charts[size_t(node.region)], node.uv);
+  return Result<TransportSource::Node>::success(node);
+}
+
 }  // namespace
 
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
@@ -144,16 +158,9 @@ Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& referen
   }
   // The layout, in the reference's loops and disk coordinates.
   for (size_t n = 0; n < curves.nodes.size(); ++n) {
-    TransportSource::Node node;
-    node.loop = loopOfPoint(reference, S, curves.nodes[n], node.s);
-    if (node.loop < 0) {
-      const int f = faceOf(reference, curves.nodes[n]);
-      node.region = f < 0 ? -1 : S.face_region[size_t(f)];
-      if (node.region < 0) return R::failure("transport: layout node " + std::to_string(n) + " lies in no region");
-      node.uv = transport::chartUv(reference, src->charts[size_t(node.region)], curves.nodes[n], f);
-      node.place = transport::placeAt(src->charts[size_t(node.region)], node.uv);
-    }
-    src->nodes.push_back(node);
+    auto node = referencePlace(*src, reference, curves.nodes[n]);
+    if (!node) return R::failure("transport: layout node " + std::to_string(n) + " lies in no region");
+    src->nodes.push_back(node.value);
   }
   src->node_sharp = curves.node_sharp;
   for (size_t a = 0; a < curves.arcs.size(); ++a) {
@@ -424,6 +431,19 @@ Result<InstanceMaps> instanceMaps(const TransportSource& src, TriMesh& instance,
   return R::success(std::move(M));
 }
 
+// A reference place's image on the instance: through its loop's correspondence, or its region's
+// disk maps (a place on a cut to the same place of the instance's cut, as the arcs through it).
+Result<SurfacePoint> placeImage(const InstanceMaps& M, TriMesh& instance, const TransportSource::Node& node) {
+  if (node.loop >= 0)
+    return Result<SurfacePoint>::success(
+        transport::pointAt(instance, M.I.params[size_t(node.loop)], M.loops[size_t(node.loop)].toInstance(node.s)));
+  const RegionChart& NC = M.charts[size_t(node.region)];
+  const Eigen::Vector2d at = node.place.path >= 0 ? transport::uvAt(NC, node.place) : node.uv;
+  auto p = transport::chartPoint(instance, NC, at.allFinite() ? at : node.uv);
+  if (!p) return Result<SurfacePoint>::failure("in " + M.I.regions[size_t(M.pair[size_t(node.region)])].name + ": " + p.error);
+  return p;
+}
+
 }  // namespace
 
 Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instance, TransportReport* report, bool fair) {
@@ -445,18 +465,10 @@ Result<LayoutCurves> transportLayout(const TransportSource& src, TriMesh& instan
   out.record = src.record;
   out.node_sharp = src.node_sharp;
   for (size_t n = 0; n < src.nodes.size(); ++n) {
-    const auto& node = src.nodes[n];
-    if (node.loop >= 0) {
-      // Snapped within 1e-4 (barycentric) as the layout rules snap their nodes: a node a hair off
-      // a vertex would otherwise share no face with an arc's point beside that vertex.
-      out.nodes.push_back(canonical(instance, transport::pointAt(instance, I.params[size_t(node.loop)], loops[size_t(node.loop)].toInstance(node.s)), 1e-4));
-      continue;
-    }
-    // A node on a cut goes to the same place of the instance's cut (as the arcs through it do).
-    const RegionChart& NC = charts[size_t(node.region)];
-    const Eigen::Vector2d at = node.place.path >= 0 ? transport::uvAt(NC, node.place) : node.uv;
-    auto p = transport::chartPoint(instance, NC, at.allFinite() ? at : node.uv);
-    if (!p) return R::failure("layout node " + std::to_string(n) + " in " + I.regions[size_t(pair[size_t(node.region)])].name + ": " + p.error);
+    auto p = placeImage(maps.value, instance, src.nodes[n]);
+    if (!p) return R::failure("layout node " + std::to_string(n) + " " + p.error);
+    // Snapped within 1e-4 (barycentric) as the layout rules snap their nodes: a node a hair off
+    // a vertex would otherwise share no face with an arc's point beside that vertex.
     out.nodes.push_back(canonical(instance, p.value, 1e-4));
   }
   // Per arc, the curve as transported where the arc was faired (empty otherwise).
@@ -595,28 +607,12 @@ Result<std::vector<SurfacePoint>> transportPoints(const TransportSource& src, co
   TransportReport rep;
   auto maps = instanceMaps(src, instance, rep);
   if (!maps) return R::failure(maps.error);
-  const RegionSet& I = maps.value.I;
   std::vector<SurfacePoint> out;
   out.reserve(points.size());
-  // Each point as a layout node would go: along its loop's correspondence when it lies on a
-  // loop, else through its region's disk maps (a point on a cut to the same place of the
-  // instance's cut).
-  for (size_t i = 0; i < points.size(); ++i) {
-    double s = 0;
-    if (const int loop = loopOfPoint(reference, S, points[i], s); loop >= 0) {
-      out.push_back(transport::pointAt(instance, I.params[size_t(loop)], maps.value.loops[size_t(loop)].toInstance(s)));
-      continue;
-    }
-    const int f = faceOf(reference, points[i]);
-    const int region = f < 0 ? -1 : S.face_region[size_t(f)];
-    if (region < 0) return R::failure("point " + std::to_string(i) + " lies in no region of the reference");
-    const RegionChart& RC = src.charts[size_t(region)];
-    const RegionChart& IC = maps.value.charts[size_t(region)];
-    const Eigen::Vector2d uv = transport::chartUv(reference, RC, points[i], f);
-    const transport::BoundaryPlace place = transport::placeAt(RC, uv);
-    const Eigen::Vector2d at = place.path >= 0 ? transport::uvAt(IC, place) : uv;
-    auto p = transport::chartPoint(instance, IC, at.allFinite() ? at : uv);
-    if (!p) return R::failure("point " + std::to_string(i) + " in " + I.regions[size_t(maps.value.pair[size_t(region)])].name + ": " + p.error);
+  for (size_t i = 0; i < points.size(); ++i) {  // each point as a layout node would go
+    auto place = referencePlace(src, reference, points[i]);
+    auto p = place ? placeImage(maps.value, instance, place.value) : Result<SurfacePoint>::failure(place.error);
+    if (!p) return R::failure("point " + std::to_string(i) + " " + p.error);
     out.push_back(p.value);
   }
   rep.regions = S.regions.size();
