@@ -121,6 +121,8 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
   f.transfer = request.transfer;
+  if (request.map_strain != "l2" && request.map_strain != "l1")
+    throw LayoutError(name + ": unknown map strain \"" + request.map_strain + "\" (known: l2, l1)");
   f.map_strain = request.map_strain;
   if (!knownParam(request.param))
     throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-opt, carried)");

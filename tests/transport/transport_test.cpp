@@ -240,6 +240,25 @@ TEST(Transport, LayoutFileKeepsWhatTheTransportNeeds) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.quads.positions[v][size_t(k)], b.quads.positions[v][size_t(k)], 1e-12);  // edge points may come back as 1 - t
 }
 
+TEST(Transport, LayoutFileKeepsTheMapStrain) {
+  TriMesh ref = test::makePants(8);
+  LayoutRequest r = transportRequest();
+  r.map_strain = "l1";
+  FamilyLayout f = layoutReference(ref, r, "pants.stl");
+  ASSERT_TRUE(f.transport) << f.transfer_note;
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/transport_layout_l1.json";
+  std::filesystem::create_directories(ISOQUAD_TEST_OUT);
+  saveFamilyLayout(f, path);
+  FamilyLayout g = loadFamilyLayout(path);
+  EXPECT_EQ(g.map_strain, "l1");
+  TriMesh other = moved(test::makePants(8), affine);
+  InstanceQuads a = meshInstance(other, f, "a", false), b = meshInstance(other, g, "b", false);
+  EXPECT_EQ(a.transport.relax_iterations, b.transport.relax_iterations);
+  EXPECT_GT(b.transport.relax_iterations, 8);  // the L1 relaxation's steps, not plain ARAP's 8
+  r.map_strain = "l3";
+  EXPECT_THROW(layoutReference(ref, r, "pants.stl"), LayoutError);
+}
+
 TEST(Transport, OtherRegionsAreRefusedByName) {
   TriMesh ref = test::makePants(8);
   FamilyLayout f = layoutReference(ref, transportRequest(), "pants");
