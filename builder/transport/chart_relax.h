@@ -9,9 +9,10 @@
 // (iteratively reweighted: each triangle's weight 1 / its strain): a least-squares energy
 // spreads a change that happens in one place (an arm that shortens) over the whole region, so
 // vertices slide where the shape did not change; the L1 minimiser keeps the strain where it
-// must be and leaves the rest rigid (the T-shape's fixed hub: 6.0 -> 2.0 edge lengths of drift),
-// but it also concentrates the strain of two triangulations' differences into narrow bands,
-// which bend traced arcs (worst quads 0.40 -> 0.02 on the filleted T; docs/layout.md). A step is
+// must be and leaves the rest rigid (a tee's junction while an arm shortens: 6.0 -> 2.0 edge
+// lengths of drift), but it also concentrates the strain of two triangulations' differences into
+// narrow bands, which bend traced arcs (worst quads 0.40 -> 0.02 on a filleted tee; figures in
+// docs/layout.md). A step is
 // shortened (halved, at most 6 times) until no triangle flips (and, L1, none collapses): a step
 // rejection standing in for the injectivity barrier.
 #include <string>
@@ -37,8 +38,8 @@ struct RelaxOptions {
   // L1 only: a step may not squash a triangle below this shape (det / squared Frobenius norm of
   // the composite Jacobian: 1/2 for a similarity; 0.01 = a 100:1 stretch), unless it already
   // was: the weights would otherwise let a triangle in the strained part collapse. (Applied to
-  // the least-squares steps too, a floor of 0.1 held them back: the affine family's drift went
-  // 0.97 -> 2.2.) Least-squares steps are only kept from flipping.
+  // the least-squares steps too, a floor of 0.1 held them back: on affinely changed parts the
+  // drift against the exact map doubled.) Least-squares steps are only kept from flipping.
   double worst_shape = 0.01;
 };
 
