@@ -35,6 +35,8 @@ int runPlan(int argc, char** argv) {
   a.option("config", "FILE", "family config JSON (docs/layout.md)");
   a.option("edge-length", "H", "target quad edge length (default: 1% of the reference's bounding-box diagonal)");
   a.option("transfer", "HOW", "replay | transport, as for 'isoquad build'", std::string("replay"));
+  a.option("map-strain", "NORM", "l2 | l1, as for 'isoquad build'", std::string("l2"));
+  a.option("layout", "HOW", "templates | general | auto, as for 'isoquad build'", std::string("templates"));
   a.option("param", "HOW", "patch-maps | global | global-opt | carried, as for 'isoquad build'", std::string("patch-maps"));
   a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
   a.option("isoquad", "PATH", "the isoquad executable as the nodes see it (default: this one)");
@@ -52,6 +54,9 @@ int runPlan(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
+  if (error.empty() && a.get("map-strain") != "l2" && a.get("map-strain") != "l1") error = "--map-strain must be l2 or l1";
+  if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
+    error = "--layout must be templates, general or auto";
   if (error.empty() && !knownParam(a.get("param")))
     error = "--param must be patch-maps, global, global-opt or carried";
   if (!error.empty()) {
@@ -64,6 +69,8 @@ int runPlan(int argc, char** argv) {
   o.config = a.get("config");
   if (a.has("edge-length")) o.edge_length = h;
   o.transfer = a.get("transfer");
+  o.map_strain = a.get("map-strain");
+  o.layout = a.get("layout");
   o.param = a.get("param");
   o.unit = a.get("unit");
   o.distance = !a.has("no-distance");

@@ -72,7 +72,8 @@ SlurmPlan writeSlurmPlan(const std::string& params_csv, const SlurmPlanOptions& 
     std::snprintf(h, sizeof h, "%.17g", *o.edge_length);
     layout_cmd += std::string(" --edge-length ") + h;
   }
-  layout_cmd += " --transfer " + quote(o.transfer) + " --quiet\n";
+  layout_cmd += " --transfer " + quote(o.transfer) + " --map-strain " + quote(o.map_strain) + " --layout " + quote(o.layout) +
+                " --quiet\n";
   writeFile(fs::path(jobs) / "layout.sbatch", header("isoquad-layout", logs + "/layout.log", o) + layout_cmd, true);
 
   // Step 2: one array task per params.csv row, its input and output on line task+1 of instances.tsv.
