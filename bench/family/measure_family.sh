@@ -17,10 +17,15 @@ tools=("$iq" "$bld/bench/family/family_drift" "$bld/bench/family/quad_distance" 
 for tool in "${tools[@]}"; do
   [ -x "$tool" ] || { echo "measure_family: $tool is not built (cmake --build $bld --target isoquad family_drift quad_distance grid_kinks affine_drift)" >&2; exit 2; }
 done
-# The validation instances are meshed with the build's --param (it is not stored in layout.json).
+# The validation instances are meshed with the build's --param and CAD triangulation options
+# (neither is stored in layout.json).
 param=()
 args=("$@")
-for i in "${!args[@]}"; do [ "${args[$i]}" = "--param" ] && param=(--param "${args[$((i + 1))]}"); done
+for i in "${!args[@]}"; do
+  case "${args[$i]}" in
+    --param | --max-edge | --deflection | --deflection-angle) param+=("${args[$i]}" "${args[$((i + 1))]}") ;;
+  esac
+done
 mkdir -p "$out"
 echo "== build ($(date -u +%FT%TZ), $(nproc) cores)"
 /usr/bin/time -v "$iq" build "$fam/params.csv" -o "$out/model.iqrom" --quads-out "$out/quads" --threads 2 "$@" \
