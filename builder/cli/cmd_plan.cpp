@@ -54,7 +54,7 @@ int runPlan(int argc, char** argv) {
     error = error.empty() ? "--edge-length must be > 0" : error;
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
-  if (error.empty() && a.get("map-strain") != "l2" && a.get("map-strain") != "l1") error = "--map-strain must be l2 or l1";
+  if (error.empty() && !knownMapStrain(a.get("map-strain"))) error = "--map-strain must be l2 or l1";
   if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
     error = "--layout must be templates, general or auto";
   if (error.empty() && !knownParam(a.get("param")))

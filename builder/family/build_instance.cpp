@@ -121,7 +121,7 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   if (request.transfer != "transport" && request.transfer != "replay")
     throw LayoutError(name + ": unknown transfer \"" + request.transfer + "\" (known: transport, replay)");
   f.transfer = request.transfer;
-  if (request.map_strain != "l2" && request.map_strain != "l1")
+  if (!knownMapStrain(request.map_strain))
     throw LayoutError(name + ": unknown map strain \"" + request.map_strain + "\" (known: l2, l1)");
   f.map_strain = request.map_strain;
   if (!knownParam(request.param))

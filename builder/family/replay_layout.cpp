@@ -141,7 +141,7 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
   f.transfer = fam.value("transfer", std::string("replay"));
   f.transfer_note = fam.value("transfer_note", std::string());
   f.map_strain = fam.value("map_strain", std::string("l2"));  // files written before the option: plain ARAP
-  if (f.map_strain != "l2" && f.map_strain != "l1")
+  if (!knownMapStrain(f.map_strain))
     throw LayoutError(path + ": family.map_strain is \"" + f.map_strain + "\" (known: l2, l1)");
   if (f.transfer != "transport" && f.transfer != "replay")
     throw LayoutError(path + ": family.transfer is \"" + f.transfer + "\" (known: transport, replay)");

@@ -223,7 +223,9 @@ Result<RelaxReport> relaxChart(const RegionChart& ref, RegionChart& inst, const 
     std::vector<Eigen::Vector2d> uv = inst.uv;
     const double before = options.norm < 2 ? worstShape(inst.uv) : 0;
     bool taken = false;
-    for (double alpha = 1; alpha > 1.0 / 64 && !taken; alpha /= 2) {
+    // Plain ARAP takes the step whole or not at all; the L1 steps are halved up to 6 times.
+    const double shortest = options.norm < 2 ? 1.0 / 64 : 1.0;
+    for (double alpha = 1; alpha >= shortest && !taken; alpha /= 2) {
       for (size_t v = 0; v < nv; ++v)
         if (unknown[v] >= 0) uv[v] = inst.uv[v] + alpha * (Eigen::Vector2d(x.row(unknown[v]).transpose()) - inst.uv[v]);
       taken = flipped_faces(D, uv, false).empty() && (options.norm >= 2 || worstShape(uv) >= std::min(before, options.worst_shape));

@@ -12,9 +12,9 @@
 // must be and leaves the rest rigid (a tee's junction while an arm shortens: 6.0 -> 2.0 edge
 // lengths of drift), but it also concentrates the strain of two triangulations' differences into
 // narrow bands, which bend traced arcs (worst quads 0.40 -> 0.02 on a filleted tee; figures in
-// docs/layout.md). A step is
-// shortened (halved, at most 6 times) until no triangle flips (and, L1, none collapses): a step
-// rejection standing in for the injectivity barrier.
+// docs/layout.md). A step that would flip a triangle is not taken (L1: it is first halved, at
+// most 6 times, and also refused when it collapses one): a step rejection standing in for the
+// issue's injectivity barrier.
 #include <string>
 
 #include "transport/region_chart.h"
@@ -43,7 +43,8 @@ struct RelaxOptions {
   double worst_shape = 0.01;
 };
 
-// The relaxation for a strain norm: "l2" (plain ARAP, 8 steps) or "l1" (40 steps).
+// The relaxation for a strain norm (knownMapStrain, transport.h): "l2" (plain ARAP, 8 steps) or
+// "l1" (40 steps).
 RelaxOptions relaxOptionsFor(const std::string& strain);
 
 // Improves inst's interior uv against `ref` (the paired reference chart) and rebuilds its

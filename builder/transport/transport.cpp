@@ -120,7 +120,7 @@ Result<TransportSource::Node> referencePlace(const TransportSource& src, const T
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
                                                                 const DecomposeOptions& options, const std::string& map_strain) {
   using R = Result<std::shared_ptr<const TransportSource>>;
-  if (map_strain != "l2" && map_strain != "l1") return R::failure("transport: unknown map strain \"" + map_strain + "\" (known: l2, l1)");
+  if (!knownMapStrain(map_strain)) return R::failure("transport: unknown map strain \"" + map_strain + "\" (known: l2, l1)");
   auto src = std::make_shared<TransportSource>();
   src->options = options;
   src->relax = transport::relaxOptionsFor(map_strain);

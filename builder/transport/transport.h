@@ -54,7 +54,10 @@ struct TransportReport {
 // Returns the reference side of the transport for `curves` (the reference's layout curves on
 // `reference`, as decomposeReference returned them); error naming the region when a region
 // cannot be mapped (its kind is not handled, or it cannot be cut into a disk).
-// `map_strain`: how the instance maps measure strain, "l2" (plain ARAP) or "l1" (chart_relax.h).
+// How the instance maps may measure strain: "l2" (plain ARAP) or "l1" (chart_relax.h).
+inline bool knownMapStrain(const std::string& s) { return s == "l2" || s == "l1"; }
+
+// `map_strain`: one of knownMapStrain's.
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
                                                                 const DecomposeOptions& options, const std::string& map_strain = "l2");
 // Returns the reference's layout curves carried onto `instance`, its arcs faired where the

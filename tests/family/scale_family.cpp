@@ -10,7 +10,7 @@
 //       patches), the same faces in every OBJ, positions / scale within 1e-9 of the bounding-box
 //       diagonal; the ROMs with the same mode count and interpolation, the POD figures within
 //       float precision, the hyperparameter-dependent figures within 1e-4 (relative) and the
-//       predictions within 1 % of the model's own LOO error. Prints the largest difference of each kind.
+//       predictions within 1e-6 of the diagonal. Prints the largest difference of each kind.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -147,14 +147,11 @@ int compareRoms(const std::string& pa, double sa, const std::string& pb, double 
   if (sv > 1e-9) return fail("ROM singular values differ beyond 1e-9");
   // Length scales of weak modes sit in a flat likelihood: inputs that differ by the rounding of
   // a scaled coordinate (not exact copies) move the optimum there by up to a few 1e-4 (2.8e-4
-  // measured on the transported coarse T-shape at 1e6), and the predictions with them (1.8e-6
-  // of the diagonal, 20 modes): they are held to 1 % of the model's own error (its LOO RMS), a
-  // change no user of the ROM can tell from its error. The LOO errors are held to 1e-4.
+  // measured on the transported coarse T-shape at 1e6) while the predictions, checked next,
+  // agree to 1e-6 of the diagonal. The LOO errors are held to 1e-4.
   if (lengths > 1e-3) return fail("ROM length scales differ beyond 1e-3");
   if (loo > 1e-4) return fail("ROM LOO errors differ beyond 1e-4");
-  const double own_error = a.errors.loo_rms_length / sa / diag;
-  if (predicted > 1e-2 * own_error)
-    return fail("ROM predictions differ beyond 1 % of the model's LOO error (" + std::to_string(own_error) + " of the diagonal)");
+  if (predicted > 1e-6) return fail("ROM predictions differ beyond 1e-6 of the diagonal");
   return 0;
 }
 

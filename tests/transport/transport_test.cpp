@@ -223,14 +223,19 @@ TEST(Transport, CarriedQuadsWithoutTheTransportAreRefused) {
   }
 }
 
+// The family layout written to layout.json (named `file` in the test folder) and read back.
+FamilyLayout throughFile(const FamilyLayout& f, const std::string& file) {
+  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/" + file;
+  std::filesystem::create_directories(ISOQUAD_TEST_OUT);
+  saveFamilyLayout(f, path);
+  return loadFamilyLayout(path);
+}
+
 TEST(Transport, LayoutFileKeepsWhatTheTransportNeeds) {
   TriMesh ref = test::makePants(8);
   FamilyLayout f = layoutReference(ref, transportRequest(), "pants.stl");
   ASSERT_TRUE(f.transport) << f.transfer_note;
-  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/transport_layout.json";
-  std::filesystem::create_directories(ISOQUAD_TEST_OUT);
-  saveFamilyLayout(f, path);
-  FamilyLayout g = loadFamilyLayout(path);
+  FamilyLayout g = throughFile(f, "transport_layout.json");
   EXPECT_EQ(g.transfer, "transport");
   ASSERT_TRUE(g.transport);
   TriMesh other = moved(test::makePants(8), affine);
@@ -246,10 +251,7 @@ TEST(Transport, LayoutFileKeepsTheMapStrain) {
   r.map_strain = "l1";
   FamilyLayout f = layoutReference(ref, r, "pants.stl");
   ASSERT_TRUE(f.transport) << f.transfer_note;
-  const std::string path = std::string(ISOQUAD_TEST_OUT) + "/transport_layout_l1.json";
-  std::filesystem::create_directories(ISOQUAD_TEST_OUT);
-  saveFamilyLayout(f, path);
-  FamilyLayout g = loadFamilyLayout(path);
+  FamilyLayout g = throughFile(f, "transport_layout_l1.json");
   EXPECT_EQ(g.map_strain, "l1");
   TriMesh other = moved(test::makePants(8), affine);
   InstanceQuads a = meshInstance(other, f, "a", false), b = meshInstance(other, g, "b", false);
