@@ -53,6 +53,9 @@ int runBuild(int argc, char** argv) {
   a.option("map-strain", "NORM", "transport: how the region maps measure strain: l2 (plain ARAP, the default) or l1 (keeps\n"
            "what does not change in place where another part stretches, can bend arcs; docs/layout.md, \"Transport\")",
            std::string("l2"));
+  a.option("loop-turn", "HOW", "transport: how a loop without corners turns: position (its points keep their world\n"
+           "directions, the default) or shape (it turns where its shape tells, an elliptic or lobed loop, and a disk bounded\n"
+           "by it turns section by section: a twisting part; docs/layout.md, \"Transport\")", std::string("position"));
   a.option("param", "HOW", "how each instance's patches are mapped: patch-maps (one map per patch onto its\n"
            "rectangle, the default), global (one seamless parameterization of the whole instance; docs/layout.md,\n"
            "\"Global parameterization\"), global-opt (the same after layout embedding optimization) or carried (the\n"
@@ -76,6 +79,7 @@ int runBuild(int argc, char** argv) {
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
   if (error.empty() && !knownMapStrain(a.get("map-strain"))) error = "--map-strain must be l2 or l1";
+  if (error.empty() && !knownLoopTurn(a.get("loop-turn"))) error = "--loop-turn must be position or shape";
   if (error.empty() && !knownParam(a.get("param")))
     error = "--param must be patch-maps, global, global-opt or carried";
   if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
@@ -97,6 +101,7 @@ int runBuild(int argc, char** argv) {
     if (a.has("edge-length")) o.layout.edge_length = h, o.layout.faces.reset();
     o.layout.transfer = a.get("transfer");
     o.layout.map_strain = a.get("map-strain");
+    o.layout.loop_turn = a.get("loop-turn");
     if (a.has("layout")) o.layout.layout = a.get("layout");
     o.layout.param = a.get("param");
     if (a.has("component")) o.layout.component = component;

@@ -38,6 +38,9 @@ int runLayout(int argc, char** argv) {
   a.option("map-strain", "NORM", "transport: how the region maps measure strain: l2 (plain ARAP, the default) or l1 (keeps\n"
            "what does not change in place where another part stretches, can bend arcs; docs/layout.md, \"Transport\")",
            std::string("l2"));
+  a.option("loop-turn", "HOW", "transport: how a loop without corners turns: position (its points keep their world\n"
+           "directions, the default) or shape (it turns where its shape tells, an elliptic or lobed loop, and a disk bounded\n"
+           "by it turns section by section: a twisting part; docs/layout.md, \"Transport\")", std::string("position"));
   addCadOptions(a, "CAD input: convert coordinates to mm, m or in (default: the file's unit)");
   a.option("component", "WHICH", "of a mesh with several connected components (a multi-solid, an assembly), mesh this one:\n"
            "largest or N (the N-th largest by area; default: refuse such meshes, naming the components)");
@@ -58,6 +61,7 @@ int runLayout(int argc, char** argv) {
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
   if (error.empty() && !knownMapStrain(a.get("map-strain"))) error = "--map-strain must be l2 or l1";
+  if (error.empty() && !knownLoopTurn(a.get("loop-turn"))) error = "--loop-turn must be position or shape";
   if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
     error = "--layout must be templates, general or auto";
   ComponentChoice component;
@@ -74,6 +78,7 @@ int runLayout(int argc, char** argv) {
     if (a.has("faces")) request.faces = size_t(faces), request.edge_length.reset();
     request.transfer = a.get("transfer");
     request.map_strain = a.get("map-strain");
+    request.loop_turn = a.get("loop-turn");
     if (a.has("layout")) request.layout = a.get("layout");
     if (a.has("component")) request.component = component;
     progress.report("read", 0, 0, ref);

@@ -36,6 +36,7 @@ int runPlan(int argc, char** argv) {
   a.option("edge-length", "H", "target quad edge length (default: 1% of the reference's bounding-box diagonal)");
   a.option("transfer", "HOW", "replay | transport, as for 'isoquad build'", std::string("replay"));
   a.option("map-strain", "NORM", "l2 | l1, as for 'isoquad build'", std::string("l2"));
+  a.option("loop-turn", "HOW", "position | shape, as for 'isoquad build'", std::string("position"));
   a.option("layout", "HOW", "templates | general | auto, as for 'isoquad build'", std::string("templates"));
   a.option("param", "HOW", "patch-maps | global | global-opt | carried, as for 'isoquad build'", std::string("patch-maps"));
   a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
@@ -55,6 +56,7 @@ int runPlan(int argc, char** argv) {
   if (error.empty() && a.get("transfer") != "transport" && a.get("transfer") != "replay")
     error = "--transfer must be transport or replay";
   if (error.empty() && !knownMapStrain(a.get("map-strain"))) error = "--map-strain must be l2 or l1";
+  if (error.empty() && !knownLoopTurn(a.get("loop-turn"))) error = "--loop-turn must be position or shape";
   if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
     error = "--layout must be templates, general or auto";
   if (error.empty() && !knownParam(a.get("param")))
@@ -70,6 +72,7 @@ int runPlan(int argc, char** argv) {
   if (a.has("edge-length")) o.edge_length = h;
   o.transfer = a.get("transfer");
   o.map_strain = a.get("map-strain");
+  o.loop_turn = a.get("loop-turn");
   o.layout = a.get("layout");
   o.param = a.get("param");
   o.unit = a.get("unit");

@@ -124,6 +124,9 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
   if (!knownMapStrain(request.map_strain))
     throw LayoutError(name + ": unknown map strain \"" + request.map_strain + "\" (known: l2, l1)");
   f.map_strain = request.map_strain;
+  if (!knownLoopTurn(request.loop_turn))
+    throw LayoutError(name + ": unknown loop turn \"" + request.loop_turn + "\" (known: position, shape)");
+  f.loop_turn = request.loop_turn;
   if (!knownParam(request.param))
     throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-opt, carried)");
   if (request.param == "carried" && request.transfer != "transport")

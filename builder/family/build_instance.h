@@ -22,6 +22,7 @@ struct LayoutRequest {
   std::optional<size_t> faces;        // target quad count instead of an edge length
   std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
   std::string map_strain = "l2";       // transport: how its maps measure strain (FamilyLayout::map_strain)
+  std::string loop_turn = "position";  // transport: how corner-free loops turn (FamilyLayout::loop_turn)
   // Which construction lays out the reference: "templates" (decompose.h), "general"
   // (decompose/general/general_layout.h, needs the transport) or "auto" (the templates, and
   // the general construction for the whole mesh when the templates refuse it).

@@ -47,6 +47,7 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
     j["transport"] = {{"regions", q.transport.regions},
                       {"flipped", q.transport.flipped},
                       {"loop_rotation_turns", q.transport.loop_rotation},
+                      {"ring_turn_turns", q.transport.ring_turn},
                       {"map_energy", q.transport.energy},
                       {"relax_iterations", q.transport.relax_iterations},
                       {"arcs_faired", q.transport.faired},

@@ -42,7 +42,7 @@ void prepareFamilyTransport(FamilyLayout& f, const TriMesh& mesh, const LayoutCu
   c.value.record = curves.record;
   c.value.regions = curves.regions;
   auto ref = std::make_shared<TriMesh>(std::move(m.value));
-  auto src = prepareTransport(*ref, c.value, f.options, f.map_strain);
+  auto src = prepareTransport(*ref, c.value, f.options, f.map_strain, f.loop_turn);
   if (!src) {
     if (!curves.record.general_regions.empty())
       throw LayoutError(f.reference + ": the transport cannot map this layout (" + src.error +
@@ -75,7 +75,7 @@ void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
   if (f.component.chosen()) fam["component"] = componentChoiceText(f.component);
   fam["transfer"] = f.transfer;
   if (!f.transfer_note.empty()) fam["transfer_note"] = f.transfer_note;
-  if (f.transfer == "transport") fam["map_strain"] = f.map_strain;
+  if (f.transfer == "transport") fam["map_strain"] = f.map_strain, fam["loop_turn"] = f.loop_turn;
   if (f.transport)
     fam["transport"] = {{"version", 1}, {"mesh", meshToJson(*f.reference_mesh)},
                         {"curves", curvesToJson(*f.reference_mesh, *f.reference_curves)}};
@@ -143,6 +143,9 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
   f.map_strain = fam.value("map_strain", std::string("l2"));  // files written before the option: plain ARAP
   if (!knownMapStrain(f.map_strain))
     throw LayoutError(path + ": family.map_strain is \"" + f.map_strain + "\" (known: l2, l1)");
+  f.loop_turn = fam.value("loop_turn", std::string("position"));  // files written before the option: world directions
+  if (!knownLoopTurn(f.loop_turn))
+    throw LayoutError(path + ": family.loop_turn is \"" + f.loop_turn + "\" (known: position, shape)");
   if (f.transfer != "transport" && f.transfer != "replay")
     throw LayoutError(path + ": family.transfer is \"" + f.transfer + "\" (known: transport, replay)");
   if (f.transfer == "transport") {
@@ -157,7 +160,7 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
     auto c = curvesFromJson(*ref, t.value("curves", nlohmann::json()), path + ": family.transport.curves");
     if (!c) throw LayoutError(c.error);
     c.value.record = f.record;
-    auto src = prepareTransport(*ref, c.value, f.options, f.map_strain);
+    auto src = prepareTransport(*ref, c.value, f.options, f.map_strain, f.loop_turn);
     if (!src) throw LayoutError(path + ": the reference kept for the transport cannot be mapped: " + src.error);
     f.reference_mesh = ref;
     f.reference_curves = std::make_shared<LayoutCurves>(std::move(c.value));

@@ -34,6 +34,7 @@ struct FamilyLayout {
   std::string transfer = "replay";     // "transport" or "replay" (see above)
   std::string transfer_note;           // why a requested transport fell back to replay
   std::string map_strain = "l2";       // transport: how its maps measure strain, "l2" or "l1" (transport/chart_relax.h)
+  std::string loop_turn = "position";  // transport: how corner-free loops turn, "position" or "shape" (transport/loop_map.h)
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
   std::string construction = "templates";  // which construction laid out the reference: templates or general
   std::string construction_note;           // with --layout auto: why the templates were not used

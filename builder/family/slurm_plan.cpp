@@ -72,7 +72,7 @@ SlurmPlan writeSlurmPlan(const std::string& params_csv, const SlurmPlanOptions& 
     std::snprintf(h, sizeof h, "%.17g", *o.edge_length);
     layout_cmd += std::string(" --edge-length ") + h;
   }
-  layout_cmd += " --transfer " + quote(o.transfer) + " --map-strain " + quote(o.map_strain) + " --layout " + quote(o.layout) +
+  layout_cmd += " --transfer " + quote(o.transfer) + " --map-strain " + quote(o.map_strain) + " --loop-turn " + quote(o.loop_turn) + " --layout " + quote(o.layout) +
                 " --quiet\n";
   writeFile(fs::path(jobs) / "layout.sbatch", header("isoquad-layout", logs + "/layout.log", o) + layout_cmd, true);
 

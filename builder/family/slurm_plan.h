@@ -17,6 +17,7 @@ struct SlurmPlanOptions {
   std::optional<double> edge_length;      // build's --edge-length
   std::string transfer = "replay";        // build's --transfer
   std::string map_strain = "l2";          // build's --map-strain (transport)
+  std::string loop_turn = "position";     // build's --loop-turn (transport)
   std::string layout = "templates";       // build's --layout (which construction lays out the reference)
   std::string param = "patch-maps";       // build's --param (passed to the mesh tasks)
   std::string unit;                       // length unit stored in the ROM

@@ -1,4 +1,4 @@
-// Loop correspondences: anchors, rotation by shape alignment, arc length between anchors.
+// Loop correspondences: anchors, rotation by position or shape, arc length between anchors.
 #include "transport/loop_map.h"
 
 #include <algorithm>
@@ -100,17 +100,187 @@ std::vector<Vec3> loopSamples(const TriMesh& mesh, const LoopParam& loop, Vec3* 
   return out;
 }
 
-double alignLoop(const TriMesh& instance, const LoopParam& inst, const std::vector<Vec3>& ref_samples) {
-  const auto y = loopSamples(instance, inst);
-  std::vector<double> cost(kSamples, 0.0);
-  for (int k = 0; k < kSamples; ++k)
-    for (int i = 0; i < kSamples; ++i) cost[size_t(k)] += (y[size_t((i + k) % kSamples)] - ref_samples[size_t(i)]).sqrnorm();
-  const int k = int(std::min_element(cost.begin(), cost.end()) - cost.begin());
-  // Parabola through the neighbours: the rotation moves continuously with the shape.
-  const double cm = cost[size_t((k + kSamples - 1) % kSamples)], c0 = cost[size_t(k)], cp = cost[size_t((k + 1) % kSamples)];
+namespace {
+
+// Parabola through three neighbouring costs: the offset of its minimum from the middle one, so a
+// rotation moves continuously with the shape.
+double parabolaOffset(const std::vector<double>& cost, int k) {
+  const int n = int(cost.size());
+  const double cm = cost[size_t((k + n - 1) % n)], c0 = cost[size_t(k)], cp = cost[size_t((k + 1) % n)];
   const double den = cm - 2 * c0 + cp;
-  const double off = den > 0 ? std::clamp(0.5 * (cm - cp) / den, -0.5, 0.5) : 0.0;
-  return mod((k + off) / kSamples, 1.0);
+  return den > 0 ? std::clamp(0.5 * (cm - cp) / den, -0.5, 0.5) : 0.0;
+}
+
+// The plane's normal of a centred closed polyline, oriented by its sense of traversal.
+Vec3 loopNormal(const std::vector<Vec3>& p) {
+  Vec3 n(0, 0, 0);
+  for (size_t i = 0; i < p.size(); ++i) n += OpenMesh::cross(p[i], p[(i + 1) % p.size()]);
+  const double l = n.norm();
+  return l > 0 ? n / l : Vec3(0, 0, 1);
+}
+
+// The rotation taking unit vector a onto unit vector b (Rodrigues), applied to x.
+Vec3 turnOnto(const Vec3& a, const Vec3& b, const Vec3& x) {
+  const Vec3 axis = OpenMesh::cross(a, b);
+  const double s = axis.norm(), c = OpenMesh::dot(a, b);
+  if (s < 1e-12) {
+    if (c > 0) return x;
+    // opposite: half a turn about any axis perpendicular to a
+    Vec3 u = std::abs(a[0]) < 0.9 ? OpenMesh::cross(a, Vec3(1, 0, 0)) : OpenMesh::cross(a, Vec3(0, 1, 0));
+    u.normalize();
+    return u * (2 * OpenMesh::dot(u, x)) - x;
+  }
+  const Vec3 k = axis / s;
+  return x * c + OpenMesh::cross(k, x) * s + k * (OpenMesh::dot(k, x) * (1 - c));
+}
+
+}  // namespace
+
+namespace {
+
+// The residual of the best rotation about `normal` and scale that fits curve y, read from
+// sample i + shift (fractional: between samples, on the chord), onto ref's sample i (similarity
+// Procrustes: |ref|^2 - fit^2 / |y|^2), the parts along the normal matched alongside (a
+// saddle-shaped loop keeps its heights).
+double shapeResidual(const std::vector<Vec3>& y, const std::vector<Vec3>& ref, const Vec3& normal, double shift) {
+  const int n = int(ref.size());
+  const double base = std::floor(shift), f = shift - base;
+  double c = 0, s = 0, along = 0, ref_sq = 0, y_sq = 0;
+  for (int i = 0; i < n; ++i) {
+    const int j = int(mod(i + base, double(n)));
+    const Vec3 a = y[size_t(j)] * (1 - f) + y[size_t((j + 1) % n)] * f;
+    const Vec3& b = ref[size_t(i)];
+    const double az = OpenMesh::dot(a, normal), bz = OpenMesh::dot(b, normal);
+    c += OpenMesh::dot(a, b) - az * bz;
+    s += OpenMesh::dot(normal, OpenMesh::cross(a, b));
+    along += az * bz;
+    ref_sq += b.sqrnorm(), y_sq += a.sqrnorm();
+  }
+  const double fit = std::hypot(c, s) + along;
+  return y_sq > 0 && fit > 0 ? std::max(0.0, ref_sq - fit * fit / y_sq) : ref_sq;
+}
+
+}  // namespace
+
+double alignShift(const std::vector<Vec3>& y, const std::vector<Vec3>& ref_samples, double fallback, double* told) {
+  if (told) *told = 0;
+  const int n = int(ref_samples.size());
+  if (n < 3 || int(y.size()) != n) return fallback;
+  // By shape: per shift, the instance curve turned (its plane onto the reference's, then about the
+  // normal) and scaled to fit best; the residual says how well that shift explains the curve's
+  // shape. An elliptic or lobed curve that turned with the part (a twisting section) fits only
+  // where its material points meet again.
+  const Vec3 nr = loopNormal(ref_samples), ny = loopNormal(y);
+  std::vector<Vec3> t(y.size());
+  for (size_t i = 0; i < y.size(); ++i) t[i] = turnOnto(ny, nr, y[i]);
+  double ref_sq = 0;
+  for (const Vec3& x : ref_samples) ref_sq += x.sqrnorm();
+  std::vector<double> shape(size_t(n), 0.0);
+  for (int k = 0; k < n; ++k) shape[size_t(k)] = shapeResidual(t, ref_samples, nr, k);
+  // What is no evidence: a misfit below what the reference shows against itself a quarter of a
+  // sample off (the resolution of a shift read between samples), and the instance's residual at
+  // its fallback read at the fallback's fractional shift (a regular polygon's symmetric fits lie
+  // between samples).
+  const double noise = std::max(shapeResidual(ref_samples, ref_samples, nr, 0.25), 1e-15 * ref_sq);
+  const double at_fallback = shapeResidual(t, ref_samples, nr, fallback);
+  // The shape's minimum in whose basin the fallback lies (downhill from it): the part turned by
+  // less than the curve's symmetry allows to tell (an ellipse's basins span half a turn, a
+  // k-lobed curve's 1/k); a better fit in another basin is another lobe of the same shape, or
+  // noise (a near-round curve's bumps), never a reason to turn further.
+  int k_shape = int(std::lround(mod(fallback, double(n)))) % n;
+  for (;;) {
+    const int lo = (k_shape + n - 1) % n, hi = (k_shape + 1) % n;
+    const int next = shape[size_t(lo)] < shape[size_t(hi)] ? lo : hi;
+    if (!(shape[size_t(next)] < shape[size_t(k_shape)])) break;
+    k_shape = next;
+  }
+  const double best = std::max(shapeResidual(t, ref_samples, nr, k_shape + parabolaOffset(shape, k_shape)), noise);
+  // How much better the shape fits there than at the fallback: not at all below 1.5 times (a
+  // round curve: the triangulations' noise), fully from twice, in proportion between (so the
+  // shift changes continuously over a family).
+  constexpr double kFrom = 1.5, kClear = 2.0;
+  const double w = std::clamp((at_fallback / best - kFrom) / (kClear - kFrom), 0.0, 1.0);
+  if (!(w > 0)) return fallback;
+  if (told) *told = w;
+  const double by_shape = k_shape + parabolaOffset(shape, k_shape);
+  const double d = mod(by_shape - fallback + 0.5 * n, double(n)) - 0.5 * n;
+  return fallback + w * d;
+}
+
+std::vector<double> curveCorrespondence(const std::vector<Vec3>& y, const std::vector<Vec3>& ref_samples, double shift) {
+  const int n = int(ref_samples.size());
+  std::vector<double> uniform(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) uniform[size_t(i)] = i + shift;
+  if (n < 8 || int(y.size()) != n) return uniform;
+  // y turned onto the reference's plane, then about its normal and scaled as the fit at `shift`.
+  const Vec3 nr = loopNormal(ref_samples), ny = loopNormal(y);
+  std::vector<Vec3> t(y.size());
+  for (size_t i = 0; i < y.size(); ++i) t[i] = turnOnto(ny, nr, y[i]);
+  double c = 0, s = 0, along = 0, y_sq = 0;
+  const double base = std::floor(shift), f = shift - base;
+  for (int i = 0; i < n; ++i) {
+    const int j = int(mod(i + base, double(n)));
+    const Vec3 a = t[size_t(j)] * (1 - f) + t[size_t((j + 1) % n)] * f;
+    const Vec3& b = ref_samples[size_t(i)];
+    const double az = OpenMesh::dot(a, nr), bz = OpenMesh::dot(b, nr);
+    c += OpenMesh::dot(a, b) - az * bz, s += OpenMesh::dot(nr, OpenMesh::cross(a, b)), along += az * bz, y_sq += a.sqrnorm();
+  }
+  const double fit = std::hypot(c, s) + along;
+  if (!(y_sq > 0 && fit > 0)) return uniform;
+  const double phi = std::atan2(s, c), scale = fit / y_sq, cp = std::cos(phi), sp = std::sin(phi);
+  for (Vec3& x : t) x = (x * cp + OpenMesh::cross(nr, x) * sp + nr * (OpenMesh::dot(nr, x) * (1 - cp))) * scale;
+  // Each reference sample's nearest point on that curve, searched within a quarter of the curve
+  // of where the uniform shift puts it (so no sample jumps to the far side of a thin curve).
+  std::vector<double> d(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Vec3& b = ref_samples[size_t(i)];
+    double best = std::numeric_limits<double>::infinity(), at = 0;
+    for (int k = -n / 4; k < n / 4; ++k) {
+      const double x0 = std::floor(i + shift) + k;
+      const Vec3& p = t[size_t(int(mod(x0, double(n))))];
+      const Vec3& q = t[size_t(int(mod(x0 + 1, double(n))))];
+      const double len2 = (q - p).sqrnorm();
+      const double u = len2 > 0 ? std::clamp(OpenMesh::dot(b - p, q - p) / len2, 0.0, 1.0) : 0.0;
+      const double e = (p + (q - p) * u - b).sqrnorm();
+      if (e < best) best = e, at = x0 + u;
+    }
+    d[size_t(i)] = at - (i + shift);
+  }
+  // Smoothed to its first two harmonics round the curve: a squeezed section that turns moves its
+  // points by angles that vary as cos 2 theta; finer wiggles are the triangulations' noise.
+  std::vector<double> out(static_cast<size_t>(n));
+  double a0 = 0, ca[3] = {0, 0, 0}, sa[3] = {0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * M_PI * i / n;
+    a0 += d[size_t(i)] / n;
+    for (int m = 1; m <= 2; ++m) ca[m] += 2 * d[size_t(i)] * std::cos(m * th) / n, sa[m] += 2 * d[size_t(i)] * std::sin(m * th) / n;
+  }
+  for (int i = 0; i < n; ++i) {
+    const double th = 2 * M_PI * i / n;
+    double v = a0;
+    for (int m = 1; m <= 2; ++m) v += ca[m] * std::cos(m * th) + sa[m] * std::sin(m * th);
+    out[size_t(i)] = i + shift + v;
+  }
+  // Kept in order round the curve, else the uniform shift.
+  for (int i = 0; i < n; ++i) {
+    const double next = i + 1 < n ? out[size_t(i + 1)] : out[0] + n;
+    if (!(next > out[size_t(i)])) return uniform;
+  }
+  return out;
+}
+
+double alignLoop(const TriMesh& instance, const LoopParam& inst, const std::vector<Vec3>& ref_samples, bool by_shape) {
+  const auto y = loopSamples(instance, inst);
+  const int n = kSamples;
+  // By position: the shift that puts every point nearest its reference point, i.e. the loop keeps
+  // its world directions. Right for a round loop (its shape tells nothing) on a part that does
+  // not turn; a loop whose shape tells its turn follows it (alignShift).
+  std::vector<double> cost(size_t(n), 0.0);
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i) cost[size_t(k)] += (y[size_t((i + k) % n)] - ref_samples[size_t(i)]).sqrnorm();
+  const int k_world = int(std::min_element(cost.begin(), cost.end()) - cost.begin());
+  const double world = k_world + parabolaOffset(cost, k_world);
+  return mod((by_shape ? alignShift(y, ref_samples, world) : world) / n, 1.0);
 }
 
 namespace {
@@ -197,7 +367,7 @@ LoopMap withInverse(LoopMap m) {
 }  // namespace
 
 Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const LoopParam& inst, const LoopAnchors& anchors,
-                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part) {
+                        const std::vector<Vec3>& ref_samples, const Vec3& ref_centre, const PartAffine* part, bool by_shape) {
   using R = Result<LoopMap>;
   LoopMap m;
   m.ref_length = ref.length, m.inst_length = inst.length;
@@ -210,7 +380,7 @@ Result<LoopMap> mapLoop(const TriMesh& instance, const LoopParam& ref, const Loo
     for (size_t c = 0; c < ref.corners.size(); ++c)
       first.ref_s.push_back(ref.s[size_t(ref.corners[c])]), first.inst_s.push_back(inst.s[size_t(inst.corners[c])]);
   } else {
-    m.rotation = alignLoop(instance, inst, ref_samples);
+    m.rotation = alignLoop(instance, inst, ref_samples, by_shape);
     first.ref_s = {0.0};
     first.inst_s = {m.rotation * inst.length};
     {

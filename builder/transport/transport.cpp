@@ -13,6 +13,7 @@
 #include "transport/map_energy.h"
 #include "transport/region_chart.h"
 #include "transport/region_set.h"
+#include "transport/ring_twist.h"
 
 namespace isoquad {
 
@@ -24,6 +25,7 @@ using transport::RegionSet;
 struct TransportSource {
   DecomposeOptions options;
   transport::RelaxOptions relax;  // the instance maps' relaxation
+  bool turn_by_shape = false;     // corner-free loops (and the disks they bound) turn by shape (loop_map.h, ring_twist.h)
   DecompositionRecord record;
   RegionSet regions;
   std::vector<std::vector<CutPath>> paths;  // per region
@@ -118,12 +120,15 @@ Result<TransportSource::Node> referencePlace(const TransportSource& src, const T
 }  // namespace
 
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
-                                                                const DecomposeOptions& options, const std::string& map_strain) {
+                                                                const DecomposeOptions& options, const std::string& map_strain,
+                                                                const std::string& loop_turn) {
   using R = Result<std::shared_ptr<const TransportSource>>;
   if (!knownMapStrain(map_strain)) return R::failure("transport: unknown map strain \"" + map_strain + "\" (known: l2, l1)");
+  if (!knownLoopTurn(loop_turn)) return R::failure("transport: unknown loop turn \"" + loop_turn + "\" (known: position, shape)");
   auto src = std::make_shared<TransportSource>();
   src->options = options;
   src->relax = transport::relaxOptionsFor(map_strain);
+  src->turn_by_shape = loop_turn == "shape";
   src->record = curves.record;
   auto rs = transport::regionSet(reference, options.features, nullptr);
   if (!rs) return R::failure("transport: " + rs.error);
@@ -325,7 +330,7 @@ Result<std::vector<LoopMap>> mapLoops(const TransportSource& src, const TriMesh&
   std::vector<LoopMap> loops;
   for (size_t k = 0; k < S.params.size(); ++k) {
     auto m = transport::mapLoop(instance, S.params[k], I.params[k], src.anchors[k], src.loop_samples[k], src.loop_centres[k],
-                                part ? &*part : nullptr);
+                                part ? &*part : nullptr, src.turn_by_shape);
     if (!m) return R::failure("loop " + std::to_string(k) + ": " + m.error);
     loops.push_back(std::move(m.value));
   }
@@ -424,6 +429,11 @@ Result<InstanceMaps> instanceMaps(const TransportSource& src, TriMesh& instance,
     auto relaxed = transport::relaxChart(src.charts[r], c.value, src.relax);
     if (!relaxed) return R::failure(I.regions[size_t(pair[r])].name + ": " + relaxed.error);
     rep.relax_iterations += relaxed.value.iterations;
+    // A disk bounded by one corner-free loop turns freely at every depth (ring_twist.h).
+    double ring_turn = 0;
+    if (src.turn_by_shape && S.regions[r].loops.size() == 1 && S.params[size_t(S.regions[r].loops[0])].corners.empty() && src.paths[r].empty())
+      ring_turn = transport::twistRings(src.charts[r], c.value).max_turn;
+    rep.ring_turn.push_back(ring_turn);
     rep.flipped += c.value.flipped.size();
     charts[r] = std::move(c.value);
   }

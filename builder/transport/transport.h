@@ -43,6 +43,7 @@ struct TransportReport {
   size_t regions = 0;
   size_t flipped = 0;                 // flipped triangles over all region maps (0 when bijective)
   std::vector<double> loop_rotation;  // per loop: the rotation chosen (turns), 0 for loops with corners
+  std::vector<double> ring_turn;      // per region: the largest turn of its rings (ring_twist.h; turns, 0 when none)
   double energy = 0;                  // area-weighted mean symmetric Dirichlet energy of the final maps (4 = isometry)
   int relax_iterations = 0;           // ARAP iterations taken, over all regions
   size_t unfaired = 0;                // faired arcs put back as transported: they crossed another arc
@@ -56,10 +57,15 @@ struct TransportReport {
 // cannot be mapped (its kind is not handled, or it cannot be cut into a disk).
 // How the instance maps may measure strain: "l2" (plain ARAP) or "l1" (chart_relax.h).
 inline bool knownMapStrain(const std::string& s) { return s == "l2" || s == "l1"; }
+// How a loop without corners turns (loop_map.h): "position" (its points keep their world
+// directions) or "shape" (by its shape where that tells a turn; a disk bounded by it also turns
+// section by section, ring_twist.h).
+inline bool knownLoopTurn(const std::string& s) { return s == "position" || s == "shape"; }
 
-// `map_strain`: one of knownMapStrain's.
+// `map_strain`: one of knownMapStrain's; `loop_turn`: one of knownLoopTurn's.
 Result<std::shared_ptr<const TransportSource>> prepareTransport(TriMesh& reference, const LayoutCurves& curves,
-                                                                const DecomposeOptions& options, const std::string& map_strain = "l2");
+                                                                const DecomposeOptions& options, const std::string& map_strain = "l2",
+                                                                const std::string& loop_turn = "position");
 // Returns the reference's layout curves carried onto `instance`, its arcs faired where the
 // map is not affine (`fair`, arc_fairing.h); error naming the region or loop and the reason
 // when the instance's feature regions differ from the reference's or a map is not bijective.

@@ -31,3 +31,7 @@ add_test(NAME transport.cli.bad_map_strain_refused
   COMMAND $<TARGET_FILE:isoquad> layout ${dir}/tshape_000.stl --transfer transport --map-strain l3 -o ${out}/never.json)
 set_tests_properties(transport.cli.bad_map_strain_refused PROPERTIES FIXTURES_REQUIRED sample_t_shape LABELS nosan
   PASS_REGULAR_EXPRESSION "--map-strain must be l2 or l1")
+add_test(NAME transport.cli.bad_loop_turn_refused
+  COMMAND $<TARGET_FILE:isoquad> layout ${dir}/tshape_000.stl --transfer transport --loop-turn world -o ${out}/never.json)
+set_tests_properties(transport.cli.bad_loop_turn_refused PROPERTIES FIXTURES_REQUIRED sample_t_shape LABELS nosan
+  PASS_REGULAR_EXPRESSION "--loop-turn must be position or shape")

@@ -1,11 +1,13 @@
 // The layout transport (transport/transport.h): region-wise disk maps carry the reference's
 // layout onto instances. Known answers: a rigidly moved copy (same triangulation: every node
 // lands on the moved node), an affinely stretched one (nodes near the stretched node), a
-// twisted elliptic tube (the loop rotation follows the twist); bijective maps; the layout file
+// twisted elliptic tube (the loop rotation and the interior follow the twist), a twisted round
+// one (its loops keep their world directions); bijective maps; the layout file
 // round trip; refusals.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "family/build_instance.h"
@@ -17,10 +19,11 @@
 namespace isoquad {
 namespace {
 
-LayoutRequest transportRequest(double h = 0.1) {
+LayoutRequest transportRequest(double h = 0.1, const std::string& loop_turn = "position") {
   LayoutRequest r;
   r.edge_length = h;
   r.transfer = "transport";
+  r.loop_turn = loop_turn;
   return r;
 }
 
@@ -86,40 +89,70 @@ TEST(Transport, AffineCopyKeepsNodesNearTheirImages) {
     EXPECT_LT((affine(a.layout.nodes[n].position) - b.layout.nodes[n].position).norm(), 2.0 * h) << "node " << n;
 }
 
-// An elliptic tube, its top twisted by `turn` (radians) about the axis: the top loop's rotation
-// follows the twist, the bottom's stays.
-TriMesh ellipticTube(double twist) {
-  TriMesh m = test::makeTube(32, 12, 2.0, [](double) { return 1.0; });
-  return moved(std::move(m), [&](const Vec3& p) {
-    const double x = 1.6 * p[0], y = p[1];
+// A tube of section x^2/sx^2 + y^2 = 1, its top twisted by `twist` (radians) about the axis,
+// linearly in z (the same triangulation, so vertex i is the same material point).
+TriMesh twistedTube(double twist, double sx, int around = 32) {
+  TriMesh m = test::makeTube(around, 12, 2.0, [](double) { return 1.0; });
+  return moved(std::move(m), [=](const Vec3& p) {
+    const double x = sx * p[0], y = p[1];
     const double a = twist * p[2] / 2.0, c = std::cos(a), s = std::sin(a);
     return Vec3(c * x - s * y, s * x + c * y, p[2]);
   });
 }
+TriMesh ellipticTube(double twist) { return twistedTube(twist, 1.6); }
 
+// Each loop's rotation as the part of a turn between its reference start and the instance
+// arc length the reference start maps to, either sense of the loop; sorted.
+std::vector<double> loopTurns(const InstanceQuads& q) {
+  std::vector<double> turns;
+  for (double r : q.transport.loop_rotation) turns.push_back(std::min(std::fmod(r + 1, 1.0), 1 - std::fmod(r + 1, 1.0)));
+  std::sort(turns.begin(), turns.end());
+  return turns;
+}
+
+// With --loop-turn shape, the elliptic top turned with the material: its shape fits only where the
+// material points meet again, so both loops start where the reference's do (vertex for vertex:
+// rotation 0), although the top's points moved by up to 0.8 of the short radius. By position
+// (the default) the top keeps its points' world directions: it turns back by the twist.
 TEST(Transport, TwistedLoopTakesItsRotationFromTheShape) {
   TriMesh ref = ellipticTube(0.0);
-  FamilyLayout f = layoutReference(ref, transportRequest(0.15), "tube");
+  FamilyLayout f = layoutReference(ref, transportRequest(0.15, "shape"), "tube");
   ASSERT_TRUE(f.transport) << f.transfer_note;
-  const double twist = 0.5;  // radians at the top
-  TriMesh other = ellipticTube(twist);
+  TriMesh other = ellipticTube(0.5);
   InstanceQuads a = meshInstance(ref, f, "tube", false), b = meshInstance(other, f, "tube_twisted", false);
   EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"a", "b"}).has_value());
   ASSERT_EQ(b.transport.loop_rotation.size(), 2u);
-  // One loop turned by the twist (as a fraction of a turn, either sense of the loop), one not.
-  std::vector<double> turns;
-  for (double r : b.transport.loop_rotation) turns.push_back(std::min(std::fmod(r + 1, 1.0), 1 - std::fmod(r + 1, 1.0)));
-  std::sort(turns.begin(), turns.end());
+  const auto turns = loopTurns(b);
+  EXPECT_LT(turns[1], 0.01);
+  FamilyLayout g = layoutReference(ref, transportRequest(0.15), "tube");
+  InstanceQuads c = meshInstance(other, g, "tube_twisted", false);
+  const auto by_position = loopTurns(c);
+  EXPECT_LT(by_position[0], 0.01);
+  EXPECT_NEAR(by_position[1], 0.5 / (2 * M_PI), 0.01);
+}
+
+// A round loop's shape tells no rotation: by shape too it keeps its points' world directions, so the top of
+// a twisted round tube turns back by the twist against its material. Triangulated otherwise
+// than the reference (29 segments round, not 32), as independently meshed instances are: a
+// regular polygon's own symmetry would otherwise tell a rotation to within one of its steps.
+TEST(Transport, RoundLoopKeepsItsWorldDirections) {
+  TriMesh ref = twistedTube(0.0, 1.0);
+  FamilyLayout f = layoutReference(ref, transportRequest(0.15, "shape"), "tube");
+  ASSERT_TRUE(f.transport) << f.transfer_note;
+  const double twist = 0.5;
+  TriMesh other = twistedTube(twist, 1.0, 29);
+  InstanceQuads b = meshInstance(other, f, "tube_twisted", false);
+  ASSERT_EQ(b.transport.loop_rotation.size(), 2u);
+  const auto turns = loopTurns(b);
   EXPECT_LT(turns[0], 0.01);
   EXPECT_NEAR(turns[1], twist / (2 * M_PI), 0.01);
 }
 
-// Target of the issue "One layout for the family", not met yet: the loops turn right (above),
-// but the cut between them is the instance's own geodesic and stays fixed, so the interior does
-// not follow the twist: quad vertices lie up to 5.5 mean segments from the twisted images.
-TEST(Transport, DISABLED_TwistedTubeCarriesItsInterior) {
+// The loops turned with the twist (above), the cut between them the instance's geodesic between
+// its ends: the interior follows, every quad vertex within one mean segment of its twisted image.
+TEST(Transport, TwistedTubeCarriesItsInterior) {
   TriMesh ref = ellipticTube(0.0);
-  FamilyLayout f = layoutReference(ref, transportRequest(0.15), "tube");
+  FamilyLayout f = layoutReference(ref, transportRequest(0.15, "shape"), "tube");
   ASSERT_TRUE(f.transport) << f.transfer_note;
   const double twist = 0.5;
   TriMesh other = ellipticTube(twist);
@@ -133,7 +166,60 @@ TEST(Transport, DISABLED_TwistedTubeCarriesItsInterior) {
     const Vec3 image(c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]);
     worst = std::max(worst, (image - Vec3(q[0], q[1], q[2])).norm());
   }
+  std::printf("twisted tube: worst quad vertex %.3f mean segments from its image\n", worst / h);
   EXPECT_LT(worst, 1.0 * h);
+}
+
+// A cup (a paraboloid of depth 1 over the unit disk, elliptic sections x : y = 1.5 : 1), its
+// sections turned by `twist` (radians) times the depth: the rim stays, the bottom turns most.
+Vec3 twistedCupPoint(const Vec3& p, double twist) {
+  const double a = twist * (1 - (p[0] * p[0] + p[1] * p[1])), c = std::cos(a), s = std::sin(a);
+  const double x = 1.5 * p[0], y = p[1];
+  return Vec3(c * x - s * y, s * x + c * y, p[0] * p[0] + p[1] * p[1] - 1);
+}
+TriMesh twistedCup(double twist) {
+  return moved(test::makeDisk(48, 16), [=](const Vec3& p) { return twistedCupPoint(p, twist); });
+}
+
+// The worst distance of the quad vertices of `other` meshed with the layout of `ref` (laid out
+// with loop_turn) from the twisted images of the reference's, in mean segments.
+double cupDrift(TriMesh& ref, TriMesh& other, double twist, const std::string& loop_turn, double* ring_turn) {
+  FamilyLayout f = layoutReference(ref, transportRequest(0.12, loop_turn), "cup");
+  EXPECT_TRUE(f.transport) << f.transfer_note;
+  if (!f.transport) return 1e9;
+  InstanceQuads a = meshInstance(ref, f, "cup", false), b = meshInstance(other, f, "cup_twisted", false);
+  EXPECT_FALSE(firstConnectivityDifference({&a.quads, &b.quads}, {"a", "b"}).has_value());
+  EXPECT_EQ(b.transport.flipped, 0u);
+  EXPECT_EQ(b.transport.ring_turn.size(), 1u);
+  *ring_turn = b.transport.ring_turn.empty() ? 0 : b.transport.ring_turn[0];
+  double worst = 0;
+  for (size_t v = 0; v < a.quads.positions.size(); ++v) {
+    const auto& p = a.quads.positions[v];
+    const auto& q = b.quads.positions[v];
+    const Vec3 m(p[0] / 1.5, p[1], 0);  // the reference point's material coordinates (before the squeeze)
+    worst = std::max(worst, (twistedCupPoint(m, twist) - Vec3(q[0], q[1], q[2])).norm());
+  }
+  return worst / meanSegment(b.layout);
+}
+
+// One corner-free loop bounds the cup, so with --loop-turn shape it turns at every depth
+// (ring_twist.h): the rings' elliptic shapes tell how far, and the quad vertices follow the twist
+// where a map that only turns its rim leaves the bottom in place. Only in part: at every depth
+// the rings turn by about 55 % of the twist there and a second pass finds no better fit (cause not
+// found; measured: worst vertex 4.8 mean segments from its image by shape, 7.4 by position; the
+// issue's target is 1.5).
+TEST(Transport, TwistingCupCarriesItsSectionsAlong) {
+  TriMesh ref = twistedCup(0.0);
+  const double twist = 0.6;
+  TriMesh other = twistedCup(twist);
+  double turned = 0, unturned = 0;
+  const double by_shape = cupDrift(ref, other, twist, "shape", &turned);
+  const double by_position = cupDrift(ref, other, twist, "position", &unturned);
+  std::printf("twisting cup: worst quad vertex %.3f (by shape) and %.3f (by position) mean segments from its image\n",
+              by_shape, by_position);
+  EXPECT_GT(turned, 0.5 * twist / (2 * M_PI));
+  EXPECT_EQ(unturned, 0.0);
+  EXPECT_LT(by_shape, 0.75 * by_position);
 }
 
 TEST(Transport, PointsOfARigidCopyLandOnTheirImages) {
@@ -259,6 +345,18 @@ TEST(Transport, LayoutFileKeepsTheMapStrain) {
   EXPECT_GT(b.transport.relax_iterations, 8);  // the L1 relaxation's steps, not plain ARAP's 8
   r.map_strain = "l3";
   EXPECT_THROW(layoutReference(ref, r, "pants.stl"), LayoutError);
+}
+
+TEST(Transport, LayoutFileKeepsTheLoopTurn) {
+  TriMesh ref = ellipticTube(0.0);
+  FamilyLayout f = layoutReference(ref, transportRequest(0.15, "shape"), "tube.stl");
+  ASSERT_TRUE(f.transport) << f.transfer_note;
+  FamilyLayout g = throughFile(f, "transport_layout_shape.json");
+  EXPECT_EQ(g.loop_turn, "shape");
+  TriMesh other = ellipticTube(0.5);
+  InstanceQuads b = meshInstance(other, g, "b", false);
+  EXPECT_LT(loopTurns(b)[1], 0.01);  // turned by shape, as the file said
+  EXPECT_THROW(layoutReference(ref, transportRequest(0.15, "world"), "tube.stl"), LayoutError);
 }
 
 TEST(Transport, OtherRegionsAreRefusedByName) {
