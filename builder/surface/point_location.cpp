@@ -92,6 +92,53 @@ Result<SurfacePoint> UvLocator::locate(const Eigen::Vector2d& q, double tol) con
   return R::success(from_barycentric(*mesh_, FaceHandle(best), best_b, 1e-9));
 }
 
+namespace {
+
+// The vertex that edge points a and b (on different edges) have in common, -1 when none.
+int commonVertex(const TriMesh& mesh, const SurfacePoint& a, const SurfacePoint& b) {
+  if (!a.is_edge() || !b.is_edge() || a.index == b.index) return -1;
+  const HalfedgeHandle ha = mesh.halfedge_handle(EdgeHandle(a.index), 0), hb = mesh.halfedge_handle(EdgeHandle(b.index), 0);
+  for (auto va : {mesh.from_vertex_handle(ha), mesh.to_vertex_handle(ha)})
+    for (auto vb : {mesh.from_vertex_handle(hb), mesh.to_vertex_handle(hb)})
+      if (va == vb) return va.idx();
+  return -1;
+}
+
+// A segment that passes a vertex closer than the intersection tests resolve can cross the edges
+// round it inconsistently (one edge's crossing inside its tolerance, the next one's outside, or
+// an end located a hair inside an edge of that vertex), so two consecutive points lie on elements
+// of the vertex that share no face. Such a pair is joined through the vertex when one of them is
+// within kNearVertex of it (barycentric units: a millionth of an edge is rounding, a ten-thousandth
+// still far below anything a layout draws); a neighbouring crossing that is that vertex within
+// kNearVertex is then redundant and dropped where the curve stays connected without it.
+void joinThroughNearVertices(const TriMesh& mesh, SurfaceCurve& c) {
+  constexpr double kNearVertex = 1e-4;
+  auto& p = c.points;
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    if (common_face(mesh, p[i], p[i + 1]).is_valid()) continue;
+    bool found = false;
+    SurfacePoint via;
+    for (const SurfacePoint& q : {p[i], p[i + 1]}) {
+      const SurfacePoint v = canonical(mesh, q, kNearVertex);
+      if (v.is_vertex() && common_face(mesh, p[i], v).is_valid() && common_face(mesh, v, p[i + 1]).is_valid()) {
+        via = v, found = true;
+        break;
+      }
+    }
+    if (!found) continue;
+    p.insert(p.begin() + long(i + 1), via);
+    // Now p[i], via, p[i + 2]: an interior neighbour that is the vertex within kNearVertex goes.
+    if (i + 3 < p.size() && same_point(mesh, canonical(mesh, p[i + 2], kNearVertex), via) && common_face(mesh, via, p[i + 3]).is_valid())
+      p.erase(p.begin() + long(i + 2));
+    if (i > 0 && same_point(mesh, canonical(mesh, p[i], kNearVertex), via) && common_face(mesh, p[i - 1], via).is_valid()) {
+      p.erase(p.begin() + long(i));
+      --i;
+    }
+  }
+}
+
+}  // namespace
+
 Result<SurfaceCurve> UvLocator::inverse_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
   using R = Result<SurfaceCurve>;
   auto pa = locate(a), pb = locate(b);
@@ -133,12 +180,18 @@ Result<SurfaceCurve> UvLocator::inverse_segment(const Eigen::Vector2d& a, const 
       ++j;
       if (hits[j].p.is_vertex()) pick = hits[j].p;
     }
+    // Crossings of two different edges at one place are that vertex even when rounding leaves
+    // each a hair inside its edge (two edges meet only at a vertex): keeping one edge point
+    // would drop the other, and the curve would jump over the face between them.
+    if (!pick.is_vertex() && j > i)
+      if (int v = commonVertex(*mesh_, hits[i].p, hits[j].p); v >= 0) pick = SurfacePoint::at_vertex(OpenMesh::VertexHandle(v));
     i = j;
     if (same_point(*mesh_, curve.points.back(), pick) || hits[i].s - last_s < 0) continue;
     curve.points.push_back(pick);
     last_s = hits[i].s;
   }
   if (!same_point(*mesh_, curve.points.back(), pb.value)) curve.points.push_back(pb.value);
+  joinThroughNearVertices(*mesh_, curve);
   int broken = first_broken_segment(*mesh_, curve);
   if (broken >= 0) return R::failure("the segment leaves the map's domain (between crossings " + std::to_string(broken) +
                                      " and " + std::to_string(broken + 1) + ")");

@@ -480,6 +480,21 @@ std::vector<std::array<Eigen::Vector2d, 2>> chartSegments(const TriMesh& mesh, c
     if (s1 - s0 > 1e-12) pieces.push_back({s0, s1, df});
   }
   std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.s0 < y.s0; });
+  // A segment that lies on a cut through its face (a layout arc along the cut's own line: a
+  // straight chord of a flat face beside a straight geodesic cut) is clipped to the disk faces
+  // on both sides of the cut, the same stretch twice. Either side is the same original curve:
+  // the stretch is kept once, or the arc would run it twice and its next piece would start back
+  // at the beginning. Overlaps below 1e-9 of the segment are the clipping's tolerance at a
+  // crossing, not a shared stretch.
+  std::vector<Piece> once;
+  for (const Piece& piece : pieces) {
+    if (!once.empty() && piece.s0 < once.back().s1 - 1e-9) {
+      if (piece.s1 > once.back().s1 + 1e-9) once.push_back({once.back().s1, piece.s1, piece.df});
+      continue;
+    }
+    once.push_back(piece);
+  }
+  pieces = std::move(once);
   for (const Piece& piece : pieces) {
     auto uvAtS = [&](double sp) {
       std::array<double, 3> w;

@@ -101,3 +101,34 @@ TEST(PointLocation, ALineAcrossAnOpenedCylinderMapsBackToARimToRimCurveOnTheInpu
   for (size_t i = 0; i < on_input.points.size(); ++i)
     EXPECT_LT((position(m, on_input.points[i]) - position(P.mesh, line.value.points[i])).norm(), 1e-12);
 }
+
+// A segment that ends a hair from a vertex, on one of its edges, coming in across the fan at
+// any angle: the crossings of the edges round the vertex are closer together than the crossing
+// tests resolve, and the curve stays connected (joined through the vertex).
+TEST(PointLocation, ASegmentEndingAHairFromAVertexStaysConnected) {
+  SquareFixture s;
+  UvLocator loc(s.mesh, s.uv);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int tried = 0;
+  for (auto v : s.mesh.vertices()) {
+    if (s.mesh.is_boundary(v)) continue;
+    const Eigen::Vector2d c = s.uv[size_t(v.idx())];
+    for (auto w : s.mesh.vv_range(v)) {
+      const Eigen::Vector2d e = s.uv[size_t(w.idx())] - c;
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d b = c + std::pow(10.0, -10 + 5 * U(rng)) * e;
+        const double turn = (U(rng) < 0.5 ? 1 : -1) * (0.35 + 2.4 * U(rng));  // 20 to 160 degrees off the edge
+        const Eigen::Vector2d dir(std::cos(turn) * e.x() - std::sin(turn) * e.y(), std::sin(turn) * e.x() + std::cos(turn) * e.y());
+        const Eigen::Vector2d a = b + (0.05 + 0.1 * U(rng)) * dir.normalized();
+        if (!loc.locate(a)) continue;
+        auto curve = loc.inverse_segment(a, b);
+        ASSERT_TRUE(curve) << "vertex " << v.idx() << " edge to " << w.idx() << ": " << curve.error;
+        EXPECT_EQ(first_broken_segment(s.mesh, curve.value), -1);
+        EXPECT_LT((loc.image(curve.value.points.back()) - b).norm(), 1e-9);
+        ++tried;
+      }
+    }
+  }
+  EXPECT_GT(tried, 100);
+}

@@ -1,5 +1,5 @@
 # builder/transport: the layout carried onto instances by region-wise disk maps, on generated shapes.
-add_executable(test_transport transport_test.cpp)
+add_executable(test_transport transport_test.cpp region_chart_test.cpp)
 target_link_libraries(test_transport PRIVATE isoquad_family isoquad_test_shapes GTest::gtest_main)
 target_compile_definitions(test_transport PRIVATE ISOQUAD_TEST_OUT="${ISOQUAD_TEST_OUT}/transport")
 gtest_discover_tests(test_transport DISCOVERY_TIMEOUT 30)
