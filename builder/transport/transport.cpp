@@ -219,7 +219,14 @@ void attachEnd(const TriMesh& mesh, SurfaceCurve& c, const SurfacePoint& node, b
   if (front) std::reverse(p.begin(), p.end());
   constexpr size_t kWindow = 4;  // points near the end that may be such a detour
   size_t keep = p.size();        // p[0, keep) stays, then the node
-  for (size_t j = std::max<size_t>(1, p.size() > kWindow ? p.size() - kWindow : 0); j < p.size(); ++j) {
+  // From the far end itself (j = 0) when the curve is that short: an arc within one face beside
+  // its node, read back as a point a hair along the node's edge, would else end with a piece
+  // along that edge, which the cut cannot insert.
+  for (size_t j = p.size() > kWindow ? p.size() - kWindow : 0; j < p.size(); ++j) {
+    if (j == 0) {
+      if (p.size() > 1 && common_face(mesh, node, p[0]).is_valid() && !same_point(mesh, node, p[0], 1e-6)) { keep = 1; break; }
+      continue;
+    }
     if (same_point(mesh, node, p[j], 1e-6)) { keep = j; break; }
     if (j + 1 < p.size() && common_face(mesh, node, p[j]).is_valid()) { keep = j + 1; break; }
   }

@@ -9,9 +9,13 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <random>
 
+#include "decompose/general/cell_triangulation.h"
 #include "decompose/general/general_layout.h"
 #include "family/build_instance.h"
+#include "param/layout_embedding.h"
+#include "transport/transport.h"
 #include "layout_test_support.h"
 #include "support/shapes.h"
 #include "support/shapes_holes.h"
@@ -241,6 +245,93 @@ TEST(GeneralLayout, SquareWithRoundHoleIsAnAnnulusWithCorners) {
   // on the outer loop and none on the hole's rim, which takes the corners' directions.
   FamilyLayout f = expectMeshes(extruded(squareWithRoundHole(0.4), 0.3), "square_hole", 0.1, 0.0, true);
   for (double z : {0.0, 0.3}) expectCornerNodes(f, {Vec3(1, 1, z), Vec3(-1, 1, z), Vec3(-1, -1, z), Vec3(1, -1, z)});
+}
+
+// The hole's rim turns by 90 degrees between the four nodes every loop gets: with
+// GeneralLayoutOptions::max_piece_turn = 45 each piece is split where it turns by more, so the
+// cells beside the rim keep their corner angles.
+TEST(GeneralLayout, AHoleRimIsSplitWhereItTurns) {
+  TriMesh m = extruded(squareWithRoundHole(0.4), 0.3);
+  GeneralLayoutOptions split;
+  split.max_piece_turn = 45;
+  auto curves = generalLayout(m, DecomposeOptions{}, split);
+  ASSERT_TRUE(curves) << curves.error;
+  std::vector<double> at;  // the nodes on the top rim of the hole, by angle round it
+  for (const SurfacePoint& p : curves.value.nodes) {
+    const Vec3 x = position(m, p);
+    if (std::abs(x[2] - 0.3) < 1e-9 && std::abs(std::hypot(x[0], x[1]) - 0.4) < 1e-6) at.push_back(std::atan2(x[1], x[0]));
+  }
+  ASSERT_GE(at.size(), 8u);
+  std::sort(at.begin(), at.end());
+  double gap = at.front() + 2 * M_PI - at.back();
+  for (size_t i = 1; i < at.size(); ++i) gap = std::max(gap, at[i] - at[i - 1]);
+  EXPECT_LT(gap, (45 + 1e-6) * M_PI / 180);
+  // Carried onto a copy of itself by the transport, the layout still embeds: an arc within one
+  // face beside its node (a spoke to a centre on the hole's wall) is joined to the node straight,
+  // not by a piece a hair long along the node's edge, which the cut cannot insert.
+  auto src = prepareTransport(m, curves.value, DecomposeOptions{});
+  ASSERT_TRUE(src) << src.error;
+  TriMesh copy = m;
+  auto carried = transportLayout(*src.value, copy);
+  ASSERT_TRUE(carried) << carried.error;
+  auto embedded = embedLayout(copy, carried.value);
+  EXPECT_TRUE(embedded) << embedded.error;
+}
+
+// A flat face opened into a disk along shortest edge paths: on a jittered triangulation the
+// paths zig-zag, but the layout arcs drawn along them are straight between their nodes (as
+// every chord and spoke of a flat face is), so no patch side has a kink.
+TEST(GeneralLayout, ArcsOfAFlatFaceAreStraight) {
+  TriMesh flat = squareWithRoundHole(0.4, 32, 6);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-0.25, 0.25);
+  for (auto v : flat.vertices()) {  // interior vertices moved by up to a quarter of the spacing
+    if (flat.is_boundary(v)) continue;
+    double spacing = INFINITY;
+    for (auto h : flat.voh_range(v)) spacing = std::min(spacing, flat.calc_edge_length(h));
+    flat.set_point(v, flat.point(v) + Vec3(U(rng), U(rng), 0) * spacing);
+  }
+  TriMesh m = extruded(flat, 0.3);
+  auto curves = generalLayout(m, DecomposeOptions{});
+  ASSERT_TRUE(curves) << curves.error;
+  size_t inner = 0;
+  for (const CurveArc& a : curves.value.arcs) {
+    const std::vector<Vec3> x = positions(m, a.curve);
+    bool top = true, on_loops = true;
+    for (const Vec3& p : x) {
+      top = top && std::abs(p[2] - 0.3) < 1e-9;
+      const bool on_hole = std::abs(std::hypot(p[0], p[1]) - 0.4) < 1e-6;
+      const bool on_square = std::abs(std::max(std::abs(p[0]), std::abs(p[1])) - 1) < 1e-9;
+      on_loops = on_loops && (on_hole || on_square);
+    }
+    if (!top || on_loops) continue;
+    ++inner;
+    const Vec3 d = (x.back() - x.front()).normalized();
+    for (const Vec3& p : x) {
+      const Vec3 r = p - x.front();
+      EXPECT_LT((r - d * (r | d)).norm(), 1e-9) << "arc " << a.from << "-" << a.to << " bends";
+    }
+  }
+  EXPECT_GT(inner, 8u);
+}
+
+// The partition's cells are scored by their patches' corners too; a cell whose patches cannot
+// be made (score -1) loses to any number of poor ones (a regular square: the quad cell against
+// its two triangles).
+TEST(GeneralLayout, ACellWithoutPatchesLosesToPoorCells) {
+  const int n = 4;
+  auto corner = [](int i) { return Eigen::Vector2d(std::cos(M_PI / 2 * i), std::sin(M_PI / 2 * i)); };
+  general::CornerAngle angle = [&](int at, int next, int prev) {
+    const Eigen::Vector2d a = corner(next) - corner(at), b = corner(prev) - corner(at);
+    const double t = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    return t < 0 ? t + 2 * M_PI : t;
+  };
+  EXPECT_EQ(general::chooseTriangulation(n, angle).cells.size(), 1u);  // the square itself
+  general::PatchScore no_quads = [](const std::vector<int>& cell) { return cell.size() == 4 ? -1.0 : 0.1; };
+  const general::Triangulation t = general::chooseTriangulation(n, angle, no_quads);
+  ASSERT_FALSE(t.hub);
+  ASSERT_EQ(t.cells.size(), 2u);
+  for (const auto& c : t.cells) EXPECT_EQ(c.size(), 3u);
 }
 
 TEST(GeneralLayout, PlateWithThreeHoles) {

@@ -6,5 +6,6 @@ add_library(isoquad_decompose_general STATIC
   region_disk.cpp
   cell_triangulation.cpp
   region_cells.cpp
+  cut_straightening.cpp
   general_layout.cpp)
 target_link_libraries(isoquad_decompose_general PUBLIC isoquad_decompose)

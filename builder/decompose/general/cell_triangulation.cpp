@@ -1,6 +1,7 @@
 #include "decompose/general/cell_triangulation.h"
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace isoquad::general {
@@ -14,28 +15,40 @@ double cornerScore(double angle) {
 
 namespace {
 
-// A partition's score: the sum over its cells of log(the cell's worst corner) — every cell
-// counts, a corner near 0 or 180 degrees weighs without bound — and the worst corner.
+// A patch corner of angle a makes the quad in that corner a scaled Jacobian of about sin(a) (its
+// two sides follow the patch's sides there): below this no quad mesh of the patch reaches the
+// quality the layout is for (the target: scaled Jacobian min >= 0.3), however the
+// patch is meshed.
+constexpr double kMinCornerSin = 0.3;
+
+// A partition's score: first the cells with a corner below kMinCornerSin (fewer is better), then
+// the sum over its cells of log(the cell's worst corner) — every cell counts, a corner near 0 or
+// 180 degrees weighs without bound — then the worst corner.
 struct Score {
   double worst = INFINITY, logsum = 0;
-  int cells = 0;
+  int cells = 0, poor = 0, impossible = 0;  // impossible: cells with a corner no patch can make (score -1)
   bool better(const Score& o) const {
+    if (impossible != o.impossible) return impossible < o.impossible;
+    if (poor != o.poor) return poor < o.poor;
     if (logsum != o.logsum) return logsum > o.logsum;
     return worst > o.worst;
   }
 };
 
-Score combine(const Score& x, const Score& y) { return {std::min(x.worst, y.worst), x.logsum + y.logsum, x.cells + y.cells}; }
+Score combine(const Score& x, const Score& y) {
+  return {std::min(x.worst, y.worst), x.logsum + y.logsum, x.cells + y.cells, x.poor + y.poor, x.impossible + y.impossible};
+}
 
-Score cellScore(const CornerAngle& angle, const std::vector<int>& c) {
+Score cellScore(const CornerAngle& angle, const PatchScore& patches, const std::vector<int>& c) {
   double w = INFINITY;
   for (size_t j = 0; j < c.size(); ++j) w = std::min(w, cornerScore(angle(c[j], c[(j + 1) % c.size()], c[(j + c.size() - 1) % c.size()])));
-  return {w, w > 0 ? std::log(w) : -INFINITY, 1};
+  if (patches && w > -1) w = std::min(w, patches(c));
+  return {w, w > 0 ? std::log(w) : -INFINITY, 1, w < kMinCornerSin ? 1 : 0, w <= -1 ? 1 : 0};
 }
 
 }  // namespace
 
-Triangulation chooseTriangulation(int n, const CornerAngle& angle) {
+Triangulation chooseTriangulation(int n, const CornerAngle& angle, const PatchScore& patches) {
   // Angles are asked many times: cached per (at, next, prev) over the polygon and the hub.
   const int m = n + 1;
   std::vector<double> cache(size_t(m) * size_t(m) * size_t(m), NAN);
@@ -52,13 +65,13 @@ Triangulation chooseTriangulation(int n, const CornerAngle& angle) {
   for (int len = 2; len < n; ++len)
     for (int i = 0; i + len < n; ++i) {
       const int j = i + len;
-      Score b{-INFINITY, -INFINITY, 1};
+      Score b{-INFINITY, -INFINITY, 1, 0, std::numeric_limits<int>::max() / 4};
       for (int k = i + 1; k < j; ++k) {
-        Score s = combine(combine(best[size_t(i)][size_t(k)], best[size_t(k)][size_t(j)]), cellScore(cached, {i, k, j}));
+        Score s = combine(combine(best[size_t(i)][size_t(k)], best[size_t(k)][size_t(j)]), cellScore(cached, patches, {i, k, j}));
         if (s.better(b)) b = s, apex[size_t(i)][size_t(j)] = {k, -1};
         for (int l = k + 1; l < j; ++l) {
           Score q = combine(combine(best[size_t(i)][size_t(k)], best[size_t(k)][size_t(l)]),
-                            combine(best[size_t(l)][size_t(j)], cellScore(cached, {i, k, l, j})));
+                            combine(best[size_t(l)][size_t(j)], cellScore(cached, patches, {i, k, l, j})));
           if (q.better(b)) b = q, apex[size_t(i)][size_t(j)] = {k, l};
         }
       }
@@ -87,13 +100,15 @@ Triangulation chooseTriangulation(int n, const CornerAngle& angle) {
   Score fan_score = none;
   for (int i = 0; i < n; ++i) {
     fan.cells.push_back({i, (i + 1) % n, n});
-    fan_score = combine(fan_score, cellScore(cached, fan.cells.back()));
+    fan_score = combine(fan_score, cellScore(cached, patches, fan.cells.back()));
   }
   fan.worst = fan_score.worst;
   // The fan has more cells than any partition by chords: compared by the mean log.
-  const bool fan_better = fan_score.logsum / fan_score.cells != dp_score.logsum / dp_score.cells
-                              ? fan_score.logsum / fan_score.cells > dp_score.logsum / dp_score.cells
-                              : fan_score.worst > dp_score.worst;
+  const bool fan_better = fan_score.impossible != dp_score.impossible ? fan_score.impossible < dp_score.impossible
+                         : fan_score.poor != dp_score.poor ? fan_score.poor < dp_score.poor
+                         : fan_score.logsum / fan_score.cells != dp_score.logsum / dp_score.cells
+                             ? fan_score.logsum / fan_score.cells > dp_score.logsum / dp_score.cells
+                             : fan_score.worst > dp_score.worst;
   return fan_better ? fan : dp;
 }
 

@@ -67,6 +67,7 @@ void EdgePathArcs::subdivide(const TriMesh& mesh, LayoutSink& sink) {
     a.mid = sink.addNode(mid, a.sharp);
     SurfaceCurve c1 = curve_from_vertices(head, false), c2 = curve_from_vertices(tail, false);
     if (t > 0) c1.points.push_back(mid), c2.points.insert(c2.points.begin(), mid);
+    a.halves[0] = int(sink.curves().arcs.size()), a.halves[1] = a.halves[0] + 1;
     sink.addArc(std::move(c1), a.from, a.mid, a.sharp);
     sink.addArc(std::move(c2), a.mid, a.to, a.sharp);
   }
@@ -151,7 +152,8 @@ void placeLoopNodes(const TriMesh& mesh, const std::vector<MeshLoop>& loops, con
   }
 }
 
-void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, double max_ratio, LayoutSink& sink, EdgePathArcs& arcs) {
+void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, double max_ratio, double max_turn, LayoutSink& sink,
+                EdgePathArcs& arcs) {
   auto nodesOf = [&](const std::vector<int>& L) {
     std::vector<size_t> nodes;
     for (size_t i = 0; i < L.size(); ++i)
@@ -167,25 +169,44 @@ void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, double 
       lengths.push_back(b > a ? s[b] - s[a] : s.back() - s[a] + s[b]);
     }
   }
+  double limit = INFINITY;
   if (!lengths.empty() && max_ratio > 0) {
     std::nth_element(lengths.begin(), lengths.begin() + long(lengths.size() / 2), lengths.end());
-    const double limit = max_ratio * lengths[lengths.size() / 2];
-    for (const MeshLoop& l : loops) {
-      const auto& L = l.vertices;
-      const std::vector<double> s = arcLengths(mesh, L);
-      const auto nodes = nodesOf(L);
-      for (size_t k = 0; k < nodes.size(); ++k) {
-        const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
-        const double len = b > a ? s[b] - s[a] : s.back() - s[a] + s[b];
-        const int parts = int(std::ceil(len / limit));
-        for (int p = 1; p < parts; ++p) {
-          const double x = std::fmod(s[a] + len * p / parts, s.back());
-          size_t best = a;
-          double bd = INFINITY;
-          for (size_t i = (a + 1) % L.size(); i != b; i = (i + 1) % L.size())
-            if (double dd = std::abs(s[i] - x); dd < bd) bd = dd, best = i;
-          if (best != a) sink.vertexNode(L[best], l.sharp);
+    limit = max_ratio * lengths[lengths.size() / 2];
+  }
+  for (const MeshLoop& l : loops) {
+    const auto& L = l.vertices;
+    const size_t n = L.size();
+    const std::vector<double> s = arcLengths(mesh, L);
+    // The loop's turning (3D angle between consecutive edges) accumulated from vertex 0.
+    std::vector<double> turn(n + 1, 0.0);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 e0 = at(mesh, L[i]) - at(mesh, L[(i + n - 1) % n]), e1 = at(mesh, L[(i + 1) % n]) - at(mesh, L[i]);
+      const double c = e0.norm() * e1.norm() > 0 ? std::clamp((e0 | e1) / (e0.norm() * e1.norm()), -1.0, 1.0) : 1.0;
+      turn[i + 1] = turn[i] + std::acos(c);
+    }
+    const auto nodes = nodesOf(L);
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      const size_t a = nodes[k], b = nodes[(k + 1) % nodes.size()];
+      // Along the piece from a to b: arc length and the turning at its inner vertices.
+      auto span = [&](const std::vector<double>& f, size_t i) { return i >= a ? f[i] - f[a] : f[n] - f[a] + f[i]; };
+      const double len = span(s, b == a ? n : b);
+      const double bent = span(turn, b == a ? n : b) - (turn[a + 1] - turn[a]);  // the node's own turn is no part of it
+      const int by_length = std::isfinite(limit) ? int(std::ceil(len / limit)) : 1;
+      const int by_turn = max_turn > 0 ? int(std::ceil(bent / max_turn - 1e-9)) : 1;
+      const int parts = std::max(by_length, by_turn);
+      for (int p = 1; p < parts; ++p) {
+        // Evenly by turning where the turn asks for the split (the nodes go where the loop bends),
+        // else evenly by length.
+        const bool turning = by_turn > by_length;
+        const double want = (turning ? bent : len) * p / parts;
+        size_t best = a;
+        double bd = INFINITY;
+        for (size_t i = (a + 1) % n; i != b; i = (i + 1) % n) {
+          const double x = turning ? span(turn, i) - (turn[a + 1] - turn[a]) + 0.5 * (turn[i + 1] - turn[i]) : span(s, i);
+          if (double dd = std::abs(x - want); dd < bd) bd = dd, best = i;
         }
+        if (best != a) sink.vertexNode(L[best], l.sharp);
       }
     }
   }

@@ -17,6 +17,7 @@ struct EdgePathArc {
   int mid = -1;               // midpoint node (half the arc length)
   size_t mid_segment = 0;     // the midpoint lies on vertices[mid_segment] .. vertices[mid_segment + 1]
   double mid_t = 0;           // at this fraction of that segment
+  int halves[2] = {-1, -1};   // the sink's arcs from `from` to `mid` and from `mid` to `to`
 };
 
 class EdgePathArcs {
@@ -43,7 +44,10 @@ void placeLoopNodes(const TriMesh& mesh, const std::vector<MeshLoop>& loops, con
 // Adds each loop's pieces between consecutive nodes to `arcs`; a piece longer than
 // `max_ratio` times the median piece is first split evenly (new nodes at the nearest loop
 // vertices): a quad strip takes the count of its longest arc, so arcs of like lengths keep it
-// from over-refining the short ones.
-void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, double max_ratio, LayoutSink& sink, EdgePathArcs& arcs);
+// from over-refining the short ones. So is a piece that turns by more than `max_turn` radians
+// (its 3D turning between its ends, evenly by turning): a cell bounded by a piece that bends
+// into it loses that turn from the sum of its corner angles (0: no such split).
+void loopPieces(const TriMesh& mesh, const std::vector<MeshLoop>& loops, double max_ratio, double max_turn, LayoutSink& sink,
+                EdgePathArcs& arcs);
 
 }  // namespace isoquad::general

@@ -3,8 +3,10 @@
 #include "decompose/general/general_layout.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "decompose/feature_regions.h"
+#include "decompose/general/cut_straightening.h"
 #include "decompose/general/edge_path_arcs.h"
 #include "decompose/general/region_cells.h"
 #include "decompose/general/region_disk.h"
@@ -53,12 +55,13 @@ Result<LayoutCurves> generalLayout(TriMesh& mesh, const DecomposeOptions& option
     for (const auto& p : d.value->cut_paths) arcs.add(p, sink.nodeAt(p.front()), sink.nodeAt(p.back()), false);
     disks.push_back(std::move(d.value));
   }
-  loopPieces(mesh, loops.value, general.max_piece_ratio, sink, arcs);
+  loopPieces(mesh, loops.value, general.max_piece_ratio, general.max_piece_turn * M_PI / 180, sink, arcs);
   arcs.subdivide(mesh, sink);
   for (size_t i = 0; i < disks.size(); ++i) {
-    auto c = subdivideRegion(*disks[i], arcs, sink, names[i]);
+    auto c = subdivideRegion(*disks[i], arcs, sink, names[i], general.score_patch_corners);
     if (!c) return R::failure(c.error);
   }
+  straightenCutPaths(disks, arcs, sink);
 
   LayoutCurves out = std::move(sink.curves());
   out.regions = names;

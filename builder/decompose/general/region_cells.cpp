@@ -5,6 +5,7 @@
 #include <set>
 
 #include "decompose/general/cell_triangulation.h"
+#include "decompose/general/plane_segments.h"
 #include "surface/harmonic.h"
 #include "surface/square_map.h"
 
@@ -77,17 +78,8 @@ Result<SurfaceCurve> segmentTo(const UvLocator& locator, const Eigen::Vector2d& 
   return c;
 }
 
-// Whether segments p0-p1 and q0-q1 cross at a point inside both: each segment's ends clearly on
-// either side of the other (by more than a millionth of their lengths' product: an end on the
-// other segment, a spoke's end on its side, does not count).
-bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0, const Eigen::Vector2d& q1) {
-  auto orient = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-  };
-  const double eps = 1e-6 * (p1 - p0).norm() * (q1 - q0).norm();
-  const double d1 = orient(q0, q1, p0), d2 = orient(q0, q1, p1), d3 = orient(p0, p1, q0), d4 = orient(p0, p1, q1);
-  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
-}
+// Whether polygon vertices a and b (n: the hub) are neighbours round an n-gon.
+bool isSideOf(int a, int b, int n) { return a < n && b < n && (b == (a + 1) % n || a == (b + 1) % n); }
 
 // The uv at the point of closed polyline `loop` (mesh vertices, with uv) nearest to x.
 Eigen::Vector2d uvOnLoop(const TriMesh& m, const std::vector<int>& loop, const std::vector<Eigen::Vector2d>& uv, const Vec3& x) {
@@ -104,7 +96,8 @@ Eigen::Vector2d uvOnLoop(const TriMesh& m, const std::vector<int>& loop, const s
 
 }  // namespace
 
-Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arcs, LayoutSink& sink, const std::string& where) {
+Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arcs, LayoutSink& sink, const std::string& where,
+                                    bool score_patches) {
   using R = Result<RegionCells>;
   const TriMesh& disk = d.disk();
   // The polygon: boundary positions at nodes, and the disk vertices of each side.
@@ -172,6 +165,15 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
       // else, and for the hub's spokes, straight in the circle chart.
       const bool plane = d.planar && key.second != n;
       auto c = plane ? draw(*d.plane_locator, d.plane_uv, key.first, key.second) : draw(*d.locator, d.uv, key.first, key.second);
+      // A chord between the two copies' ends of a cut path (the same two nodes as a side of the
+      // polygon) runs along that cut in the plane, where both copies lie on one line: it would
+      // double the cut's arc (in the chart it is a curve of its own).
+      if (c && plane && key.second < n) {
+        const std::pair<int, int> ends = std::pair<int, int>(std::minmax(d.input_vertex[size_t(vertexOf(key.first))], d.input_vertex[size_t(vertexOf(key.second))]));
+        for (int k = 0; k < n && c; ++k)
+          if (std::pair<int, int>(std::minmax(d.input_vertex[size_t(vertexOf(k))], d.input_vertex[size_t(vertexOf((k + 1) % n))])) == ends)
+            c = Result<SurfaceCurve>::failure("it joins the ends of a side");
+      }
       // In the plane a chord may run through a third node (nodes in a line): it would pass a
       // node without ending there, so it is not drawn (in the chart the nodes lie on the circle).
       if (c && plane) {
@@ -242,14 +244,85 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     double t = std::atan2(nrm | (a % b), a | b);
     return t < 0 ? t + 2 * M_PI : t;
   };
-  Triangulation tri = chooseTriangulation(n, angle);
-  if (tri.worst <= -1) return R::failure(where + ": no partition of its " + std::to_string(n) + "-node polygon into triangles and quadrilaterals has every cell corner below 180 degrees" +
+  // The midpoint of the cell side between polygon vertices (or the hub) a and b (half way
+  // along its loop piece, cut path or chord) and the points one mean edge length either side of
+  // it along the side (its tangent there, at the scale of the quads beside it), ordered from the
+  // lower index to the higher; false when the chord is not drawn.
+  double mean_edge = 0;
+  for (auto e : disk.edges()) mean_edge += disk.calc_edge_length(e) / double(disk.n_edges());
+  const int m1 = n + 1;
+  struct SideMid {
+    Vec3 towards_first, mid, towards_second;
+  };
+  std::vector<SideMid> mid_at(size_t(m1) * size_t(m1));
+  std::vector<char> mid_state(size_t(m1) * size_t(m1), 0);  // 0 unknown, 1 known, 2 none
+  auto midOf = [&](int a, int b, SideMid& out_mid) {
+    auto key = std::minmax(a, b);
+    const size_t i = size_t(key.first) * size_t(m1) + size_t(key.second);
+    if (!mid_state[i]) {
+      mid_state[i] = 2;
+      std::vector<Vec3> pts;
+      if (isSideOf(a, b, n)) {
+        const int sk = b == (a + 1) % n ? a : b;
+        for (int v : side[size_t(sk)]) pts.push_back(point(v));
+        if (sk != key.first) std::reverse(pts.begin(), pts.end());
+      } else if (const SurfaceCurve* c = chord(key.first, key.second)) {
+        pts = positions(disk, *c);
+      }
+      if (pts.size() >= 2) {
+        const double len = polylineLength(pts), step = std::min(0.25 * len, mean_edge);
+        mid_at[i] = {alongPolyline(pts, 0.5 * len - step), alongPolyline(pts, 0.5 * len), alongPolyline(pts, 0.5 * len + step)};
+        mid_state[i] = 1;
+      }
+    }
+    out_mid = mid_at[i];
+    if (a > b) std::swap(out_mid.towards_first, out_mid.towards_second);  // towards a first
+    return mid_state[i] == 1;
+  };
+  // The corners the subdivision makes besides the cell's own: at each side's midpoint, where the
+  // spoke from the cell's centre (the mean of the midpoints) meets the side, and at the centre,
+  // between consecutive spokes. A spoke that meets its side at a grazing angle, or a centre
+  // outside the cell, gives a patch a corner near 180 degrees or beyond, and its map folds.
+  // Read with straight secants and spokes (the patch's own scale, not one edge length) in the
+  // tangent plane at the point (the corners' normals averaged).
+  auto patchScore = [&](const std::vector<int>& cell) {
+    const size_t k = cell.size();
+    std::vector<SideMid> M(k);
+    std::vector<Vec3> N(k);
+    Vec3 C(0, 0, 0), NC(0, 0, 0);
+    for (size_t j = 0; j < k; ++j) {
+      N[j] = normal(cell[j]), NC += N[j];
+      if (!midOf(cell[j], cell[(j + 1) % k], M[j])) return -1.0;
+      C += M[j].mid / double(k);
+    }
+    auto interior = [](const Vec3& at, const Vec3& next, const Vec3& prev, Vec3 nrm) {
+      nrm.normalize();
+      Vec3 a = next - at, b = prev - at;
+      a -= nrm * (a | nrm), b -= nrm * (b | nrm);
+      if (a.norm() == 0 || b.norm() == 0) return 2 * M_PI;
+      const double t = std::atan2(nrm | (a % b), a | b);
+      return t < 0 ? t + 2 * M_PI : t;
+    };
+    double w = 1;
+    for (size_t j = 0; j < k; ++j) {
+      // The patch at corner j + 1: X[j+1], M[j+1], C, M[j], counter-clockwise (side j runs from
+      // corner j to corner j + 1, its midpoint's towards_second towards corner j + 1).
+      const size_t j1 = (j + 1) % k;
+      const Vec3 nm0 = N[j] + N[j1], nm1 = N[j1] + N[(j + 2) % k];
+      w = std::min(w, cornerScore(interior(M[j1].mid, C, M[j1].towards_first, nm1)));
+      w = std::min(w, cornerScore(interior(C, M[j].mid, M[j1].mid, NC)));
+      w = std::min(w, cornerScore(interior(M[j].mid, M[j].towards_second, C, nm0)));
+    }
+    return w;
+  };
+  Triangulation tri = chooseTriangulation(n, angle, score_patches ? PatchScore(patchScore) : PatchScore());
+  if (tri.worst <= -1) return R::failure(where + ": no partition of its " + std::to_string(n) + "-node polygon into triangles and quadrilaterals has every cell and patch corner below 180 degrees" +
                                          (chord_error.empty() ? "" : " (" + chord_error + ")"));
 
   // The chosen chords split at their midpoints (3D half length), as disk curves and as arcs.
   const int hub_node = tri.hub ? sink.addNode(d.toInput(hub.value), false) : -1;
   auto nodeOf = [&](int k) { return k == n ? hub_node : sink.nodeAt(d.input_vertex[size_t(vertexOf(k))]); };
-  auto isSide = [&](int a, int b) { return a < n && b < n && (b == (a + 1) % n || a == (b + 1) % n); };
+  auto isSide = [&](int a, int b) { return isSideOf(a, b, n); };
   std::map<std::pair<int, int>, int> chord_mid;  // chord -> its midpoint node
   std::map<std::pair<int, int>, std::array<int, 2>> chord_halves;  // chord -> its halves in `halves`
   std::vector<SurfaceCurve> halves;

@@ -20,6 +20,9 @@ struct RegionCells {
 
 // Adds the region's chords, centres and spokes to `sink`; error naming `where` when its
 // polygon has fewer than three nodes, a side is no arc of `arcs`, or a segment leaves the disk.
-Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arcs, LayoutSink& sink, const std::string& where);
+// `score_patches`: cells are also scored by the corners their subdivision makes
+// (GeneralLayoutOptions::score_patch_corners).
+Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arcs, LayoutSink& sink, const std::string& where,
+                                    bool score_patches = false);
 
 }  // namespace isoquad::general

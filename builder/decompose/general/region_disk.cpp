@@ -162,6 +162,7 @@ Result<std::unique_ptr<RegionDisk>> regionDisk(const TriMesh& input, const Featu
   }
   if (out->planar) {
     const Vec3 e1 = (std::abs(mean[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)) % mean, u = e1.normalized(), w = mean % u;
+    out->plane_u = u, out->plane_w = w;
     for (auto v : disk.vertices()) out->plane_uv.emplace_back(disk.point(v) | u, disk.point(v) | w);
     out->plane_locator = std::make_unique<UvLocator>(disk, out->plane_uv);
   }

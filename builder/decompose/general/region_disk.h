@@ -31,6 +31,7 @@ struct RegionDisk {
   // region's plane as well, where a straight segment between two nodes is the shortest curve
   // (the disk's two copies of a cut path overlap there).
   bool planar = false;
+  Vec3 plane_u{0, 0, 0}, plane_w{0, 0, 0};  // the plane's axes: a point x is at (x | u, x | w)
   std::vector<Eigen::Vector2d> plane_uv;
   std::unique_ptr<UvLocator> plane_locator;
 
