@@ -196,32 +196,96 @@ Result<std::vector<MeshLoop>> matchLoops(std::vector<MeshLoop> loops, const std:
   return R::success(std::move(out));
 }
 
+namespace {
+
+// The assignment (rows to distinct columns, n x n) of least total cost (Hungarian method,
+// Kuhn-Munkres with potentials, O(n^3)); cost infinity: not allowed. Empty when none is finite.
+std::vector<int> leastCostAssignment(const std::vector<std::vector<double>>& cost) {
+  const size_t n = cost.size();
+  const double big = 1e300;
+  std::vector<double> u(n + 1, 0), v(n + 1, 0);
+  std::vector<size_t> p(n + 1, 0), way(n + 1, 0);  // p[j]: the row assigned to column j (1-based, 0: none)
+  for (size_t i = 1; i <= n; ++i) {
+    p[0] = i;
+    size_t j0 = 0;
+    std::vector<double> minv(n + 1, INFINITY);
+    std::vector<char> used(n + 1, 0);
+    do {
+      used[j0] = 1;
+      const size_t i0 = p[j0];
+      double delta = INFINITY;
+      size_t j1 = 0;
+      for (size_t j = 1; j <= n; ++j) {
+        if (used[j]) continue;
+        const double c = std::min(cost[i0 - 1][j - 1], big);
+        if (const double cur = c - u[i0] - v[j]; cur < minv[j]) minv[j] = cur, way[j] = j0;
+        if (minv[j] < delta) delta = minv[j], j1 = j;
+      }
+      for (size_t j = 0; j <= n; ++j)
+        if (used[j]) u[p[j]] += delta, v[j] -= delta;
+        else minv[j] -= delta;
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const size_t j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0);
+  }
+  std::vector<int> row_col(n, -1);
+  for (size_t j = 1; j <= n; ++j)
+    if (p[j]) {
+      if (!(cost[p[j] - 1][j - 1] < INFINITY)) return {};
+      row_col[p[j] - 1] = int(j - 1);
+    }
+  return row_col;
+}
+
+}  // namespace
+
 Result<std::vector<int>> matchByCentroidAndLength(const std::vector<Vec3>& centroids, const std::vector<double>& lengths,
                                                   const std::vector<Vec3>& ref_centroids,
                                                   const std::vector<double>& ref_lengths, const std::vector<int>& kinds,
                                                   const std::vector<int>& ref_kinds) {
   using R = Result<std::vector<int>>;
+  auto cost = [&](size_t r, size_t i) -> double {
+    if (!kinds.empty() && kinds[i] != ref_kinds[r]) return INFINITY;
+    return (centroids[i] - ref_centroids[r]).norm() + std::abs(lengths[i] - ref_lengths[r]) / (2 * M_PI);
+  };
   std::vector<int> out(ref_centroids.size(), -1), taken(centroids.size(), -1);
-  for (size_t r = 0; r < ref_centroids.size(); ++r) {
+  std::string conflict;
+  for (size_t r = 0; r < ref_centroids.size() && conflict.empty(); ++r) {
     double best = std::numeric_limits<double>::infinity();
     int bi = -1;
-    for (size_t i = 0; i < centroids.size(); ++i) {
-      if (!kinds.empty() && kinds[i] != ref_kinds[r]) continue;
-      const double d = (centroids[i] - ref_centroids[r]).norm() + std::abs(lengths[i] - ref_lengths[r]) / (2 * M_PI);
-      if (d < best) best = d, bi = int(i);
-    }
+    for (size_t i = 0; i < centroids.size(); ++i)
+      if (const double d = cost(r, i); d < best) best = d, bi = int(i);
     if (bi < 0) return R::failure("no candidate for reference loop " + std::to_string(r));
     if (taken[size_t(bi)] >= 0) {
       char buf[200];
       std::snprintf(buf, sizeof buf, "loop %d (centroid %.4g %.4g %.4g, length %.4g) is the nearest to both reference loops %d and %zu",
                     bi, centroids[size_t(bi)][0], centroids[size_t(bi)][1], centroids[size_t(bi)][2], lengths[size_t(bi)],
                     taken[size_t(bi)], r);
-      return R::failure(buf);
+      conflict = buf;
+      break;
     }
     taken[size_t(bi)] = int(r);
     out[r] = bi;
   }
-  return R::success(std::move(out));
+  if (conflict.empty()) return R::success(std::move(out));
+  // Two reference loops nearest to one candidate (coaxial rims that shift along their axis
+  // between instances): the one-to-one matching of least total cost, when it is plausible — no
+  // loop moved or changed size by more than its own radius (length / 2 pi), beyond which a
+  // candidate is no longer the same loop displaced. Where every loop has its own nearest
+  // candidate, that is the least-cost matching too, so the result is the same as above.
+  if (centroids.size() != ref_centroids.size()) return R::failure(conflict);
+  std::vector<std::vector<double>> c(ref_centroids.size(), std::vector<double>(centroids.size()));
+  for (size_t r = 0; r < c.size(); ++r)
+    for (size_t i = 0; i < centroids.size(); ++i) c[r][i] = cost(r, i);
+  const std::vector<int> m = leastCostAssignment(c);
+  if (m.empty()) return R::failure(conflict);
+  for (size_t r = 0; r < m.size(); ++r)
+    if (c[r][size_t(m[r])] > ref_lengths[r] / (2 * M_PI)) return R::failure(conflict);
+  return R::success(m);
 }
 
 SurfaceCurve loopCurve(const MeshLoop& loop) {

@@ -50,7 +50,9 @@ std::vector<int> loopPiece(const std::vector<int>& loop, int a, int b);
 Result<std::vector<MeshLoop>> meshLoops(const TriMesh& mesh, const FeatureGraph& features);
 // Returns, per reference loop r, the index of the candidate nearest to it by centroid distance
 // plus |length difference| / 2 pi, among candidates of the same kind (kinds empty: all one
-// kind); error naming the candidate when it is the nearest to two reference loops.
+// kind). Where one candidate is the nearest to two reference loops, the one-to-one matching of
+// least total cost, if no loop's cost in it exceeds its radius (length / 2 pi); else an error
+// naming the candidate.
 Result<std::vector<int>> matchByCentroidAndLength(const std::vector<Vec3>& centroids, const std::vector<double>& lengths,
                                                   const std::vector<Vec3>& ref_centroids,
                                                   const std::vector<double>& ref_lengths,

@@ -260,5 +260,19 @@ TEST(CastingLayout, ConcentricLoopsMatchByCentroidAndLength) {
       << bad.error;
 }
 
+TEST(CastingLayout, CoaxialRimsThatShiftMatchOneToOne) {
+  // Two rims on one axis, 2 apart, radius about 3 (a recess's top and floor): on the instance both
+  // sit 1.5 higher, so the lower one is nearest to both reference rims; the one-to-one matching
+  // of least cost pairs them in order.
+  const Vec3 a(0, 0, 0), b(0, 0, 2), up(0, 0, 1.5);
+  auto m = matchByCentroidAndLength({a + up, b + up}, {18.0, 19.0}, {a, b}, {18.5, 18.5});
+  ASSERT_TRUE(m) << m.error;
+  EXPECT_EQ(m.value, (std::vector<int>{0, 1}));
+  // The same with the candidates given the other way round.
+  auto swapped = matchByCentroidAndLength({b + up, a + up}, {19.0, 18.0}, {a, b}, {18.5, 18.5});
+  ASSERT_TRUE(swapped) << swapped.error;
+  EXPECT_EQ(swapped.value, (std::vector<int>{1, 0}));
+}
+
 }  // namespace
 }  // namespace isoquad
