@@ -316,7 +316,7 @@ Result<RegionCells> subdivideRegion(const RegionDisk& d, const EdgePathArcs& arc
     return w;
   };
   Triangulation tri = chooseTriangulation(n, angle, score_patches ? PatchScore(patchScore) : PatchScore());
-  if (tri.worst <= -1) return R::failure(where + ": no partition of its " + std::to_string(n) + "-node polygon into triangles and quadrilaterals has every cell and patch corner below 180 degrees" +
+  if (tri.worst <= -1) return R::failure(where + ": no partition of its " + std::to_string(n) + "-node polygon into triangles and quadrilaterals has every cell" + std::string(score_patches ? " and patch" : "") + " corner below 180 degrees" +
                                          (chord_error.empty() ? "" : " (" + chord_error + ")"));
 
   // The chosen chords split at their midpoints (3D half length), as disk curves and as arcs.
