@@ -45,8 +45,8 @@ int runBuild(int argc, char** argv) {
                 "convert CAD input (STEP, IGES) to that unit");
   a.flag("no-distance", "skip the two-sided distance in the quality table");
   a.option("layout", "HOW", "which construction lays out the reference: templates (the default), general (any genus-0\n"
-           "feature regions, docs/layout.md \"General construction\"; needs --transfer transport) or auto (the templates,\n"
-           "and the general construction for the whole mesh where they refuse)", std::string("templates"));
+           "feature regions, docs/layout.md \"General construction\"; needs --transfer transport) or auto (the templates and\n"
+           "the general construction for the whole mesh, each meshed, the better kept: docs/layout.md \"Candidate layouts\")", std::string("templates"));
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
@@ -114,6 +114,7 @@ int runBuild(int argc, char** argv) {
       printFeatureNotes(b.layout.feature_notes);
       std::printf("laid out by the %s%s%s\n", b.layout.construction == "general" ? "general construction" : "templates",
                   b.layout.construction_note.empty() ? "" : " (", b.layout.construction_note.empty() ? "" : (b.layout.construction_note + ")").c_str());
+      for (auto& line : candidateLines(b.layout.candidates)) std::printf("  %s\n", line.c_str());
       std::printf("instances get the layout by %s%s%s\n", b.layout.transfer.c_str(), b.layout.transfer_note.empty() ? "" : " (transport: ",
                   b.layout.transfer_note.empty() ? "" : (b.layout.transfer_note + ")").c_str());
       std::printf("layout: %zu nodes, %zu arcs, %zu patches, edge length %.6g\n\n%s\n", b.layout.layout.nodes.size(),

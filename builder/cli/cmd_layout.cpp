@@ -30,8 +30,8 @@ int runLayout(int argc, char** argv) {
   a.option("faces", "N", "target quad count instead of an edge length");
   a.option("lines-out", "FILE", "also write the layout as lines: .obj, .gltf or .glb");
   a.option("layout", "HOW", "which construction lays out the reference: templates (the default), general (any genus-0\n"
-           "feature regions, docs/layout.md \"General construction\"; needs --transfer transport) or auto (the templates,\n"
-           "and the general construction for the whole mesh where they refuse)", std::string("templates"));
+           "feature regions, docs/layout.md \"General construction\"; needs --transfer transport) or auto (the templates and\n"
+           "the general construction for the whole mesh, each meshed, the better kept: docs/layout.md \"Candidate layouts\")", std::string("templates"));
   a.option("transfer", "HOW", "how instances get the layout: replay (the layout rules re-run on each instance with the\n"
            "reference's choices, the default) or transport (the reference's layout carried by region-wise maps;\n"
            "docs/layout.md, \"Transport\")", std::string("replay"));
@@ -99,6 +99,7 @@ int runLayout(int argc, char** argv) {
                           {"edge_length", f.edge_length}, {"quads", quads},
                           {"transfer", f.transfer}, {"transfer_note", f.transfer_note},
                           {"construction", f.construction}, {"construction_note", f.construction_note},
+                          {"candidates", candidatesToJson(f.candidates)},
                           {"seconds", progress.elapsedSeconds()}};
       std::printf("%s\n", j.dump().c_str());
     } else {
@@ -107,6 +108,7 @@ int runLayout(int argc, char** argv) {
       printFeatureNotes(f.feature_notes);
       std::printf("  laid out by the %s%s%s\n", f.construction == "general" ? "general construction" : "templates",
                   f.construction_note.empty() ? "" : " (", f.construction_note.empty() ? "" : (f.construction_note + ")").c_str());
+      for (auto& line : candidateLines(f.candidates)) std::printf("  %s\n", line.c_str());
       std::printf("  instances get the layout by %s%s%s\n", f.transfer.c_str(), f.transfer_note.empty() ? "" : ": ", f.transfer_note.c_str());
       std::printf("layout: %zu nodes (%zu irregular), %zu arcs, %zu patches, %zu chords\n", f.layout.nodes.size(),
                   irregular, f.layout.arcs.size(), f.layout.patches.size(), chords);

@@ -53,6 +53,7 @@ Result<LayoutCurves> Builder::run() {
   if (auto direct = directLayout(regions.value)) {
     if (!direct->ok()) return R::failure(out_.regions[0] + ": " + direct->error);
     if (auto e = unusedFeaturePoint(); !e.empty()) return R::failure(e);
+    if (auto e = unusedRegionConstruction(); !e.empty()) return R::failure(e);
     return R::success(std::move(out_));
   }
   if (auto e = cornerRegions(regions.value); !e) return R::failure(e.error);
@@ -81,6 +82,7 @@ Result<LayoutCurves> Builder::run() {
   if (auto e = unusedFeaturePoint(); !e.empty()) return R::failure(e);
   for (size_t k = 0; k < loops_.size(); ++k)  // corner loops are in the layout as their sides
     if (loops_[k].sharp && !isCornerLoop(loops_[k]) && !hub_used[k]) out_.closed_sharp.push_back(loopCurve(loops_[k]));
+  if (auto e = unusedRegionConstruction(); !e.empty()) return R::failure(e);
   if (auto e = annuli(); !e) return R::failure(e.error);
   return R::success(std::move(out_));
 }
@@ -116,6 +118,16 @@ Status Builder::cutIntoPants(const FeatureRegions& regions) {
     const Region& g = regions.regions[size_t(order[k].second)];
     std::string& where = out_.regions[size_t(order[k].second)];
     LoopsScheme scheme = rec_ ? rec_->region_schemes[k] : opt_.templates.loops.scheme;
+    bool forced = false;
+    if (!rec_) {  // every loops-n scheme applies to a loops-n region (each may still refuse it)
+      std::vector<std::string> names = {schemeName(scheme)};
+      for (int s = 0; s < int(LoopsScheme::Count); ++s)
+        if (LoopsScheme(s) != scheme) names.push_back(schemeName(LoopsScheme(s)));
+      auto chosen = regionScheme(g, where, names);
+      if (!chosen) return Status::failure(chosen.error);
+      scheme = *parseScheme<LoopsScheme>(chosen.value);
+      forced = choices_.back().forced;
+    }
     if (scheme == LoopsScheme::Sectors) {
       auto s = apply(Construction::Sectors, inputFor(regions, g, where, sectors_used));
       if (s) {
@@ -123,9 +135,10 @@ Status Builder::cutIntoPants(const FeatureRegions& regions) {
         out_.record.region_schemes.push_back(scheme);
         continue;
       }
-      if (rec_ || !opt_.templates.loops.fallback) return Status::failure(s.error);
+      if (rec_ || forced || !opt_.templates.loops.fallback) return Status::failure(s.error);
       where += " (sectors do not apply: " + s.error + "; pants instead)";
       scheme = *opt_.templates.loops.fallback;
+      choices_.back().taken = schemeName(scheme);
     }
     if (rec_ && pants_used >= rec_->region_pants.size())
       return Status::failure(where + ": the layout records no pants decomposition for it");
@@ -196,6 +209,44 @@ Status Builder::nameCycleLoops(FeatureRegions& r) const {
     }
   }
   return Status::success({});
+}
+
+Result<std::string> Builder::regionScheme(const Region& g, const std::string& name, const std::vector<std::string>& names) {
+  std::vector<int> ids;
+  for (auto& l : g.loops) ids.push_back(l.mesh_loop);
+  std::sort(ids.begin(), ids.end());
+  RegionChoice c;
+  c.key = g.kind.name() + " loops ";
+  for (size_t i = 0; i < ids.size(); ++i) c.key += (i ? "," : "") + std::to_string(ids[i]);
+  c.region = name, c.constructions = names, c.taken = names.front();
+  if (auto it = opt_.region_constructions.find(c.key); it != opt_.region_constructions.end()) {
+    if (std::find(names.begin(), names.end(), it->second) == names.end()) {
+      std::string known;
+      for (auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      return Result<std::string>::failure(name + ": the construction \"" + it->second + "\" forced on \"" + c.key +
+                                          "\" is not one that applies to it (" + known + ")");
+    }
+    c.taken = it->second, c.forced = true;
+  }
+  // A region with one applicable scheme is no choice, but a config may still name it.
+  if (names.size() > 1 || c.forced) choices_.push_back(c);
+  return Result<std::string>::success(c.taken);
+}
+
+// The first region key of the options that named no region of this mesh (reference), as an
+// error; "" if none.
+std::string Builder::unusedRegionConstruction() const {
+  if (rec_) return "";
+  for (auto& [key, construction] : opt_.region_constructions) {
+    bool met = false;
+    for (auto& c : choices_) met = met || c.key == key;
+    if (met) continue;
+    std::string known;
+    for (auto& c : choices_) known += (known.empty() ? "" : "; ") + c.key;
+    return "a construction (" + construction + ") is forced on region \"" + key + "\", which this mesh has not" +
+           (known.empty() ? std::string(" (it has no region with a choice of construction)") : " (regions with a choice: " + known + ")");
+  }
+  return "";
 }
 
 std::string Builder::join(const std::vector<RegionKind>& v) {
@@ -359,8 +410,11 @@ void Builder::sideArc(std::vector<int> side, bool sharp) {
 
 namespace isoquad {
 
-Result<LayoutCurves> decomposeReference(TriMesh& mesh, const DecomposeOptions& options) {
-  return detail::Builder(mesh, options, nullptr).run();
+Result<LayoutCurves> decomposeReference(TriMesh& mesh, const DecomposeOptions& options, std::vector<RegionChoice>* choices) {
+  detail::Builder b(mesh, options, nullptr);
+  auto r = b.run();
+  if (choices) *choices = b.choices();
+  return r;
 }
 
 Result<LayoutCurves> decomposeReplay(TriMesh& mesh, const DecomposeOptions& options, const DecompositionRecord& record) {

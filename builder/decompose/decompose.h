@@ -16,6 +16,7 @@
 // its hub (pant_corner_hub.h); other corner counts and other region classes stop with an
 // error saying so.
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,20 @@ struct DecomposeOptions {
   PantsCriterion pants_criterion = PantsCriterion::Length;
   CutPantOptions cut_pant;
   AnnulusOptions annulus;
+  // Reference only: per region key (RegionChoice::key), the construction it takes instead of
+  // the template's (a family config's forced choice, or a candidate being tried); a key that
+  // names no region with that construction among its choices is an error.
+  std::map<std::string, std::string> region_constructions;
+};
+
+// A region where more than one construction applies (on the reference): the choices the
+// builder had and the one it took. Candidate layouts (family/candidate_layouts.h) try each.
+struct RegionChoice {
+  std::string key;     // the region's kind and sorted mesh loop ids: "pant loops 0,1,3"
+  std::string region;  // the region as messages name it (describeRegions)
+  std::vector<std::string> constructions;  // the schemes that apply, the template's first
+  std::string taken;   // the one used (the template's, its fallback, or the forced one)
+  bool forced = false; // taken from DecomposeOptions::region_constructions
 };
 
 // A loops-n region split into sectors (loops_sectors.h): its inner and outer loop (ids) and
@@ -141,7 +156,10 @@ struct LayoutCurves {
 };
 
 // Returns the layout curves of the reference mesh, choosing every combinatorial option.
-Result<LayoutCurves> decomposeReference(TriMesh& mesh, const DecomposeOptions& options);
+// `choices`, when given, receives the regions where several constructions apply, in the order
+// they were laid out: also when the layout fails (those met before the failure).
+Result<LayoutCurves> decomposeReference(TriMesh& mesh, const DecomposeOptions& options,
+                                        std::vector<RegionChoice>* choices = nullptr);
 // Returns the layout curves of an instance, replaying `record`; error when its feature graph
 // or regions differ from the reference's.
 Result<LayoutCurves> decomposeReplay(TriMesh& mesh, const DecomposeOptions& options, const DecompositionRecord& record);

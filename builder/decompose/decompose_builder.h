@@ -26,6 +26,8 @@ class Builder {
   Builder(TriMesh& mesh, const DecomposeOptions& o, const DecompositionRecord* rec)
       : mesh_(mesh), opt_(o), rec_(rec), tol_(1e-7 * boundingBoxDiagonal(mesh)) {}
   Result<LayoutCurves> run();
+  // The regions where several constructions applied (reference), as far as run() got.
+  const std::vector<RegionChoice>& choices() const { return choices_; }
 
  private:
   // decompose.cpp
@@ -39,6 +41,10 @@ class Builder {
   int addNode(const SurfacePoint& p, bool sharp);
   void addArc(SurfaceCurve c, int from, int to, bool sharp);
   std::string loopName(int id) const;
+  // Reference: the scheme named `names[0]` (the template's) unless the options force another
+  // of `names` for region g (key from its kind and sorted loop ids); the choice is recorded.
+  Result<std::string> regionScheme(const Region& g, const std::string& name, const std::vector<std::string>& names);
+  std::string unusedRegionConstruction() const;
   // What a construction sees of region g (its patch in `regions`).
   RegionInput inputFor(const FeatureRegions& regions, const Region& g, const std::string& name, size_t index) const;
   // Runs construction c and commits its pieces; the new pieces' node ids are returned.
@@ -87,6 +93,7 @@ class Builder {
   std::vector<Vec3> cycle_areas_;   // vector area of cycle k as run on the input (handle_sides.h)
   std::vector<char> cycle_handle_;  // cycle k is a handle loop: its two sides are loops L + k and L + C + k
   std::vector<char> feature_used_;     // per config feature point: a pant's hub took it
+  std::vector<RegionChoice> choices_;  // regions with several applicable constructions (reference)
   LayoutCurves out_;
 };
 

@@ -3,6 +3,7 @@
 #include "decompose/decompose_builder.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -101,9 +102,18 @@ Status Builder::pants(const FeatureRegions& regions, std::vector<char>& hub_used
     hub_used[size_t(hub)] = 1;
     const std::vector<Vec3> points = featurePointsOf(hub);
     const bool corner_hub = isCornerLoop(loops_[size_t(hub)]);
-    const PantScheme scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k]
-                              : corner_hub                          ? opt_.templates.pant.corner_hub
-                                                                    : opt_.templates.pant.scheme;
+    PantScheme scheme = rec_ && k < rec_->pant_schemes.size() ? rec_->pant_schemes[k]
+                        : corner_hub                          ? opt_.templates.pant.corner_hub
+                                                              : opt_.templates.pant.scheme;
+    if (!rec_) {  // the other schemes for this hub: corner-grid and four-cuboid, or four-cuboid and hub-ring
+      std::vector<std::string> names = {schemeName(scheme)};
+      for (PantScheme s : corner_hub ? std::array{PantScheme::CornerGrid, PantScheme::FourCuboid}
+                                     : std::array{PantScheme::FourCuboid, PantScheme::HubRing})
+        if (s != scheme) names.push_back(schemeName(s));
+      auto chosen = regionScheme(g, name, names);
+      if (!chosen) return Status::failure(chosen.error);
+      scheme = *parseScheme<PantScheme>(chosen.value);
+    }
     if (!points.empty() && scheme != PantScheme::FourCuboid)
       return Status::failure(name + ": " + std::to_string(points.size()) + " feature points lie nearest its hub loop " +
                              std::to_string(hub) + ", but its scheme " + schemeName(scheme) + (corner_hub ? " (a corner-loop hub)" : "") +

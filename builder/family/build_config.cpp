@@ -27,7 +27,7 @@ LayoutRequest readBuildConfig(const std::string& path) {
   nlohmann::json j = readJson(path);
   LayoutRequest r;
   if (!j.is_object()) throw LayoutError(path + ": the config must be a JSON object");
-  static const char* known[] = {"sharp_angle_deg", "sharp_band_deg", "dangling_min_length", "match_distance", "corner_turn_deg", "edge_length", "faces", "hub_near", "feature_points", "pants_criterion", "templates", "note"};
+  static const char* known[] = {"sharp_angle_deg", "sharp_band_deg", "dangling_min_length", "match_distance", "corner_turn_deg", "edge_length", "faces", "hub_near", "feature_points", "pants_criterion", "templates", "constructions", "candidates", "note"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return it.key() == k; }) == std::end(known))
       throw LayoutError(path + ": unknown field \"" + it.key() + "\"");
@@ -72,6 +72,20 @@ LayoutRequest readBuildConfig(const std::string& path) {
       r.options.feature_points.push_back(Vec3(h[0].get<double>(), h[1].get<double>(), h[2].get<double>()));
     }
   }
+  // Candidate layouts (candidate_layouts.h): "candidates": false keeps the templates' rules;
+  // "constructions" forces one per region, keyed as layout.json's family.candidates names it.
+  if (j.contains("candidates")) {
+    if (!j["candidates"].is_boolean()) throw LayoutError(path + ": \"candidates\" must be true or false");
+    r.candidates = j["candidates"].get<bool>();
+  }
+  if (j.contains("constructions")) {
+    const auto& c = j["constructions"];
+    if (!c.is_object()) throw LayoutError(path + ": \"constructions\" must be an object {\"<region>\": \"<construction>\"} (regions as layout.json's family.candidates names them, e.g. \"pant loops 0,1,3\")");
+    for (auto it = c.begin(); it != c.end(); ++it) {
+      if (!it.value().is_string()) throw LayoutError(path + ": \"constructions\".\"" + it.key() + "\" must be a construction's name");
+      r.options.region_constructions[it.key()] = it.value().get<std::string>();
+    }
+  }
   if (j.contains("templates")) {
     nlohmann::json doc = j["templates"];
     std::string source = path + ": templates";
@@ -84,6 +98,8 @@ LayoutRequest readBuildConfig(const std::string& path) {
     auto t = parseTemplates(doc, source);
     if (!t) throw LayoutError(t.error);
     r.options.templates = t.value;
+    // A config that gives its templates asks for their schemes: no candidates unless it says so.
+    if (!j.contains("candidates")) r.candidates = false;
   }
   return r;
 }

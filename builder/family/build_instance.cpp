@@ -3,7 +3,7 @@
 
 #include <chrono>
 
-#include "decompose/general/general_layout.h"
+#include "family/candidate_layouts.h"
 #include "family/carried_quads.h"
 #include "layout/arc_counts.h"
 #include "layout/layout_checks.h"
@@ -56,12 +56,6 @@ std::string firstFold(const QuadMesh& quads) {
   return "";
 }
 
-LayoutCheckOptions checks(const TriMesh& mesh) {
-  LayoutCheckOptions o;
-  o.expected_euler = int(computeTopology(mesh).euler);
-  return o;
-}
-
 }  // namespace
 
 TriMesh readInstanceMesh(const std::string& path, const ComponentChoice& component, const ReadOptions& read) {
@@ -86,36 +80,25 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
     options.features.reference = featureReference(mesh, options.features);
   if (request.layout != "templates" && request.layout != "general" && request.layout != "auto")
     throw LayoutError(name + ": unknown layout construction \"" + request.layout + "\" (known: templates, general, auto)");
-  Result<LayoutCurves> curves;
-  std::string construction = request.layout, construction_note;
-  if (request.layout != "general") curves = decomposeReference(mesh, options);
-  if (request.layout == "general" || (request.layout == "auto" && !curves)) {
-    if (request.layout == "auto") construction_note = "the templates refuse: " + curves.error;
-    construction = "general";
-    curves = generalLayout(mesh, options);
-    // Straight chords in flat regions are the better layout, the circle chart's the safer one
-    // (convex cells): when the first does not embed, the second is taken.
-    if (curves && !embedLayout(mesh, curves.value)) {
-      GeneralLayoutOptions chart;
-      chart.planar_chords = false;
-      if (auto c = generalLayout(mesh, options, chart); c && embedLayout(mesh, c.value)) curves = std::move(c);
-    }
-    if (curves && request.transfer != "transport")
-      throw LayoutError(name + ": " + curves.value.record.general_regions.front() +
-                        ": laid out by the general construction: use --transfer transport");
-  } else {
-    construction = "templates";
-  }
-  if (!curves) throw LayoutError(name + ": " + curves.error);
-  if (regions) *regions = curves.value.regions;
-  auto e = embed(mesh, curves.value, name);
+  CandidateRequest want;
+  want.layout = request.layout;
+  want.transport = request.transfer == "transport";
+  want.score = request.candidates;
+  want.sizing.faces = request.faces;
+  want.sizing.edge_length = request.edge_length ? *request.edge_length : 0.01 * boundingBoxDiagonal(mesh);
+  ChosenLayout chosen = chooseLayout(mesh, options, want);
+  if (!chosen.curves) throw LayoutError(name + ": " + chosen.curves.error);
+  const LayoutCurves& curves = chosen.curves.value;
+  if (regions) *regions = curves.regions;
+  auto e = chosen.embedded ? chosen.embedded : embed(mesh, curves, name);
   FamilyLayout f;
   f.layout = e->layout;
-  f.record = curves.value.record;
+  f.record = curves.record;
   f.options = options;
-  f.feature_notes = curves.value.feature_notes;
-  f.construction = construction;
-  f.construction_note = construction_note;
+  f.feature_notes = curves.feature_notes;
+  f.construction = chosen.construction;
+  f.construction_note = chosen.note;
+  f.candidates = std::move(chosen.regions);
   f.component = request.component;
   f.reference = name;
   if (request.transfer != "transport" && request.transfer != "replay")
@@ -133,12 +116,12 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
     setCounts(f.layout, countsForFaceCount(f.layout, *request.faces));
     f.edge_length = 0;
   } else {
-    f.edge_length = request.edge_length ? *request.edge_length : 0.01 * boundingBoxDiagonal(mesh);
+    f.edge_length = want.sizing.edge_length;
     setCounts(f.layout, countsForEdgeLength(f.layout, f.edge_length));
   }
-  requireValidLayout(f.layout, name, checks(mesh));
+  requireValidLayout(f.layout, name, layoutChecksFor(mesh));
   if (e->flipped) throw LayoutError(name + ": " + std::to_string(e->flipped) + " triangles flip in the patch maps");
-  if (f.transfer == "transport") prepareFamilyTransport(f, mesh, curves.value);
+  if (f.transfer == "transport") prepareFamilyTransport(f, mesh, curves);
   return f;
 }
 
@@ -182,7 +165,7 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   }
   if (embedded) *embedded = e->layout;
   applyReferenceCounts(family.layout, e->layout, name);
-  requireValidLayout(e->layout, name, checks(mesh));
+  requireValidLayout(e->layout, name, layoutChecksFor(mesh));
   out.flipped = e->flipped;
   std::vector<PatchMap> maps;
   ExtractOptions extract;

@@ -23,9 +23,12 @@ struct LayoutRequest {
   std::string transfer = "replay";     // how instances get the layout (replay_layout.h)
   std::string map_strain = "l2";       // transport: how its maps measure strain (FamilyLayout::map_strain)
   // Which construction lays out the reference: "templates" (decompose.h), "general"
-  // (decompose/general/general_layout.h, needs the transport) or "auto" (the templates, and
-  // the general construction for the whole mesh when the templates refuse it).
+  // (decompose/general/general_layout.h, needs the transport) or "auto" (the templates and
+  // the general construction for the whole mesh, the better trial mesh kept; family/candidate_layouts.h).
   std::string layout = "templates";
+  // Candidate layouts: where several constructions apply to a region, each is meshed on the
+  // reference and the best kept (family/candidate_layouts.h); false: the templates' rules.
+  bool candidates = true;
   std::string param = "patch-maps";    // how instances are mapped (FamilyLayout::param)
   ComponentChoice component;           // of a mesh with several components, the one meshed
 };

@@ -72,6 +72,7 @@ void saveFamilyLayout(const FamilyLayout& f, const std::string& path) {
   if (!f.feature_notes.empty()) fam["feature_notes"] = f.feature_notes;
   fam["construction"] = f.construction;
   if (!f.construction_note.empty()) fam["construction_note"] = f.construction_note;
+  if (!f.candidates.empty()) fam["candidates"] = candidatesToJson(f.candidates);
   if (f.component.chosen()) fam["component"] = componentChoiceText(f.component);
   fam["transfer"] = f.transfer;
   if (!f.transfer_note.empty()) fam["transfer_note"] = f.transfer_note;
@@ -134,6 +135,9 @@ FamilyLayout loadFamilyLayout(const std::string& path) {
   auto t = parseTemplates(fam.value("templates", nlohmann::json()), path + ": family.templates");
   if (!t) throw LayoutError(t.error);
   f.options.templates = t.value;
+  auto cands = candidatesFromJson(fam.value("candidates", nlohmann::json()), path);
+  if (!cands) throw LayoutError(cands.error);
+  f.candidates = std::move(cands.value);
   auto r = recordFromJson(fam.value("decomposition", nlohmann::json()), path);
   if (!r) throw LayoutError(r.error);
   f.record = std::move(r.value);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "decompose/decompose.h"
+#include "family/candidate_layouts.h"
 #include "family/carried_quads.h"
 #include "layout/quad_layout.h"
 #include "mesh/components.h"
@@ -37,6 +38,7 @@ struct FamilyLayout {
   std::vector<std::string> feature_notes;  // the reference's feature decision: curves dropped or kept
   std::string construction = "templates";  // which construction laid out the reference: templates or general
   std::string construction_note;           // with --layout auto: why the templates were not used
+  std::vector<RegionCandidates> candidates;  // per region with a choice: the candidates' scores and the one kept
   // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default),
   // "global" (one seamless parameterization, param/global_layout_maps.h, nodes and arcs where
   // the transfer put them), "global-opt" (the same after layout embedding optimization,

@@ -44,6 +44,7 @@ LayoutRequest pantsRequest() {
   LayoutRequest r = request();
   r.options.templates.loops.scheme = LoopsScheme::Pants;
   r.options.templates.loops.fallback = std::nullopt;
+  r.candidates = false;  // the template's scheme, not the better-scoring candidate (family/candidate_layouts.h)
   return r;
 }
 
@@ -140,6 +141,7 @@ TEST(CastingLayout, SectorsFallBackToPantsWhereTheyDoNotApply) {
   EXPECT_TRUE(f.record.region_sectors.empty());
   LayoutRequest strict = request();
   strict.options.templates.loops.fallback = std::nullopt;
+  strict.candidates = false;  // sectors refused without a fallback, not replaced by the pants candidate
   TriMesh again = test::makeSphereWithHoles(8, test::centredHoles(8, 4));
   try {
     layoutReference(again, strict, "sphere4");

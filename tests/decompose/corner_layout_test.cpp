@@ -401,6 +401,7 @@ TEST(CornerLayout, RoundHolePlateRimNodesKeepTheirDirectionsOnAnInstance) {
   TriMesh ref = roundHolePlate(0.45, 0.45, sep);
   LayoutRequest r = coarse(0.1);
   r.options.templates.pant.corner_hub = PantScheme::FourCuboid;  // the box corners' arcs run to the holes there
+  r.candidates = false;  // the template's scheme, not the better-scoring candidate (family/candidate_layouts.h)
   FamilyLayout f = layoutReference(ref, r, "plate");
   TriMesh other = roundHolePlate(0.3, 0.6, 2.3, 40, 6);  // other radii, separation and triangulation
   InstanceQuads a = meshInstance(ref, f, "plate", false);
@@ -470,6 +471,7 @@ TEST(CornerLayout, RoundHolePlateCornerGridReplaysWithSquareQuads) {
   // The four-cuboid corner hub on the same meshes: its long trapezoids bend many more quads.
   LayoutRequest r4 = coarse(0.1);
   r4.options.templates.pant.corner_hub = PantScheme::FourCuboid;
+  r4.candidates = false;  // the template's scheme, not the better-scoring candidate (family/candidate_layouts.h)
   FamilyLayout f4 = layoutReference(ref, r4, "plate");
   // Its layout.json loads again: every pant records corner fractions (a corner hub's 1/4, 1/4).
   const std::string path4 = ::testing::TempDir() + "/corner_hub_cuboid_layout.json";

@@ -20,6 +20,7 @@ LayoutRequest fourCuboidRequest() {
   LayoutRequest r;
   r.edge_length = 0.1;
   r.options.templates.pant.scheme = PantScheme::FourCuboid;
+  r.candidates = false;  // the template's scheme, not the better-scoring candidate (family/candidate_layouts.h)
   return r;
 }
 

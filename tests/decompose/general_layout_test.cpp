@@ -284,9 +284,21 @@ TEST(GeneralLayout, AutoTakesTheTemplatesWhereTheyApply) {
   TriMesh m = test::makeDisk(24, 6);  // a smooth disk: the O-grid template
   LayoutRequest r = general(0.1);
   r.layout = "auto";
+  r.candidates = false;  // the rule: templates where they apply
   FamilyLayout f = layoutReference(m, r, "disk");
   EXPECT_EQ(f.construction, "templates");
   EXPECT_TRUE(f.record.general_regions.empty());
+  // Scored (family/candidate_layouts.h): both meshed, the better trial mesh kept and recorded.
+  r.candidates = true;
+  FamilyLayout s = layoutReference(m, r, "disk");
+  ASSERT_EQ(s.candidates.size(), 1u);
+  const RegionCandidates& c = s.candidates[0];
+  EXPECT_EQ(c.region, "mesh");
+  ASSERT_EQ(c.candidates.size(), 2u);
+  ASSERT_TRUE(c.candidates[0].ok() && c.candidates[1].ok()) << c.candidates[0].failure << c.candidates[1].failure;
+  EXPECT_EQ(c.chosen, betterTrial(c.candidates[1], c.candidates[0]) ? "general" : "templates");
+  EXPECT_EQ(s.construction, c.chosen);
+  EXPECT_EQ(s.record.general_regions.empty(), c.chosen == "templates");
   TriMesh k = cornerDisk(3);  // no template for a 3-corner disk inside... the whole mesh: general
   FamilyLayout g = layoutReference(k, r, "disk3");
   EXPECT_EQ(g.construction, "general");

@@ -17,6 +17,7 @@ LayoutRequest coarse() {
   LayoutRequest r;
   r.edge_length = 0.1;
   r.options.templates.pant.scheme = PantScheme::HubRing;  // these tests are about hub-ring (the default is four-cuboid)
+  r.candidates = false;  // the template's scheme, not the better-scoring four-cuboid (family/candidate_layouts.h)
   return r;
 }
 
