@@ -45,6 +45,7 @@ Trial runTrial(const TriMesh& mesh, const std::string& construction, const Trial
     t.embedded = m.value.embedded;
     t.score.sj_min = m.value.quality.sj_min, t.score.sj_mean = m.value.quality.sj_mean;
     t.score.quads = m.value.quality.quads, t.score.irregular_nodes = m.value.irregular_nodes;
+    t.score.angle_dev_max = m.value.quality.angle_dev_max, t.score.angle_dev_mean = m.value.quality.angle_dev_mean;
   }
   t.score.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return t;
@@ -234,6 +235,7 @@ nlohmann::json candidatesToJson(const std::vector<RegionCandidates>& regions) {
         j["failed"] = c.failure;
       } else {
         j["sj_min"] = c.sj_min, j["sj_mean"] = c.sj_mean, j["quads"] = c.quads, j["irregular_nodes"] = c.irregular_nodes;
+        j["angle_dev_max"] = c.angle_dev_max, j["angle_dev_mean"] = c.angle_dev_mean;
       }
       if (r.how != "rule") j["seconds"] = c.seconds;
       cs.push_back(std::move(j));
@@ -264,6 +266,7 @@ Result<std::vector<RegionCandidates>> candidatesFromJson(const nlohmann::json& j
         s.failure = c.value("failed", std::string());
         s.sj_min = c.value("sj_min", 0.0), s.sj_mean = c.value("sj_mean", 0.0);
         s.quads = c.value("quads", size_t(0)), s.irregular_nodes = c.value("irregular_nodes", size_t(0));
+        s.angle_dev_max = c.value("angle_dev_max", 0.0), s.angle_dev_mean = c.value("angle_dev_mean", 0.0);
         s.seconds = c.value("seconds", 0.0);
         rc.candidates.push_back(std::move(s));
       }

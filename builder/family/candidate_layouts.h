@@ -22,6 +22,8 @@ struct CandidateScore {
   std::string failure;       // empty: scored
   double sj_min = 0, sj_mean = 0;
   size_t quads = 0, irregular_nodes = 0;
+  // Distortion, recorded (not ranked): the quads' largest and mean |corner angle - 90| in degrees.
+  double angle_dev_max = 0, angle_dev_mean = 0;
   double seconds = 0;  // layout + trial mesh
   bool ok() const { return failure.empty(); }
 };

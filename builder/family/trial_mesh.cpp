@@ -25,6 +25,7 @@ Result<TrialMesh> trialMesh(const TriMesh& mesh, const LayoutCurves& curves, con
     requireValidLayout(layout, "the layout", layoutChecksFor(mesh));
     std::vector<PatchMap> maps;
     for (size_t p = 0; p < layout.patches.size(); ++p) maps.push_back(e.value->patchMap(int(p)));
+    // No distance to the input: it costs 5-15 times the rest of the trial (docs/layout.md).
     out.quality = elementQuality(extractQuads(layout, maps));
   } catch (const std::exception& err) {  // LayoutError, or a patch map's point outside its domain
     return R::failure(err.what());

@@ -64,6 +64,8 @@ TEST(CandidateLayouts, BothSchemesOfAPantAreScoredAndTheBetterKept) {
     EXPECT_NEAR(q.quality.sj_min, s->sj_min, 1e-9) << s->construction;
     EXPECT_NEAR(q.quality.sj_mean, s->sj_mean, 1e-9) << s->construction;
     EXPECT_EQ(q.quads.quads.size(), s->quads) << s->construction;
+    EXPECT_NEAR(q.quality.angle_dev_mean, s->angle_dev_mean, 1e-9) << s->construction;
+    EXPECT_NEAR(q.quality.angle_dev_max, s->angle_dev_max, 1e-9) << s->construction;
   }
 }
 
