@@ -36,6 +36,7 @@ Trial runTrial(const TriMesh& mesh, const std::string& construction, const Trial
   const auto t0 = Clock::now();
   Trial t;
   t.score.construction = construction;
+  t.score.meshed = true;
   t.curves = make();
   if (!t.curves) {
     t.score.failure = t.curves.error;
@@ -230,14 +231,13 @@ nlohmann::json candidatesToJson(const std::vector<RegionCandidates>& regions) {
     nlohmann::json cs = nlohmann::json::array();
     for (const CandidateScore& c : r.candidates) {
       nlohmann::json j = {{"construction", c.construction}};
-      if (r.how == "rule") {  // not meshed
-      } else if (!c.ok()) {
+      if (!c.ok()) {
         j["failed"] = c.failure;
-      } else {
+      } else if (c.meshed) {
         j["sj_min"] = c.sj_min, j["sj_mean"] = c.sj_mean, j["quads"] = c.quads, j["irregular_nodes"] = c.irregular_nodes;
         j["angle_dev_max"] = c.angle_dev_max, j["angle_dev_mean"] = c.angle_dev_mean;
       }
-      if (r.how != "rule") j["seconds"] = c.seconds;
+      if (c.meshed) j["seconds"] = c.seconds;
       cs.push_back(std::move(j));
     }
     out.push_back({{"region", r.region}, {"description", r.description}, {"chosen", r.chosen}, {"how", r.how}, {"candidates", cs}});
@@ -268,6 +268,7 @@ Result<std::vector<RegionCandidates>> candidatesFromJson(const nlohmann::json& j
         s.quads = c.value("quads", size_t(0)), s.irregular_nodes = c.value("irregular_nodes", size_t(0));
         s.angle_dev_max = c.value("angle_dev_max", 0.0), s.angle_dev_mean = c.value("angle_dev_mean", 0.0);
         s.seconds = c.value("seconds", 0.0);
+        s.meshed = c.contains("seconds");
         rc.candidates.push_back(std::move(s));
       }
       out.push_back(std::move(rc));
@@ -282,8 +283,8 @@ std::vector<std::string> candidateLines(const std::vector<RegionCandidates>& reg
   std::vector<std::string> lines;
   for (const RegionCandidates& r : regions) {
     std::string s = r.region + ": " + r.chosen + " (" + r.how;
-    if (r.how != "rule")
-      for (const CandidateScore& c : r.candidates)
+    for (const CandidateScore& c : r.candidates)
+      if (c.meshed || !c.ok())
         s += "; " + c.construction + " " + (c.ok() ? scoreText(c) : "failed: " + (c.failure.size() > 200 ? c.failure.substr(0, 200) + "..." : c.failure));
     lines.push_back(s + ")");
   }

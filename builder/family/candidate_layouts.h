@@ -25,6 +25,7 @@ struct CandidateScore {
   // Distortion, recorded (not ranked): the quads' largest and mean |corner angle - 90| in degrees.
   double angle_dev_max = 0, angle_dev_mean = 0;
   double seconds = 0;  // layout + trial mesh
+  bool meshed = false;  // a trial was made (false: chosen by rule or forced without scoring)
   bool ok() const { return failure.empty(); }
 };
 

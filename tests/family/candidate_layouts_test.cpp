@@ -175,6 +175,9 @@ TEST(CandidateLayouts, WithoutScoringTheTemplateRuleChooses) {
   EXPECT_EQ(f.candidates[0].how, "rule");
   EXPECT_EQ(f.candidates[0].chosen, "hub-ring");
   EXPECT_EQ(f.record.pant_schemes.at(0), PantScheme::HubRing);
+  const nlohmann::json j = candidatesToJson(f.candidates);  // nothing meshed, no score written
+  EXPECT_FALSE(j[0]["candidates"][0].contains("sj_min")) << j.dump();
+  EXPECT_FALSE(f.candidates[0].candidates[0].meshed);
 }
 
 TEST(CandidateLayouts, ScoreRuleMinimumFirstThenMean) {
