@@ -76,8 +76,8 @@ int runMesh(int argc, char** argv) {
       std::printf("isoquad mesh: %s -> %s\n%s\n%s\n", path.c_str(), out.c_str(), qualityTableHeader().c_str(),
                   qualityTableRow(q).c_str());
       if (globalParam(q.param))
-        std::printf("global parameterization: %zu cones, %zu folded triangles, %.3g s\n", q.param_cones, q.param_folds,
-                    q.param_seconds);
+        std::printf("global parameterization: %zu cones, %zu folded triangles, %zu coordinates pinned to the patch maps, %.3g s\n",
+                    q.param_cones, q.param_folds, q.param_pinned, q.param_seconds);
       if (q.param == "global-opt")
         std::printf("embedding optimization: %d iterations kept, %zu node moves, energy %.4g -> %.4g, %.3g s%s%s\n",
                     q.embedding.iterations, q.embedding.moves, q.embedding.initial_energy, q.embedding.final_energy,

@@ -44,6 +44,7 @@ struct InstanceQuads {
   std::string param = "patch-maps";  // how the patches were mapped (FamilyLayout::param)
   size_t param_folds = 0;             // global: flipped triangles of the seamless parameterization
   size_t param_cones = 0;             // global: the cut's cones (irregular nodes and corners)
+  size_t param_pinned = 0;            // global: coordinates pinned to the per-patch maps to remove folds
   double param_seconds = 0;           // global: field + cut + solve + locators
   EmbeddingReport embedding;          // "global": the layout embedding optimization
 };

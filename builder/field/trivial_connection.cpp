@@ -159,7 +159,13 @@ Result<TrivialConnection> solveTrivialConnection(const TriMesh& mesh, const Conn
       r.coef[col[e]] += crossingSign(mesh, h);
       turn -= crossingSign(mesh, h) * c.kappa[e];
     }
-    r.target = wrapAngle(turn, kQuarter) - kQuarter * sector_shift[si];
+    // The turn is known only up to quarter turns; which one is meant is the sector's count q:
+    // the field turns by the corner angle less q quarters. Taking the representative nearest
+    // that (not the one nearest 0 and then the shift) matters where the angle is an odd
+    // multiple of 45deg: there the nearest-0 choice is a tie that rounding decides either way,
+    // one quarter off in a sector of exactly such a corner (a 45deg or 135deg corner).
+    const double nominal = s.angle - kQuarter * (cornerQuarters(s.angle) + sector_shift[si]);
+    r.target = nominal + wrapAngle(turn - nominal, kQuarter);
     r.region = s.region;
     rows.push_back(std::move(r));
   }

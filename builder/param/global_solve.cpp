@@ -218,6 +218,21 @@ Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* rela
     const UV p{std::round(dev[size_t(w0)][0]), std::round(dev[size_t(w0)][1])};
     sin.soft.push_back({af, ab, maps[size_t(af)]->inverse()(p), relaxed->anchor_weight});
   }
+  // Constrained, the per-patch maps developed keep every constraint (the nodes' integer points,
+  // the arcs' iso-values, the translations read off them): folds that reweighting leaves are
+  // pinned to them locally. Relaxed, their arcs are not the map's, so no reference.
+  if (!relaxed) sin.reference = dev;
+  // Faces whose refined triangle has its three corners on one arc (an arc inserted into a coarse
+  // mesh can turn inside a triangle): every map in which that arc is an iso-line flattens it,
+  // the per-patch maps too, so its flips (or its split children's) are no folds.
+  sin.flat_face.assign(M.n_faces(), 0);
+  for (auto f : M.faces()) {
+    std::array<UV, 3> r{};
+    int i = 0;
+    for (auto h : Ref.fh_range(FaceHandle(S.face_origin[size_t(f.idx())]))) r[size_t(i++)] = refined_uv[size_t(h.idx())];
+    const double area = (r[1][0] - r[0][0]) * (r[2][1] - r[0][1]) - (r[1][1] - r[0][1]) * (r[2][0] - r[0][0]);
+    sin.flat_face[size_t(f.idx())] = std::abs(area) < 1e-12;
+  }
   auto param = solveSeamless(M, C, sin);
   if (!param) return R::failure(where + param.error);
   g.param = std::move(param.value);

@@ -35,6 +35,30 @@ TriMesh makeRhombus(int n) {
   return m;
 }
 
+// Flat right trapezoid (0,0), (2,0), (1,1), (0,1) -- corners of 90, 45, 135, 90 degrees --
+// from an n x n grid, each cell split at its centre (so every corner has a fan of two
+// triangles), rotated by `turn` radians in its plane.
+TriMesh makeTrapezoid(int n, double turn) {
+  TriMesh m;
+  auto place = [&](double s, double t) {
+    const double x = s * (2 - t), y = t;
+    return m.add_vertex(Vec3(std::cos(turn) * x - std::sin(turn) * y, std::sin(turn) * x + std::cos(turn) * y, 0));
+  };
+  std::vector<TriMesh::VertexHandle> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.push_back(place(double(i) / n, double(j) / n));
+  auto at = [&](int i, int j) { return v[size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto c = place((i + 0.5) / n, (j + 0.5) / n);
+      m.add_face(at(i, j), at(i + 1, j), c);
+      m.add_face(at(i + 1, j), at(i + 1, j + 1), c);
+      m.add_face(at(i + 1, j + 1), at(i, j + 1), c);
+      m.add_face(at(i, j + 1), at(i, j), c);
+    }
+  return m;
+}
+
 int indexSum(const CrossField& f) {
   int s = 0;
   for (const Singularity& x : f.report.singularities) s += x.index4;
@@ -196,6 +220,25 @@ TEST(CrossField, OneTriangleCornerItCannotFollowIsReported) {
   // The four corners (60 and 120 degrees) still take one quad corner each.
   EXPECT_EQ(count(f.value, SingularityKind::FeatureCorner, 1), 4);
   EXPECT_EQ(f.value.report.unexpected, 0u);
+}
+
+TEST(CrossField, CornersOfOddMultiplesOf45DegreesTakeTheirPrescribedCount) {
+  // A 45deg and a 135deg corner, each one quad corner: their turn is a tie between two nearest
+  // quarters, so the count must come from the prescription, never from rounding the turn.
+  // Several rotations of the mesh, so the rounding noise of the tie goes either way.
+  const int n = 4;
+  for (int r = 0; r < 12; ++r) {
+    TriMesh m = makeTrapezoid(n, 0.37 * r);
+    std::vector<PrescribedCorner> corners;
+    for (int corner : {0, n, (n + 1) * (n + 1) - 1, n * (n + 1)})
+      corners.push_back({corner, m.vf_begin(TriMesh::VertexHandle(corner))->idx(), 1});
+    auto f = computeCrossField(m, {{}, {}, corners});
+    ASSERT_TRUE(f) << "rotation " << r << ": " << f.error;
+    EXPECT_EQ(f.value.report.unexpected, 0u) << "rotation " << r;
+    EXPECT_EQ(count(f.value, SingularityKind::Prescribed, 1), 4) << "rotation " << r;
+    EXPECT_EQ(indexSum(f.value), 4);
+    EXPECT_LT(f.value.report.alignment_max, 1e-9);
+  }
 }
 
 TEST(CrossField, PentagonWithoutConeIsRefused) {

@@ -440,7 +440,21 @@ TEST(ChartTranslations, RefusesReferencesThatAreNotSeamlessOrNotIntegral) {
 
 // The square of FlatSquareIsTheScaledIdentity (8 x 8 cells, 8 quads a side) with its centre
 // vertex pinned `pull` units off where the field puts it: the pinned point drags its fan over.
-Result<SeamlessParam> pulledSquare(double pull, const SeamlessOptions& o) {
+// A fold-free map of the n x n square whose centre is moved by `pull` along u:
+// u' = u + pull * tent(x) * tent(y) on the reference map `dev` (x, y the vertex's position, the
+// tents 0 on the sides and 1 at the centre). Every triangle of makeSquare has an x leg and a y
+// leg, one of them along u, on which du' >= 1 - pull / (n / 2) > 0.
+std::vector<UV> pulledReference(const TriMesh& m, const CutGraph& cut, const std::vector<UV>& dev, double pull) {
+  std::vector<UV> out = dev;
+  auto tent = [](double x) { return 1 - std::abs(2 * x - 1); };
+  for (size_t w = 0; w < out.size(); ++w) {
+    const Vec3 p = m.point(TriMesh::VertexHandle(cut.wedge_vertex[w]));
+    out[w][0] += pull * tent(p[0]) * tent(p[1]);
+  }
+  return out;
+}
+
+Result<SeamlessParam> pulledSquare(double pull, const SeamlessOptions& o, bool with_reference = false) {
   const int n = 8;
   TriMesh m = makeSquare(n);
   auto field = computeCrossField(m, {});
@@ -456,6 +470,7 @@ Result<SeamlessParam> pulledSquare(double pull, const SeamlessOptions& o) {
   const int centre = (n / 2) * (n + 1) + n / 2;
   for (int v : {0, int(m.n_vertices()) - 1, centre}) fixAt(m, cut.value, ref.value.wedge_uv, v, in);
   in.fixed[4].value += pull;
+  if (with_reference) in.reference = pulledReference(m, cut.value, ref.value.wedge_uv, pull);
   return solveSeamless(m, cut.value, in, o);
 }
 
@@ -483,6 +498,31 @@ TEST(Seamless, FoldsLeftAreReported) {
   EXPECT_EQ(r.rounds, SeamlessOptions().max_reweight_rounds);
   EXPECT_EQ(r.folds, r.flipped[size_t(r.kept_round)]);
   for (size_t k : r.flipped) EXPECT_GE(k, r.folds);  // the best solve is kept
+}
+
+TEST(Seamless, FoldsReweightingLeavesArePinnedToTheReference) {
+  // The same pull with a fold-free reference that keeps the constraints: what reweighting
+  // cannot remove, pinning the coordinates round the folds to the reference does, locally.
+  auto p = pulledSquare(3.5, {}, true);
+  ASSERT_TRUE(p) << p.error;
+  const SeamlessReport& r = p.value.report;
+  EXPECT_GT(r.flipped.front(), 0u);
+  EXPECT_GE(r.pin_rounds, 1);
+  EXPECT_EQ(r.folds, 0u);
+  EXPECT_EQ(r.flipped.back(), 0u);
+  EXPECT_GT(r.pinned_coordinates, 0u);
+  EXPECT_LT(r.pinned_coordinates, p.value.uv.size());  // fewer than half of the 2 per wedge
+  // A reference of the wrong size is refused.
+  TriMesh m = makeSquare(2);
+  auto field = computeCrossField(m, {});
+  ASSERT_TRUE(field) << field.error;
+  auto cut = cutThroughCones(m, field.value);
+  ASSERT_TRUE(cut) << cut.error;
+  SeamlessInput in;
+  in.scale = 2;
+  in.reference.assign(1, UV{0, 0});
+  const std::string error = solveSeamless(m, cut.value, in).error;
+  EXPECT_NE(error.find("reference map has 1 points"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -89,6 +89,16 @@ IsoEdge isoEdge(const TriMesh& m, const CutGraph& g, const std::vector<char>& is
   return out;
 }
 
+// The faces marked, and every face sharing a vertex with one.
+std::vector<char> growByRing(const TriMesh& mesh, const std::vector<char>& mark) {
+  std::vector<char> next = mark;
+  for (auto f : mesh.faces())
+    if (mark[size_t(f.idx())])
+      for (auto v : mesh.fv_range(f))
+        for (auto g : mesh.vf_range(v)) next[size_t(g.idx())] = 1;
+  return next;
+}
+
 }  // namespace
 
 size_t countFlipped(const TriMesh& mesh, const CutGraph& cut, const std::vector<UV>& uv, std::vector<char>* flipped) {
@@ -132,6 +142,12 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
     return R::failure("seamless parameterization: iso_edge has " + std::to_string(in.iso_edge.size()) + " entries for " +
                       std::to_string(mesh.n_edges()) + " edges");
 
+  if (!in.flat_face.empty() && in.flat_face.size() != mesh.n_faces())
+    return R::failure("seamless parameterization: flat_face has " + std::to_string(in.flat_face.size()) + " entries for " +
+                      std::to_string(mesh.n_faces()) + " faces");
+  if (!in.reference.empty() && in.reference.size() != nw)
+    return R::failure("seamless parameterization: the reference map has " + std::to_string(in.reference.size()) +
+                      " points for " + std::to_string(nw) + " wedges");
   SeamlessParam out;
   SeamlessReport& rep = out.report;
   SignedUnion su(2 * nw);
@@ -263,6 +279,14 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
   std::vector<char> flipped;
   size_t best = 0;  // the solve with the fewest flips (reweighting can move folds, not only remove them)
   std::vector<UV> best_uv;
+  std::vector<char> pinned_face(mesh.n_faces(), 0);  // faces whose corners are pinned to the reference
+  std::vector<std::vector<int>> iso_neighbours(mesh.n_vertices());  // along constrained iso-line edges
+  for (auto e : mesh.edges())
+    if (isoEdge(mesh, cut, in.iso_edge, e, opt.iso_alignment_tolerance).coord >= 0) {
+      const auto h = mesh.halfedge_handle(e, 0);
+      const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
+      iso_neighbours[size_t(a)].push_back(b), iso_neighbours[size_t(b)].push_back(a);
+    }
   for (;;) {
     std::vector<Eigen::Triplet<double>> trip;
     trip.reserve(mesh.n_faces() * 18);
@@ -323,23 +347,80 @@ Result<SeamlessParam> solveSeamless(const TriMesh& mesh, const CutGraph& cut, co
         const size_t i = 2 * w + size_t(c);
         out.uv[w][size_t(c)] = (var[i] >= 0 ? sign[i] * y[var[i]] : 0.0) + offset[i];
       }
-    rep.flipped.push_back(countFlipped(mesh, cut, out.uv, &flipped));
-    if (rep.flipped.back() < rep.flipped[best]) best = rep.flipped.size() - 1, best_uv = out.uv;
-    if (rep.flipped.back() == 0 || rep.rounds >= opt.max_reweight_rounds) break;
-    // Reweight the flipped triangles and their rings.
-    std::vector<char> mark = flipped;
-    for (int ring = 0; ring < opt.reweight_rings; ++ring) {
-      std::vector<char> next = mark;
-      for (auto f : mesh.faces())
-        if (mark[size_t(f.idx())])
-          for (auto v : mesh.fv_range(f))
-            for (auto g : mesh.vf_range(v)) next[size_t(g.idx())] = 1;
-      mark.swap(next);
+    countFlipped(mesh, cut, out.uv, &flipped);
+    size_t flips = 0;
+    for (size_t f = 0; f < flipped.size(); ++f) {
+      if (flipped[f] && !in.flat_face.empty() && in.flat_face[f]) flipped[f] = 0;
+      flips += flipped[f];
     }
-    for (size_t f = 0; f < weight.size(); ++f)
-      if (mark[f]) weight[f] *= opt.reweight_factor;
-    ++rep.rounds;
+    rep.flipped.push_back(flips);
+    if (rep.flipped.back() < rep.flipped[best]) best = rep.flipped.size() - 1, best_uv = out.uv;
     if (best_uv.empty()) best_uv = out.uv;
+    if (rep.flipped.back() == 0) break;
+    // With a reference to pin to, reweighting goes on only while it removes folds.
+    const size_t n_solves = rep.flipped.size();
+    const bool reweighting_helps =
+        in.reference.empty() || n_solves < 2 || (rep.pin_rounds == 0 && flips < rep.flipped[n_solves - 2]);
+    if (rep.rounds < opt.max_reweight_rounds && reweighting_helps) {
+      // Reweight the flipped triangles and their rings.
+      std::vector<char> mark = flipped;
+      for (int ring = 0; ring < opt.reweight_rings; ++ring) mark = growByRing(mesh, mark);
+      for (size_t f = 0; f < weight.size(); ++f)
+        if (mark[f]) weight[f] *= opt.reweight_factor;
+      ++rep.rounds;
+      continue;
+    }
+    if (in.reference.empty() || rep.pin_rounds >= opt.max_pin_rounds) break;
+    // Folds the reweighting left: the flipped triangles, with every face pinned before grown by
+    // one ring each round, get the reference map's coordinates wherever theirs are free -- and
+    // so does every iso-line chain through one of their corners, whole: a chain pinned only in
+    // part would have its free vertices overtake the pinned ones along it, which folds. The
+    // reference keeps every constraint, so this cannot contradict them; pinned everywhere, the
+    // map would be the reference itself.
+    for (size_t f = 0; f < flipped.size(); ++f) pinned_face[f] |= flipped[f];
+    pinned_face = growByRing(mesh, pinned_face);
+    std::vector<char> pinned_vertex(mesh.n_vertices(), 0);
+    for (auto f : mesh.faces())
+      if (pinned_face[size_t(f.idx())])
+        for (auto v : mesh.fv_range(f)) pinned_vertex[size_t(v.idx())] = 1;
+    for (auto f : mesh.faces()) {
+      if (!flipped[size_t(f.idx())]) continue;
+      for (auto v0 : mesh.fv_range(f)) {
+        std::vector<int> stack{v0.idx()};
+        while (!stack.empty()) {
+          const int v = stack.back();
+          stack.pop_back();
+          pinned_vertex[size_t(v)] = 2;
+          if (iso_neighbours[size_t(v)].size() != 2 && v != v0.idx()) continue;  // a chain ends where iso-lines meet
+          for (int w : iso_neighbours[size_t(v)])
+            if (pinned_vertex[size_t(w)] != 2) stack.push_back(w);
+        }
+      }
+    }
+    std::vector<double> root_value(size_t(nvar), std::nan(""));
+    for (size_t w = 0; w < nw; ++w) {
+      if (!pinned_vertex[size_t(cut.wedge_vertex[w])]) continue;
+      for (int c = 0; c < 2; ++c) {
+        const size_t xi = 2 * w + size_t(c);
+        if (var[xi] >= 0 && std::isnan(root_value[size_t(var[xi])]))
+          root_value[size_t(var[xi])] = sign[xi] * (in.reference[w][size_t(c)] - offset[xi]);
+      }
+    }
+    std::vector<int> renumber(size_t(nvar), -1);
+    int kept = 0;
+    for (int j = 0; j < nvar; ++j)
+      if (std::isnan(root_value[size_t(j)])) renumber[size_t(j)] = kept++;
+    for (size_t i = 0; i < 2 * nw; ++i) {
+      if (var[i] < 0) continue;
+      const double rv = root_value[size_t(var[i])];
+      if (std::isnan(rv)) {
+        var[i] = renumber[size_t(var[i])];
+      } else {
+        offset[i] += sign[i] * rv, var[i] = -1, ++rep.pinned_coordinates;
+      }
+    }
+    nvar = kept, analysed = false;
+    ++rep.pin_rounds;
   }
   if (best + 1 != rep.flipped.size()) out.uv = std::move(best_uv);
   rep.kept_round = int(best);

@@ -57,6 +57,14 @@ struct SeamlessInput {
   std::vector<char> iso_edge;
   std::vector<FixedCoordinate> fixed;
   std::vector<SoftPoint> soft;  // soft point targets (anchors), may be empty
+  // Optional, per wedge: a fold-free map that keeps every constraint above (for a layout, its
+  // per-patch maps developed). Folds that reweighting leaves are removed by pinning the free
+  // coordinates round them to it (SeamlessOptions::max_pin_rounds). Empty: no pinning.
+  std::vector<UV> reference;
+  // Optional, per face: 1 where the constraints leave no positive area to the face or to the
+  // faces it was split into (three corners on one iso-line): its flips are no folds to remove
+  // and are not counted in SeamlessReport::flipped / folds.
+  std::vector<char> flat_face;
 };
 
 struct SeamlessOptions {
@@ -68,6 +76,9 @@ struct SeamlessOptions {
   int max_reweight_rounds = 8;
   double reweight_factor = 2;
   int reweight_rings = 1;
+  // Then, with a reference map, up to this many rounds pin the flipped triangles' free
+  // coordinates to it, the pinned region grown by one face ring per round.
+  int max_pin_rounds = 8;
   // A cone (or boundary corner) coordinate counts as integer within this many parameter units.
   double integer_tolerance = 1e-6;
 };
@@ -83,7 +94,9 @@ struct SeamlessReport {
   std::vector<size_t> flipped;  // flipped triangles after each solve (first: before reweighting)
   int rounds = 0;               // reweighting rounds done
   int kept_round = 0;           // the solve returned: the first with the fewest flips
-  size_t folds = 0;             // flipped triangles of the returned map
+  int pin_rounds = 0;           // rounds that pinned coordinates to the reference map
+  size_t pinned_coordinates = 0;  // wedge coordinates pinned to it (counted per wedge)
+  size_t folds = 0;             // flipped triangles of the returned map (flat faces aside)
   double max_transition_residual = 0;  // max over cut-edge endpoints of |uv' - (R^k uv + t)|
   double max_iso_residual = 0;  // max over constrained iso-line edges of the coordinate's change
 };
