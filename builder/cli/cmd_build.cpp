@@ -55,7 +55,8 @@ int runBuild(int argc, char** argv) {
            std::string("l2"));
   a.option("param", "HOW", "how each instance's patches are mapped: patch-maps (one map per patch onto its\n"
            "rectangle, the default), global (one seamless parameterization of the whole instance; docs/layout.md,\n"
-           "\"Global parameterization\"), global-opt (the same after layout embedding optimization) or carried (the\n"
+           "\"Global parameterization\"), global-refined (the same on triangles refined round the cones), global-opt (the\n"
+           "same after layout embedding optimization) or carried (the\n"
            "reference's quads carried by the transport's map; needs --transfer transport; docs/layout.md, \"Quads carried\n"
            "by the map\")", std::string("patch-maps"));
   a.option("report", "DIR", "also write DIR/report.html with pictures of the build (as 'isoquad report', plus the\n"
@@ -77,7 +78,7 @@ int runBuild(int argc, char** argv) {
     error = "--transfer must be transport or replay";
   if (error.empty() && !knownMapStrain(a.get("map-strain"))) error = "--map-strain must be l2 or l1";
   if (error.empty() && !knownParam(a.get("param")))
-    error = "--param must be patch-maps, global, global-opt or carried";
+    error = "--param must be patch-maps, global, global-refined, global-opt or carried";
   if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
     error = "--layout must be templates, general or auto";
   ReadOptions read;

@@ -28,7 +28,8 @@ int runMesh(int argc, char** argv) {
   a.option("lines-out", "FILE", "also write this instance's layout as lines: .obj, .gltf or .glb (written also when\n"
            "meshing fails after the layout is embedded, e.g. on folded quads)");
   a.option("param", "HOW", "how the patches are mapped: patch-maps (one map per patch, the default), global (one\n"
-           "seamless parameterization of the whole instance; docs/layout.md, \"Global parameterization\"), global-opt\n"
+           "seamless parameterization of the whole instance; docs/layout.md, \"Global parameterization\"), global-refined\n"
+           "(the same on triangles refined round the cones), global-opt\n"
            "(the same after moving nodes and free arcs where a relaxed one puts them; \"Layout embedding optimization\") or\n"
            "carried (the reference's quads carried by the transport's map; a layout made with --transfer transport)",
            std::string("patch-maps"));
@@ -42,7 +43,7 @@ int runMesh(int argc, char** argv) {
   ReadOptions read;
   if (a.get("layout").empty()) error = "missing --layout layout.json";
   else if (a.get("o").empty()) error = "missing -o quads.obj";
-  else if (!knownParam(a.get("param"))) error = "--param must be patch-maps, global, global-opt or carried";
+  else if (!knownParam(a.get("param"))) error = "--param must be patch-maps, global, global-refined, global-opt or carried";
   else readCadOptions(a, read.cad, error);
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad mesh: %s (see 'isoquad mesh --help')\n", error.c_str());

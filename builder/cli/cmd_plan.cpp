@@ -37,7 +37,7 @@ int runPlan(int argc, char** argv) {
   a.option("transfer", "HOW", "replay | transport, as for 'isoquad build'", std::string("replay"));
   a.option("map-strain", "NORM", "l2 | l1, as for 'isoquad build'", std::string("l2"));
   a.option("layout", "HOW", "templates | general | auto, as for 'isoquad build'", std::string("templates"));
-  a.option("param", "HOW", "patch-maps | global | global-opt | carried, as for 'isoquad build'", std::string("patch-maps"));
+  a.option("param", "HOW", "patch-maps | global | global-refined | global-opt | carried, as for 'isoquad build'", std::string("patch-maps"));
   a.option("unit", "NAME", "length unit stored in the ROM, e.g. mm", std::string(""));
   a.option("isoquad", "PATH", "the isoquad executable as the nodes see it (default: this one)");
   a.option("sbatch", "LINE", "an extra '#SBATCH LINE' for every job, e.g. --partition=long; repeatable",
@@ -58,7 +58,7 @@ int runPlan(int argc, char** argv) {
   if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
     error = "--layout must be templates, general or auto";
   if (error.empty() && !knownParam(a.get("param")))
-    error = "--param must be patch-maps, global, global-opt or carried";
+    error = "--param must be patch-maps, global, global-refined, global-opt or carried";
   if (!error.empty()) {
     std::fprintf(stderr, "isoquad plan: %s (see 'isoquad plan --help')\n", error.c_str());
     return 2;

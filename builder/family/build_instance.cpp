@@ -125,7 +125,7 @@ FamilyLayout layoutReference(TriMesh& mesh, const LayoutRequest& request, const 
     throw LayoutError(name + ": unknown map strain \"" + request.map_strain + "\" (known: l2, l1)");
   f.map_strain = request.map_strain;
   if (!knownParam(request.param))
-    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-opt, carried)");
+    throw LayoutError(name + ": unknown parameterization \"" + request.param + "\" (known: patch-maps, global, global-refined, global-opt, carried)");
   if (request.param == "carried" && request.transfer != "transport")
     throw LayoutError(name + ": --param carried carries the reference's quads by the transport's map: it needs --transfer transport");
   f.param = request.param;
@@ -189,7 +189,9 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   out.param = family.param;
   Result<std::shared_ptr<GlobalLayoutMaps>> g;  // the maps point into it: alive until the quads are extracted
   if (globalParam(family.param)) {
-    g = globalLayoutMaps(e);
+    GlobalSolveOptions go;
+    go.refine_round_cones = family.param == "global-refined";
+    g = globalLayoutMaps(e, go);
     if (!g) throw LayoutError(name + ": " + g.error);
     if (family.param == "global-opt") {
       // Nodes and free arcs moved where the parameterization puts them (the graph unchanged).
@@ -207,7 +209,7 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
   } else if (family.param == "patch-maps") {
     for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(e->patchMap(int(p)));
   } else {
-    throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global, global-opt, carried)");
+    throw LayoutError(name + ": unknown parameterization \"" + family.param + "\" (known: patch-maps, global, global-refined, global-opt, carried)");
   }
   try {
     out.quads = extractQuads(e->layout, maps, extract);

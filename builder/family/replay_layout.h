@@ -22,8 +22,10 @@
 namespace isoquad {
 
 // The parameterizations `param` may name, and whether it is one of the global ones.
-inline bool knownParam(const std::string& p) { return p == "patch-maps" || p == "global" || p == "global-opt" || p == "carried"; }
-inline bool globalParam(const std::string& p) { return p == "global" || p == "global-opt"; }
+inline bool knownParam(const std::string& p) {
+  return p == "patch-maps" || p == "global" || p == "global-refined" || p == "global-opt" || p == "carried";
+}
+inline bool globalParam(const std::string& p) { return p == "global" || p == "global-refined" || p == "global-opt"; }
 
 struct FamilyLayout {
   QuadLayout layout;           // the reference's, counts set
@@ -39,7 +41,8 @@ struct FamilyLayout {
   std::string construction_note;           // with --layout auto: why the templates were not used
   // How each instance's patches are mapped: "patch-maps" (one MVC map per patch, the default),
   // "global" (one seamless parameterization, param/global_layout_maps.h, nodes and arcs where
-  // the transfer put them), "global-opt" (the same after layout embedding optimization,
+  // the transfer put them), "global-refined" (the same on triangles refined round the cones,
+  // param/refine_round_vertices.h: measured, not the default), "global-opt" (the same after layout embedding optimization,
   // param/embedding_optimization.h: measured, not the default) or "carried" (the reference's
   // quads carried by the transport's map, carried_quads.h). Chosen per run
   // by the command (--param), not stored in layout.json.

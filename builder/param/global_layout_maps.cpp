@@ -36,7 +36,8 @@ std::function<Vec3(double, double)> GlobalLayoutMaps::patchMap(int p) const {
   };
 }
 
-Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const EmbeddedLayout> embedded) {
+Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const EmbeddedLayout> embedded,
+                                                           const GlobalSolveOptions& options) {
   using R = Result<std::shared_ptr<GlobalLayoutMaps>>;
   const auto t0 = std::chrono::steady_clock::now();
   const EmbeddedLayout& E = *embedded;
@@ -49,7 +50,7 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
 
   for (size_t p = 0; p < L.patches.size(); ++p)
     out->size.push_back({L.arcs[size_t(L.patches[p].sides[0].arc)].count, L.arcs[size_t(L.patches[p].sides[1].arc)].count});
-  auto solved = solveGlobal(E);
+  auto solved = solveGlobal(E, nullptr, options);
   if (!solved) return R::failure(solved.error);
   out->solve = std::make_shared<GlobalSolve>(std::move(solved.value));
   const GlobalSolve& G = *out->solve;
@@ -93,6 +94,7 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
   // through its face's frame, which keeps the transitions where the cut runs through it.
   std::vector<UV> uv = param->uv;
   for (int cv = int(Ref.n_vertices()); cv < int(M.n_vertices()); ++cv) {
+    if (!S.centroid[size_t(cv)]) continue;
     std::map<int, UV> corner;  // vertex -> local uv
     for (auto f : M.vf_range(VertexHandle(cv)))
       for (int hi : corners(f)) {
@@ -103,6 +105,43 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
     UV c{0, 0};
     for (auto& [v, x] : corner) c = add(c, x);
     c = {c[0] / 3, c[1] / 3};
+    for (auto f : M.vf_range(VertexHandle(cv)))
+      for (int hi : corners(f))
+        if (M.from_vertex_handle(HalfedgeHandle(hi)).idx() == cv) uv[size_t(C.corner_wedge[size_t(hi)])] = fromLocal(f.idx(), c);
+  }
+  // Vertices the refinement round the cones added inside or on a flat triangle (three corners
+  // on one arc, flattened by every map where the arc is an iso-line) are as free in the solve
+  // as the split vertices: put each at its barycentric point of that triangle's corners'
+  // images, on the arc's line, so the pieces of the flat triangle stay flat and fold nothing.
+  for (int cv = int(Ref.n_vertices()); cv < int(M.n_vertices()); ++cv) {
+    bool flat = true;
+    for (auto f : M.vf_range(VertexHandle(cv))) flat &= G.input.flat_face[size_t(f.idx())] != 0;
+    if (!flat) continue;
+    const int rf = S.face_origin[size_t((*M.vf_range(VertexHandle(cv)).begin()).idx())];
+    std::array<Vec3, 3> p;
+    std::array<UV, 3> x{};
+    int i = 0, found = 0;
+    for (auto rv : Ref.fv_range(FaceHandle(rf))) {
+      p[size_t(i)] = Ref.point(rv);
+      for (auto f : M.vf_range(rv)) {
+        if (S.face_origin[size_t(f.idx())] != rf) continue;
+        for (int hi : corners(f))
+          if (M.from_vertex_handle(HalfedgeHandle(hi)).idx() == rv.idx())
+            x[size_t(i)] = toLocal(f.idx(), param->uv[size_t(C.corner_wedge[size_t(hi)])]), ++found;
+        break;
+      }
+      ++i;
+    }
+    if (found != 3) continue;
+    const Vec3 q = M.point(VertexHandle(cv));
+    const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
+    const double A = OpenMesh::dot(n, n);
+    if (!(A > 0)) continue;
+    UV c{0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const double b = OpenMesh::dot(n, OpenMesh::cross(p[size_t((k + 1) % 3)] - q, p[size_t((k + 2) % 3)] - q)) / A;
+      c = add(c, {b * x[size_t(k)][0], b * x[size_t(k)][1]});
+    }
     for (auto f : M.vf_range(VertexHandle(cv)))
       for (int hi : corners(f))
         if (M.from_vertex_handle(HalfedgeHandle(hi)).idx() == cv) uv[size_t(C.corner_wedge[size_t(hi)])] = fromLocal(f.idx(), c);

@@ -52,6 +52,7 @@ struct GlobalLayoutMaps {
 // The global maps of `embedded`, whose layout must have its counts. Errors name the step: a
 // mirrored patch map, a field or cut refused, per-patch maps that do not meet across arcs by
 // quarter turns and integer translations, a node off the integer grid, a failed solve.
-Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const EmbeddedLayout> embedded);
+Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const EmbeddedLayout> embedded,
+                                                           const GlobalSolveOptions& options = {});
 
 }  // namespace isoquad

@@ -64,7 +64,7 @@ std::pair<int, std::array<double, 3>> splitFacePoint(const GlobalSolve& g, const
   return {best, best_b};
 }
 
-Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* relaxed) {
+Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* relaxed, const GlobalSolveOptions& options) {
   using R = Result<GlobalSolve>;
   const QuadLayout& L = E.layout;
   const TriMesh& Ref = E.cut.refined.mesh;
@@ -114,6 +114,21 @@ Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* rela
   if (relaxed && relaxed->sharp_edge.size() != Ref.n_edges())
     return R::failure(where + "relaxed mode needs one sharp flag per refined edge");
   g.split = splitFeatureCorners(Ref, relaxed ? relaxed->sharp_edge : E.cut.refined.on_curve, refined_uv);
+  // One quad per 1 / scale length: the layout's mean, total count over total arc length.
+  double count = 0, length = 0;
+  for (const LayoutArc& a : L.arcs) {
+    count += a.count;
+    for (size_t i = 1; i < a.polyline.size(); ++i) length += (a.polyline[i] - a.polyline[i - 1]).norm();
+  }
+  if (!(length > 0)) return R::failure(where + "the layout's arcs have no length");
+  const double scale = count / length;
+  if (options.refine_round_cones) {
+    std::vector<int> seeds;
+    for (size_t n = 0; n < L.nodes.size(); ++n)
+      if (L.nodes[n].irregular && n < E.node_refined.size() && E.node_refined[n] >= 0) seeds.push_back(E.node_refined[n]);
+    g.refinement = refineRoundVertices(g.split, seeds,
+                                       {options.refine_radius / scale, options.refine_edge / scale, options.refine_levels});
+  }
   const SplitMesh& S = g.split;
   const TriMesh& M = S.mesh;
   std::vector<int> valence(Ref.n_vertices(), 0);  // patch corners at each node
@@ -157,14 +172,7 @@ Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* rela
   g.translation = translation.value;
 
   SeamlessInput& sin = g.input;
-  // One quad per `scale` length: the layout's mean, total count over total arc length.
-  double count = 0, length = 0;
-  for (const LayoutArc& a : L.arcs) {
-    count += a.count;
-    for (size_t i = 1; i < a.polyline.size(); ++i) length += (a.polyline[i] - a.polyline[i - 1]).norm();
-  }
-  if (!(length > 0)) return R::failure(where + "the layout's arcs have no length");
-  sin.scale = count / length;
+  sin.scale = scale;
   sin.translation = g.translation;
   sin.iso_edge = S.feature;
   // Nodes at their integer points of the per-patch maps (each wedge round them): all of them

@@ -19,6 +19,7 @@
 #include "param/global/cut_graph.h"
 #include "param/global/seamless_param.h"
 #include "param/layout_embedding.h"
+#include "param/refine_round_vertices.h"
 #include "param/split_feature_corners.h"
 
 namespace isoquad {
@@ -32,8 +33,21 @@ struct RelaxedMode {
   double anchor_weight = 1;       // SoftPoint::weight
 };
 
+// Refinement of the triangles round the irregular nodes (the cones) before the field and the
+// solve: off by default (`--param global` is the unrefined map; `--param global-refined` sets
+// it). Radius and edge length are in quads (the layout's mean quad size), so they mean the same
+// on every instance: faces within `refine_radius` quads of a cone are split until their longest
+// edge is at most `refine_edge` quads.
+struct GlobalSolveOptions {
+  bool refine_round_cones = false;
+  double refine_radius = 3;   // the first three quads round a cone: where its field turns fastest
+  double refine_edge = 0.5;   // at least two triangle edges per quad edge there
+  int refine_levels = 3;
+};
+
 struct GlobalSolve {
   SplitMesh split;                // the refined mesh with one-triangle feature corners split
+  RefineRoundReport refinement;   // the split mesh's triangles refined round the cones
   CrossField field;
   CutGraph cut;
   ChartTranslations charts;       // the per-patch maps developed: each node's integer point per wedge
@@ -50,7 +64,8 @@ struct GlobalSolve {
 // step: a mirrored patch map, a field with singularities the layout lacks, a refused cut,
 // charts that do not meet across arcs by quarter turns and integer translations, a node off
 // the integer grid, a failed solve.
-Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* relaxed = nullptr);
+Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* relaxed = nullptr,
+                                const GlobalSolveOptions& options = {});
 
 // The face of split.mesh holding the point (rf, bary) of the refined mesh, and its barycentrics
 // there (fh_range order).

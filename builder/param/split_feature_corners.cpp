@@ -37,6 +37,8 @@ SplitMesh splitFeatureCorners(const TriMesh& R, const std::vector<char>& on_curv
     for (int k = 0; k < 3; ++k) addFace({v[size_t(k)], v[size_t((k + 1) % 3)], cv}, {uv[size_t(k)], uv[size_t((k + 1) % 3)], cu});
   }
   S.corner_uv.resize(S.mesh.n_halfedges(), UV{0, 0});
+  S.centroid.assign(S.mesh.n_vertices(), 0);
+  for (size_t v = R.n_vertices(); v < S.mesh.n_vertices(); ++v) S.centroid[v] = 1;
   S.feature.assign(S.mesh.n_edges(), 0);
   const int nv = int(R.n_vertices());
   for (auto e : S.mesh.edges()) {

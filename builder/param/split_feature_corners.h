@@ -15,6 +15,7 @@ struct SplitMesh {
   std::vector<int> face_origin;   // face -> input face
   std::vector<char> feature;      // per edge: an input feature edge (the new edges are not)
   std::vector<UV> corner_uv;      // per halfedge with a face: its from_vertex in the face's chart
+  std::vector<char> centroid;     // per vertex: 1 for a split face's centroid
 };
 
 // `on_curve`: per input edge, 1 = feature; `corner_uv`: per input halfedge with a face, the

@@ -83,7 +83,7 @@ set_tests_properties(decompose.cli.global_same_connectivity PROPERTIES
   FIXTURES_REQUIRED "decompose_pants_quads;decompose_pants_global_quads")
 add_test(NAME decompose.cli.mesh_refuses_unknown_param
   COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl --layout ${out}/pants_layout.json -o x.obj --param mips)
-set_tests_properties(decompose.cli.mesh_refuses_unknown_param PROPERTIES PASS_REGULAR_EXPRESSION "--param must be patch-maps, global, global-opt or carried")
+set_tests_properties(decompose.cli.mesh_refuses_unknown_param PROPERTIES PASS_REGULAR_EXPRESSION "--param must be patch-maps, global, global-refined, global-opt or carried")
 add_test(NAME decompose.cli.mesh_needs_layout COMMAND $<TARGET_FILE:isoquad> mesh ${out}/pants.stl -o x.obj)
 set_tests_properties(decompose.cli.mesh_needs_layout PROPERTIES PASS_REGULAR_EXPRESSION "missing --layout")
 

@@ -12,3 +12,8 @@ gtest_discover_tests(test_global_layout DISCOVERY_TIMEOUT 30)
 add_executable(test_embedding_optimization embedding_optimization_test.cpp)
 target_link_libraries(test_embedding_optimization PRIVATE isoquad_param GTest::gtest_main)
 gtest_discover_tests(test_embedding_optimization DISCOVERY_TIMEOUT 30)
+
+# Refinement of the parameterization's triangles round the cones (--param global-refined).
+add_executable(test_refine_round refine_round_vertices_test.cpp)
+target_link_libraries(test_refine_round PRIVATE isoquad_param GTest::gtest_main)
+gtest_discover_tests(test_refine_round DISCOVERY_TIMEOUT 30)

@@ -91,6 +91,23 @@ TEST(GlobalLayoutMaps, PantsOptimizedEmbeddingKeepsConnectivity) {
   else EXPECT_EQ(opt.embedding.final_energy, opt.embedding.initial_energy);
 }
 
+// global-refined: the triangles round the cones refined before the solve; same connectivity.
+TEST(GlobalLayoutMaps, PantsRefinedRoundConesKeepsConnectivity) {
+  TriMesh m = test::makePants(12);
+  LayoutRequest r;
+  r.edge_length = 0.1;
+  FamilyLayout f = layoutReference(m, r, "pants");
+  const InstanceQuads patch = meshInstance(m, f, "pants", false);
+  f.param = "global-refined";
+  const InstanceQuads refined = meshInstance(m, f, "pants", false);
+  EXPECT_EQ(refined.param, "global-refined");
+  EXPECT_EQ(refined.quads.quads, patch.quads.quads);
+  EXPECT_EQ(refined.quads.quad_patch, patch.quads.quad_patch);
+  EXPECT_EQ(refined.param_folds, 0u);
+  EXPECT_EQ(refined.quality.inverted, 0u);
+  EXPECT_GT(refined.param_cones, 0u);
+}
+
 TEST(GlobalLayoutMaps, UnknownParameterizationIsRefusedByName) {
   TriMesh m = test::makeCube(4);
   LayoutRequest r;
