@@ -133,15 +133,9 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
       ++i;
     }
     if (found != 3) continue;
-    const Vec3 q = M.point(VertexHandle(cv));
-    const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
-    const double A = OpenMesh::dot(n, n);
-    if (!(A > 0)) continue;
+    const std::array<double, 3> b = barycentric3(p, M.point(VertexHandle(cv)));
     UV c{0, 0};
-    for (int k = 0; k < 3; ++k) {
-      const double b = OpenMesh::dot(n, OpenMesh::cross(p[size_t((k + 1) % 3)] - q, p[size_t((k + 2) % 3)] - q)) / A;
-      c = add(c, {b * x[size_t(k)][0], b * x[size_t(k)][1]});
-    }
+    for (int k = 0; k < 3; ++k) c = add(c, {b[size_t(k)] * x[size_t(k)][0], b[size_t(k)] * x[size_t(k)][1]});
     for (auto f : M.vf_range(VertexHandle(cv)))
       for (int hi : corners(f))
         if (M.from_vertex_handle(HalfedgeHandle(hi)).idx() == cv) uv[size_t(C.corner_wedge[size_t(hi)])] = fromLocal(f.idx(), c);

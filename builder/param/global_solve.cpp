@@ -29,7 +29,14 @@ std::array<Vec3, 3> facePoints(const TriMesh& m, int f) {
   return p;
 }
 
-// Barycentrics of x in the 3D triangle p (x projected onto its plane).
+bool hasFeatureEdge(const TriMesh& m, const std::vector<char>& feature, int v) {
+  for (auto e : m.ve_range(VertexHandle(v)))
+    if (feature[size_t(e.idx())] || m.is_boundary(e)) return true;
+  return false;
+}
+
+}  // namespace
+
 std::array<double, 3> barycentric3(const std::array<Vec3, 3>& p, const Vec3& x) {
   const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
   const double A = OpenMesh::dot(n, n);
@@ -38,14 +45,6 @@ std::array<double, 3> barycentric3(const std::array<Vec3, 3>& p, const Vec3& x) 
     b[size_t(i)] = A > 0 ? OpenMesh::dot(n, OpenMesh::cross(p[size_t((i + 1) % 3)] - x, p[size_t((i + 2) % 3)] - x)) / A : 1.0 / 3;
   return b;
 }
-
-bool hasFeatureEdge(const TriMesh& m, const std::vector<char>& feature, int v) {
-  for (auto e : m.ve_range(VertexHandle(v)))
-    if (feature[size_t(e.idx())] || m.is_boundary(e)) return true;
-  return false;
-}
-
-}  // namespace
 
 std::pair<int, std::array<double, 3>> splitFacePoint(const GlobalSolve& g, const TriMesh& refined, int rf,
                                                      std::array<double, 3> bary) {

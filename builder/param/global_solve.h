@@ -67,6 +67,10 @@ struct GlobalSolve {
 Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* relaxed = nullptr,
                                 const GlobalSolveOptions& options = {});
 
+// Barycentrics of x in the 3D triangle p (x projected onto its plane; a degenerate triangle
+// gives its centroid's).
+std::array<double, 3> barycentric3(const std::array<Vec3, 3>& p, const Vec3& x);
+
 // The face of split.mesh holding the point (rf, bary) of the refined mesh, and its barycentrics
 // there (fh_range order).
 std::pair<int, std::array<double, 3>> splitFacePoint(const GlobalSolve& g, const TriMesh& refined, int rf,
