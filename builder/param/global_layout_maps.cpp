@@ -112,12 +112,18 @@ Result<std::shared_ptr<GlobalLayoutMaps>> globalLayoutMaps(std::shared_ptr<const
   // Vertices the refinement round the cones added inside or on a flat triangle (three corners
   // on one arc, flattened by every map where the arc is an iso-line) are as free in the solve
   // as the split vertices: put each at its barycentric point of that triangle's corners'
-  // images, on the arc's line, so the pieces of the flat triangle stay flat and fold nothing.
+  // images, on the arc's line, so the pieces of the flat triangle stay flat and fold nothing
+  // (one on an edge the flat triangle shares moves along that edge's image, both of whose
+  // ends are on the line; only within one patch, whose frame the point is taken in).
   for (int cv = int(Ref.n_vertices()); cv < int(M.n_vertices()); ++cv) {
-    bool flat = true;
-    for (auto f : M.vf_range(VertexHandle(cv))) flat &= G.input.flat_face[size_t(f.idx())] != 0;
-    if (!flat) continue;
-    const int rf = S.face_origin[size_t((*M.vf_range(VertexHandle(cv)).begin()).idx())];
+    int rf = -1;
+    bool one_patch = true;
+    const int patch = layout_patch[size_t(S.face_origin[size_t((*M.vf_range(VertexHandle(cv)).begin()).idx())])];
+    for (auto f : M.vf_range(VertexHandle(cv))) {
+      if (G.input.flat_face[size_t(f.idx())]) rf = S.face_origin[size_t(f.idx())];
+      one_patch &= layout_patch[size_t(S.face_origin[size_t(f.idx())])] == patch;
+    }
+    if (rf < 0 || !one_patch) continue;
     std::array<Vec3, 3> p;
     std::array<UV, 3> x{};
     int i = 0, found = 0;
