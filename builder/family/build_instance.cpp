@@ -205,6 +205,7 @@ InstanceQuads meshWith(TriMesh& mesh, const FamilyLayout& family, const std::str
     out.param_folds = g.value->report.folds;
     out.param_cones = g.value->report.cones;
     out.param_pinned = g.value->report.seamless.pinned_coordinates;
+    out.param_faces = g.value->report.faces;
     out.param_seconds = g.value->report.seconds;
   } else if (family.param == "patch-maps") {
     for (size_t p = 0; p < e->layout.patches.size(); ++p) maps.push_back(e->patchMap(int(p)));

@@ -45,6 +45,7 @@ struct InstanceQuads {
   size_t param_folds = 0;             // global: flipped triangles of the seamless parameterization
   size_t param_cones = 0;             // global: the cut's cones (irregular nodes and corners)
   size_t param_pinned = 0;            // global: coordinates pinned to the per-patch maps to remove folds
+  size_t param_faces = 0;             // global: triangles parameterized (layout inserted, corners split, refined)
   double param_seconds = 0;           // global: field + cut + solve + locators
   EmbeddingReport embedding;          // "global": the layout embedding optimization
 };

@@ -31,7 +31,7 @@ nlohmann::json qualityJson(const InstanceQuads& q) {
           {"seconds", q.seconds},
           {"transfer", q.transfer}};
   j["param"] = q.param;
-  if (globalParam(q.param)) j["global_param"] = {{"folds", q.param_folds}, {"cones", q.param_cones}, {"pinned", q.param_pinned}, {"seconds", q.param_seconds}};
+  if (globalParam(q.param)) j["global_param"] = {{"folds", q.param_folds}, {"cones", q.param_cones}, {"pinned", q.param_pinned}, {"faces", q.param_faces}, {"seconds", q.param_seconds}};
   if (q.param == "global-opt") {
     nlohmann::json h = nlohmann::json::array();
     for (const EmbeddingIteration& s : q.embedding.history)
