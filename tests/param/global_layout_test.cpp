@@ -73,18 +73,25 @@ TEST(GlobalLayoutMaps, TorusSameConnectivityNoFolds) {
 
 // global-opt: the embedding optimization runs (its report filled), the layout graph and so the
 // quads' connectivity stay those of the per-patch maps, and a kept iteration lowered the energy.
-TEST(GlobalLayoutMaps, PantsOptimizedEmbeddingKeepsConnectivity) {
+// The pants meshed with the patch maps and with `param`, one family layout; the two must have
+// the same quads' connectivity and no inverted quad.
+InstanceQuads pantsWithSameConnectivity(const std::string& param) {
   TriMesh m = test::makePants(12);
   LayoutRequest r;
   r.edge_length = 0.1;
   FamilyLayout f = layoutReference(m, r, "pants");
   const InstanceQuads patch = meshInstance(m, f, "pants", false);
-  f.param = "global-opt";
-  const InstanceQuads opt = meshInstance(m, f, "pants", false);
-  EXPECT_EQ(opt.param, "global-opt");
-  EXPECT_EQ(opt.quads.quads, patch.quads.quads);
-  EXPECT_EQ(opt.quads.quad_patch, patch.quads.quad_patch);
-  EXPECT_EQ(opt.quality.inverted, 0u);
+  f.param = param;
+  InstanceQuads q = meshInstance(m, f, "pants", false);
+  EXPECT_EQ(q.param, param);
+  EXPECT_EQ(q.quads.quads, patch.quads.quads);
+  EXPECT_EQ(q.quads.quad_patch, patch.quads.quad_patch);
+  EXPECT_EQ(q.quality.inverted, 0u);
+  return q;
+}
+
+TEST(GlobalLayoutMaps, PantsOptimizedEmbeddingKeepsConnectivity) {
+  const InstanceQuads opt = pantsWithSameConnectivity("global-opt");
   ASSERT_FALSE(opt.embedding.history.empty());
   EXPECT_GT(opt.embedding.initial_energy, 0);
   if (opt.embedding.iterations > 0) EXPECT_LT(opt.embedding.final_energy, opt.embedding.initial_energy);
@@ -93,18 +100,8 @@ TEST(GlobalLayoutMaps, PantsOptimizedEmbeddingKeepsConnectivity) {
 
 // global-refined: the triangles round the cones refined before the solve; same connectivity.
 TEST(GlobalLayoutMaps, PantsRefinedRoundConesKeepsConnectivity) {
-  TriMesh m = test::makePants(12);
-  LayoutRequest r;
-  r.edge_length = 0.1;
-  FamilyLayout f = layoutReference(m, r, "pants");
-  const InstanceQuads patch = meshInstance(m, f, "pants", false);
-  f.param = "global-refined";
-  const InstanceQuads refined = meshInstance(m, f, "pants", false);
-  EXPECT_EQ(refined.param, "global-refined");
-  EXPECT_EQ(refined.quads.quads, patch.quads.quads);
-  EXPECT_EQ(refined.quads.quad_patch, patch.quads.quad_patch);
+  const InstanceQuads refined = pantsWithSameConnectivity("global-refined");
   EXPECT_EQ(refined.param_folds, 0u);
-  EXPECT_EQ(refined.quality.inverted, 0u);
   EXPECT_GT(refined.param_cones, 0u);
 }
 

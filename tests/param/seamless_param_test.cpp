@@ -167,6 +167,10 @@ TEST(Seamless, SquareWithAFreeSideRefusesItsCorner) {
   auto p = solveSeamless(m, cut.value, in);
   ASSERT_FALSE(p);
   EXPECT_NE(p.error.find("is not fixed"), std::string::npos) << p.error;
+  // A reference map of the wrong size is refused before anything else.
+  in.reference.assign(1, UV{0, 0});
+  const std::string error = solveSeamless(m, cut.value, in).error;
+  EXPECT_NE(error.find("reference map has 1 points"), std::string::npos) << error;
 }
 
 // The angle between each face's d1 and the gradient of u in map `uv` (radians, -45..45 deg).
@@ -512,17 +516,6 @@ TEST(Seamless, FoldsReweightingLeavesArePinnedToTheReference) {
   EXPECT_EQ(r.flipped.back(), 0u);
   EXPECT_GT(r.pinned_coordinates, 0u);
   EXPECT_LT(r.pinned_coordinates, p.value.uv.size());  // fewer than half of the 2 per wedge
-  // A reference of the wrong size is refused.
-  TriMesh m = makeSquare(2);
-  auto field = computeCrossField(m, {});
-  ASSERT_TRUE(field) << field.error;
-  auto cut = cutThroughCones(m, field.value);
-  ASSERT_TRUE(cut) << cut.error;
-  SeamlessInput in;
-  in.scale = 2;
-  in.reference.assign(1, UV{0, 0});
-  const std::string error = solveSeamless(m, cut.value, in).error;
-  EXPECT_NE(error.find("reference map has 1 points"), std::string::npos) << error;
 }
 
 }  // namespace
