@@ -58,7 +58,8 @@ int runBuild(int argc, char** argv) {
            "by it turns section by section: a twisting part; docs/layout.md, \"Transport\")", std::string("position"));
   a.option("param", "HOW", "how each instance's patches are mapped: patch-maps (one map per patch onto its\n"
            "rectangle, the default), global (one seamless parameterization of the whole instance; docs/layout.md,\n"
-           "\"Global parameterization\"), global-opt (the same after layout embedding optimization) or carried (the\n"
+           "\"Global parameterization\"), global-refined (the same on triangles refined round the cones), global-opt (the\n"
+           "same after layout embedding optimization) or carried (the\n"
            "reference's quads carried by the transport's map; needs --transfer transport; docs/layout.md, \"Quads carried\n"
            "by the map\")", std::string("patch-maps"));
   a.option("report", "DIR", "also write DIR/report.html with pictures of the build (as 'isoquad report', plus the\n"
@@ -81,7 +82,7 @@ int runBuild(int argc, char** argv) {
   if (error.empty() && !knownMapStrain(a.get("map-strain"))) error = "--map-strain must be l2 or l1";
   if (error.empty() && !knownLoopTurn(a.get("loop-turn"))) error = "--loop-turn must be position or shape";
   if (error.empty() && !knownParam(a.get("param")))
-    error = "--param must be patch-maps, global, global-opt or carried";
+    error = "--param must be patch-maps, global, global-refined, global-opt or carried";
   if (error.empty() && a.get("layout") != "templates" && a.get("layout") != "general" && a.get("layout") != "auto")
     error = "--layout must be templates, general or auto";
   ReadOptions read;

@@ -29,7 +29,14 @@ std::array<Vec3, 3> facePoints(const TriMesh& m, int f) {
   return p;
 }
 
-// Barycentrics of x in the 3D triangle p (x projected onto its plane).
+bool hasFeatureEdge(const TriMesh& m, const std::vector<char>& feature, int v) {
+  for (auto e : m.ve_range(VertexHandle(v)))
+    if (feature[size_t(e.idx())] || m.is_boundary(e)) return true;
+  return false;
+}
+
+}  // namespace
+
 std::array<double, 3> barycentric3(const std::array<Vec3, 3>& p, const Vec3& x) {
   const Vec3 n = OpenMesh::cross(p[1] - p[0], p[2] - p[0]);
   const double A = OpenMesh::dot(n, n);
@@ -38,14 +45,6 @@ std::array<double, 3> barycentric3(const std::array<Vec3, 3>& p, const Vec3& x) 
     b[size_t(i)] = A > 0 ? OpenMesh::dot(n, OpenMesh::cross(p[size_t((i + 1) % 3)] - x, p[size_t((i + 2) % 3)] - x)) / A : 1.0 / 3;
   return b;
 }
-
-bool hasFeatureEdge(const TriMesh& m, const std::vector<char>& feature, int v) {
-  for (auto e : m.ve_range(VertexHandle(v)))
-    if (feature[size_t(e.idx())] || m.is_boundary(e)) return true;
-  return false;
-}
-
-}  // namespace
 
 std::pair<int, std::array<double, 3>> splitFacePoint(const GlobalSolve& g, const TriMesh& refined, int rf,
                                                      std::array<double, 3> bary) {
@@ -64,7 +63,7 @@ std::pair<int, std::array<double, 3>> splitFacePoint(const GlobalSolve& g, const
   return {best, best_b};
 }
 
-Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* relaxed) {
+Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* relaxed, const GlobalSolveOptions& options) {
   using R = Result<GlobalSolve>;
   const QuadLayout& L = E.layout;
   const TriMesh& Ref = E.cut.refined.mesh;
@@ -114,6 +113,21 @@ Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* rela
   if (relaxed && relaxed->sharp_edge.size() != Ref.n_edges())
     return R::failure(where + "relaxed mode needs one sharp flag per refined edge");
   g.split = splitFeatureCorners(Ref, relaxed ? relaxed->sharp_edge : E.cut.refined.on_curve, refined_uv);
+  // One quad per 1 / scale length: the layout's mean, total count over total arc length.
+  double count = 0, length = 0;
+  for (const LayoutArc& a : L.arcs) {
+    count += a.count;
+    for (size_t i = 1; i < a.polyline.size(); ++i) length += (a.polyline[i] - a.polyline[i - 1]).norm();
+  }
+  if (!(length > 0)) return R::failure(where + "the layout's arcs have no length");
+  const double scale = count / length;
+  if (options.refine_round_cones) {
+    std::vector<int> seeds;
+    for (size_t n = 0; n < L.nodes.size(); ++n)
+      if (L.nodes[n].irregular && n < E.node_refined.size() && E.node_refined[n] >= 0) seeds.push_back(E.node_refined[n]);
+    g.refinement = refineRoundVertices(g.split, seeds,
+                                       {options.refine_radius / scale, options.refine_edge / scale, options.refine_levels});
+  }
   const SplitMesh& S = g.split;
   const TriMesh& M = S.mesh;
   std::vector<int> valence(Ref.n_vertices(), 0);  // patch corners at each node
@@ -157,14 +171,7 @@ Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* rela
   g.translation = translation.value;
 
   SeamlessInput& sin = g.input;
-  // One quad per `scale` length: the layout's mean, total count over total arc length.
-  double count = 0, length = 0;
-  for (const LayoutArc& a : L.arcs) {
-    count += a.count;
-    for (size_t i = 1; i < a.polyline.size(); ++i) length += (a.polyline[i] - a.polyline[i - 1]).norm();
-  }
-  if (!(length > 0)) return R::failure(where + "the layout's arcs have no length");
-  sin.scale = count / length;
+  sin.scale = scale;
   sin.translation = g.translation;
   sin.iso_edge = S.feature;
   // Nodes at their integer points of the per-patch maps (each wedge round them): all of them
@@ -217,6 +224,21 @@ Result<GlobalSolve> solveGlobal(const EmbeddedLayout& E, const RelaxedMode* rela
     if (af < 0 || !maps[size_t(af)]) continue;
     const UV p{std::round(dev[size_t(w0)][0]), std::round(dev[size_t(w0)][1])};
     sin.soft.push_back({af, ab, maps[size_t(af)]->inverse()(p), relaxed->anchor_weight});
+  }
+  // Constrained, the per-patch maps developed keep every constraint (the nodes' integer points,
+  // the arcs' iso-values, the translations read off them): folds that reweighting leaves are
+  // pinned to them locally. Relaxed, their arcs are not the map's, so no reference.
+  if (!relaxed) sin.reference = dev;
+  // Faces whose refined triangle has its three corners on one arc (an arc inserted into a coarse
+  // mesh can turn inside a triangle): every map in which that arc is an iso-line flattens it,
+  // the per-patch maps too, so its flips (or its split children's) are no folds.
+  sin.flat_face.assign(M.n_faces(), 0);
+  for (auto f : M.faces()) {
+    std::array<UV, 3> r{};
+    int i = 0;
+    for (auto h : Ref.fh_range(FaceHandle(S.face_origin[size_t(f.idx())]))) r[size_t(i++)] = refined_uv[size_t(h.idx())];
+    const double area = (r[1][0] - r[0][0]) * (r[2][1] - r[0][1]) - (r[1][1] - r[0][1]) * (r[2][0] - r[0][0]);
+    sin.flat_face[size_t(f.idx())] = std::abs(area) < 1e-12;
   }
   auto param = solveSeamless(M, C, sin);
   if (!param) return R::failure(where + param.error);
