@@ -1,7 +1,9 @@
 // Triangle shape statistics of mesh files (any format loadMesh reads, CAD included): how near
 // to isotropic and how evenly sized a triangulation is, the figures docs/step.md compares the
 // CAD route's triangulation with gmsh's by. Optionally writes the triangles as OBJ.
-// Usage: triangle_quality FILE... [--obj OUT.obj] [--max-edge REL]
+// With --edges-obj, a CAD file's B-Rep edges as OBJ polylines, one object per edge named by its
+// kind (where the seams and tangent edges run: lines the triangulation keeps that gmsh's may not).
+// Usage: triangle_quality FILE... [--obj OUT.obj] [--edges-obj OUT.obj] [--max-edge REL]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -74,16 +76,17 @@ void report(const LoadedMesh& m) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> files;
-  std::string obj;
+  std::string obj, edges_obj;
   LoadOptions options;
   options.self_intersections = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--obj") && i + 1 < argc) obj = argv[++i];
+    else if (!std::strcmp(argv[i], "--edges-obj") && i + 1 < argc) edges_obj = argv[++i];
     else if (!std::strcmp(argv[i], "--max-edge") && i + 1 < argc) options.read.cad.max_edge = std::atof(argv[++i]);
     else files.push_back(argv[i]);
   }
   if (files.empty()) {
-    std::fprintf(stderr, "usage: triangle_quality FILE... [--obj OUT.obj] [--max-edge REL]\n");
+    std::fprintf(stderr, "usage: triangle_quality FILE... [--obj OUT.obj] [--edges-obj OUT.obj] [--max-edge REL]\n");
     return 2;
   }
   for (const std::string& f : files) {
@@ -96,6 +99,7 @@ int main(int argc, char** argv) {
       report(m);
       if (!obj.empty()) {
         std::ofstream out(obj);
+        out.precision(12);
         for (auto v : m.mesh->vertices()) {
           const Vec3 p = m.mesh->point(v);
           out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
@@ -103,6 +107,20 @@ int main(int argc, char** argv) {
         for (auto fh : m.mesh->faces()) {
           out << 'f';
           for (auto v : m.mesh->fv_range(fh)) out << ' ' << v.idx() + 1;
+          out << '\n';
+        }
+      }
+      if (const BrepTags* tags = brepTags(*m.mesh); tags && !edges_obj.empty()) {
+        std::ofstream out(edges_obj);
+        out.precision(12);
+        for (auto v : m.mesh->vertices()) {
+          const Vec3 p = m.mesh->point(v);
+          out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+        }
+        for (size_t i = 0; i < tags->edges.size(); ++i) {
+          const cad::CadEdge& e = tags->edges[i];
+          out << "o edge" << i << '_' << cad::edgeKindName(e.kind) << "\nl";
+          for (int p : e.points) out << ' ' << p + 1;
           out << '\n';
         }
       }

@@ -3,6 +3,7 @@
 #include "cad_fixtures.h"
 
 #include <BRepAlgoAPI_Common.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -79,6 +80,14 @@ TopoDS_Shape archedBox(double x, double y, double z) {
   return BRepAlgoAPI_Common(box(x, y, z), round).Shape();
 }
 
+// A tee: a cylinder of radius 10 along x (x from -30 to 30) with one of radius 5 along z fused on
+// it (z up to 25). Their junction is a curved crease between faces of different sizes.
+TopoDS_Shape tee() {
+  const TopoDS_Shape main = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-30, 0, 0), gp::DX()), 10, 60).Shape();
+  const TopoDS_Shape branch = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp::DZ()), 5, 25).Shape();
+  return BRepAlgoAPI_Fuse(main, branch).Shape();
+}
+
 TopoDS_Shell fiveFaces() {
   BRep_Builder b;
   TopoDS_Shell open;
@@ -105,6 +114,7 @@ std::string archedBoxIges(const std::string& name, double x, double y, double z)
 std::string filletedBoxIges(const std::string& name, double x, double y, double z) {
   return writeIges(filletedBox(x, y, z), name);
 }
+std::string teeStep(const std::string& name) { return writeStep(tee(), name, "MM"); }
 std::string cylinderStep(const std::string& name) { return writeStep(BRepPrimAPI_MakeCylinder(5, 10).Shape(), name, "MM"); }
 std::string boxBrep(const std::string& name) { return writeBrep(box(), name); }
 

@@ -15,6 +15,8 @@ std::string filletedBoxIges(const std::string& name, double x, double y, double 
 std::string archedBoxStep(const std::string& name, double x, double y, double z);
 std::string archedBoxIges(const std::string& name, double x, double y, double z);
 std::string cylinderStep(const std::string& name);     // r = 5, h = 10
+// Cylinders r = 10 along x (x in [-30, 30]) and r = 5 along z (z in [0, 25]) fused: a tee.
+std::string teeStep(const std::string& name);
 std::string boxBrep(const std::string& name);          // the box as BREP (no unit)
 std::string assemblyStep(const std::string& name);     // the box and a cylinder: two solids
 std::string openSolidBrep(const std::string& name);    // a solid of the box's first 5 faces

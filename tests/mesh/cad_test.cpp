@@ -295,3 +295,30 @@ TEST(Cad, RemeshedTrianglesAreNearIsotropicAndOnTheBrep) {
     EXPECT_NEAR(std::hypot(q[0] - cx, q[1] - cy), 3.0, 1e-6) << i;
   }
 }
+
+TEST(Cad, RemeshedEdgesStayOnTheirExactCurves) {
+  // A tee of two cylinders: their junction is a curved crease between a coarse face (radius 10)
+  // and a finer one (radius 5). Remeshing shrank such a chain inside its curve (the points were
+  // collapsed by the coarse face, split again at chord midpoints by the fine one and relaxed
+  // along the polyline; CGAL's relaxation moved the B-Rep vertices too). Every point of a crease
+  // edge, B-Rep vertices included, must lie on its exact curve: the junction on both cylinders,
+  // the rims on one cylinder and an end plane.
+  cad::CadOptions o;
+  o.max_edge = 0.05;
+  const cad::CadMesh m = cad::readCad(teeStep("tee.step"), o);
+  size_t junction = 0;
+  for (const cad::CadEdge& e : m.edges) {
+    if (e.kind != cad::EdgeKind::kCrease) continue;
+    for (int id : e.points) {
+      const auto& q = m.points[size_t(id)];
+      const double r_main = std::hypot(q[1], q[2]), r_branch = std::hypot(q[0], q[1]);
+      const bool on_main = std::abs(r_main - 10) < 1e-6, on_branch = std::abs(r_branch - 5) < 1e-6;
+      const bool main_rim = on_main && std::abs(std::abs(q[0]) - 30) < 1e-6;
+      const bool branch_rim = on_branch && std::abs(q[2] - 25) < 1e-6;
+      junction += on_main && on_branch;
+      EXPECT_TRUE(main_rim || branch_rim || (on_main && on_branch))
+          << "point " << id << " (" << q[0] << ", " << q[1] << ", " << q[2] << "): r_main " << r_main << ", r_branch " << r_branch;
+    }
+  }
+  EXPECT_GT(junction, 20u);
+}

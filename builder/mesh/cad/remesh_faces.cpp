@@ -86,25 +86,84 @@ void remeshFaces(const std::string& name, const std::vector<double>& size, const
   for (FI f : m.faces())
     if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] > 0)
       faces_of[size[size_t(patch[f])]].push_back(f);
-  // A vertex that moves is on no B-Rep edge, so all its triangles lie on one face.
-  const auto onFace = [&](VI v) {
+  // The B-Rep edges between each pair of faces (two faces can share several: a tube's halves).
+  std::map<std::pair<int, int>, std::vector<int>> edges_beside;
+  for (size_t i = 0; i < out.edges.size(); ++i)
+    if (beside[i].first != -2) edges_beside[beside[i]].push_back(int(i));
+  // A point on a B-Rep edge (inside a constrained chain) goes back onto the edge's exact curve,
+  // the nearest of the edges between its chain's two faces; any other moved point lies inside
+  // one face and goes onto that face's surface.
+  const auto onSurface = [&](VI v) {
     const Kernel::Point_3& p = m.point(v);
-    const auto q = on_face(patch[m.face(m.halfedge(v))], {p.x(), p.y(), p.z()});
+    const std::array<double, 3> x{p.x(), p.y(), p.z()};
+    for (HI h : CGAL::halfedges_around_source(v, m)) {
+      if (!constrained[m.edge(h)]) continue;
+      const auto it = edges_beside.find(facesBeside(m, patch, h));
+      if (it == edges_beside.end()) break;
+      std::array<double, 3> best = x;
+      double best_d2 = INFINITY;
+      for (int i : it->second) {
+        const auto q = on_edge(i, x);
+        const double d2 = (q[0] - x[0]) * (q[0] - x[0]) + (q[1] - x[1]) * (q[1] - x[1]) + (q[2] - x[2]) * (q[2] - x[2]);
+        if (d2 < best_d2) best_d2 = d2, best = q;
+      }
+      return Kernel::Point_3(best[0], best[1], best[2]);
+    }
+    const auto q = on_face(patch[m.face(m.halfedge(v))], x);
     return Kernel::Point_3(q[0], q[1], q[2]);
   };
+  // The size a chain between faces fa and fb is sampled at: the finer face's (a free edge or a
+  // seam: its one face's).
+  const auto chainSize = [&](const std::pair<int, int>& fs) {
+    double h = INFINITY;
+    for (int f : {fs.first, fs.second})
+      if (f >= 0 && size_t(f) < size.size() && size[size_t(f)] > 0) h = std::min(h, size[size_t(f)]);
+    return h;
+  };
+  auto held = m.add_property_map<VI, bool>("v:held", false).first;
   for (auto& [target, faces] : faces_of) {
-    // Faces of this size now, some created or removed by the earlier calls.
-    faces.clear();
-    for (FI f : m.faces())
-      if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] == target) faces.push_back(f);
-    namespace params = CGAL::parameters;
-    CGAL::Polygon_mesh_processing::isotropic_remeshing(faces, target, m,
-                                                       params::number_of_iterations(kIterations)
-                                                           .edge_is_constrained_map(constrained)
-                                                           .vertex_is_constrained_map(fixed)
-                                                           .relax_constraints(true)
-                                                           .face_patch_map(patch)
-                                                           .projection_functor(onFace));
+    // A coarser face's call must not coarsen the chains it shares with a finer face (welded at
+    // the finer size, remeshed in the finer face's call): their points are held in this call.
+    // Collapsed here and split again there, at chord midpoints, they ended far inside a curved
+    // edge (the T-shape's junction, 3 mm on a 14 mm branch).
+    for (VI v : m.vertices()) {
+      held[v] = fixed[v];
+      for (HI h : CGAL::halfedges_around_source(v, m))
+        if (constrained[m.edge(h)] && chainSize(facesBeside(m, patch, h)) < target) held[v] = true;
+    }
+    // One round per call: CGAL projects only the points whose triangles all take part in the
+    // call, and splits a chain between two faces of different sizes at chord midpoints and
+    // relaxes it along its own polyline, never back onto the curve. Round after round that
+    // shrank curved B-Rep edges (the T-shape's junction ended 3 mm inside its exact curve on a
+    // 14 mm branch, beyond the final re-trace's reach), so every chain point is put back onto
+    // its curve after each round.
+    for (unsigned round = 0; round < kIterations; ++round) {
+      // Faces of this size now, some created or removed by the earlier calls.
+      faces.clear();
+      for (FI f : m.faces())
+        if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] == target) faces.push_back(f);
+      namespace params = CGAL::parameters;
+      CGAL::Polygon_mesh_processing::isotropic_remeshing(faces, target, m,
+                                                         params::number_of_iterations(1)
+                                                             .edge_is_constrained_map(constrained)
+                                                             .vertex_is_constrained_map(held)
+                                                             .relax_constraints(true)
+                                                             .face_patch_map(patch)
+                                                             .projection_functor(onSurface));
+      // CGAL 5.5's relaxation ignores vertex_is_constrained_map (it builds its own from the
+      // patch), so it slides B-Rep vertices and held points along their chains too: the B-Rep
+      // vertices go back to their exact points, every other chain point onto its curve.
+      for (VI v : m.vertices()) {
+        if (fixed[v]) {
+          const auto& p = out.points[size_t(original[v])];
+          m.point(v) = Kernel::Point_3(p[0], p[1], p[2]);
+          continue;
+        }
+        bool on_chain = false;
+        for (HI h : CGAL::halfedges_around_source(v, m)) on_chain = on_chain || constrained[m.edge(h)];
+        if (on_chain) m.point(v) = onSurface(v);
+      }
+    }
   }
 
   // Re-trace every B-Rep edge from its start vertex along constrained mesh edges with its two
