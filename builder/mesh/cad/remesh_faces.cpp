@@ -10,6 +10,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Surface_mesh.h>
 
 #include "mesh/mesh_error.h"
@@ -102,10 +103,19 @@ void remeshFaces(const std::string& name, const std::vector<double>& size, const
       if (it == edges_beside.end()) break;
       std::array<double, 3> best = x;
       double best_d2 = INFINITY;
+      const auto dist2 = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+        return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+      };
       for (int i : it->second) {
         const auto q = on_edge(i, x);
-        const double d2 = (q[0] - x[0]) * (q[0] - x[0]) + (q[1] - x[1]) * (q[1] - x[1]) + (q[2] - x[2]) * (q[2] - x[2]);
-        if (d2 < best_d2) best_d2 = d2, best = q;
+        // A projection onto an end vertex (a closed edge's nearest point found past its end and
+        // clamped to it) would put two points on one: the point then stays where it is. (B-Rep
+        // vertex b is input point b: the welding adds the vertices first.)
+        bool at_end = false;
+        for (int b : out.edges[size_t(i)].vertices)
+          at_end = at_end || (b >= 0 && dist2(q, out.points[size_t(b)]) < 1e-12 * dist2(x, out.points[size_t(b)]) + 1e-300);
+        if (at_end) continue;
+        if (const double d2 = dist2(q, x); d2 < best_d2) best_d2 = d2, best = q;
       }
       return Kernel::Point_3(best[0], best[1], best[2]);
     }
@@ -131,38 +141,40 @@ void remeshFaces(const std::string& name, const std::vector<double>& size, const
       for (HI h : CGAL::halfedges_around_source(v, m))
         if (constrained[m.edge(h)] && chainSize(facesBeside(m, patch, h)) < target) held[v] = true;
     }
-    // One round per call: CGAL projects only the points whose triangles all take part in the
-    // call, and splits a chain between two faces of different sizes at chord midpoints and
-    // relaxes it along its own polyline, never back onto the curve. Round after round that
-    // shrank curved B-Rep edges (the T-shape's junction ended 3 mm inside its exact curve on a
-    // 14 mm branch, beyond the final re-trace's reach), so every chain point is put back onto
-    // its curve after each round.
+    // One round per call, every moved point projected after it: CGAL projects only the points
+    // whose triangles all take part in the call, so a chain between two faces split at chord
+    // midpoints and relaxed along its own polyline was never put back onto its curve (round
+    // after round it shrank beyond the final re-trace's reach).
     for (unsigned round = 0; round < kIterations; ++round) {
       // Faces of this size now, some created or removed by the earlier calls.
       faces.clear();
       for (FI f : m.faces())
         if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] == target) faces.push_back(f);
       namespace params = CGAL::parameters;
+      // Split, collapse and flip here; the relaxation apart below: inside isotropic_remeshing
+      // CGAL 5.5 relaxes with a vertex-constraint map of its own (from the patch), ignoring
+      // vertex_is_constrained_map, so it slid B-Rep vertices and held points along their chains.
       CGAL::Polygon_mesh_processing::isotropic_remeshing(faces, target, m,
                                                          params::number_of_iterations(1)
+                                                             .number_of_relaxation_steps(0)
                                                              .edge_is_constrained_map(constrained)
                                                              .vertex_is_constrained_map(held)
-                                                             .relax_constraints(true)
                                                              .face_patch_map(patch)
                                                              .projection_functor(onSurface));
-      // CGAL 5.5's relaxation ignores vertex_is_constrained_map (it builds its own from the
-      // patch), so it slides B-Rep vertices and held points along their chains too: the B-Rep
-      // vertices go back to their exact points, every other chain point onto its curve.
-      for (VI v : m.vertices()) {
-        if (fixed[v]) {
-          const auto& p = out.points[size_t(original[v])];
-          m.point(v) = Kernel::Point_3(p[0], p[1], p[2]);
-          continue;
-        }
-        bool on_chain = false;
-        for (HI h : CGAL::halfedges_around_source(v, m)) on_chain = on_chain || constrained[m.edge(h)];
-        if (on_chain) m.point(v) = onSurface(v);
-      }
+      std::vector<VI> moving;
+      for (FI f : m.faces())
+        if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] == target)
+          for (VI v : CGAL::vertices_around_face(m.halfedge(f), m))
+            if (!held[v]) moving.push_back(v);
+      std::sort(moving.begin(), moving.end());
+      moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
+      CGAL::Polygon_mesh_processing::tangential_relaxation(moving, m,
+                                                           params::number_of_iterations(1)
+                                                               .edge_is_constrained_map(constrained)
+                                                               .vertex_is_constrained_map(held)
+                                                               .relax_constraints(true));
+      // Relaxed points back onto their face, chain points onto their curve.
+      for (VI v : moving) m.point(v) = onSurface(v);
     }
   }
 
