@@ -10,6 +10,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Surface_mesh.h>
 
 #include "mesh/mesh_error.h"
@@ -86,25 +87,95 @@ void remeshFaces(const std::string& name, const std::vector<double>& size, const
   for (FI f : m.faces())
     if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] > 0)
       faces_of[size[size_t(patch[f])]].push_back(f);
-  // A vertex that moves is on no B-Rep edge, so all its triangles lie on one face.
-  const auto onFace = [&](VI v) {
+  // The B-Rep edges between each pair of faces (two faces can share several: a tube's halves).
+  std::map<std::pair<int, int>, std::vector<int>> edges_beside;
+  for (size_t i = 0; i < out.edges.size(); ++i)
+    if (beside[i].first != -2) edges_beside[beside[i]].push_back(int(i));
+  // A point on a B-Rep edge (inside a constrained chain) goes back onto the edge's exact curve,
+  // the nearest of the edges between its chain's two faces; any other moved point lies inside
+  // one face and goes onto that face's surface.
+  const auto onSurface = [&](VI v) {
     const Kernel::Point_3& p = m.point(v);
-    const auto q = on_face(patch[m.face(m.halfedge(v))], {p.x(), p.y(), p.z()});
+    const std::array<double, 3> x{p.x(), p.y(), p.z()};
+    for (HI h : CGAL::halfedges_around_source(v, m)) {
+      if (!constrained[m.edge(h)]) continue;
+      const auto it = edges_beside.find(facesBeside(m, patch, h));
+      if (it == edges_beside.end()) break;
+      std::array<double, 3> best = x;
+      double best_d2 = INFINITY;
+      const auto dist2 = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+        return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+      };
+      for (int i : it->second) {
+        const auto q = on_edge(i, x);
+        // A projection onto an end vertex (a closed edge's nearest point found past its end and
+        // clamped to it) would put two points on one: the point then stays where it is. (B-Rep
+        // vertex b is input point b: the welding adds the vertices first.)
+        bool at_end = false;
+        for (int b : out.edges[size_t(i)].vertices)
+          at_end = at_end || (b >= 0 && dist2(q, out.points[size_t(b)]) < 1e-12 * dist2(x, out.points[size_t(b)]) + 1e-300);
+        if (at_end) continue;
+        if (const double d2 = dist2(q, x); d2 < best_d2) best_d2 = d2, best = q;
+      }
+      return Kernel::Point_3(best[0], best[1], best[2]);
+    }
+    const auto q = on_face(patch[m.face(m.halfedge(v))], x);
     return Kernel::Point_3(q[0], q[1], q[2]);
   };
+  // The size a chain between faces fa and fb is sampled at: the finer face's (a free edge or a
+  // seam: its one face's).
+  const auto chainSize = [&](const std::pair<int, int>& fs) {
+    double h = INFINITY;
+    for (int f : {fs.first, fs.second})
+      if (f >= 0 && size_t(f) < size.size() && size[size_t(f)] > 0) h = std::min(h, size[size_t(f)]);
+    return h;
+  };
+  auto held = m.add_property_map<VI, bool>("v:held", false).first;
   for (auto& [target, faces] : faces_of) {
-    // Faces of this size now, some created or removed by the earlier calls.
-    faces.clear();
-    for (FI f : m.faces())
-      if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] == target) faces.push_back(f);
-    namespace params = CGAL::parameters;
-    CGAL::Polygon_mesh_processing::isotropic_remeshing(faces, target, m,
-                                                       params::number_of_iterations(kIterations)
-                                                           .edge_is_constrained_map(constrained)
-                                                           .vertex_is_constrained_map(fixed)
-                                                           .relax_constraints(true)
-                                                           .face_patch_map(patch)
-                                                           .projection_functor(onFace));
+    // A coarser face's call must not coarsen the chains it shares with a finer face (welded at
+    // the finer size, remeshed in the finer face's call): their points are held in this call.
+    // Collapsed here and split again there, at chord midpoints, they ended far inside a curved
+    // edge (the T-shape's junction, 3 mm on a 14 mm branch).
+    for (VI v : m.vertices()) {
+      held[v] = fixed[v];
+      for (HI h : CGAL::halfedges_around_source(v, m))
+        if (constrained[m.edge(h)] && chainSize(facesBeside(m, patch, h)) < target) held[v] = true;
+    }
+    // One round per call, every moved point projected after it: CGAL projects only the points
+    // whose triangles all take part in the call, so a chain between two faces split at chord
+    // midpoints and relaxed along its own polyline was never put back onto its curve (round
+    // after round it shrank beyond the final re-trace's reach).
+    for (unsigned round = 0; round < kIterations; ++round) {
+      // Faces of this size now, some created or removed by the earlier calls.
+      faces.clear();
+      for (FI f : m.faces())
+        if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] == target) faces.push_back(f);
+      namespace params = CGAL::parameters;
+      // Split, collapse and flip here; the relaxation apart below: inside isotropic_remeshing
+      // CGAL 5.5 relaxes with a vertex-constraint map of its own (from the patch), ignoring
+      // vertex_is_constrained_map, so it slid B-Rep vertices and held points along their chains.
+      CGAL::Polygon_mesh_processing::isotropic_remeshing(faces, target, m,
+                                                         params::number_of_iterations(1)
+                                                             .number_of_relaxation_steps(0)
+                                                             .edge_is_constrained_map(constrained)
+                                                             .vertex_is_constrained_map(held)
+                                                             .face_patch_map(patch)
+                                                             .projection_functor(onSurface));
+      std::vector<VI> moving;
+      for (FI f : m.faces())
+        if (patch[f] >= 0 && size_t(patch[f]) < size.size() && size[size_t(patch[f])] == target)
+          for (VI v : CGAL::vertices_around_face(m.halfedge(f), m))
+            if (!held[v]) moving.push_back(v);
+      std::sort(moving.begin(), moving.end());
+      moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
+      CGAL::Polygon_mesh_processing::tangential_relaxation(moving, m,
+                                                           params::number_of_iterations(1)
+                                                               .edge_is_constrained_map(constrained)
+                                                               .vertex_is_constrained_map(held)
+                                                               .relax_constraints(true));
+      // Relaxed points back onto their face, chain points onto their curve.
+      for (VI v : moving) m.point(v) = onSurface(v);
+    }
   }
 
   // Re-trace every B-Rep edge from its start vertex along constrained mesh edges with its two
