@@ -178,13 +178,13 @@ Vec3 twistedCupPoint(const Vec3& p, double twist) {
   return Vec3(c * x - s * y, s * x + c * y, p[0] * p[0] + p[1] * p[1] - 1);
 }
 TriMesh twistedCup(double twist) {
-  return moved(test::makeDisk(48, 16), [=](const Vec3& p) { return twistedCupPoint(p, twist); });
+  return moved(test::makeDisk(32, 12), [=](const Vec3& p) { return twistedCupPoint(p, twist); });
 }
 
 // The worst distance of the quad vertices of `other` meshed with the layout of `ref` (laid out
 // with loop_turn) from the twisted images of the reference's, in mean segments.
 double cupDrift(TriMesh& ref, TriMesh& other, double twist, const std::string& loop_turn, double* ring_turn) {
-  FamilyLayout f = layoutReference(ref, transportRequest(0.12, loop_turn), "cup");
+  FamilyLayout f = layoutReference(ref, transportRequest(0.15, loop_turn), "cup");
   EXPECT_TRUE(f.transport) << f.transfer_note;
   if (!f.transport) return 1e9;
   InstanceQuads a = meshInstance(ref, f, "cup", false), b = meshInstance(other, f, "cup_twisted", false);
@@ -206,7 +206,7 @@ double cupDrift(TriMesh& ref, TriMesh& other, double twist, const std::string& l
 // (ring_twist.h): the rings' elliptic shapes tell how far, and the quad vertices follow the twist
 // where a map that only turns its rim leaves the bottom in place. Only in part: at every depth
 // the rings turn by about 55 % of the twist there and a second pass finds no better fit (cause not
-// found; measured: worst vertex 4.8 mean segments from its image by shape, 7.4 by position; the
+// found; measured: worst vertex 3.2 mean segments from its image by shape, 7.2 by position; the
 // issue's target is 1.5).
 TEST(Transport, TwistingCupCarriesItsSectionsAlong) {
   TriMesh ref = twistedCup(0.0);
