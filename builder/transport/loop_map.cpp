@@ -138,11 +138,15 @@ Vec3 turnOnto(const Vec3& a, const Vec3& b, const Vec3& x) {
 
 namespace {
 
-// The residual of the best rotation about `normal` and scale that fits curve y, read from
-// sample i + shift (fractional: between samples, on the chord), onto ref's sample i (similarity
-// Procrustes: |ref|^2 - fit^2 / |y|^2), the parts along the normal matched alongside (a
-// saddle-shaped loop keeps its heights).
-double shapeResidual(const std::vector<Vec3>& y, const std::vector<Vec3>& ref, const Vec3& normal, double shift) {
+// The best rotation about `normal` and scale that fit curve y, read from sample i + shift
+// (fractional: between samples, on the chord), onto ref's sample i (similarity Procrustes), the
+// parts along the normal matched alongside (a saddle-shaped loop keeps its heights).
+struct SimilarityFit {
+  double angle = 0, scale = 0;
+  double residual = 0;  // |ref|^2 - fit^2 / |y|^2
+};
+
+SimilarityFit fitAt(const std::vector<Vec3>& y, const std::vector<Vec3>& ref, const Vec3& normal, double shift) {
   const int n = int(ref.size());
   const double base = std::floor(shift), f = shift - base;
   double c = 0, s = 0, along = 0, ref_sq = 0, y_sq = 0;
@@ -157,7 +161,26 @@ double shapeResidual(const std::vector<Vec3>& y, const std::vector<Vec3>& ref, c
     ref_sq += b.sqrnorm(), y_sq += a.sqrnorm();
   }
   const double fit = std::hypot(c, s) + along;
-  return y_sq > 0 && fit > 0 ? std::max(0.0, ref_sq - fit * fit / y_sq) : ref_sq;
+  SimilarityFit out;
+  out.residual = ref_sq;
+  if (!(y_sq > 0 && fit > 0)) return out;
+  out.angle = std::atan2(s, c), out.scale = fit / y_sq;
+  out.residual = std::max(0.0, ref_sq - fit * fit / y_sq);
+  return out;
+}
+
+double shapeResidual(const std::vector<Vec3>& y, const std::vector<Vec3>& ref, const Vec3& normal, double shift) {
+  return fitAt(y, ref, normal, shift).residual;
+}
+
+// y turned from its own plane onto ref's (their normals by the sense of traversal); `normal`
+// receives ref's.
+std::vector<Vec3> inPlaneOf(const std::vector<Vec3>& y, const std::vector<Vec3>& ref, Vec3& normal) {
+  normal = loopNormal(ref);
+  const Vec3 ny = loopNormal(y);
+  std::vector<Vec3> t(y.size());
+  for (size_t i = 0; i < y.size(); ++i) t[i] = turnOnto(ny, normal, y[i]);
+  return t;
 }
 
 }  // namespace
@@ -170,9 +193,8 @@ double alignShift(const std::vector<Vec3>& y, const std::vector<Vec3>& ref_sampl
   // normal) and scaled to fit best; the residual says how well that shift explains the curve's
   // shape. An elliptic or lobed curve that turned with the part (a twisting section) fits only
   // where its material points meet again.
-  const Vec3 nr = loopNormal(ref_samples), ny = loopNormal(y);
-  std::vector<Vec3> t(y.size());
-  for (size_t i = 0; i < y.size(); ++i) t[i] = turnOnto(ny, nr, y[i]);
+  Vec3 nr;
+  const std::vector<Vec3> t = inPlaneOf(y, ref_samples, nr);
   double ref_sq = 0;
   for (const Vec3& x : ref_samples) ref_sq += x.sqrnorm();
   std::vector<double> shape(size_t(n), 0.0);
@@ -194,7 +216,8 @@ double alignShift(const std::vector<Vec3>& y, const std::vector<Vec3>& ref_sampl
     if (!(shape[size_t(next)] < shape[size_t(k_shape)])) break;
     k_shape = next;
   }
-  const double best = std::max(shapeResidual(t, ref_samples, nr, k_shape + parabolaOffset(shape, k_shape)), noise);
+  const double by_shape = k_shape + parabolaOffset(shape, k_shape);
+  const double best = std::max(shapeResidual(t, ref_samples, nr, by_shape), noise);
   // How much better the shape fits there than at the fallback: not at all below 1.5 times (a
   // round curve: the triangulations' noise), fully from twice, in proportion between (so the
   // shift changes continuously over a family).
@@ -202,7 +225,6 @@ double alignShift(const std::vector<Vec3>& y, const std::vector<Vec3>& ref_sampl
   const double w = std::clamp((at_fallback / best - kFrom) / (kClear - kFrom), 0.0, 1.0);
   if (!(w > 0)) return fallback;
   if (told) *told = w;
-  const double by_shape = k_shape + parabolaOffset(shape, k_shape);
   const double d = mod(by_shape - fallback + 0.5 * n, double(n)) - 0.5 * n;
   return fallback + w * d;
 }
@@ -213,22 +235,12 @@ std::vector<double> curveCorrespondence(const std::vector<Vec3>& y, const std::v
   for (int i = 0; i < n; ++i) uniform[size_t(i)] = i + shift;
   if (n < 8 || int(y.size()) != n) return uniform;
   // y turned onto the reference's plane, then about its normal and scaled as the fit at `shift`.
-  const Vec3 nr = loopNormal(ref_samples), ny = loopNormal(y);
-  std::vector<Vec3> t(y.size());
-  for (size_t i = 0; i < y.size(); ++i) t[i] = turnOnto(ny, nr, y[i]);
-  double c = 0, s = 0, along = 0, y_sq = 0;
-  const double base = std::floor(shift), f = shift - base;
-  for (int i = 0; i < n; ++i) {
-    const int j = int(mod(i + base, double(n)));
-    const Vec3 a = t[size_t(j)] * (1 - f) + t[size_t((j + 1) % n)] * f;
-    const Vec3& b = ref_samples[size_t(i)];
-    const double az = OpenMesh::dot(a, nr), bz = OpenMesh::dot(b, nr);
-    c += OpenMesh::dot(a, b) - az * bz, s += OpenMesh::dot(nr, OpenMesh::cross(a, b)), along += az * bz, y_sq += a.sqrnorm();
-  }
-  const double fit = std::hypot(c, s) + along;
-  if (!(y_sq > 0 && fit > 0)) return uniform;
-  const double phi = std::atan2(s, c), scale = fit / y_sq, cp = std::cos(phi), sp = std::sin(phi);
-  for (Vec3& x : t) x = (x * cp + OpenMesh::cross(nr, x) * sp + nr * (OpenMesh::dot(nr, x) * (1 - cp))) * scale;
+  Vec3 nr;
+  std::vector<Vec3> t = inPlaneOf(y, ref_samples, nr);
+  const SimilarityFit fit = fitAt(t, ref_samples, nr, shift);
+  if (!(fit.scale > 0)) return uniform;
+  const double cp = std::cos(fit.angle), sp = std::sin(fit.angle);
+  for (Vec3& x : t) x = (x * cp + OpenMesh::cross(nr, x) * sp + nr * (OpenMesh::dot(nr, x) * (1 - cp))) * fit.scale;
   // Each reference sample's nearest point on that curve, searched within a quarter of the curve
   // of where the uniform shift puts it (so no sample jumps to the far side of a thin curve).
   std::vector<double> d(static_cast<size_t>(n));

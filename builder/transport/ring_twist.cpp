@@ -88,11 +88,9 @@ bool twistOnce(const RegionChart& ref, RegionChart& inst, const std::vector<doub
   std::vector<double> turn(kRings + 1, 0.0);  // each ring's mean turn (radians)
   std::vector<Vec3> a, b;
   bool any = false;
-  rep.rings = 0;
   for (int j = 1; j < kRings; ++j) {
     const double r = radius[size_t(j)];
     if (!(r > 0 && r < 1) || !ringSamples(ref, r, a) || !ringSamples(inst, r, b)) continue;
-    ++rep.rings;
     // Instance sample i + shift is where reference sample i should go.
     double w = 0;
     const double shift = alignShift(b, a, 0.0, &w);

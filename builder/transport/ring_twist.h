@@ -21,7 +21,6 @@
 namespace isoquad::transport {
 
 struct RingTwistReport {
-  int rings = 0;          // rings compared
   std::vector<double> turn;  // per ring (enclosing j / (turn.size() - 1) of the area), its mean turn (radians)
   double max_turn = 0;    // the largest turn applied (turns, absolute)
   bool applied = false;   // false when no ring's shape told a turn, or the turn would flip a triangle
